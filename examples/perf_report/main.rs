@@ -1,0 +1,35 @@
+//! Performance figures for diegetic, printed as `key: value` lines.
+//!
+//! `cargo run --release --example perf_report [-- SECTION]`; with no section,
+//! every section runs. Figures are ratios against baselines measured in the same
+//! run wherever possible, because absolute times drift on shared machines.
+
+mod alloc_counter;
+
+use std::process::ExitCode;
+
+/// A named section of the report.
+struct Section {
+    name: &'static str,
+    run: fn(),
+}
+
+const SECTIONS: &[Section] = &[];
+
+fn main() -> ExitCode {
+    let wanted: Vec<String> = std::env::args().skip(1).collect();
+    let mut ran = 0;
+    for s in SECTIONS {
+        if wanted.is_empty() || wanted.iter().any(|w| w == s.name) {
+            println!("# section {}", s.name);
+            (s.run)();
+            ran += 1;
+        }
+    }
+    if ran == 0 {
+        let names: Vec<_> = SECTIONS.iter().map(|s| s.name).collect();
+        eprintln!("unknown section(s) {wanted:?}; known: {names:?}");
+        return ExitCode::FAILURE;
+    }
+    ExitCode::SUCCESS
+}

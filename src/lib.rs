@@ -1,0 +1,18 @@
+//! # diegetic
+//!
+//! In-world user interfaces for games and XR: a retained widget tree laid out in
+//! texture space (texels), rasterized on the CPU into a texture that the host
+//! engine puts on any UV-mapped mesh, and driven by 3D rays mapped through the
+//! mesh's UVs back to widget events.
+//!
+//! Coordinate spaces used throughout the crate:
+//!
+//! - **texture space**: origin top-left, x right, y down, in texels;
+//! - **UV space**: `(0,0)` top-left by default (glTF convention), `(1,1)` bottom-right;
+//! - **world space**: right-handed, in whatever units the host uses.
+
+#![forbid(unsafe_code)]
+
+pub use glam;
+
+pub mod surface;

@@ -1,0 +1,1 @@
+//! Rays, surfaces and the mapping from 3D hits to texture coordinates.

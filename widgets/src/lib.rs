@@ -1,0 +1,5 @@
+//! Standard widgets for [`diegetic`]: containers (`Column`, `Row`, `Stack`,
+//! `Padding`, `Grid`) and controls. Every widget here is written against the
+//! public `diegetic::Widget` API only, exactly as a third-party widget would be.
+
+#![forbid(unsafe_code)]
