@@ -15,4 +15,7 @@
 
 pub use glam;
 
+pub mod geom;
 pub mod surface;
+
+pub use geom::{Rect, Size};
