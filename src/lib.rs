@@ -19,3 +19,7 @@ pub mod geom;
 pub mod surface;
 
 pub use geom::{Rect, Size};
+pub use surface::{
+    CanvasMapping, CylinderFacing, CylinderSurface, MeshData, MeshError, MeshSurface, QuadSurface,
+    Ray, ShapeError, SphereCapSurface, SurfaceHit, SurfacePoint, SurfaceRaycaster, TriangleMesh,
+};

@@ -1,1 +1,36 @@
 //! Rays, surfaces and the mapping from 3D hits to texture coordinates.
+//!
+//! The host engine hands a world-space [`Ray`] to a [`SurfaceRaycaster`]
+//! (a [`MeshSurface`] for any UV-mapped triangle mesh, or one of the analytic
+//! [`QuadSurface`], [`CylinderSurface`], [`SphereCapSurface`]). The resulting
+//! [`SurfaceHit`] carries the UV coordinate of the hit, which a
+//! [`CanvasMapping`] turns into a texel position on the UI canvas. The inverse
+//! direction, UV → 3D, is [`SurfaceRaycaster::locate`].
+//!
+//! Units: positions and distances are in world units (whatever the host uses);
+//! UVs are in UV space (`(0,0)` top-left by default); texels are canvas pixels
+//! (origin top-left, y down).
+
+mod cylinder;
+mod error;
+mod hit;
+mod mapping;
+mod mesh;
+mod placement;
+mod quad;
+mod ray;
+mod raycaster;
+mod shape;
+mod sphere_cap;
+mod tessellation;
+
+pub use cylinder::{CylinderFacing, CylinderSurface};
+pub use error::{MeshError, MeshData, ShapeError};
+pub use hit::{SurfaceHit, SurfacePoint};
+pub use mapping::CanvasMapping;
+pub use mesh::MeshSurface;
+pub use quad::QuadSurface;
+pub use ray::Ray;
+pub use raycaster::SurfaceRaycaster;
+pub use sphere_cap::SphereCapSurface;
+pub use tessellation::TriangleMesh;

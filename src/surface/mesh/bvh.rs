@@ -1,0 +1,188 @@
+//! The obvhs BVH over a mesh's triangles and closest-hit traversal.
+//!
+//! Why CWBVH: measured with `perf_report -- raycast` on a 100k-triangle
+//! displaced sphere (10k rays, ~70% hitting), obvhs's compressed 8-wide BVH
+//! traverses markedly faster than its BVH2 (see `cwbvh_vs_bvh2` in the
+//! report) and its traversal stack is a fixed 32-entry array, so a cast never
+//! touches the heap. BVH2's stack is heap-allocated past depth 192. The build
+//! cost difference (one BVH2 → CWBVH conversion) is small next to PLOC.
+//!
+//! The CWBVH stack holds one entry per level, and overflowing it silently
+//! drops nodes; for a tree deeper than that (pathological inputs) we keep the
+//! BVH2, whose stack is sized to the measured depth.
+
+use glam::{Vec3, Vec3A};
+use obvhs::aabb::Aabb;
+use obvhs::bvh2::Bvh2;
+use obvhs::bvh2::reinsertion::ReinsertionOptimizer;
+use obvhs::cwbvh::CwBvh;
+use obvhs::cwbvh::bvh2_to_cwbvh::bvh2_to_cwbvh;
+use obvhs::ploc::{PlocBuilder, PlocSearchDistance, SortPrecision};
+use obvhs::ray::{Ray as BvhRay, RayHit};
+
+use super::triangle::{RtTri, TriHit, is_degenerate};
+
+/// CWBVH traversal keeps at most 31 stack entries (obvhs `TRAVERSAL_STACK_SIZE`
+/// is 32 and saturates); a BVH2 no deeper than this converts to a CWBVH no
+/// deeper than this.
+const CWBVH_SAFE_DEPTH: usize = 31;
+
+enum Accel {
+    Empty,
+    Wide(CwBvh),
+    Binary(Bvh2),
+}
+
+/// A BVH plus the triangles laid out in BVH leaf order (no indirection in the
+/// inner loop).
+pub(crate) struct MeshBvh {
+    accel: Accel,
+    tris: Vec<RtTri>,
+    /// Original triangle index of each entry of `tris`.
+    ids: Vec<u32>,
+}
+
+/// The closest hit: original triangle index and the mesh-space hit.
+pub(crate) struct ClosestHit {
+    pub(crate) triangle: u32,
+    pub(crate) hit: TriHit,
+}
+
+impl MeshBvh {
+    /// Builds over the non-degenerate triangles of the (validated) mesh.
+    pub(crate) fn build(positions: &[Vec3], triangles: &[[u32; 3]]) -> MeshBvh {
+        let corner = |i: u32| positions.get(i as usize).copied().unwrap_or(Vec3::ZERO);
+        let mut kept = Vec::with_capacity(triangles.len());
+        let mut bounds = Aabb::empty();
+        for (i, t) in triangles.iter().enumerate() {
+            let (a, b, c) = (corner(t[0]), corner(t[1]), corner(t[2]));
+            if !is_degenerate(a, b, c) {
+                kept.push(i as u32);
+                for p in [a, b, c] {
+                    bounds.extend(p.into());
+                }
+            }
+        }
+        if kept.is_empty() {
+            return MeshBvh {
+                accel: Accel::Empty,
+                tris: Vec::new(),
+                ids: Vec::new(),
+            };
+        }
+        // Pad leaf boxes a little: obvhs's slab test clamps 1/dir at
+        // 1/f32::EPSILON, which can clip rays running almost exactly along a
+        // box face. The padding only makes the BVH conservative; the triangle
+        // test decides.
+        let extent = bounds.diagonal().max_element();
+        let pad = Vec3A::splat(extent * 1e-6 + f32::MIN_POSITIVE);
+        let aabbs: Vec<Aabb> = kept
+            .iter()
+            .filter_map(|&i| triangles.get(i as usize))
+            .map(|t| {
+                let mut b = Aabb::empty();
+                for &v in t {
+                    b.extend(corner(v).into());
+                }
+                Aabb::new(b.min - pad, b.max + pad)
+            })
+            .collect();
+
+        let mut bvh2 = PlocBuilder::with_capacity(aabbs.len()).build(
+            PlocSearchDistance::Low,
+            &aabbs,
+            (0..aabbs.len() as u32).collect(),
+            SortPrecision::U64,
+            2,
+        );
+        ReinsertionOptimizer::default().run(&mut bvh2, 0.02, None);
+        let depth = bvh2_depth(&bvh2);
+        let (accel, order) = if depth <= CWBVH_SAFE_DEPTH {
+            let wide = bvh2_to_cwbvh(&bvh2, 3, true, false);
+            let order = wide.primitive_indices.clone();
+            (Accel::Wide(wide), order)
+        } else {
+            bvh2.max_depth = depth.max(1);
+            let order = bvh2.primitive_indices.clone();
+            (Accel::Binary(bvh2), order)
+        };
+        let mut tris = Vec::with_capacity(order.len());
+        let mut ids = Vec::with_capacity(order.len());
+        for slot in order {
+            let Some(&id) = kept.get(slot as usize) else {
+                continue;
+            };
+            let Some(t) = triangles.get(id as usize) else {
+                continue;
+            };
+            tris.push(RtTri::new(corner(t[0]), corner(t[1]), corner(t[2])));
+            ids.push(id);
+        }
+        MeshBvh { accel, tris, ids }
+    }
+
+    /// Closest hit of a mesh-space ray with unit `dir`, `0 <= t < t_max`.
+    /// Allocation-free: both traversals keep their stacks on the call stack.
+    #[inline]
+    pub(crate) fn closest(
+        &self,
+        origin: Vec3,
+        dir: Vec3,
+        t_max: f32,
+        two_sided: bool,
+    ) -> Option<ClosestHit> {
+        let ray = BvhRay::new(origin.into(), dir.into(), 0.0, t_max);
+        let mut best: Option<(usize, TriHit)> = None;
+        let tris = &self.tris;
+        let mut test = |r: &BvhRay, slot: usize| -> f32 {
+            match tris
+                .get(slot)
+                .and_then(|tri| tri.intersect(r.origin, r.direction, r.tmax, two_sided))
+            {
+                // The traversal accepts exactly the t below its current tmax,
+                // which `intersect` already required, so this is the new best.
+                Some(h) => {
+                    best = Some((slot, h));
+                    h.t
+                }
+                None => f32::INFINITY,
+            }
+        };
+        let mut record = RayHit::none();
+        match &self.accel {
+            Accel::Empty => return None,
+            Accel::Wide(b) => {
+                b.ray_traverse(ray, &mut record, &mut test);
+            }
+            Accel::Binary(b) => {
+                b.ray_traverse(ray, &mut record, &mut test);
+            }
+        }
+        let (slot, hit) = best?;
+        Some(ClosestHit {
+            triangle: *self.ids.get(slot)?,
+            hit,
+        })
+    }
+}
+
+/// Depth of a BVH2 without recursion (degenerate inputs can make deep trees).
+fn bvh2_depth(bvh: &Bvh2) -> usize {
+    if bvh.nodes.is_empty() {
+        return 0;
+    }
+    let mut max = 0;
+    let mut stack = vec![(0usize, 1usize)];
+    while let Some((i, d)) = stack.pop() {
+        let Some(node) = bvh.nodes.get(i) else {
+            continue;
+        };
+        max = max.max(d);
+        if !node.is_leaf() {
+            let first = node.first_index as usize;
+            stack.push((first, d + 1));
+            stack.push((first + 1, d + 1));
+        }
+    }
+    max
+}

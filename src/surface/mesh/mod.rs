@@ -1,0 +1,264 @@
+//! [`MeshSurface`]: ray casting and UV lookup on any indexed triangle mesh.
+
+mod bvh;
+mod physics;
+mod triangle;
+mod uv_grid;
+mod validate;
+
+use glam::{Mat4, Vec2, Vec3};
+
+use super::placement::{self, Placement};
+use super::{MeshError, Ray, SurfaceHit, SurfacePoint, SurfaceRaycaster};
+use bvh::MeshBvh;
+use triangle::is_degenerate;
+use uv_grid::{UvGrid, inside, uv_barycentric};
+
+/// A UV-mapped triangle mesh that can be ray cast (through an obvhs CWBVH) and
+/// looked up by UV (through a uniform grid over UV space).
+///
+/// Vertex data is in *mesh space*; an optional model transform
+/// ([`MeshSurface::with_transform`]) places it in world space. Rays, and
+/// everything reported back (distance, position, normal, tangent frame), are
+/// in world space; distances are world units even under non-uniform scale.
+///
+/// Triangles are counter-clockwise seen from the front. Degenerate triangles
+/// (repeated or collinear vertices) are kept in the index numbering but never
+/// hit and are never located. An empty mesh is valid and never hits.
+///
+/// ```
+/// use diegetic::glam::{Vec2, Vec3};
+/// use diegetic::{MeshSurface, Ray, SurfaceRaycaster};
+///
+/// // A unit quad in the z = 0 plane, facing +z, UV (0,0) at the top-left.
+/// let positions = [
+///     Vec3::new(-1.0, 1.0, 0.0),
+///     Vec3::new(1.0, 1.0, 0.0),
+///     Vec3::new(-1.0, -1.0, 0.0),
+///     Vec3::new(1.0, -1.0, 0.0),
+/// ];
+/// let uvs = [Vec2::new(0.0, 0.0), Vec2::new(1.0, 0.0), Vec2::new(0.0, 1.0), Vec2::new(1.0, 1.0)];
+/// let mesh = MeshSurface::new(&positions, &uvs, &[0, 2, 1, 1, 2, 3])?;
+/// let hit = mesh.cast(&Ray::new(Vec3::new(0.5, 0.5, 2.0), -Vec3::Z)).expect("hits");
+/// assert!((hit.distance - 2.0).abs() < 1e-6);
+/// assert!((hit.uv - Vec2::new(0.75, 0.25)).length() < 1e-6);
+/// # Ok::<(), diegetic::MeshError>(())
+/// ```
+pub struct MeshSurface {
+    positions: Vec<Vec3>,
+    uvs: Vec<Vec2>,
+    normals: Option<Vec<Vec3>>,
+    triangles: Vec<[u32; 3]>,
+    bvh: MeshBvh,
+    uv_grid: UvGrid,
+    placement: Option<Placement>,
+    two_sided: bool,
+    max_distance: f32,
+}
+
+impl MeshSurface {
+    /// Builds the surface from mesh-space `positions`, one UV per position
+    /// (UV space) and three `indices` per triangle. Builds the BVH and the UV
+    /// index (a few milliseconds per 100k triangles).
+    ///
+    /// Errors: [`MeshError::UvCountMismatch`],
+    /// [`MeshError::IndexCountNotMultipleOf3`], [`MeshError::IndexOutOfRange`],
+    /// [`MeshError::NonFinite`] (positions or UVs).
+    pub fn new(positions: &[Vec3], uvs: &[Vec2], indices: &[u32]) -> Result<MeshSurface, MeshError> {
+        let triangles = validate::mesh(positions, uvs, indices)?;
+        let bvh = MeshBvh::build(positions, &triangles);
+        let uv_tris: Vec<Option<[Vec2; 3]>> = triangles
+            .iter()
+            .map(|t| {
+                let p = t.map(|i| positions.get(i as usize).copied().unwrap_or(Vec3::ZERO));
+                let uv = t.map(|i| uvs.get(i as usize).copied().unwrap_or(Vec2::ZERO));
+                let uv_area = (uv[1] - uv[0]).perp_dot(uv[2] - uv[0]);
+                (!is_degenerate(p[0], p[1], p[2]) && uv_area != 0.0).then_some(uv)
+            })
+            .collect();
+        let uv_grid = UvGrid::build(&uv_tris);
+        Ok(MeshSurface {
+            positions: positions.to_vec(),
+            uvs: uvs.to_vec(),
+            normals: None,
+            triangles,
+            bvh,
+            uv_grid,
+            placement: None,
+            two_sided: true,
+            max_distance: f32::INFINITY,
+        })
+    }
+
+    /// Uses per-vertex normals (mesh space, one per position; need not be unit
+    /// length), interpolated with the barycentrics, instead of the geometric
+    /// normal. Where they interpolate to zero the geometric normal is used.
+    /// Facing (`front_face`, [`with_two_sided`](Self::with_two_sided)) always
+    /// follows the winding.
+    ///
+    /// Errors: [`MeshError::NormalCountMismatch`], [`MeshError::NonFinite`].
+    pub fn with_normals(mut self, normals: &[Vec3]) -> Result<MeshSurface, MeshError> {
+        validate::normals(self.positions.len(), normals)?;
+        self.normals = Some(normals.to_vec());
+        Ok(self)
+    }
+
+    /// Places the mesh in the world with the model matrix `model` (mesh space →
+    /// world space; any invertible affine matrix, including non-uniform scale
+    /// and mirroring). No rebuild: rays are moved into mesh space instead.
+    ///
+    /// Errors: [`MeshError::InvalidTransform`] for non-finite or singular matrices.
+    pub fn with_transform(mut self, model: Mat4) -> Result<MeshSurface, MeshError> {
+        self.placement = if model == Mat4::IDENTITY {
+            None
+        } else {
+            Some(Placement::new(model).ok_or(MeshError::InvalidTransform)?)
+        };
+        Ok(self)
+    }
+
+    /// `true` (the default): both sides of each triangle can be hit. `false`:
+    /// only the counter-clockwise (front) side.
+    pub fn with_two_sided(mut self, two_sided: bool) -> MeshSurface {
+        self.two_sided = two_sided;
+        self
+    }
+
+    /// Ignore hits farther than `max_distance` world units (default: infinity).
+    ///
+    /// Errors: [`MeshError::InvalidMaxDistance`] for NaN or negative values.
+    pub fn with_max_distance(mut self, max_distance: f32) -> Result<MeshSurface, MeshError> {
+        if !(max_distance >= 0.0) {
+            return Err(MeshError::InvalidMaxDistance);
+        }
+        self.max_distance = max_distance;
+        Ok(self)
+    }
+
+    /// The model matrix (mesh space → world space).
+    pub fn transform(&self) -> Mat4 {
+        self.placement.map_or(Mat4::IDENTITY, |p| p.model())
+    }
+
+    /// Number of triangles (including degenerate ones).
+    pub fn triangle_count(&self) -> usize {
+        self.triangles.len()
+    }
+
+    /// Number of vertices.
+    pub fn vertex_count(&self) -> usize {
+        self.positions.len()
+    }
+
+    /// Every point of the mesh carrying `uv` (one per triangle whose UV
+    /// triangle contains it, with a 1e-6 barycentric slack on edges), in
+    /// ascending triangle order. Useful where UVs overlap or are mirrored.
+    pub fn locate_all(&self, uv: Vec2) -> impl Iterator<Item = SurfacePoint> + '_ {
+        self.uv_grid
+            .candidates(uv)
+            .iter()
+            .filter_map(move |&t| self.locate_in(t, uv))
+    }
+
+    fn locate_in(&self, triangle: u32, uv: Vec2) -> Option<SurfacePoint> {
+        let tri = self.triangles.get(triangle as usize)?;
+        let [a, b, c] = tri.map(|i| self.uvs.get(i as usize).copied().unwrap_or(Vec2::ZERO));
+        let l = uv_barycentric(uv, a, b, c)?;
+        if !inside(l) {
+            return None;
+        }
+        let mut p = self.point_at(triangle, Vec3::from(l))?;
+        // Report the UV that was asked for, not its re-interpolation.
+        p.uv = uv;
+        Some(p)
+    }
+
+    /// The world-space surface point at `barycentric` weights of `triangle`;
+    /// `None` for unknown or degenerate triangles.
+    fn point_at(&self, triangle: u32, barycentric: Vec3) -> Option<SurfacePoint> {
+        let tri = self.triangles.get(triangle as usize)?;
+        let [pa, pb, pc] = tri.map(|i| self.positions.get(i as usize).copied().unwrap_or(Vec3::ZERO));
+        if is_degenerate(pa, pb, pc) {
+            return None;
+        }
+        let [ta, tb, tc] = tri.map(|i| self.uvs.get(i as usize).copied().unwrap_or(Vec2::ZERO));
+        let [wa, wb, wc] = barycentric.to_array();
+        let local = pa * wa + pb * wb + pc * wc;
+        let uv = ta * wa + tb * wb + tc * wc;
+        let e1 = pb - pa;
+        let e2 = pc - pa;
+        let geometric = e1.cross(e2);
+        let normal = match &self.normals {
+            Some(n) => {
+                let [na, nb, nc] = tri.map(|i| n.get(i as usize).copied().unwrap_or(Vec3::ZERO));
+                let s = na * wa + nb * wb + nc * wc;
+                if s.length_squared() > 0.0 { s } else { geometric }
+            }
+            None => geometric,
+        };
+        // Solve e1 = dpdu·Δu1 + dpdv·Δv1, e2 = dpdu·Δu2 + dpdv·Δv2.
+        let d1 = tb - ta;
+        let d2 = tc - ta;
+        let det = d1.perp_dot(d2);
+        let (dpdu, dpdv) = if det != 0.0 && det.is_finite() {
+            ((e1 * d2.y - e2 * d1.y) / det, (e2 * d1.x - e1 * d2.x) / det)
+        } else {
+            (Vec3::ZERO, Vec3::ZERO)
+        };
+        let pl = self.placement.as_ref();
+        Some(SurfacePoint {
+            position: placement::point_to_world(pl, local),
+            normal: placement::normal_to_world(pl, normal),
+            uv,
+            dpdu: placement::vector_to_world(pl, dpdu),
+            dpdv: placement::vector_to_world(pl, dpdv),
+            triangle: Some(triangle),
+            barycentric,
+        })
+    }
+
+    /// The ray in mesh space with a unit direction, and the factor turning
+    /// mesh-space ray parameters into world distances.
+    fn local_ray(&self, ray: &Ray) -> Option<(Vec3, Vec3, f32)> {
+        if !ray.is_valid() {
+            return None;
+        }
+        let (o, d) = placement::ray_to_local(self.placement.as_ref(), ray);
+        let len = d.length();
+        if !o.is_finite() || !(len > 0.0) || !len.is_finite() {
+            return None;
+        }
+        Some((o, d / len, len))
+    }
+
+    /// Whether a world-space ray direction meets `triangle`'s front (CCW) side.
+    fn faces_front(&self, triangle: u32, world_dir: Vec3) -> Option<bool> {
+        let tri = self.triangles.get(triangle as usize)?;
+        let [a, b, c] = tri.map(|i| self.positions.get(i as usize).copied().unwrap_or(Vec3::ZERO));
+        let d = match &self.placement {
+            Some(p) => p.vector_to_local(world_dir),
+            None => world_dir,
+        };
+        Some(d.dot((b - a).cross(c - a)) < 0.0)
+    }
+}
+
+impl SurfaceRaycaster for MeshSurface {
+    fn cast(&self, ray: &Ray) -> Option<SurfaceHit> {
+        let (origin, dir, scale) = self.local_ray(ray)?;
+        let t_max = self.max_distance * scale;
+        let found = self.bvh.closest(origin, dir, t_max, self.two_sided)?;
+        let h = found.hit;
+        let bary = Vec3::new(1.0 - h.u - h.v, h.u, h.v);
+        let point = self.point_at(found.triangle, bary)?;
+        let mut hit = SurfaceHit::from_point(point, ray, h.t / scale);
+        hit.front_face = h.front;
+        Some(hit)
+    }
+
+    /// The point carrying `uv`. Where UVs overlap or mirror, the triangle with
+    /// the **lowest index** wins; [`MeshSurface::locate_all`] returns all.
+    fn locate(&self, uv: Vec2) -> Option<SurfacePoint> {
+        self.locate_all(uv).next()
+    }
+}

@@ -1,0 +1,66 @@
+//! Turning a host physics engine's triangle hit into a [`SurfaceHit`],
+//! without our BVH (Rapier, PhysX, Jolt report a triangle index and either
+//! barycentrics or a hit point).
+
+use glam::Vec3;
+
+use super::MeshSurface;
+use crate::surface::{Ray, SurfaceHit, SurfacePoint};
+
+impl MeshSurface {
+    /// The surface point at `barycentric` weights (of the triangle's vertices
+    /// in index-buffer order) of `triangle` (index into the index buffer / 3).
+    /// Weights are renormalised to sum to 1.
+    ///
+    /// `None` for an out-of-range or degenerate triangle, or non-finite /
+    /// zero-sum weights.
+    pub fn point_from_triangle(&self, triangle: u32, barycentric: Vec3) -> Option<SurfacePoint> {
+        let sum = barycentric.element_sum();
+        if !barycentric.is_finite() || sum == 0.0 || !sum.is_finite() {
+            return None;
+        }
+        self.point_at(triangle, barycentric / sum)
+    }
+
+    /// A full hit from a physics engine's triangle index and barycentrics,
+    /// reached along the world-space `ray`: `distance` is the world distance
+    /// from the ray origin to the point along the ray, `front_face` follows the
+    /// triangle's winding.
+    ///
+    /// `None` as for [`point_from_triangle`](Self::point_from_triangle), or
+    /// for an invalid ray.
+    pub fn hit_from_triangle(&self, triangle: u32, barycentric: Vec3, ray: &Ray) -> Option<SurfaceHit> {
+        if !ray.is_valid() {
+            return None;
+        }
+        let point = self.point_from_triangle(triangle, barycentric)?;
+        let distance = (point.position - ray.origin()).dot(ray.direction());
+        let mut hit = SurfaceHit::from_point(point, ray, distance);
+        hit.front_face = self.faces_front(triangle, ray.direction())?;
+        Some(hit)
+    }
+
+    /// Like [`hit_from_triangle`](Self::hit_from_triangle), for engines that
+    /// report the world-space hit point instead of barycentrics. The point is
+    /// projected onto the triangle's plane; barycentrics outside `[0,1]` (a
+    /// point beyond the triangle) are kept, so the result extrapolates.
+    pub fn hit_from_triangle_point(&self, triangle: u32, world_point: Vec3, ray: &Ray) -> Option<SurfaceHit> {
+        let tri = self.triangles.get(triangle as usize)?;
+        let [a, b, c] = tri.map(|i| self.positions.get(i as usize).copied().unwrap_or(Vec3::ZERO));
+        let p = match &self.placement {
+            Some(pl) => pl.point_to_local(world_point),
+            None => world_point,
+        };
+        // Least-squares barycentrics of the projection onto the plane.
+        let (e1, e2, ep) = (b - a, c - a, p - a);
+        let (d11, d12, d22) = (e1.dot(e1), e1.dot(e2), e2.dot(e2));
+        let (dp1, dp2) = (ep.dot(e1), ep.dot(e2));
+        let det = d11 * d22 - d12 * d12;
+        if det == 0.0 || !det.is_finite() {
+            return None;
+        }
+        let u = (d22 * dp1 - d12 * dp2) / det;
+        let v = (d11 * dp2 - d12 * dp1) / det;
+        self.hit_from_triangle(triangle, Vec3::new(1.0 - u - v, u, v), ray)
+    }
+}

@@ -1,0 +1,99 @@
+//! A model transform with the derived matrices a ray caster needs.
+
+use glam::{Mat3, Mat4, Vec3};
+
+use super::Ray;
+
+/// Local (mesh / shape) space ↔ world space. Rays go in with their direction
+/// transformed but *not* renormalised, so the ray parameter of a local hit is
+/// the world distance along the world ray's unit direction.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Placement {
+    model: Mat4,
+    inverse: Mat4,
+    /// Linear part of `model`, for tangent vectors.
+    linear: Mat3,
+    /// Inverse transpose of `linear`, for normals (correct under non-uniform scale).
+    normal: Mat3,
+}
+
+impl Placement {
+    /// `None` when `model` has non-finite entries or is (numerically) singular.
+    pub(crate) fn new(model: Mat4) -> Option<Placement> {
+        if !model.is_finite() {
+            return None;
+        }
+        let linear = Mat3::from_mat4(model);
+        let det = linear.determinant();
+        if det == 0.0 || !det.is_finite() {
+            return None;
+        }
+        let inverse = model.inverse();
+        let normal = linear.inverse().transpose();
+        if !inverse.is_finite() || !normal.is_finite() {
+            return None;
+        }
+        Some(Placement {
+            model,
+            inverse,
+            linear,
+            normal,
+        })
+    }
+
+    /// The ray in local space: origin and *unnormalised* direction.
+    pub(crate) fn ray_to_local(&self, ray: &Ray) -> (Vec3, Vec3) {
+        (
+            self.inverse.transform_point3(ray.origin()),
+            self.inverse.transform_vector3(ray.direction()),
+        )
+    }
+
+    pub(crate) fn point_to_world(&self, p: Vec3) -> Vec3 {
+        self.model.transform_point3(p)
+    }
+
+    pub(crate) fn point_to_local(&self, p: Vec3) -> Vec3 {
+        self.inverse.transform_point3(p)
+    }
+
+    pub(crate) fn vector_to_world(&self, v: Vec3) -> Vec3 {
+        self.linear * v
+    }
+
+    /// Transforms and renormalises a normal; zero stays zero.
+    pub(crate) fn normal_to_world(&self, n: Vec3) -> Vec3 {
+        (self.normal * n).normalize_or_zero()
+    }
+}
+
+/// An optional placement: `None` is the identity and skips the matrix work.
+pub(crate) fn ray_to_local(placement: Option<&Placement>, ray: &Ray) -> (Vec3, Vec3) {
+    match placement {
+        Some(p) => p.ray_to_local(ray),
+        None => (ray.origin(), ray.direction()),
+    }
+}
+
+pub(crate) fn point_to_world(placement: Option<&Placement>, p: Vec3) -> Vec3 {
+    placement.map_or(p, |pl| pl.point_to_world(p))
+}
+
+pub(crate) fn vector_to_world(placement: Option<&Placement>, v: Vec3) -> Vec3 {
+    placement.map_or(v, |pl| pl.vector_to_world(v))
+}
+
+pub(crate) fn normal_to_world(placement: Option<&Placement>, n: Vec3) -> Vec3 {
+    placement.map_or(n.normalize_or_zero(), |pl| pl.normal_to_world(n))
+}
+
+impl Placement {
+    /// The model matrix (local → world).
+    pub(crate) fn model(&self) -> Mat4 {
+        self.model
+    }
+
+    pub(crate) fn vector_to_local(&self, v: Vec3) -> Vec3 {
+        self.inverse.transform_vector3(v)
+    }
+}
