@@ -131,6 +131,9 @@ impl MeshBvh {
         t_max: f32,
         two_sided: bool,
     ) -> Option<ClosestHit> {
+        // `+ 0.0` turns -0.0 into +0.0: obvhs picks slab order from
+        // `direction < 0` but inverts -0.0 to -1/ε, which would swap the slabs.
+        let dir = dir + Vec3::ZERO;
         let ray = BvhRay::new(origin.into(), dir.into(), 0.0, t_max);
         let mut best: Option<(usize, TriHit)> = None;
         let tris = &self.tris;
