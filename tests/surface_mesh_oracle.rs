@@ -275,6 +275,16 @@ fn mesh_cast_matches_brute_force_moller_trumbore() {
                 (Some(h), Some(e)) => {
                     hits += 1;
                     let tol = 1e-4 * e.distance.max(1e-3);
+                    let tri = h.triangle.expect("mesh hits carry a triangle");
+                    if tri != e.tri
+                        && oracle_tri(&m, o, d, len, tri).is_none()
+                        && h.barycentric.min_element() < 1e-3
+                    {
+                        // Ours caught an edge of a nearer triangle (watertight
+                        // slack) that the strict oracle rounds away.
+                        edge_disagreements += 1;
+                        continue;
+                    }
                     assert!(
                         (h.distance - e.distance).abs() <= tol,
                         "{}: distance {} vs oracle {} for {ray:?}",
@@ -285,26 +295,36 @@ fn mesh_cast_matches_brute_force_moller_trumbore() {
                     let tri = h.triangle.expect("mesh hits carry a triangle");
                     // On an exact tie (shared edge, overlapping triangles) the
                     // oracle must agree that our triangle is hit at that distance.
-                    let reference = if tri == e.tri {
-                        oracle_tri(&m, o, d, len, tri).expect("oracle's own triangle")
-                    } else {
-                        let mine = oracle_tri(&m, o, d, len, tri).unwrap_or_else(|| {
-                            panic!("{}: ours hit triangle {tri} which the oracle misses", m.name)
-                        });
+                    // On a tie (shared edge, overlapping triangles) ours may
+                    // pick another triangle at the same distance; on a shared
+                    // edge the oracle's strict test may even miss ours.
+                    let expected_uv = if tri == e.tri {
+                        oracle_tri(&m, o, d, len, tri).expect("oracle's own triangle").uv
+                    } else if let Some(mine) = oracle_tri(&m, o, d, len, tri) {
                         assert!(
                             (mine.distance - e.distance).abs() <= tol,
                             "{}: triangle {tri} vs oracle {} is no tie",
                             m.name,
                             e.tri
                         );
-                        mine
+                        mine.uv
+                    } else {
+                        assert!(
+                            h.barycentric.min_element() < 1e-3,
+                            "{}: ours hit triangle {tri} away from its edges, the oracle misses it",
+                            m.name
+                        );
+                        edge_disagreements += 1;
+                        let i = |k: u32| m.indices[(tri * 3 + k) as usize] as usize;
+                        let b = h.barycentric;
+                        m.uvs[i(0)] * b.x + m.uvs[i(1)] * b.y + m.uvs[i(2)] * b.z
                     };
                     assert!(
-                        (h.uv - reference.uv).abs().max_element() <= 1e-4,
+                        (h.uv - expected_uv).abs().max_element() <= 1e-4,
                         "{}: uv {} vs oracle {}",
                         m.name,
                         h.uv,
-                        reference.uv
+                        expected_uv
                     );
                     let pos = ray.at(h.distance);
                     assert!(
@@ -317,8 +337,9 @@ fn mesh_cast_matches_brute_force_moller_trumbore() {
                 (Some(h), None) => {
                     // Only acceptable within rounding of a triangle edge.
                     let b = h.barycentric;
+                    // (ours grows triangles by their rounding bound: watertight)
                     assert!(
-                        b.min_element() < 1e-4,
+                        b.min_element() < 1e-3,
                         "{}: ours hit {h:?}, oracle missed {ray:?}",
                         m.name
                     );

@@ -38,7 +38,7 @@ impl RtTri {
     }
 
     /// Möller–Trumbore. Hits need `0 <= t < t_max` and barycentrics inside the
-    /// closed triangle. `two_sided == false` rejects back faces.
+    /// closed triangle (grown by the rounding error bound, so meshes are watertight). `two_sided == false` rejects back faces.
     #[inline(always)]
     pub(crate) fn intersect(
         &self,
@@ -56,14 +56,18 @@ impl RtTri {
         }
         let inv_det = 1.0 / det;
         let tvec = origin - self.v0;
-        let u = tvec.dot(pvec) * inv_det;
-        // Negated comparisons also reject NaN.
-        if !(u >= 0.0 && u <= 1.0) {
-            return None;
-        }
         let qvec = tvec.cross(self.e1);
+        let u = tvec.dot(pvec) * inv_det;
         let v = dir.dot(qvec) * inv_det;
-        if !(v >= 0.0 && u + v <= 1.0) {
+        // Rounding slack on the barycentrics, proportional to their error
+        // bound (|tvec|·|pvec| / |det|, and likewise for v), so a ray through
+        // an edge shared by two triangles cannot slip through the crack
+        // plain Möller–Trumbore leaves there. Cheap L1 norms overestimate a
+        // little, which only widens the (tiny) overlap.
+        let l1 = |a: Vec3A| a.abs().element_sum();
+        let slack = f32::EPSILON * l1(tvec) * (l1(pvec) + l1(qvec)) * inv_det.abs();
+        // Negated comparisons also reject NaN.
+        if !(u >= -slack && v >= -slack && u + v <= 1.0 + slack) {
             return None;
         }
         let t = self.e2.dot(qvec) * inv_det;

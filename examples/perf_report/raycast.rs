@@ -1,0 +1,245 @@
+//! `raycast`: MeshSurface ray casts on a ~100k-triangle displaced sphere,
+//! against brute-force Möller–Trumbore and parry3d's TriMesh.
+
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+use diegetic::glam::{Vec2, Vec3};
+use diegetic::{MeshSurface, Ray, SurfaceRaycaster};
+use obvhs::BvhBuildParams;
+use obvhs::ray::{Ray as BvhRay, RayHit};
+use parry3d::query::RayCast;
+use parry3d::shape::FeatureId;
+
+use crate::alloc_counter;
+
+const RAYS: usize = 10_000;
+const PASSES: usize = 7;
+/// Rays timed for the (very slow) brute force; scaled per ray.
+const BRUTE_RAYS: usize = 60;
+
+struct Rng(u64);
+impl Rng {
+    fn f(&mut self) -> f32 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 40) as f32 / (1u64 << 24) as f32
+    }
+    fn unit(&mut self) -> Vec3 {
+        loop {
+            let v = Vec3::new(self.f() * 2. - 1., self.f() * 2. - 1., self.f() * 2. - 1.);
+            let l = v.length();
+            if l > 0.1 && l <= 1.0 {
+                return v / l;
+            }
+        }
+    }
+}
+
+/// A displaced UV sphere of radius ~1 with `2 · n²` triangles.
+fn displaced_sphere(n: u32) -> (Vec<Vec3>, Vec<Vec2>, Vec<u32>) {
+    let (mut p, mut uv, mut idx) = (vec![], vec![], vec![]);
+    for j in 0..=n {
+        for i in 0..=n {
+            let (u, v) = (i as f32 / n as f32, j as f32 / n as f32);
+            let (th, ph) = (u * std::f32::consts::TAU, v * std::f32::consts::PI);
+            let r = 1.0 + 0.05 * (17.0 * th).sin() * (13.0 * ph).sin() + 0.02 * (41.0 * th).cos();
+            p.push(Vec3::new(ph.sin() * th.cos(), ph.cos(), ph.sin() * th.sin()) * r);
+            uv.push(Vec2::new(u, v));
+        }
+    }
+    let row = n + 1;
+    for j in 0..n {
+        for i in 0..n {
+            let a = j * row + i;
+            idx.extend_from_slice(&[a, a + 1, a + row, a + 1, a + row + 1, a + row]);
+        }
+    }
+    (p, uv, idx)
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn time_passes(mut pass: impl FnMut()) -> f64 {
+    median(
+        (0..PASSES)
+            .map(|_| {
+                let t = Instant::now();
+                pass();
+                t.elapsed().as_secs_f64()
+            })
+            .collect(),
+    )
+}
+
+fn brute_force(p: &[Vec3], idx: &[u32], ray: &Ray) -> Option<(f32, u32, f32, f32)> {
+    let (o, d) = (ray.origin(), ray.direction());
+    let mut best: Option<(f32, u32, f32, f32)> = None;
+    for (k, t) in idx.chunks_exact(3).enumerate() {
+        let (a, b, c) = (p[t[0] as usize], p[t[1] as usize], p[t[2] as usize]);
+        let (e1, e2) = (b - a, c - a);
+        let pv = d.cross(e2);
+        let det = e1.dot(pv);
+        if det == 0.0 {
+            continue;
+        }
+        let inv = 1.0 / det;
+        let s = o - a;
+        let u = s.dot(pv) * inv;
+        if !(0.0..=1.0).contains(&u) {
+            continue;
+        }
+        let q = s.cross(e1);
+        let v = d.dot(q) * inv;
+        if v < 0.0 || u + v > 1.0 {
+            continue;
+        }
+        let tt = e2.dot(q) * inv;
+        if tt >= 0.0 && best.is_none_or(|b| tt < b.0) {
+            best = Some((tt, k as u32, u, v));
+        }
+    }
+    best
+}
+
+pub fn run() {
+    let (positions, uvs, indices) = displaced_sphere(224);
+    let tri_count = indices.len() / 3;
+
+    let mut builds = Vec::new();
+    let mut surface = None;
+    for _ in 0..5 {
+        let t = Instant::now();
+        let s = MeshSurface::new(&positions, &uvs, &indices);
+        builds.push(t.elapsed().as_secs_f64() * 1e3);
+        surface = Some(s);
+    }
+    let Some(Ok(surface)) = surface else {
+        eprintln!("raycast: mesh rejected");
+        return;
+    };
+
+    // ~70% of the rays aim inside the sphere's silhouette.
+    let mut rng = Rng(0x1234_5678_9abc_def1);
+    let rays: Vec<Ray> = (0..RAYS)
+        .map(|_| {
+            let o = rng.unit() * 4.0;
+            let target = rng.unit() * 1.25 * rng.f().sqrt();
+            Ray::new(o, target - o)
+        })
+        .collect();
+
+    let mut hits = 0usize;
+    let ours = time_passes(|| {
+        hits = 0;
+        for r in &rays {
+            if black_box(surface.cast(black_box(r))).is_some() {
+                hits += 1;
+            }
+        }
+    });
+
+    let before = alloc_counter::allocations();
+    for r in &rays {
+        black_box(surface.cast(black_box(r)));
+    }
+    let allocs = alloc_counter::allocations() - before;
+
+    // Brute force on a subset, then per ray; also checks agreement.
+    let t = Instant::now();
+    let mut disagree = 0;
+    for r in rays.iter().take(BRUTE_RAYS) {
+        let b = black_box(brute_force(&positions, &indices, r));
+        let h = surface.cast(r);
+        if b.map(|x| x.1) != h.and_then(|h| h.triangle) {
+            disagree += 1;
+        }
+    }
+    let brute_per_ray = t.elapsed().as_secs_f64() / BRUTE_RAYS as f64;
+
+    // parry3d TriMesh + the same UV interpolation (hit_from_triangle_point).
+    let pverts: Vec<parry3d::math::Vector> = positions
+        .iter()
+        .map(|p| parry3d::math::Vector::new(p.x, p.y, p.z))
+        .collect();
+    let ptris: Vec<[u32; 3]> = indices.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
+    let parry_build = Instant::now();
+    let Ok(trimesh) = parry3d::shape::TriMesh::new(pverts, ptris) else {
+        eprintln!("raycast: parry3d rejected the mesh");
+        return;
+    };
+    let parry_build_ms = parry_build.elapsed().as_secs_f64() * 1e3;
+    let mut parry_hits = 0usize;
+    let parry = time_passes(|| {
+        parry_hits = 0;
+        for r in &rays {
+            let (o, d) = (r.origin(), r.direction());
+            let pr = parry3d::query::Ray::new(
+                parry3d::math::Vector::new(o.x, o.y, o.z),
+                parry3d::math::Vector::new(d.x, d.y, d.z),
+            );
+            if let Some(hit) = trimesh.cast_local_ray_and_get_normal(&pr, f32::MAX, false) {
+                let tri = match hit.feature {
+                    FeatureId::Face(f) => f % tri_count as u32,
+                    _ => continue,
+                };
+                let p = r.at(hit.time_of_impact);
+                if black_box(surface.hit_from_triangle_point(tri, p, r)).is_some() {
+                    parry_hits += 1;
+                }
+            }
+        }
+    });
+
+    // BVH2 vs CWBVH with obvhs's own traversal (the layout decision).
+    let tris: Vec<obvhs::triangle::Triangle> = indices
+        .chunks_exact(3)
+        .map(|c| obvhs::triangle::Triangle {
+            v0: positions[c[0] as usize].into(),
+            v1: positions[c[1] as usize].into(),
+            v2: positions[c[2] as usize].into(),
+        })
+        .collect();
+    let mut dur = Duration::ZERO;
+    let params = BvhBuildParams::fast_build();
+    let cw = obvhs::cwbvh::builder::build_cwbvh_from_tris(&tris, params, &mut dur);
+    let b2 = obvhs::bvh2::builder::build_bvh2_from_tris(&tris, params, &mut dur);
+    let bvh_rays: Vec<BvhRay> = rays
+        .iter()
+        .map(|r| BvhRay::new_inf(r.origin().into(), (r.direction() + Vec3::ZERO).into()))
+        .collect();
+    let cw_time = time_passes(|| {
+        for r in &bvh_rays {
+            let mut h = RayHit::none();
+            black_box(cw.ray_traverse(*r, &mut h, |ray, id| {
+                tris[cw.primitive_indices[id] as usize].intersect(ray)
+            }));
+        }
+    });
+    let b2_time = time_passes(|| {
+        for r in &bvh_rays {
+            let mut h = RayHit::none();
+            black_box(b2.ray_traverse(*r, &mut h, |ray, id| {
+                tris[b2.primitive_indices[id] as usize].intersect(ray)
+            }));
+        }
+    });
+
+    let per_ray = ours / RAYS as f64;
+    println!("raycast_triangles: {tri_count}");
+    println!("raycast_rays: {RAYS}");
+    println!("raycast_hit_fraction: {:.3}", hits as f64 / RAYS as f64);
+    println!("raycast_ns_per_ray: {:.1}", per_ray * 1e9);
+    println!("raycast_vs_bruteforce: {:.0}", brute_per_ray / per_ray);
+    println!("raycast_bruteforce_disagreements: {disagree}");
+    println!("raycast_vs_parry3d: {:.2}", parry / ours);
+    println!("raycast_parry3d_hit_fraction: {:.3}", parry_hits as f64 / RAYS as f64);
+    println!("parry3d_build_ms: {parry_build_ms:.1}");
+    println!("bvh_build_ms: {:.1}", median(builds));
+    println!("raycast_allocs_per_ray: {}", allocs as f64 / RAYS as f64);
+    println!("cwbvh_vs_bvh2: {:.2}", b2_time / cw_time);
+}
