@@ -19,10 +19,15 @@ impl Ray {
     /// A ray from `origin` (world units) towards `dir`. `dir` need not be unit
     /// length; it is normalised here, so hit distances are world units along it.
     pub fn new(origin: Vec3, dir: Vec3) -> Ray {
-        let len = dir.length();
-        let valid = origin.is_finite() && len.is_finite() && len > 0.0;
-        let direction = if valid { dir / len } else { Vec3::ZERO };
-        // Normalising a subnormal-length vector can still overflow.
+        // Pre-scale by the largest component so huge or subnormal (but
+        // non-zero, finite) directions normalise without overflow/underflow.
+        let scale = dir.abs().max_element();
+        let valid = origin.is_finite() && scale.is_finite() && scale > 0.0;
+        let direction = if valid {
+            (dir / scale).normalize_or_zero()
+        } else {
+            Vec3::ZERO
+        };
         let valid = valid && direction.is_finite() && direction != Vec3::ZERO;
         Ray {
             origin,
