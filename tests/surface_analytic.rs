@@ -36,10 +36,14 @@ fn check(name: &str, s: &dyn SurfaceRaycaster, mesh: &MeshSurface, eye_offset: f
         let uv = Vec2::new(rng.f() * 0.98 + 0.01, rng.f() * 0.98 + 0.01);
         let target = s.locate(uv).expect("uv inside");
         // From the front, somewhat oblique.
-        let jitter = (target.dpdu.normalize() * (rng.f() - 0.5) + target.dpdv.normalize() * (rng.f() - 0.5)) * 0.6;
+        let jitter = (target.dpdu.normalize() * (rng.f() - 0.5)
+            + target.dpdv.normalize() * (rng.f() - 0.5))
+            * 0.6;
         let eye = target.position + (target.normal + jitter) * eye_offset;
         let ray = Ray::new(eye, target.position - eye);
-        let hit = s.cast(&ray).unwrap_or_else(|| panic!("{name}: ray at {uv} missed"));
+        let hit = s
+            .cast(&ray)
+            .unwrap_or_else(|| panic!("{name}: ray at {uv} missed"));
         assert!(hit.front_face, "{name}: front ray reported back face");
         assert!(hit.normal.dot(ray.direction()) < 0.0);
         // The closest hit may be another part only if it is nearer.
@@ -58,7 +62,9 @@ fn check(name: &str, s: &dyn SurfaceRaycaster, mesh: &MeshSurface, eye_offset: f
         );
         assert!((back.normal - hit.normal).length() < 1e-4);
         // Tessellated mesh agrees within the chord error.
-        let mh = mesh.cast(&ray).unwrap_or_else(|| panic!("{name}: tessellation missed at {uv}: {ray:?} exact {hit:?}"));
+        let mh = mesh.cast(&ray).unwrap_or_else(|| {
+            panic!("{name}: tessellation missed at {uv}: {ray:?} exact {hit:?}")
+        });
         assert!(
             (mh.uv - hit.uv).abs().max_element() < uv_tol,
             "{name}: exact uv {} vs tessellated {} (tol {uv_tol})",
@@ -69,7 +75,10 @@ fn check(name: &str, s: &dyn SurfaceRaycaster, mesh: &MeshSurface, eye_offset: f
         let mb = mesh.locate(mh.uv).expect("mesh uv locatable");
         assert!(mb.position.distance(mh.position) < 1e-4 * (1.0 + mh.distance));
     }
-    assert!(checked > 1500, "{name}: only {checked} rays reached their target uv");
+    assert!(
+        checked > 1500,
+        "{name}: only {checked} rays reached their target uv"
+    );
 }
 
 /// ∂P/∂u and ∂P/∂v against central differences of `locate`.
@@ -83,10 +92,22 @@ fn check_frame(name: &str, s: &dyn SurfaceRaycaster) {
         let dv = (s.locate(Vec2::new(u, v + h)).expect("in").position
             - s.locate(Vec2::new(u, v - h)).expect("in").position)
             / (2.0 * h);
-        assert!((du - p.dpdu).length() < 2e-3 * p.dpdu.length(), "{name}: dpdu {} vs {du}", p.dpdu);
-        assert!((dv - p.dpdv).length() < 2e-3 * p.dpdv.length(), "{name}: dpdv {} vs {dv}", p.dpdv);
+        assert!(
+            (du - p.dpdu).length() < 2e-3 * p.dpdu.length(),
+            "{name}: dpdu {} vs {du}",
+            p.dpdu
+        );
+        assert!(
+            (dv - p.dpdv).length() < 2e-3 * p.dpdv.length(),
+            "{name}: dpdv {} vs {dv}",
+            p.dpdv
+        );
         let n = p.dpdv.cross(p.dpdu).normalize();
-        assert!(n.dot(p.normal) > 0.999, "{name}: normal {} vs dpdv×dpdu {n}", p.normal);
+        assert!(
+            n.dot(p.normal) > 0.999,
+            "{name}: normal {} vs dpdv×dpdu {n}",
+            p.normal
+        );
     }
 }
 
@@ -103,7 +124,12 @@ fn quad_exact_vs_tessellated() {
     check("quad", &q, &mesh, 1.5, 1e-4);
     check_frame("quad", &q);
     // Skewed parallelogram, no transform.
-    let p = QuadSurface::new(Vec3::ZERO, Vec3::new(2.0, 0.0, 0.3), Vec3::new(0.4, -1.0, 0.0)).expect("quad");
+    let p = QuadSurface::new(
+        Vec3::ZERO,
+        Vec3::new(2.0, 0.0, 0.3),
+        Vec3::new(0.4, -1.0, 0.0),
+    )
+    .expect("quad");
     check("parallelogram", &p, &mesh_of(p.tessellate(128)), 2.0, 1e-4);
     check_frame("parallelogram", &p);
 }
@@ -122,7 +148,11 @@ fn cylinder_exact_vs_tessellated() {
         // is divided by the arc length.
         let tol = 4.0 * chord / (r * arc) + 1e-4;
         let mesh = mesh_of(c.tessellate(segments));
-        let offset = if facing == CylinderFacing::Inward { 0.8 } else { 2.0 };
+        let offset = if facing == CylinderFacing::Inward {
+            0.8
+        } else {
+            2.0
+        };
         check(&format!("cylinder {facing:?}"), &c, &mesh, offset, tol);
         check_frame(&format!("cylinder {facing:?}"), &c);
     }
@@ -159,7 +189,11 @@ fn mesh_locate_round_trips_and_frame_matches_finite_differences() {
     for j in 0..=n {
         for i in 0..=n {
             let (u, v) = (i as f32 / n as f32, j as f32 / n as f32);
-            p.push(Vec3::new(u * 2.0, (1.0 - v) * 1.5, 0.2 * (u * 6.0).sin() * (v * 4.0).cos()));
+            p.push(Vec3::new(
+                u * 2.0,
+                (1.0 - v) * 1.5,
+                0.2 * (u * 6.0).sin() * (v * 4.0).cos(),
+            ));
             uv.push(Vec2::new(u, v));
         }
     }
@@ -170,7 +204,9 @@ fn mesh_locate_round_trips_and_frame_matches_finite_differences() {
         }
     }
     let model = Mat4::from_scale(Vec3::new(2.0, 0.5, 1.0)) * placement();
-    let m = MeshSurface::new(&p, &uv, &idx).and_then(|m| m.with_transform(model)).expect("mesh");
+    let m = MeshSurface::new(&p, &uv, &idx)
+        .and_then(|m| m.with_transform(model))
+        .expect("mesh");
     let mut rng = Rng(5);
     for _ in 0..2000 {
         let uv = Vec2::new(rng.f(), rng.f());
@@ -195,13 +231,22 @@ fn mesh_locate_round_trips_and_frame_matches_finite_differences() {
 
 #[test]
 fn tangent_plane_extrapolates_past_the_edge() {
-    let q = QuadSurface::new(Vec3::new(0.0, 1.0, 0.0), Vec3::new(2.0, 0.0, 0.0), Vec3::new(0.0, -1.0, 0.0))
-        .expect("quad");
-    let hit = q.cast(&Ray::new(Vec3::new(1.9, 0.5, 1.0), -Vec3::Z)).expect("hit");
+    let q = QuadSurface::new(
+        Vec3::new(0.0, 1.0, 0.0),
+        Vec3::new(2.0, 0.0, 0.0),
+        Vec3::new(0.0, -1.0, 0.0),
+    )
+    .expect("quad");
+    let hit = q
+        .cast(&Ray::new(Vec3::new(1.9, 0.5, 1.0), -Vec3::Z))
+        .expect("hit");
     // The pointer moves off the right edge: the quad misses, the plane does not.
     let outside = Ray::new(Vec3::new(3.0, 0.25, 1.0), -Vec3::Z);
     assert!(q.cast(&outside).is_none());
-    let uv = hit.point().tangent_plane_uv(&outside).expect("extrapolated");
+    let uv = hit
+        .point()
+        .tangent_plane_uv(&outside)
+        .expect("extrapolated");
     assert!((uv - Vec2::new(1.5, 0.75)).length() < 1e-5, "{uv}");
 }
 
@@ -213,15 +258,47 @@ fn facing_and_max_distance_options() {
     let h = c.cast(&ray).expect("two-sided hit");
     assert!(!h.front_face);
     assert!((h.distance - 2.0).abs() < 1e-5);
-    assert!(c.with_two_sided(false).cast(&ray).is_none(), "arc spans < π: no front part on the ray");
+    assert!(
+        c.with_two_sided(false).cast(&ray).is_none(),
+        "arc spans < π: no front part on the ray"
+    );
     let ray_in = Ray::new(Vec3::ZERO, -Vec3::Z);
-    assert!(c.with_two_sided(false).cast(&ray_in).expect("front").front_face);
-    assert!(c.with_max_distance(0.5).expect("ok").cast(&ray_in).is_none());
-    let s = SphereCapSurface::new(1.0, 1.0, 2.0).expect("cap").with_two_sided(false);
-    assert!(s.cast(&Ray::new(Vec3::new(0.0, 0.0, -5.0), Vec3::Z)).is_none());
-    assert!(s.cast(&Ray::new(Vec3::new(0.0, 0.0, 5.0), -Vec3::Z)).is_some());
-    let q = QuadSurface::from_center(Vec3::ZERO, Vec3::X, Vec3::Y, 1.0, 1.0).expect("q").with_two_sided(false);
-    assert!(q.cast(&Ray::new(Vec3::new(0.0, 0.0, -1.0), Vec3::Z)).is_none());
-    let hq = q.cast(&Ray::new(Vec3::new(-0.25, 0.25, 1.0), -Vec3::Z)).expect("front");
-    assert!((hq.uv - Vec2::new(0.25, 0.25)).length() < 1e-6, "uv (0,0) is top-left: {}", hq.uv);
+    assert!(
+        c.with_two_sided(false)
+            .cast(&ray_in)
+            .expect("front")
+            .front_face
+    );
+    assert!(
+        c.with_max_distance(0.5)
+            .expect("ok")
+            .cast(&ray_in)
+            .is_none()
+    );
+    let s = SphereCapSurface::new(1.0, 1.0, 2.0)
+        .expect("cap")
+        .with_two_sided(false);
+    assert!(
+        s.cast(&Ray::new(Vec3::new(0.0, 0.0, -5.0), Vec3::Z))
+            .is_none()
+    );
+    assert!(
+        s.cast(&Ray::new(Vec3::new(0.0, 0.0, 5.0), -Vec3::Z))
+            .is_some()
+    );
+    let q = QuadSurface::from_center(Vec3::ZERO, Vec3::X, Vec3::Y, 1.0, 1.0)
+        .expect("q")
+        .with_two_sided(false);
+    assert!(
+        q.cast(&Ray::new(Vec3::new(0.0, 0.0, -1.0), Vec3::Z))
+            .is_none()
+    );
+    let hq = q
+        .cast(&Ray::new(Vec3::new(-0.25, 0.25, 1.0), -Vec3::Z))
+        .expect("front");
+    assert!(
+        (hq.uv - Vec2::new(0.25, 0.25)).length() < 1e-6,
+        "uv (0,0) is top-left: {}",
+        hq.uv
+    );
 }

@@ -15,7 +15,12 @@ fn quad_mesh() -> MeshSurface {
         Vec3::new(-1.0, -1.0, 0.0),
         Vec3::new(1.0, -1.0, 0.0),
     ];
-    let uv = [Vec2::new(0.0, 0.0), Vec2::new(1.0, 0.0), Vec2::new(0.0, 1.0), Vec2::new(1.0, 1.0)];
+    let uv = [
+        Vec2::new(0.0, 0.0),
+        Vec2::new(1.0, 0.0),
+        Vec2::new(0.0, 1.0),
+        Vec2::new(1.0, 1.0),
+    ];
     MeshSurface::new(&p, &uv, &[0, 2, 1, 1, 2, 3]).expect("valid")
 }
 
@@ -35,13 +40,19 @@ fn invalid_rays_miss_everything_without_panicking() {
         Ray::new(Vec3::new(0.0, f32::INFINITY, 2.0), -Vec3::Z),
         Ray::new(Vec3::new(0.0, 0.0, 2.0), Vec3::ZERO),
         Ray::new(Vec3::new(0.0, 0.0, 2.0), Vec3::new(0.0, f32::NAN, -1.0)),
-        Ray::new(Vec3::new(0.0, 0.0, 2.0), Vec3::new(0.0, 0.0, f32::NEG_INFINITY)),
+        Ray::new(
+            Vec3::new(0.0, 0.0, 2.0),
+            Vec3::new(0.0, 0.0, f32::NEG_INFINITY),
+        ),
         Ray::new(Vec3::new(0.0, 0.0, 2.0), Vec3::splat(1e-45)),
         Ray::new(Vec3::new(0.0, 0.0, 2.0), Vec3::splat(f32::MAX)),
     ];
     for s in surfaces() {
         // Sanity: a good ray hits (so the misses below mean something).
-        assert!(s.cast(&Ray::new(Vec3::new(0.0, 0.0, 2.0), -Vec3::Z)).is_some());
+        assert!(
+            s.cast(&Ray::new(Vec3::new(0.0, 0.0, 2.0), -Vec3::Z))
+                .is_some()
+        );
         for r in &bad {
             let valid = r.is_valid();
             let hit = s.cast(r);
@@ -51,13 +62,21 @@ fn invalid_rays_miss_everything_without_panicking() {
         }
         assert!(s.locate(Vec2::NAN).is_none());
     }
-    assert!(!bad[0].is_valid() && !bad[1].is_valid() && !bad[2].is_valid() && !bad[3].is_valid() && !bad[4].is_valid());
+    assert!(
+        !bad[0].is_valid()
+            && !bad[1].is_valid()
+            && !bad[2].is_valid()
+            && !bad[3].is_valid()
+            && !bad[4].is_valid()
+    );
     // Subnormal-length directions are still a direction.
     assert!(bad[5].is_valid());
     // Huge-but-finite directions normalise fine.
     assert!(bad[6].is_valid());
     // A huge transform pushing the origin to infinity is a miss, not a panic.
-    let m = quad_mesh().with_transform(Mat4::from_scale(Vec3::splat(1e-10))).expect("invertible");
+    let m = quad_mesh()
+        .with_transform(Mat4::from_scale(Vec3::splat(1e-10)))
+        .expect("invertible");
     assert!(m.cast(&Ray::new(Vec3::splat(1e30), -Vec3::ONE)).is_none());
 }
 
@@ -68,7 +87,10 @@ fn every_mesh_error_variant() {
     let e = |r: Result<MeshSurface, MeshError>| r.err().expect("must fail");
     assert_eq!(
         e(MeshSurface::new(&p, &uv[..2], &[0, 1, 2])),
-        MeshError::UvCountMismatch { positions: 3, uvs: 2 }
+        MeshError::UvCountMismatch {
+            positions: 3,
+            uvs: 2
+        }
     );
     assert_eq!(
         e(MeshSurface::new(&p, &uv, &[0, 1])),
@@ -76,39 +98,89 @@ fn every_mesh_error_variant() {
     );
     assert_eq!(
         e(MeshSurface::new(&p, &uv, &[0, 1, 3])),
-        MeshError::IndexOutOfRange { at: 2, index: 3, vertex_count: 3 }
+        MeshError::IndexOutOfRange {
+            at: 2,
+            index: 3,
+            vertex_count: 3
+        }
     );
     assert_eq!(
-        e(MeshSurface::new(&[Vec3::ZERO, Vec3::X, Vec3::NAN], &uv, &[0, 1, 2])),
-        MeshError::NonFinite { data: MeshData::Positions, vertex: 2 }
+        e(MeshSurface::new(
+            &[Vec3::ZERO, Vec3::X, Vec3::NAN],
+            &uv,
+            &[0, 1, 2]
+        )),
+        MeshError::NonFinite {
+            data: MeshData::Positions,
+            vertex: 2
+        }
     );
     assert_eq!(
-        e(MeshSurface::new(&p, &[Vec2::ZERO, Vec2::INFINITY, Vec2::Y], &[0, 1, 2])),
-        MeshError::NonFinite { data: MeshData::Uvs, vertex: 1 }
+        e(MeshSurface::new(
+            &p,
+            &[Vec2::ZERO, Vec2::INFINITY, Vec2::Y],
+            &[0, 1, 2]
+        )),
+        MeshError::NonFinite {
+            data: MeshData::Uvs,
+            vertex: 1
+        }
     );
     let ok = || MeshSurface::new(&p, &uv, &[0, 1, 2]).expect("valid");
     assert_eq!(
         e(ok().with_normals(&[Vec3::Z; 2])),
-        MeshError::NormalCountMismatch { positions: 3, normals: 2 }
+        MeshError::NormalCountMismatch {
+            positions: 3,
+            normals: 2
+        }
     );
     assert_eq!(
         e(ok().with_normals(&[Vec3::Z, Vec3::NAN, Vec3::Z])),
-        MeshError::NonFinite { data: MeshData::Normals, vertex: 1 }
+        MeshError::NonFinite {
+            data: MeshData::Normals,
+            vertex: 1
+        }
     );
-    assert_eq!(e(ok().with_transform(Mat4::ZERO)), MeshError::InvalidTransform);
-    assert_eq!(e(ok().with_transform(Mat4::from_scale(Vec3::splat(f32::NAN)))), MeshError::InvalidTransform);
-    assert_eq!(e(ok().with_max_distance(f32::NAN)), MeshError::InvalidMaxDistance);
-    assert_eq!(e(ok().with_max_distance(-1.0)), MeshError::InvalidMaxDistance);
+    assert_eq!(
+        e(ok().with_transform(Mat4::ZERO)),
+        MeshError::InvalidTransform
+    );
+    assert_eq!(
+        e(ok().with_transform(Mat4::from_scale(Vec3::splat(f32::NAN)))),
+        MeshError::InvalidTransform
+    );
+    assert_eq!(
+        e(ok().with_max_distance(f32::NAN)),
+        MeshError::InvalidMaxDistance
+    );
+    assert_eq!(
+        e(ok().with_max_distance(-1.0)),
+        MeshError::InvalidMaxDistance
+    );
     // Display + Error.
-    let err: Box<dyn std::error::Error> = Box::new(MeshError::IndexCountNotMultipleOf3 { count: 2 });
+    let err: Box<dyn std::error::Error> =
+        Box::new(MeshError::IndexCountNotMultipleOf3 { count: 2 });
     assert!(err.to_string().contains("multiple of 3"));
-    assert!(MeshError::NonFinite { data: MeshData::Uvs, vertex: 4 }.to_string().contains("uv of vertex 4"));
+    assert!(
+        MeshError::NonFinite {
+            data: MeshData::Uvs,
+            vertex: 4
+        }
+        .to_string()
+        .contains("uv of vertex 4")
+    );
 }
 
 #[test]
 fn every_shape_error_variant() {
-    assert_eq!(QuadSurface::new(Vec3::NAN, Vec3::X, Vec3::Y).err(), Some(ShapeError::NonFinite));
-    assert_eq!(QuadSurface::new(Vec3::ZERO, Vec3::X, Vec3::X * 2.0).err(), Some(ShapeError::Degenerate));
+    assert_eq!(
+        QuadSurface::new(Vec3::NAN, Vec3::X, Vec3::Y).err(),
+        Some(ShapeError::NonFinite)
+    );
+    assert_eq!(
+        QuadSurface::new(Vec3::ZERO, Vec3::X, Vec3::X * 2.0).err(),
+        Some(ShapeError::Degenerate)
+    );
     assert_eq!(
         CylinderSurface::new(1.0, 7.0, 1.0, CylinderFacing::Inward).err(),
         Some(ShapeError::ArcOutOfRange)
@@ -117,10 +189,18 @@ fn every_shape_error_variant() {
         CylinderSurface::new(0.0, 1.0, 1.0, CylinderFacing::Inward).err(),
         Some(ShapeError::Degenerate)
     );
-    assert_eq!(SphereCapSurface::new(2.0, 2.0, 1.0).err(), Some(ShapeError::RadiusTooSmall));
-    assert_eq!(SphereCapSurface::from_bulge(2.0, 2.0, 5.0).err(), Some(ShapeError::RadiusTooSmall));
     assert_eq!(
-        SphereCapSurface::new(1.0, 1.0, 1.0).and_then(|s| s.with_transform(Mat4::ZERO)).err(),
+        SphereCapSurface::new(2.0, 2.0, 1.0).err(),
+        Some(ShapeError::RadiusTooSmall)
+    );
+    assert_eq!(
+        SphereCapSurface::from_bulge(2.0, 2.0, 5.0).err(),
+        Some(ShapeError::RadiusTooSmall)
+    );
+    assert_eq!(
+        SphereCapSurface::new(1.0, 1.0, 1.0)
+            .and_then(|s| s.with_transform(Mat4::ZERO))
+            .err(),
         Some(ShapeError::InvalidTransform)
     );
     assert!(!ShapeError::RadiusTooSmall.to_string().is_empty());
@@ -136,7 +216,10 @@ fn empty_and_degenerate_meshes_never_hit() {
     let uv = [Vec2::ZERO, Vec2::X, Vec2::Y, Vec2::ONE];
     let m = MeshSurface::new(&p, &uv, &[0, 1, 2, 0, 0, 3]).expect("valid");
     for dir in [Vec3::Z, -Vec3::Z, Vec3::X, -Vec3::Y] {
-        assert!(m.cast(&Ray::new(Vec3::new(0.5, 0.0, 0.5) - dir, dir)).is_none());
+        assert!(
+            m.cast(&Ray::new(Vec3::new(0.5, 0.0, 0.5) - dir, dir))
+                .is_none()
+        );
     }
     assert!(m.locate(Vec2::splat(0.3)).is_none());
     assert!(m.point_from_triangle(0, Vec3::splat(1.0 / 3.0)).is_none());
@@ -144,18 +227,30 @@ fn empty_and_degenerate_meshes_never_hit() {
 
 #[test]
 fn physics_hit_path_matches_cast() {
-    let m = quad_mesh().with_transform(Mat4::from_translation(Vec3::new(0.0, 0.0, -3.0))).expect("t");
+    let m = quad_mesh()
+        .with_transform(Mat4::from_translation(Vec3::new(0.0, 0.0, -3.0)))
+        .expect("t");
     let ray = Ray::new(Vec3::new(0.2, -0.3, 1.0), Vec3::new(0.1, 0.05, -1.0));
     let hit = m.cast(&ray).expect("hit");
     let tri = hit.triangle.expect("triangle");
-    let p = m.hit_from_triangle(tri, hit.barycentric, &ray).expect("same triangle");
+    let p = m
+        .hit_from_triangle(tri, hit.barycentric, &ray)
+        .expect("same triangle");
     assert!((p.uv - hit.uv).length() < 1e-6);
     assert!((p.distance - hit.distance).abs() < 1e-5);
     assert_eq!(p.front_face, hit.front_face);
-    let q = m.hit_from_triangle_point(tri, hit.position, &ray).expect("from point");
+    let q = m
+        .hit_from_triangle_point(tri, hit.position, &ray)
+        .expect("from point");
     assert!((q.uv - hit.uv).length() < 1e-5);
-    assert!(m.hit_from_triangle(2, hit.barycentric, &ray).is_none(), "out-of-range triangle");
-    assert!(m.hit_from_triangle(u32::MAX, hit.barycentric, &ray).is_none());
+    assert!(
+        m.hit_from_triangle(2, hit.barycentric, &ray).is_none(),
+        "out-of-range triangle"
+    );
+    assert!(
+        m.hit_from_triangle(u32::MAX, hit.barycentric, &ray)
+            .is_none()
+    );
     assert!(m.point_from_triangle(0, Vec3::NAN).is_none());
     assert!(m.point_from_triangle(0, Vec3::ZERO).is_none());
 }
@@ -163,18 +258,39 @@ fn physics_hit_path_matches_cast() {
 #[test]
 fn front_face_only_max_distance_and_normals() {
     let m = quad_mesh().with_two_sided(false);
-    assert!(m.cast(&Ray::new(Vec3::new(0.0, 0.0, 2.0), -Vec3::Z)).is_some());
-    assert!(m.cast(&Ray::new(Vec3::new(0.0, 0.0, -2.0), Vec3::Z)).is_none());
+    assert!(
+        m.cast(&Ray::new(Vec3::new(0.0, 0.0, 2.0), -Vec3::Z))
+            .is_some()
+    );
+    assert!(
+        m.cast(&Ray::new(Vec3::new(0.0, 0.0, -2.0), Vec3::Z))
+            .is_none()
+    );
     let two = quad_mesh();
-    let back = two.cast(&Ray::new(Vec3::new(0.0, 0.0, -2.0), Vec3::Z)).expect("two-sided");
+    let back = two
+        .cast(&Ray::new(Vec3::new(0.0, 0.0, -2.0), Vec3::Z))
+        .expect("two-sided");
     assert!(!back.front_face);
-    assert!((back.normal - Vec3::Z).length() < 1e-6, "normal is not flipped");
+    assert!(
+        (back.normal - Vec3::Z).length() < 1e-6,
+        "normal is not flipped"
+    );
     let near = quad_mesh().with_max_distance(1.5).expect("ok");
-    assert!(near.cast(&Ray::new(Vec3::new(0.0, 0.0, 2.0), -Vec3::Z)).is_none());
+    assert!(
+        near.cast(&Ray::new(Vec3::new(0.0, 0.0, 2.0), -Vec3::Z))
+            .is_none()
+    );
     let n = quad_mesh()
-        .with_normals(&[Vec3::new(-1.0, 0.0, 1.0), Vec3::new(1.0, 0.0, 1.0), Vec3::new(-1.0, 0.0, 1.0), Vec3::new(1.0, 0.0, 1.0)])
+        .with_normals(&[
+            Vec3::new(-1.0, 0.0, 1.0),
+            Vec3::new(1.0, 0.0, 1.0),
+            Vec3::new(-1.0, 0.0, 1.0),
+            Vec3::new(1.0, 0.0, 1.0),
+        ])
         .expect("normals");
-    let h = n.cast(&Ray::new(Vec3::new(0.5, 0.0, 2.0), -Vec3::Z)).expect("hit");
+    let h = n
+        .cast(&Ray::new(Vec3::new(0.5, 0.0, 2.0), -Vec3::Z))
+        .expect("hit");
     let expected = Vec3::new(0.5, 0.0, 1.0).normalize();
     assert!((h.normal - expected).length() < 1e-5, "{}", h.normal);
 }
@@ -182,7 +298,14 @@ fn front_face_only_max_distance_and_normals() {
 #[test]
 fn overlapping_uvs_locate_lowest_triangle_and_all() {
     // Two stacked copies of a triangle sharing UVs (mirrored geometry).
-    let p = [Vec3::ZERO, Vec3::X, Vec3::Y, Vec3::new(0.0, 0.0, 1.0), Vec3::new(1.0, 0.0, 1.0), Vec3::new(0.0, 1.0, 1.0)];
+    let p = [
+        Vec3::ZERO,
+        Vec3::X,
+        Vec3::Y,
+        Vec3::new(0.0, 0.0, 1.0),
+        Vec3::new(1.0, 0.0, 1.0),
+        Vec3::new(0.0, 1.0, 1.0),
+    ];
     let uv = [Vec2::ZERO, Vec2::X, Vec2::Y, Vec2::ZERO, Vec2::X, Vec2::Y];
     let m = MeshSurface::new(&p, &uv, &[3, 4, 5, 0, 1, 2]).expect("valid");
     let q = Vec2::new(0.25, 0.25);
@@ -196,13 +319,29 @@ fn overlapping_uvs_locate_lowest_triangle_and_all() {
 #[test]
 fn canvas_mapping_round_trips_and_rejects_outside() {
     let c = CanvasMapping::new(200, 100);
-    assert_eq!(c.uv_to_texel(Vec2::new(0.5, 0.25)), Some(Vec2::new(100.0, 25.0)));
+    assert_eq!(
+        c.uv_to_texel(Vec2::new(0.5, 0.25)),
+        Some(Vec2::new(100.0, 25.0))
+    );
     assert_eq!(c.uv_to_texel(Vec2::new(1.1, 0.5)), None);
-    assert_eq!(c.uv_to_texel_extrapolated(Vec2::new(1.1, 0.5)), Some(Vec2::new(220.0, 50.0)));
+    assert_eq!(
+        c.uv_to_texel_extrapolated(Vec2::new(1.1, 0.5)),
+        Some(Vec2::new(220.0, 50.0))
+    );
     // Atlas sub-rect with OpenGL-style v.
-    let a = CanvasMapping::new(64, 32).with_uv_rect(Vec2::new(0.5, 0.0), Vec2::new(1.0, 0.5)).with_flip_v(true);
-    assert_eq!(a.uv_to_texel(Vec2::new(0.5, 0.5)), Some(Vec2::new(0.0, 0.0)), "top-left");
-    assert_eq!(a.uv_to_texel(Vec2::new(1.0, 0.0)), Some(Vec2::new(64.0, 32.0)), "bottom-right");
+    let a = CanvasMapping::new(64, 32)
+        .with_uv_rect(Vec2::new(0.5, 0.0), Vec2::new(1.0, 0.5))
+        .with_flip_v(true);
+    assert_eq!(
+        a.uv_to_texel(Vec2::new(0.5, 0.5)),
+        Some(Vec2::new(0.0, 0.0)),
+        "top-left"
+    );
+    assert_eq!(
+        a.uv_to_texel(Vec2::new(1.0, 0.0)),
+        Some(Vec2::new(64.0, 32.0)),
+        "bottom-right"
+    );
     assert_eq!(a.uv_to_texel(Vec2::new(0.25, 0.25)), None);
     for texel in [Vec2::new(3.5, 7.25), Vec2::new(-10.0, 40.0)] {
         let uv = a.texel_to_uv(texel).expect("uv");
@@ -223,6 +362,14 @@ fn ray_normalises_direction() {
     let r = Ray::new(Vec3::ZERO, Vec3::new(0.0, 0.0, -5.0));
     assert_eq!(r.direction(), -Vec3::Z);
     assert_eq!(r.at(2.0), Vec3::new(0.0, 0.0, -2.0));
-    let h = quad_mesh().cast(&Ray::new(Vec3::new(0.0, 0.0, 3.0), Vec3::new(0.0, 0.0, -0.001))).expect("hit");
-    assert!((h.distance - 3.0).abs() < 1e-5, "world units along the normalised direction");
+    let h = quad_mesh()
+        .cast(&Ray::new(
+            Vec3::new(0.0, 0.0, 3.0),
+            Vec3::new(0.0, 0.0, -0.001),
+        ))
+        .expect("hit");
+    assert!(
+        (h.distance - 3.0).abs() < 1e-5,
+        "world units along the normalised direction"
+    );
 }

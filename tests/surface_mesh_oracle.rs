@@ -23,7 +23,11 @@ impl Rng {
     }
     fn unit(&mut self) -> Vec3 {
         loop {
-            let v = Vec3::new(self.range(-1., 1.), self.range(-1., 1.), self.range(-1., 1.));
+            let v = Vec3::new(
+                self.range(-1., 1.),
+                self.range(-1., 1.),
+                self.range(-1., 1.),
+            );
             let l = v.length();
             if l > 0.1 && l <= 1.0 {
                 return v / l;
@@ -50,7 +54,9 @@ fn bumpy_sphere(rings: u32, segs: u32, radius: f32) -> (Vec<Vec3>, Vec<Vec2>, Ve
             let (theta, phi) = (u * std::f32::consts::TAU, v * std::f32::consts::PI);
             let bump = 1.0 + 0.15 * (5.0 * theta).sin() * (3.0 * phi).sin();
             p.push(
-                Vec3::new(phi.sin() * theta.cos(), phi.cos(), phi.sin() * theta.sin()) * radius * bump,
+                Vec3::new(phi.sin() * theta.cos(), phi.cos(), phi.sin() * theta.sin())
+                    * radius
+                    * bump,
             );
             uv.push(Vec2::new(u, v));
         }
@@ -161,7 +167,12 @@ fn mt(o: Vec3, d: Vec3, a: Vec3, b: Vec3, c: Vec3) -> Option<(f32, f32, f32)> {
     let e1 = b - a;
     let e2 = c - a;
     // Degenerate rule documented on MeshSurface: sin(angle) < 1e-6.
-    if !(e1.cross(e2).length() > 1e-6 * e1.length() * e2.length()) {
+    if e1
+        .cross(e2)
+        .length()
+        .partial_cmp(&(1e-6 * e1.length() * e2.length()))
+        != Some(std::cmp::Ordering::Greater)
+    {
         return None;
     }
     let p = d.cross(e2);
@@ -234,7 +245,7 @@ fn random_ray(rng: &mut Rng, center: Vec3, radius: f32) -> Ray {
             let o = center + rng.unit() * radius * 3.0;
             let to = (center - o).normalize();
             let side = to.any_orthonormal_vector();
-            let side = Quat::from_axis_angle(to, rng.range(0.0, 6.283)) * side;
+            let side = Quat::from_axis_angle(to, rng.range(0.0, std::f32::consts::TAU)) * side;
             let target = center + side * radius * rng.range(0.8, 1.02);
             Ray::new(o, target - o)
         }
@@ -243,7 +254,11 @@ fn random_ray(rng: &mut Rng, center: Vec3, radius: f32) -> Ray {
         // Axis-aligned directions.
         _ => {
             let mut d = Vec3::ZERO;
-            d[(rng.next() % 3) as usize] = if rng.next() % 2 == 0 { 1.0 } else { -1.0 };
+            d[(rng.next() % 3) as usize] = if rng.next().is_multiple_of(2) {
+                1.0
+            } else {
+                -1.0
+            };
             Ray::new(center + rng.unit() * radius * rng.range(0.0, 2.0), d)
         }
     }
@@ -262,7 +277,11 @@ fn mesh_cast_matches_brute_force_moller_trumbore() {
             .expect("valid mesh");
         let inv = m.model.inverse();
         // World-space bounding sphere for ray generation.
-        let world: Vec<Vec3> = m.positions.iter().map(|p| m.model.transform_point3(*p)).collect();
+        let world: Vec<Vec3> = m
+            .positions
+            .iter()
+            .map(|p| m.model.transform_point3(*p))
+            .collect();
         let center = world.iter().copied().sum::<Vec3>() / world.len() as f32;
         let radius = world.iter().map(|p| p.distance(center)).fold(0.0, f32::max);
         for _ in 0..rays_per_mesh {
@@ -299,7 +318,9 @@ fn mesh_cast_matches_brute_force_moller_trumbore() {
                     // pick another triangle at the same distance; on a shared
                     // edge the oracle's strict test may even miss ours.
                     let expected_uv = if tri == e.tri {
-                        oracle_tri(&m, o, d, len, tri).expect("oracle's own triangle").uv
+                        oracle_tri(&m, o, d, len, tri)
+                            .expect("oracle's own triangle")
+                            .uv
                     } else if let Some(mine) = oracle_tri(&m, o, d, len, tri) {
                         assert!(
                             (mine.distance - e.distance).abs() <= tol,
@@ -359,9 +380,14 @@ fn mesh_cast_matches_brute_force_moller_trumbore() {
             }
         }
     }
-    eprintln!("{total} rays, {hits} agreeing hits, {edge_disagreements} edge-rounding disagreements");
+    eprintln!(
+        "{total} rays, {hits} agreeing hits, {edge_disagreements} edge-rounding disagreements"
+    );
     assert!(total >= 100_000);
-    assert!(hits > total / 4, "too few hits to mean anything: {hits}/{total}");
+    assert!(
+        hits > total / 4,
+        "too few hits to mean anything: {hits}/{total}"
+    );
     assert!(
         edge_disagreements * 1000 <= total,
         "{edge_disagreements} edge disagreements in {total} rays"
@@ -379,7 +405,9 @@ fn transformed_mesh_matches_pre_transformed_mesh() {
         Quat::from_rotation_y(0.8),
         Vec3::new(1.0, 2.0, -3.0),
     );
-    let placed = MeshSurface::new(&p, &uv, &i).and_then(|s| s.with_transform(model)).expect("mesh");
+    let placed = MeshSurface::new(&p, &uv, &i)
+        .and_then(|s| s.with_transform(model))
+        .expect("mesh");
     let world: Vec<Vec3> = p.iter().map(|x| model.transform_point3(*x)).collect();
     let baked = MeshSurface::new(&world, &uv, &i).expect("mesh");
     let mut compared = 0;
@@ -395,14 +423,22 @@ fn transformed_mesh_matches_pre_transformed_mesh() {
                 assert!((a.uv - b.uv).length() <= 1e-4);
                 assert!(a.position.distance(b.position) <= 1e-4 * b.distance.max(1.0));
                 // Normals: inverse-transpose vs the baked geometric normal.
-                assert!(a.normal.dot(b.normal) > 0.9999, "{} vs {}", a.normal, b.normal);
+                assert!(
+                    a.normal.dot(b.normal) > 0.9999,
+                    "{} vs {}",
+                    a.normal,
+                    b.normal
+                );
                 assert!((a.dpdu - b.dpdu).length() <= 1e-3 * b.dpdu.length().max(1.0));
                 assert_eq!(a.front_face, b.front_face);
             }
             (None, None) => {}
             (a, b) => {
                 let edge = a.or(b).map_or(1.0, |h| h.barycentric.min_element());
-                assert!(edge < 1e-4, "hit/miss disagree away from edges: {a:?} {b:?}");
+                assert!(
+                    edge < 1e-4,
+                    "hit/miss disagree away from edges: {a:?} {b:?}"
+                );
             }
         }
     }

@@ -128,7 +128,7 @@ pub fn run() {
     let rays: Vec<Ray> = (0..RAYS)
         .map(|_| {
             let o = rng.unit() * 4.0;
-            let target = rng.unit() * 1.25 * rng.f().sqrt();
+            let target = rng.unit() * 1.6 * rng.f().sqrt();
             Ray::new(o, target - o)
         })
         .collect();
@@ -166,7 +166,10 @@ pub fn run() {
         .iter()
         .map(|p| parry3d::math::Vector::new(p.x, p.y, p.z))
         .collect();
-    let ptris: Vec<[u32; 3]> = indices.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
+    let ptris: Vec<[u32; 3]> = indices
+        .chunks_exact(3)
+        .map(|c| [c[0], c[1], c[2]])
+        .collect();
     let parry_build = Instant::now();
     let Ok(trimesh) = parry3d::shape::TriMesh::new(pverts, ptris) else {
         eprintln!("raycast: parry3d rejected the mesh");
@@ -206,7 +209,9 @@ pub fn run() {
         .collect();
     let mut dur = Duration::ZERO;
     let params = BvhBuildParams::fast_build();
+    let cw_build = Instant::now();
     let cw = obvhs::cwbvh::builder::build_cwbvh_from_tris(&tris, params, &mut dur);
+    let cw_build_ms = cw_build.elapsed().as_secs_f64() * 1e3;
     let b2 = obvhs::bvh2::builder::build_bvh2_from_tris(&tris, params, &mut dur);
     let bvh_rays: Vec<BvhRay> = rays
         .iter()
@@ -237,9 +242,14 @@ pub fn run() {
     println!("raycast_vs_bruteforce: {:.0}", brute_per_ray / per_ray);
     println!("raycast_bruteforce_disagreements: {disagree}");
     println!("raycast_vs_parry3d: {:.2}", parry / ours);
-    println!("raycast_parry3d_hit_fraction: {:.3}", parry_hits as f64 / RAYS as f64);
+    println!(
+        "raycast_parry3d_hit_fraction: {:.3}",
+        parry_hits as f64 / RAYS as f64
+    );
     println!("parry3d_build_ms: {parry_build_ms:.1}");
     println!("bvh_build_ms: {:.1}", median(builds));
     println!("raycast_allocs_per_ray: {}", allocs as f64 / RAYS as f64);
+    println!("obvhs_cwbvh_only_build_ms: {cw_build_ms:.1}");
+    println!("obvhs_cwbvh_ns_per_ray: {:.1}", cw_time / RAYS as f64 * 1e9);
     println!("cwbvh_vs_bvh2: {:.2}", b2_time / cw_time);
 }

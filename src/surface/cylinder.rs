@@ -98,7 +98,7 @@ impl CylinderSurface {
     /// The chord error (max distance between arc and strip) is
     /// `radius · (1 − cos(arc_angle / (2 · segments)))`.
     pub fn tessellate(&self, segments: u32) -> TriangleMesh {
-        grid(segments, 1, |uv| self.common.to_world(self.local(uv)).position)
+        grid(segments, 1, |uv| self.common.place(self.local(uv)).position)
     }
 
     fn sign(&self) -> f32 {
@@ -150,6 +150,6 @@ impl SurfaceRaycaster for CylinderSurface {
 
     /// The point at `uv`; `None` outside the closed unit square.
     fn locate(&self, uv: Vec2) -> Option<SurfacePoint> {
-        in_unit_square(uv).then(|| self.common.to_world(self.local(uv)))
+        in_unit_square(uv).then(|| self.common.place(self.local(uv)))
     }
 }

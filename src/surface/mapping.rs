@@ -73,7 +73,8 @@ impl CanvasMapping {
     /// when `uv` lies outside the canvas's UV rectangle (edges included).
     pub fn uv_to_texel(&self, uv: Vec2) -> Option<Vec2> {
         let texel = self.uv_to_texel_extrapolated(uv)?;
-        let inside = texel.x >= 0.0 && texel.y >= 0.0 && texel.x <= self.size.x && texel.y <= self.size.y;
+        let inside =
+            texel.x >= 0.0 && texel.y >= 0.0 && texel.x <= self.size.x && texel.y <= self.size.y;
         inside.then_some(texel)
     }
 

@@ -11,6 +11,10 @@
 //! UVs are in UV space (`(0,0)` top-left by default); texels are canvas pixels
 //! (origin top-left, y down).
 
+// `!(x >= 0.0)` is used on purpose throughout: unlike `x < 0.0` it also
+// rejects NaN, which is exactly what bad-input handling needs.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 mod cylinder;
 mod error;
 mod hit;
@@ -25,7 +29,7 @@ mod sphere_cap;
 mod tessellation;
 
 pub use cylinder::{CylinderFacing, CylinderSurface};
-pub use error::{MeshError, MeshData, ShapeError};
+pub use error::{MeshData, MeshError, ShapeError};
 pub use hit::{SurfaceHit, SurfacePoint};
 pub use mapping::CanvasMapping;
 pub use mesh::MeshSurface;

@@ -37,7 +37,10 @@ impl QuadSurface {
         let n = v_edge.cross(u_edge);
         let (a, b, c) = (u_edge.dot(u_edge), u_edge.dot(v_edge), v_edge.dot(v_edge));
         let det = a * c - b * b;
-        if !(n.length() > 1e-6 * u_edge.length() * v_edge.length()) || !(det > 0.0) || !det.is_finite() {
+        if !(n.length() > 1e-6 * u_edge.length() * v_edge.length())
+            || !(det > 0.0)
+            || !det.is_finite()
+        {
             return Err(ShapeError::Degenerate);
         }
         Ok(QuadSurface {
@@ -64,7 +67,11 @@ impl QuadSurface {
         width: f32,
         height: f32,
     ) -> Result<QuadSurface, ShapeError> {
-        if !all_finite(&[width, height]) || !(center.is_finite() && right.is_finite() && up.is_finite()) {
+        if !(all_finite(&[width, height])
+            && center.is_finite()
+            && right.is_finite()
+            && up.is_finite())
+        {
             return Err(ShapeError::NonFinite);
         }
         if !(width > 0.0 && height > 0.0) {
@@ -105,7 +112,9 @@ impl QuadSurface {
     /// A `segments × segments` grid of the quad (world space), counter-clockwise
     /// from the front. Segments are clamped to `1..=4096`.
     pub fn tessellate(&self, segments: u32) -> TriangleMesh {
-        grid(segments, segments, |uv| self.common.to_world(self.local(uv)).position)
+        grid(segments, segments, |uv| {
+            self.common.place(self.local(uv)).position
+        })
     }
 
     fn local(&self, uv: Vec2) -> LocalPoint {
@@ -143,6 +152,6 @@ impl SurfaceRaycaster for QuadSurface {
 
     /// The point at `uv`; `None` outside the closed unit square.
     fn locate(&self, uv: Vec2) -> Option<SurfacePoint> {
-        in_unit_square(uv).then(|| self.common.to_world(self.local(uv)))
+        in_unit_square(uv).then(|| self.common.place(self.local(uv)))
     }
 }

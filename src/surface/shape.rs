@@ -70,7 +70,7 @@ impl ShapeCommon {
         t >= 0.0 && t <= self.max_distance && (self.two_sided || front)
     }
 
-    pub(crate) fn to_world(&self, p: LocalPoint) -> SurfacePoint {
+    pub(crate) fn place(&self, p: LocalPoint) -> SurfacePoint {
         let pl = self.placement.as_ref();
         SurfacePoint {
             position: placement::point_to_world(pl, p.position),
@@ -84,7 +84,7 @@ impl ShapeCommon {
     }
 
     pub(crate) fn hit(&self, p: LocalPoint, ray: &Ray, t: f32, front: bool) -> SurfaceHit {
-        let mut hit = SurfaceHit::from_point(self.to_world(p), ray, t);
+        let mut hit = SurfaceHit::from_point(self.place(p), ray, t);
         hit.front_face = front;
         hit
     }

@@ -107,7 +107,9 @@ impl SphereCapSurface {
     /// A `segments × segments` grid (uniform in UV), world space,
     /// counter-clockwise from the front. Clamped to `1..=4096`.
     pub fn tessellate(&self, segments: u32) -> TriangleMesh {
-        grid(segments, segments, |uv| self.common.to_world(self.local(uv)).position)
+        grid(segments, segments, |uv| {
+            self.common.place(self.local(uv)).position
+        })
     }
 
     fn local(&self, uv: Vec2) -> LocalPoint {
@@ -159,6 +161,6 @@ impl SurfaceRaycaster for SphereCapSurface {
 
     /// The point at `uv`; `None` outside the closed unit square.
     fn locate(&self, uv: Vec2) -> Option<SurfacePoint> {
-        in_unit_square(uv).then(|| self.common.to_world(self.local(uv)))
+        in_unit_square(uv).then(|| self.common.place(self.local(uv)))
     }
 }

@@ -1,11 +1,12 @@
 //! The obvhs BVH over a mesh's triangles and closest-hit traversal.
 //!
-//! Why CWBVH: measured with `perf_report -- raycast` on a 100k-triangle
-//! displaced sphere (10k rays, ~70% hitting), obvhs's compressed 8-wide BVH
-//! traverses markedly faster than its BVH2 (see `cwbvh_vs_bvh2` in the
-//! report) and its traversal stack is a fixed 32-entry array, so a cast never
-//! touches the heap. BVH2's stack is heap-allocated past depth 192. The build
-//! cost difference (one BVH2 → CWBVH conversion) is small next to PLOC.
+//! Why CWBVH: `perf_report -- raycast` (100k-triangle displaced sphere, 10k
+//! rays) prints `cwbvh_vs_bvh2`, obvhs's BVH2 time over its CWBVH time with
+//! the same triangles and traversal closure. On the shared 2-core dev machine
+//! (load ~6) it read 0.91–1.51 across runs, i.e. no reliable speed difference;
+//! CWBVH wins on what is certain: its traversal stack is a fixed 32-entry array
+//! (a cast never touches the heap), whereas BVH2 falls back to a heap stack for
+//! trees deeper than 192, and its nodes are 80-byte compressed (less memory).
 //!
 //! The CWBVH stack holds one entry per level, and overflowing it silently
 //! drops nodes; for a tree deeper than that (pathological inputs) we keep the

@@ -64,7 +64,11 @@ impl MeshSurface {
     /// Errors: [`MeshError::UvCountMismatch`],
     /// [`MeshError::IndexCountNotMultipleOf3`], [`MeshError::IndexOutOfRange`],
     /// [`MeshError::NonFinite`] (positions or UVs).
-    pub fn new(positions: &[Vec3], uvs: &[Vec2], indices: &[u32]) -> Result<MeshSurface, MeshError> {
+    pub fn new(
+        positions: &[Vec3],
+        uvs: &[Vec2],
+        indices: &[u32],
+    ) -> Result<MeshSurface, MeshError> {
         let triangles = validate::mesh(positions, uvs, indices)?;
         let bvh = MeshBvh::build(positions, &triangles);
         let uv_tris: Vec<Option<[Vec2; 3]>> = triangles
@@ -177,7 +181,12 @@ impl MeshSurface {
     /// `None` for unknown or degenerate triangles.
     fn point_at(&self, triangle: u32, barycentric: Vec3) -> Option<SurfacePoint> {
         let tri = self.triangles.get(triangle as usize)?;
-        let [pa, pb, pc] = tri.map(|i| self.positions.get(i as usize).copied().unwrap_or(Vec3::ZERO));
+        let [pa, pb, pc] = tri.map(|i| {
+            self.positions
+                .get(i as usize)
+                .copied()
+                .unwrap_or(Vec3::ZERO)
+        });
         if is_degenerate(pa, pb, pc) {
             return None;
         }
@@ -192,7 +201,11 @@ impl MeshSurface {
             Some(n) => {
                 let [na, nb, nc] = tri.map(|i| n.get(i as usize).copied().unwrap_or(Vec3::ZERO));
                 let s = na * wa + nb * wb + nc * wc;
-                if s.length_squared() > 0.0 { s } else { geometric }
+                if s.length_squared() > 0.0 {
+                    s
+                } else {
+                    geometric
+                }
             }
             None => geometric,
         };
@@ -234,7 +247,12 @@ impl MeshSurface {
     /// Whether a world-space ray direction meets `triangle`'s front (CCW) side.
     fn faces_front(&self, triangle: u32, world_dir: Vec3) -> Option<bool> {
         let tri = self.triangles.get(triangle as usize)?;
-        let [a, b, c] = tri.map(|i| self.positions.get(i as usize).copied().unwrap_or(Vec3::ZERO));
+        let [a, b, c] = tri.map(|i| {
+            self.positions
+                .get(i as usize)
+                .copied()
+                .unwrap_or(Vec3::ZERO)
+        });
         let d = match &self.placement {
             Some(p) => p.vector_to_local(world_dir),
             None => world_dir,

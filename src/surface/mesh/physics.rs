@@ -29,7 +29,12 @@ impl MeshSurface {
     ///
     /// `None` as for [`point_from_triangle`](Self::point_from_triangle), or
     /// for an invalid ray.
-    pub fn hit_from_triangle(&self, triangle: u32, barycentric: Vec3, ray: &Ray) -> Option<SurfaceHit> {
+    pub fn hit_from_triangle(
+        &self,
+        triangle: u32,
+        barycentric: Vec3,
+        ray: &Ray,
+    ) -> Option<SurfaceHit> {
         if !ray.is_valid() {
             return None;
         }
@@ -44,9 +49,19 @@ impl MeshSurface {
     /// report the world-space hit point instead of barycentrics. The point is
     /// projected onto the triangle's plane; barycentrics outside `[0,1]` (a
     /// point beyond the triangle) are kept, so the result extrapolates.
-    pub fn hit_from_triangle_point(&self, triangle: u32, world_point: Vec3, ray: &Ray) -> Option<SurfaceHit> {
+    pub fn hit_from_triangle_point(
+        &self,
+        triangle: u32,
+        world_point: Vec3,
+        ray: &Ray,
+    ) -> Option<SurfaceHit> {
         let tri = self.triangles.get(triangle as usize)?;
-        let [a, b, c] = tri.map(|i| self.positions.get(i as usize).copied().unwrap_or(Vec3::ZERO));
+        let [a, b, c] = tri.map(|i| {
+            self.positions
+                .get(i as usize)
+                .copied()
+                .unwrap_or(Vec3::ZERO)
+        });
         let p = match &self.placement {
             Some(pl) => pl.point_to_local(world_point),
             None => world_point,

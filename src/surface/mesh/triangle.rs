@@ -6,6 +6,9 @@
 
 use glam::{Vec3, Vec3A};
 
+/// Upper bound of the watertightness slack on barycentrics (dimensionless).
+const MAX_SLACK: f32 = 1e-3;
+
 /// A triangle as the intersection test wants it: one vertex and two edges,
 /// mesh space.
 #[derive(Clone, Copy, Debug)]
@@ -56,19 +59,25 @@ impl RtTri {
         }
         let inv_det = 1.0 / det;
         let tvec = origin - self.v0;
-        let qvec = tvec.cross(self.e1);
         let u = tvec.dot(pvec) * inv_det;
-        let v = dir.dot(qvec) * inv_det;
-        // Rounding slack on the barycentrics, proportional to their error
-        // bound (|tvec|·|pvec| / |det|, and likewise for v), so a ray through
-        // an edge shared by two triangles cannot slip through the crack
-        // plain Möller–Trumbore leaves there. Cheap L1 norms overestimate a
-        // little, which only widens the (tiny) overlap.
-        let l1 = |a: Vec3A| a.abs().element_sum();
-        let slack = f32::EPSILON * l1(tvec) * (l1(pvec) + l1(qvec)) * inv_det.abs();
         // Negated comparisons also reject NaN.
-        if !(u >= -slack && v >= -slack && u + v <= 1.0 + slack) {
+        if !(-MAX_SLACK..=1.0 + MAX_SLACK).contains(&u) {
             return None;
+        }
+        let qvec = tvec.cross(self.e1);
+        let v = dir.dot(qvec) * inv_det;
+        if !(u >= 0.0 && v >= 0.0 && u + v <= 1.0) {
+            // Near miss: allow the barycentrics' rounding error bound
+            // (|tvec|·|pvec| / |det|, likewise for v), so a ray through an
+            // edge shared by two triangles cannot slip through the crack plain
+            // Möller–Trumbore leaves there. Cheap L1 norms overestimate a
+            // little, which only widens the (tiny) overlap.
+            let l1 = |a: Vec3A| a.abs().element_sum();
+            let slack =
+                (f32::EPSILON * l1(tvec) * (l1(pvec) + l1(qvec)) * inv_det.abs()).min(MAX_SLACK);
+            if !(u >= -slack && v >= -slack && u + v <= 1.0 + slack) {
+                return None;
+            }
         }
         let t = self.e2.dot(qvec) * inv_det;
         if !(t >= 0.0 && t < t_max) {

@@ -5,14 +5,18 @@ use glam::{Vec2, Vec3};
 use crate::surface::{MeshData, MeshError};
 
 /// Validates the buffers and groups the indices into triangles.
-pub(crate) fn mesh(positions: &[Vec3], uvs: &[Vec2], indices: &[u32]) -> Result<Vec<[u32; 3]>, MeshError> {
+pub(crate) fn mesh(
+    positions: &[Vec3],
+    uvs: &[Vec2],
+    indices: &[u32],
+) -> Result<Vec<[u32; 3]>, MeshError> {
     if uvs.len() != positions.len() {
         return Err(MeshError::UvCountMismatch {
             positions: positions.len(),
             uvs: uvs.len(),
         });
     }
-    if indices.len() % 3 != 0 {
+    if !indices.len().is_multiple_of(3) {
         return Err(MeshError::IndexCountNotMultipleOf3 {
             count: indices.len(),
         });
