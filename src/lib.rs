@@ -15,7 +15,9 @@
 
 pub use glam;
 
+pub mod effects;
 pub mod geom;
 pub mod surface;
 
+pub use effects::{Crt, CrtFrame};
 pub use geom::{Rect, Size};

@@ -1,0 +1,207 @@
+//! The CPU reference: the effect applied to a premultiplied RGBA8 canvas.
+//!
+//! Per output pixel it calls the same [`CrtFrame::warp`] that input uses, then
+//! samples, shades and quantises exactly like `crt.wgsl` (same `f32`
+//! operations in the same order), so GPU output matches within rounding.
+
+use super::error::CrtError;
+use super::frame::CrtFrame;
+use super::noise::{SALT_GRAIN, hash3, pcg, unit_f32};
+use super::shader::CrtUniforms;
+use super::warp::edge_distance;
+
+/// A read-only premultiplied RGBA8 image: row-major, stride `width * 4` bytes.
+#[derive(Clone, Copy, Debug)]
+pub struct CanvasRef<'a> {
+    pixels: &'a [u8],
+    width: u32,
+    height: u32,
+}
+
+impl<'a> CanvasRef<'a> {
+    /// Wraps `pixels` as a `width × height` texel image. Errors on a zero size
+    /// or a length other than `width * height * 4`.
+    pub fn new(pixels: &'a [u8], width: u32, height: u32) -> Result<CanvasRef<'a>, CrtError> {
+        if width == 0 || height == 0 {
+            return Err(CrtError::EmptyCanvas);
+        }
+        let expected = byte_len(width, height);
+        if pixels.len() != expected {
+            return Err(CrtError::BufferSize {
+                expected,
+                actual: pixels.len(),
+            });
+        }
+        Ok(CanvasRef {
+            pixels,
+            width,
+            height,
+        })
+    }
+
+    /// Width in texels.
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+
+    /// Height in texels.
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+
+    /// Premultiplied RGB of texel `(x, y)` in `0..1`, coordinates clamped to the edge.
+    fn texel(&self, x: i32, y: i32) -> [f32; 3] {
+        let x = x.clamp(0, self.width as i32 - 1) as usize;
+        let y = y.clamp(0, self.height as i32 - 1) as usize;
+        let i = (y * self.width as usize + x) * 4;
+        match self.pixels.get(i..i + 3) {
+            Some(p) => [unorm(p[0]), unorm(p[1]), unorm(p[2])],
+            None => [0.0; 3],
+        }
+    }
+
+    /// Manual bilinear filter at canvas UV `uv`, on texel centres, clamp to
+    /// edge — the definition `sample_canvas` in `crt.wgsl` follows.
+    fn bilinear(&self, uv_x: f32, uv_y: f32) -> [f32; 3] {
+        let px = uv_x * self.width as f32 - 0.5;
+        let py = uv_y * self.height as f32 - 0.5;
+        let fx = px.floor();
+        let fy = py.floor();
+        let tx = px - fx;
+        let ty = py - fy;
+        let x0 = fx as i32;
+        let y0 = fy as i32;
+        let c00 = self.texel(x0, y0);
+        let c10 = self.texel(x0 + 1, y0);
+        let c01 = self.texel(x0, y0 + 1);
+        let c11 = self.texel(x0 + 1, y0 + 1);
+        let mut out = [0.0; 3];
+        for (i, o) in out.iter_mut().enumerate() {
+            let top = lerp(c00[i], c10[i], tx);
+            let bottom = lerp(c01[i], c11[i], tx);
+            *o = lerp(top, bottom, ty);
+        }
+        out
+    }
+}
+
+fn byte_len(width: u32, height: u32) -> usize {
+    width as usize * height as usize * 4
+}
+
+fn unorm(b: u8) -> f32 {
+    f32::from(b) / 255.0
+}
+
+/// `a + (b - a) * t`, spelled out because WGSL's `mix` may round differently.
+fn lerp(a: f32, b: f32, t: f32) -> f32 {
+    a + (b - a) * t
+}
+
+/// Renders `frame` applied to `canvas` into `out` (premultiplied RGBA8,
+/// `out_width × out_height`, stride `out_width * 4`). The output is opaque:
+/// the canvas is shown over the tube's black, alpha is 255 everywhere.
+///
+/// Errors if `out` has the wrong length or `frame` was resolved for a canvas
+/// of another size. A zero output size is a no-op.
+pub fn render_cpu(
+    frame: &CrtFrame,
+    canvas: CanvasRef<'_>,
+    out: &mut [u8],
+    out_width: u32,
+    out_height: u32,
+) -> Result<(), CrtError> {
+    let expected = byte_len(out_width, out_height);
+    if out.len() != expected {
+        return Err(CrtError::BufferSize {
+            expected,
+            actual: out.len(),
+        });
+    }
+    let fc = frame.canvas_size();
+    if fc.width != canvas.width as f32 || fc.height != canvas.height as f32 {
+        return Err(CrtError::CanvasMismatch {
+            frame: (fc.width as u32, fc.height as u32),
+            canvas: (canvas.width, canvas.height),
+        });
+    }
+    if expected == 0 {
+        return Ok(());
+    }
+    let u = CrtUniforms::new(frame, out_width, out_height);
+    let grain_key = pcg(frame.seed ^ SALT_GRAIN);
+    let rows = out.chunks_exact_mut(out_width as usize * 4);
+    for (y, row) in (0u32..).zip(rows) {
+        for (x, px) in (0u32..).zip(row.chunks_exact_mut(4)) {
+            let rgb = shade(frame, &u, canvas, grain_key, x, y);
+            px[0] = quantise(rgb[0]);
+            px[1] = quantise(rgb[1]);
+            px[2] = quantise(rgb[2]);
+            px[3] = 255;
+        }
+    }
+    Ok(())
+}
+
+/// Float colour `0..1` to a byte, round to nearest (what `Rgba8Unorm` stores).
+fn quantise(c: f32) -> u8 {
+    (c.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
+}
+
+/// The colour of output pixel `(x, y)`: keep in sync with `fs_main` in `crt.wgsl`.
+fn shade(
+    frame: &CrtFrame,
+    u: &CrtUniforms,
+    canvas: CanvasRef<'_>,
+    grain_key: u32,
+    x: u32,
+    y: u32,
+) -> [f32; 3] {
+    let dx = (x as f32 + 0.5) * u.output[0];
+    let dy = (y as f32 + 0.5) * u.output[1];
+    let Some(w) = frame.warp_parts(glam::Vec2::new(dx, dy)) else {
+        return [0.0; 3];
+    };
+    let sharp = u.output[2];
+    let mask = (edge_distance(w.curved.x, w.curved.y) * sharp).clamp(0.0, 1.0)
+        * (edge_distance(w.displaced.x, w.displaced.y) * sharp).clamp(0.0, 1.0);
+    let mut col = canvas.bilinear(w.source.x, w.source.y);
+
+    // Stripes: a parabolic profile, dark at stripe boundaries, continuous
+    // across the wrap of the fractional part.
+    let [count, intensity, phase, vertical] = u.stripes;
+    let along = if vertical > 0.5 {
+        w.curved.x
+    } else {
+        w.curved.y
+    };
+    let mut f = along * count + phase;
+    f -= f.floor();
+    let stripe = 1.0 - intensity * (1.0 - 4.0 * f * (1.0 - f));
+
+    // Grain: one random grey per output pixel and grain frame.
+    let n = unit_f32(hash3(x, y, frame.noise_frame ^ grain_key));
+    let [amount, interference, roll, _] = u.noise;
+
+    // Interference: a bright bar (profile (4t(1-t))^16) rolling down the screen.
+    let mut t = dy - roll;
+    t -= t.floor();
+    let mut bar = 4.0 * t * (1.0 - t);
+    bar *= bar;
+    bar *= bar;
+    bar *= bar;
+    bar *= bar;
+    let glow = interference * bar * (0.5 + 0.5 * n);
+
+    let e = 16.0 * w.curved.x * (1.0 - w.curved.x) * w.curved.y * (1.0 - w.curved.y);
+    let vig = 1.0 - u.output[3] * (1.0 - e);
+    let fade = vig * mask;
+
+    for c in &mut col {
+        let mut v = *c * stripe;
+        v += (n - v) * amount;
+        v += glow;
+        *c = v * fade;
+    }
+    col
+}

@@ -1,0 +1,187 @@
+// diegetic CRT effect. Same math, same f32 operation order as the CPU reference
+// (src/effects/warp.rs, frame.rs, cpu.rs, noise.rs): keep them in sync.
+//
+// Bindings: @group(0) @binding(0) uniforms (CrtUniforms, 112 bytes),
+//           @group(0) @binding(1) canvas texture, Rgba8Unorm, premultiplied.
+// Target:   Rgba8Unorm of the output size; draw 3 vertices, no vertex buffers.
+
+struct CrtUniforms {
+    // canvas width, height (texels), 1/width, 1/height
+    canvas: vec4<f32>,
+    // 1/output width, 1/output height, rim sharpness, vignette
+    output: vec4<f32>,
+    // curvature, block size (texels, 0 = off), 1/block, unused
+    warp: vec4<f32>,
+    // displacement amplitude (canvas UV), band count (0 = off), probability, unused
+    displacement: vec4<f32>,
+    // stripe count, intensity, phase, vertical (1.0) / horizontal (0.0)
+    stripes: vec4<f32>,
+    // grain amount, interference amount, interference bar position, unused
+    noise: vec4<f32>,
+    // seed, grain frame, displacement epoch, unused
+    counters: vec4<u32>,
+};
+
+@group(0) @binding(0) var<uniform> u: CrtUniforms;
+@group(0) @binding(1) var canvas: texture_2d<f32>;
+
+const SALT_GRAIN: u32 = 0x9e3779b9u;
+const SALT_BANDS: u32 = 0x85ebca6bu;
+
+struct VsOut {
+    @builtin(position) position: vec4<f32>,
+};
+
+// Fullscreen triangle: (-1,-1), (3,-1), (-1,3).
+@vertex
+fn vs_main(@builtin(vertex_index) i: u32) -> VsOut {
+    let x = f32(i32(i & 1u) * 4 - 1);
+    let y = f32(i32(i >> 1u) * 4 - 1);
+    var out: VsOut;
+    out.position = vec4<f32>(x, y, 0.0, 1.0);
+    return out;
+}
+
+fn pcg(v: u32) -> u32 {
+    let state = v * 747796405u + 2891336453u;
+    let word = ((state >> ((state >> 28u) + 4u)) ^ state) * 277803737u;
+    return (word >> 22u) ^ word;
+}
+
+fn hash3(a: u32, b: u32, c: u32) -> u32 {
+    return pcg(a ^ pcg(b ^ pcg(c)));
+}
+
+fn unit_f32(h: u32) -> f32 {
+    return f32(h >> 8u) * (1.0 / 16777216.0);
+}
+
+fn edge_distance(x: f32, y: f32) -> f32 {
+    return min(min(x, 1.0 - x), min(y, 1.0 - y));
+}
+
+fn band_shift(v: f32) -> f32 {
+    let count = u.displacement.y;
+    if (count <= 0.0) {
+        return 0.0;
+    }
+    let band = u32(clamp(floor(v * count), 0.0, count - 1.0));
+    let h = hash3(band, u.counters.z, u.counters.x ^ SALT_BANDS);
+    if (unit_f32(h) < u.displacement.z) {
+        return u.displacement.x * (unit_f32(pcg(h)) * 2.0 - 1.0);
+    }
+    return 0.0;
+}
+
+fn snap(c: f32, size: f32, inv_size: f32) -> f32 {
+    let t = (floor(c * size * u.warp.z) + 0.5) * u.warp.y;
+    return clamp(t, 0.5, size - 0.5) * inv_size;
+}
+
+struct Warped {
+    // false on the tube's black border
+    inside: bool,
+    curved: vec2<f32>,
+    displaced: vec2<f32>,
+    source: vec2<f32>,
+};
+
+// Displayed UV -> canvas UV; mirrors CrtFrame::warp_parts.
+fn warp(d: vec2<f32>) -> Warped {
+    var w: Warped;
+    w.inside = false;
+    let k = u.warp.x;
+    let qx = d.x * 2.0 - 1.0;
+    let qy = d.y * 2.0 - 1.0;
+    let s = 1.0 + k * (qx * qx + qy * qy);
+    let cx = qx * s * 0.5 + 0.5;
+    let cy = qy * s * 0.5 + 0.5;
+    w.curved = vec2<f32>(cx, cy);
+    if (edge_distance(cx, cy) <= 0.0) {
+        return w;
+    }
+    let px = cx + band_shift(d.y);
+    w.displaced = vec2<f32>(px, cy);
+    if (edge_distance(px, cy) <= 0.0) {
+        return w;
+    }
+    w.source = w.displaced;
+    if (u.warp.y > 0.0) {
+        w.source = vec2<f32>(
+            snap(px, u.canvas.x, u.canvas.z),
+            snap(cy, u.canvas.y, u.canvas.w),
+        );
+    }
+    w.inside = true;
+    return w;
+}
+
+fn texel(x: i32, y: i32) -> vec3<f32> {
+    let size = vec2<i32>(textureDimensions(canvas));
+    let p = vec2<i32>(clamp(x, 0, size.x - 1), clamp(y, 0, size.y - 1));
+    return textureLoad(canvas, p, 0).rgb;
+}
+
+fn lerp3(a: vec3<f32>, b: vec3<f32>, t: f32) -> vec3<f32> {
+    return a + (b - a) * t;
+}
+
+// Manual bilinear on texel centres, clamp to edge (no sampler).
+fn sample_canvas(uv: vec2<f32>) -> vec3<f32> {
+    let px = uv.x * u.canvas.x - 0.5;
+    let py = uv.y * u.canvas.y - 0.5;
+    let fx = floor(px);
+    let fy = floor(py);
+    let tx = px - fx;
+    let ty = py - fy;
+    let x0 = i32(fx);
+    let y0 = i32(fy);
+    let top = lerp3(texel(x0, y0), texel(x0 + 1, y0), tx);
+    let bottom = lerp3(texel(x0, y0 + 1), texel(x0 + 1, y0 + 1), tx);
+    return lerp3(top, bottom, ty);
+}
+
+@fragment
+fn fs_main(in: VsOut) -> @location(0) vec4<f32> {
+    // position.xy is the pixel centre (x + 0.5, y + 0.5).
+    let x = u32(in.position.x);
+    let y = u32(in.position.y);
+    let dx = (f32(x) + 0.5) * u.output.x;
+    let dy = (f32(y) + 0.5) * u.output.y;
+    let w = warp(vec2<f32>(dx, dy));
+    if (!w.inside) {
+        return vec4<f32>(0.0, 0.0, 0.0, 1.0);
+    }
+    let sharp = u.output.z;
+    let mask = clamp(edge_distance(w.curved.x, w.curved.y) * sharp, 0.0, 1.0)
+        * clamp(edge_distance(w.displaced.x, w.displaced.y) * sharp, 0.0, 1.0);
+    let col = sample_canvas(w.source);
+
+    var along = w.curved.y;
+    if (u.stripes.w > 0.5) {
+        along = w.curved.x;
+    }
+    var f = along * u.stripes.x + u.stripes.z;
+    f = f - floor(f);
+    let stripe = 1.0 - u.stripes.y * (1.0 - 4.0 * f * (1.0 - f));
+
+    let n = unit_f32(hash3(x, y, u.counters.y ^ pcg(u.counters.x ^ SALT_GRAIN)));
+
+    var t = dy - u.noise.z;
+    t = t - floor(t);
+    var bar = 4.0 * t * (1.0 - t);
+    bar = bar * bar;
+    bar = bar * bar;
+    bar = bar * bar;
+    bar = bar * bar;
+    let glow = u.noise.y * bar * (0.5 + 0.5 * n);
+
+    let e = 16.0 * w.curved.x * (1.0 - w.curved.x) * w.curved.y * (1.0 - w.curved.y);
+    let vig = 1.0 - u.output.w * (1.0 - e);
+    let fade = vig * mask;
+
+    var v = col * stripe;
+    v = v + (vec3<f32>(n) - v) * u.noise.x;
+    v = v + vec3<f32>(glow);
+    return vec4<f32>(clamp(v * fade, vec3<f32>(0.0), vec3<f32>(1.0)), 1.0);
+}
