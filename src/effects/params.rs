@@ -196,7 +196,7 @@ impl Crt {
             noise: Noise {
                 amount: 0.18,
                 rate: 30.0,
-                interference: 0.25,
+                interference: 0.3,
                 roll_speed: 0.25,
             },
             stripes: Stripes {
@@ -206,10 +206,10 @@ impl Crt {
                 speed: 1.0,
             },
             displacement: Displacement {
-                amplitude: 0.035,
+                amplitude: 0.05,
                 rate: 4.0,
-                band_height: 1.0 / 18.0,
-                probability: 0.3,
+                band_height: 1.0 / 24.0,
+                probability: 0.35,
             },
             freeze: Freeze {
                 period: 4.0,
