@@ -48,8 +48,14 @@ impl CrtUniforms {
     pub fn new(frame: &CrtFrame, out_width: u32, out_height: u32) -> CrtUniforms {
         let ow = out_width.max(1) as f32;
         let oh = out_height.max(1) as f32;
-        // Rim about two output pixels wide.
-        let sharpness = 0.5 * ow.min(oh);
+        // The curved tube's rim is anti-aliased over about two output pixels.
+        // A flat picture's rim is the image edge itself: no fade there, so
+        // `Crt::off()` reproduces the canvas exactly.
+        let sharpness = if frame.curvature > 0.0 {
+            0.5 * ow.min(oh)
+        } else {
+            1e30
+        };
         CrtUniforms {
             canvas: [
                 frame.canvas.x,
