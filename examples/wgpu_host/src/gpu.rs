@@ -1,0 +1,351 @@
+//! The wgpu objects and the three operations: upload, render, read back.
+
+use std::sync::mpsc;
+
+use diegetic::effects::{CRT_WGSL, CrtFrame, CrtUniforms};
+
+use crate::block_on::block_on;
+use crate::{DamageRect, HostError};
+
+const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+
+/// The CRT effect on a wgpu device: the canvas texture, the pipeline and the
+/// uniform buffer. Output targets are created per call of [`render`](Self::render).
+pub struct GpuCrt {
+    adapter_info: wgpu::AdapterInfo,
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    pipeline: wgpu::RenderPipeline,
+    bind_group: wgpu::BindGroup,
+    uniforms: wgpu::Buffer,
+    canvas: wgpu::Texture,
+    width: u32,
+    height: u32,
+    max_size: u32,
+    uploaded_bytes: u64,
+}
+
+impl GpuCrt {
+    /// Opens the first Vulkan adapter (a CPU one such as lavapipe is fine) and
+    /// creates a `width × height` texel canvas texture, initially transparent.
+    pub fn new(width: u32, height: u32) -> Result<GpuCrt, HostError> {
+        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
+            backends: wgpu::Backends::VULKAN,
+            ..wgpu::InstanceDescriptor::new_without_display_handle()
+        });
+        let adapter = block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
+            power_preference: wgpu::PowerPreference::None,
+            ..wgpu::RequestAdapterOptions::default()
+        }))
+        .map_err(|e| HostError::NoAdapter(e.to_string()))?;
+        let (device, queue) = block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("diegetic-crt"),
+            required_limits: wgpu::Limits::downlevel_defaults(),
+            ..wgpu::DeviceDescriptor::default()
+        }))
+        .map_err(|e| HostError::Device(e.to_string()))?;
+        let max_size = device.limits().max_texture_dimension_2d;
+        if width == 0 || height == 0 || width > max_size || height > max_size {
+            return Err(HostError::BadSize { width, height });
+        }
+
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("crt.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(CRT_WGSL.into()),
+        });
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("crt"),
+            entries: &[
+                wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: false,
+                        min_binding_size: wgpu::BufferSize::new(CrtUniforms::SIZE as u64),
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+            ],
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("crt"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("crt"),
+            layout: Some(&pipeline_layout),
+            vertex: wgpu::VertexState {
+                module: &shader,
+                entry_point: Some("vs_main"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                buffers: &[],
+            },
+            primitive: wgpu::PrimitiveState::default(),
+            depth_stencil: None,
+            multisample: wgpu::MultisampleState::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &shader,
+                entry_point: Some("fs_main"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: FORMAT,
+                    blend: None,
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("crt uniforms"),
+            size: CrtUniforms::SIZE as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let canvas = device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("ui canvas"),
+            size: extent(width, height),
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: FORMAT,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+            view_formats: &[],
+            texture_binding_view_dimension: None,
+        });
+        let view = canvas.create_view(&wgpu::TextureViewDescriptor::default());
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("crt"),
+            layout: &layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: uniforms.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::TextureView(&view),
+                },
+            ],
+        });
+        if let Some(e) = block_on(scope.pop()) {
+            return Err(HostError::Gpu(e.to_string()));
+        }
+        Ok(GpuCrt {
+            adapter_info: adapter.get_info(),
+            device,
+            queue,
+            pipeline,
+            bind_group,
+            uniforms,
+            canvas,
+            width,
+            height,
+            max_size,
+            uploaded_bytes: 0,
+        })
+    }
+
+    /// The adapter in use (name, driver, device type).
+    pub fn adapter_info(&self) -> &wgpu::AdapterInfo {
+        &self.adapter_info
+    }
+
+    /// Canvas size in texels.
+    pub fn canvas_size(&self) -> (u32, u32) {
+        (self.width, self.height)
+    }
+
+    /// Uploads the `damage` rects of `canvas` (the whole premultiplied RGBA8
+    /// canvas, stride `width * 4`) into the canvas texture, one
+    /// `queue.write_texture` per rect. Rects are clipped to the canvas; empty
+    /// ones are skipped. Returns the texel bytes sent by this call.
+    pub fn upload(&mut self, canvas: &[u8], damage: &[DamageRect]) -> Result<u64, HostError> {
+        let stride = self.width as usize * 4;
+        let expected = stride * self.height as usize;
+        if canvas.len() != expected {
+            return Err(HostError::CanvasSize {
+                expected,
+                actual: canvas.len(),
+            });
+        }
+        let mut sent = 0u64;
+        for rect in damage
+            .iter()
+            .filter_map(|r| r.clip(self.width, self.height))
+        {
+            // Hand wgpu exactly the bytes the rect spans, from its first texel
+            // to its last, so nothing outside the damage is read.
+            let start = rect.y as usize * stride + rect.x as usize * 4;
+            let end = start + (rect.height as usize - 1) * stride + rect.width as usize * 4;
+            let Some(bytes) = canvas.get(start..end) else {
+                continue;
+            };
+            self.queue.write_texture(
+                wgpu::TexelCopyTextureInfo {
+                    texture: &self.canvas,
+                    mip_level: 0,
+                    origin: wgpu::Origin3d {
+                        x: rect.x,
+                        y: rect.y,
+                        z: 0,
+                    },
+                    aspect: wgpu::TextureAspect::All,
+                },
+                bytes,
+                wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(stride as u32),
+                    rows_per_image: Some(rect.height),
+                },
+                extent(rect.width, rect.height),
+            );
+            sent += u64::from(rect.width) * u64::from(rect.height) * 4;
+        }
+        self.uploaded_bytes += sent;
+        Ok(sent)
+    }
+
+    /// Texel bytes uploaded since this host was created.
+    pub fn uploaded_bytes(&self) -> u64 {
+        self.uploaded_bytes
+    }
+
+    /// Renders `frame` over the current canvas texture into an `out_width ×
+    /// out_height` image and reads it back: premultiplied (opaque) RGBA8,
+    /// stride `out_width * 4` — the layout of
+    /// [`render_cpu`](diegetic::effects::render_cpu)'s output.
+    pub fn render(
+        &mut self,
+        frame: &CrtFrame,
+        out_width: u32,
+        out_height: u32,
+    ) -> Result<Vec<u8>, HostError> {
+        if out_width == 0
+            || out_height == 0
+            || out_width > self.max_size
+            || out_height > self.max_size
+        {
+            return Err(HostError::BadSize {
+                width: out_width,
+                height: out_height,
+            });
+        }
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let u = CrtUniforms::new(frame, out_width, out_height);
+        self.queue.write_buffer(&self.uniforms, 0, &u.to_bytes());
+        let target = self.device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("crt output"),
+            size: extent(out_width, out_height),
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: FORMAT,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+            view_formats: &[],
+            texture_binding_view_dimension: None,
+        });
+        let view = target.create_view(&wgpu::TextureViewDescriptor::default());
+        // Buffer rows must be multiples of COPY_BYTES_PER_ROW_ALIGNMENT (256).
+        let row = out_width * 4;
+        let padded =
+            row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+        let readback = self.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("crt readback"),
+            size: u64::from(padded) * u64::from(out_height),
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        let mut encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("crt") });
+        {
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("crt"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: None,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            pass.set_pipeline(&self.pipeline);
+            pass.set_bind_group(0, &self.bind_group, &[]);
+            pass.draw(0..3, 0..1);
+        }
+        encoder.copy_texture_to_buffer(
+            wgpu::TexelCopyTextureInfo {
+                texture: &target,
+                mip_level: 0,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            wgpu::TexelCopyBufferInfo {
+                buffer: &readback,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(padded),
+                    rows_per_image: Some(out_height),
+                },
+            },
+            extent(out_width, out_height),
+        );
+        self.queue.submit([encoder.finish()]);
+
+        let (tx, rx) = mpsc::channel();
+        readback.map_async(wgpu::MapMode::Read, .., move |r| {
+            // The receiver outlives the poll below; a failed send only means
+            // nobody waits any more.
+            let _ = tx.send(r);
+        });
+        self.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| HostError::Gpu(e.to_string()))?;
+        if let Some(e) = block_on(scope.pop()) {
+            return Err(HostError::Gpu(e.to_string()));
+        }
+        match rx.recv() {
+            Ok(Ok(())) => {}
+            Ok(Err(e)) => return Err(HostError::Gpu(e.to_string())),
+            Err(e) => return Err(HostError::Gpu(e.to_string())),
+        }
+        let mapped = readback
+            .get_mapped_range(..)
+            .map_err(|e| HostError::Gpu(e.to_string()))?;
+        let mut out = Vec::with_capacity(row as usize * out_height as usize);
+        for line in mapped.chunks_exact(padded as usize) {
+            out.extend_from_slice(&line[..row as usize]);
+        }
+        drop(mapped);
+        readback.unmap();
+        Ok(out)
+    }
+}
+
+fn extent(width: u32, height: u32) -> wgpu::Extent3d {
+    wgpu::Extent3d {
+        width,
+        height,
+        depth_or_array_layers: 1,
+    }
+}
