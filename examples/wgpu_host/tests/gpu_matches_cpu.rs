@@ -4,6 +4,8 @@
 //! Without a Vulkan adapter the tests print a loud SKIP and pass, unless
 //! `DIEGETIC_REQUIRE_GPU=1` (set by `.ci/run`), where they fail instead.
 
+use std::io::Write;
+
 use diegetic::Size;
 use diegetic::effects::{CanvasRef, Crt, render_cpu};
 use diegetic_wgpu_host::{DamageRect, GpuCrt, HostError};
@@ -27,7 +29,10 @@ fn gpu(width: u32, height: u32) -> Option<GpuCrt> {
             if std::env::var("DIEGETIC_REQUIRE_GPU").is_ok_and(|v| v == "1") {
                 panic!("DIEGETIC_REQUIRE_GPU=1 but no usable Vulkan device: {e}");
             }
-            eprintln!(
+            // Straight to stderr, past the test harness's output capture, so
+            // the skip is seen even when the test passes.
+            let _ = writeln!(
+                std::io::stderr(),
                 "\n!!!!!!!! SKIP: no Vulkan device ({e}); install mesa-vulkan-drivers (lavapipe) \
                  to run the GPU-vs-CPU comparison !!!!!!!!\n"
             );
