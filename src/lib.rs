@@ -15,9 +15,11 @@
 
 pub use glam;
 
+pub mod effects;
 pub mod geom;
 pub mod surface;
 
+pub use effects::{Crt, CrtFrame};
 pub use geom::{Rect, Size};
 pub use surface::{
     CanvasMapping, CylinderFacing, CylinderSurface, MeshData, MeshError, MeshSurface, QuadSurface,

@@ -5,6 +5,7 @@
 //! run wherever possible, because absolute times drift on shared machines.
 
 mod alloc_counter;
+mod crt;
 mod raycast;
 
 use std::process::ExitCode;
@@ -15,10 +16,16 @@ struct Section {
     run: fn(),
 }
 
-const SECTIONS: &[Section] = &[Section {
-    name: "raycast",
-    run: raycast::run,
-}];
+const SECTIONS: &[Section] = &[
+    Section {
+        name: "raycast",
+        run: raycast::run,
+    },
+    Section {
+        name: "crt",
+        run: crt::run,
+    },
+];
 
 fn main() -> ExitCode {
     let wanted: Vec<String> = std::env::args().skip(1).collect();
