@@ -16,6 +16,11 @@
 pub use glam;
 
 pub mod geom;
+pub mod render;
 pub mod surface;
 
 pub use geom::{Rect, Size};
+pub use render::{
+    CachedText, Canvas, Color, CornerRadii, DirtyRegion, FontId, Image, ImageQuality, PaintScratch,
+    Painter, PixelRect, RenderError, TextAlign, TextLayout, TextStyle, TextSystem,
+};

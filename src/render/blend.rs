@@ -1,0 +1,102 @@
+//! Integer source-over blending of premultiplied RGBA8, shared by every
+//! primitive. Pure per-pixel functions of (source, coverage, destination):
+//! the result never depends on where the target buffer starts, which is what
+//! makes painting translation-exact.
+
+/// `a * b / 255`, rounded to nearest, exact for all `a, b <= 255`.
+#[inline(always)]
+pub(crate) fn mul255(a: u32, b: u32) -> u32 {
+    let t = a * b + 128;
+    (t + (t >> 8)) >> 8
+}
+
+/// Coverage in `0.0..=1.0` to `0..=255`.
+#[inline(always)]
+pub(crate) fn coverage_u8(c: f32) -> u32 {
+    // NaN and negatives saturate to 0 in the cast.
+    (c.clamp(0.0, 1.0) * 255.0 + 0.5) as u32
+}
+
+/// Blends the premultiplied color `src` scaled by coverage `c` (0–255) over `dst`.
+#[inline(always)]
+pub(crate) fn blend_solid(dst: &mut [u8], src: [u8; 4], c: u32) {
+    if c == 0 {
+        return;
+    }
+    if c == 255 && src[3] == 255 {
+        dst.copy_from_slice(&src);
+        return;
+    }
+    let sa = mul255(u32::from(src[3]), c);
+    let inv = 255 - sa;
+    for k in 0..4 {
+        let s = if k == 3 {
+            sa
+        } else {
+            mul255(u32::from(src[k]), c)
+        };
+        dst[k] = (s + mul255(u32::from(dst[k]), inv)) as u8;
+    }
+}
+
+/// Blends the premultiplied pixel `src` (already scaled by its coverage) over `dst`.
+#[inline(always)]
+pub(crate) fn blend_premul(dst: &mut [u8], src: [u32; 4]) {
+    let sa = src[3];
+    if sa == 0 && src[0] == 0 && src[1] == 0 && src[2] == 0 {
+        return;
+    }
+    let inv = 255 - sa.min(255);
+    for k in 0..4 {
+        dst[k] = (src[k].min(255) + mul255(u32::from(dst[k]), inv)).min(255) as u8;
+    }
+}
+
+/// Fills a run of pixels (`row.len()` a multiple of 4) with `src` at constant coverage `c`.
+#[inline]
+pub(crate) fn fill_span(row: &mut [u8], src: [u8; 4], c: u32) {
+    if c == 0 {
+        return;
+    }
+    if c == 255 && src[3] == 255 {
+        for px in row.chunks_exact_mut(4) {
+            px.copy_from_slice(&src);
+        }
+        return;
+    }
+    let sa = mul255(u32::from(src[3]), c);
+    let s = [
+        mul255(u32::from(src[0]), c),
+        mul255(u32::from(src[1]), c),
+        mul255(u32::from(src[2]), c),
+        sa,
+    ];
+    let inv = 255 - sa;
+    for px in row.chunks_exact_mut(4) {
+        for k in 0..4 {
+            px[k] = (s[k] + mul255(u32::from(px[k]), inv)) as u8;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mul255_is_rounded_division() {
+        for a in 0..=255u32 {
+            for b in 0..=255u32 {
+                let exact = (a * b) as f32 / 255.0;
+                assert_eq!(mul255(a, b), exact.round() as u32, "{a}*{b}");
+            }
+        }
+    }
+
+    #[test]
+    fn half_coverage_white_over_black() {
+        let mut px = [0, 0, 0, 255];
+        blend_solid(&mut px, [255, 255, 255, 255], 128);
+        assert_eq!(px, [128, 128, 128, 255]);
+    }
+}

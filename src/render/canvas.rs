@@ -1,0 +1,196 @@
+//! The canvas: the UI's premultiplied RGBA8 texture, and a borrowed view of
+//! any pixel buffer a [`Painter`](super::Painter) can draw into.
+
+use super::{Color, RenderError};
+
+/// Largest canvas or image side in texels. tiny-skia's antialiased rasterizer
+/// and our `u32` byte offsets stay well inside their limits below this.
+pub const MAX_CANVAS_SIDE: u32 = 16384;
+
+/// The UI's pixels: `width × height` texels of **premultiplied, sRGB-encoded
+/// RGBA8**, row-major, stride `width * 4` bytes, origin top-left.
+///
+/// Backed by a tiny-skia [`tiny_skia::Pixmap`]. A zero-sized canvas is valid
+/// (tiny-skia refuses 0-sized pixmaps, so it simply holds no pixmap): painting
+/// into it is a no-op and [`Canvas::pixels`] is empty.
+#[derive(Clone, Debug)]
+pub struct Canvas {
+    pixmap: Option<tiny_skia::Pixmap>,
+    width: u32,
+    height: u32,
+}
+
+impl Canvas {
+    /// A transparent canvas of `width × height` texels.
+    ///
+    /// Errors with [`RenderError::TooLarge`] beyond [`MAX_CANVAS_SIDE`].
+    pub fn new(width: u32, height: u32) -> Result<Canvas, RenderError> {
+        let mut c = Canvas {
+            pixmap: None,
+            width: 0,
+            height: 0,
+        };
+        c.resize(width, height)?;
+        Ok(c)
+    }
+
+    /// Resizes to `width × height` texels. Contents become transparent when the
+    /// size changes (the caller repaints everything after a resize); a resize to
+    /// the current size keeps the pixels.
+    pub fn resize(&mut self, width: u32, height: u32) -> Result<(), RenderError> {
+        if width > MAX_CANVAS_SIDE || height > MAX_CANVAS_SIDE {
+            return Err(RenderError::TooLarge { width, height });
+        }
+        if width == self.width && height == self.height {
+            return Ok(());
+        }
+        self.pixmap = tiny_skia::Pixmap::new(width, height);
+        if self.pixmap.is_none() {
+            // Zero-sized: keep the canvas empty on both axes.
+            self.width = 0;
+            self.height = 0;
+            if width != 0 && height != 0 {
+                return Err(RenderError::TooLarge { width, height });
+            }
+        } else {
+            self.width = width;
+            self.height = height;
+        }
+        Ok(())
+    }
+
+    /// Width in texels.
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+
+    /// Height in texels.
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+
+    /// True when the canvas has no texels.
+    pub fn is_empty(&self) -> bool {
+        self.pixmap.is_none()
+    }
+
+    /// Premultiplied sRGB-encoded RGBA8 bytes, row-major, stride `width * 4`.
+    pub fn pixels(&self) -> &[u8] {
+        self.pixmap.as_ref().map_or(&[], |p| p.data())
+    }
+
+    /// Mutable access to the bytes of [`Canvas::pixels`].
+    pub fn pixels_mut(&mut self) -> &mut [u8] {
+        self.pixmap.as_mut().map_or(&mut [], |p| p.data_mut())
+    }
+
+    /// Row stride in bytes (`width * 4`).
+    pub fn stride(&self) -> usize {
+        self.width as usize * 4
+    }
+
+    /// The premultiplied pixel at `(x, y)` texels, `None` outside.
+    pub fn pixel(&self, x: u32, y: u32) -> Option<[u8; 4]> {
+        let p = self.pixmap.as_ref()?.pixel(x, y)?;
+        Some([p.red(), p.green(), p.blue(), p.alpha()])
+    }
+
+    /// Fills the whole canvas with `color`.
+    pub fn clear(&mut self, color: Color) {
+        // Our own premultiplication (not tiny-skia's float path) so a clear and a
+        // partial repaint's background fill produce the same bytes.
+        let px = color.premultiplied();
+        for chunk in self.pixels_mut().chunks_exact_mut(4) {
+            chunk.copy_from_slice(&px);
+        }
+    }
+
+    /// The underlying tiny-skia pixmap (`None` when zero-sized).
+    pub fn pixmap(&self) -> Option<&tiny_skia::Pixmap> {
+        self.pixmap.as_ref()
+    }
+
+    /// A painter view of the whole canvas (target origin `(0, 0)`).
+    pub fn as_pixels_mut(&mut self) -> PixelsMut<'_> {
+        let (w, h) = (self.width, self.height);
+        PixelsMut {
+            data: self.pixels_mut(),
+            width: w,
+            height: h,
+        }
+    }
+}
+
+/// A mutable view of premultiplied RGBA8 pixels (`width × height`, stride
+/// `width * 4`): the target a [`Painter`](super::Painter) draws into. It may be
+/// the whole canvas or a scratch buffer covering a sub-rectangle of it.
+#[derive(Debug)]
+pub struct PixelsMut<'a> {
+    pub(crate) data: &'a mut [u8],
+    pub(crate) width: u32,
+    pub(crate) height: u32,
+}
+
+impl<'a> PixelsMut<'a> {
+    /// Wraps `data` as `width × height` pixels; `None` when `data` is shorter
+    /// than `width * height * 4` bytes.
+    pub fn new(data: &'a mut [u8], width: u32, height: u32) -> Option<PixelsMut<'a>> {
+        let need = (width as usize)
+            .checked_mul(height as usize)?
+            .checked_mul(4)?;
+        let data = data.get_mut(..need)?;
+        Some(PixelsMut {
+            data,
+            width,
+            height,
+        })
+    }
+
+    /// A view of a tiny-skia pixmap.
+    pub fn from_pixmap(pixmap: &'a mut tiny_skia::Pixmap) -> PixelsMut<'a> {
+        let (width, height) = (pixmap.width(), pixmap.height());
+        PixelsMut {
+            data: pixmap.data_mut(),
+            width,
+            height,
+        }
+    }
+
+    /// Width in texels.
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+
+    /// Height in texels.
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn zero_sized_canvas_is_harmless() {
+        let mut c = Canvas::new(0, 10).expect("canvas");
+        assert!(c.is_empty());
+        assert_eq!(c.pixels().len(), 0);
+        c.clear(Color::WHITE);
+        assert!(c.resize(4, 2).is_ok());
+        assert_eq!(c.pixels().len(), 4 * 2 * 4);
+        assert!(c.resize(4, 0).is_ok());
+        assert_eq!((c.width(), c.height()), (0, 0));
+        assert!(matches!(
+            c.resize(MAX_CANVAS_SIDE + 1, 1),
+            Err(RenderError::TooLarge { .. })
+        ));
+    }
+
+    #[test]
+    fn clear_writes_premultiplied() {
+        let mut c = Canvas::new(2, 1).expect("canvas");
+        c.clear(Color::rgba(255, 0, 0, 128));
+        assert_eq!(c.pixel(1, 0), Some([128, 0, 0, 128]));
+    }
+}

@@ -1,0 +1,82 @@
+//! Integer texel rectangles used internally for regions and clips.
+
+use crate::geom::Rect;
+
+/// Half-open integer rect `[x0, x1) × [y0, y1)` in canvas texels.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(crate) struct IRect {
+    pub x0: i32,
+    pub y0: i32,
+    pub x1: i32,
+    pub y1: i32,
+}
+
+/// Float → int with NaN → 0 and saturation, after `f` (floor / ceil / round).
+#[inline]
+pub(crate) fn to_i32(v: f32) -> i32 {
+    // `as` saturates and maps NaN to 0; the clamp keeps later +1s from overflowing.
+    (v as i32).clamp(-(1 << 30), 1 << 30)
+}
+
+impl IRect {
+    pub const EMPTY: IRect = IRect {
+        x0: 0,
+        y0: 0,
+        x1: 0,
+        y1: 0,
+    };
+
+    pub fn new(x0: i32, y0: i32, x1: i32, y1: i32) -> IRect {
+        IRect { x0, y0, x1, y1 }
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.x1 <= self.x0 || self.y1 <= self.y0
+    }
+
+    pub fn intersect(&self, o: &IRect) -> IRect {
+        let r = IRect {
+            x0: self.x0.max(o.x0),
+            y0: self.y0.max(o.y0),
+            x1: self.x1.min(o.x1),
+            y1: self.y1.min(o.y1),
+        };
+        if r.is_empty() { IRect::EMPTY } else { r }
+    }
+
+    /// The texels touched by `r` (floor of min, ceil of max); empty for NaN.
+    pub fn round_out(r: &Rect) -> IRect {
+        if r.is_empty() {
+            return IRect::EMPTY;
+        }
+        IRect::new(
+            to_i32(r.min.x.floor()),
+            to_i32(r.min.y.floor()),
+            to_i32(r.max.x.ceil()),
+            to_i32(r.max.y.ceil()),
+        )
+    }
+
+    /// `r` with edges rounded to the nearest texel (clip / scissor semantics).
+    pub fn round(r: &Rect) -> IRect {
+        if r.is_empty() {
+            return IRect::EMPTY;
+        }
+        let v = IRect::new(
+            to_i32(r.min.x.round()),
+            to_i32(r.min.y.round()),
+            to_i32(r.max.x.round()),
+            to_i32(r.max.y.round()),
+        );
+        if v.is_empty() { IRect::EMPTY } else { v }
+    }
+
+    pub fn to_rect(self) -> Rect {
+        Rect::new(
+            self.x0 as f32,
+            self.y0 as f32,
+            (self.x1 - self.x0) as f32,
+            (self.y1 - self.y0) as f32,
+        )
+    }
+}

@@ -1,0 +1,45 @@
+//! Rendering: the canvas (premultiplied RGBA8 texture), a painter in canvas
+//! texel coordinates, text over fontdue with a glyph cache, damage tracking
+//! and partial repaint, and host upload helpers.
+//!
+//! This part never decides *what* changed: widgets report paint bounds, the
+//! UI turns them into a [`DirtyRegion`], and each damage rect is repainted
+//! with [`Canvas::repaint_rect`] (or `_in_place`), painting only widgets whose
+//! bounds meet it. Because every primitive is translation-exact, the repainted
+//! texels equal a full repaint byte for byte.
+//!
+//! Units: texels (canvas pixels) everywhere, origin top-left, y down.
+//! Colours: [`Color`] is sRGB-encoded straight alpha; the canvas stores
+//! premultiplied sRGB-encoded bytes (see [`upload`] for GPU formats).
+
+mod blend;
+mod canvas;
+mod color;
+mod damage;
+mod error;
+mod image;
+mod irect;
+mod painter;
+mod path_fill;
+mod png;
+mod repaint;
+mod shape;
+pub mod text;
+pub mod upload;
+
+pub use canvas::{Canvas, MAX_CANVAS_SIDE, PixelsMut};
+pub use color::{Color, ParseColorError};
+pub use damage::{DirtyRegion, PixelRect};
+pub use error::RenderError;
+pub use image::{Image, ImageQuality};
+pub use painter::Painter;
+pub use path_fill::MaskScratch;
+pub use repaint::PaintScratch;
+pub use shape::CornerRadii;
+pub use text::{
+    CachedText, FontError, FontId, TextAlign, TextLayout, TextOverflow, TextStyle, TextSystem,
+    TextWrap,
+};
+
+/// tiny-skia path types accepted by [`Painter::fill_path`] / [`Painter::stroke_path`].
+pub use tiny_skia::{FillRule, LineCap, LineJoin, Path, PathBuilder, Stroke};

@@ -1,0 +1,438 @@
+//! The painter: what widgets draw with. Every coordinate is in **canvas
+//! texels** (origin top-left, y down), whatever the target buffer is.
+//!
+//! # Translation-exact by construction
+//!
+//! A target may be the whole canvas or a scratch buffer covering a sub-rect
+//! (its top-left given as `origin`). Every primitive computes the coverage of
+//! a texel from canvas coordinates only (analytic rects / rounded rects /
+//! circles, path masks in a frame chosen from the path, image samples at the
+//! texel centre, glyphs at whole-texel origins) and blends with integer math.
+//! So painting a scene into a scratch target for rect R gives exactly the bytes
+//! of painting it into the full canvas and cropping R. That is the base of the
+//! "partial repaint equals full repaint" invariant.
+//!
+//! Clip rects are snapped to whole texels (scissor semantics) and nest by
+//! intersection. Non-finite or empty geometry draws nothing.
+
+use glam::{IVec2, Vec2};
+use smallvec::SmallVec;
+use tiny_skia::{FillRule, Path, Stroke};
+
+use super::Color;
+use super::blend::{blend_premul, blend_solid, coverage_u8, fill_span, mul255};
+use super::canvas::PixelsMut;
+use super::image::{Image, ImageQuality};
+use super::irect::{IRect, to_i32};
+use super::path_fill::{self, MaskScratch};
+use super::shape::{CornerRadii, RoundedBox};
+use super::text::{TextLayout, TextSystem};
+use crate::geom::Rect;
+
+/// Draws into a [`PixelsMut`] target in canvas texel coordinates.
+///
+/// Create one per repainted region (cheap: no allocation), paint, drop.
+pub struct Painter<'a> {
+    data: &'a mut [u8],
+    width: u32,
+    origin: IVec2,
+    clip: IRect,
+    stack: SmallVec<[IRect; 8]>,
+    text: &'a mut TextSystem,
+    masks: &'a mut MaskScratch,
+}
+
+/// Coverage of texel column/row `[i, i+1)` by the interval `[a, b)`.
+#[inline]
+fn span_cov(i: i32, a: f32, b: f32) -> f32 {
+    let lo = (i as f32).max(a);
+    let hi = ((i + 1) as f32).min(b);
+    (hi - lo).clamp(0.0, 1.0)
+}
+
+fn finite_rect(r: &Rect) -> bool {
+    r.min.is_finite() && r.max.is_finite() && !r.is_empty()
+}
+
+impl<'a> Painter<'a> {
+    /// A painter over `target`, whose texel `(0, 0)` is canvas texel `origin`.
+    /// Use `IVec2::ZERO` for the full canvas.
+    pub fn new(
+        target: PixelsMut<'a>,
+        origin: IVec2,
+        text: &'a mut TextSystem,
+        masks: &'a mut MaskScratch,
+    ) -> Painter<'a> {
+        let w = target.width.min(i32::MAX as u32) as i32;
+        let h = target.height.min(i32::MAX as u32) as i32;
+        let rect = IRect::new(
+            origin.x,
+            origin.y,
+            origin.x.saturating_add(w),
+            origin.y.saturating_add(h),
+        );
+        let rect = if rect.is_empty() { IRect::EMPTY } else { rect };
+        Painter {
+            data: target.data,
+            width: target.width,
+            origin,
+            clip: rect,
+            stack: SmallVec::new(),
+            text,
+            masks,
+        }
+    }
+
+    /// The text system (for laying out text while painting).
+    pub fn text_system(&self) -> &TextSystem {
+        self.text
+    }
+
+    /// The canvas rect that can currently change: target ∩ clips, texels.
+    /// Widgets entirely outside it need not paint.
+    pub fn visible_rect(&self) -> Rect {
+        self.clip.to_rect()
+    }
+
+    /// True when `bounds` (canvas texels) meets [`Painter::visible_rect`].
+    pub fn is_visible(&self, bounds: Rect) -> bool {
+        !IRect::round_out(&bounds).intersect(&self.clip).is_empty()
+    }
+
+    /// Restricts drawing to `rect` (canvas texels, snapped to the nearest
+    /// texel) intersected with the current clip, until the matching [`Painter::pop_clip`].
+    pub fn push_clip(&mut self, rect: Rect) {
+        self.stack.push(self.clip);
+        self.clip = self.clip.intersect(&IRect::round(&rect));
+    }
+
+    /// Restores the clip saved by the last [`Painter::push_clip`]; a no-op when none.
+    pub fn pop_clip(&mut self) {
+        if let Some(c) = self.stack.pop() {
+            self.clip = c;
+        }
+    }
+
+    /// Number of clips pushed and not yet popped.
+    pub fn clip_depth(&self) -> usize {
+        self.stack.len()
+    }
+
+    /// Runs `f` with `rect` pushed as a clip.
+    pub fn with_clip<R>(&mut self, rect: Rect, f: impl FnOnce(&mut Painter<'a>) -> R) -> R {
+        self.push_clip(rect);
+        let r = f(self);
+        self.pop_clip();
+        r
+    }
+
+    #[inline]
+    fn row_mut(&mut self, y: i32, x0: i32, x1: i32) -> &mut [u8] {
+        // Callers pass rows/columns inside `self.clip` ⊆ `self.target`.
+        let ty = (y - self.origin.y) as usize;
+        let stride = self.width as usize * 4;
+        let a = ty * stride + (x0 - self.origin.x) as usize * 4;
+        let b = ty * stride + (x1 - self.origin.x) as usize * 4;
+        self.data.get_mut(a..b).unwrap_or(&mut [])
+    }
+
+    /// Overwrites (no blending) the visible region with `color`: the background
+    /// clear of a repaint.
+    pub fn clear(&mut self, color: Color) {
+        let px = color.premultiplied();
+        let c = self.clip;
+        for y in c.y0..c.y1 {
+            for p in self.row_mut(y, c.x0, c.x1).chunks_exact_mut(4) {
+                p.copy_from_slice(&px);
+            }
+        }
+    }
+
+    /// Fills `rect` (canvas texels); fractional edges are antialiased by exact
+    /// area coverage. Snap rects to whole texels in layout for crisp edges.
+    pub fn fill_rect(&mut self, rect: Rect, color: Color) {
+        if !finite_rect(&rect) || color.a == 0 {
+            return;
+        }
+        let b = IRect::round_out(&rect).intersect(&self.clip);
+        if b.is_empty() {
+            return;
+        }
+        let src = color.premultiplied();
+        let (x0, x1) = (rect.min.x, rect.max.x);
+        // Columns fully inside horizontally.
+        let ix0 = to_i32(x0.ceil()).clamp(b.x0, b.x1);
+        let ix1 = to_i32(x1.floor()).clamp(ix0, b.x1);
+        for y in b.y0..b.y1 {
+            let cy = span_cov(y, rect.min.y, rect.max.y);
+            if cy <= 0.0 {
+                continue;
+            }
+            let cov_mid = coverage_u8(cy);
+            for x in (b.x0..ix0).chain(ix1..b.x1) {
+                let c = coverage_u8(span_cov(x, x0, x1) * cy);
+                blend_solid(self.row_mut(y, x, x + 1), src, c);
+            }
+            if ix1 > ix0 {
+                fill_span(self.row_mut(y, ix0, ix1), src, cov_mid);
+            }
+        }
+    }
+
+    /// Strokes the inside of `rect`: a border `width` texels wide (like CSS borders).
+    pub fn stroke_rect(&mut self, rect: Rect, width: f32, color: Color) {
+        self.stroke_rounded_rect(rect, CornerRadii::default(), width, color);
+    }
+
+    /// Fills a rounded rect; radii (texels) are clamped to half the shorter side.
+    pub fn fill_rounded_rect(&mut self, rect: Rect, radii: impl Into<CornerRadii>, color: Color) {
+        if let Some(b) =
+            RoundedBox::new(rect.min.x, rect.min.y, rect.max.x, rect.max.y, radii.into())
+        {
+            self.paint_rounded(&b, None, color);
+        }
+    }
+
+    /// Strokes the inside of a rounded rect with a border `width` texels wide;
+    /// the inner corners use `radius - width`.
+    pub fn stroke_rounded_rect(
+        &mut self,
+        rect: Rect,
+        radii: impl Into<CornerRadii>,
+        width: f32,
+        color: Color,
+    ) {
+        let radii = radii.into();
+        if !(width > 0.0) {
+            return;
+        }
+        let Some(outer) = RoundedBox::new(rect.min.x, rect.min.y, rect.max.x, rect.max.y, radii)
+        else {
+            return;
+        };
+        let inner_r = CornerRadii {
+            top_left: radii.top_left - width,
+            top_right: radii.top_right - width,
+            bottom_right: radii.bottom_right - width,
+            bottom_left: radii.bottom_left - width,
+        };
+        let inner = RoundedBox::new(
+            rect.min.x + width,
+            rect.min.y + width,
+            rect.max.x - width,
+            rect.max.y - width,
+            inner_r,
+        );
+        self.paint_rounded(&outer, inner.as_ref(), color);
+    }
+
+    /// Fills a circle of `radius` texels around `center`.
+    pub fn fill_circle(&mut self, center: Vec2, radius: f32, color: Color) {
+        let r = Rect::from_min_max(center - Vec2::splat(radius), center + Vec2::splat(radius));
+        self.fill_rounded_rect(r, CornerRadii::all(radius), color);
+    }
+
+    /// Strokes the inside of a circle: a ring from `radius - width` to `radius`.
+    pub fn stroke_circle(&mut self, center: Vec2, radius: f32, width: f32, color: Color) {
+        let r = Rect::from_min_max(center - Vec2::splat(radius), center + Vec2::splat(radius));
+        self.stroke_rounded_rect(r, CornerRadii::all(radius), width, color);
+    }
+
+    fn paint_rounded(&mut self, outer: &RoundedBox, inner: Option<&RoundedBox>, color: Color) {
+        if color.a == 0 {
+            return;
+        }
+        let bounds = IRect::new(
+            to_i32(outer.x0.floor()),
+            to_i32(outer.y0.floor()),
+            to_i32(outer.x1.ceil()),
+            to_i32(outer.y1.ceil()),
+        );
+        let b = bounds.intersect(&self.clip);
+        if b.is_empty() {
+            return;
+        }
+        let src = color.premultiplied();
+        let col = |v: f32| to_i32((v - 0.5).ceil()).clamp(b.x0, b.x1);
+        for y in b.y0..b.y1 {
+            let py = y as f32 + 0.5;
+            let Some(orow) = outer.row(py) else { continue };
+            let irow = inner.and_then(|i| i.row(py));
+            let (left_end, right_start, mid) = match &irow {
+                Some(ir) => (
+                    orow.left_end.max(ir.left_end),
+                    orow.right_start.min(ir.right_start),
+                    (orow.mid - ir.mid).max(0.0),
+                ),
+                None => (orow.left_end, orow.right_start, orow.mid),
+            };
+            let l = col(left_end);
+            let r = col(right_start).max(l);
+            let cov = |px: f32| {
+                let o = outer.coverage(px, py);
+                match (irow.is_some(), inner) {
+                    (true, Some(i)) => (o - i.coverage(px, py)).max(0.0),
+                    _ => o,
+                }
+            };
+            for x in (b.x0..l).chain(r..b.x1) {
+                let c = coverage_u8(cov(x as f32 + 0.5));
+                blend_solid(self.row_mut(y, x, x + 1), src, c);
+            }
+            if r > l {
+                fill_span(self.row_mut(y, l, r), src, coverage_u8(mid));
+            }
+        }
+    }
+
+    /// Fills a tiny-skia path given in canvas texels (antialiased).
+    pub fn fill_path(&mut self, path: &Path, fill_rule: FillRule, color: Color) {
+        if color.a == 0 {
+            return;
+        }
+        let src = color.premultiplied();
+        let clip = self.clip;
+        let origin = self.origin;
+        let stride = self.width as usize * 4;
+        let data = &mut *self.data;
+        path_fill::fill_path(self.masks, path, fill_rule, clip, &mut |x, y, cov| {
+            let a = (y - origin.y) as usize * stride + (x - origin.x) as usize * 4;
+            if let Some(row) = data.get_mut(a..a + cov.len() * 4) {
+                for (px, &c) in row.chunks_exact_mut(4).zip(cov) {
+                    blend_solid(px, src, u32::from(c));
+                }
+            }
+        });
+    }
+
+    /// Strokes a path given in canvas texels with tiny-skia's stroker.
+    pub fn stroke_path(&mut self, path: &Path, stroke: &Stroke, color: Color) {
+        if let Some(outline) = path.stroke(stroke, 1.0) {
+            self.fill_path(&outline, FillRule::Winding, color);
+        }
+    }
+
+    /// Draws `image` scaled into `dest` (canvas texels).
+    pub fn draw_image(&mut self, image: &Image, dest: Rect, quality: ImageQuality) {
+        self.draw_image_with_opacity(image, dest, quality, 1.0);
+    }
+
+    /// Draws `image` scaled into `dest` with `opacity` in `0.0..=1.0`.
+    pub fn draw_image_with_opacity(
+        &mut self,
+        image: &Image,
+        dest: Rect,
+        quality: ImageQuality,
+        opacity: f32,
+    ) {
+        if !finite_rect(&dest) || image.width() == 0 || image.height() == 0 {
+            return;
+        }
+        let alpha = coverage_u8(opacity);
+        if alpha == 0 {
+            return;
+        }
+        let b = IRect::round_out(&dest).intersect(&self.clip);
+        if b.is_empty() {
+            return;
+        }
+        let sx = image.width() as f32 / dest.width();
+        let sy = image.height() as f32 / dest.height();
+        for y in b.y0..b.y1 {
+            let cy = span_cov(y, dest.min.y, dest.max.y);
+            let v = (y as f32 + 0.5 - dest.min.y) * sy;
+            let row = self.row_mut(y, b.x0, b.x1);
+            for (i, px) in row.chunks_exact_mut(4).enumerate() {
+                let x = b.x0 + i as i32;
+                let c = mul255(coverage_u8(span_cov(x, dest.min.x, dest.max.x) * cy), alpha);
+                if c == 0 {
+                    continue;
+                }
+                let u = (x as f32 + 0.5 - dest.min.x) * sx;
+                let s = image.sample(u, v, quality);
+                let s = if c == 255 {
+                    s
+                } else {
+                    [
+                        mul255(s[0], c),
+                        mul255(s[1], c),
+                        mul255(s[2], c),
+                        mul255(s[3], c),
+                    ]
+                };
+                blend_premul(px, s);
+            }
+        }
+    }
+
+    /// Draws a text layout with its top-left at `origin` (canvas texels, rounded
+    /// to whole texels so glyphs stay crisp and cached).
+    ///
+    /// Glyphs are rasterized on first use and cached in the [`TextSystem`];
+    /// drawing the same text again rasterizes nothing.
+    pub fn draw_text(&mut self, layout: &TextLayout, origin: Vec2, color: Color) {
+        if color.a == 0 || !origin.is_finite() {
+            return;
+        }
+        let ox = to_i32(origin.x.round());
+        let oy = to_i32(origin.y.round());
+        let clip = self.clip;
+        if clip.is_empty() {
+            return;
+        }
+        let src = color.premultiplied();
+        let (font, px) = (layout.font(), layout.font_size());
+        let stride = self.width as usize * 4;
+        for line in layout.lines() {
+            let (t, b) = (
+                oy.saturating_add(line.ink_y.0),
+                oy.saturating_add(line.ink_y.1),
+            );
+            if b <= clip.y0 || t >= clip.y1 {
+                continue;
+            }
+            let Some(glyphs) = layout.glyphs().get(line.glyphs.clone()) else {
+                continue;
+            };
+            for g in glyphs {
+                if g.width == 0 || g.height == 0 {
+                    continue;
+                }
+                let gx = ox.saturating_add(g.x).saturating_add(g.left);
+                let gy = oy.saturating_add(g.baseline).saturating_add(g.top);
+                let rect = IRect::new(
+                    gx,
+                    gy,
+                    gx.saturating_add(g.width as i32),
+                    gy.saturating_add(g.height as i32),
+                );
+                let vis = rect.intersect(&clip);
+                if vis.is_empty() {
+                    continue;
+                }
+                let Some(raster) = self.text.raster(font, g.glyph, px) else {
+                    continue;
+                };
+                // The raster's own placement is authoritative for its buffer.
+                let rx = ox.saturating_add(g.x).saturating_add(raster.left);
+                let ry = oy.saturating_add(g.baseline).saturating_add(raster.top);
+                let rrect = IRect::new(rx, ry, rx + raster.width as i32, ry + raster.height as i32);
+                let vis = rrect.intersect(&clip);
+                for y in vis.y0..vis.y1 {
+                    let gr = (y - ry) as usize * raster.width as usize;
+                    let cov = raster
+                        .coverage
+                        .get(gr + (vis.x0 - rx) as usize..gr + (vis.x1 - rx) as usize)
+                        .unwrap_or(&[]);
+                    let a = (y - self.origin.y) as usize * stride
+                        + (vis.x0 - self.origin.x) as usize * 4;
+                    if let Some(row) = self.data.get_mut(a..a + cov.len() * 4) {
+                        for (p, &c) in row.chunks_exact_mut(4).zip(cov) {
+                            blend_solid(p, src, u32::from(c));
+                        }
+                    }
+                }
+            }
+        }
+    }
+}

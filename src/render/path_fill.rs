@@ -1,0 +1,162 @@
+//! Antialiased fills of arbitrary paths through tiny-skia coverage masks,
+//! arranged so the coverage of a texel never depends on the paint target.
+//!
+//! tiny-skia clips a path that sticks out of its target by chopping its edges
+//! at the boundary, which perturbs coverage near it; and translating a path by
+//! the target offset rounds differently at every offset. Both would break
+//! "scratch sub-rect == crop of full canvas". So a path is never rasterized in
+//! target space. Instead, in a frame chosen from the path alone:
+//! - a small path (bounds ≤ [`LOCAL_MAX_AREA`]) is rasterized whole into a
+//!   reusable mask with its origin at the floor of its bounds (never clipped);
+//! - a large path is rasterized per [`TILE`]-sized tile of a grid fixed to the
+//!   canvas, and only for tiles that meet the visible region.
+//!
+//! The masks are kept in [`MaskScratch`] and reused, so steady-state painting
+//! allocates nothing here beyond tiny-skia's own per-fill edge lists.
+
+use tiny_skia::{FillRule, Mask, Path, Transform};
+
+use super::irect::{IRect, to_i32};
+
+/// Tile side for large paths, texels.
+pub(crate) const TILE: i32 = 128;
+/// Largest path bounds (area, texels²) rasterized in one piece.
+pub(crate) const LOCAL_MAX_AREA: i64 = 256 * 256;
+/// Largest side of the local mask; tiny-skia tiles bigger masks internally,
+/// which would clip.
+const LOCAL_MAX_SIDE: i32 = 4096;
+
+/// Reusable coverage masks for path painting. Create one per UI and pass it to
+/// every [`Painter`](super::Painter); it grows to the largest path seen.
+#[derive(Default)]
+pub struct MaskScratch {
+    local: Option<Mask>,
+    tile: Option<Mask>,
+}
+
+impl std::fmt::Debug for MaskScratch {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("MaskScratch")
+            .field(
+                "local",
+                &self.local.as_ref().map(|m| (m.width(), m.height())),
+            )
+            .field("tile", &self.tile.is_some())
+            .finish()
+    }
+}
+
+impl MaskScratch {
+    /// Empty scratch; masks are allocated on first use.
+    pub fn new() -> MaskScratch {
+        MaskScratch::default()
+    }
+}
+
+fn clear_block(mask: &mut Mask, w: i32, h: i32) {
+    let stride = mask.width() as usize;
+    let data = mask.data_mut();
+    for row in 0..h as usize {
+        let start = row * stride;
+        if let Some(s) = data.get_mut(start..start + w as usize) {
+            s.fill(0);
+        }
+    }
+}
+
+/// Rasterizes `path` (canvas texel coordinates) and calls
+/// `blit(x, y, coverage_row)` for each visible run: `coverage_row[i]` is the
+/// coverage of canvas texel `(x + i, y)`. Only texels inside `region` are passed.
+pub(crate) fn fill_path(
+    masks: &mut MaskScratch,
+    path: &Path,
+    rule: FillRule,
+    region: IRect,
+    blit: &mut dyn FnMut(i32, i32, &[u8]),
+) {
+    let b = path.bounds();
+    if !(b.left().is_finite()
+        && b.top().is_finite()
+        && b.right().is_finite()
+        && b.bottom().is_finite())
+    {
+        return;
+    }
+    let fx = to_i32(b.left().floor());
+    let fy = to_i32(b.top().floor());
+    // One texel of margin: the translated bounds must stay inside the mask even
+    // if the subtraction rounds up.
+    let w = to_i32(b.right().ceil()) - fx + 1;
+    let h = to_i32(b.bottom().ceil()) - fy + 1;
+    let bounds = IRect::new(fx, fy, fx + w, fy + h);
+    let visible = bounds.intersect(&region);
+    if visible.is_empty() {
+        return;
+    }
+    if i64::from(w) * i64::from(h) <= LOCAL_MAX_AREA && w <= LOCAL_MAX_SIDE && h <= LOCAL_MAX_SIDE {
+        let need_new = match &masks.local {
+            Some(m) => (m.width() as i32) < w || (m.height() as i32) < h,
+            None => true,
+        };
+        if need_new {
+            let (cw, ch) = masks
+                .local
+                .as_ref()
+                .map_or((0, 0), |m| (m.width() as i32, m.height() as i32));
+            masks.local = Mask::new(cw.max(w).max(64) as u32, ch.max(h).max(64) as u32);
+        }
+        let Some(mask) = masks.local.as_mut() else {
+            return;
+        };
+        clear_block(mask, w, h);
+        mask.fill_path(
+            path,
+            rule,
+            true,
+            Transform::from_translate(-(fx as f32), -(fy as f32)),
+        );
+        blit_mask(mask, fx, fy, visible, blit);
+    } else {
+        if masks.tile.is_none() {
+            masks.tile = Mask::new(TILE as u32, TILE as u32);
+        }
+        let Some(mask) = masks.tile.as_mut() else {
+            return;
+        };
+        let tx0 = visible.x0.div_euclid(TILE);
+        let ty0 = visible.y0.div_euclid(TILE);
+        let tx1 = (visible.x1 - 1).div_euclid(TILE);
+        let ty1 = (visible.y1 - 1).div_euclid(TILE);
+        for ty in ty0..=ty1 {
+            for tx in tx0..=tx1 {
+                let (ox, oy) = (tx * TILE, ty * TILE);
+                let tile = IRect::new(ox, oy, ox + TILE, oy + TILE);
+                let vis = tile.intersect(&visible);
+                if vis.is_empty() {
+                    continue;
+                }
+                mask.clear();
+                mask.fill_path(
+                    path,
+                    rule,
+                    true,
+                    Transform::from_translate(-(ox as f32), -(oy as f32)),
+                );
+                blit_mask(mask, ox, oy, vis, blit);
+            }
+        }
+    }
+}
+
+fn blit_mask(mask: &Mask, ox: i32, oy: i32, vis: IRect, blit: &mut dyn FnMut(i32, i32, &[u8])) {
+    let stride = mask.width() as usize;
+    let data = mask.data();
+    for y in vis.y0..vis.y1 {
+        let row = (y - oy) as usize * stride;
+        let a = row + (vis.x0 - ox) as usize;
+        let b = row + (vis.x1 - ox) as usize;
+        if let Some(cov) = data.get(a..b) {
+            blit(vis.x0, y, cov);
+        }
+    }
+}

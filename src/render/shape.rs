@@ -1,0 +1,172 @@
+//! Analytic coverage of rounded rectangles (and circles, which are rounded
+//! squares): a signed-distance ramp evaluated at pixel centres in **canvas
+//! texel coordinates**. Pure functions of canvas position, so the result never
+//! depends on which target buffer is being painted.
+
+/// Corner radii in texels, clockwise from top-left.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CornerRadii {
+    /// Top-left radius, texels.
+    pub top_left: f32,
+    /// Top-right radius, texels.
+    pub top_right: f32,
+    /// Bottom-right radius, texels.
+    pub bottom_right: f32,
+    /// Bottom-left radius, texels.
+    pub bottom_left: f32,
+}
+
+impl CornerRadii {
+    /// The same radius on every corner.
+    pub const fn all(r: f32) -> CornerRadii {
+        CornerRadii {
+            top_left: r,
+            top_right: r,
+            bottom_right: r,
+            bottom_left: r,
+        }
+    }
+}
+
+impl From<f32> for CornerRadii {
+    fn from(r: f32) -> Self {
+        CornerRadii::all(r)
+    }
+}
+
+/// A rounded box ready for coverage queries.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct RoundedBox {
+    pub x0: f32,
+    pub y0: f32,
+    pub x1: f32,
+    pub y1: f32,
+    cx: f32,
+    cy: f32,
+    bx: f32,
+    by: f32,
+    /// tl, tr, br, bl, each clamped to `0..=min(bx, by)`.
+    r: [f32; 4],
+}
+
+/// One row of a rounded box: pixel centres `px < left_end` or `px >= right_start`
+/// need [`RoundedBox::coverage`]; those in between all have coverage `mid`.
+pub(crate) struct RowSpans {
+    pub left_end: f32,
+    pub right_start: f32,
+    pub mid: f32,
+}
+
+fn sane_radius(r: f32, max: f32) -> f32 {
+    if r.is_nan() { 0.0 } else { r.clamp(0.0, max) }
+}
+
+impl RoundedBox {
+    /// `None` for empty, inverted or non-finite boxes.
+    pub fn new(x0: f32, y0: f32, x1: f32, y1: f32, radii: CornerRadii) -> Option<RoundedBox> {
+        if !(x0.is_finite() && y0.is_finite() && x1.is_finite() && y1.is_finite()) {
+            return None;
+        }
+        if !(x1 > x0 && y1 > y0) {
+            return None;
+        }
+        let bx = (x1 - x0) * 0.5;
+        let by = (y1 - y0) * 0.5;
+        let max = bx.min(by);
+        Some(RoundedBox {
+            x0,
+            y0,
+            x1,
+            y1,
+            cx: x0 + bx,
+            cy: y0 + by,
+            bx,
+            by,
+            r: [
+                sane_radius(radii.top_left, max),
+                sane_radius(radii.top_right, max),
+                sane_radius(radii.bottom_right, max),
+                sane_radius(radii.bottom_left, max),
+            ],
+        })
+    }
+
+    /// Signed distance from `(px, py)` to the outline (negative inside), texels.
+    #[inline]
+    pub fn signed_distance(&self, px: f32, py: f32) -> f32 {
+        let r = if px > self.cx {
+            if py > self.cy { self.r[2] } else { self.r[1] }
+        } else if py > self.cy {
+            self.r[3]
+        } else {
+            self.r[0]
+        };
+        let qx = (px - self.cx).abs() - self.bx + r;
+        let qy = (py - self.cy).abs() - self.by + r;
+        let outside = (qx.max(0.0) * qx.max(0.0) + qy.max(0.0) * qy.max(0.0)).sqrt();
+        qx.max(qy).min(0.0) + outside - r
+    }
+
+    /// Area coverage estimate of the pixel centred at `(px, py)`, `0.0..=1.0`.
+    #[inline]
+    pub fn coverage(&self, px: f32, py: f32) -> f32 {
+        (0.5 - self.signed_distance(px, py)).clamp(0.0, 1.0)
+    }
+
+    /// The row of pixel centres at `py`, or `None` when the row is outside.
+    pub fn row(&self, py: f32) -> Option<RowSpans> {
+        let dy = (py - self.cy).abs() - self.by;
+        if dy >= 0.5 {
+            return None;
+        }
+        let (rl, rr) = if py > self.cy {
+            (self.r[3], self.r[2])
+        } else {
+            (self.r[0], self.r[1])
+        };
+        // Outside the corner columns the rounded box distance is the box
+        // distance, and the vertical part dominates wherever coverage < 1
+        // (see the module docs); one extra texel keeps the edge AA exact.
+        Some(RowSpans {
+            left_end: self.x0 + rl + 1.0,
+            right_start: self.x1 - rr - 1.0,
+            mid: (0.5 - dy).clamp(0.0, 1.0),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn row_spans_agree_with_per_pixel_coverage() {
+        let b = RoundedBox::new(
+            3.3,
+            2.6,
+            40.2,
+            21.7,
+            CornerRadii {
+                top_left: 6.0,
+                top_right: 0.0,
+                bottom_right: 9.5,
+                bottom_left: 2.0,
+            },
+        )
+        .expect("box");
+        for y in 0..26 {
+            let py = y as f32 + 0.5;
+            let row = b.row(py);
+            for x in 0..45 {
+                let px = x as f32 + 0.5;
+                let exact = b.coverage(px, py);
+                let fast = match &row {
+                    None => 0.0,
+                    Some(r) if px < r.left_end || px >= r.right_start => exact,
+                    Some(r) => r.mid,
+                };
+                assert!((exact - fast).abs() < 1e-5, "({x},{y}) {exact} vs {fast}");
+            }
+        }
+    }
+}

@@ -1,0 +1,117 @@
+//! A text block that re-shapes and re-wraps only when its inputs change.
+
+use crate::geom::Size;
+
+use super::layout::{self, TextLayout};
+use super::shape::ShapedText;
+use super::{TextStyle, TextSystem};
+
+/// Source text + style with its cached shaping and layout, owned by a widget.
+///
+/// Following parley's "shape once, re-wrap often": changing the text, font or
+/// size re-shapes; changing only the width, alignment, wrapping, line height or
+/// truncation re-wraps the existing shaping; asking again with nothing changed
+/// returns the cached [`TextLayout`] without any work.
+#[derive(Clone, Debug)]
+pub struct CachedText {
+    text: String,
+    style: TextStyle,
+    shaped: Option<ShapedText>,
+    layout: Option<(u32, TextLayout)>,
+    shapes: u64,
+    layouts: u64,
+}
+
+impl CachedText {
+    /// A block showing `text` in `style`; nothing is computed until first use.
+    pub fn new(text: impl Into<String>, style: TextStyle) -> CachedText {
+        CachedText {
+            text: text.into(),
+            style,
+            shaped: None,
+            layout: None,
+            shapes: 0,
+            layouts: 0,
+        }
+    }
+
+    /// The source text.
+    pub fn text(&self) -> &str {
+        &self.text
+    }
+
+    /// The style.
+    pub fn style(&self) -> &TextStyle {
+        &self.style
+    }
+
+    /// Replaces the text; returns true (and invalidates) only if it differs.
+    pub fn set_text(&mut self, text: &str) -> bool {
+        if self.text == text {
+            return false;
+        }
+        self.text.clear();
+        self.text.push_str(text);
+        self.shaped = None;
+        self.layout = None;
+        true
+    }
+
+    /// Replaces the style; returns true only if it differs. Only a font or size
+    /// change discards the shaping.
+    pub fn set_style(&mut self, style: TextStyle) -> bool {
+        if self.style.same_as(&style) {
+            return false;
+        }
+        if self.style.shaping_differs(&style) {
+            self.shaped = None;
+        }
+        self.layout = None;
+        self.style = style;
+        true
+    }
+
+    /// The layout for `max_width` texels (NaN / infinite: unbounded), rebuilt
+    /// only when something changed since the last call.
+    pub fn layout(&mut self, text_system: &TextSystem, max_width: f32) -> &TextLayout {
+        let width_bits = max_width.to_bits();
+        let fresh = matches!(&self.layout, Some((w, _)) if *w == width_bits);
+        if !fresh {
+            if self.shaped.is_none() {
+                self.shaped = text_system.shape(&self.text, &self.style);
+                self.shapes += 1;
+            }
+            let laid = match &self.shaped {
+                Some(s) => layout::layout(s, &self.style, max_width),
+                None => TextLayout::empty(),
+            };
+            self.layouts += 1;
+            self.layout = Some((width_bits, laid));
+        }
+        // Always filled above; the closure never runs.
+        &self
+            .layout
+            .get_or_insert_with(|| (width_bits, TextLayout::empty()))
+            .1
+    }
+
+    /// The measured size for `max_width` (see [`TextLayout::size`]).
+    pub fn measure(&mut self, text_system: &TextSystem, max_width: f32) -> Size {
+        self.layout(text_system, max_width).size()
+    }
+
+    /// The last computed layout, if any (no work done).
+    pub fn current_layout(&self) -> Option<&TextLayout> {
+        self.layout.as_ref().map(|(_, l)| l)
+    }
+
+    /// How many times the text was shaped (for tests and profiling).
+    pub fn shape_count(&self) -> u64 {
+        self.shapes
+    }
+
+    /// How many times a layout was built (for tests and profiling).
+    pub fn layout_count(&self) -> u64 {
+        self.layouts
+    }
+}

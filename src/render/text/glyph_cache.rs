@@ -1,0 +1,89 @@
+//! Rasterized glyph coverage, cached per (font, glyph, size) so unchanged text
+//! is never rasterized twice.
+
+use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
+
+use super::FontId;
+
+/// A tiny multiplicative hasher (FxHash): the keys are small integers we
+/// create ourselves, so DoS-resistant SipHash buys nothing here.
+#[derive(Default)]
+pub(crate) struct FxHasher(u64);
+
+impl Hasher for FxHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(u64::from(b));
+        }
+    }
+    fn write_u64(&mut self, v: u64) {
+        self.0 = (self.0.rotate_left(5) ^ v).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+    fn write_u32(&mut self, v: u32) {
+        self.write_u64(u64::from(v));
+    }
+    fn write_u16(&mut self, v: u16) {
+        self.write_u64(u64::from(v));
+    }
+}
+
+/// Cache key: glyph origins are snapped to whole texels, so no subpixel bucket.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub(crate) struct GlyphKey {
+    pub font: FontId,
+    pub glyph: u16,
+    pub px_bits: u32,
+}
+
+/// Coverage bitmap of one glyph (0 = empty, 255 = covered), row-major.
+#[derive(Clone, Debug)]
+pub(crate) struct RasterGlyph {
+    /// Bitmap left edge relative to the pen origin, texels.
+    pub left: i32,
+    /// Bitmap top edge relative to the baseline (negative above), texels.
+    pub top: i32,
+    pub width: u32,
+    pub height: u32,
+    pub coverage: Vec<u8>,
+}
+
+#[derive(Default)]
+pub(crate) struct GlyphCache {
+    map: HashMap<GlyphKey, RasterGlyph, BuildHasherDefault<FxHasher>>,
+    rasterizations: u64,
+}
+
+impl GlyphCache {
+    pub fn get_or_rasterize(&mut self, key: GlyphKey, font: &fontdue::Font) -> &RasterGlyph {
+        let rasterizations = &mut self.rasterizations;
+        self.map.entry(key).or_insert_with(|| {
+            *rasterizations += 1;
+            let (m, coverage) = font.rasterize_indexed(key.glyph, f32::from_bits(key.px_bits));
+            let (width, height) = (m.width as u32, m.height as u32);
+            let ok = coverage.len() == width as usize * height as usize;
+            RasterGlyph {
+                left: m.xmin,
+                top: -(m.ymin.saturating_add(height as i32)),
+                width: if ok { width } else { 0 },
+                height: if ok { height } else { 0 },
+                coverage: if ok { coverage } else { Vec::new() },
+            }
+        })
+    }
+
+    pub fn rasterizations(&self) -> u64 {
+        self.rasterizations
+    }
+
+    pub fn len(&self) -> usize {
+        self.map.len()
+    }
+
+    pub fn clear(&mut self) {
+        self.map.clear();
+    }
+}

@@ -1,0 +1,380 @@
+//! Line breaking, truncation and alignment of [`ShapedText`] into a
+//! [`TextLayout`]: glyphs at whole-texel origins, ready to draw.
+
+use std::ops::Range;
+
+use crate::geom::{Rect, Size};
+
+use super::FontId;
+use super::shape::{GlyphKind, ShapedGlyph, ShapedText};
+use super::style::{TextAlign, TextOverflow, TextStyle, TextWrap};
+
+/// Slack when comparing a line against the max width, so text laid out at
+/// exactly its measured width does not wrap because of float summation noise.
+const WIDTH_EPSILON: f32 = 1e-3;
+
+/// A glyph placed in a layout. Coordinates are **texels relative to the
+/// layout's top-left corner**, y down. Origins are whole texels so the glyph
+/// cache can reuse one rasterization per (font, glyph, size).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PositionedGlyph {
+    /// Glyph index in the font.
+    pub glyph: u16,
+    /// Byte offset of the source character (the text length for ellipsis glyphs).
+    pub byte: u32,
+    /// Pen origin on the baseline, whole texels.
+    pub x: i32,
+    /// Baseline, whole texels from the layout top.
+    pub baseline: i32,
+    /// Unsnapped pen position, texels (for carets and hit testing).
+    pub pen_x: f32,
+    /// Advance width, texels.
+    pub advance: f32,
+    /// Bitmap left edge relative to `x`.
+    pub left: i32,
+    /// Bitmap top edge relative to `baseline` (negative above it).
+    pub top: i32,
+    /// Bitmap width, texels (0 for spaces).
+    pub width: u32,
+    /// Bitmap height, texels.
+    pub height: u32,
+}
+
+/// One laid-out line. Texels relative to the layout's top-left.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LineLayout {
+    /// Range into [`TextLayout::glyphs`].
+    pub glyphs: Range<usize>,
+    /// Byte range of the source text shown on this line (before truncation).
+    pub bytes: Range<usize>,
+    /// Top of the line box.
+    pub top: f32,
+    /// Height of the line box.
+    pub height: f32,
+    /// Baseline, whole texels.
+    pub baseline: i32,
+    /// Left edge after alignment.
+    pub x: f32,
+    /// Width without trailing spaces.
+    pub width: f32,
+    /// Vertical extent of the glyph bitmaps `(top, bottom)`, whole texels.
+    pub ink_y: (i32, i32),
+}
+
+/// Text laid out for one font, size, style and maximum width.
+///
+/// Built by [`TextSystem::layout`](super::TextSystem::layout) (or kept up to
+/// date by [`CachedText`](super::CachedText)); drawn with
+/// [`Painter::draw_text`](crate::render::Painter::draw_text).
+#[derive(Clone, Debug, PartialEq)]
+pub struct TextLayout {
+    pub(crate) font: FontId,
+    pub(crate) px: f32,
+    pub(crate) glyphs: Vec<PositionedGlyph>,
+    pub(crate) lines: Vec<LineLayout>,
+    pub(crate) size: Size,
+    pub(crate) truncated: bool,
+    pub(crate) ink: Option<[i32; 4]>,
+}
+
+impl TextLayout {
+    /// An empty layout (no lines, zero size).
+    pub fn empty() -> TextLayout {
+        TextLayout {
+            font: FontId::DEFAULT,
+            px: 0.0,
+            glyphs: Vec::new(),
+            lines: Vec::new(),
+            size: Size::ZERO,
+            truncated: false,
+            ink: None,
+        }
+    }
+
+    /// Measured size in texels: widest line (without trailing spaces) × total
+    /// line height. This is what layout should reserve.
+    pub fn size(&self) -> Size {
+        self.size
+    }
+
+    /// The font the glyphs belong to (after fallback).
+    pub fn font(&self) -> FontId {
+        self.font
+    }
+
+    /// The font size in texels the glyphs were shaped at.
+    pub fn font_size(&self) -> f32 {
+        self.px
+    }
+
+    /// All glyphs, line by line.
+    pub fn glyphs(&self) -> &[PositionedGlyph] {
+        &self.glyphs
+    }
+
+    /// The lines, top to bottom.
+    pub fn lines(&self) -> &[LineLayout] {
+        &self.lines
+    }
+
+    /// True when text was cut by `max_lines` or ellipsized.
+    pub fn is_truncated(&self) -> bool {
+        self.truncated
+    }
+
+    /// The rect covered by glyph bitmaps, texels relative to the layout origin
+    /// (may extend past [`TextLayout::size`], e.g. centred lines or accents).
+    /// Use it, translated to the draw origin, as the text's paint bounds.
+    pub fn ink_bounds(&self) -> Rect {
+        match self.ink {
+            Some([x0, y0, x1, y1]) => Rect::from_min_max(
+                glam::Vec2::new(x0 as f32, y0 as f32),
+                glam::Vec2::new(x1 as f32, y1 as f32),
+            ),
+            None => Rect::ZERO,
+        }
+    }
+}
+
+struct LineSpan {
+    glyphs: Range<usize>,
+    width: f32,
+    ellipsis: bool,
+}
+
+/// Width of `g` as one line (kerning inside, none before the first glyph),
+/// without trailing spaces.
+fn ink_width(g: &[ShapedGlyph]) -> f32 {
+    let mut w = 0.0;
+    let mut ink = 0.0;
+    for (i, gl) in g.iter().enumerate() {
+        w += if i > 0 { gl.kern } else { 0.0 } + gl.advance;
+        if gl.kind == GlyphKind::Ink {
+            ink = w;
+        }
+    }
+    ink
+}
+
+/// Breaks one paragraph (`g`, absolute glyph indices from `base`) into lines.
+/// Calls `emit(range, width)`; stops early when `emit` returns false.
+fn wrap_paragraph(
+    g: &[ShapedGlyph],
+    base: usize,
+    max_w: f32,
+    wrap: bool,
+    emit: &mut dyn FnMut(Range<usize>, f32) -> bool,
+) -> bool {
+    let n = g.len();
+    if n == 0 {
+        return emit(base..base, 0.0);
+    }
+    let mut start = 0;
+    while start < n {
+        let mut w = 0.0f32;
+        let mut ink_w = 0.0f32;
+        let mut brk: Option<(usize, f32)> = None;
+        let mut end = n;
+        let mut line_w = None;
+        let mut j = start;
+        while j < n {
+            let gl = &g[j];
+            let add = if j > start { gl.kern } else { 0.0 } + gl.advance;
+            if gl.kind == GlyphKind::Space {
+                w += add;
+                brk = Some((j + 1, ink_w));
+                j += 1;
+                continue;
+            }
+            if wrap && j > start && w + add > max_w + WIDTH_EPSILON {
+                match brk {
+                    Some((b, bw)) => {
+                        end = b;
+                        line_w = Some(bw);
+                    }
+                    None => {
+                        end = j;
+                        line_w = Some(ink_w);
+                    }
+                }
+                break;
+            }
+            w += add;
+            ink_w = w;
+            j += 1;
+        }
+        let width = line_w.unwrap_or(ink_w);
+        if !emit(base + start..base + end, width) {
+            return false;
+        }
+        start = end;
+    }
+    true
+}
+
+/// Lays out `shaped` for `style` within `max_width` texels (NaN or infinite:
+/// no limit; negative: zero).
+pub(crate) fn layout(shaped: &ShapedText, style: &TextStyle, max_width: f32) -> TextLayout {
+    let max_w = if max_width.is_nan() {
+        f32::INFINITY
+    } else {
+        max_width.max(0.0)
+    };
+    let wrap = style.wrap == TextWrap::Word && max_w.is_finite();
+    let max_lines = style.max_lines.map_or(usize::MAX, |m| m as usize);
+    let ellipsize = style.overflow == TextOverflow::Ellipsis;
+
+    let mut spans: Vec<LineSpan> = Vec::new();
+    let mut cut_by_max_lines = false;
+    for para in &shaped.paragraphs {
+        let g = shaped.glyphs.get(para.clone()).unwrap_or(&[]);
+        let cont = wrap_paragraph(g, para.start, max_w, wrap, &mut |r, w| {
+            if spans.len() >= max_lines {
+                cut_by_max_lines = true;
+                return false;
+            }
+            spans.push(LineSpan {
+                glyphs: r,
+                width: w,
+                ellipsis: false,
+            });
+            true
+        });
+        if !cont {
+            break;
+        }
+    }
+
+    let ell_w = ink_width(&shaped.ellipsis);
+    if ellipsize {
+        let last = spans.len().saturating_sub(1);
+        for (i, span) in spans.iter_mut().enumerate() {
+            let too_wide = span.width > max_w + WIDTH_EPSILON;
+            let cut_here = cut_by_max_lines && i == last;
+            if !(too_wide || cut_here) {
+                continue;
+            }
+            // Keep the longest prefix that leaves room for the ellipsis.
+            let g = shaped.glyphs.get(span.glyphs.clone()).unwrap_or(&[]);
+            let budget = max_w - ell_w;
+            let mut w = 0.0f32;
+            let mut keep = 0;
+            let mut keep_w = 0.0f32;
+            for (k, gl) in g.iter().enumerate() {
+                w += if k > 0 { gl.kern } else { 0.0 } + gl.advance;
+                if w > budget + WIDTH_EPSILON {
+                    break;
+                }
+                if gl.kind == GlyphKind::Ink {
+                    keep = k + 1;
+                    keep_w = w;
+                }
+            }
+            span.glyphs.end = span.glyphs.start + keep;
+            if ell_w <= max_w + WIDTH_EPSILON {
+                span.ellipsis = true;
+                span.width = keep_w + ell_w;
+            } else {
+                span.width = keep_w;
+            }
+        }
+    }
+
+    let px = shaped.px;
+    let natural = shaped.ascent - shaped.descent + shaped.line_gap;
+    let line_h = (natural * style.effective_line_height()).max(0.0);
+    let content_w = spans.iter().fold(0.0f32, |m, s| m.max(s.width));
+    let align_w = if max_w.is_finite() { max_w } else { content_w };
+    let half_leading = (line_h - (shaped.ascent - shaped.descent)) * 0.5;
+
+    let mut glyphs = Vec::with_capacity(shaped.glyphs.len().min(1 << 20));
+    let mut lines = Vec::with_capacity(spans.len());
+    let mut ink: Option<[i32; 4]> = None;
+    for (i, span) in spans.iter().enumerate() {
+        let top = i as f32 * line_h;
+        let baseline = (top + half_leading + shaped.ascent).round() as i32;
+        let x = match style.align {
+            TextAlign::Start => 0.0,
+            TextAlign::Center => ((align_w - span.width) * 0.5).round(),
+            TextAlign::End => (align_w - span.width).round(),
+        };
+        let first = glyphs.len();
+        let mut pen = x;
+        let mut ink_y = (i32::MAX, i32::MIN);
+        let src = shaped.glyphs.get(span.glyphs.clone()).unwrap_or(&[]);
+        let ell: &[ShapedGlyph] = if span.ellipsis { &shaped.ellipsis } else { &[] };
+        for (k, gl) in src.iter().chain(ell.iter()).enumerate() {
+            let kern = if k > 0 && k < src.len() { gl.kern } else { 0.0 };
+            pen += kern;
+            let gx = pen.round() as i32;
+            let pg = PositionedGlyph {
+                glyph: gl.glyph,
+                byte: gl.byte,
+                x: gx,
+                baseline,
+                pen_x: pen,
+                advance: gl.advance,
+                left: gl.left,
+                top: gl.top,
+                width: gl.width,
+                height: gl.height,
+            };
+            pen += gl.advance;
+            if pg.width > 0 && pg.height > 0 {
+                let bx0 = gx.saturating_add(gl.left);
+                let by0 = baseline.saturating_add(gl.top);
+                let bx1 = bx0.saturating_add(gl.width as i32);
+                let by1 = by0.saturating_add(gl.height as i32);
+                ink_y = (ink_y.0.min(by0), ink_y.1.max(by1));
+                ink = Some(match ink {
+                    None => [bx0, by0, bx1, by1],
+                    Some([a, b, c, d]) => [a.min(bx0), b.min(by0), c.max(bx1), d.max(by1)],
+                });
+            }
+            glyphs.push(pg);
+        }
+        let src_bytes = |r: &Range<usize>| -> Range<usize> {
+            let s = shaped
+                .glyphs
+                .get(r.start)
+                .map_or(shaped.text_len, |g| g.byte) as usize;
+            let e = if r.end > r.start {
+                shaped.glyphs.get(r.end).map_or(shaped.text_len, |g| g.byte) as usize
+            } else {
+                s
+            };
+            s..e.max(s)
+        };
+        if ink_y.0 > ink_y.1 {
+            ink_y = (baseline, baseline);
+        }
+        lines.push(LineLayout {
+            glyphs: first..glyphs.len(),
+            bytes: src_bytes(&span.glyphs),
+            top,
+            height: line_h,
+            baseline,
+            x,
+            width: span.width,
+            ink_y,
+        });
+    }
+    let truncated = cut_by_max_lines || spans.iter().any(|s| s.ellipsis);
+    let height = spans.len() as f32 * line_h;
+    TextLayout {
+        font: shaped.font,
+        px,
+        glyphs,
+        lines,
+        size: Size::new(
+            if content_w.is_finite() {
+                content_w
+            } else {
+                0.0
+            },
+            if height.is_finite() { height } else { 0.0 },
+        ),
+        truncated,
+        ink,
+    }
+}

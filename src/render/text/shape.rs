@@ -1,0 +1,138 @@
+//! Shaping: text → glyph ids, advances and kerning for one font and size.
+//!
+//! This is the seam where a real shaper (rustybuzz, swash) would plug in: the
+//! rest of the text stack (wrapping, alignment, drawing) only consumes
+//! [`ShapedText`]. The built-in shaper maps one `char` to one glyph through the
+//! font's cmap and applies the font's `kern` table pairwise, which fontdue's own
+//! `Layout` does not do.
+
+use std::ops::Range;
+
+use super::FontId;
+
+/// What a shaped glyph is, for line breaking and drawing.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum GlyphKind {
+    /// Visible (or potentially visible) glyph.
+    Ink,
+    /// A break opportunity: space or tab.
+    Space,
+}
+
+/// One glyph of shaped text. Units are texels at the shaped size.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct ShapedGlyph {
+    /// Byte offset of the source character in the text.
+    pub byte: u32,
+    pub glyph: u16,
+    pub advance: f32,
+    /// Kerning against the previous glyph of the paragraph (added before this glyph).
+    pub kern: f32,
+    pub kind: GlyphKind,
+    /// Bitmap placement relative to the pen origin on the baseline, y down.
+    pub left: i32,
+    pub top: i32,
+    pub width: u32,
+    pub height: u32,
+}
+
+/// Text shaped with one font at one size, split into paragraphs at `'\n'`.
+#[derive(Clone, Debug)]
+pub(crate) struct ShapedText {
+    pub font: FontId,
+    pub px: f32,
+    pub glyphs: Vec<ShapedGlyph>,
+    /// Glyph ranges of the paragraphs; at least one (possibly empty).
+    pub paragraphs: Vec<Range<usize>>,
+    /// Font ascent above the baseline, texels (positive).
+    pub ascent: f32,
+    /// Font descent below the baseline, texels (negative).
+    pub descent: f32,
+    pub line_gap: f32,
+    /// The glyphs of the ellipsis ("…", or "..." if the font lacks it).
+    pub ellipsis: smallvec::SmallVec<[ShapedGlyph; 3]>,
+    /// Length of the source text in bytes.
+    pub text_len: u32,
+}
+
+fn glyph_for(font: &fontdue::Font, index: u16, px: f32, byte: u32, kind: GlyphKind) -> ShapedGlyph {
+    let m = font.metrics_indexed(index, px);
+    let height = m.height as u32;
+    ShapedGlyph {
+        byte,
+        glyph: index,
+        advance: if m.advance_width.is_finite() {
+            m.advance_width
+        } else {
+            0.0
+        },
+        kern: 0.0,
+        kind,
+        left: m.xmin,
+        top: -(m.ymin.saturating_add(height as i32)),
+        width: m.width as u32,
+        height,
+    }
+}
+
+/// Shapes `text` with `font` at `px` texels (already sanitised, `0..=MAX_FONT_PX`).
+pub(crate) fn shape(font_id: FontId, font: &fontdue::Font, text: &str, px: f32) -> ShapedText {
+    let mut glyphs = Vec::with_capacity(text.len());
+    let mut paragraphs = Vec::new();
+    let mut para_start = 0;
+    let mut prev: Option<u16> = None;
+    let space = font.lookup_glyph_index(' ');
+    for (byte, ch) in text.char_indices() {
+        let byte = byte as u32;
+        if ch == '\n' {
+            paragraphs.push(para_start..glyphs.len());
+            para_start = glyphs.len();
+            prev = None;
+            continue;
+        }
+        let (index, kind) = match ch {
+            ' ' | '\t' | '\u{a0}' => (space, GlyphKind::Space),
+            // Other control characters have no glyph and no advance.
+            c if c.is_control() => continue,
+            c => (font.lookup_glyph_index(c), GlyphKind::Ink),
+        };
+        let mut g = glyph_for(font, index, px, byte, kind);
+        if ch == '\u{a0}' {
+            g.kind = GlyphKind::Ink; // no-break space: never a break opportunity
+        }
+        if let Some(p) = prev {
+            g.kern = font
+                .horizontal_kern_indexed(p, index, px)
+                .filter(|k| k.is_finite())
+                .unwrap_or(0.0);
+        }
+        prev = Some(index);
+        glyphs.push(g);
+    }
+    paragraphs.push(para_start..glyphs.len());
+
+    let text_len = text.len().min(u32::MAX as usize) as u32;
+    let mut ellipsis = smallvec::SmallVec::new();
+    let ell = font.lookup_glyph_index('…');
+    if ell != 0 {
+        ellipsis.push(glyph_for(font, ell, px, text_len, GlyphKind::Ink));
+    } else {
+        let dot = font.lookup_glyph_index('.');
+        for _ in 0..3 {
+            ellipsis.push(glyph_for(font, dot, px, text_len, GlyphKind::Ink));
+        }
+    }
+    let lm = font.horizontal_line_metrics(px);
+    let finite = |v: f32| if v.is_finite() { v } else { 0.0 };
+    ShapedText {
+        font: font_id,
+        px,
+        glyphs,
+        paragraphs,
+        ascent: lm.map_or(px * 0.8, |m| finite(m.ascent)),
+        descent: lm.map_or(-px * 0.2, |m| finite(m.descent)),
+        line_gap: lm.map_or(0.0, |m| finite(m.line_gap)),
+        ellipsis,
+        text_len,
+    }
+}
