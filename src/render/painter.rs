@@ -113,6 +113,14 @@ impl<'a> Painter<'a> {
         }
     }
 
+    /// Narrows the base clip (which `pop_clip` can never remove) to `rect`.
+    pub(crate) fn restrict_base(&mut self, rect: Rect) {
+        self.clip = self.clip.intersect(&IRect::round(&rect));
+        for c in &mut self.stack {
+            *c = c.intersect(&IRect::round(&rect));
+        }
+    }
+
     /// Number of clips pushed and not yet popped.
     pub fn clip_depth(&self) -> usize {
         self.stack.len()

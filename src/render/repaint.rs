@@ -103,7 +103,9 @@ impl Canvas {
             return PixelRect::default();
         }
         let mut p = self.painter(text, masks);
-        p.push_clip(r.to_rect());
+        // A base clip, not a pushed one: an unbalanced `pop_clip` in `paint`
+        // must not let it draw outside the damage rect.
+        p.restrict_base(r.to_rect());
         p.clear(background);
         paint(&mut p);
         r
