@@ -5,12 +5,12 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
+use diegetic::Rect;
 use diegetic::glam::Vec2;
 use diegetic::render::{
-    Canvas, Color, DirtyRegion, Image, ImageQuality, PaintScratch, Painter, PixelRect, TextLayout, TextStyle,
-    TextSystem,
+    Canvas, Color, DirtyRegion, Image, ImageQuality, PaintScratch, Painter, PixelRect, TextLayout,
+    TextStyle, TextSystem,
 };
-use diegetic::Rect;
 
 struct Counting;
 
@@ -44,13 +44,28 @@ fn allocs() -> u64 {
 }
 
 fn scene(p: &mut Painter<'_>, label: &TextLayout, image: &Image) {
-    p.fill_rect(Rect::new(0.0, 0.0, 200.0, 100.0), Color::from_rgb_u32(0x202430));
+    p.fill_rect(
+        Rect::new(0.0, 0.0, 200.0, 100.0),
+        Color::from_rgb_u32(0x202430),
+    );
     p.push_clip(Rect::new(10.0, 10.0, 150.0, 80.0));
-    p.fill_rounded_rect(Rect::new(12.0, 12.0, 120.0, 30.0), 6.0, Color::from_rgb_u32(0x3d63dd));
+    p.fill_rounded_rect(
+        Rect::new(12.0, 12.0, 120.0, 30.0),
+        6.0,
+        Color::from_rgb_u32(0x3d63dd),
+    );
     p.stroke_rounded_rect(Rect::new(12.0, 12.0, 120.0, 30.0), 6.0, 1.5, Color::WHITE);
-    p.fill_circle(Vec2::new(150.0, 60.0), 12.0, Color::from_rgba_u32(0x47d18cc0));
+    p.fill_circle(
+        Vec2::new(150.0, 60.0),
+        12.0,
+        Color::from_rgba_u32(0x47d18cc0),
+    );
     p.draw_text(label, Vec2::new(20.0, 18.0), Color::WHITE);
-    p.draw_image(image, Rect::new(20.0, 50.0, 40.0, 30.0), ImageQuality::Bilinear);
+    p.draw_image(
+        image,
+        Rect::new(20.0, 50.0, 40.0, 30.0),
+        ImageQuality::Bilinear,
+    );
     p.pop_clip();
 }
 
@@ -63,14 +78,18 @@ fn idle_and_cached_repaints_allocate_nothing() {
     let mut scratch = PaintScratch::new();
     let damage = PixelRect::new(5, 5, 150, 60);
     // Warm-up: glyph cache, scratch buffer.
-    canvas.repaint_rect(damage, Color::BLACK, &mut text, &mut scratch, |p| scene(p, &label, &image));
+    canvas.repaint_rect(damage, Color::BLACK, &mut text, &mut scratch, |p| {
+        scene(p, &label, &image)
+    });
     let warm = canvas.pixels().to_vec();
 
     // An idle frame: no damage, so no repaint and no upload.
     let region = DirtyRegion::new(200, 100);
     let before = allocs();
     for r in region.rects() {
-        canvas.repaint_rect(*r, Color::BLACK, &mut text, &mut scratch, |p| scene(p, &label, &image));
+        canvas.repaint_rect(*r, Color::BLACK, &mut text, &mut scratch, |p| {
+            scene(p, &label, &image)
+        });
     }
     {
         let _idle = canvas.painter(&mut text, &mut scratch.masks);
@@ -80,7 +99,9 @@ fn idle_and_cached_repaints_allocate_nothing() {
 
     // Steady-state repaint of cached content (text, shapes, image, clips).
     let before = allocs();
-    canvas.repaint_rect(damage, Color::BLACK, &mut text, &mut scratch, |p| scene(p, &label, &image));
+    canvas.repaint_rect(damage, Color::BLACK, &mut text, &mut scratch, |p| {
+        scene(p, &label, &image)
+    });
     canvas.repaint_rect_in_place(damage, Color::BLACK, &mut text, &mut scratch.masks, |p| {
         scene(p, &label, &image)
     });

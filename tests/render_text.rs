@@ -3,7 +3,8 @@
 
 use diegetic::glam::Vec2;
 use diegetic::render::{
-    CachedText, Canvas, Color, FontError, PaintScratch, TextAlign, TextOverflow, TextStyle, TextSystem, TextWrap,
+    CachedText, Canvas, Color, FontError, PaintScratch, TextAlign, TextOverflow, TextStyle,
+    TextSystem, TextWrap,
 };
 
 fn ts() -> TextSystem {
@@ -27,7 +28,10 @@ fn wraps_at_spaces_and_hard_breaks_long_words() {
     let s = TextStyle::sized(14.0);
     let one = t.layout("hello world", &s, f32::INFINITY);
     assert_eq!(one.lines().len(), 1);
-    let w_hello = t.measure("hello", &s, f32::INFINITY).width.max(t.measure("world", &s, f32::INFINITY).width);
+    let w_hello = t
+        .measure("hello", &s, f32::INFINITY)
+        .width
+        .max(t.measure("world", &s, f32::INFINITY).width);
     let two = t.layout("hello world", &s, w_hello + 2.0);
     assert_eq!(two.lines().len(), 2);
     assert_eq!(two.lines()[0].bytes, 0..6);
@@ -58,16 +62,27 @@ fn alignment_offsets_lines() {
 #[test]
 fn ellipsis_fits_width_and_max_lines() {
     let t = ts();
-    let s = TextStyle::sized(14.0).with_wrap(TextWrap::None).with_overflow(TextOverflow::Ellipsis);
+    let s = TextStyle::sized(14.0)
+        .with_wrap(TextWrap::None)
+        .with_overflow(TextOverflow::Ellipsis);
     let l = t.layout("A sentence that is much too long", &s, 100.0);
     assert!(l.is_truncated());
     assert!(l.size().width <= 100.0 + 0.01);
     assert_eq!(l.lines().len(), 1);
     let ell = t.layout("…", &TextStyle::sized(14.0), f32::INFINITY);
-    assert_eq!(l.glyphs().last().map(|g| g.glyph), ell.glyphs().first().map(|g| g.glyph));
+    assert_eq!(
+        l.glyphs().last().map(|g| g.glyph),
+        ell.glyphs().first().map(|g| g.glyph)
+    );
 
-    let wrapped = TextStyle::sized(14.0).with_max_lines(Some(2)).with_overflow(TextOverflow::Ellipsis);
-    let l = t.layout("one two three four five six seven eight nine ten", &wrapped, 80.0);
+    let wrapped = TextStyle::sized(14.0)
+        .with_max_lines(Some(2))
+        .with_overflow(TextOverflow::Ellipsis);
+    let l = t.layout(
+        "one two three four five six seven eight nine ten",
+        &wrapped,
+        80.0,
+    );
     assert_eq!(l.lines().len(), 2);
     assert!(l.is_truncated());
     assert!(l.size().width <= 80.0 + 0.01);
@@ -80,7 +95,9 @@ fn line_height_scales_layout_height() {
     let t = ts();
     let s = TextStyle::sized(16.0);
     let h1 = t.measure("a\nb", &s, f32::INFINITY).height;
-    let h2 = t.measure("a\nb", &s.with_line_height(1.5), f32::INFINITY).height;
+    let h2 = t
+        .measure("a\nb", &s.with_line_height(1.5), f32::INFINITY)
+        .height;
     assert!((h2 - h1 * 1.5).abs() < 0.01);
     assert!((t.line_height(&s) * 2.0 - h1).abs() < 0.01);
 }
@@ -88,16 +105,28 @@ fn line_height_scales_layout_height() {
 #[test]
 fn redraw_of_unchanged_text_rasterizes_nothing() {
     let mut t = ts();
-    let layout = t.layout("Score: 12345 — AVATAR", &TextStyle::sized(18.0), f32::INFINITY);
+    let layout = t.layout(
+        "Score: 12345 — AVATAR",
+        &TextStyle::sized(18.0),
+        f32::INFINITY,
+    );
     let mut canvas = Canvas::new(300, 40).expect("canvas");
     let mut scratch = PaintScratch::new();
-    canvas.painter(&mut t, &mut scratch.masks).draw_text(&layout, Vec2::new(4.0, 4.0), Color::WHITE);
+    canvas.painter(&mut t, &mut scratch.masks).draw_text(
+        &layout,
+        Vec2::new(4.0, 4.0),
+        Color::WHITE,
+    );
     let first = t.rasterizations();
     assert!(first > 0);
     let before = canvas.pixels().to_vec();
     for _ in 0..3 {
         canvas.clear(Color::TRANSPARENT);
-        canvas.painter(&mut t, &mut scratch.masks).draw_text(&layout, Vec2::new(4.0, 4.0), Color::WHITE);
+        canvas.painter(&mut t, &mut scratch.masks).draw_text(
+            &layout,
+            Vec2::new(4.0, 4.0),
+            Color::WHITE,
+        );
     }
     assert_eq!(t.rasterizations(), first);
     assert_eq!(canvas.pixels(), &before[..]);
@@ -146,11 +175,18 @@ fn odd_input_gives_finite_layouts() {
                 };
                 let l = t.layout(text, &style, w);
                 let s = l.size();
-                assert!(s.width.is_finite() && s.height.is_finite(), "{size} {w} {s:?}");
+                assert!(
+                    s.width.is_finite() && s.height.is_finite(),
+                    "{size} {w} {s:?}"
+                );
                 let ink = l.ink_bounds();
                 assert!(ink.min.is_finite() && ink.max.is_finite());
                 if text.len() < 1000 {
-                    canvas.painter(&mut t, &mut scratch.masks).draw_text(&l, Vec2::new(2.0, 2.0), Color::WHITE);
+                    canvas.painter(&mut t, &mut scratch.masks).draw_text(
+                        &l,
+                        Vec2::new(2.0, 2.0),
+                        Color::WHITE,
+                    );
                 }
             }
         }
@@ -160,7 +196,10 @@ fn odd_input_gives_finite_layouts() {
 #[test]
 fn bad_font_bytes_are_an_error() {
     let mut t = TextSystem::without_fonts();
-    assert!(matches!(t.add_font(b"not a font"), Err(FontError::Invalid(_))));
+    assert!(matches!(
+        t.add_font(b"not a font"),
+        Err(FontError::Invalid(_))
+    ));
     assert!(t.add_font(&[]).is_err());
     let good = dejavu::sans::regular();
     for cut in [12, 100, 1000, good.len() / 2] {

@@ -52,6 +52,22 @@ pub(crate) fn blend_premul(dst: &mut [u8], src: [u32; 4]) {
     }
 }
 
+/// Overwrites a run of pixels with `px`, in 64-byte blocks (memcpy speed).
+#[inline]
+pub(crate) fn fill_copy(row: &mut [u8], px: [u8; 4]) {
+    let mut pattern = [0u8; 64];
+    for c in pattern.chunks_exact_mut(4) {
+        c.copy_from_slice(&px);
+    }
+    let mut blocks = row.chunks_exact_mut(64);
+    for b in &mut blocks {
+        b.copy_from_slice(&pattern);
+    }
+    for c in blocks.into_remainder().chunks_exact_mut(4) {
+        c.copy_from_slice(&px);
+    }
+}
+
 /// Fills a run of pixels (`row.len()` a multiple of 4) with `src` at constant coverage `c`.
 #[inline]
 pub(crate) fn fill_span(row: &mut [u8], src: [u8; 4], c: u32) {
@@ -59,9 +75,7 @@ pub(crate) fn fill_span(row: &mut [u8], src: [u8; 4], c: u32) {
         return;
     }
     if c == 255 && src[3] == 255 {
-        for px in row.chunks_exact_mut(4) {
-            px.copy_from_slice(&src);
-        }
+        fill_copy(row, src);
         return;
     }
     let sa = mul255(u32::from(src[3]), c);

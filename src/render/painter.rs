@@ -20,7 +20,7 @@ use smallvec::SmallVec;
 use tiny_skia::{FillRule, Path, Stroke};
 
 use super::Color;
-use super::blend::{blend_premul, blend_solid, coverage_u8, fill_span, mul255};
+use super::blend::{blend_premul, blend_solid, coverage_u8, fill_copy, fill_span, mul255};
 use super::canvas::PixelsMut;
 use super::image::{Image, ImageQuality};
 use super::irect::{IRect, to_i32};
@@ -150,9 +150,7 @@ impl<'a> Painter<'a> {
         let px = color.premultiplied();
         let c = self.clip;
         for y in c.y0..c.y1 {
-            for p in self.row_mut(y, c.x0, c.x1).chunks_exact_mut(4) {
-                p.copy_from_slice(&px);
-            }
+            fill_copy(self.row_mut(y, c.x0, c.x1), px);
         }
     }
 
@@ -283,12 +281,19 @@ impl<'a> Painter<'a> {
                     _ => o,
                 }
             };
+            let row = self.row_mut(y, b.x0, b.x1);
             for x in (b.x0..l).chain(r..b.x1) {
                 let c = coverage_u8(cov(x as f32 + 0.5));
-                blend_solid(self.row_mut(y, x, x + 1), src, c);
+                let i = (x - b.x0) as usize * 4;
+                if let Some(px) = row.get_mut(i..i + 4) {
+                    blend_solid(px, src, c);
+                }
             }
             if r > l {
-                fill_span(self.row_mut(y, l, r), src, coverage_u8(mid));
+                let (a, e) = ((l - b.x0) as usize * 4, (r - b.x0) as usize * 4);
+                if let Some(span) = row.get_mut(a..e) {
+                    fill_span(span, src, coverage_u8(mid));
+                }
             }
         }
     }

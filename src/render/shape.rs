@@ -124,6 +124,10 @@ impl RoundedBox {
         } else {
             (self.r[0], self.r[1])
         };
+        // Outside a corner's band (qy <= 0) the distance is the plain box
+        // distance, so only the edge column needs per-pixel work.
+        let band = |r: f32| if dy + r > 0.0 { r } else { 0.0 };
+        let (rl, rr) = (band(rl), band(rr));
         // Outside the corner columns the rounded box distance is the box
         // distance, and the vertical part dominates wherever coverage < 1
         // (see the module docs); one extra texel keeps the edge AA exact.
