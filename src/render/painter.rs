@@ -209,7 +209,7 @@ impl<'a> Painter<'a> {
         color: Color,
     ) {
         let radii = radii.into();
-        if !(width > 0.0) {
+        if width.is_nan() || width <= 0.0 {
             return;
         }
         let Some(outer) = RoundedBox::new(rect.min.x, rect.min.y, rect.max.x, rect.max.y, radii)
