@@ -17,10 +17,15 @@ pub use glam;
 
 pub mod effects;
 pub mod geom;
+pub mod render;
 pub mod surface;
 
 pub use effects::{Crt, CrtFrame};
 pub use geom::{Rect, Size};
+pub use render::{
+    CachedText, Canvas, Color, CornerRadii, DirtyRegion, FontId, Image, ImageQuality, PaintScratch,
+    Painter, PixelRect, RenderError, TextAlign, TextLayout, TextStyle, TextSystem,
+};
 pub use surface::{
     CanvasMapping, CylinderFacing, CylinderSurface, MeshData, MeshError, MeshSurface, QuadSurface,
     Ray, ShapeError, SphereCapSurface, SurfaceHit, SurfacePoint, SurfaceRaycaster, TriangleMesh,

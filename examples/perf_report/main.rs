@@ -7,6 +7,7 @@
 mod alloc_counter;
 mod crt;
 mod raycast;
+mod render;
 
 use std::process::ExitCode;
 
@@ -24,6 +25,10 @@ const SECTIONS: &[Section] = &[
     Section {
         name: "crt",
         run: crt::run,
+    },
+    Section {
+        name: "render",
+        run: render::run,
     },
 ];
 
