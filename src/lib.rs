@@ -19,3 +19,20 @@ pub mod geom;
 pub mod surface;
 
 pub use geom::{Rect, Size};
+
+pub mod input;
+pub mod layout;
+pub mod testing;
+pub mod tree;
+pub mod ui;
+pub mod widget;
+
+pub use input::{
+    Action, ActionEvent, CustomAction, Key, KeyEvent, KeyState, Modifiers, NavDirection,
+    PointerButton, PointerEvent, PointerEventKind, PointerId, PointerInput, PointerOptions,
+    PopupClose, PopupInfo, PopupOptions, StatusChange, place_popup,
+};
+pub use layout::{BoxConstraints, Insets};
+pub use tree::{ChildIds, TreeError, WidgetFlags, WidgetId, WidgetMut};
+pub use ui::{PaintItem, Ui};
+pub use widget::{AccessCtx, EventCtx, InsertCtx, LayoutCtx, PaintCtx, Widget};

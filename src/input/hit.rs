@@ -1,0 +1,198 @@
+//! Hit testing: a uniform grid over the canvas whose cells list, front to back,
+//! every widget whose visible rect (rect ∩ ancestor clips) overlaps the cell.
+//!
+//! The grid is rebuilt after layout from the paint order, so a query only
+//! looks at one cell's short list and allocates nothing. Per-query checks that
+//! can change without a relayout (pointer acceptance, hit shape) are made live.
+
+use glam::Vec2;
+
+use crate::WidgetId;
+use crate::geom::Rect;
+use crate::tree::Tree;
+
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct HitEntry {
+    pub id: WidgetId,
+    /// Layout rect, texels.
+    pub rect: Rect,
+    /// `rect` ∩ effective clip: where the widget can be hit at all.
+    pub bounds: Rect,
+    pub layer: u16,
+}
+
+/// The spatial index; entries are stored front to back (hit order).
+#[derive(Default)]
+pub(crate) struct HitIndex {
+    entries: Vec<HitEntry>,
+    /// CSR layout: cell `c` holds `cell_items[cell_start[c]..cell_start[c + 1]]`.
+    cell_start: Vec<u32>,
+    cell_items: Vec<u32>,
+    origin: Vec2,
+    cell: Vec2,
+    cols: usize,
+    rows: usize,
+    area: Rect,
+}
+
+impl HitIndex {
+    pub fn clear(&mut self) {
+        self.entries.clear();
+    }
+
+    /// Adds a candidate; call in front-to-back order, then [`HitIndex::build`].
+    pub fn push(&mut self, e: HitEntry) {
+        self.entries.push(e);
+    }
+
+    /// Builds the grid over `area` (the canvas) from the pushed entries.
+    pub fn build(&mut self, area: Rect) {
+        self.area = area;
+        self.origin = area.min;
+        let n = self.entries.len();
+        // About one cell per widget keeps lists short without wasting memory.
+        let side = ((n as f32).sqrt().ceil() as usize).clamp(1, 128);
+        let (w, h) = (area.width().max(1.0), area.height().max(1.0));
+        // Square-ish cells: split the longer side into more columns/rows.
+        let aspect = w / h;
+        let cols = ((side as f32 * aspect.sqrt()).round() as usize).clamp(1, 256);
+        let rows = ((side as f32 / aspect.sqrt()).round() as usize).clamp(1, 256);
+        self.cols = cols;
+        self.rows = rows;
+        self.cell = Vec2::new(w / cols as f32, h / rows as f32);
+        let cells = cols * rows;
+        self.cell_start.clear();
+        self.cell_start.resize(cells + 1, 0);
+        for i in 0..n {
+            let Some((x0, y0, x1, y1)) = self.cell_range(self.entries[i].bounds) else {
+                continue;
+            };
+            for y in y0..=y1 {
+                for x in x0..=x1 {
+                    self.cell_start[y * cols + x + 1] += 1;
+                }
+            }
+        }
+        for c in 0..cells {
+            self.cell_start[c + 1] += self.cell_start[c];
+        }
+        self.cell_items.clear();
+        self.cell_items.resize(self.cell_start[cells] as usize, 0);
+        // `fill` walks a copy of the starts so each cell receives its entries in
+        // push order, i.e. front to back.
+        let mut fill: Vec<u32> = self.cell_start[..cells].to_vec();
+        for i in 0..n {
+            let Some((x0, y0, x1, y1)) = self.cell_range(self.entries[i].bounds) else {
+                continue;
+            };
+            for y in y0..=y1 {
+                for x in x0..=x1 {
+                    let c = y * cols + x;
+                    self.cell_items[fill[c] as usize] = i as u32;
+                    fill[c] += 1;
+                }
+            }
+        }
+    }
+
+    /// The inclusive cell range overlapping `r` (clamped to the grid); `None`
+    /// when `r` is empty or outside the grid.
+    fn cell_range(&self, r: Rect) -> Option<(usize, usize, usize, usize)> {
+        let r = r.intersect(&self.area);
+        if r.is_empty() {
+            return None;
+        }
+        let (x0, y0) = self.cell_of(r.min);
+        let (x1, y1) = self.cell_of(r.max);
+        Some((x0, y0, x1, y1))
+    }
+
+    /// Cell coordinates of a finite point, clamped into the grid. Division is
+    /// monotonic, so any point inside a rect maps between the rect's corner cells.
+    fn cell_of(&self, p: Vec2) -> (usize, usize) {
+        let q = (p - self.origin) / self.cell;
+        let cx = (q.x.floor().max(0.0) as usize).min(self.cols - 1);
+        let cy = (q.y.floor().max(0.0) as usize).min(self.rows - 1);
+        (cx, cy)
+    }
+
+    fn cell_items_at(&self, p: Vec2) -> &[u32] {
+        if self.cols == 0 || !p.is_finite() || !self.area.contains(p) {
+            return &[];
+        }
+        let (cx, cy) = self.cell_of(p);
+        let c = cy * self.cols + cx;
+        let (a, b) = (self.cell_start[c] as usize, self.cell_start[c + 1] as usize);
+        &self.cell_items[a..b]
+    }
+
+    fn accepts(tree: &Tree, e: &HitEntry, p: Vec2) -> bool {
+        match tree.widget(e.id) {
+            Some(w) => w.accepts_pointer() && w.hit_shape_contains(p - e.rect.min, e.rect.size()),
+            None => false,
+        }
+    }
+
+    /// The frontmost widget under `p` (see [`crate::Ui::hit_test`]).
+    pub fn hit(&self, tree: &Tree, p: Vec2) -> Option<&HitEntry> {
+        for &i in self.cell_items_at(p) {
+            let e = &self.entries[i as usize];
+            if e.bounds.contains(p) && Self::accepts(tree, e, p) {
+                return Some(e);
+            }
+        }
+        None
+    }
+
+    /// Every widget under `p`, front to back.
+    pub fn hit_all(&self, tree: &Tree, p: Vec2, out: &mut Vec<WidgetId>) {
+        for &i in self.cell_items_at(p) {
+            let e = &self.entries[i as usize];
+            if e.bounds.contains(p) && Self::accepts(tree, e, p) {
+                out.push(e.id);
+            }
+        }
+    }
+
+    /// The frontmost hit, or else the pointer-accepting widget whose visible
+    /// rect is nearest to `p` within `radius` texels (ties: the one in front).
+    pub fn hit_radius(&self, tree: &Tree, p: Vec2, radius: f32) -> Option<&HitEntry> {
+        if let Some(e) = self.hit(tree, p) {
+            return Some(e);
+        }
+        if radius.is_nan() || radius <= 0.0 || !p.is_finite() || self.cols == 0 {
+            return None;
+        }
+        let radius = radius.min(self.area.width().max(self.area.height()).max(1.0) * 2.0);
+        let probe = Rect::from_min_max(p - Vec2::splat(radius), p + Vec2::splat(radius));
+        let (x0, y0, x1, y1) = self.cell_range(probe)?;
+        let mut best: Option<(f32, u32)> = None;
+        for y in y0..=y1 {
+            for x in x0..=x1 {
+                let c = y * self.cols + x;
+                let (a, b) = (self.cell_start[c] as usize, self.cell_start[c + 1] as usize);
+                for &i in &self.cell_items[a..b] {
+                    let e = &self.entries[i as usize];
+                    let d = e.bounds.distance_to(p);
+                    if d > radius {
+                        continue;
+                    }
+                    let better = match best {
+                        None => true,
+                        Some((bd, bi)) => d < bd || (d == bd && i < bi),
+                    };
+                    if better && Self::accepts_near(tree, e) {
+                        best = Some((d, i));
+                    }
+                }
+            }
+        }
+        best.map(|(_, i)| &self.entries[i as usize])
+    }
+
+    /// Acceptance for the radius search: the hit shape is not consulted (the
+    /// point is outside the widget), only whether it takes the pointer.
+    fn accepts_near(tree: &Tree, e: &HitEntry) -> bool {
+        tree.widget(e.id).is_some_and(|w| w.accepts_pointer())
+    }
+}

@@ -1,0 +1,18 @@
+//! Input: events in, hit testing with z-order, per-pointer hover / press /
+//! capture, click synthesis, keyboard focus and navigation, popups, actions out.
+
+mod action;
+mod event;
+pub(crate) mod focus;
+pub(crate) mod hit;
+pub(crate) mod pointer;
+mod popup;
+
+pub use action::{Action, ActionEvent, CustomAction};
+pub use event::{
+    Key, KeyEvent, KeyState, Modifiers, NavDirection, PointerButton, PointerEvent,
+    PointerEventKind, PointerId, PointerInput, StatusChange,
+};
+pub use pointer::PointerOptions;
+pub(crate) use popup::Popup;
+pub use popup::{PopupClose, PopupInfo, PopupOptions, place_popup};

@@ -1,0 +1,8 @@
+//! Layout in texels: box constraints flow down, sizes flow up, parents place
+//! children. Results are cached per widget by constraints, so a pass only
+//! re-runs widgets that asked (and their ancestors).
+
+mod constraints;
+pub(crate) mod pass;
+
+pub use constraints::{BoxConstraints, Insets};

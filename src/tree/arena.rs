@@ -1,0 +1,293 @@
+//! The generational arena holding every widget of one `Ui`.
+
+use super::node::{ChildIds, Node, NodeState};
+use super::{TreeError, WidgetFlags, WidgetId};
+use crate::geom::Rect;
+use crate::widget::{InsertCtx, Widget};
+
+struct Slot {
+    generation: u32,
+    node: Option<Node>,
+}
+
+/// The widget arena: slots with generations, a free list, parent/child links.
+///
+/// Structural edits keep three things right: the flags (a parent is asked to
+/// lay out again when its children change), the damage list (the last visible
+/// rect of removed widgets), and `geometry_dirty` (the paint order and hit index
+/// must be rebuilt).
+#[derive(Default)]
+pub(crate) struct Tree {
+    slots: Vec<Slot>,
+    free: Vec<u32>,
+    len: usize,
+    /// Texel rects whose pixels changed for reasons the renderer cannot see in
+    /// the flags (moved, resized, hidden or removed widgets, closed popups).
+    pub damage: Vec<Rect>,
+    /// The paint order / hit index no longer match the tree.
+    pub geometry_dirty: bool,
+    /// Widgets were removed since input state was last pruned of stale ids.
+    pub removed_since_prune: bool,
+}
+
+impl Default for Slot {
+    fn default() -> Self {
+        Slot {
+            generation: 0,
+            node: None,
+        }
+    }
+}
+
+impl Tree {
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    pub fn contains(&self, id: WidgetId) -> bool {
+        self.get(id).is_some()
+    }
+
+    pub fn get(&self, id: WidgetId) -> Option<&Node> {
+        let slot = self.slots.get(id.index() as usize)?;
+        if slot.generation != id.generation() {
+            return None;
+        }
+        slot.node.as_ref()
+    }
+
+    pub fn get_mut(&mut self, id: WidgetId) -> Option<&mut Node> {
+        let slot = self.slots.get_mut(id.index() as usize)?;
+        if slot.generation != id.generation() {
+            return None;
+        }
+        slot.node.as_mut()
+    }
+
+    pub fn state(&self, id: WidgetId) -> Option<&NodeState> {
+        self.get(id).map(|n| &n.st)
+    }
+
+    pub fn parent(&self, id: WidgetId) -> Option<WidgetId> {
+        self.get(id).and_then(|n| n.parent)
+    }
+
+    pub fn children(&self, id: WidgetId) -> &[WidgetId] {
+        self.get(id).map_or(&[], |n| n.children.as_slice())
+    }
+
+    pub fn widget(&self, id: WidgetId) -> Option<&dyn Widget> {
+        self.get(id).and_then(|n| n.widget.as_deref())
+    }
+
+    /// True when `ancestor` is `id` or one of its ancestors.
+    pub fn is_ancestor_or_self(&self, ancestor: WidgetId, id: WidgetId) -> bool {
+        let mut cur = Some(id);
+        while let Some(c) = cur {
+            if c == ancestor {
+                return true;
+            }
+            cur = self.parent(c);
+        }
+        false
+    }
+
+    /// Takes the widget out of its slot while it runs (see [`Node::widget`]).
+    pub fn take_widget(&mut self, id: WidgetId) -> Option<Box<dyn Widget>> {
+        self.get_mut(id).and_then(|n| n.widget.take())
+    }
+
+    /// Puts a taken widget back. If its node was removed meanwhile (even if the
+    /// slot was reused), the box is simply dropped.
+    pub fn put_widget(&mut self, id: WidgetId, widget: Box<dyn Widget>) {
+        if let Some(n) = self.get_mut(id) {
+            n.widget = Some(widget);
+        }
+    }
+
+    /// Sets `request` bits on `id` and the matching `needs_*` bits on it and
+    /// every ancestor. Stale ids are ignored.
+    pub fn mark(&mut self, id: WidgetId, request: u8) {
+        let needs = WidgetFlags::needs_for(request);
+        let Some(n) = self.get_mut(id) else { return };
+        n.st.flags.insert(request | needs);
+        // Always walk to the root: a pass may leave `needs_*` set on a child it
+        // skipped, so stopping at the first flagged ancestor is not safe.
+        let mut cur = n.parent;
+        while let Some(p) = cur {
+            let Some(pn) = self.get_mut(p) else { break };
+            pn.st.flags.insert(needs);
+            cur = pn.parent;
+        }
+    }
+
+    /// Inserts `widget` as a child of `parent` at `index` (end when `None`), or
+    /// as a detached root when `parent` is `None`; then runs its `on_insert`.
+    pub fn insert(
+        &mut self,
+        widget: Box<dyn Widget>,
+        parent: Option<WidgetId>,
+        index: Option<usize>,
+    ) -> Result<WidgetId, TreeError> {
+        if let Some(p) = parent {
+            let pn = self.get(p).ok_or(TreeError::StaleId(p))?;
+            let len = pn.children.len();
+            if let Some(i) = index
+                && i > len
+            {
+                return Err(TreeError::IndexOutOfRange { index: i, len });
+            }
+        }
+        let node = Node {
+            widget: None,
+            parent,
+            children: ChildIds::new(),
+            st: NodeState::default(),
+        };
+        let id = if let Some(index) = self.free.pop() {
+            let slot = &mut self.slots[index as usize];
+            slot.node = Some(node);
+            WidgetId::new(index, slot.generation)
+        } else {
+            let index = u32::try_from(self.slots.len()).unwrap_or(u32::MAX);
+            self.slots.push(Slot {
+                generation: 0,
+                node: Some(node),
+            });
+            WidgetId::new(index, 0)
+        };
+        self.len += 1;
+        if let Some(p) = parent
+            && let Some(pn) = self.get_mut(p)
+        {
+            match index {
+                Some(i) => pn.children.insert(i, id),
+                None => pn.children.push(id),
+            }
+        }
+        self.geometry_dirty = true;
+        self.mark(id, WidgetFlags::LAYOUT | WidgetFlags::PAINT | WidgetFlags::ACCESSIBILITY);
+        if let Some(p) = parent {
+            self.mark(p, WidgetFlags::REQUEST_LAYOUT | WidgetFlags::REQUEST_ACCESSIBILITY);
+        }
+        let mut widget = widget;
+        {
+            let mut cx = InsertCtx { tree: self, id };
+            widget.on_insert(&mut cx);
+        }
+        self.put_widget(id, widget);
+        Ok(id)
+    }
+
+    /// Removes `id` and its whole subtree. Their last visible rects go to the
+    /// damage list; their ids become stale.
+    pub fn remove(&mut self, id: WidgetId) -> Result<(), TreeError> {
+        let parent = self.get(id).ok_or(TreeError::StaleId(id))?.parent;
+        if let Some(p) = parent
+            && let Some(pn) = self.get_mut(p)
+        {
+            pn.children.retain(|c| *c != id);
+            self.mark(p, WidgetFlags::REQUEST_LAYOUT | WidgetFlags::REQUEST_ACCESSIBILITY);
+        }
+        let mut stack = vec![id];
+        while let Some(cur) = stack.pop() {
+            let index = cur.index() as usize;
+            let Some(slot) = self.slots.get_mut(index) else { continue };
+            if slot.generation != cur.generation() {
+                continue;
+            }
+            let Some(node) = slot.node.take() else { continue };
+            // A retired slot (generation exhausted) never re-enters the free
+            // list, so no id is ever issued twice.
+            if let Some(next) = slot.generation.checked_add(1) {
+                slot.generation = next;
+                self.free.push(cur.index());
+            }
+            self.len -= 1;
+            if node.st.eff_visible && node.st.placed {
+                let r = node.st.visible_rect();
+                if !r.is_empty() {
+                    self.damage.push(r);
+                }
+            }
+            stack.extend(node.children.iter().copied());
+        }
+        self.geometry_dirty = true;
+        self.removed_since_prune = true;
+        Ok(())
+    }
+
+    /// Moves `id` under `new_parent` at `index` (end when `None`).
+    pub fn reparent(
+        &mut self,
+        id: WidgetId,
+        new_parent: WidgetId,
+        index: Option<usize>,
+    ) -> Result<(), TreeError> {
+        let old_parent = self.get(id).ok_or(TreeError::StaleId(id))?.parent;
+        let np = self.get(new_parent).ok_or(TreeError::StaleId(new_parent))?;
+        let Some(old_parent) = old_parent else {
+            return Err(TreeError::IsRoot(id));
+        };
+        if self.is_ancestor_or_self(id, new_parent) {
+            return Err(TreeError::WouldCycle(id));
+        }
+        let mut len = np.children.len();
+        if old_parent == new_parent {
+            len -= 1;
+        }
+        if let Some(i) = index
+            && i > len
+        {
+            return Err(TreeError::IndexOutOfRange { index: i, len });
+        }
+        if let Some(op) = self.get_mut(old_parent) {
+            op.children.retain(|c| *c != id);
+        }
+        if let Some(np) = self.get_mut(new_parent) {
+            match index {
+                Some(i) => np.children.insert(i, id),
+                None => np.children.push(id),
+            }
+        }
+        if let Some(n) = self.get_mut(id) {
+            n.parent = Some(new_parent);
+            // The new parent may give different constraints.
+            n.st.layout_cache = None;
+        }
+        let req = WidgetFlags::REQUEST_LAYOUT | WidgetFlags::REQUEST_ACCESSIBILITY;
+        self.mark(old_parent, req | WidgetFlags::REQUEST_PAINT);
+        self.mark(new_parent, req);
+        self.mark(id, WidgetFlags::REQUEST_LAYOUT | WidgetFlags::REQUEST_PAINT);
+        self.geometry_dirty = true;
+        Ok(())
+    }
+
+    /// Moves the child at `from` to position `to` among `parent`'s children.
+    pub fn move_child(&mut self, parent: WidgetId, from: usize, to: usize) -> Result<(), TreeError> {
+        let pn = self.get_mut(parent).ok_or(TreeError::StaleId(parent))?;
+        let len = pn.children.len();
+        for i in [from, to] {
+            if i >= len {
+                return Err(TreeError::IndexOutOfRange { index: i, len });
+            }
+        }
+        let c = pn.children.remove(from);
+        pn.children.insert(to, c);
+        self.mark(
+            parent,
+            WidgetFlags::REQUEST_LAYOUT | WidgetFlags::REQUEST_PAINT | WidgetFlags::REQUEST_ACCESSIBILITY,
+        );
+        self.geometry_dirty = true;
+        Ok(())
+    }
+
+    /// Clears the given flag bits on every live widget.
+    pub fn clear_flags(&mut self, bits: u8) {
+        for slot in &mut self.slots {
+            if let Some(n) = slot.node.as_mut() {
+                n.st.flags.remove(bits);
+            }
+        }
+    }
+}

@@ -1,0 +1,56 @@
+//! Errors of tree operations.
+
+use std::fmt;
+
+use super::WidgetId;
+
+/// Why a tree operation was refused. The tree is unchanged when one is returned.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TreeError {
+    /// The id does not name a live widget (it was removed, or never existed).
+    StaleId(WidgetId),
+    /// The widget is not a child of the given parent.
+    NotAChild {
+        /// The expected parent.
+        parent: WidgetId,
+        /// The widget that is not its child.
+        child: WidgetId,
+    },
+    /// The move would make a widget its own ancestor.
+    WouldCycle(WidgetId),
+    /// A child index beyond the parent's child count.
+    IndexOutOfRange {
+        /// The index asked for.
+        index: usize,
+        /// The number of children.
+        len: usize,
+    },
+    /// The widget is currently running one of its own methods (its box is out of
+    /// the tree), so it cannot be borrowed.
+    Busy(WidgetId),
+    /// The operation needs a focusable, visible, enabled widget.
+    NotFocusable(WidgetId),
+    /// Root widgets (the base root and popup roots) cannot be moved under a parent
+    /// this way; remove and re-insert them instead.
+    IsRoot(WidgetId),
+}
+
+impl fmt::Display for TreeError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            TreeError::StaleId(id) => write!(f, "widget id {id} is stale or unknown"),
+            TreeError::NotAChild { parent, child } => {
+                write!(f, "widget {child} is not a child of {parent}")
+            }
+            TreeError::WouldCycle(id) => write!(f, "moving {id} would make it its own ancestor"),
+            TreeError::IndexOutOfRange { index, len } => {
+                write!(f, "child index {index} out of range (len {len})")
+            }
+            TreeError::Busy(id) => write!(f, "widget {id} is running its own handler"),
+            TreeError::NotFocusable(id) => write!(f, "widget {id} cannot take keyboard focus"),
+            TreeError::IsRoot(id) => write!(f, "widget {id} is a root"),
+        }
+    }
+}
+
+impl std::error::Error for TreeError {}

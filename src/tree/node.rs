@@ -1,0 +1,87 @@
+//! What the arena stores per widget besides the widget itself.
+
+use glam::Vec2;
+use smallvec::SmallVec;
+
+use super::{WidgetFlags, WidgetId};
+use crate::geom::{Rect, Size};
+use crate::layout::BoxConstraints;
+use crate::widget::Widget;
+
+/// Child ids of one widget, in tree order.
+pub type ChildIds = SmallVec<[WidgetId; 4]>;
+
+/// One arena entry: the widget box plus the tree's bookkeeping for it.
+pub(crate) struct Node {
+    /// `None` only while the widget is being called (taken out of its slot so
+    /// the rest of the tree stays mutable from its contexts).
+    pub widget: Option<Box<dyn Widget>>,
+    pub parent: Option<WidgetId>,
+    pub children: ChildIds,
+    pub st: NodeState,
+}
+
+/// Properties set through handles / contexts, and results of the passes.
+#[derive(Clone, Debug)]
+pub(crate) struct NodeState {
+    pub flags: WidgetFlags,
+    /// Own visibility flag; the effective one also needs every ancestor visible.
+    pub visible: bool,
+    /// Own enabled flag; the effective one also needs every ancestor enabled.
+    pub enabled: bool,
+    /// Children are clipped to this widget's rect.
+    pub clip: bool,
+    /// Set by the widget itself (e.g. a dropdown while its list is open).
+    pub active: bool,
+    /// Orders this widget among its siblings (higher is in front); ties keep
+    /// tree order.
+    pub z_index: i32,
+    /// Top-left corner relative to the parent's content origin, texels.
+    pub origin: Vec2,
+    /// Size from the last layout, texels.
+    pub size: Size,
+    /// Content translation applied to children (scrolling), texels.
+    pub scroll_offset: Vec2,
+    /// Constraints of the last layout run; a hit lets layout skip this subtree.
+    pub layout_cache: Option<BoxConstraints>,
+
+    // Results of the geometry pass (absolute texture space).
+    pub abs_rect: Rect,
+    /// Intersection of the ancestors' clips (and the canvas), texels.
+    pub clip_rect: Rect,
+    pub eff_visible: bool,
+    pub eff_enabled: bool,
+    pub layer: u16,
+    /// Whether the geometry pass has placed this widget at least once.
+    pub placed: bool,
+}
+
+impl Default for NodeState {
+    fn default() -> Self {
+        NodeState {
+            flags: WidgetFlags::default(),
+            visible: true,
+            enabled: true,
+            clip: false,
+            active: false,
+            z_index: 0,
+            origin: Vec2::ZERO,
+            size: Size::ZERO,
+            scroll_offset: Vec2::ZERO,
+            layout_cache: None,
+            abs_rect: Rect::ZERO,
+            clip_rect: Rect::ZERO,
+            eff_visible: false,
+            eff_enabled: false,
+            layer: 0,
+            placed: false,
+        }
+    }
+}
+
+impl NodeState {
+    /// Where this widget can currently be seen or hit: its rect inside its clip.
+    pub fn visible_rect(&self) -> Rect {
+        self.abs_rect.intersect(&self.clip_rect)
+    }
+}

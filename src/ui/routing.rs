@@ -1,0 +1,503 @@
+//! Input routing: pointer targeting, hover / press / capture per pointer, click
+//! synthesis, bubbling, keyboard focus and defaults, popup closing.
+
+use glam::Vec2;
+
+use super::Ui;
+use crate::WidgetId;
+use crate::input::pointer::Press;
+use crate::input::{
+    Key, KeyEvent, NavDirection, PointerButton, PointerEvent, PointerEventKind, PointerId,
+    PointerInput, PopupClose, StatusChange, focus,
+};
+use crate::tree::WidgetFlags;
+use crate::widget::{EventCtx, Widget};
+
+impl Ui {
+    /// Feeds one pointer event, `position` in canvas texels (may be outside the
+    /// canvas, e.g. negative, for a captured drag; ignored for `Leave` and
+    /// `Cancel`). Returns whether a widget handled it (or a popup consumed it).
+    ///
+    /// Routing: a captured pointer goes to its capturer; otherwise to the hit
+    /// target (see [`Ui::hit_test_with_radius`], with the pointer's search
+    /// radius), bubbling to ancestors until handled. `Down` presses and
+    /// implicitly captures the target and focuses its nearest focusable
+    /// ancestor-or-self (clearing focus when there is none); `Up` over the
+    /// pressed widget, within the drag threshold, also sends it a `Click`. A
+    /// `Down` outside the topmost popup is consumed when that popup is
+    /// [`PopupClose::OnOutsidePress`] (which also closes it) or
+    /// [`PopupClose::Modal`]. A non-finite position is a no-op returning false.
+    pub fn pointer_event(&mut self, pointer: PointerId, input: PointerInput, position: Vec2) -> bool {
+        let needs_pos = !matches!(input, PointerInput::Leave | PointerInput::Cancel);
+        if needs_pos && !position.is_finite() {
+            return false;
+        }
+        self.update();
+        let handled = match input {
+            PointerInput::Move => self.on_move(pointer, position),
+            PointerInput::Down(b) => self.on_down(pointer, b, position),
+            PointerInput::Up(b) => self.on_up(pointer, b, position),
+            PointerInput::Scroll(delta) => {
+                delta.is_finite() && self.on_scroll(pointer, delta, position)
+            }
+            PointerInput::Leave => self.on_leave(pointer),
+            PointerInput::Cancel => self.on_cancel(pointer),
+        };
+        self.process_pending();
+        handled
+    }
+
+    /// The routing target at `pos` for `pointer`: the hit (with the pointer's
+    /// search radius), unless a modal popup blocks its layer.
+    fn target_at(&self, pointer: PointerId, pos: Vec2) -> Option<WidgetId> {
+        let radius = self.pointer_options(pointer).search_radius;
+        let e = self.geo.hit.hit_radius(&self.tree, pos, radius)?;
+        let modal = self
+            .st
+            .popups
+            .iter()
+            .rposition(|p| p.options.close == PopupClose::Modal)
+            .map(|i| (i + 1) as u16);
+        match modal {
+            Some(layer) if e.layer < layer => None,
+            _ => Some(e.id),
+        }
+    }
+
+    fn on_move(&mut self, pointer: PointerId, pos: Vec2) -> bool {
+        let raw = self.target_at(pointer, pos);
+        let ps = self.st.pointer_mut(pointer);
+        ps.position = Some(pos);
+        let threshold = ps.options.drag_threshold;
+        if let Some(press) = &mut ps.press
+            && pos.distance(press.origin) > threshold
+        {
+            press.dragged = true;
+        }
+        let capture = ps.capture;
+        self.set_hover(pointer, hover_for(capture, raw));
+        match capture.or(raw) {
+            Some(r) => self.dispatch_pointer(r, pointer, PointerEventKind::Move, pos),
+            None => false,
+        }
+    }
+
+    fn on_down(&mut self, pointer: PointerId, button: PointerButton, pos: Vec2) -> bool {
+        let raw = self.target_at(pointer, pos);
+        let ps = self.st.pointer_mut(pointer);
+        ps.position = Some(pos);
+        if let Some(c) = ps.capture {
+            // Another button while one is held: only the capturer hears about it.
+            return self.dispatch_pointer(c, pointer, PointerEventKind::Down(button), pos);
+        }
+        if let Some(top) = self.st.popups.last()
+            && !top.rect.contains(pos)
+        {
+            match top.options.close {
+                PopupClose::OnOutsidePress => {
+                    let root = top.root;
+                    self.close_popup_now(root);
+                    return true;
+                }
+                PopupClose::Modal => return true,
+                PopupClose::Ignore => {}
+            }
+        }
+        self.set_hover(pointer, raw);
+        let Some(target) = raw else {
+            self.set_focus_internal(None);
+            return false;
+        };
+        let mut focus_target = Some(target);
+        while let Some(f) = focus_target {
+            if self.can_focus(f) {
+                break;
+            }
+            focus_target = self.tree.parent(f);
+        }
+        self.set_focus_internal(focus_target);
+        let ps = self.st.pointer_mut(pointer);
+        ps.press = Some(Press {
+            widget: target,
+            button,
+            origin: pos,
+            dragged: false,
+        });
+        ps.capture = Some(target);
+        self.tree.mark(target, WidgetFlags::REQUEST_PAINT);
+        self.st.pending.capture = None;
+        let handled = self.dispatch_pointer(target, pointer, PointerEventKind::Down(button), pos);
+        if let Some((p, cap)) = self.st.pending.capture.take()
+            && p == pointer
+        {
+            let ps = self.st.pointer_mut(pointer);
+            ps.capture = cap;
+            match cap {
+                Some(c) => {
+                    if let Some(pr) = &mut ps.press {
+                        pr.widget = c;
+                    }
+                }
+                None => ps.press = None,
+            }
+            self.tree.mark(target, WidgetFlags::REQUEST_PAINT);
+        }
+        handled
+    }
+
+    fn on_up(&mut self, pointer: PointerId, button: PointerButton, pos: Vec2) -> bool {
+        let raw = self.target_at(pointer, pos);
+        let ps = self.st.pointer_mut(pointer);
+        ps.position = Some(pos);
+        let (press, capture, threshold) = (ps.press, ps.capture, ps.options.drag_threshold);
+        let ends_press = press.is_none_or(|p| p.button == button);
+        let mut handled = match capture.or(raw) {
+            Some(r) => self.dispatch_pointer(r, pointer, PointerEventKind::Up(button), pos),
+            None => false,
+        };
+        if !ends_press {
+            return handled;
+        }
+        if let Some(pr) = press {
+            let dragged = pr.dragged || pos.distance(pr.origin) > threshold;
+            let over = raw.is_some_and(|t| self.tree.is_ancestor_or_self(pr.widget, t));
+            // The Up handler may have released or removed the widget.
+            let still = self.st.pointer(pointer).is_some_and(|p| p.press.is_some());
+            if !dragged && over && still && self.tree.contains(pr.widget) {
+                handled |=
+                    self.dispatch_pointer(pr.widget, pointer, PointerEventKind::Click(button), pos);
+            }
+            self.tree.mark(pr.widget, WidgetFlags::REQUEST_PAINT);
+        }
+        let ps = self.st.pointer_mut(pointer);
+        ps.press = None;
+        ps.capture = None;
+        let raw = raw.filter(|r| self.tree.contains(*r));
+        self.set_hover(pointer, raw);
+        handled
+    }
+
+    fn on_scroll(&mut self, pointer: PointerId, delta: Vec2, pos: Vec2) -> bool {
+        self.st.pointer_mut(pointer).position = Some(pos);
+        match self.target_at(pointer, pos) {
+            Some(t) => self.dispatch_pointer(t, pointer, PointerEventKind::Scroll(delta), pos),
+            None => false,
+        }
+    }
+
+    fn on_leave(&mut self, pointer: PointerId) -> bool {
+        self.st.pointer_mut(pointer).position = None;
+        self.set_hover(pointer, None);
+        false
+    }
+
+    fn on_cancel(&mut self, pointer: PointerId) -> bool {
+        let ps = self.st.pointer_mut(pointer);
+        let capture = ps.capture.take();
+        let press = ps.press.take();
+        let pos = ps.position.unwrap_or(Vec2::ZERO);
+        let mut handled = false;
+        if let Some(c) = capture {
+            handled = self.dispatch_pointer(c, pointer, PointerEventKind::Cancel, pos);
+        }
+        if let Some(pr) = press {
+            self.tree.mark(pr.widget, WidgetFlags::REQUEST_PAINT);
+        }
+        self.set_hover(pointer, None);
+        handled
+    }
+
+    /// Sends a pointer event to `target`, bubbling to ancestors until handled.
+    fn dispatch_pointer(
+        &mut self,
+        target: WidgetId,
+        pointer: PointerId,
+        kind: PointerEventKind,
+        position: Vec2,
+    ) -> bool {
+        self.bubble(target, Some(pointer), |w, cx| {
+            let event = PointerEvent {
+                pointer,
+                kind,
+                position,
+                local: position - cx.rect().min,
+            };
+            w.on_pointer(cx, &event);
+        })
+    }
+
+    /// Runs `f` on `start`, then each ancestor, until one sets `handled` or the
+    /// chain is removed. Widgets that are (effectively) disabled or hidden are
+    /// skipped.
+    fn bubble(
+        &mut self,
+        start: WidgetId,
+        pointer: Option<PointerId>,
+        mut f: impl FnMut(&mut dyn Widget, &mut EventCtx<'_>),
+    ) -> bool {
+        let mut cur = Some(start);
+        while let Some(id) = cur {
+            if self.chain_usable(id) {
+                match self.with_event_ctx(id, pointer, &mut f) {
+                    Some(true) => return true,
+                    Some(false) => {}
+                    None => return false,
+                }
+            }
+            if !self.tree.contains(id) {
+                return true;
+            }
+            cur = self.tree.parent(id);
+        }
+        false
+    }
+
+    /// The widget and every ancestor have their visible and enabled flags set.
+    fn chain_usable(&self, id: WidgetId) -> bool {
+        let mut cur = Some(id);
+        while let Some(c) = cur {
+            match self.tree.state(c) {
+                Some(s) if s.visible && s.enabled => cur = self.tree.parent(c),
+                _ => return false,
+            }
+        }
+        true
+    }
+
+    pub(super) fn set_hover(&mut self, pointer: PointerId, new: Option<WidgetId>) {
+        let ps = self.st.pointer_mut(pointer);
+        let old = ps.hovered;
+        if old == new {
+            return;
+        }
+        ps.hovered = new;
+        if let Some(o) = old {
+            self.tree.mark(o, WidgetFlags::REQUEST_PAINT);
+            self.deliver_status(
+                o,
+                pointer,
+                StatusChange::Hovered {
+                    pointer,
+                    hovered: false,
+                },
+            );
+        }
+        if let Some(n) = new {
+            self.tree.mark(n, WidgetFlags::REQUEST_PAINT);
+            self.deliver_status(
+                n,
+                pointer,
+                StatusChange::Hovered {
+                    pointer,
+                    hovered: true,
+                },
+            );
+        }
+    }
+
+    pub(super) fn set_focus_internal(&mut self, new: Option<WidgetId>) {
+        let old = self.st.focus;
+        if old == new {
+            return;
+        }
+        self.st.focus = new;
+        let bits = WidgetFlags::REQUEST_PAINT | WidgetFlags::REQUEST_ACCESSIBILITY;
+        if let Some(o) = old {
+            self.tree.mark(o, bits);
+            self.deliver_status_no_pointer(o, StatusChange::Focused(false));
+        }
+        if let Some(n) = new {
+            self.tree.mark(n, bits);
+            self.deliver_status_no_pointer(n, StatusChange::Focused(true));
+        }
+    }
+
+    fn deliver_status(&mut self, id: WidgetId, pointer: PointerId, status: StatusChange) {
+        self.with_event_ctx(id, Some(pointer), |w, cx| w.on_status(cx, &status));
+    }
+
+    fn deliver_status_no_pointer(&mut self, id: WidgetId, status: StatusChange) {
+        self.with_event_ctx(id, None, |w, cx| w.on_status(cx, &status));
+    }
+
+    /// Applies requests made by handlers until none are left (bounded, so two
+    /// widgets stealing focus from each other cannot loop forever).
+    pub(super) fn process_pending(&mut self) {
+        for _ in 0..32 {
+            self.prune();
+            self.st.pending.capture = None;
+            if self.st.pending.is_empty() {
+                return;
+            }
+            if let Some(req) = self.st.pending.focus.take() {
+                match req {
+                    Some(id) if self.can_focus(id) => self.set_focus_internal(Some(id)),
+                    Some(_) => {}
+                    None => self.set_focus_internal(None),
+                }
+            }
+            let closes = std::mem::take(&mut self.st.pending.close_popups);
+            for root in closes {
+                self.close_popup_now(root);
+            }
+        }
+    }
+
+    /// Closes a popup now: removes its subtree, damages its rect, returns focus
+    /// to the owner if it was inside, and tells the owner.
+    pub(super) fn close_popup_now(&mut self, root: WidgetId) -> bool {
+        let Some(i) = self.st.popup_index(root) else {
+            return false;
+        };
+        let popup = self.st.popups.remove(i);
+        let focus_inside = self
+            .st
+            .focus
+            .is_some_and(|f| self.tree.is_ancestor_or_self(root, f));
+        if !popup.rect.is_empty() {
+            self.tree.damage.push(popup.rect);
+        }
+        let _ = self.tree.remove(root);
+        self.tree.geometry_dirty = true;
+        self.prune();
+        if let Some(owner) = popup.owner.filter(|o| self.tree.contains(*o)) {
+            if focus_inside && self.can_focus(owner) {
+                self.set_focus_internal(Some(owner));
+            }
+            self.deliver_status_no_pointer(owner, StatusChange::PopupClosed(root));
+        }
+        true
+    }
+
+    pub(super) fn close_topmost_inner(&mut self) -> bool {
+        match self.st.popups.last() {
+            Some(p) => {
+                let root = p.root;
+                self.close_popup_now(root)
+            }
+            None => false,
+        }
+    }
+
+    /// Feeds a key event: to the focused widget, bubbling; if unhandled, the
+    /// defaults run on presses: Tab / Shift+Tab move focus, Enter / Space
+    /// activate the focused widget, Escape closes the topmost popup, arrows
+    /// navigate focus. Returns whether anything handled it.
+    pub fn key_event(&mut self, event: KeyEvent) -> bool {
+        self.update();
+        let mut handled = match self.focused() {
+            Some(f) => self.bubble(f, None, |w, cx| w.on_key(cx, &event)),
+            None => false,
+        };
+        self.process_pending();
+        if !handled && event.is_press() {
+            let plain = !event.modifiers.ctrl && !event.modifiers.alt;
+            handled = match event.key {
+                Key::Tab => self.move_focus(event.modifiers.shift),
+                Key::Enter | Key::Space if plain => self.activate_inner(),
+                Key::Escape => self.close_topmost_inner(),
+                Key::ArrowUp => self.navigate_inner(NavDirection::Up),
+                Key::ArrowDown => self.navigate_inner(NavDirection::Down),
+                Key::ArrowLeft => self.navigate_inner(NavDirection::Left),
+                Key::ArrowRight => self.navigate_inner(NavDirection::Right),
+                _ => false,
+            };
+            self.process_pending();
+        }
+        handled
+    }
+
+    /// Feeds typed text to the focused widget, bubbling. Returns whether a
+    /// widget handled it (false when nothing is focused).
+    pub fn text_event(&mut self, text: &str) -> bool {
+        self.update();
+        let handled = match self.focused() {
+            Some(f) => self.bubble(f, None, |w, cx| w.on_text(cx, text)),
+            None => false,
+        };
+        self.process_pending();
+        handled
+    }
+
+    /// Moves focus to the next focusable widget in order (Tab); wraps around.
+    pub fn focus_next(&mut self) -> bool {
+        self.update();
+        let r = self.move_focus(false);
+        self.process_pending();
+        r
+    }
+
+    /// Moves focus to the previous focusable widget in order (Shift+Tab).
+    pub fn focus_previous(&mut self) -> bool {
+        self.update();
+        let r = self.move_focus(true);
+        self.process_pending();
+        r
+    }
+
+    fn move_focus(&mut self, backwards: bool) -> bool {
+        let next = focus::next_in_order(&self.tree, &self.geo.items, self.focused(), backwards);
+        match next {
+            Some(n) => {
+                self.set_focus_internal(Some(n));
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// Moves focus to the nearest focusable widget in `direction` (gamepad
+    /// d-pad, arrow keys); see the `input::focus` rules. With no focus, focuses
+    /// the first focusable. Returns whether focus moved.
+    pub fn navigate(&mut self, direction: NavDirection) -> bool {
+        self.update();
+        let r = self.navigate_inner(direction);
+        self.process_pending();
+        r
+    }
+
+    fn navigate_inner(&mut self, direction: NavDirection) -> bool {
+        let cur = self.focused();
+        match focus::navigate(&self.tree, &self.geo.items, cur, direction) {
+            Some(n) if Some(n) != cur => {
+                self.set_focus_internal(Some(n));
+                true
+            }
+            _ => false,
+        }
+    }
+
+    /// Runs the focused widget's [`Widget::on_activate`] (Enter / Space /
+    /// gamepad confirm). Returns whether it handled it.
+    pub fn activate_focused(&mut self) -> bool {
+        self.update();
+        let r = self.activate_inner();
+        self.process_pending();
+        r
+    }
+
+    fn activate_inner(&mut self) -> bool {
+        let Some(f) = self.focused() else {
+            return false;
+        };
+        if !self.chain_usable(f) {
+            return false;
+        }
+        self.with_event_ctx(f, None, |w, cx| w.on_activate(cx))
+            .unwrap_or(false)
+    }
+
+    /// Gamepad "back" / Escape without a keyboard: closes the topmost popup.
+    pub fn cancel(&mut self) -> bool {
+        self.close_topmost_popup()
+    }
+}
+
+/// Under a capture, only the capturer can be hovered (and only while the
+/// pointer is over it).
+fn hover_for(capture: Option<WidgetId>, raw: Option<WidgetId>) -> Option<WidgetId> {
+    match capture {
+        Some(c) => raw.filter(|r| *r == c),
+        None => raw,
+    }
+}

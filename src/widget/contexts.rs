@@ -1,0 +1,462 @@
+//! The contexts handed to widget methods. Fields are private so later passes
+//! (text measuring, painting, accessibility) can add accessors without
+//! breaking widgets.
+
+use glam::Vec2;
+
+use super::Widget;
+use crate::geom::{Rect, Size};
+use crate::input::{Action, ActionEvent, Popup, PopupOptions, PointerId};
+use crate::layout::BoxConstraints;
+use crate::layout::pass::layout_widget;
+use crate::tree::{ChildIds, Tree, TreeError, WidgetFlags, WidgetId, WidgetMut};
+use crate::ui::state::UiState;
+
+/// Given to [`Widget::on_insert`]: add the widget's initial children.
+pub struct InsertCtx<'a> {
+    pub(crate) tree: &'a mut Tree,
+    pub(crate) id: WidgetId,
+}
+
+impl InsertCtx<'_> {
+    /// The widget being inserted.
+    pub fn id(&self) -> WidgetId {
+        self.id
+    }
+
+    /// Appends a child (its own `on_insert` runs first) and returns its id.
+    pub fn add_child(&mut self, widget: impl Widget) -> WidgetId {
+        self.add_child_boxed(Box::new(widget))
+    }
+
+    /// [`InsertCtx::add_child`] for an already boxed widget.
+    pub fn add_child_boxed(&mut self, widget: Box<dyn Widget>) -> WidgetId {
+        // The parent was inserted just before this call; it cannot be stale.
+        self.tree
+            .insert(widget, Some(self.id), None)
+            .unwrap_or(self.id)
+    }
+}
+
+/// Given to [`Widget::layout`]: lay out and place children, in texels.
+pub struct LayoutCtx<'a> {
+    pub(crate) tree: &'a mut Tree,
+    pub(crate) id: WidgetId,
+}
+
+impl LayoutCtx<'_> {
+    /// The widget being laid out.
+    pub fn id(&self) -> WidgetId {
+        self.id
+    }
+
+    /// The widget's children in tree order (a copy, so children can be laid
+    /// out while iterating).
+    pub fn children(&self) -> ChildIds {
+        ChildIds::from_slice(self.tree.children(self.id))
+    }
+
+    /// Lays out a child under `bc` and returns its size, texels. Cached: a
+    /// child that did not ask for layout and gets the same constraints as last
+    /// time is not called again. Returns zero for an id that is not a child.
+    pub fn layout_child(&mut self, child: WidgetId, bc: BoxConstraints) -> Size {
+        if self.tree.parent(child) != Some(self.id) {
+            return Size::ZERO;
+        }
+        layout_widget(self.tree, child, bc)
+    }
+
+    /// Places a child's top-left corner at `origin`, texels relative to this
+    /// widget's top-left corner (before this widget's scroll offset). A child
+    /// that is never placed stays where it was last placed (initially 0,0).
+    pub fn place_child(&mut self, child: WidgetId, origin: Vec2) {
+        if self.tree.parent(child) != Some(self.id) || !origin.is_finite() {
+            return;
+        }
+        if let Some(n) = self.tree.get_mut(child)
+            && n.st.origin != origin
+        {
+            n.st.origin = origin;
+            self.tree.geometry_dirty = true;
+        }
+    }
+
+    /// A child's size from its last layout, texels.
+    pub fn child_size(&self, child: WidgetId) -> Size {
+        self.tree.state(child).map_or(Size::ZERO, |s| s.size)
+    }
+
+    /// Whether a child's own visibility flag is set (hidden children keep their
+    /// space unless the container chooses to skip them).
+    pub fn is_child_visible(&self, child: WidgetId) -> bool {
+        self.tree.state(child).is_some_and(|s| s.visible)
+    }
+
+    /// Clips this widget's descendants to its rect (painting and hit testing).
+    pub fn set_clip(&mut self, clip: bool) {
+        if let Ok(mut h) = WidgetMut::new(self.tree, self.id) {
+            h.set_clip(clip);
+        }
+    }
+
+    /// The current scroll offset (children are drawn moved by `-offset`), texels.
+    pub fn scroll_offset(&self) -> Vec2 {
+        self.tree
+            .state(self.id)
+            .map_or(Vec2::ZERO, |s| s.scroll_offset)
+    }
+
+    /// Sets the scroll offset (e.g. clamped after the content shrank).
+    pub fn set_scroll_offset(&mut self, offset: Vec2) {
+        if let Ok(mut h) = WidgetMut::new(self.tree, self.id) {
+            h.set_scroll_offset(offset);
+        }
+    }
+
+    /// Asks for a repaint of this widget.
+    pub fn request_paint(&mut self) {
+        self.tree.mark(self.id, WidgetFlags::REQUEST_PAINT);
+    }
+}
+
+/// Given to event handlers ([`Widget::on_pointer`], [`Widget::on_key`], …):
+/// change own state, request passes, steer input, emit actions, edit the tree.
+pub struct EventCtx<'a> {
+    pub(crate) tree: &'a mut Tree,
+    pub(crate) state: &'a mut UiState,
+    pub(crate) id: WidgetId,
+    pub(crate) pointer: Option<PointerId>,
+    pub(crate) handled: bool,
+}
+
+impl EventCtx<'_> {
+    /// The widget receiving the event.
+    pub fn id(&self) -> WidgetId {
+        self.id
+    }
+
+    /// The widget's rect in canvas texels, from the last update.
+    pub fn rect(&self) -> Rect {
+        self.tree.state(self.id).map_or(Rect::ZERO, |s| s.abs_rect)
+    }
+
+    /// The widget's size, texels.
+    pub fn size(&self) -> Size {
+        self.rect().size()
+    }
+
+    /// The canvas size, texels.
+    pub fn canvas_size(&self) -> Size {
+        self.state.canvas
+    }
+
+    /// The pointer of the current event, if it is a pointer event.
+    pub fn pointer(&self) -> Option<PointerId> {
+        self.pointer
+    }
+
+    /// Stops bubbling: ancestors will not see this event, and the `Ui` reports
+    /// it as consumed.
+    pub fn set_handled(&mut self) {
+        self.handled = true;
+    }
+
+    /// Whether [`EventCtx::set_handled`] was called for this event.
+    pub fn is_handled(&self) -> bool {
+        self.handled
+    }
+
+    /// Asks for this widget to be repainted.
+    pub fn request_paint(&mut self) {
+        self.tree.mark(self.id, WidgetFlags::REQUEST_PAINT);
+    }
+
+    /// Asks for this widget to be laid out (and repainted) again.
+    pub fn request_layout(&mut self) {
+        self.tree
+            .mark(self.id, WidgetFlags::REQUEST_LAYOUT | WidgetFlags::REQUEST_PAINT);
+    }
+
+    /// Asks for this widget's accessibility node to be rebuilt.
+    pub fn request_accessibility(&mut self) {
+        self.tree.mark(self.id, WidgetFlags::REQUEST_ACCESSIBILITY);
+    }
+
+    /// Routes the current pointer to this widget until it is released or
+    /// cancelled, wherever it goes (also outside the canvas). A press captures
+    /// the pressed widget implicitly; call this from an ancestor during the
+    /// `Down` bubble to take the capture over (e.g. a scroll view).
+    pub fn capture_pointer(&mut self) {
+        if let Some(p) = self.pointer {
+            self.state.pending.capture = Some((p, Some(self.id)));
+        }
+    }
+
+    /// Gives up the capture of the current pointer (hover follows the pointer
+    /// again; the press then produces no click on this widget).
+    pub fn release_pointer(&mut self) {
+        if let Some(p) = self.pointer {
+            self.state.pending.capture = Some((p, None));
+        }
+    }
+
+    /// Whether the current pointer is captured by this widget.
+    pub fn has_capture(&self) -> bool {
+        self.pointer
+            .and_then(|p| self.state.pointer(p))
+            .is_some_and(|p| p.capture == Some(self.id))
+    }
+
+    /// Asks for keyboard focus (applied after the handler returns).
+    pub fn request_focus(&mut self) {
+        self.state.pending.focus = Some(Some(self.id));
+    }
+
+    /// Gives up keyboard focus if this widget has it.
+    pub fn resign_focus(&mut self) {
+        if self.state.focus == Some(self.id) {
+            self.state.pending.focus = Some(None);
+        }
+    }
+
+    /// Whether this widget has keyboard focus.
+    pub fn is_focused(&self) -> bool {
+        self.state.focus == Some(self.id)
+    }
+
+    /// Whether any pointer hovers this widget.
+    pub fn is_hovered(&self) -> bool {
+        self.state.is_hovered(self.id)
+    }
+
+    /// Whether any pointer is pressing this widget.
+    pub fn is_pressed(&self) -> bool {
+        self.state.is_pressed(self.id)
+    }
+
+    /// Marks the widget "active" (e.g. a dropdown while its list is open);
+    /// visible to painting as [`PaintCtx::is_active`].
+    pub fn set_active(&mut self, active: bool) {
+        if let Some(n) = self.tree.get_mut(self.id)
+            && n.st.active != active
+        {
+            n.st.active = active;
+            self.tree.mark(self.id, WidgetFlags::REQUEST_PAINT);
+        }
+    }
+
+    /// Whether the widget is marked active.
+    pub fn is_active(&self) -> bool {
+        self.tree.state(self.id).is_some_and(|s| s.active)
+    }
+
+    /// Queues an action for the app, tagged with this widget's id.
+    pub fn emit(&mut self, action: Action) {
+        self.state.actions.push_back(ActionEvent {
+            widget: self.id,
+            action,
+        });
+    }
+
+    /// Opens a popup owned by this widget with `content` as its root, on a new
+    /// layer above everything open. The content is inserted now (its id is
+    /// returned and identifies the popup); it is laid out and placed inside the
+    /// canvas at the next update (see [`crate::place_popup`]).
+    pub fn open_popup(&mut self, content: impl Widget, options: PopupOptions) -> WidgetId {
+        open_popup(self.tree, self.state, Some(self.id), Box::new(content), options)
+    }
+
+    /// Closes a popup by its root id (after the handler returns). Unknown ids
+    /// are ignored.
+    pub fn close_popup(&mut self, root: WidgetId) {
+        self.state.pending.close_popups.push(root);
+    }
+
+    /// Closes every popup this widget opened.
+    pub fn close_own_popups(&mut self) {
+        let me = self.id;
+        let roots: ChildIds = self
+            .state
+            .popups
+            .iter()
+            .filter(|p| p.owner == Some(me))
+            .map(|p| p.root)
+            .collect();
+        self.state.pending.close_popups.extend(roots);
+    }
+
+    /// Root ids of the popups this widget opened that are still open.
+    pub fn own_popups(&self) -> ChildIds {
+        self.state
+            .popups
+            .iter()
+            .filter(|p| p.owner == Some(self.id))
+            .map(|p| p.root)
+            .collect()
+    }
+
+    /// The widget's children in tree order.
+    pub fn children(&self) -> &[WidgetId] {
+        self.tree.children(self.id)
+    }
+
+    /// Appends a child to this widget and returns its id.
+    pub fn add_child(&mut self, widget: impl Widget) -> WidgetId {
+        // This widget is live while its handler runs.
+        self.tree
+            .insert(Box::new(widget), Some(self.id), None)
+            .unwrap_or(self.id)
+    }
+
+    /// Inserts a child at `index`.
+    pub fn insert_child(&mut self, index: usize, widget: impl Widget) -> Result<WidgetId, TreeError> {
+        self.tree.insert(Box::new(widget), Some(self.id), Some(index))
+    }
+
+    /// Removes any widget and its subtree — also this widget itself or one of
+    /// its ancestors. The removal is immediate; this handler may finish, its
+    /// widget is dropped afterwards, and the event stops bubbling.
+    pub fn remove(&mut self, id: WidgetId) -> Result<(), TreeError> {
+        if self.state.root == Some(id) {
+            self.state.root = None;
+        }
+        self.tree.remove(id)
+    }
+
+    /// A handle on another widget (this widget's own box is busy: use `self`).
+    pub fn widget_mut(&mut self, id: WidgetId) -> Result<WidgetMut<'_>, TreeError> {
+        if id == self.id {
+            return Err(TreeError::Busy(id));
+        }
+        WidgetMut::new(self.tree, id)
+    }
+
+    /// Another widget's rect in canvas texels, from the last update.
+    pub fn widget_rect(&self, id: WidgetId) -> Option<Rect> {
+        self.tree.state(id).map(|s| s.abs_rect)
+    }
+
+    /// The scroll offset of this widget's content, texels.
+    pub fn scroll_offset(&self) -> Vec2 {
+        self.tree
+            .state(self.id)
+            .map_or(Vec2::ZERO, |s| s.scroll_offset)
+    }
+
+    /// Scrolls this widget's children to `offset` texels (no relayout; paint is
+    /// requested). Non-finite offsets are ignored.
+    pub fn set_scroll_offset(&mut self, offset: Vec2) {
+        if let Ok(mut h) = WidgetMut::new(self.tree, self.id) {
+            h.set_scroll_offset(offset);
+        }
+    }
+}
+
+pub(crate) fn open_popup(
+    tree: &mut Tree,
+    state: &mut UiState,
+    owner: Option<WidgetId>,
+    content: Box<dyn Widget>,
+    options: PopupOptions,
+) -> WidgetId {
+    // Inserting a detached root cannot fail.
+    let root = match tree.insert(content, None, None) {
+        Ok(id) => id,
+        Err(_) => return WidgetId::new(u32::MAX, u32::MAX),
+    };
+    state.popups.push(Popup {
+        root,
+        owner,
+        options,
+        rect: Rect::ZERO,
+        dirty: true,
+    });
+    tree.geometry_dirty = true;
+    root
+}
+
+/// Given to [`Widget::paint`]. The render pass adds the painter; this holds
+/// what a widget needs to decide how it looks.
+pub struct PaintCtx<'a> {
+    pub(crate) item: &'a crate::ui::PaintItem,
+    pub(crate) hovered: bool,
+    pub(crate) pressed: bool,
+    pub(crate) focused: bool,
+}
+
+impl PaintCtx<'_> {
+    /// The widget being painted.
+    pub fn id(&self) -> WidgetId {
+        self.item.id()
+    }
+    /// Its rect in canvas texels.
+    pub fn rect(&self) -> Rect {
+        self.item.rect()
+    }
+    /// Its size in texels.
+    pub fn size(&self) -> Size {
+        self.item.rect().size()
+    }
+    /// The effective clip (intersection of ancestor clips and the canvas), texels.
+    pub fn clip_rect(&self) -> Rect {
+        self.item.clip()
+    }
+    /// Its layer (0 = base, popups above).
+    pub fn layer(&self) -> u16 {
+        self.item.layer()
+    }
+    /// Any pointer hovers it.
+    pub fn is_hovered(&self) -> bool {
+        self.hovered
+    }
+    /// Any pointer presses it.
+    pub fn is_pressed(&self) -> bool {
+        self.pressed
+    }
+    /// It has keyboard focus.
+    pub fn is_focused(&self) -> bool {
+        self.focused
+    }
+    /// It or an ancestor is disabled.
+    pub fn is_disabled(&self) -> bool {
+        !self.item.enabled()
+    }
+    /// It marked itself active ([`EventCtx::set_active`]).
+    pub fn is_active(&self) -> bool {
+        self.item.active()
+    }
+}
+
+/// Given to [`Widget::accessibility`]; the accessibility pass fills it out.
+pub struct AccessCtx<'a> {
+    pub(crate) tree: &'a Tree,
+    pub(crate) id: WidgetId,
+    pub(crate) focused: bool,
+}
+
+impl AccessCtx<'_> {
+    /// The widget being described.
+    pub fn id(&self) -> WidgetId {
+        self.id
+    }
+    /// Its rect in canvas texels.
+    pub fn rect(&self) -> Rect {
+        self.tree.state(self.id).map_or(Rect::ZERO, |s| s.abs_rect)
+    }
+    /// Its children in tree order.
+    pub fn children(&self) -> &[WidgetId] {
+        self.tree.children(self.id)
+    }
+    /// It has keyboard focus.
+    pub fn is_focused(&self) -> bool {
+        self.focused
+    }
+    /// It or an ancestor is disabled.
+    pub fn is_disabled(&self) -> bool {
+        self.tree.state(self.id).is_some_and(|s| !s.eff_enabled)
+    }
+    /// It or an ancestor is hidden.
+    pub fn is_hidden(&self) -> bool {
+        self.tree.state(self.id).is_some_and(|s| !s.eff_visible)
+    }
+}

@@ -1,0 +1,188 @@
+//! The [`Widget`] trait and the contexts its methods receive.
+
+mod contexts;
+
+use std::any::Any;
+
+use glam::Vec2;
+
+pub(crate) use contexts::open_popup;
+pub use contexts::{AccessCtx, EventCtx, InsertCtx, LayoutCtx, PaintCtx};
+
+use crate::geom::Size;
+use crate::input::{KeyEvent, PointerEvent, StatusChange};
+use crate::layout::BoxConstraints;
+
+/// A retained UI element living in a [`Ui`](crate::Ui)'s tree.
+///
+/// The tree owns the widget; parents refer to children by
+/// [`WidgetId`](crate::WidgetId) (see [`LayoutCtx::children`]). Every method
+/// has a default except [`Widget::layout`]. Geometry is in canvas **texels**
+/// (origin top-left, y down).
+///
+/// Passes run in this order: input events (as they arrive) → `update()`
+/// (layout of the widgets that asked, then positions, clips, paint order and
+/// the hit index) → paint → accessibility.
+///
+/// # Example: a small toggle
+///
+/// ```
+/// use diegetic::glam::Vec2;
+/// use diegetic::testing::Harness;
+/// use diegetic::{
+///     Action, BoxConstraints, EventCtx, LayoutCtx, PaintCtx, PointerEvent, PointerEventKind,
+///     Size, Widget,
+/// };
+///
+/// struct Toggle {
+///     on: bool,
+/// }
+///
+/// impl Widget for Toggle {
+///     fn layout(&mut self, _cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
+///         bc.constrain(Size::new(40.0, 20.0))
+///     }
+///
+///     fn paint(&mut self, cx: &mut PaintCtx<'_>) {
+///         // The renderer's painter draws here; the state is all available:
+///         let _ = (cx.rect(), cx.is_hovered(), cx.is_pressed(), self.on);
+///     }
+///
+///     fn on_pointer(&mut self, cx: &mut EventCtx<'_>, event: &PointerEvent) {
+///         if let PointerEventKind::Click(_) = event.kind {
+///             self.on = !self.on;
+///             cx.emit(Action::Toggled(self.on));
+///             cx.request_paint();
+///             cx.set_handled();
+///         }
+///     }
+///
+///     fn on_activate(&mut self, cx: &mut EventCtx<'_>) {
+///         self.on = !self.on;
+///         cx.emit(Action::Toggled(self.on));
+///         cx.set_handled();
+///     }
+///
+///     fn accepts_pointer(&self) -> bool {
+///         true
+///     }
+///
+///     fn accepts_focus(&self) -> bool {
+///         true
+///     }
+///
+///     // Rounded ends: corners of the 40×20 rect do not count as hits.
+///     fn hit_shape_contains(&self, local: Vec2, size: Size) -> bool {
+///         diegetic::widget::rounded_rect_contains(local, size, size.height / 2.0)
+///     }
+/// }
+///
+/// let mut h = Harness::new(Size::new(100.0, 50.0), Toggle { on: false });
+/// let toggle = h.ui().root().expect("root");
+/// h.click_widget(toggle).expect("live widget");
+/// let action = h.pop_action().expect("an action");
+/// assert_eq!((action.widget, action.action), (toggle, Action::Toggled(true)));
+/// // The corner of the rect is outside the rounded hit shape.
+/// assert_eq!(h.ui().hit_test(Vec2::new(1.0, 1.0)), None);
+/// ```
+pub trait Widget: Any {
+    /// Called once right after the widget enters the tree: add its initial
+    /// children here (builders that collect children before insertion use this).
+    fn on_insert(&mut self, cx: &mut InsertCtx<'_>) {
+        let _ = cx;
+    }
+
+    /// Computes the widget's size within `bc` (texels) and lays out / places its
+    /// children with [`LayoutCtx::layout_child`] and [`LayoutCtx::place_child`].
+    /// The result is clamped to `bc`; non-finite sizes become 0.
+    fn layout(&mut self, cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size;
+
+    /// Draws the widget within its rect. Children are painted after (above) it
+    /// by the render pass; a widget never paints its children itself.
+    fn paint(&mut self, cx: &mut PaintCtx<'_>) {
+        let _ = cx;
+    }
+
+    /// A pointer event. It goes to the target (the captured widget, or the one
+    /// under the pointer) and bubbles to ancestors until one calls
+    /// [`EventCtx::set_handled`].
+    fn on_pointer(&mut self, cx: &mut EventCtx<'_>, event: &PointerEvent) {
+        let _ = (cx, event);
+    }
+
+    /// A key event: to the focused widget first, bubbling to its ancestors.
+    /// Unhandled keys get default behaviour (Tab focus order, Enter/Space
+    /// activate, Escape closes the topmost popup, arrows navigate).
+    fn on_key(&mut self, cx: &mut EventCtx<'_>, event: &KeyEvent) {
+        let _ = (cx, event);
+    }
+
+    /// Typed text for the focused widget, bubbling like key events.
+    fn on_text(&mut self, cx: &mut EventCtx<'_>, text: &str) {
+        let _ = (cx, text);
+    }
+
+    /// The focused widget's default action: Enter / Space, a gamepad "A", or
+    /// [`Ui::activate_focused`](crate::Ui::activate_focused). Call
+    /// [`EventCtx::set_handled`] when it did something.
+    fn on_activate(&mut self, cx: &mut EventCtx<'_>) {
+        let _ = cx;
+    }
+
+    /// Hover / focus / popup status changes (see [`StatusChange`]).
+    fn on_status(&mut self, cx: &mut EventCtx<'_>, status: &StatusChange) {
+        let _ = (cx, status);
+    }
+
+    /// Whether the widget can be the target of pointer input. Pointer-transparent
+    /// widgets (the default, e.g. layout containers) let hits fall through.
+    fn accepts_pointer(&self) -> bool {
+        false
+    }
+
+    /// Whether the widget takes keyboard focus (Tab order, navigation).
+    fn accepts_focus(&self) -> bool {
+        false
+    }
+
+    /// The hit shape: whether `local` (texels from the widget's top-left; always
+    /// inside its `size` rect and its clips when called) hits the widget. The
+    /// default is the whole rect; override for rounded corners or curves.
+    fn hit_shape_contains(&self, local: Vec2, size: Size) -> bool {
+        let _ = (local, size);
+        true
+    }
+
+    /// The AccessKit role of the widget's node.
+    fn accessibility_role(&self) -> accesskit::Role {
+        accesskit::Role::GenericContainer
+    }
+
+    /// Fills the widget's AccessKit node (label, value, actions, …). Bounds,
+    /// children and focus are filled by the accessibility pass.
+    fn accessibility(&mut self, cx: &mut AccessCtx<'_>, node: &mut accesskit::Node) {
+        let _ = (cx, node);
+    }
+
+    /// A short name for debugging output.
+    fn type_name(&self) -> &'static str {
+        std::any::type_name::<Self>()
+    }
+}
+
+/// Whether `local` lies inside a `size` rect with corners rounded by `radius`
+/// texels — a helper for [`Widget::hit_shape_contains`].
+pub fn rounded_rect_contains(local: Vec2, size: Size, radius: f32) -> bool {
+    let r = radius.max(0.0).min(size.width / 2.0).min(size.height / 2.0);
+    if !(local.x >= 0.0 && local.y >= 0.0 && local.x < size.width && local.y < size.height) {
+        return false;
+    }
+    if r <= 0.0 {
+        return true;
+    }
+    // Distance to the inner rect shrunk by r.
+    let inner_min = Vec2::splat(r);
+    let inner_max = Vec2::new(size.width - r, size.height - r);
+    let d = (inner_min - local).max(local - inner_max).max(Vec2::ZERO);
+    d.length_squared() <= r * r
+}
