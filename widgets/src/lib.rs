@@ -3,3 +3,10 @@
 //! public `diegetic::Widget` API only, exactly as a third-party widget would be.
 
 #![forbid(unsafe_code)]
+
+pub mod containers;
+
+pub use containers::{
+    Alignment, Column, CrossAxisAlignment, Frame, Grid, MainAxisAlignment, Padding, Row, SizedBox,
+    Stack,
+};

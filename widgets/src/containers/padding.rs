@@ -1,0 +1,149 @@
+//! `Padding` and `Frame`: one child inset from the edges.
+
+use diegetic::{BoxConstraints, InsertCtx, Insets, LayoutCtx, Size, Widget, WidgetId};
+
+fn layout_inset(cx: &mut LayoutCtx<'_>, bc: BoxConstraints, insets: Insets) -> (Size, Option<WidgetId>) {
+    let total = insets.total();
+    let child = cx.children().first().copied();
+    let inner = match child {
+        Some(c) => {
+            let s = cx.layout_child(c, bc.shrink(total));
+            cx.place_child(c, insets.origin());
+            s
+        }
+        None => Size::ZERO,
+    };
+    (
+        bc.constrain(Size::new(inner.width + total.x, inner.height + total.y)),
+        child,
+    )
+}
+
+/// Insets its (first) child by fixed amounts, texels.
+pub struct Padding {
+    insets: Insets,
+    pending: Option<Box<dyn Widget>>,
+}
+
+impl Padding {
+    /// Padding around `child`.
+    pub fn new(insets: Insets, child: impl Widget) -> Padding {
+        Padding {
+            insets,
+            pending: Some(Box::new(child)),
+        }
+    }
+
+    /// Padding with no child yet (add one through the tree).
+    pub fn empty(insets: Insets) -> Padding {
+        Padding {
+            insets,
+            pending: None,
+        }
+    }
+
+    /// The insets, texels.
+    pub fn insets(&self) -> Insets {
+        self.insets
+    }
+
+    /// Changes the insets (through `WidgetMut::downcast_mut`, which relays out).
+    pub fn set_insets(&mut self, insets: Insets) {
+        self.insets = insets;
+    }
+}
+
+impl Widget for Padding {
+    fn on_insert(&mut self, cx: &mut InsertCtx<'_>) {
+        if let Some(w) = self.pending.take() {
+            cx.add_child_boxed(w);
+        }
+    }
+
+    fn layout(&mut self, cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
+        layout_inset(cx, bc, self.insets).0
+    }
+}
+
+/// A padded box with a minimum size that can clip its content; the render pass
+/// draws its background and border. Pointer-transparent unless
+/// [`Frame::blocking`] is set, in which case it swallows hits behind it (a
+/// panel background).
+pub struct Frame {
+    insets: Insets,
+    min_size: Size,
+    clip: bool,
+    blocking: bool,
+    pending: Option<Box<dyn Widget>>,
+}
+
+impl Default for Frame {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Frame {
+    /// An empty frame: no insets, no minimum size, no clipping.
+    pub fn new() -> Frame {
+        Frame {
+            insets: Insets::ZERO,
+            min_size: Size::ZERO,
+            clip: false,
+            blocking: false,
+            pending: None,
+        }
+    }
+
+    /// Inner padding, texels.
+    pub fn padding(mut self, insets: Insets) -> Frame {
+        self.insets = insets;
+        self
+    }
+
+    /// Minimum outer size, texels.
+    pub fn min_size(mut self, size: Size) -> Frame {
+        self.min_size = size;
+        self
+    }
+
+    /// Clip the content to the frame's rect.
+    pub fn clip(mut self, clip: bool) -> Frame {
+        self.clip = clip;
+        self
+    }
+
+    /// Accept the pointer, so hits do not fall through to what is behind.
+    pub fn blocking(mut self, blocking: bool) -> Frame {
+        self.blocking = blocking;
+        self
+    }
+
+    /// The content.
+    pub fn with_child(mut self, child: impl Widget) -> Frame {
+        self.pending = Some(Box::new(child));
+        self
+    }
+}
+
+impl Widget for Frame {
+    fn on_insert(&mut self, cx: &mut InsertCtx<'_>) {
+        if let Some(w) = self.pending.take() {
+            cx.add_child_boxed(w);
+        }
+    }
+
+    fn layout(&mut self, cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
+        cx.set_clip(self.clip);
+        let min = bc.constrain(self.min_size);
+        let bc = BoxConstraints::new(
+            Size::new(bc.min.width.max(min.width), bc.min.height.max(min.height)),
+            bc.max,
+        );
+        layout_inset(cx, bc, self.insets).0
+    }
+
+    fn accepts_pointer(&self) -> bool {
+        self.blocking
+    }
+}
