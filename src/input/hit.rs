@@ -164,8 +164,15 @@ impl HitIndex {
             return None;
         }
         let radius = radius.min(self.area.width().max(self.area.height()).max(1.0) * 2.0);
-        let probe = Rect::from_min_max(p - Vec2::splat(radius), p + Vec2::splat(radius));
-        let (x0, y0, x1, y1) = self.cell_range(probe)?;
+        let (lo, hi) = (p - Vec2::splat(radius), p + Vec2::splat(radius));
+        // Inclusive overlap test: a probe that only touches the canvas edge can
+        // still reach a widget on that edge at exactly `radius`.
+        let a = self.area;
+        if hi.x < a.min.x || hi.y < a.min.y || lo.x > a.max.x || lo.y > a.max.y {
+            return None;
+        }
+        let (x0, y0) = self.cell_of(lo);
+        let (x1, y1) = self.cell_of(hi);
         let mut best: Option<(f32, u32)> = None;
         for y in y0..=y1 {
             for x in x0..=x1 {
