@@ -5,6 +5,7 @@
 //! run wherever possible, because absolute times drift on shared machines.
 
 mod alloc_counter;
+mod hittest;
 
 use std::process::ExitCode;
 
@@ -14,7 +15,10 @@ struct Section {
     run: fn(),
 }
 
-const SECTIONS: &[Section] = &[];
+const SECTIONS: &[Section] = &[Section {
+    name: "hittest",
+    run: hittest::run,
+}];
 
 fn main() -> ExitCode {
     let wanted: Vec<String> = std::env::args().skip(1).collect();
