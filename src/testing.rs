@@ -65,7 +65,10 @@ impl Harness {
 
     /// The centre of a widget's rect in canvas texels.
     pub fn center_of(&self, id: WidgetId) -> Result<Vec2, TreeError> {
-        self.ui.rect(id).map(|r| r.center()).ok_or(TreeError::StaleId(id))
+        self.ui
+            .rect(id)
+            .map(|r| r.center())
+            .ok_or(TreeError::StaleId(id))
     }
 
     fn send(&mut self, pointer: PointerId, input: PointerInput, pos: Vec2) -> bool {

@@ -3,6 +3,8 @@
 //! pointer-transparent widgets, a non-rectangular hit shape, random points.
 //! `hit_test`, `hit_test_all` (order included) and the radius search must agree.
 
+#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+
 use std::cmp::Ordering;
 
 use diegetic::glam::Vec2;
@@ -73,16 +75,18 @@ fn spec() -> impl Strategy<Value = Spec> {
         prop::bool::weighted(0.1),
         -1i32..=1,
     )
-        .prop_map(|(parent_pick, (x, y, w, h), clip, visible, enabled, accepts, left_half, z)| Spec {
-            parent_pick,
-            rect: Rect::new(x, y, w, h),
-            clip,
-            visible,
-            enabled,
-            accepts,
-            left_half,
-            z,
-        })
+        .prop_map(
+            |(parent_pick, (x, y, w, h), clip, visible, enabled, accepts, left_half, z)| Spec {
+                parent_pick,
+                rect: Rect::new(x, y, w, h),
+                clip,
+                visible,
+                enabled,
+                accepts,
+                left_half,
+                z,
+            },
+        )
 }
 
 fn popup() -> impl Strategy<Value = PopupSpec> {
@@ -129,7 +133,11 @@ fn build_layer(
     let mut rects = vec![root_rect];
     let canvas = Rect::new(0.0, 0.0, CANVAS, CANVAS);
     let mut clips = vec![canvas];
-    let mut child_clip = vec![if root_clips { canvas.intersect(&root_rect) } else { canvas }];
+    let mut child_clip = vec![if root_clips {
+        canvas.intersect(&root_rect)
+    } else {
+        canvas
+    }];
     let mut vis = vec![true];
     let mut en = vec![true];
     let mut keys: Vec<Vec<(i32, usize)>> = vec![vec![]];
@@ -261,7 +269,11 @@ fn build(base: &[Spec], popups: &[PopupSpec], root_accepts: bool) -> (Ui, Vec<Fl
     );
     let mut roots = Vec::new();
     for (i, p) in popups.iter().enumerate() {
-        let close = [PopupClose::OnOutsidePress, PopupClose::Ignore, PopupClose::Modal][i % 3];
+        let close = [
+            PopupClose::OnOutsidePress,
+            PopupClose::Ignore,
+            PopupClose::Modal,
+        ][i % 3];
         let proot = ui
             .open_popup(
                 Some(root),
@@ -281,7 +293,9 @@ fn build(base: &[Spec], popups: &[PopupSpec], root_accepts: bool) -> (Ui, Vec<Fl
     ui.update();
     for (i, p) in popups.iter().enumerate() {
         let info = ui.popups().find(|info| info.root == roots[i]).unwrap();
-        build_layer(&mut ui, &p.nodes, roots[i], info.rect, true, info.layer, &mut flat);
+        build_layer(
+            &mut ui, &p.nodes, roots[i], info.rect, true, info.layer, &mut flat,
+        );
     }
     ui.update();
     (ui, flat)
@@ -336,7 +350,10 @@ fn non_finite_points_hit_nothing() {
         assert!(ui.hit_test_all(p).is_empty());
         assert_eq!(ui.hit_test_with_radius(p, 10.0), None);
     }
-    assert_eq!(ui.hit_test_with_radius(Vec2::new(50.0, 50.0), f32::NAN).is_some(), true);
+    assert!(
+        ui.hit_test_with_radius(Vec2::new(50.0, 50.0), f32::NAN)
+            .is_some()
+    );
 }
 
 #[test]
@@ -354,4 +371,3 @@ fn zero_sized_canvas_hits_nothing() {
     assert_eq!(ui.canvas_size(), Size::ZERO);
     ui.update();
 }
-

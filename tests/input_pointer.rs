@@ -1,6 +1,8 @@
 //! Pointer routing: click synthesis, hover per pointer, capture, two pointers
 //! at once, scroll bubbling, removal of widgets in use, bad input.
 
+#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+
 mod common;
 
 use common::{Ev, Probe, clicks_of, events_of, log, r, v};
@@ -21,8 +23,14 @@ fn two_buttons(log: &common::Log) -> (Harness, WidgetId, WidgetId) {
         .logged(log);
     let mut h = Harness::new(Size::new(200.0, 100.0), root);
     let root = h.root().unwrap();
-    let a = h.ui_mut().add_child(root, Probe::button("a", 40.0, 20.0).logged(log)).unwrap();
-    let b = h.ui_mut().add_child(root, Probe::button("b", 40.0, 20.0).logged(log)).unwrap();
+    let a = h
+        .ui_mut()
+        .add_child(root, Probe::button("a", 40.0, 20.0).logged(log))
+        .unwrap();
+    let b = h
+        .ui_mut()
+        .add_child(root, Probe::button("b", 40.0, 20.0).logged(log))
+        .unwrap();
     h.update();
     (h, a, b)
 }
@@ -68,7 +76,11 @@ fn release_elsewhere_does_not_click() {
     assert!(events_of(&lg, "a").iter().any(
         |e| matches!(e, Ev::Pointer(p) if p.kind == PointerEventKind::Up(PointerButton::Primary))
     ));
-    assert!(events_of(&lg, "b").iter().all(|e| !matches!(e, Ev::Pointer(p) if matches!(p.kind, PointerEventKind::Up(_)))));
+    assert!(
+        events_of(&lg, "b")
+            .iter()
+            .all(|e| !matches!(e, Ev::Pointer(p) if matches!(p.kind, PointerEventKind::Up(_))))
+    );
     assert_eq!(h.ui().hovered(M), Some(b));
 }
 
@@ -82,7 +94,13 @@ fn drag_beyond_threshold_does_not_click_even_when_coming_back() {
     h.mouse_up(v(20.0, 20.0));
     assert_eq!(clicks_of(&lg, "a"), 0);
     // A larger threshold makes the same gesture a click.
-    h.ui_mut().set_pointer_options(M, PointerOptions { drag_threshold: 30.0, search_radius: 0.0 });
+    h.ui_mut().set_pointer_options(
+        M,
+        PointerOptions {
+            drag_threshold: 30.0,
+            search_radius: 0.0,
+        },
+    );
     h.mouse_down(v(20.0, 20.0));
     h.mouse_move(v(45.0, 20.0));
     h.mouse_up(v(20.0, 20.0));
@@ -126,8 +144,14 @@ fn capture_follows_the_pointer_outside_the_widget_and_the_canvas() {
     for p in [v(120.0, 20.0), v(-50.0, -30.0), v(500.0, 900.0)] {
         h.mouse_move(p);
     }
-    assert_eq!(moves_of(&lg, "a", M)[1..], [v(120.0, 20.0), v(-50.0, -30.0), v(500.0, 900.0)]);
-    assert!(moves_of(&lg, "b", M).is_empty(), "b never sees the captured pointer");
+    assert_eq!(
+        moves_of(&lg, "a", M)[1..],
+        [v(120.0, 20.0), v(-50.0, -30.0), v(500.0, 900.0)]
+    );
+    assert!(
+        moves_of(&lg, "b", M).is_empty(),
+        "b never sees the captured pointer"
+    );
     // While captured elsewhere, nothing else is hovered.
     assert_eq!(h.ui().hovered(M), None);
     h.mouse_up(v(-50.0, -30.0));
@@ -136,7 +160,9 @@ fn capture_follows_the_pointer_outside_the_widget_and_the_canvas() {
     let ups: Vec<_> = events_of(&lg, "a")
         .into_iter()
         .filter_map(|e| match e {
-            Ev::Pointer(p) if matches!(p.kind, PointerEventKind::Up(_)) => Some((p.position, p.local)),
+            Ev::Pointer(p) if matches!(p.kind, PointerEventKind::Up(_)) => {
+                Some((p.position, p.local))
+            }
             _ => None,
         })
         .collect();
@@ -156,7 +182,11 @@ fn leave_keeps_the_capture_and_cancel_ends_the_press_without_click() {
     h.pointer_cancel(M);
     assert_eq!(h.ui().captured(M), None);
     assert_eq!(h.ui().pressed(M), None);
-    assert!(events_of(&lg, "a").iter().any(|e| matches!(e, Ev::Pointer(p) if p.kind == PointerEventKind::Cancel)));
+    assert!(
+        events_of(&lg, "a")
+            .iter()
+            .any(|e| matches!(e, Ev::Pointer(p) if p.kind == PointerEventKind::Cancel))
+    );
     h.mouse_up(v(20.0, 20.0));
     assert_eq!(clicks_of(&lg, "a"), 0);
 }
@@ -197,29 +227,54 @@ fn two_pointers_drag_two_widgets_at_the_same_time() {
 #[test]
 fn scroll_bubbles_to_the_innermost_scrollable() {
     let lg = log();
-    let outer = Probe::new("outer", 200.0, 100.0).children(&[r(10.0, 10.0, 100.0, 80.0)]).logged(&lg);
+    let outer = Probe::new("outer", 200.0, 100.0)
+        .children(&[r(10.0, 10.0, 100.0, 80.0)])
+        .logged(&lg);
     let mut h = Harness::new(Size::new(200.0, 100.0), outer);
     let outer = h.root().unwrap();
-    let mut inner = Probe::new("inner", 100.0, 80.0).children(&[r(10.0, 10.0, 30.0, 20.0)]).logged(&lg);
+    let mut inner = Probe::new("inner", 100.0, 80.0)
+        .children(&[r(10.0, 10.0, 30.0, 20.0)])
+        .logged(&lg);
     inner.pointer = true;
     inner.handle_scroll = true;
     let inner = h.ui_mut().add_child(outer, inner).unwrap();
-    let button = h.ui_mut().add_child(inner, Probe::button("button", 30.0, 20.0).logged(&lg)).unwrap();
-    h.ui_mut().widget_mut(outer).unwrap().downcast_mut::<Probe>().unwrap().handle_scroll = true;
+    let button = h
+        .ui_mut()
+        .add_child(inner, Probe::button("button", 30.0, 20.0).logged(&lg))
+        .unwrap();
+    h.ui_mut()
+        .widget_mut(outer)
+        .unwrap()
+        .downcast_mut::<Probe>()
+        .unwrap()
+        .handle_scroll = true;
     h.update();
     let scrolls = |name: &str| {
         events_of(&lg, name)
             .iter()
-            .filter(|e| matches!(e, Ev::Pointer(p) if matches!(p.kind, PointerEventKind::Scroll(_))))
+            .filter(
+                |e| matches!(e, Ev::Pointer(p) if matches!(p.kind, PointerEventKind::Scroll(_))),
+            )
             .count()
     };
     // Over the button: the button does not scroll, the inner scrollable does.
     assert!(h.scroll_at(h.center_of(button).unwrap(), v(0.0, 10.0)));
-    assert_eq!((scrolls("button"), scrolls("inner"), scrolls("outer")), (1, 1, 0));
+    assert_eq!(
+        (scrolls("button"), scrolls("inner"), scrolls("outer")),
+        (1, 1, 0)
+    );
     // When the inner one cannot scroll (does not handle), it bubbles further.
-    h.ui_mut().widget_mut(inner).unwrap().downcast_mut::<Probe>().unwrap().handle_scroll = false;
+    h.ui_mut()
+        .widget_mut(inner)
+        .unwrap()
+        .downcast_mut::<Probe>()
+        .unwrap()
+        .handle_scroll = false;
     assert!(h.scroll_at(h.center_of(button).unwrap(), v(0.0, 10.0)));
-    assert_eq!((scrolls("button"), scrolls("inner"), scrolls("outer")), (2, 2, 1));
+    assert_eq!(
+        (scrolls("button"), scrolls("inner"), scrolls("outer")),
+        (2, 2, 1)
+    );
 }
 
 #[test]
@@ -227,9 +282,16 @@ fn search_radius_targets_the_nearest_widget() {
     let lg = log();
     let (mut h, a, b) = two_buttons(&lg);
     let near_a = v(55.0, 20.0); // 5 texels right of a
+    assert_eq!(h.ui().hit_test_with_radius(near_a, 8.0), Some(a));
     h.click_at(near_a);
     assert_eq!(clicks_of(&lg, "a"), 0);
-    h.ui_mut().set_pointer_options(M, PointerOptions { drag_threshold: 4.0, search_radius: 8.0 });
+    h.ui_mut().set_pointer_options(
+        M,
+        PointerOptions {
+            drag_threshold: 4.0,
+            search_radius: 8.0,
+        },
+    );
     h.click_at(near_a);
     assert_eq!(clicks_of(&lg, "a"), 1);
     assert_eq!(h.ui().hit_test_with_radius(v(92.0, 20.0), 10.0), Some(b));
@@ -264,23 +326,25 @@ fn a_widget_can_remove_itself_from_its_own_handlers() {
         let (mut h, a, b) = two_buttons(&lg);
         let root = h.root().unwrap();
         let when_c = when;
-        let hooked = Probe::button("self", 40.0, 20.0).logged(&lg).hook(move |cx, ev| {
-            let fire = match ev {
-                Ev::Pointer(p) => matches!(
-                    (when_c, p.kind),
-                    ("down", PointerEventKind::Down(_))
-                        | ("move", PointerEventKind::Move)
-                        | ("up", PointerEventKind::Up(_))
-                        | ("click", PointerEventKind::Click(_))
-                ),
-                Ev::Status(StatusChange::Hovered { hovered: true, .. }) => when_c == "hover",
-                _ => false,
-            };
-            if fire {
-                let id = cx.id();
-                cx.remove(id).unwrap();
-            }
-        });
+        let hooked = Probe::button("self", 40.0, 20.0)
+            .logged(&lg)
+            .hook(move |cx, ev| {
+                let fire = match ev {
+                    Ev::Pointer(p) => matches!(
+                        (when_c, p.kind),
+                        ("down", PointerEventKind::Down(_))
+                            | ("move", PointerEventKind::Move)
+                            | ("up", PointerEventKind::Up(_))
+                            | ("click", PointerEventKind::Click(_))
+                    ),
+                    Ev::Status(StatusChange::Hovered { hovered: true, .. }) => when_c == "hover",
+                    _ => false,
+                };
+                if fire {
+                    let id = cx.id();
+                    cx.remove(id).unwrap();
+                }
+            });
         let me = h.ui_mut().add_child(root, hooked).unwrap();
         h.ui_mut()
             .widget_mut(root)
@@ -341,17 +405,39 @@ fn non_finite_positions_are_ignored() {
     let lg = log();
     let (mut h, a, _) = two_buttons(&lg);
     h.mouse_down(v(20.0, 20.0));
-    for p in [v(f32::NAN, 0.0), v(0.0, f32::INFINITY), v(f32::NEG_INFINITY, f32::NAN)] {
+    for p in [
+        v(f32::NAN, 0.0),
+        v(0.0, f32::INFINITY),
+        v(f32::NEG_INFINITY, f32::NAN),
+    ] {
         assert!(!h.ui_mut().pointer_event(M, PointerInput::Move, p));
-        assert!(!h.ui_mut().pointer_event(M, PointerInput::Up(PointerButton::Primary), p));
-        assert!(!h.ui_mut().pointer_event(M, PointerInput::Scroll(p), v(20.0, 20.0)));
+        assert!(
+            !h.ui_mut()
+                .pointer_event(M, PointerInput::Up(PointerButton::Primary), p)
+        );
+        assert!(
+            !h.ui_mut()
+                .pointer_event(M, PointerInput::Scroll(p), v(20.0, 20.0))
+        );
     }
     // The press survived the garbage and still clicks.
     assert_eq!(h.ui().captured(M), Some(a));
     h.mouse_up(v(20.0, 20.0));
     assert_eq!(clicks_of(&lg, "a"), 1);
-    h.ui_mut().set_pointer_options(M, PointerOptions { drag_threshold: f32::NAN, search_radius: -3.0 });
-    assert_eq!(h.ui().pointer_options(M), PointerOptions { drag_threshold: 0.0, search_radius: 0.0 });
+    h.ui_mut().set_pointer_options(
+        M,
+        PointerOptions {
+            drag_threshold: f32::NAN,
+            search_radius: -3.0,
+        },
+    );
+    assert_eq!(
+        h.ui().pointer_options(M),
+        PointerOptions {
+            drag_threshold: 0.0,
+            search_radius: 0.0
+        }
+    );
 }
 
 #[test]

@@ -1,6 +1,8 @@
 //! Layout re-runs only for the subtrees that asked: changing one leaf lays out
 //! its ancestor chain, never its untouched siblings' subtrees.
 
+#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+
 mod common;
 
 use std::cell::Cell;
@@ -39,12 +41,23 @@ struct Tree {
 fn build() -> Tree {
     let mut ui = Ui::new(Size::new(300.0, 200.0));
     let rc = Rc::new(Cell::new(0));
-    let root = ui.set_root(Counted { inner: Row::new().gap(4.0), count: rc.clone() });
+    let root = ui.set_root(Counted {
+        inner: Row::new().gap(4.0),
+        count: rc.clone(),
+    });
     let mut counters = vec![(root, rc)];
     let (mut leaves, mut columns) = (vec![], vec![]);
     for _ in 0..3 {
         let cc = Rc::new(Cell::new(0));
-        let col = ui.add_child(root, Counted { inner: Column::new().gap(2.0), count: cc.clone() }).unwrap();
+        let col = ui
+            .add_child(
+                root,
+                Counted {
+                    inner: Column::new().gap(2.0),
+                    count: cc.clone(),
+                },
+            )
+            .unwrap();
         counters.push((col, cc));
         columns.push(col);
         for _ in 0..3 {
@@ -56,7 +69,13 @@ fn build() -> Tree {
         }
     }
     ui.update();
-    Tree { ui, counters, leaves, columns, root }
+    Tree {
+        ui,
+        counters,
+        leaves,
+        columns,
+        root,
+    }
 }
 
 fn snapshot(t: &Tree) -> Vec<usize> {
@@ -66,10 +85,17 @@ fn snapshot(t: &Tree) -> Vec<usize> {
 #[test]
 fn changing_one_leaf_relayouts_only_its_ancestor_chain() {
     let mut t = build();
-    assert!(snapshot(&t).iter().all(|&n| n == 1), "first layout runs everything once");
+    assert!(
+        snapshot(&t).iter().all(|&n| n == 1),
+        "first layout runs everything once"
+    );
     let before = snapshot(&t);
     let leaf = t.leaves[4]; // middle leaf of the middle column
-    t.ui.widget_mut(leaf).unwrap().downcast_mut::<Probe>().unwrap().size = Size::new(30.0, 25.0);
+    t.ui.widget_mut(leaf)
+        .unwrap()
+        .downcast_mut::<Probe>()
+        .unwrap()
+        .size = Size::new(30.0, 25.0);
     t.ui.update();
     let after = snapshot(&t);
     let chain = [t.root, t.columns[1], leaf];
@@ -95,10 +121,16 @@ fn a_paint_request_or_scroll_runs_no_layout_and_a_resize_runs_all() {
     let mut t = build();
     let before = snapshot(&t);
     t.ui.widget_mut(t.leaves[0]).unwrap().request_paint();
-    t.ui.widget_mut(t.columns[2]).unwrap().set_scroll_offset(diegetic::glam::Vec2::new(0.0, 5.0));
+    t.ui.widget_mut(t.columns[2])
+        .unwrap()
+        .set_scroll_offset(diegetic::glam::Vec2::new(0.0, 5.0));
     t.ui.update();
     assert_eq!(snapshot(&t), before);
-    assert_eq!(t.ui.rect(t.leaves[6]).unwrap().min.y, -5.0, "content translated by the scroll offset");
+    assert_eq!(
+        t.ui.rect(t.leaves[6]).unwrap().min.y,
+        -5.0,
+        "content translated by the scroll offset"
+    );
     t.ui.set_canvas_size(Size::new(310.0, 200.0));
     t.ui.update();
     // The root gets new tight constraints; the columns get the same loose ones

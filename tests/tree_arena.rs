@@ -1,6 +1,8 @@
 //! The generational arena: stale ids, subtree removal, reparenting,
 //! reordering, flag merging.
 
+#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+
 mod common;
 
 use common::{Probe, r};
@@ -68,7 +70,9 @@ fn reparent_and_reorder() {
     ui.move_child(root, 1, 0).unwrap();
     assert_eq!(ui.children(root), &[b, a]);
     assert!(ui.move_child(root, 2, 0).is_err());
-    let first = ui.insert_child(root, 0, Probe::new("first", 1.0, 1.0)).unwrap();
+    let first = ui
+        .insert_child(root, 0, Probe::new("first", 1.0, 1.0))
+        .unwrap();
     assert_eq!(ui.children(root), &[first, b, a]);
     assert!(ui.insert_child(root, 9, Probe::new("x", 1.0, 1.0)).is_err());
     assert_eq!(ui.len(), 5);
@@ -77,7 +81,12 @@ fn reparent_and_reorder() {
 #[test]
 fn requests_merge_up_to_ancestors_and_passes_clear_them() {
     let (mut ui, root) = ui_with_root();
-    let a = ui.add_child(root, Probe::new("a", 1.0, 1.0).children(&[r(0.0, 0.0, 1.0, 1.0)])).unwrap();
+    let a = ui
+        .add_child(
+            root,
+            Probe::new("a", 1.0, 1.0).children(&[r(0.0, 0.0, 1.0, 1.0)]),
+        )
+        .unwrap();
     let b = ui.add_child(a, Probe::new("b", 1.0, 1.0)).unwrap();
     let sibling = ui.add_child(root, Probe::new("s", 1.0, 1.0)).unwrap();
     ui.update();

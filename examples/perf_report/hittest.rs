@@ -91,36 +91,84 @@ fn scene(n: usize, rng: &mut Rng) -> (Ui, Vec<Flat>) {
     for pr in &panel_rects {
         let g = pr.width() / 2.0;
         let groups: Vec<Rect> = (0..4)
-            .map(|k| Rect::new((k % 2) as f32 * g + 1.0, (k / 2) as f32 * g + 1.0, g - 2.0, g - 2.0))
+            .map(|k| {
+                Rect::new(
+                    (k % 2) as f32 * g + 1.0,
+                    (k / 2) as f32 * g + 1.0,
+                    g - 2.0,
+                    g - 2.0,
+                )
+            })
             .collect();
         let panel = ui
-            .add_child(root, Placed { size: pr.size(), child_rects: groups.clone(), accepts: false })
+            .add_child(
+                root,
+                Placed {
+                    size: pr.size(),
+                    child_rects: groups.clone(),
+                    accepts: false,
+                },
+            )
             .unwrap_or(root);
         ui.widget_mut(panel).map(|mut h| h.set_clip(true)).ok();
         let pi = flat.len();
-        flat.push(Flat { id: panel, rect: *pr, parent: Some(0), clips: true, accepts: false, depth: 0 });
+        flat.push(Flat {
+            id: panel,
+            rect: *pr,
+            parent: Some(0),
+            clips: true,
+            accepts: false,
+            depth: 0,
+        });
         for gr in &groups {
             let lw = gr.width() / 3.0;
             let lh = gr.height() / 4.0;
             let leaves: Vec<Rect> = (0..11)
                 .map(|k| {
-                    let mut r = Rect::new((k % 3) as f32 * lw + 1.0, (k / 3) as f32 * lh + 1.0, lw - 2.0, lh - 2.0);
+                    let mut r = Rect::new(
+                        (k % 3) as f32 * lw + 1.0,
+                        (k / 3) as f32 * lh + 1.0,
+                        lw - 2.0,
+                        lh - 2.0,
+                    );
                     if rng.unit() < 0.3 {
-                        r = r.translate(Vec2::new((rng.unit() - 0.3) * lw, (rng.unit() - 0.3) * lh));
+                        r = r
+                            .translate(Vec2::new((rng.unit() - 0.3) * lw, (rng.unit() - 0.3) * lh));
                     }
                     r
                 })
                 .collect();
             let group = ui
-                .add_child(panel, Placed { size: gr.size(), child_rects: leaves.clone(), accepts: false })
+                .add_child(
+                    panel,
+                    Placed {
+                        size: gr.size(),
+                        child_rects: leaves.clone(),
+                        accepts: false,
+                    },
+                )
                 .unwrap_or(root);
             ui.widget_mut(group).map(|mut h| h.set_clip(true)).ok();
             let gi = flat.len();
             let gabs = gr.translate(pr.min);
-            flat.push(Flat { id: group, rect: gabs, parent: Some(pi), clips: true, accepts: false, depth: 0 });
+            flat.push(Flat {
+                id: group,
+                rect: gabs,
+                parent: Some(pi),
+                clips: true,
+                accepts: false,
+                depth: 0,
+            });
             for lr in &leaves {
                 let leaf = ui
-                    .add_child(group, Placed { size: lr.size(), child_rects: vec![], accepts: true })
+                    .add_child(
+                        group,
+                        Placed {
+                            size: lr.size(),
+                            child_rects: vec![],
+                            accepts: true,
+                        },
+                    )
                     .unwrap_or(root);
                 flat.push(Flat {
                     id: leaf,
@@ -135,8 +183,12 @@ fn scene(n: usize, rng: &mut Rng) -> (Ui, Vec<Flat>) {
     }
     ui.update();
     // Depth = paint order index, as uGUI's depth.
-    let order: std::collections::HashMap<WidgetId, usize> =
-        ui.paint_order().iter().enumerate().map(|(i, p)| (p.id(), i)).collect();
+    let order: std::collections::HashMap<WidgetId, usize> = ui
+        .paint_order()
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (p.id(), i))
+        .collect();
     for f in &mut flat {
         f.depth = order.get(&f.id).copied().unwrap_or(0);
     }
@@ -172,7 +224,9 @@ fn linear(flat: &[Flat], p: Vec2, candidates: &mut Vec<usize>) -> Option<WidgetI
 }
 
 fn points(rng: &mut Rng) -> Vec<Vec2> {
-    (0..QUERIES).map(|_| Vec2::new(rng.unit() * CANVAS, rng.unit() * CANVAS)).collect()
+    (0..QUERIES)
+        .map(|_| Vec2::new(rng.unit() * CANVAS, rng.unit() * CANVAS))
+        .collect()
 }
 
 /// Nanoseconds per query of the index, best of a few rounds.

@@ -17,7 +17,10 @@ fn focusable(tree: &Tree, item: &PaintItem) -> bool {
 }
 
 /// The focusable widgets of the focus scope, in order.
-pub(crate) fn focus_order(tree: &Tree, items: &[PaintItem]) -> SmallVec<[(WidgetId, crate::Rect); 32]> {
+pub(crate) fn focus_order(
+    tree: &Tree,
+    items: &[PaintItem],
+) -> SmallVec<[(WidgetId, crate::Rect); 32]> {
     let top = items
         .iter()
         .filter(|i| focusable(tree, i))

@@ -27,7 +27,10 @@ impl BoxConstraints {
         let fix_min = |v: f32| if v.is_finite() { v.max(0.0) } else { 0.0 };
         let fix_max = |v: f32, lo: f32| if v.is_nan() { f32::INFINITY } else { v.max(lo) };
         let min = Size::new(fix_min(min.width), fix_min(min.height));
-        let max = Size::new(fix_max(max.width, min.width), fix_max(max.height, min.height));
+        let max = Size::new(
+            fix_max(max.width, min.width),
+            fix_max(max.height, min.height),
+        );
         BoxConstraints { min, max }
     }
 

@@ -35,7 +35,10 @@ pub(crate) fn layout_widget(tree: &mut Tree, id: WidgetId, bc: BoxConstraints) -
         n.st.layout_cache = Some(bc);
         n.st.flags.remove(WidgetFlags::LAYOUT);
         if resized {
-            tree.mark(id, WidgetFlags::REQUEST_PAINT | WidgetFlags::REQUEST_ACCESSIBILITY);
+            tree.mark(
+                id,
+                WidgetFlags::REQUEST_PAINT | WidgetFlags::REQUEST_ACCESSIBILITY,
+            );
         }
     }
     tree.geometry_dirty = true;

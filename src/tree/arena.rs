@@ -5,6 +5,7 @@ use super::{TreeError, WidgetFlags, WidgetId};
 use crate::geom::Rect;
 use crate::widget::{InsertCtx, Widget};
 
+#[derive(Default)]
 struct Slot {
     generation: u32,
     node: Option<Node>,
@@ -28,15 +29,6 @@ pub(crate) struct Tree {
     pub geometry_dirty: bool,
     /// Widgets were removed since input state was last pruned of stale ids.
     pub removed_since_prune: bool,
-}
-
-impl Default for Slot {
-    fn default() -> Self {
-        Slot {
-            generation: 0,
-            node: None,
-        }
-    }
 }
 
 impl Tree {
@@ -166,9 +158,15 @@ impl Tree {
             }
         }
         self.geometry_dirty = true;
-        self.mark(id, WidgetFlags::LAYOUT | WidgetFlags::PAINT | WidgetFlags::ACCESSIBILITY);
+        self.mark(
+            id,
+            WidgetFlags::LAYOUT | WidgetFlags::PAINT | WidgetFlags::ACCESSIBILITY,
+        );
         if let Some(p) = parent {
-            self.mark(p, WidgetFlags::REQUEST_LAYOUT | WidgetFlags::REQUEST_ACCESSIBILITY);
+            self.mark(
+                p,
+                WidgetFlags::REQUEST_LAYOUT | WidgetFlags::REQUEST_ACCESSIBILITY,
+            );
         }
         let mut widget = widget;
         {
@@ -187,16 +185,23 @@ impl Tree {
             && let Some(pn) = self.get_mut(p)
         {
             pn.children.retain(|c| *c != id);
-            self.mark(p, WidgetFlags::REQUEST_LAYOUT | WidgetFlags::REQUEST_ACCESSIBILITY);
+            self.mark(
+                p,
+                WidgetFlags::REQUEST_LAYOUT | WidgetFlags::REQUEST_ACCESSIBILITY,
+            );
         }
         let mut stack = vec![id];
         while let Some(cur) = stack.pop() {
             let index = cur.index() as usize;
-            let Some(slot) = self.slots.get_mut(index) else { continue };
+            let Some(slot) = self.slots.get_mut(index) else {
+                continue;
+            };
             if slot.generation != cur.generation() {
                 continue;
             }
-            let Some(node) = slot.node.take() else { continue };
+            let Some(node) = slot.node.take() else {
+                continue;
+            };
             // A retired slot (generation exhausted) never re-enters the free
             // list, so no id is ever issued twice.
             if let Some(next) = slot.generation.checked_add(1) {
@@ -264,7 +269,12 @@ impl Tree {
     }
 
     /// Moves the child at `from` to position `to` among `parent`'s children.
-    pub fn move_child(&mut self, parent: WidgetId, from: usize, to: usize) -> Result<(), TreeError> {
+    pub fn move_child(
+        &mut self,
+        parent: WidgetId,
+        from: usize,
+        to: usize,
+    ) -> Result<(), TreeError> {
         let pn = self.get_mut(parent).ok_or(TreeError::StaleId(parent))?;
         let len = pn.children.len();
         for i in [from, to] {
@@ -276,13 +286,16 @@ impl Tree {
         pn.children.insert(to, c);
         self.mark(
             parent,
-            WidgetFlags::REQUEST_LAYOUT | WidgetFlags::REQUEST_PAINT | WidgetFlags::REQUEST_ACCESSIBILITY,
+            WidgetFlags::REQUEST_LAYOUT
+                | WidgetFlags::REQUEST_PAINT
+                | WidgetFlags::REQUEST_ACCESSIBILITY,
         );
         self.geometry_dirty = true;
         Ok(())
     }
 
     /// Clears the given flag bits on every live widget.
+    #[cfg_attr(not(test), allow(dead_code))]
     pub fn clear_flags(&mut self, bits: u8) {
         for slot in &mut self.slots {
             if let Some(n) = slot.node.as_mut() {

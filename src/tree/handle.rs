@@ -120,7 +120,9 @@ impl<'a> WidgetMut<'a> {
         }
         self.tree.mark(
             self.id,
-            WidgetFlags::REQUEST_LAYOUT | WidgetFlags::REQUEST_PAINT | WidgetFlags::REQUEST_ACCESSIBILITY,
+            WidgetFlags::REQUEST_LAYOUT
+                | WidgetFlags::REQUEST_PAINT
+                | WidgetFlags::REQUEST_ACCESSIBILITY,
         );
         let w = self.tree.get_mut(self.id)?.widget.as_deref_mut()?;
         (w as &mut dyn Any).downcast_mut::<W>()
@@ -140,8 +142,13 @@ impl<'a> WidgetMut<'a> {
     }
 
     /// Inserts a new child at `index` (0 = first).
-    pub fn insert_child(&mut self, index: usize, widget: impl Widget) -> Result<WidgetId, TreeError> {
-        self.tree.insert(Box::new(widget), Some(self.id), Some(index))
+    pub fn insert_child(
+        &mut self,
+        index: usize,
+        widget: impl Widget,
+    ) -> Result<WidgetId, TreeError> {
+        self.tree
+            .insert(Box::new(widget), Some(self.id), Some(index))
     }
 
     /// Removes a child and its subtree.

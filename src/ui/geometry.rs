@@ -78,17 +78,13 @@ impl Geometry {
     pub fn rebuild(&mut self, tree: &mut Tree, state: &UiState) {
         self.items.clear();
         let canvas = Rect::from_origin_size(Vec2::ZERO, state.canvas);
-        let roots = state
-            .root
-            .map(|r| (r, 0u16, false))
-            .into_iter()
-            .chain(
-                state
-                    .popups
-                    .iter()
-                    .enumerate()
-                    .map(|(i, p)| (p.root, (i + 1).min(u16::MAX as usize) as u16, true)),
-            );
+        let roots = state.root.map(|r| (r, 0u16, false)).into_iter().chain(
+            state
+                .popups
+                .iter()
+                .enumerate()
+                .map(|(i, p)| (p.root, (i + 1).min(u16::MAX as usize) as u16, true)),
+        );
         for (root, layer, force_clip) in roots {
             self.stack.push(Visit {
                 id: root,
@@ -155,7 +151,8 @@ impl Geometry {
             });
         }
         self.kids.clear();
-        self.kids.extend(node.children.iter().enumerate().map(|(i, c)| (0, i, *c)));
+        self.kids
+            .extend(node.children.iter().enumerate().map(|(i, c)| (0, i, *c)));
         if moved {
             if old_visible && !old_rect.is_empty() {
                 tree.damage.push(old_rect);

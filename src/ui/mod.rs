@@ -3,11 +3,13 @@
 mod geometry;
 mod routing;
 pub(crate) mod state;
+#[cfg(test)]
+mod tests;
 
 use glam::Vec2;
 
-pub use geometry::PaintItem;
 use geometry::Geometry;
+pub use geometry::PaintItem;
 use state::UiState;
 
 use crate::geom::{Rect, Size};
@@ -111,7 +113,11 @@ impl Ui {
     }
 
     /// Appends a child to `parent`.
-    pub fn add_child(&mut self, parent: WidgetId, widget: impl Widget) -> Result<WidgetId, TreeError> {
+    pub fn add_child(
+        &mut self,
+        parent: WidgetId,
+        widget: impl Widget,
+    ) -> Result<WidgetId, TreeError> {
         self.tree.insert(Box::new(widget), Some(parent), None)
     }
 
@@ -122,7 +128,8 @@ impl Ui {
         index: usize,
         widget: impl Widget,
     ) -> Result<WidgetId, TreeError> {
-        self.tree.insert(Box::new(widget), Some(parent), Some(index))
+        self.tree
+            .insert(Box::new(widget), Some(parent), Some(index))
     }
 
     /// Removes a widget and its whole subtree (also a root or a popup root,
@@ -148,7 +155,12 @@ impl Ui {
     }
 
     /// Moves `parent`'s child at index `from` to index `to`.
-    pub fn move_child(&mut self, parent: WidgetId, from: usize, to: usize) -> Result<(), TreeError> {
+    pub fn move_child(
+        &mut self,
+        parent: WidgetId,
+        from: usize,
+        to: usize,
+    ) -> Result<(), TreeError> {
         self.tree.move_child(parent, from, to)
     }
 
@@ -330,7 +342,10 @@ impl Ui {
             self.set_focus_internal(None);
         }
         let tree = &self.tree;
-        let usable = |id: WidgetId| tree.state(id).is_some_and(|s| s.eff_visible && s.eff_enabled);
+        let usable = |id: WidgetId| {
+            tree.state(id)
+                .is_some_and(|s| s.eff_visible && s.eff_enabled)
+        };
         let mut lost_hover = smallvec::SmallVec::<[(PointerId, WidgetId); 2]>::new();
         for p in &mut self.st.pointers {
             if let Some(h) = p.hovered
@@ -379,7 +394,10 @@ impl Ui {
     /// pointer-accepting widget whose visible rect is nearest within `radius`
     /// texels (ties go to the one in front).
     pub fn hit_test_with_radius(&self, point: Vec2, radius: f32) -> Option<WidgetId> {
-        self.geo.hit.hit_radius(&self.tree, point, radius).map(|e| e.id)
+        self.geo
+            .hit
+            .hit_radius(&self.tree, point, radius)
+            .map(|e| e.id)
     }
 
     /// Every widget [`Ui::hit_test`] would accept at `point`, front to back.
@@ -409,7 +427,10 @@ impl Ui {
 
     /// The options of a pointer (defaults for one never seen).
     pub fn pointer_options(&self, pointer: PointerId) -> PointerOptions {
-        self.st.pointer(pointer).map(|p| p.options).unwrap_or_default()
+        self.st
+            .pointer(pointer)
+            .map(|p| p.options)
+            .unwrap_or_default()
     }
 
     /// The widget a pointer hovers.
@@ -424,7 +445,9 @@ impl Ui {
 
     /// The widget a pointer is pressing (it gets the click on release).
     pub fn pressed(&self, pointer: PointerId) -> Option<WidgetId> {
-        self.st.pointer(pointer).and_then(|p| p.press.map(|pr| pr.widget))
+        self.st
+            .pointer(pointer)
+            .and_then(|p| p.press.map(|pr| pr.widget))
     }
 
     /// The last position of a pointer, canvas texels (`None` after `Leave`).
@@ -525,7 +548,9 @@ impl Ui {
         for i in 0..self.geo.items.len() {
             let item = self.geo.items[i];
             let id = item.id();
-            let Some(mut w) = self.tree.take_widget(id) else { continue };
+            let Some(mut w) = self.tree.take_widget(id) else {
+                continue;
+            };
             {
                 let mut cx = PaintCtx {
                     item: &item,

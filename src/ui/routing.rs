@@ -27,7 +27,12 @@ impl Ui {
     /// `Down` outside the topmost popup is consumed when that popup is
     /// [`PopupClose::OnOutsidePress`] (which also closes it) or
     /// [`PopupClose::Modal`]. A non-finite position is a no-op returning false.
-    pub fn pointer_event(&mut self, pointer: PointerId, input: PointerInput, position: Vec2) -> bool {
+    pub fn pointer_event(
+        &mut self,
+        pointer: PointerId,
+        input: PointerInput,
+        position: Vec2,
+    ) -> bool {
         let needs_pos = !matches!(input, PointerInput::Leave | PointerInput::Cancel);
         if needs_pos && !position.is_finite() {
             return false;

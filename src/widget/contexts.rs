@@ -6,7 +6,7 @@ use glam::Vec2;
 
 use super::Widget;
 use crate::geom::{Rect, Size};
-use crate::input::{Action, ActionEvent, Popup, PopupOptions, PointerId};
+use crate::input::{Action, ActionEvent, PointerId, Popup, PopupOptions};
 use crate::layout::BoxConstraints;
 use crate::layout::pass::layout_widget;
 use crate::tree::{ChildIds, Tree, TreeError, WidgetFlags, WidgetId, WidgetMut};
@@ -173,8 +173,10 @@ impl EventCtx<'_> {
 
     /// Asks for this widget to be laid out (and repainted) again.
     pub fn request_layout(&mut self) {
-        self.tree
-            .mark(self.id, WidgetFlags::REQUEST_LAYOUT | WidgetFlags::REQUEST_PAINT);
+        self.tree.mark(
+            self.id,
+            WidgetFlags::REQUEST_LAYOUT | WidgetFlags::REQUEST_PAINT,
+        );
     }
 
     /// Asks for this widget's accessibility node to be rebuilt.
@@ -263,7 +265,13 @@ impl EventCtx<'_> {
     /// returned and identifies the popup); it is laid out and placed inside the
     /// canvas at the next update (see [`crate::place_popup`]).
     pub fn open_popup(&mut self, content: impl Widget, options: PopupOptions) -> WidgetId {
-        open_popup(self.tree, self.state, Some(self.id), Box::new(content), options)
+        open_popup(
+            self.tree,
+            self.state,
+            Some(self.id),
+            Box::new(content),
+            options,
+        )
     }
 
     /// Closes a popup by its root id (after the handler returns). Unknown ids
@@ -309,8 +317,13 @@ impl EventCtx<'_> {
     }
 
     /// Inserts a child at `index`.
-    pub fn insert_child(&mut self, index: usize, widget: impl Widget) -> Result<WidgetId, TreeError> {
-        self.tree.insert(Box::new(widget), Some(self.id), Some(index))
+    pub fn insert_child(
+        &mut self,
+        index: usize,
+        widget: impl Widget,
+    ) -> Result<WidgetId, TreeError> {
+        self.tree
+            .insert(Box::new(widget), Some(self.id), Some(index))
     }
 
     /// Removes any widget and its subtree — also this widget itself or one of

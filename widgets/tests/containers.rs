@@ -1,5 +1,7 @@
 //! Containers through the public API only.
 
+#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+
 use diegetic::glam::Vec2;
 use diegetic::{Insets, Rect, Size, Ui, WidgetId};
 use diegetic_widgets::{
@@ -12,7 +14,10 @@ fn ui(w: f32, h: f32) -> Ui {
 }
 
 fn kids(ui: &Ui, id: WidgetId) -> Vec<Rect> {
-    ui.children(id).iter().map(|c| ui.rect(*c).unwrap()).collect()
+    ui.children(id)
+        .iter()
+        .map(|c| ui.rect(*c).unwrap())
+        .collect()
 }
 
 #[test]
@@ -27,8 +32,18 @@ fn column_stacks_with_gap_padding_and_alignment() {
             .with_child(SizedBox::new(40.0, 20.0)),
     );
     u.update();
-    assert_eq!(kids(&u, col), vec![Rect::new(40.0, 10.0, 20.0, 10.0), Rect::new(30.0, 25.0, 40.0, 20.0)]);
-    assert_eq!(u.rect(col), Some(Rect::new(0.0, 0.0, 100.0, 100.0)), "root is tight to the canvas");
+    assert_eq!(
+        kids(&u, col),
+        vec![
+            Rect::new(40.0, 10.0, 20.0, 10.0),
+            Rect::new(30.0, 25.0, 40.0, 20.0)
+        ]
+    );
+    assert_eq!(
+        u.rect(col),
+        Some(Rect::new(0.0, 0.0, 100.0, 100.0)),
+        "root is tight to the canvas"
+    );
 }
 
 #[test]
@@ -75,9 +90,17 @@ fn flex_children_share_the_spare_room_by_factor() {
     assert!((r[2].max.x - 130.0).abs() < 1e-3);
     // Factors can be changed later through the handle.
     let second = u.children(row)[1];
-    u.widget_mut(row).unwrap().downcast_mut::<Row>().unwrap().set_flex(second, 0.0);
+    u.widget_mut(row)
+        .unwrap()
+        .downcast_mut::<Row>()
+        .unwrap()
+        .set_flex(second, 0.0);
     u.update();
-    assert_eq!(u.rect(second).unwrap().width(), 0.0, "natural width of a height-only box");
+    assert_eq!(
+        u.rect(second).unwrap().width(),
+        0.0,
+        "natural width of a height-only box"
+    );
 }
 
 #[test]
@@ -90,7 +113,13 @@ fn stack_overlays_and_aligns() {
             .with_child(SizedBox::new(20.0, 20.0)),
     );
     u.update();
-    assert_eq!(kids(&u, root), vec![Rect::new(20.0, 30.0, 60.0, 40.0), Rect::new(40.0, 40.0, 20.0, 20.0)]);
+    assert_eq!(
+        kids(&u, root),
+        vec![
+            Rect::new(20.0, 30.0, 60.0, 40.0),
+            Rect::new(40.0, 40.0, 20.0, 20.0)
+        ]
+    );
     // Later children are in front in paint order.
     let order: Vec<WidgetId> = u.paint_order().iter().map(|p| p.id()).collect();
     assert_eq!(order, vec![root, u.children(root)[0], u.children(root)[1]]);
@@ -101,7 +130,10 @@ fn padding_and_frame_inset_their_child() {
     let mut u = ui(100.0, 100.0);
     let root = u.set_root(
         Column::new()
-            .with_child(Padding::new(Insets::symmetric(5.0, 3.0), SizedBox::new(10.0, 10.0)))
+            .with_child(Padding::new(
+                Insets::symmetric(5.0, 3.0),
+                SizedBox::new(10.0, 10.0),
+            ))
             .with_child(
                 Frame::new()
                     .padding(Insets::uniform(2.0))
@@ -118,9 +150,21 @@ fn padding_and_frame_inset_their_child() {
     assert_eq!(kids(&u, pad), vec![Rect::new(5.0, 3.0, 10.0, 10.0)]);
     assert_eq!(u.rect(frame), Some(Rect::new(0.0, 16.0, 84.0, 30.0)));
     let inner = u.children(frame)[0];
-    assert_eq!(u.clip_rect(inner), Some(Rect::new(0.0, 16.0, 84.0, 30.0)), "frame clips");
-    assert_eq!(u.hit_test(Vec2::new(50.0, 40.0)), Some(frame), "a blocking frame takes hits");
-    assert_eq!(u.hit_test(Vec2::new(5.0, 5.0)), None, "padding is transparent");
+    assert_eq!(
+        u.clip_rect(inner),
+        Some(Rect::new(0.0, 16.0, 84.0, 30.0)),
+        "frame clips"
+    );
+    assert_eq!(
+        u.hit_test(Vec2::new(50.0, 40.0)),
+        Some(frame),
+        "a blocking frame takes hits"
+    );
+    assert_eq!(
+        u.hit_test(Vec2::new(5.0, 5.0)),
+        None,
+        "padding is transparent"
+    );
 }
 
 #[test]
@@ -138,17 +182,26 @@ fn grid_places_cells_in_rows() {
     let r = kids(&u, grid);
     assert_eq!(r[0].min, Vec2::new(5.0, 5.0));
     assert!((r[1].min.x - (5.0 + w + 5.0)).abs() < 1e-3);
-    assert!((r[0].width() - w).abs() < 1e-3, "cells get the column width");
-    assert_eq!(r[3].min, Vec2::new(5.0, 5.0 + 20.0 + 4.0), "second row below the tallest cell");
+    assert!(
+        (r[0].width() - w).abs() < 1e-3,
+        "cells get the column width"
+    );
+    assert_eq!(
+        r[3].min,
+        Vec2::new(5.0, 5.0 + 20.0 + 4.0),
+        "second row below the tallest cell"
+    );
     assert_eq!(u.rect(grid).unwrap().height(), 5.0 + 20.0 + 4.0 + 5.0 + 5.0);
     // Unbounded width: columns as wide as their widest child.
     let mut u = ui(500.0, 100.0);
-    let row = u.set_root(Row::new().with_child(
-        Grid::new(2)
-            .with_child(SizedBox::new(10.0, 5.0))
-            .with_child(SizedBox::new(30.0, 5.0))
-            .with_child(SizedBox::new(25.0, 5.0)),
-    ));
+    let row = u.set_root(
+        Row::new().with_child(
+            Grid::new(2)
+                .with_child(SizedBox::new(10.0, 5.0))
+                .with_child(SizedBox::new(30.0, 5.0))
+                .with_child(SizedBox::new(25.0, 5.0)),
+        ),
+    );
     u.update();
     let grid = u.children(row)[0];
     let r = kids(&u, grid);

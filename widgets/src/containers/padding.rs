@@ -2,7 +2,11 @@
 
 use diegetic::{BoxConstraints, InsertCtx, Insets, LayoutCtx, Size, Widget, WidgetId};
 
-fn layout_inset(cx: &mut LayoutCtx<'_>, bc: BoxConstraints, insets: Insets) -> (Size, Option<WidgetId>) {
+fn layout_inset(
+    cx: &mut LayoutCtx<'_>,
+    bc: BoxConstraints,
+    insets: Insets,
+) -> (Size, Option<WidgetId>) {
     let total = insets.total();
     let child = cx.children().first().copied();
     let inner = match child {

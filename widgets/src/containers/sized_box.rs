@@ -73,6 +73,9 @@ impl Widget for SizedBox {
             Some(c) => cx.layout_child(c, child_bc),
             None => Size::ZERO,
         };
-        bc.constrain(Size::new(w.unwrap_or(child.width), h.unwrap_or(child.height)))
+        bc.constrain(Size::new(
+            w.unwrap_or(child.width),
+            h.unwrap_or(child.height),
+        ))
     }
 }

@@ -25,8 +25,16 @@ impl Alignment {
 
     /// The offset of a `child` box aligned inside `outer`, texels.
     pub fn offset(&self, outer: Size, child: Size) -> Vec2 {
-        let fx = if self.x.is_finite() { self.x.clamp(0.0, 1.0) } else { 0.0 };
-        let fy = if self.y.is_finite() { self.y.clamp(0.0, 1.0) } else { 0.0 };
+        let fx = if self.x.is_finite() {
+            self.x.clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let fy = if self.y.is_finite() {
+            self.y.clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
         Vec2::new(
             (outer.width - child.width).max(0.0) * fx,
             (outer.height - child.height).max(0.0) * fy,
