@@ -28,6 +28,8 @@ pub(crate) struct HitIndex {
     /// CSR layout: cell `c` holds `cell_items[cell_start[c]..cell_start[c + 1]]`.
     cell_start: Vec<u32>,
     cell_items: Vec<u32>,
+    /// Scratch for `build`, kept to avoid reallocating on every rebuild.
+    fill: Vec<u32>,
     origin: Vec2,
     cell: Vec2,
     cols: usize,
@@ -80,7 +82,9 @@ impl HitIndex {
         self.cell_items.resize(self.cell_start[cells] as usize, 0);
         // `fill` walks a copy of the starts so each cell receives its entries in
         // push order, i.e. front to back.
-        let mut fill: Vec<u32> = self.cell_start[..cells].to_vec();
+        let mut fill = std::mem::take(&mut self.fill);
+        fill.clear();
+        fill.extend_from_slice(&self.cell_start[..cells]);
         for i in 0..n {
             let Some((x0, y0, x1, y1)) = self.cell_range(self.entries[i].bounds) else {
                 continue;
@@ -93,6 +97,7 @@ impl HitIndex {
                 }
             }
         }
+        self.fill = fill;
     }
 
     /// The inclusive cell range overlapping `r` (clamped to the grid); `None`
