@@ -6,6 +6,7 @@
 
 mod alloc_counter;
 mod crt;
+mod hittest;
 mod raycast;
 mod render;
 
@@ -29,6 +30,10 @@ const SECTIONS: &[Section] = &[
     Section {
         name: "render",
         run: render::run,
+    },
+    Section {
+        name: "hittest",
+        run: hittest::run,
     },
 ];
 
