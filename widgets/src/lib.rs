@@ -10,3 +10,7 @@ pub use containers::{
     Alignment, Column, CrossAxisAlignment, Frame, Grid, MainAxisAlignment, Padding, Row, SizedBox,
     Stack,
 };
+
+pub mod theme;
+
+pub use theme::Theme;
