@@ -42,3 +42,9 @@ pub use layout::{BoxConstraints, Insets};
 pub use tree::{ChildIds, TreeError, WidgetFlags, WidgetId, WidgetMut};
 pub use ui::{PaintItem, Ui};
 pub use widget::{AccessCtx, EventCtx, InsertCtx, LayoutCtx, PaintCtx, Widget};
+
+pub mod panel;
+pub use panel::{
+    Contact, DwellClick, DwellOptions, DwellStatus, Panel, PointerOutcome, RoutedPointer,
+    route_pointer_ray,
+};
