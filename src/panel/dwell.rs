@@ -130,7 +130,9 @@ impl Panel {
     /// non-finite values count as 0) and performs due dwell clicks: a `Down`
     /// then `Up` of the dwell button at the pointer's last position, on the
     /// widget it rests on. A pointer that is pressed or captured (a real
-    /// button is held) does not dwell. Returns the clicks performed.
+    /// button is held) does not dwell, and a real press on the widget counts
+    /// as that dwell's click (no second click while resting on it). Returns
+    /// the clicks performed.
     pub fn advance(&mut self, dt: f32) -> SmallVec<[DwellClick; 2]> {
         let dt = if dt.is_finite() && dt > 0.0 { dt } else { 0.0 };
         let mut due = SmallVec::<[(PointerId, WidgetId, PointerButton); 2]>::new();
@@ -165,6 +167,16 @@ impl Panel {
             self.sync_dwell(pointer);
         }
         clicks
+    }
+
+    /// Marks the current dwell of `pointer` as done without clicking.
+    pub(crate) fn consume_dwell(&mut self, pointer: PointerId) {
+        if let Some(t) = self.pointers.iter_mut().find(|p| p.id == pointer)
+            && let Some(d) = &mut t.dwell
+            && d.target.is_some()
+        {
+            d.fired = true;
+        }
     }
 
     /// Re-targets `pointer`'s dwell after its hover may have changed.

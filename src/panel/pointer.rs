@@ -134,7 +134,7 @@ impl Panel {
             Some(Landing::Canvas { displayed, texel }) => {
                 self.track_mut(pointer).anchor = Some((displayed, texel));
                 let handled = self.ui.pointer_event(pointer, input, texel);
-                return self.outcome(pointer, Contact::Canvas, hit, Some(texel), handled);
+                return self.outcome(pointer, input, Contact::Canvas, hit, Some(texel), handled);
             }
             Some(Landing::Off { displayed }) => displayed,
             None => None,
@@ -147,7 +147,7 @@ impl Panel {
             } else {
                 Contact::Miss
             };
-            return self.outcome(pointer, contact, hit, None, handled);
+            return self.outcome(pointer, input, contact, hit, None, handled);
         }
 
         // Captured or pressed, off the visible canvas: extrapolate.
@@ -161,10 +161,10 @@ impl Panel {
             .filter(|t| t.is_finite());
         if let Some(t) = texel {
             let handled = self.ui.pointer_event(pointer, input, t);
-            return self.outcome(pointer, Contact::PastEdge, hit, Some(t), handled);
+            return self.outcome(pointer, input, Contact::PastEdge, hit, Some(t), handled);
         }
         if input == PointerInput::Move {
-            return self.outcome(pointer, Contact::Held, hit, None, false);
+            return self.outcome(pointer, input, Contact::Held, hit, None, false);
         }
         let last = self
             .ui
@@ -178,7 +178,7 @@ impl Panel {
                 None,
             ),
         };
-        self.outcome(pointer, Contact::Held, hit, texel, handled)
+        self.outcome(pointer, input, Contact::Held, hit, texel, handled)
     }
 
     /// `Leave` and `Cancel`.
@@ -190,7 +190,7 @@ impl Panel {
             }
             _ => self.leave_hover(pointer),
         };
-        self.outcome(pointer, Contact::Miss, None, None, handled)
+        self.outcome(pointer, input, Contact::Miss, None, None, handled)
     }
 
     /// Sends `Leave` when the pointer is on the canvas (hovering or with a
@@ -216,12 +216,18 @@ impl Panel {
     fn outcome(
         &mut self,
         pointer: PointerId,
+        input: PointerInput,
         contact: Contact,
         hit: Option<SurfaceHit>,
         texel: Option<Vec2>,
         handled: bool,
     ) -> PointerOutcome {
         self.sync_dwell(pointer);
+        if matches!(input, PointerInput::Down(_)) {
+            // A real press on the dwell target is the user's click: the
+            // dwell must not click it again while the pointer rests there.
+            self.consume_dwell(pointer);
+        }
         PointerOutcome {
             contact,
             hit,
