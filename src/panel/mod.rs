@@ -47,6 +47,8 @@ mod dwell;
 mod landing;
 mod multi;
 mod pointer;
+#[cfg(test)]
+mod tests;
 
 use glam::Vec2;
 use smallvec::SmallVec;

@@ -73,8 +73,8 @@ pub(crate) struct PointerTrack {
     /// The last point where a ray met the surface (world space, with its
     /// tangent frame), for extrapolating captured drags past the edge.
     last_point: Option<SurfacePoint>,
-    /// The last UV sample, when the host fed UVs rather than hits; located
-    /// lazily if a ray later needs a tangent plane.
+    /// The last UV sample on the canvas, when the host fed UVs rather than
+    /// hits; located lazily if a ray later needs a tangent plane.
     last_uv: Option<Vec2>,
     /// The last `(displayed texel, canvas texel)` pair where the canvas was
     /// visible. Past the edge, the canvas texel moves by the displayed
@@ -122,10 +122,15 @@ impl Panel {
                 (Some(*h), Some(self.land(h.uv)))
             }
             Sample::Uv(uv) => {
-                let t = self.track_mut(pointer);
-                t.last_point = None;
-                t.last_uv = Some(*uv);
-                (None, Some(self.land(*uv)))
+                let landing = self.land(*uv);
+                // Only a UV on the canvas is surely on the surface (one past
+                // the edge would not locate); keep the older point otherwise.
+                if matches!(landing, Landing::Canvas { .. }) {
+                    let t = self.track_mut(pointer);
+                    t.last_point = None;
+                    t.last_uv = Some(*uv);
+                }
+                (None, Some(landing))
             }
             Sample::Ray(_, None) | Sample::None => (None, None),
         };
