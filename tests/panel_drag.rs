@@ -58,7 +58,12 @@ fn drag_off_the_side(
         contacts.push(out.contact);
         assert!(panel.ui().captured(p).is_some(), "step {i}: capture kept");
         let v = values(panel);
-        assert_eq!(v.len(), 1, "step {i} ({:?}): one value per move", out.contact);
+        assert_eq!(
+            v.len(),
+            1,
+            "step {i} ({:?}): one value per move",
+            out.contact
+        );
         seen.extend(v);
     }
     let last = Ray::new(eye, rotate(dir0, axis, sign * step * steps as f32));
@@ -75,7 +80,10 @@ fn drag_off_the_side(
 
 fn assert_follows(name: &str, values: &[f32], contacts: &[Contact]) {
     let off = contacts.iter().filter(|c| **c == Contact::PastEdge).count();
-    assert!(off >= 10, "{name}: {off} moves past the edge ({contacts:?})");
+    assert!(
+        off >= 10,
+        "{name}: {off} moves past the edge ({contacts:?})"
+    );
     assert_eq!(contacts.last(), Some(&Contact::PastEdge), "{name}");
     for w in values.windows(2) {
         assert!(w[1] > w[0], "{name}: value went from {} to {}", w[0], w[1]);
@@ -84,9 +92,15 @@ fn assert_follows(name: &str, values: &[f32], contacts: &[Contact]) {
     let steps: Vec<f32> = values.windows(2).map(|w| w[1] - w[0]).collect();
     let typical = steps.iter().copied().fold(f32::INFINITY, f32::min);
     let biggest = steps.iter().copied().fold(0.0, f32::max);
-    assert!(biggest < typical * 4.0, "{name}: steps from {typical} to {biggest}");
+    assert!(
+        biggest < typical * 4.0,
+        "{name}: steps from {typical} to {biggest}"
+    );
     let last = *values.last().expect("values");
-    assert!(last > CANVAS.width + 50.0, "{name}: followed to x = {last} only");
+    assert!(
+        last > CANVAS.width + 50.0,
+        "{name}: followed to x = {last} only"
+    );
 }
 
 #[test]
@@ -146,9 +160,17 @@ fn coming_back_onto_the_surface_lands_exactly_again() {
     let p = PointerId::LEFT_HAND;
     let eye = Vec3::new(0.0, 0.0, 3.0);
     let target = |texel: Vec2| locate_texel(&cap, CANVAS, texel).position;
-    panel.pointer_ray(p, &Ray::new(eye, target(Vec2::new(200.0, 50.0)) - eye), DOWN);
+    panel.pointer_ray(
+        p,
+        &Ray::new(eye, target(Vec2::new(200.0, 50.0)) - eye),
+        DOWN,
+    );
     // Far off to the right, then back to a known texel.
-    let off = panel.pointer_ray(p, &Ray::new(eye, Vec3::new(3.0, 0.0, -3.0)), PointerInput::Move);
+    let off = panel.pointer_ray(
+        p,
+        &Ray::new(eye, Vec3::new(3.0, 0.0, -3.0)),
+        PointerInput::Move,
+    );
     assert_eq!(off.contact, Contact::PastEdge);
     assert!(off.texel.expect("extrapolated").x > CANVAS.width);
     let back = panel.pointer_ray(

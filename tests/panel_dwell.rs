@@ -15,7 +15,10 @@ const G: PointerId = PointerId::GAZE;
 fn panel() -> (Panel, diegetic::WidgetId, diegetic::WidgetId) {
     let (ui, ids, _) = boxes_at(
         Size::new(300.0, 100.0),
-        &[Rect::new(0.0, 0.0, 100.0, 100.0), Rect::new(200.0, 0.0, 100.0, 100.0)],
+        &[
+            Rect::new(0.0, 0.0, 100.0, 100.0),
+            Rect::new(200.0, 0.0, 100.0, 100.0),
+        ],
         None,
     );
     let quad = QuadSurface::from_center(Vec3::ZERO, Vec3::X, Vec3::Y, 3.0, 1.0).expect("quad");
@@ -45,7 +48,10 @@ fn dwell_fires_once_per_dwell_and_resets_on_another_widget() {
     panel.pointer_ray(G, &gaze(55.0), PointerInput::Move);
     assert!(panel.advance(0.2).is_empty());
     assert!(close(panel.dwell_status(G).expect("dwell").progress, 0.8));
-    assert!(clicked(&mut panel).is_empty(), "no click before the time is up");
+    assert!(
+        clicked(&mut panel).is_empty(),
+        "no click before the time is up"
+    );
 
     let fired = panel.advance(0.2);
     assert_eq!(fired.len(), 1);
@@ -85,10 +91,17 @@ fn leaving_the_panel_restarts_the_dwell() {
     panel.set_dwell(G, Some(DwellOptions::new(0.5)));
     panel.pointer_ray(G, &gaze(50.0), PointerInput::Move);
     assert!(panel.advance(0.4).is_empty());
-    panel.pointer_ray(G, &Ray::new(Vec3::new(9.0, 0.0, 2.0), -Vec3::Z), PointerInput::Move);
+    panel.pointer_ray(
+        G,
+        &Ray::new(Vec3::new(9.0, 0.0, 2.0), -Vec3::Z),
+        PointerInput::Move,
+    );
     assert_eq!(panel.dwell_status(G), None);
     panel.pointer_ray(G, &gaze(50.0), PointerInput::Move);
-    assert!(panel.advance(0.4).is_empty(), "the time before leaving does not count");
+    assert!(
+        panel.advance(0.4).is_empty(),
+        "the time before leaving does not count"
+    );
     assert_eq!(panel.advance(0.1)[0].widget, a);
 }
 
@@ -108,7 +121,10 @@ fn only_pointers_with_dwell_dwell_and_held_buttons_pause_it() {
     assert!(panel.advance(5.0).is_empty());
     panel.pointer_ray(G, &gaze(50.0), PointerInput::Up(PointerButton::Primary));
     assert_eq!(clicked(&mut panel), vec![a], "the pinch's own click");
-    assert!(panel.advance(5.0).is_empty(), "the pinch was this dwell's click");
+    assert!(
+        panel.advance(5.0).is_empty(),
+        "the pinch was this dwell's click"
+    );
     assert!(panel.dwell_status(G).expect("on A").fired);
 
     // Turning dwell off stops it; bad durations and times never fire.

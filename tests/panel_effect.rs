@@ -12,8 +12,7 @@ use diegetic::effects::{Crt, Displacement};
 use diegetic::glam::{Mat4, Quat, Vec2, Vec3};
 use diegetic::panel::{Contact, Panel};
 use diegetic::{
-    PointerButton, PointerId, PointerInput, Ray, Rect, Size, SphereCapSurface,
-    WidgetId,
+    PointerButton, PointerId, PointerInput, Ray, Rect, Size, SphereCapSurface, WidgetId,
 };
 use panel_support::{boxes_at, click, ray_to};
 
@@ -25,7 +24,12 @@ fn button_rects() -> Vec<Rect> {
     let mut out = Vec::new();
     for row in 0..4 {
         for col in 0..5 {
-            out.push(Rect::new(40.0 + col as f32 * 124.0, 40.0 + row as f32 * 112.0, 48.0, 40.0));
+            out.push(Rect::new(
+                40.0 + col as f32 * 124.0,
+                40.0 + row as f32 * 112.0,
+                48.0,
+                40.0,
+            ));
         }
     }
     out
@@ -34,7 +38,8 @@ fn button_rects() -> Vec<Rect> {
 /// A strongly bulged tube face (sagitta 0.3 over a 1.6 × 1.2 screen), placed
 /// in the world with a rotation and translation.
 fn tube() -> SphereCapSurface {
-    let model = Mat4::from_rotation_translation(Quat::from_rotation_y(-0.5), Vec3::new(0.5, 1.2, -1.5));
+    let model =
+        Mat4::from_rotation_translation(Quat::from_rotation_y(-0.5), Vec3::new(0.5, 1.2, -1.5));
     SphereCapSurface::from_bulge(1.6, 1.2, 0.3)
         .and_then(|s| s.with_transform(model))
         .expect("tube")
@@ -71,7 +76,11 @@ fn click_every_button(panel: &mut Panel, ids: &[WidgetId], rects: &[Rect]) -> Sc
     let rays = rays_at_displayed_centres(panel, rects);
     panel.set_effect_in_input(true);
     for (i, ray) in &rays {
-        assert_eq!(click(panel, P, ray), vec![ids[*i]], "button {i} through the warp");
+        assert_eq!(
+            click(panel, P, ray),
+            vec![ids[*i]],
+            "button {i} through the warp"
+        );
     }
     panel.set_effect_in_input(false);
     let mut wrong = Vec::new();
@@ -99,9 +108,17 @@ fn strong_curvature_rays_click_the_displayed_button() {
     assert_eq!(s.visible, 20, "every button is on the tube");
     // Without the warp the side columns, where curvature moves the picture
     // most, all miss; most of the others too.
-    assert!(s.wrong_without_warp.len() >= 12, "{:?}", s.wrong_without_warp);
+    assert!(
+        s.wrong_without_warp.len() >= 12,
+        "{:?}",
+        s.wrong_without_warp
+    );
     for ring in [0, 5, 10, 15, 4, 9, 14, 19] {
-        assert!(s.wrong_without_warp.contains(&ring), "button {ring}: {:?}", s.wrong_without_warp);
+        assert!(
+            s.wrong_without_warp.contains(&ring),
+            "button {ring}: {:?}",
+            s.wrong_without_warp
+        );
     }
 }
 
@@ -127,7 +144,10 @@ fn displaced_bands_rays_click_the_displayed_button_at_every_time() {
         visible += s.visible;
         wrong += s.wrong_without_warp.len();
     }
-    assert!(wrong * 3 >= visible, "{wrong} of {visible} wrong without warp");
+    assert!(
+        wrong * 3 >= visible,
+        "{wrong} of {visible} wrong without warp"
+    );
 }
 
 #[test]
@@ -145,7 +165,11 @@ fn during_a_freeze_input_follows_the_held_picture() {
     assert!(panel.effect_frame().expect("effect").is_frozen());
     for ((i, r), before) in rays.iter().zip(at_start) {
         assert_eq!(panel.pointer_ray(P, r, PointerInput::Move).texel, before);
-        assert_eq!(click(&mut panel, P, r), vec![ids[*i]], "held picture, button {i}");
+        assert_eq!(
+            click(&mut panel, P, r),
+            vec![ids[*i]],
+            "held picture, button {i}"
+        );
     }
 }
 
@@ -173,8 +197,16 @@ fn the_black_border_is_a_miss_for_hover_and_extrapolates_for_a_drag() {
     let (mut panel, ids, rects) = crt_panel(crt);
     let frame = panel.effect_frame().expect("effect");
     let corner = Vec2::new(0.01, 0.01);
-    assert_eq!(frame.warp(corner), None, "the tube's corner shows the border");
-    let border_ray = ray_to(&panel.surface().locate(corner).expect("on the tube"), 2.0, 0.0);
+    assert_eq!(
+        frame.warp(corner),
+        None,
+        "the tube's corner shows the border"
+    );
+    let border_ray = ray_to(
+        &panel.surface().locate(corner).expect("on the tube"),
+        2.0,
+        0.0,
+    );
 
     // A free pointer there hovers nothing (but the tube was hit).
     let first = rays_at_displayed_centres(&panel, &rects)[0].1;
@@ -191,12 +223,21 @@ fn the_black_border_is_a_miss_for_hover_and_extrapolates_for_a_drag() {
     let out = panel.pointer_ray(P, &border_ray, PointerInput::Move);
     assert_eq!(out.contact, Contact::PastEdge);
     let texel = out.texel.expect("extrapolated");
-    assert!(texel.x < start.x && texel.y < start.y, "towards the corner: {start} → {texel}");
-    assert!(texel.x < 0.0 && texel.y < 0.0, "past the canvas corner: {texel}");
+    assert!(
+        texel.x < start.x && texel.y < start.y,
+        "towards the corner: {start} → {texel}"
+    );
+    assert!(
+        texel.x < 0.0 && texel.y < 0.0,
+        "past the canvas corner: {texel}"
+    );
     assert_eq!(panel.ui().captured(P), Some(ids[0]));
     panel.pointer_ray(P, &border_ray, PointerInput::Up(PointerButton::Primary));
     assert_eq!(panel.ui().captured(P), None);
-    assert!(panel.ui_mut().drain_actions().next().is_none(), "released off the button: no click");
+    assert!(
+        panel.ui_mut().drain_actions().next().is_none(),
+        "released off the button: no click"
+    );
 }
 
 #[test]
@@ -206,13 +247,25 @@ fn removing_the_effect_removes_the_warp_from_input() {
         ..Crt::off()
     };
     let (mut panel, _, _) = crt_panel(crt);
-    let point = panel.surface().locate(Vec2::new(0.2, 0.3)).expect("on the tube");
+    let point = panel
+        .surface()
+        .locate(Vec2::new(0.2, 0.3))
+        .expect("on the tube");
     let ray = ray_to(&point, 2.0, 0.0);
-    let warped = panel.pointer_ray(P, &ray, PointerInput::Move).texel.expect("texel");
-    let expected = panel.effect_frame().and_then(|f| f.warp(Vec2::new(0.2, 0.3))).expect("on the picture");
+    let warped = panel
+        .pointer_ray(P, &ray, PointerInput::Move)
+        .texel
+        .expect("texel");
+    let expected = panel
+        .effect_frame()
+        .and_then(|f| f.warp(Vec2::new(0.2, 0.3)))
+        .expect("on the picture");
     assert!(warped.distance(expected * CANVAS.to_vec2()) < 0.05);
     panel.set_effect(None);
-    let plain = panel.pointer_ray(P, &ray, PointerInput::Move).texel.expect("texel");
+    let plain = panel
+        .pointer_ray(P, &ray, PointerInput::Move)
+        .texel
+        .expect("texel");
     assert!(plain.distance(Vec2::new(0.2, 0.3) * CANVAS.to_vec2()) < 0.05);
     assert!(plain.distance(warped) > 10.0);
 }

@@ -16,7 +16,12 @@ const EYE: Vec3 = Vec3::new(0.0, 0.0, 5.0);
 
 /// A panel on a `size`-wide square quad at `center` facing +z, with one
 /// full-canvas box named `name` logging hovers. Returns the box id too.
-fn one_box_panel(name: &'static str, center: Vec3, size: f32, log: &HoverLog) -> (Panel, diegetic::WidgetId) {
+fn one_box_panel(
+    name: &'static str,
+    center: Vec3,
+    size: f32,
+    log: &HoverLog,
+) -> (Panel, diegetic::WidgetId) {
     let mut ui = Ui::new(CANVAS);
     let root = ui.set_root(Board {
         rects: vec![Rect::new(0.0, 0.0, 200.0, 200.0)],
@@ -52,16 +57,29 @@ fn the_nearer_panel_receives_the_pointer_and_leave_enter_follow_the_ray() {
     let p = PointerId::RIGHT_HAND;
 
     // Aimed at the front panel's centre: both panels are on the ray, the front wins.
-    let r = route_pointer_ray(&mut panels, p, &toward(Vec3::new(-1.0, 0.0, 2.0)), PointerInput::Move);
+    let r = route_pointer_ray(
+        &mut panels,
+        p,
+        &toward(Vec3::new(-1.0, 0.0, 2.0)),
+        PointerInput::Move,
+    );
     assert_eq!(r.panel, Some(0));
-    assert!(panels[1].cast(&toward(Vec3::new(-1.0, 0.0, 2.0))).is_some(), "the back panel is behind it");
+    assert!(
+        panels[1].cast(&toward(Vec3::new(-1.0, 0.0, 2.0))).is_some(),
+        "the back panel is behind it"
+    );
     assert_eq!(r.outcome.hovered, Some(f));
     assert_eq!(panels[1].ui().hovered(p), None);
     assert_eq!(*log.borrow(), vec![("front", p, true)]);
 
     // Where only the back panel is hit: leave the front, enter the back.
     log.borrow_mut().clear();
-    let r = route_pointer_ray(&mut panels, p, &toward(Vec3::new(1.0, 0.0, 0.0)), PointerInput::Move);
+    let r = route_pointer_ray(
+        &mut panels,
+        p,
+        &toward(Vec3::new(1.0, 0.0, 0.0)),
+        PointerInput::Move,
+    );
     assert_eq!(r.panel, Some(1));
     assert_eq!(panels[0].ui().hovered(p), None);
     assert_eq!(panels[1].ui().hovered(p), Some(b));
@@ -69,12 +87,22 @@ fn the_nearer_panel_receives_the_pointer_and_leave_enter_follow_the_ray() {
 
     // And back again.
     log.borrow_mut().clear();
-    route_pointer_ray(&mut panels, p, &toward(Vec3::new(-1.0, 0.2, 2.0)), PointerInput::Move);
+    route_pointer_ray(
+        &mut panels,
+        p,
+        &toward(Vec3::new(-1.0, 0.2, 2.0)),
+        PointerInput::Move,
+    );
     assert_eq!(*log.borrow(), vec![("back", p, false), ("front", p, true)]);
 
     // Into the void: leave only.
     log.borrow_mut().clear();
-    let r = route_pointer_ray(&mut panels, p, &toward(Vec3::new(9.0, 0.0, 0.0)), PointerInput::Move);
+    let r = route_pointer_ray(
+        &mut panels,
+        p,
+        &toward(Vec3::new(9.0, 0.0, 0.0)),
+        PointerInput::Move,
+    );
     assert_eq!((r.panel, r.outcome.contact), (None, Contact::Miss));
     assert_eq!(*log.borrow(), vec![("front", p, false)]);
 
@@ -94,7 +122,12 @@ fn order_of_the_slice_does_not_decide_occlusion() {
     // Back first in the slice this time, and as `&mut [&mut Panel]`.
     let (mut back, mut front) = (back, front);
     let mut panels = [&mut back, &mut front];
-    let r = route_pointer_ray(&mut panels, PointerId::MOUSE, &toward(Vec3::new(-1.0, 0.0, 2.0)), PointerInput::Move);
+    let r = route_pointer_ray(
+        &mut panels,
+        PointerId::MOUSE,
+        &toward(Vec3::new(-1.0, 0.0, 2.0)),
+        PointerInput::Move,
+    );
     assert_eq!(r.panel, Some(1));
     assert_eq!(r.outcome.hovered, Some(f));
 }
@@ -106,7 +139,12 @@ fn a_nearer_surface_occludes_even_where_it_shows_no_canvas() {
     let (back, _) = one_box_panel("back", Vec3::ZERO, 4.0, &log);
     // The front canvas only uses the left half of its quad.
     let mut panels = [front.with_uv_rect(Vec2::ZERO, Vec2::new(0.5, 1.0)), back];
-    let r = route_pointer_ray(&mut panels, PointerId::MOUSE, &toward(Vec3::new(-0.75, 0.0, 2.0)), PointerInput::Move);
+    let r = route_pointer_ray(
+        &mut panels,
+        PointerId::MOUSE,
+        &toward(Vec3::new(-0.75, 0.0, 2.0)),
+        PointerInput::Move,
+    );
     assert_eq!((r.panel, r.outcome.contact), (Some(0), Contact::OffCanvas));
     assert_eq!(r.outcome.hovered, None);
     assert_eq!(panels[1].ui().hovered(PointerId::MOUSE), None, "occluded");
@@ -141,7 +179,11 @@ fn a_pointer_captured_by_one_panel_keeps_going_to_it() {
         last = v[0];
     }
     assert!(last > CANVAS.width);
-    assert_eq!(panels[1].ui().hovered(p), None, "the back panel never saw the drag");
+    assert_eq!(
+        panels[1].ui().hovered(p),
+        None,
+        "the back panel never saw the drag"
+    );
     assert!(log.borrow().iter().all(|(n, _, _)| *n != "back"));
 
     let ray = toward(Vec3::new(1.0, 0.0, 0.0));
@@ -164,7 +206,11 @@ fn two_pointers_on_two_panels_and_cancel_reaches_every_panel() {
     assert_eq!(panels[1].ui().pressed(l), None);
     route_pointer_ray(&mut panels, l, &toward(Vec3::ZERO), PointerInput::Cancel);
     assert_eq!(panels[0].ui().pressed(l), None, "cancelled");
-    assert_eq!(panels[1].ui().pressed(r), Some(b), "the other pointer is untouched");
+    assert_eq!(
+        panels[1].ui().pressed(r),
+        Some(b),
+        "the other pointer is untouched"
+    );
 }
 
 #[test]
@@ -181,7 +227,15 @@ fn two_pointers_on_one_panel_keep_independent_hover_press_and_capture() {
     });
     let top = ui.add_child(root, DragBar).expect("root");
     let bottom = ui.add_child(root, DragBar).expect("root");
-    let button = ui.add_child(root, ClickBox { name: "b", log: None }).expect("root");
+    let button = ui
+        .add_child(
+            root,
+            ClickBox {
+                name: "b",
+                log: None,
+            },
+        )
+        .expect("root");
     // 2 × 3 world units, facing +z: texel (x, y) ↔ world (x/100 − 1, 1.5 − y/100).
     let quad = QuadSurface::from_center(Vec3::ZERO, Vec3::X, Vec3::Y, 2.0, 3.0).expect("quad");
     let mut panel = Panel::new(ui, quad);
@@ -230,10 +284,22 @@ fn two_pointers_on_one_panel_keep_independent_hover_press_and_capture() {
     // The right hand's ray misses: only its own state changes.
     let miss = Ray::new(Vec3::new(0.0, 0.0, 2.0), Vec3::Z);
     let out = panel.pointer_ray(r, &miss, PointerInput::Move);
-    assert_eq!(out.contact, Contact::Held, "pointing away from the tangent plane");
+    assert_eq!(
+        out.contact,
+        Contact::Held,
+        "pointing away from the tangent plane"
+    );
     assert_eq!(panel.ui().captured(r), Some(bottom));
-    assert_eq!(panel.ui().hovered(l), Some(button), "the left hand's hover is untouched");
+    assert_eq!(
+        panel.ui().hovered(l),
+        Some(button),
+        "the left hand's hover is untouched"
+    );
     panel.pointer_ray(r, &miss, UP);
-    assert_eq!(panel.ui().captured(r), None, "a release off the surface still ends the drag");
+    assert_eq!(
+        panel.ui().captured(r),
+        None,
+        "a release off the surface still ends the drag"
+    );
     assert_eq!(panel.ui().hovered(l), Some(button));
 }

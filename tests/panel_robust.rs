@@ -55,7 +55,11 @@ fn bad_rays() -> Vec<Ray> {
 
 #[test]
 fn invalid_and_missing_rays_are_misses() {
-    let (ui, _, _) = boxes_at(Size::new(100.0, 100.0), &[Rect::new(0.0, 0.0, 100.0, 100.0)], None);
+    let (ui, _, _) = boxes_at(
+        Size::new(100.0, 100.0),
+        &[Rect::new(0.0, 0.0, 100.0, 100.0)],
+        None,
+    );
     let mut panel = Panel::new(ui, quad());
     for ray in bad_rays() {
         for input in [PointerInput::Move, DOWN, UP, PointerInput::Scroll(Vec2::Y)] {
@@ -82,7 +86,11 @@ fn invalid_rays_during_a_drag_hold_and_a_release_still_ends_it() {
     assert!(values(&mut panel).is_empty(), "no made-up positions");
     let out = panel.pointer_ray(p, &bad_rays()[0], UP);
     assert_eq!(out.contact, Contact::Held);
-    assert_eq!(out.texel, Some(Vec2::new(50.0, 50.0)), "released at the last position");
+    assert_eq!(
+        out.texel,
+        Some(Vec2::new(50.0, 50.0)),
+        "released at the last position"
+    );
     assert_eq!(panel.ui().captured(p), None);
     assert_eq!(panel.ui().pressed(p), None);
 }
@@ -106,14 +114,25 @@ fn nan_hits_and_uvs_are_harmless() {
     for input in [PointerInput::Move, DOWN, UP] {
         assert_eq!(panel.pointer_hit(p, &hit, input).texel, None);
         assert_eq!(panel.pointer_uv(p, Vec2::new(n, 0.5), input).texel, None);
-        assert_eq!(panel.pointer_uv(p, Vec2::splat(f32::INFINITY), input).texel, None);
+        assert_eq!(
+            panel.pointer_uv(p, Vec2::splat(f32::INFINITY), input).texel,
+            None
+        );
     }
     // Captured, then a NaN hit and a NaN-frame point to extrapolate from.
     panel.pointer_ray(p, &centre_ray(), DOWN);
     let out = panel.pointer_hit(p, &hit, PointerInput::Move);
     assert_eq!(out.contact, Contact::Held);
-    let out = panel.pointer_ray(p, &Ray::new(Vec3::new(9.0, 0.0, 2.0), -Vec3::Z), PointerInput::Move);
-    assert_eq!(out.contact, Contact::Held, "the last surface point was garbage");
+    let out = panel.pointer_ray(
+        p,
+        &Ray::new(Vec3::new(9.0, 0.0, 2.0), -Vec3::Z),
+        PointerInput::Move,
+    );
+    assert_eq!(
+        out.contact,
+        Contact::Held,
+        "the last surface point was garbage"
+    );
     panel.pointer_uv(p, Vec2::new(n, n), UP);
     assert_eq!(panel.ui().captured(p), None);
     assert_eq!(panel.texel_to_world(Vec2::splat(n)), None);
@@ -124,18 +143,34 @@ fn nan_hits_and_uvs_are_harmless() {
 fn zero_sized_canvas_maps_nothing() {
     for effect in [None, Some(Crt::broken_tv())] {
         let mut ui = Ui::new(Size::ZERO);
-        let root = ui.set_root(Board { rects: vec![Rect::new(0.0, 0.0, 10.0, 10.0)] });
+        let root = ui.set_root(Board {
+            rects: vec![Rect::new(0.0, 0.0, 10.0, 10.0)],
+        });
         ui.add_child(root, DragBar).expect("root");
         let mut panel = Panel::new(ui, quad());
         panel.set_effect(effect);
         assert_eq!(panel.texture_size(), (0, 0));
         panel.set_dwell(PointerId::GAZE, Some(DwellOptions::new(0.0)));
-        for input in [PointerInput::Move, DOWN, UP, PointerInput::Leave, PointerInput::Cancel] {
+        for input in [
+            PointerInput::Move,
+            DOWN,
+            UP,
+            PointerInput::Leave,
+            PointerInput::Cancel,
+        ] {
             let out = panel.pointer_ray(PointerId::GAZE, &centre_ray(), input);
-            assert!(matches!(out.contact, Contact::OffCanvas | Contact::Miss), "{out:?}");
+            assert!(
+                matches!(out.contact, Contact::OffCanvas | Contact::Miss),
+                "{out:?}"
+            );
             assert_eq!(out.hovered, None);
         }
-        assert!(panel.pointer_uv(PointerId::GAZE, Vec2::splat(0.5), DOWN).texel.is_none());
+        assert!(
+            panel
+                .pointer_uv(PointerId::GAZE, Vec2::splat(0.5), DOWN)
+                .texel
+                .is_none()
+        );
         assert!(panel.advance(1.0).is_empty());
         assert_eq!(panel.texel_to_world(Vec2::ZERO), None);
         assert_eq!(panel.ui_mut().drain_actions().count(), 0);
@@ -157,7 +192,11 @@ fn removing_the_captured_widget_mid_drag_is_harmless() {
     let p = PointerId::LEFT_HAND;
     panel.set_dwell(p, Some(DwellOptions::new(0.1)));
     panel.pointer_ray(p, &centre_ray(), DOWN);
-    panel.pointer_ray(p, &Ray::new(Vec3::new(1.5, 0.0, 2.0), -Vec3::Z), PointerInput::Move);
+    panel.pointer_ray(
+        p,
+        &Ray::new(Vec3::new(1.5, 0.0, 2.0), -Vec3::Z),
+        PointerInput::Move,
+    );
     assert_eq!(panel.ui().captured(p), Some(bar));
     panel.ui_mut().remove(bar).expect("live");
     for ray in [

@@ -31,7 +31,8 @@ fn sphere_cap() -> SphereCapSurface {
 }
 
 fn cylinder() -> CylinderSurface {
-    let model = Mat4::from_rotation_translation(Quat::from_rotation_y(0.7), Vec3::new(0.0, 1.6, 0.5));
+    let model =
+        Mat4::from_rotation_translation(Quat::from_rotation_y(0.7), Vec3::new(0.0, 1.6, 0.5));
     CylinderSurface::new(1.5, 1.4, 1.0, CylinderFacing::Inward)
         .and_then(|c| c.with_transform(model))
         .expect("valid cylinder")
@@ -87,7 +88,11 @@ fn widgets_are_hit_exactly(name: &str, surface: Box<dyn SurfaceRaycaster>) -> f3
         let texel = out.texel.expect("a texel on the canvas");
         max_err = max_err.max(texel.distance(centre));
         assert_eq!(out.hovered, Some(*id), "{name}: button {i} hovered");
-        assert_eq!(click(&mut panel, p, &ray), vec![*id], "{name}: button {i} clicked");
+        assert_eq!(
+            click(&mut panel, p, &ray),
+            vec![*id],
+            "{name}: button {i} clicked"
+        );
     }
 
     // Every shared edge, at three places along it, from both sides.
@@ -122,7 +127,11 @@ fn widgets_are_hit_exactly(name: &str, surface: Box<dyn SurfaceRaycaster>) -> f3
             }
         }
     }
-    assert_eq!(edges, (3 * 3 + 4 * 2) * 3 * 2, "{name}: every shared edge tested");
+    assert_eq!(
+        edges,
+        (3 * 3 + 4 * 2) * 3 * 2,
+        "{name}: every shared edge tested"
+    );
     eprintln!("{name}: max centre error {max_err} texels");
     max_err
 }
@@ -148,7 +157,10 @@ fn transformed_mesh_rays_click_the_widgets_they_aim_at() {
 #[test]
 fn texel_to_world_returns_the_point_rays_hit() {
     for (name, surface) in [
-        ("sphere cap", Box::new(sphere_cap()) as Box<dyn SurfaceRaycaster>),
+        (
+            "sphere cap",
+            Box::new(sphere_cap()) as Box<dyn SurfaceRaycaster>,
+        ),
         ("cylinder", Box::new(cylinder())),
         ("bent mesh", Box::new(bent_mesh())),
     ] {
@@ -157,7 +169,11 @@ fn texel_to_world_returns_the_point_rays_hit() {
         for id in ids {
             let anchor = panel.widget_to_world(id).expect("widget on the surface");
             // A host putting a cursor dot there, then pointing at the dot:
-            let out = panel.pointer_ray(PointerId::MOUSE, &ray_to(&anchor, 2.0, 0.0), PointerInput::Move);
+            let out = panel.pointer_ray(
+                PointerId::MOUSE,
+                &ray_to(&anchor, 2.0, 0.0),
+                PointerInput::Move,
+            );
             assert_eq!(out.hovered, Some(id), "{name}");
             let hit = out.hit.expect("hit");
             assert!(hit.position.distance(anchor.position) < 1e-4, "{name}");

@@ -159,8 +159,10 @@ impl Panel {
             let Some(pos) = self.ui.pointer_position(pointer) else {
                 continue;
             };
-            self.ui.pointer_event(pointer, PointerInput::Down(button), pos);
-            self.ui.pointer_event(pointer, PointerInput::Up(button), pos);
+            self.ui
+                .pointer_event(pointer, PointerInput::Down(button), pos);
+            self.ui
+                .pointer_event(pointer, PointerInput::Up(button), pos);
             clicks.push(DwellClick { pointer, widget });
             // The click may have changed what is hovered (a popup opened):
             // that starts a new dwell, not a second click on this widget.

@@ -200,7 +200,11 @@ impl Panel {
         if self.ui.needs_paint() {
             return true;
         }
-        let roots = self.ui.root().into_iter().chain(self.ui.popups().map(|p| p.root));
+        let roots = self
+            .ui
+            .root()
+            .into_iter()
+            .chain(self.ui.popups().map(|p| p.root));
         roots
             .filter_map(|r| self.ui.flags(r))
             .any(|f| f.needs_layout() || f.needs_paint())
@@ -353,7 +357,12 @@ impl Panel {
     /// — the *displayed* UV when there is an effect), for hosts that resolve
     /// UVs themselves. A UV outside the canvas is a miss for a free pointer
     /// and extrapolates linearly for a captured one (no tangent plane needed).
-    pub fn pointer_uv(&mut self, pointer: PointerId, uv: Vec2, input: PointerInput) -> PointerOutcome {
+    pub fn pointer_uv(
+        &mut self,
+        pointer: PointerId,
+        uv: Vec2,
+        input: PointerInput,
+    ) -> PointerOutcome {
         self.feed(pointer, input, pointer::Sample::Uv(uv))
     }
 

@@ -179,7 +179,8 @@ impl Panel {
             Some(p) => (self.ui.pointer_event(pointer, input, p), Some(p)),
             // Nowhere to put it: end the press rather than leave it dangling.
             None => (
-                self.ui.pointer_event(pointer, PointerInput::Cancel, Vec2::ZERO),
+                self.ui
+                    .pointer_event(pointer, PointerInput::Cancel, Vec2::ZERO),
                 None,
             ),
         };
@@ -203,7 +204,10 @@ impl Panel {
     pub(crate) fn leave_hover(&mut self, pointer: PointerId) -> bool {
         let present =
             self.ui.hovered(pointer).is_some() || self.ui.pointer_position(pointer).is_some();
-        present && self.ui.pointer_event(pointer, PointerInput::Leave, Vec2::ZERO)
+        present
+            && self
+                .ui
+                .pointer_event(pointer, PointerInput::Leave, Vec2::ZERO)
     }
 
     /// The displayed texel where `ray` crosses the tangent plane of the

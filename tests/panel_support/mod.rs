@@ -100,7 +100,12 @@ impl Widget for DragBar {
 
 /// A `cols × rows` grid of touching `ClickBox`es filling the canvas.
 /// Returns the Ui, the box ids (row-major) and their rects.
-pub fn button_grid(canvas: Size, cols: usize, rows: usize, log: Option<&HoverLog>) -> (Ui, Vec<WidgetId>, Vec<Rect>) {
+pub fn button_grid(
+    canvas: Size,
+    cols: usize,
+    rows: usize,
+    log: Option<&HoverLog>,
+) -> (Ui, Vec<WidgetId>, Vec<Rect>) {
     let (w, h) = (canvas.width / cols as f32, canvas.height / rows as f32);
     let mut rects = Vec::new();
     for r in 0..rows {
@@ -112,7 +117,11 @@ pub fn button_grid(canvas: Size, cols: usize, rows: usize, log: Option<&HoverLog
 }
 
 /// `ClickBox`es at the given rects (names are not tracked: all "box").
-pub fn boxes_at(canvas: Size, rects: &[Rect], log: Option<&HoverLog>) -> (Ui, Vec<WidgetId>, Vec<Rect>) {
+pub fn boxes_at(
+    canvas: Size,
+    rects: &[Rect],
+    log: Option<&HoverLog>,
+) -> (Ui, Vec<WidgetId>, Vec<Rect>) {
     let mut ui = Ui::new(canvas);
     let root = ui.set_root(Board {
         rects: rects.to_vec(),
@@ -147,14 +156,24 @@ pub fn ray_to(point: &SurfacePoint, distance: f32, tilt: f32) -> Ray {
 /// panel: texel → uv → locate).
 pub fn locate_texel(surface: &dyn SurfaceRaycaster, canvas: Size, texel: Vec2) -> SurfacePoint {
     let uv = texel / canvas.to_vec2();
-    surface.locate(uv).unwrap_or_else(|| panic!("surface carries uv {uv:?}"))
+    surface
+        .locate(uv)
+        .unwrap_or_else(|| panic!("surface carries uv {uv:?}"))
 }
 
 /// Down + Up along `ray`, returning the widgets that emitted `Clicked`.
 pub fn click(panel: &mut Panel, pointer: PointerId, ray: &Ray) -> Vec<WidgetId> {
     panel.pointer_ray(pointer, ray, PointerInput::Move);
-    panel.pointer_ray(pointer, ray, PointerInput::Down(diegetic::PointerButton::Primary));
-    panel.pointer_ray(pointer, ray, PointerInput::Up(diegetic::PointerButton::Primary));
+    panel.pointer_ray(
+        pointer,
+        ray,
+        PointerInput::Down(diegetic::PointerButton::Primary),
+    );
+    panel.pointer_ray(
+        pointer,
+        ray,
+        PointerInput::Up(diegetic::PointerButton::Primary),
+    );
     clicked(panel)
 }
 
