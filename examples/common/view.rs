@@ -211,8 +211,14 @@ pub fn render(
             continue;
         };
         let r = m.radius;
-        let (x0, x1) = ((c.x - r - 1.0).max(0.0) as u32, (c.x + r + 1.0).min(width as f32) as u32);
-        let (y0, y1) = ((c.y - r - 1.0).max(0.0) as u32, (c.y + r + 1.0).min(height as f32) as u32);
+        let (x0, x1) = (
+            (c.x - r - 1.0).max(0.0) as u32,
+            (c.x + r + 1.0).min(width as f32) as u32,
+        );
+        let (y0, y1) = (
+            (c.y - r - 1.0).max(0.0) as u32,
+            (c.y + r + 1.0).min(height as f32) as u32,
+        );
         for y in y0..y1 {
             for x in x0..x1 {
                 let d = Vec2::new(x as f32 + 0.5, y as f32 + 0.5).distance(c);
@@ -229,7 +235,12 @@ pub fn render(
 }
 
 /// Writes an RGBA8 image as a PNG.
-pub fn save_png(path: &std::path::Path, rgba: &[u8], width: u32, height: u32) -> std::io::Result<()> {
+pub fn save_png(
+    path: &std::path::Path,
+    rgba: &[u8],
+    width: u32,
+    height: u32,
+) -> std::io::Result<()> {
     if let Some(dir) = path.parent() {
         std::fs::create_dir_all(dir)?;
     }

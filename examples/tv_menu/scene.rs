@@ -39,21 +39,61 @@ pub fn cabinet() -> Result<Cabinet, ShapeError> {
     let quads = vec![
         // Dark bezel right around the glass, then the wooden front.
         (
-            QuadSurface::from_center(Vec3::new(0.0, 0.0, front_z + 0.002), Vec3::X, Vec3::Y, SCREEN_W + 0.05, SCREEN_H + 0.05)?,
+            QuadSurface::from_center(
+                Vec3::new(0.0, 0.0, front_z + 0.002),
+                Vec3::X,
+                Vec3::Y,
+                SCREEN_W + 0.05,
+                SCREEN_H + 0.05,
+            )?,
             dark,
         ),
-        (QuadSurface::from_center(Vec3::new(0.0, cy, front_z), Vec3::X, Vec3::Y, w, h)?, wood),
-        (QuadSurface::from_center(Vec3::new(0.0, top, mid_z), Vec3::X, Vec3::NEG_Z, w, depth)?, wood * 1.1),
-        (QuadSurface::from_center(Vec3::new(0.0, bottom, mid_z), Vec3::X, Vec3::Z, w, depth)?, wood),
-        (QuadSurface::from_center(Vec3::new(w / 2.0, cy, mid_z), Vec3::NEG_Z, Vec3::Y, depth, h)?, wood * 0.9),
-        (QuadSurface::from_center(Vec3::new(-w / 2.0, cy, mid_z), Vec3::Z, Vec3::Y, depth, h)?, wood * 0.9),
-        (QuadSurface::from_center(Vec3::new(0.0, cy, back_z), Vec3::NEG_X, Vec3::Y, w, h)?, wood * 0.6),
+        (
+            QuadSurface::from_center(Vec3::new(0.0, cy, front_z), Vec3::X, Vec3::Y, w, h)?,
+            wood,
+        ),
+        (
+            QuadSurface::from_center(Vec3::new(0.0, top, mid_z), Vec3::X, Vec3::NEG_Z, w, depth)?,
+            wood * 1.1,
+        ),
+        (
+            QuadSurface::from_center(Vec3::new(0.0, bottom, mid_z), Vec3::X, Vec3::Z, w, depth)?,
+            wood,
+        ),
+        (
+            QuadSurface::from_center(
+                Vec3::new(w / 2.0, cy, mid_z),
+                Vec3::NEG_Z,
+                Vec3::Y,
+                depth,
+                h,
+            )?,
+            wood * 0.9,
+        ),
+        (
+            QuadSurface::from_center(Vec3::new(-w / 2.0, cy, mid_z), Vec3::Z, Vec3::Y, depth, h)?,
+            wood * 0.9,
+        ),
+        (
+            QuadSurface::from_center(Vec3::new(0.0, cy, back_z), Vec3::NEG_X, Vec3::Y, w, h)?,
+            wood * 0.6,
+        ),
         // The table top under the TV.
-        (QuadSurface::from_center(Vec3::new(0.0, bottom - 0.001, -0.2), Vec3::X, Vec3::NEG_Z, 3.0, 1.6)?, table),
+        (
+            QuadSurface::from_center(
+                Vec3::new(0.0, bottom - 0.001, -0.2),
+                Vec3::X,
+                Vec3::NEG_Z,
+                3.0,
+                1.6,
+            )?,
+            table,
+        ),
     ];
     let knob = |x: f32| -> Result<(SphereCapSurface, Vec3), ShapeError> {
-        let cap = SphereCapSurface::from_bulge(0.06, 0.06, 0.022)?
-            .with_transform(Mat4::from_translation(Vec3::new(x, bottom + 0.055, front_z + 0.022)))?;
+        let cap = SphereCapSurface::from_bulge(0.06, 0.06, 0.022)?.with_transform(
+            Mat4::from_translation(Vec3::new(x, bottom + 0.055, front_z + 0.022)),
+        )?;
         Ok((cap, Vec3::new(0.5, 0.45, 0.38)))
     };
     Ok(Cabinet {
