@@ -5,6 +5,7 @@
 #![forbid(unsafe_code)]
 
 pub mod containers;
+pub mod controls;
 
 pub use containers::{
     Alignment, Column, CrossAxisAlignment, Frame, Grid, MainAxisAlignment, Padding, Row, SizedBox,
@@ -12,5 +13,9 @@ pub use containers::{
 };
 
 pub mod theme;
+
+pub use controls::{
+    Button, Checkbox, Image, ImageFit, Label, Orientation, ProgressBar, Slider, Toggle,
+};
 
 pub use theme::Theme;

@@ -1,0 +1,260 @@
+//! `Button`: a push button with text and an optional image.
+
+#[allow(unused_imports)]
+use super::{LayoutShim as _, PaintShim as _};
+use std::sync::Arc;
+
+use diegetic::glam::Vec2;
+use diegetic::{
+    AccessCtx, Action, BoxConstraints, CachedText, EventCtx, ImageQuality, LayoutCtx, PaintCtx,
+    PointerButton, PointerEvent, PointerEventKind, PointerId, Rect, Size, TextStyle, Widget,
+};
+
+use crate::Theme;
+
+use super::image::{ImageFit, fit_rect};
+use super::visual::{self, Look};
+
+/// A push button showing text and, optionally, an image left of it.
+///
+/// Emits [`Action::Clicked`] when a primary press that started on the button
+/// is released over it (moving off and back on while held still counts, so
+/// shaky XR lasers click reliably), and on activation of the focused button
+/// (Enter, Space, gamepad confirm via `Ui::activate_focused`). Releasing
+/// elsewhere does nothing.
+///
+/// Size: text (and image) plus the theme's padding, at least the theme's
+/// `control_height` tall, clamped to the constraints. Lengths in texels.
+///
+/// ```
+/// use diegetic::testing::Harness;
+/// use diegetic::{Action, Size};
+/// use diegetic_widgets::Button;
+///
+/// let mut h = Harness::new(Size::new(200.0, 60.0), Button::new("Start"));
+/// let button = h.root().expect("root");
+/// h.click_widget(button).expect("live");
+/// assert_eq!(h.pop_action().map(|a| a.action), Some(Action::Clicked));
+/// ```
+pub struct Button {
+    label: CachedText,
+    image: Option<Arc<diegetic::Image>>,
+    image_size: Option<f32>,
+    theme: Theme,
+    enabled: bool,
+    /// The pointer whose press may turn into a click.
+    press: Option<PointerId>,
+}
+
+impl Button {
+    /// A button labelled `text`, in the default (dark) theme.
+    pub fn new(text: impl Into<String>) -> Button {
+        let theme = Theme::default();
+        Button {
+            label: CachedText::new(text, TextStyle::sized(theme.font_size)),
+            image: None,
+            image_size: None,
+            theme,
+            enabled: true,
+            press: None,
+        }
+    }
+
+    /// Builder: the theme.
+    pub fn with_theme(mut self, theme: Theme) -> Button {
+        self.label.set_style(TextStyle::sized(theme.font_size));
+        self.theme = theme;
+        self
+    }
+
+    /// Builder: an image (icon) shown left of the text, scaled to fit a square
+    /// of [`Button::with_image_size`] texels (default: 1.3 × the font size).
+    pub fn with_image(mut self, image: impl Into<Arc<diegetic::Image>>) -> Button {
+        self.image = Some(image.into());
+        self
+    }
+
+    /// Builder: the side of the image's square, texels.
+    pub fn with_image_size(mut self, side: f32) -> Button {
+        self.image_size = Some(side);
+        self
+    }
+
+    /// Builder: enabled (default) or disabled.
+    pub fn enabled(mut self, enabled: bool) -> Button {
+        self.enabled = enabled;
+        self
+    }
+
+    /// The label text.
+    pub fn text(&self) -> &str {
+        self.label.text()
+    }
+
+    /// Replaces the label text (through `downcast_mut`, which relays out).
+    pub fn set_text(&mut self, text: &str) {
+        self.label.set_text(text);
+    }
+
+    /// Replaces or removes the image.
+    pub fn set_image(&mut self, image: Option<Arc<diegetic::Image>>) {
+        self.image = image;
+    }
+
+    /// Enables or disables the button. A disabled button is not hit, not
+    /// focusable, and ignores keys and activation; a press in progress is dropped.
+    pub fn set_enabled(&mut self, enabled: bool) {
+        self.enabled = enabled;
+        if !enabled {
+            self.press = None;
+        }
+    }
+
+    /// Whether the button is enabled (its own flag; an ancestor may still be
+    /// disabled through the tree).
+    pub fn is_enabled(&self) -> bool {
+        self.enabled
+    }
+
+    fn image_side(&self) -> f32 {
+        match &self.image {
+            Some(_) => self
+                .image_size
+                .unwrap_or(self.theme.font_size * 1.3)
+                .max(0.0),
+            None => 0.0,
+        }
+    }
+
+    fn gap(&self) -> f32 {
+        if self.image.is_some() && !self.label.text().is_empty() {
+            (self.theme.padding * 0.7).round()
+        } else {
+            0.0
+        }
+    }
+
+    fn radius(&self) -> f32 {
+        self.theme.radius
+    }
+}
+
+impl Widget for Button {
+    fn layout(&mut self, cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
+        let text = if self.label.text().is_empty() {
+            Size::ZERO
+        } else {
+            visual::measure(cx, &mut self.label, f32::INFINITY)
+        };
+        let side = self.image_side();
+        let ring = visual::ring_space(&self.theme);
+        let pad = self.theme.padding;
+        let content_w = side + self.gap() + text.width;
+        let content_h = side.max(text.height);
+        let w = (content_w + 2.0 * (pad * 1.6 + ring)).ceil();
+        let h = (content_h + 2.0 * (pad * 0.6 + ring))
+            .max(self.theme.control_height)
+            .ceil();
+        bc.constrain(Size::new(w, h))
+    }
+
+    fn paint(&mut self, cx: &mut PaintCtx<'_>) {
+        let look = Look::of(cx, self.enabled);
+        let rect = cx.rect();
+        let body = visual::inset(rect, visual::ring_space(&self.theme));
+        let side = self.image_side();
+        let gap = self.gap();
+        let theme = &self.theme;
+        let p = cx.painter();
+        visual::body(p, body, look, theme);
+        // Centre image + text as one row inside the body; a pressed button
+        // sinks by one texel.
+        let sink = if look.pressed { 1.0 } else { 0.0 };
+        let text_size = if self.label.text().is_empty() {
+            Size::ZERO
+        } else {
+            self.label.measure(p.text_system(), f32::INFINITY)
+        };
+        let row_w = side + gap + text_size.width;
+        let x0 = (body.center().x - row_w / 2.0).round();
+        let cy = body.center().y + sink;
+        p.push_clip(body);
+        if let Some(img) = &self.image {
+            let square = Rect::new(x0, (cy - side / 2.0).round(), side, side);
+            let dest = fit_rect(img.width(), img.height(), square, ImageFit::Contain);
+            let opacity = if look.disabled { 0.4 } else { 1.0 };
+            p.draw_image_with_opacity(img, dest, ImageQuality::Bilinear, opacity);
+        }
+        if text_size.width > 0.0 {
+            let text_rect = Rect::from_min_max(
+                Vec2::new(x0 + side + gap, body.min.y + sink),
+                Vec2::new(body.max.x, body.max.y + sink),
+            );
+            visual::text_left(p, &mut self.label, text_rect.min.x, text_rect, look.text(theme));
+        }
+        p.pop_clip();
+        if look.focused {
+            visual::focus_ring(p, rect, self.radius(), theme);
+        }
+    }
+
+    fn on_pointer(&mut self, cx: &mut EventCtx<'_>, event: &PointerEvent) {
+        if !self.enabled {
+            return;
+        }
+        match event.kind {
+            PointerEventKind::Down(PointerButton::Primary) => {
+                self.press = Some(event.pointer);
+                cx.set_handled();
+            }
+            PointerEventKind::Up(PointerButton::Primary) if self.press == Some(event.pointer) => {
+                self.press = None;
+                let size = cx.size();
+                let inside = Rect::from_origin_size(Vec2::ZERO, size).contains(event.local)
+                    && self.hit_shape_contains(event.local, size);
+                if inside {
+                    cx.emit(Action::Clicked);
+                }
+                cx.request_paint();
+                cx.set_handled();
+            }
+            PointerEventKind::Cancel if self.press == Some(event.pointer) => {
+                self.press = None;
+                cx.request_paint();
+            }
+            _ => {}
+        }
+    }
+
+    fn on_activate(&mut self, cx: &mut EventCtx<'_>) {
+        if self.enabled {
+            cx.emit(Action::Clicked);
+            cx.set_handled();
+        }
+    }
+
+    fn accepts_pointer(&self) -> bool {
+        self.enabled
+    }
+
+    fn accepts_focus(&self) -> bool {
+        self.enabled
+    }
+
+    fn hit_shape_contains(&self, local: Vec2, size: Size) -> bool {
+        diegetic::widget::rounded_rect_contains(local, size, self.radius())
+    }
+
+    fn accessibility_role(&self) -> accesskit::Role {
+        accesskit::Role::Button
+    }
+
+    fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut accesskit::Node) {
+        node.set_label(self.label.text());
+        if self.enabled {
+            node.add_action(accesskit::Action::Click);
+        } else {
+            node.set_disabled();
+        }
+    }
+}

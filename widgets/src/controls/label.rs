@@ -1,0 +1,211 @@
+//! `Label`: static text with wrapping, alignment, ellipsis, colour and size.
+
+#[allow(unused_imports)]
+use super::{LayoutShim as _, PaintShim as _};
+use diegetic::render::{TextOverflow, TextWrap};
+use diegetic::{
+    AccessCtx, BoxConstraints, CachedText, Color, LayoutCtx, PaintCtx, Size, TextAlign, TextStyle,
+    Widget,
+};
+
+use crate::Theme;
+
+use super::visual;
+
+/// A block of text. Wraps at word boundaries within the width it is given
+/// (unless [`Label::single_line`]), aligned with [`Label::with_align`], and
+/// optionally cut with "…" ([`Label::with_ellipsis`]). Not interactive: the
+/// pointer falls through to what is behind it.
+///
+/// The label's size is its measured text (texels), clamped to the layout
+/// constraints; text shorter than the rect is centred vertically.
+///
+/// ```
+/// use diegetic::{Color, TextAlign};
+/// use diegetic_widgets::Label;
+///
+/// let title = Label::new("MISSION LOG")
+///     .with_size(30.0)
+///     .with_color(Color::from_rgb_u32(0x39ff9c))
+///     .with_align(TextAlign::Center);
+/// assert_eq!(title.text(), "MISSION LOG");
+/// ```
+pub struct Label {
+    text: CachedText,
+    theme: Theme,
+    size: Option<f32>,
+    color: Option<Color>,
+    align: TextAlign,
+    wrap: bool,
+    max_lines: Option<u32>,
+    ellipsis: bool,
+    enabled: bool,
+}
+
+impl Label {
+    /// A label showing `text` in the default (dark) theme's body size and colour.
+    pub fn new(text: impl Into<String>) -> Label {
+        let mut l = Label {
+            text: CachedText::new(text, TextStyle::default()),
+            theme: Theme::default(),
+            size: None,
+            color: None,
+            align: TextAlign::Start,
+            wrap: true,
+            max_lines: None,
+            ellipsis: false,
+            enabled: true,
+        };
+        l.sync_style();
+        l
+    }
+
+    /// Builder: the theme (body font size and text colour unless overridden).
+    pub fn with_theme(mut self, theme: Theme) -> Label {
+        self.theme = theme;
+        self.sync_style();
+        self
+    }
+
+    /// Builder: font size in texels (em height).
+    pub fn with_size(mut self, size: f32) -> Label {
+        self.size = Some(size);
+        self.sync_style();
+        self
+    }
+
+    /// Builder: text colour (instead of the theme's text colour).
+    pub fn with_color(mut self, color: Color) -> Label {
+        self.color = Some(color);
+        self
+    }
+
+    /// Builder: horizontal alignment of the lines within the label's width.
+    pub fn with_align(mut self, align: TextAlign) -> Label {
+        self.align = align;
+        self.sync_style();
+        self
+    }
+
+    /// Builder: no word wrapping (explicit `'\n'` still breaks lines).
+    pub fn single_line(mut self) -> Label {
+        self.wrap = false;
+        self.sync_style();
+        self
+    }
+
+    /// Builder: keep at most `lines` lines (0 is treated as 1).
+    pub fn with_max_lines(mut self, lines: u32) -> Label {
+        self.max_lines = Some(lines.max(1));
+        self.sync_style();
+        self
+    }
+
+    /// Builder: end text that does not fit (the width for a single line, or
+    /// [`Label::with_max_lines`]) with "…".
+    pub fn with_ellipsis(mut self) -> Label {
+        self.ellipsis = true;
+        self.sync_style();
+        self
+    }
+
+    /// Builder: enabled (default) or disabled (drawn in the theme's disabled colour).
+    pub fn enabled(mut self, enabled: bool) -> Label {
+        self.enabled = enabled;
+        self
+    }
+
+    /// The text shown.
+    pub fn text(&self) -> &str {
+        self.text.text()
+    }
+
+    /// Replaces the text (change it through `Ui::widget_mut(id)?.downcast_mut::<Label>()`,
+    /// which requests layout and paint).
+    pub fn set_text(&mut self, text: &str) {
+        self.text.set_text(text);
+    }
+
+    /// Replaces the text colour.
+    pub fn set_color(&mut self, color: Color) {
+        self.color = Some(color);
+    }
+
+    /// Enables or disables (dims) the label.
+    pub fn set_enabled(&mut self, enabled: bool) {
+        self.enabled = enabled;
+    }
+
+    /// Whether the label is enabled (its own flag).
+    pub fn is_enabled(&self) -> bool {
+        self.enabled
+    }
+
+    /// Whether the last layout had to cut the text (max lines or ellipsis).
+    pub fn is_truncated(&self) -> bool {
+        self.text
+            .current_layout()
+            .is_some_and(|l| l.is_truncated())
+    }
+
+    fn sync_style(&mut self) {
+        let style = TextStyle::sized(self.size.unwrap_or(self.theme.font_size))
+            .with_align(self.align)
+            .with_wrap(if self.wrap {
+                TextWrap::Word
+            } else {
+                TextWrap::None
+            })
+            .with_max_lines(self.max_lines)
+            .with_overflow(if self.ellipsis {
+                TextOverflow::Ellipsis
+            } else {
+                TextOverflow::Clip
+            });
+        self.text.set_style(style);
+    }
+
+    /// The width text is laid out in: the rect width when it is bounded.
+    fn wrap_width(width: f32) -> f32 {
+        if width.is_finite() {
+            width
+        } else {
+            f32::INFINITY
+        }
+    }
+}
+
+impl Widget for Label {
+    fn layout(&mut self, cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
+        let measured = visual::measure(cx, &mut self.text, Self::wrap_width(bc.max.width));
+        bc.constrain(measured)
+    }
+
+    fn paint(&mut self, cx: &mut PaintCtx<'_>) {
+        let rect = cx.rect();
+        let disabled = !self.enabled || cx.is_disabled();
+        let color = match (disabled, self.color) {
+            (true, _) => self.theme.disabled,
+            (false, Some(c)) => c,
+            (false, None) => self.theme.text,
+        };
+        let p = cx.painter();
+        let layout = self.text.layout(p.text_system(), Self::wrap_width(rect.width()));
+        let y = rect.min.y + ((rect.height() - layout.size().height) / 2.0).max(0.0);
+        p.push_clip(rect);
+        p.draw_text(layout, diegetic::glam::Vec2::new(rect.min.x, y), color);
+        p.pop_clip();
+    }
+
+    fn accessibility_role(&self) -> accesskit::Role {
+        accesskit::Role::Label
+    }
+
+    fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut accesskit::Node) {
+        // AccessKit wants a label's text content in `value`, not `label`.
+        node.set_value(self.text.text());
+        if !self.enabled {
+            node.set_disabled();
+        }
+    }
+}

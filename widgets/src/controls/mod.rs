@@ -1,0 +1,25 @@
+//! Interactive and display controls: [`Label`], [`Button`], [`Checkbox`],
+//! [`Toggle`], [`Slider`], [`Image`] and [`ProgressBar`].
+//!
+//! Every control keeps its own `enabled` flag (set with the `enabled(bool)`
+//! builder or `set_enabled`): a disabled control refuses pointer hits and
+//! focus and ignores keys and activation, exactly like a widget disabled
+//! through [`diegetic::WidgetMut::set_enabled`]. Both paint the disabled look.
+
+mod button;
+mod checkbox;
+mod image;
+mod label;
+mod progress;
+mod slider;
+mod visual;
+mod shim_tmp;
+#[allow(unused_imports)]
+pub(crate) use shim_tmp::{LayoutShim, PaintShim};
+
+pub use button::Button;
+pub use checkbox::{Checkbox, Toggle};
+pub use image::{Image, ImageFit};
+pub use label::Label;
+pub use progress::ProgressBar;
+pub use slider::{Orientation, Slider};

@@ -1,0 +1,158 @@
+//! `ProgressBar`: how much of a task is done.
+
+#[allow(unused_imports)]
+use super::{LayoutShim as _, PaintShim as _};
+use diegetic::render::TextAlign;
+use diegetic::{
+    AccessCtx, BoxConstraints, CachedText, LayoutCtx, PaintCtx, Rect, Size, TextStyle, Widget,
+};
+
+use crate::Theme;
+
+use super::visual;
+
+/// Default width when the constraints leave it unbounded, texels.
+const DEFAULT_WIDTH: f32 = 200.0;
+
+/// A horizontal bar filled to a fraction in `0.0..=1.0`, optionally with the
+/// percentage written on it. Not interactive.
+///
+/// Size: the available width (200 texels when unbounded) × a thin bar, or
+/// `control_height` tall with the percentage shown; clamped to the constraints.
+///
+/// ```
+/// use diegetic_widgets::ProgressBar;
+///
+/// let mut loading = ProgressBar::new(0.25).show_percentage(true);
+/// loading.set_progress(2.0);
+/// assert_eq!(loading.progress(), 1.0);
+/// ```
+pub struct ProgressBar {
+    progress: f32,
+    show_percentage: bool,
+    caption: CachedText,
+    theme: Theme,
+    width: Option<f32>,
+}
+
+impl ProgressBar {
+    /// A bar at `progress` (clamped to `0.0..=1.0`; NaN is 0).
+    pub fn new(progress: f32) -> ProgressBar {
+        let theme = Theme::default();
+        let mut bar = ProgressBar {
+            progress: 0.0,
+            show_percentage: false,
+            caption: CachedText::new("", Self::caption_style(&theme)),
+            theme,
+            width: None,
+        };
+        bar.set_progress(progress);
+        bar
+    }
+
+    fn caption_style(theme: &Theme) -> TextStyle {
+        TextStyle::sized((theme.font_size * 0.8).round()).with_align(TextAlign::Center)
+    }
+
+    /// Builder: write the percentage ("42%") centred on the bar.
+    pub fn show_percentage(mut self, show: bool) -> ProgressBar {
+        self.show_percentage = show;
+        self
+    }
+
+    /// Builder: the theme.
+    pub fn with_theme(mut self, theme: Theme) -> ProgressBar {
+        self.caption.set_style(Self::caption_style(&theme));
+        self.theme = theme;
+        self
+    }
+
+    /// Builder: the preferred width, texels.
+    pub fn with_width(mut self, width: f32) -> ProgressBar {
+        self.width = Some(width).filter(|w| w.is_finite() && *w >= 0.0);
+        self
+    }
+
+    /// The fraction done, `0.0..=1.0`.
+    pub fn progress(&self) -> f32 {
+        self.progress
+    }
+
+    /// Sets the fraction done (clamped; NaN is 0). Through `downcast_mut` this repaints.
+    pub fn set_progress(&mut self, progress: f32) {
+        self.progress = if progress.is_nan() {
+            0.0
+        } else {
+            progress.clamp(0.0, 1.0)
+        };
+        let pct = format!("{}%", (self.progress * 100.0).round() as u32);
+        self.caption.set_text(&pct);
+    }
+
+    fn bar_height(&self) -> f32 {
+        if self.show_percentage {
+            self.theme.control_height * 0.7
+        } else {
+            (self.theme.control_height * 0.3).max(4.0)
+        }
+        .round()
+    }
+}
+
+impl Widget for ProgressBar {
+    fn layout(&mut self, _cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
+        let w = self.width.unwrap_or(if bc.max.width.is_finite() {
+            bc.max.width
+        } else {
+            DEFAULT_WIDTH
+        });
+        bc.constrain(Size::new(w, self.bar_height()))
+    }
+
+    fn paint(&mut self, cx: &mut PaintCtx<'_>) {
+        let rect = cx.rect();
+        let disabled = cx.is_disabled();
+        let t = &self.theme;
+        let h = self.bar_height().min(rect.height());
+        let bar = visual::snap(Rect::new(
+            rect.min.x,
+            rect.center().y - h / 2.0,
+            rect.width(),
+            h,
+        ));
+        let r = (h / 2.0).min(t.radius);
+        let fill_w = (bar.width() * self.progress).round();
+        let accent = if disabled { t.disabled } else { t.accent };
+        let p = cx.painter();
+        p.fill_rounded_rect(bar, r, t.surface);
+        if fill_w > 0.0 {
+            let fill = Rect::new(bar.min.x, bar.min.y, fill_w, bar.height());
+            p.with_clip(fill, |p| p.fill_rounded_rect(bar, r, accent));
+        }
+        p.stroke_rounded_rect(bar, r, t.border_width, if disabled { t.disabled } else { t.border });
+        if self.show_percentage {
+            let text_color = if disabled { t.disabled } else { t.text };
+            // The caption reads in the text colour over the track and in the
+            // on-accent colour over the filled part.
+            let fill = Rect::new(bar.min.x, bar.min.y, fill_w, bar.height());
+            let rest = Rect::from_min_max(
+                diegetic::glam::Vec2::new(bar.min.x + fill_w, bar.min.y),
+                bar.max,
+            );
+            p.with_clip(rest, |p| visual::text_centered(p, &mut self.caption, bar, text_color));
+            let on_fill = if disabled { t.surface } else { t.on_accent };
+            p.with_clip(fill, |p| visual::text_centered(p, &mut self.caption, bar, on_fill));
+        }
+    }
+
+    fn accessibility_role(&self) -> accesskit::Role {
+        accesskit::Role::ProgressIndicator
+    }
+
+    fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut accesskit::Node) {
+        node.set_numeric_value(f64::from(self.progress));
+        node.set_min_numeric_value(0.0);
+        node.set_max_numeric_value(1.0);
+        node.set_value(self.caption.text());
+    }
+}

@@ -1,0 +1,453 @@
+//! `Slider`: a value in a range, dragged along a horizontal or vertical track.
+
+#[allow(unused_imports)]
+use super::{LayoutShim as _, PaintShim as _};
+use std::ops::RangeInclusive;
+
+use diegetic::glam::Vec2;
+use diegetic::{
+    AccessCtx, Action, BoxConstraints, EventCtx, Key, KeyEvent, LayoutCtx, PaintCtx,
+    PointerButton, PointerEvent, PointerEventKind, PointerId, Rect, Size, Widget,
+};
+
+use crate::Theme;
+
+use super::visual::{self, Look};
+
+/// The direction of a [`Slider`]'s track.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Orientation {
+    /// Minimum at the left, maximum at the right.
+    #[default]
+    Horizontal,
+    /// Minimum at the bottom, maximum at the top.
+    Vertical,
+}
+
+/// Track length used when the constraints leave the long axis unbounded, texels.
+const DEFAULT_LENGTH: f32 = 200.0;
+
+/// A value in `min..=max` (the slider's own units), optionally snapped to
+/// `min + k * step`, chosen by dragging a thumb along a track.
+///
+/// - **Pointer**: a press on the track jumps the value there and starts a
+///   drag; a press on the thumb grabs it without jumping. The drag holds the
+///   pointer capture, so it keeps following the pointer outside the slider
+///   and outside the canvas (clamped to the range) until release. Each
+///   pointer drags independently: two hands can move two sliders at once.
+/// - **Keys** (a gamepad d-pad mapped to arrow keys works the same): the
+///   arrows along the track move one step (Right/Up increase), Page Up/Down
+///   ten steps, Home/End go to min/max. Arrows across the track are left
+///   unhandled, so focus navigation can leave the slider. Without a step, a
+///   key step is 1/100 of the range.
+/// - Emits [`Action::ValueChanged`] with the new value whenever the user
+///   changes it (never for the same value twice, never for [`Slider::set_value`]).
+///
+/// ```
+/// use diegetic_widgets::Slider;
+///
+/// let volume = Slider::new(0.0..=1.0).with_step(0.1).with_value(0.5);
+/// assert_eq!(volume.value(), 0.5);
+/// let pitch = Slider::new(-10.0..=10.0).vertical();
+/// assert_eq!(pitch.value(), -10.0);
+/// ```
+pub struct Slider {
+    min: f32,
+    max: f32,
+    step: Option<f32>,
+    value: f32,
+    orientation: Orientation,
+    length: Option<f32>,
+    theme: Theme,
+    enabled: bool,
+    drag: Option<Drag>,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Drag {
+    pointer: PointerId,
+    /// Pointer position minus thumb centre along the track at the press, so
+    /// grabbing the thumb off-centre does not make it jump.
+    grab: f32,
+}
+
+/// A finite `(min, max)` with `min <= max`; anything else falls back to `0..=1`.
+fn sane_range(range: &RangeInclusive<f32>) -> (f32, f32) {
+    let (a, b) = (*range.start(), *range.end());
+    if !a.is_finite() || !b.is_finite() {
+        return (0.0, 1.0);
+    }
+    (a.min(b), a.max(b))
+}
+
+impl Slider {
+    /// A horizontal slider over `range` (a reversed range is swapped; a
+    /// non-finite one becomes `0.0..=1.0`) with the value at its minimum.
+    pub fn new(range: RangeInclusive<f32>) -> Slider {
+        let (min, max) = sane_range(&range);
+        Slider {
+            min,
+            max,
+            step: None,
+            value: min,
+            orientation: Orientation::Horizontal,
+            length: None,
+            theme: Theme::default(),
+            enabled: true,
+            drag: None,
+        }
+    }
+
+    /// Builder: snap values to `min + k * step` (and `max`). Zero, negative or
+    /// non-finite steps mean continuous.
+    pub fn with_step(mut self, step: f32) -> Slider {
+        self.set_step(Some(step));
+        self
+    }
+
+    /// Builder: the initial value (clamped and snapped).
+    pub fn with_value(mut self, value: f32) -> Slider {
+        self.set_value(value);
+        self
+    }
+
+    /// Builder: a vertical slider (minimum at the bottom).
+    pub fn vertical(mut self) -> Slider {
+        self.orientation = Orientation::Vertical;
+        self
+    }
+
+    /// Builder: a horizontal slider (the default).
+    pub fn horizontal(mut self) -> Slider {
+        self.orientation = Orientation::Horizontal;
+        self
+    }
+
+    /// Builder: the slider's length along its track, texels (default: the
+    /// available length, or 200 when unbounded).
+    pub fn with_length(mut self, length: f32) -> Slider {
+        self.length = Some(length).filter(|l| l.is_finite() && *l >= 0.0);
+        self
+    }
+
+    /// Builder: the theme.
+    pub fn with_theme(mut self, theme: Theme) -> Slider {
+        self.theme = theme;
+        self
+    }
+
+    /// Builder: enabled (default) or disabled.
+    pub fn enabled(mut self, enabled: bool) -> Slider {
+        self.set_enabled(enabled);
+        self
+    }
+
+    /// The current value, in `min..=max`.
+    pub fn value(&self) -> f32 {
+        self.value
+    }
+
+    /// Sets the value from the app (clamped and snapped; NaN is ignored).
+    /// Through `Ui::widget_mut(id)?.downcast_mut::<Slider>()` this repaints.
+    /// Emits no action.
+    pub fn set_value(&mut self, value: f32) {
+        if !value.is_nan() {
+            self.value = self.snap(value);
+        }
+    }
+
+    /// The range `min..=max`.
+    pub fn range(&self) -> RangeInclusive<f32> {
+        self.min..=self.max
+    }
+
+    /// Replaces the range (sanitised like [`Slider::new`]); the value is
+    /// clamped and snapped into it.
+    pub fn set_range(&mut self, range: RangeInclusive<f32>) {
+        (self.min, self.max) = sane_range(&range);
+        self.value = self.snap(self.value);
+    }
+
+    /// The step, if values snap.
+    pub fn step(&self) -> Option<f32> {
+        self.step
+    }
+
+    /// Sets or clears the step (see [`Slider::with_step`]); the value is re-snapped.
+    pub fn set_step(&mut self, step: Option<f32>) {
+        self.step = step.filter(|s| s.is_finite() && *s > 0.0);
+        self.value = self.snap(self.value);
+    }
+
+    /// The track direction.
+    pub fn orientation(&self) -> Orientation {
+        self.orientation
+    }
+
+    /// Whether a pointer is dragging the thumb now.
+    pub fn is_dragging(&self) -> bool {
+        self.drag.is_some()
+    }
+
+    /// Enables or disables the slider (a disabled slider is not hit, not
+    /// focusable and ignores keys; a drag in progress ends).
+    pub fn set_enabled(&mut self, enabled: bool) {
+        self.enabled = enabled;
+        if !enabled {
+            self.drag = None;
+        }
+    }
+
+    /// Whether it is enabled (its own flag).
+    pub fn is_enabled(&self) -> bool {
+        self.enabled
+    }
+
+    /// `value` clamped to the range and snapped to the step grid (or to
+    /// `max`, when that is nearer than the last grid point below it).
+    fn snap(&self, value: f32) -> f32 {
+        let v = value.clamp(self.min, self.max);
+        let Some(step) = self.step else {
+            return v;
+        };
+        let k = ((v - self.min) / step).round();
+        let grid = (self.min + k * step).clamp(self.min, self.max);
+        if (self.max - v).abs() < (grid - v).abs() {
+            self.max
+        } else {
+            grid
+        }
+    }
+
+    fn key_step(&self) -> f32 {
+        self.step.unwrap_or((self.max - self.min) / 100.0)
+    }
+
+    fn fraction(&self) -> f32 {
+        let span = self.max - self.min;
+        if span > 0.0 {
+            ((self.value - self.min) / span).clamp(0.0, 1.0)
+        } else {
+            0.0
+        }
+    }
+
+    fn thumb_radius(&self) -> f32 {
+        (self.theme.control_height * 0.3).round().max(4.0)
+    }
+
+    /// The thumb centre's travel in local texels along the track axis:
+    /// `(at min, at max)`. Local x for horizontal, local y for vertical.
+    fn travel(&self, size: Size) -> (f32, f32) {
+        let inset = self.thumb_radius() + visual::ring_space(&self.theme);
+        match self.orientation {
+            Orientation::Horizontal => (inset, (size.width - inset).max(inset)),
+            Orientation::Vertical => ((size.height - inset).max(inset), inset),
+        }
+    }
+
+    fn along(&self, local: Vec2) -> f32 {
+        match self.orientation {
+            Orientation::Horizontal => local.x,
+            Orientation::Vertical => local.y,
+        }
+    }
+
+    fn thumb_along(&self, size: Size) -> f32 {
+        let (a, b) = self.travel(size);
+        a + (b - a) * self.fraction()
+    }
+
+    /// The (unsnapped) value under a local position along the track.
+    fn value_at(&self, along: f32, size: Size) -> f32 {
+        let (a, b) = self.travel(size);
+        let t = if b != a {
+            ((along - a) / (b - a)).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        self.min + t * (self.max - self.min)
+    }
+
+    /// Sets a user-chosen value; emits and repaints only when it changed.
+    fn change(&mut self, cx: &mut EventCtx<'_>, value: f32) {
+        let v = self.snap(value);
+        if v != self.value {
+            self.value = v;
+            cx.emit(Action::ValueChanged(v));
+            cx.request_paint();
+            cx.request_accessibility();
+        }
+    }
+}
+
+impl Widget for Slider {
+    fn layout(&mut self, _cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
+        let thick = self.theme.control_height;
+        let long = |max: f32| {
+            self.length
+                .unwrap_or(if max.is_finite() { max } else { DEFAULT_LENGTH })
+        };
+        let size = match self.orientation {
+            Orientation::Horizontal => Size::new(long(bc.max.width), thick),
+            Orientation::Vertical => Size::new(thick, long(bc.max.height)),
+        };
+        bc.constrain(size)
+    }
+
+    fn paint(&mut self, cx: &mut PaintCtx<'_>) {
+        let look = Look::of(cx, self.enabled);
+        let rect = cx.rect();
+        let size = rect.size();
+        let t = &self.theme;
+        let (a, b) = self.travel(size);
+        let thumb = self.thumb_along(size);
+        let thick = (t.control_height * 0.16).round().max(2.0);
+        let r = self.thumb_radius();
+        let horizontal = self.orientation == Orientation::Horizontal;
+        // Track and filled part as rects in local texels, then moved to the canvas.
+        let (track, fill, centre) = if horizontal {
+            let cy = size.height / 2.0;
+            let y0 = (cy - thick / 2.0).round();
+            (
+                Rect::new(a, y0, b - a, thick),
+                Rect::new(a, y0, thumb - a, thick),
+                Vec2::new(thumb, cy),
+            )
+        } else {
+            let cx_ = size.width / 2.0;
+            let x0 = (cx_ - thick / 2.0).round();
+            (
+                Rect::new(x0, b, thick, a - b),
+                Rect::new(x0, thumb, thick, a - thumb),
+                Vec2::new(cx_, thumb),
+            )
+        };
+        let origin = rect.min;
+        let track = visual::snap(track.translate(origin));
+        let fill = fill.translate(origin);
+        let centre = centre + origin;
+        let p = cx.painter();
+        let track_color = if look.disabled {
+            t.surface.with_opacity(0.6)
+        } else {
+            t.surface_hover
+        };
+        p.fill_rounded_rect(track, thick / 2.0, track_color);
+        p.fill_rounded_rect(fill, thick / 2.0, look.accent(t));
+        // Thumb: a halo when hovered / dragged, a ring in the accent colour.
+        let active = look.pressed || self.drag.is_some() && !look.disabled;
+        if (look.hovered || active) && !look.disabled {
+            let halo = if active { 0.35 } else { 0.2 };
+            p.fill_circle(centre, r + 3.0, t.accent.with_opacity(halo));
+        }
+        let body = if look.disabled {
+            t.disabled
+        } else if active {
+            t.accent
+        } else {
+            t.text
+        };
+        p.fill_circle(centre, r - 1.0, body);
+        p.stroke_circle(centre, r - 1.0, 2.0, t.background.with_opacity(0.8));
+        if look.focused {
+            visual::focus_ring(p, rect, t.radius, t);
+        }
+    }
+
+    fn on_pointer(&mut self, cx: &mut EventCtx<'_>, event: &PointerEvent) {
+        if !self.enabled {
+            return;
+        }
+        let size = cx.size();
+        match event.kind {
+            PointerEventKind::Down(PointerButton::Primary) => {
+                let along = self.along(event.local);
+                let thumb = self.thumb_along(size);
+                let on_thumb = (along - thumb).abs() <= self.thumb_radius();
+                let grab = if on_thumb { along - thumb } else { 0.0 };
+                self.drag = Some(Drag {
+                    pointer: event.pointer,
+                    grab,
+                });
+                // The press captured the pointer implicitly; make sure the
+                // capture is ours even if a child was the original target.
+                cx.capture_pointer();
+                if !on_thumb {
+                    let v = self.value_at(along, size);
+                    self.change(cx, v);
+                }
+                cx.request_paint();
+                cx.set_handled();
+            }
+            PointerEventKind::Move => {
+                if let Some(d) = self.drag.filter(|d| d.pointer == event.pointer) {
+                    let v = self.value_at(self.along(event.local) - d.grab, size);
+                    self.change(cx, v);
+                    cx.set_handled();
+                }
+            }
+            PointerEventKind::Up(PointerButton::Primary) | PointerEventKind::Cancel => {
+                if self.drag.is_some_and(|d| d.pointer == event.pointer) {
+                    self.drag = None;
+                    cx.request_paint();
+                    cx.set_handled();
+                }
+            }
+            _ => {}
+        }
+    }
+
+    fn on_key(&mut self, cx: &mut EventCtx<'_>, event: &KeyEvent) {
+        if !self.enabled || !event.is_press() {
+            return;
+        }
+        let step = self.key_step();
+        let horizontal = self.orientation == Orientation::Horizontal;
+        let target = match event.key {
+            Key::ArrowRight if horizontal => self.value + step,
+            Key::ArrowLeft if horizontal => self.value - step,
+            Key::ArrowUp if !horizontal => self.value + step,
+            Key::ArrowDown if !horizontal => self.value - step,
+            Key::PageUp => self.value + 10.0 * step,
+            Key::PageDown => self.value - 10.0 * step,
+            Key::Home => self.min,
+            Key::End => self.max,
+            _ => return,
+        };
+        self.change(cx, target);
+        // Consumed even at the end of the range, so a held arrow does not
+        // suddenly move focus to a neighbour.
+        cx.set_handled();
+    }
+
+    fn accepts_pointer(&self) -> bool {
+        self.enabled
+    }
+
+    fn accepts_focus(&self) -> bool {
+        self.enabled
+    }
+
+    fn accessibility_role(&self) -> accesskit::Role {
+        accesskit::Role::Slider
+    }
+
+    fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut accesskit::Node) {
+        node.set_numeric_value(f64::from(self.value));
+        node.set_min_numeric_value(f64::from(self.min));
+        node.set_max_numeric_value(f64::from(self.max));
+        node.set_numeric_value_step(f64::from(self.key_step()));
+        node.set_orientation(match self.orientation {
+            Orientation::Horizontal => accesskit::Orientation::Horizontal,
+            Orientation::Vertical => accesskit::Orientation::Vertical,
+        });
+        if self.enabled {
+            node.add_action(accesskit::Action::Increment);
+            node.add_action(accesskit::Action::Decrement);
+            node.add_action(accesskit::Action::SetValue);
+        } else {
+            node.set_disabled();
+        }
+    }
+}

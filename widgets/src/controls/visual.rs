@@ -1,0 +1,146 @@
+//! The look shared by the controls: interaction state → colours, the focus
+//! ring, texel snapping and text placement. Lengths are canvas texels.
+
+#[allow(unused_imports)]
+use super::{LayoutShim as _, PaintShim as _};
+use diegetic::glam::Vec2;
+use diegetic::{CachedText, Color, LayoutCtx, PaintCtx, Painter, Rect, Size};
+
+use crate::Theme;
+
+/// Space kept free around a control's body for the focus ring, texels. The
+/// ring is drawn inside the widget rect (damage tracking uses that rect), so
+/// every control reserves it whether focused or not and focusing never
+/// shifts the layout.
+pub(crate) fn ring_space(theme: &Theme) -> f32 {
+    (theme.focus_width + 1.0).max(0.0).ceil()
+}
+
+/// How a control looks right now.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct Look {
+    pub hovered: bool,
+    /// Pressed by a pointer that is still over it (dragging off shows the
+    /// normal look, telling the user that releasing there will not click).
+    pub pressed: bool,
+    pub focused: bool,
+    pub disabled: bool,
+}
+
+impl Look {
+    /// The look from the paint context and the control's own enabled flag.
+    pub fn of(cx: &PaintCtx<'_>, enabled: bool) -> Look {
+        let disabled = !enabled || cx.is_disabled();
+        Look {
+            hovered: !disabled && cx.is_hovered(),
+            pressed: !disabled && cx.is_pressed() && cx.is_hovered(),
+            focused: !disabled && cx.is_focused(),
+            disabled,
+        }
+    }
+
+    /// Body fill of a raised control.
+    pub fn fill(&self, theme: &Theme) -> Color {
+        if self.disabled {
+            theme.surface.with_opacity(0.45)
+        } else if self.pressed {
+            theme.surface_pressed
+        } else if self.hovered {
+            theme.surface_hover
+        } else {
+            theme.surface
+        }
+    }
+
+    /// Body outline of a raised control.
+    pub fn border(&self, theme: &Theme) -> Color {
+        if self.disabled {
+            theme.disabled
+        } else if self.pressed || self.hovered {
+            theme.accent
+        } else {
+            theme.border
+        }
+    }
+
+    /// Text colour on a raised control.
+    pub fn text(&self, theme: &Theme) -> Color {
+        if self.disabled {
+            theme.disabled
+        } else {
+            theme.text
+        }
+    }
+
+    /// The accent (checked boxes, slider fill), dimmed when disabled.
+    pub fn accent(&self, theme: &Theme) -> Color {
+        if self.disabled {
+            theme.disabled
+        } else {
+            theme.accent
+        }
+    }
+}
+
+/// `rect` with its edges rounded to whole texels, so fills are crisp.
+pub(crate) fn snap(rect: Rect) -> Rect {
+    Rect::from_min_max(rect.min.round(), rect.max.round())
+}
+
+/// `rect` shrunk by `amount` on every side (never inverted).
+pub(crate) fn inset(rect: Rect, amount: f32) -> Rect {
+    let a = amount
+        .min(rect.width() / 2.0)
+        .min(rect.height() / 2.0)
+        .max(0.0);
+    Rect::from_min_max(rect.min + Vec2::splat(a), rect.max - Vec2::splat(a))
+}
+
+/// Draws the keyboard focus ring along the inside of `rect` (the widget rect).
+pub(crate) fn focus_ring(p: &mut Painter<'_>, rect: Rect, radius: f32, theme: &Theme) {
+    p.stroke_rounded_rect(
+        snap(rect),
+        radius + ring_space(theme),
+        theme.focus_width,
+        theme.focus_ring,
+    );
+}
+
+/// A raised control body: fill plus outline, snapped to texels.
+pub(crate) fn body(p: &mut Painter<'_>, rect: Rect, look: Look, theme: &Theme) {
+    let r = snap(rect);
+    p.fill_rounded_rect(r, theme.radius, look.fill(theme));
+    p.stroke_rounded_rect(r, theme.radius, theme.border_width, look.border(theme));
+}
+
+/// Measured size of `text` laid out within `max_width` texels (`INFINITY`:
+/// one line per paragraph).
+pub(crate) fn measure(cx: &LayoutCtx<'_>, text: &mut CachedText, max_width: f32) -> Size {
+    text.measure(cx.text(), max_width)
+}
+
+/// Draws one-line `text` with its line box centred in `rect` (rounded to
+/// whole texels by the painter so glyphs stay crisp). Returns the text rect.
+pub(crate) fn text_centered(
+    p: &mut Painter<'_>,
+    text: &mut CachedText,
+    rect: Rect,
+    color: Color,
+) -> Rect {
+    let layout = text.layout(p.text_system(), f32::INFINITY);
+    let size = layout.size();
+    let origin = (rect.center() - size.to_vec2() / 2.0).round();
+    p.draw_text(layout, origin, color);
+    Rect::from_origin_size(origin, size)
+}
+
+/// Draws one-line `text` starting at `x`, its line box centred vertically in
+/// `rect`, clipped to `rect`.
+pub(crate) fn text_left(p: &mut Painter<'_>, text: &mut CachedText, x: f32, rect: Rect, color: Color) {
+    let layout = text.layout(p.text_system(), f32::INFINITY);
+    let size = layout.size();
+    let origin = Vec2::new(x, rect.center().y - size.height / 2.0).round();
+    p.push_clip(rect);
+    p.draw_text(layout, origin, color);
+    p.pop_clip();
+}
