@@ -190,7 +190,13 @@ impl Widget for Button {
                 Vec2::new(x0 + side + gap, body.min.y + sink),
                 Vec2::new(body.max.x, body.max.y + sink),
             );
-            visual::text_left(p, &mut self.label, text_rect.min.x, text_rect, look.text(theme));
+            visual::text_left(
+                p,
+                &mut self.label,
+                text_rect.min.x,
+                text_rect,
+                look.text(theme),
+            );
         }
         p.pop_clip();
         if look.focused {

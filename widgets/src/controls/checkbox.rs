@@ -354,11 +354,7 @@ impl Widget for Toggle {
             p.stroke_rounded_rect(track, r, t.border_width.max(1.5), look.border(t));
         }
         let knob_r = r - 3.0;
-        let cx_knob = if on {
-            track.max.x - r
-        } else {
-            track.min.x + r
-        };
+        let cx_knob = if on { track.max.x - r } else { track.min.x + r };
         let knob = if look.disabled {
             t.disabled
         } else if on {

@@ -5,9 +5,7 @@ use super::{LayoutShim as _, PaintShim as _};
 use std::sync::Arc;
 
 use diegetic::glam::Vec2;
-use diegetic::{
-    AccessCtx, BoxConstraints, ImageQuality, LayoutCtx, PaintCtx, Rect, Size, Widget,
-};
+use diegetic::{AccessCtx, BoxConstraints, ImageQuality, LayoutCtx, PaintCtx, Rect, Size, Widget};
 
 /// How an [`Image`] maps its pixels onto the widget rect.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]

@@ -143,9 +143,7 @@ impl Label {
 
     /// Whether the last layout had to cut the text (max lines or ellipsis).
     pub fn is_truncated(&self) -> bool {
-        self.text
-            .current_layout()
-            .is_some_and(|l| l.is_truncated())
+        self.text.current_layout().is_some_and(|l| l.is_truncated())
     }
 
     fn sync_style(&mut self) {
@@ -190,7 +188,9 @@ impl Widget for Label {
             (false, None) => self.theme.text,
         };
         let p = cx.painter();
-        let layout = self.text.layout(p.text_system(), Self::wrap_width(rect.width()));
+        let layout = self
+            .text
+            .layout(p.text_system(), Self::wrap_width(rect.width()));
         let y = rect.min.y + ((rect.height() - layout.size().height) / 2.0).max(0.0);
         p.push_clip(rect);
         p.draw_text(layout, diegetic::glam::Vec2::new(rect.min.x, y), color);

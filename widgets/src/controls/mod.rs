@@ -11,9 +11,9 @@ mod checkbox;
 mod image;
 mod label;
 mod progress;
+mod shim_tmp;
 mod slider;
 mod visual;
-mod shim_tmp;
 #[allow(unused_imports)]
 pub(crate) use shim_tmp::{LayoutShim, PaintShim};
 

@@ -129,7 +129,12 @@ impl Widget for ProgressBar {
             let fill = Rect::new(bar.min.x, bar.min.y, fill_w, bar.height());
             p.with_clip(fill, |p| p.fill_rounded_rect(bar, r, accent));
         }
-        p.stroke_rounded_rect(bar, r, t.border_width, if disabled { t.disabled } else { t.border });
+        p.stroke_rounded_rect(
+            bar,
+            r,
+            t.border_width,
+            if disabled { t.disabled } else { t.border },
+        );
         if self.show_percentage {
             let text_color = if disabled { t.disabled } else { t.text };
             // The caption reads in the text colour over the track and in the
@@ -139,9 +144,13 @@ impl Widget for ProgressBar {
                 diegetic::glam::Vec2::new(bar.min.x + fill_w, bar.min.y),
                 bar.max,
             );
-            p.with_clip(rest, |p| visual::text_centered(p, &mut self.caption, bar, text_color));
+            p.with_clip(rest, |p| {
+                visual::text_centered(p, &mut self.caption, bar, text_color)
+            });
             let on_fill = if disabled { t.surface } else { t.on_accent };
-            p.with_clip(fill, |p| visual::text_centered(p, &mut self.caption, bar, on_fill));
+            p.with_clip(fill, |p| {
+                visual::text_centered(p, &mut self.caption, bar, on_fill)
+            });
         }
     }
 

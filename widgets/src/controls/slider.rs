@@ -6,8 +6,8 @@ use std::ops::RangeInclusive;
 
 use diegetic::glam::Vec2;
 use diegetic::{
-    AccessCtx, Action, BoxConstraints, EventCtx, Key, KeyEvent, LayoutCtx, PaintCtx,
-    PointerButton, PointerEvent, PointerEventKind, PointerId, Rect, Size, Widget,
+    AccessCtx, Action, BoxConstraints, EventCtx, Key, KeyEvent, LayoutCtx, PaintCtx, PointerButton,
+    PointerEvent, PointerEventKind, PointerId, Rect, Size, Widget,
 };
 
 use crate::Theme;
@@ -189,6 +189,25 @@ impl Slider {
         self.drag.is_some()
     }
 
+    /// Where the thumb centre sits at the minimum and at the maximum value,
+    /// for a slider laid out at `rect` (canvas texels; pass `Ui::rect(id)`).
+    /// Values in between are linear along the segment; apps can use it to
+    /// place tick marks or tooltips.
+    pub fn thumb_travel(&self, rect: Rect) -> (Vec2, Vec2) {
+        let (a, b) = self.travel(rect.size());
+        let c = rect.center();
+        match self.orientation {
+            Orientation::Horizontal => (
+                Vec2::new(rect.min.x + a, c.y),
+                Vec2::new(rect.min.x + b, c.y),
+            ),
+            Orientation::Vertical => (
+                Vec2::new(c.x, rect.min.y + a),
+                Vec2::new(c.x, rect.min.y + b),
+            ),
+        }
+    }
+
     /// Enables or disables the slider (a disabled slider is not hit, not
     /// focusable and ignores keys; a drag in progress ends).
     pub fn set_enabled(&mut self, enabled: bool) {
@@ -336,7 +355,7 @@ impl Widget for Slider {
         p.fill_rounded_rect(track, thick / 2.0, track_color);
         p.fill_rounded_rect(fill, thick / 2.0, look.accent(t));
         // Thumb: a halo when hovered / dragged, a ring in the accent colour.
-        let active = look.pressed || self.drag.is_some() && !look.disabled;
+        let active = look.pressed || (self.drag.is_some() && !look.disabled);
         if (look.hovered || active) && !look.disabled {
             let halo = if active { 0.35 } else { 0.2 };
             p.fill_circle(centre, r + 3.0, t.accent.with_opacity(halo));

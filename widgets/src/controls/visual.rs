@@ -136,7 +136,13 @@ pub(crate) fn text_centered(
 
 /// Draws one-line `text` starting at `x`, its line box centred vertically in
 /// `rect`, clipped to `rect`.
-pub(crate) fn text_left(p: &mut Painter<'_>, text: &mut CachedText, x: f32, rect: Rect, color: Color) {
+pub(crate) fn text_left(
+    p: &mut Painter<'_>,
+    text: &mut CachedText,
+    x: f32,
+    rect: Rect,
+    color: Color,
+) {
     let layout = text.layout(p.text_system(), f32::INFINITY);
     let size = layout.size();
     let origin = Vec2::new(x, rect.center().y - size.height / 2.0).round();
