@@ -406,12 +406,12 @@ impl Widget for Slider {
                     cx.set_handled();
                 }
             }
-            PointerEventKind::Up(PointerButton::Primary) | PointerEventKind::Cancel => {
-                if self.drag.is_some_and(|d| d.pointer == event.pointer) {
-                    self.drag = None;
-                    cx.request_paint();
-                    cx.set_handled();
-                }
+            PointerEventKind::Up(PointerButton::Primary) | PointerEventKind::Cancel
+                if self.drag.is_some_and(|d| d.pointer == event.pointer) =>
+            {
+                self.drag = None;
+                cx.request_paint();
+                cx.set_handled();
             }
             _ => {}
         }
