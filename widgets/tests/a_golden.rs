@@ -15,7 +15,7 @@ use diegetic::{
     WidgetId,
 };
 use diegetic_widgets::{
-    Button, Checkbox, Column, Image, ImageFit, Label, ProgressBar, Row, Slider, Theme, Toggle,
+    Button, Checkbox, Column, CrossAxisAlignment, Image, ImageFit, Label, ProgressBar, Row, Slider, Theme, Toggle,
 };
 
 /// A pointer that only hovers, one that presses and holds.
@@ -65,10 +65,10 @@ fn themes() -> [Theme; 2] {
 
 /// Side-by-side panels, one per theme, each a padded column.
 fn panels(canvas: Size, build: impl Fn(&Theme) -> Column) -> Harness {
-    let mut row = Row::new();
+    let mut row = Row::new().cross_alignment(CrossAxisAlignment::Stretch);
     for t in themes() {
         let col = build(&t).gap(8.0).padding(Insets::uniform(14.0));
-        row = row.with_child(Backdrop::new(t.background, col));
+        row = row.with_flex_child(Backdrop::new(t.background, col), 1.0);
     }
     Harness::new(canvas, Backdrop::new(Color::rgb(40, 40, 48), row))
 }
