@@ -2,8 +2,8 @@
 //! or to widgets, clicks, drags, typing, Tab, and popping actions.
 //!
 //! Every input runs [`Ui::update`] afterwards, so geometry queries always see
-//! the result of the input. Later passes (rendering, accessibility) add their
-//! snapshots here.
+//! the result of the input. [`Harness::render`] repaints the canvas like a
+//! host frame would; [`Harness::save_png`] snapshots it.
 
 use glam::Vec2;
 
@@ -204,6 +204,25 @@ impl Harness {
     /// The focused widget.
     pub fn focused(&self) -> Option<WidgetId> {
         self.ui.focused()
+    }
+
+    /// Renders a frame ([`Ui::render`]) and returns its damage rects (texels).
+    pub fn render(&mut self) -> Vec<crate::render::PixelRect> {
+        self.ui.render().to_vec()
+    }
+
+    /// The canvas as of the last [`Harness::render`].
+    pub fn canvas(&self) -> &crate::render::Canvas {
+        self.ui.canvas()
+    }
+
+    /// Renders a frame and writes the canvas as a straight-alpha RGBA PNG.
+    pub fn save_png(
+        &mut self,
+        path: impl AsRef<std::path::Path>,
+    ) -> Result<(), crate::render::RenderError> {
+        self.ui.render();
+        self.ui.canvas().save_png(path)
     }
 
     /// The oldest queued action.

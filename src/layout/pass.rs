@@ -3,6 +3,7 @@
 
 use super::BoxConstraints;
 use crate::geom::Size;
+use crate::render::TextSystem;
 use crate::tree::{Tree, WidgetFlags, WidgetId};
 use crate::widget::LayoutCtx;
 
@@ -10,7 +11,12 @@ use crate::widget::LayoutCtx;
 ///
 /// The cache hit condition is "this subtree does not need layout and was last
 /// laid out under exactly `bc`": a sibling's change never re-runs this widget.
-pub(crate) fn layout_widget(tree: &mut Tree, id: WidgetId, bc: BoxConstraints) -> Size {
+pub(crate) fn layout_widget(
+    tree: &mut Tree,
+    text: &TextSystem,
+    id: WidgetId,
+    bc: BoxConstraints,
+) -> Size {
     let Some(node) = tree.get(id) else {
         return Size::ZERO;
     };
@@ -23,7 +29,7 @@ pub(crate) fn layout_widget(tree: &mut Tree, id: WidgetId, bc: BoxConstraints) -
         return node_size(tree, id);
     };
     let raw = {
-        let mut cx = LayoutCtx { tree, id };
+        let mut cx = LayoutCtx { tree, text, id };
         widget.layout(&mut cx, bc)
     };
     tree.put_widget(id, widget);

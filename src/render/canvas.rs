@@ -20,6 +20,17 @@ pub struct Canvas {
     height: u32,
 }
 
+impl Default for Canvas {
+    /// An empty (zero-sized) canvas.
+    fn default() -> Canvas {
+        Canvas {
+            pixmap: None,
+            width: 0,
+            height: 0,
+        }
+    }
+}
+
 impl Canvas {
     /// A transparent canvas of `width × height` texels.
     ///

@@ -121,6 +121,26 @@ impl<'a> Painter<'a> {
         }
     }
 
+    /// A painter over the same target for one widget: its base clip is the
+    /// current clip ∩ `rect` (snapped like [`Painter::push_clip`]) and cannot be
+    /// popped, so whatever the widget does stays inside `rect`.
+    pub(crate) fn reborrow_clipped(&mut self, rect: Rect) -> Painter<'_> {
+        Painter {
+            data: &mut *self.data,
+            width: self.width,
+            origin: self.origin,
+            clip: self.clip.intersect(&IRect::round(&rect)),
+            stack: SmallVec::new(),
+            text: &mut *self.text,
+            masks: &mut *self.masks,
+        }
+    }
+
+    /// True when nothing can be drawn (the clip is empty).
+    pub fn is_clipped_out(&self) -> bool {
+        self.clip.is_empty()
+    }
+
     /// Number of clips pushed and not yet popped.
     pub fn clip_depth(&self) -> usize {
         self.stack.len()

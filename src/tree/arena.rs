@@ -113,6 +113,21 @@ impl Tree {
         }
     }
 
+    /// [`Tree::mark`] for `id` and every descendant: for changes that alter how
+    /// a whole subtree paints (its paint order among siblings, its enabled
+    /// state) without moving it.
+    pub fn mark_subtree(&mut self, id: WidgetId, request: u8) {
+        self.mark(id, request);
+        let bits = request | WidgetFlags::needs_for(request);
+        let mut stack: ChildIds = ChildIds::from_slice(self.children(id));
+        while let Some(c) = stack.pop() {
+            if let Some(n) = self.get_mut(c) {
+                n.st.flags.insert(bits);
+                stack.extend(n.children.iter().copied());
+            }
+        }
+    }
+
     /// Inserts `widget` as a child of `parent` at `index` (end when `None`), or
     /// as a detached root when `parent` is `None`; then runs its `on_insert`.
     pub fn insert(
@@ -177,7 +192,7 @@ impl Tree {
         Ok(id)
     }
 
-    /// Removes `id` and its whole subtree. Their last visible rects go to the
+    /// Removes `id` and its whole subtree. Their last paint bounds go to the
     /// damage list; their ids become stale.
     pub fn remove(&mut self, id: WidgetId) -> Result<(), TreeError> {
         let parent = self.get(id).ok_or(TreeError::StaleId(id))?.parent;
@@ -209,11 +224,8 @@ impl Tree {
                 self.free.push(cur.index());
             }
             self.len -= 1;
-            if node.st.eff_visible && node.st.placed {
-                let r = node.st.visible_rect();
-                if !r.is_empty() {
-                    self.damage.push(r);
-                }
+            if !node.st.paint_bounds.is_empty() {
+                self.damage.push(node.st.paint_bounds);
             }
             stack.extend(node.children.iter().copied());
         }
@@ -263,7 +275,9 @@ impl Tree {
         let req = WidgetFlags::REQUEST_LAYOUT | WidgetFlags::REQUEST_ACCESSIBILITY;
         self.mark(old_parent, req | WidgetFlags::REQUEST_PAINT);
         self.mark(new_parent, req);
-        self.mark(id, WidgetFlags::REQUEST_LAYOUT | WidgetFlags::REQUEST_PAINT);
+        self.mark(id, WidgetFlags::REQUEST_LAYOUT);
+        // Its paint order among its new siblings changed even where nothing moved.
+        self.mark_subtree(id, WidgetFlags::REQUEST_PAINT);
         self.geometry_dirty = true;
         Ok(())
     }
@@ -284,6 +298,8 @@ impl Tree {
         }
         let c = pn.children.remove(from);
         pn.children.insert(to, c);
+        // The moved child now paints above / below the siblings it passed.
+        self.mark_subtree(c, WidgetFlags::REQUEST_PAINT);
         self.mark(
             parent,
             WidgetFlags::REQUEST_LAYOUT

@@ -43,6 +43,24 @@ impl<'a> WidgetMut<'a> {
         }
     }
 
+    /// Like `edit_state`, but the whole subtree is repainted: for changes that
+    /// alter how descendants paint without moving them.
+    fn edit_subtree_state(
+        &mut self,
+        f: impl FnOnce(&mut super::node::NodeState) -> bool,
+        request: u8,
+    ) {
+        let changed = match self.tree.get_mut(self.id) {
+            Some(n) => f(&mut n.st),
+            None => false,
+        };
+        if changed {
+            self.tree.mark(self.id, request);
+            self.tree.mark_subtree(self.id, WidgetFlags::REQUEST_PAINT);
+            self.tree.geometry_dirty = true;
+        }
+    }
+
     /// Shows or hides the widget and its subtree. Hidden widgets keep their
     /// layout space but are not painted, hit or focused.
     pub fn set_visible(&mut self, visible: bool) {
@@ -55,7 +73,8 @@ impl<'a> WidgetMut<'a> {
     /// Enables or disables the widget and its subtree. Disabled widgets are
     /// painted (as disabled) but never hit, focused or sent input.
     pub fn set_enabled(&mut self, enabled: bool) {
-        self.edit_state(
+        // Descendants paint as disabled too.
+        self.edit_subtree_state(
             |st| std::mem::replace(&mut st.enabled, enabled) != enabled,
             WidgetFlags::REQUEST_PAINT | WidgetFlags::REQUEST_ACCESSIBILITY,
         );
@@ -64,7 +83,8 @@ impl<'a> WidgetMut<'a> {
     /// Orders the widget among its siblings: higher is painted later and hit
     /// first; equal values keep tree order. Its subtree moves with it.
     pub fn set_z_index(&mut self, z: i32) {
-        self.edit_state(
+        // The subtree's paint order against its siblings changes.
+        self.edit_subtree_state(
             |st| std::mem::replace(&mut st.z_index, z) != z,
             WidgetFlags::REQUEST_PAINT,
         );

@@ -54,6 +54,11 @@ pub(crate) struct NodeState {
     pub layer: u16,
     /// Whether the geometry pass has placed this widget at least once.
     pub placed: bool,
+    /// Where the widget's pixels are (as of the last geometry pass or render):
+    /// `Widget::paint_bounds(abs_rect) ∩ clip_rect`, empty while hidden. The
+    /// renderer damages it when it changes, when the widget requests paint and
+    /// when the widget is removed.
+    pub paint_bounds: Rect,
 }
 
 impl Default for NodeState {
@@ -75,13 +80,7 @@ impl Default for NodeState {
             eff_enabled: false,
             layer: 0,
             placed: false,
+            paint_bounds: Rect::ZERO,
         }
-    }
-}
-
-impl NodeState {
-    /// Where this widget can currently be seen or hit: its rect inside its clip.
-    pub fn visible_rect(&self) -> Rect {
-        self.abs_rect.intersect(&self.clip_rect)
     }
 }

@@ -7,6 +7,7 @@ use crate::WidgetId;
 use crate::geom::Rect;
 use crate::input::hit::{HitEntry, HitIndex};
 use crate::tree::Tree;
+use crate::widget::Widget;
 
 use super::state::UiState;
 
@@ -20,6 +21,21 @@ pub struct PaintItem {
     z_index: i32,
     enabled: bool,
     active: bool,
+    bounds: Rect,
+}
+
+/// Where a widget with layout rect `rect` and effective clip `clip` (canvas
+/// texels) paints: [`Widget::paint_bounds`] ∩ `clip`, or [`Rect::ZERO`] when
+/// that is empty or not finite. The renderer clips the widget's painter to it,
+/// so damage computed from it is exact whatever the widget draws.
+pub(crate) fn paint_bounds_of(widget: Option<&dyn Widget>, rect: Rect, clip: Rect) -> Rect {
+    let b = widget.map_or(rect, |w| w.paint_bounds(rect));
+    let b = b.intersect(&clip);
+    if b.is_empty() || !b.min.is_finite() || !b.max.is_finite() {
+        Rect::ZERO
+    } else {
+        b
+    }
 }
 
 impl PaintItem {
@@ -50,6 +66,14 @@ impl PaintItem {
     /// It marked itself active.
     pub fn active(&self) -> bool {
         self.active
+    }
+    /// Where it paints: [`Widget::paint_bounds`] of its rect ∩ its clip,
+    /// canvas texels ([`Rect::ZERO`] when it cannot paint anything).
+    pub fn paint_bounds(&self) -> Rect {
+        self.bounds
+    }
+    pub(crate) fn set_paint_bounds(&mut self, bounds: Rect) {
+        self.bounds = bounds;
     }
 }
 
@@ -123,16 +147,20 @@ impl Geometry {
         let rect = Rect::from_origin_size(v.content_origin + st.origin, st.size);
         let visible = v.visible && st.visible;
         let enabled = v.enabled && st.enabled;
-        let old_visible = st.placed && st.eff_visible;
-        let old_rect = st.visible_rect();
+        let old_bounds = st.paint_bounds;
+        let new_bounds = if visible {
+            paint_bounds_of(node.widget.as_deref(), rect, v.clip)
+        } else {
+            Rect::ZERO
+        };
         st.abs_rect = rect;
         st.clip_rect = v.clip;
         st.eff_visible = visible;
         st.eff_enabled = enabled;
         st.layer = v.layer;
         st.placed = true;
-        let new_rect = st.visible_rect();
-        let moved = old_visible != visible || (visible && old_rect != new_rect);
+        st.paint_bounds = new_bounds;
+        let moved = old_bounds != new_bounds;
         let child_clip = if st.clip || v.force_clip {
             v.clip.intersect(&rect)
         } else {
@@ -144,6 +172,7 @@ impl Geometry {
                 id: v.id,
                 rect,
                 clip: v.clip,
+                bounds: new_bounds,
                 layer: v.layer,
                 z_index: st.z_index,
                 enabled,
@@ -154,11 +183,13 @@ impl Geometry {
         self.kids
             .extend(node.children.iter().enumerate().map(|(i, c)| (0, i, *c)));
         if moved {
-            if old_visible && !old_rect.is_empty() {
-                tree.damage.push(old_rect);
+            // Slint's rule: a geometry change damages both where the widget
+            // was and where it is now.
+            if !old_bounds.is_empty() {
+                tree.damage.push(old_bounds);
             }
-            if visible && !new_rect.is_empty() {
-                tree.damage.push(new_rect);
+            if !new_bounds.is_empty() {
+                tree.damage.push(new_bounds);
             }
         }
         for k in &mut self.kids {

@@ -1,6 +1,7 @@
 //! [`Ui`]: one widget tree with its layout, hit testing and input routing.
 
 mod geometry;
+mod render;
 mod routing;
 pub(crate) mod state;
 #[cfg(test)]
@@ -17,7 +18,7 @@ use crate::input::{ActionEvent, PointerId, PointerOptions, PopupInfo, PopupOptio
 use crate::layout::BoxConstraints;
 use crate::layout::pass::layout_widget;
 use crate::tree::{Tree, TreeError, WidgetFlags, WidgetId, WidgetMut};
-use crate::widget::{EventCtx, PaintCtx, Widget};
+use crate::widget::{EventCtx, Widget};
 
 /// A retained UI: the widget tree of one canvas, its layout in texels, hit
 /// testing, per-pointer input routing, keyboard focus, popups and the action
@@ -31,22 +32,34 @@ pub struct Ui {
     tree: Tree,
     st: UiState,
     geo: Geometry,
+    gfx: render::Gfx,
 }
 
 fn sanitize_canvas(size: Size) -> Size {
-    let f = |v: f32| if v.is_finite() && v > 0.0 { v } else { 0.0 };
+    let max = crate::render::MAX_CANVAS_SIDE as f32;
+    let f = |v: f32| {
+        if v.is_finite() && v > 0.0 {
+            v.min(max)
+        } else {
+            0.0
+        }
+    };
     Size::new(f(size.width), f(size.height))
 }
 
 impl Ui {
     /// An empty UI for a canvas of `canvas` texels. Non-finite or negative
     /// dimensions are treated as 0 (a zero-sized canvas is valid: nothing can
-    /// be hit and layout gets zero constraints).
+    /// be hit, layout gets zero constraints, rendering paints nothing);
+    /// dimensions above [`MAX_CANVAS_SIDE`](crate::render::MAX_CANVAS_SIDE)
+    /// are clamped to it. The pixel canvas ([`Ui::canvas`]) is
+    /// `canvas` rounded up to whole texels, allocated at the first render.
     pub fn new(canvas: Size) -> Ui {
         Ui {
             tree: Tree::default(),
             st: UiState::new(sanitize_canvas(canvas)),
             geo: Geometry::default(),
+            gfx: render::Gfx::new(),
         }
     }
 
@@ -56,7 +69,8 @@ impl Ui {
     }
 
     /// Resizes the canvas (sanitised like [`Ui::new`]); the root is laid out
-    /// again and popups are re-placed at the next update.
+    /// again and popups are re-placed at the next update; the next render
+    /// resizes the pixel canvas and repaints it whole.
     pub fn set_canvas_size(&mut self, size: Size) {
         let size = sanitize_canvas(size);
         if size != self.st.canvas {
@@ -232,9 +246,11 @@ impl Ui {
     }
 
     /// Takes the texel rects whose pixels changed for geometric reasons since
-    /// the last call: old and new rects of moved / resized / shown / hidden
-    /// widgets, removed widgets and closed popups (clipped to their clips).
-    /// Widgets that only requested paint are found through their flags.
+    /// the last call: old and new paint bounds of moved / resized / shown /
+    /// hidden widgets, removed widgets and closed popups (clipped to their
+    /// clips). Widgets that only requested paint are found through their
+    /// flags. [`Ui::render`] consumes this itself; call it only when driving
+    /// your own renderer.
     pub fn drain_damage(&mut self) -> std::vec::Drain<'_, Rect> {
         self.tree.damage.drain(..)
     }
@@ -266,7 +282,12 @@ impl Ui {
     fn layout_roots(&mut self) {
         let canvas = self.st.canvas;
         if let Some(root) = self.root() {
-            layout_widget(&mut self.tree, root, BoxConstraints::tight(canvas));
+            layout_widget(
+                &mut self.tree,
+                &self.gfx.text,
+                root,
+                BoxConstraints::tight(canvas),
+            );
         }
         for i in 0..self.st.popups.len() {
             let p = &self.st.popups[i];
@@ -277,7 +298,7 @@ impl Ui {
                 0.0
             };
             let bc = BoxConstraints::new(Size::new(min_w, 0.0), canvas);
-            let size = layout_widget(&mut self.tree, root, bc);
+            let size = layout_widget(&mut self.tree, &self.gfx.text, root, bc);
             let rect = crate::input::place_popup(opts.anchor, size, canvas);
             let p = &mut self.st.popups[i];
             if p.dirty || p.rect != rect {
@@ -542,34 +563,6 @@ impl Ui {
 
     // ----- painting (driven by the render pass) -------------------------------------
 
-    /// Calls `f` for every visible widget in paint order with its paint context.
-    #[cfg_attr(not(test), allow(dead_code))]
-    pub(crate) fn paint_with(&mut self, mut f: impl FnMut(&mut dyn Widget, &mut PaintCtx<'_>)) {
-        for i in 0..self.geo.items.len() {
-            let item = self.geo.items[i];
-            let id = item.id();
-            let Some(mut w) = self.tree.take_widget(id) else {
-                continue;
-            };
-            {
-                let mut cx = PaintCtx {
-                    item: &item,
-                    hovered: self.st.is_hovered(id),
-                    pressed: self.st.is_pressed(id),
-                    focused: self.st.focus == Some(id),
-                };
-                f(&mut *w, &mut cx);
-            }
-            self.tree.put_widget(id, w);
-        }
-    }
-
-    /// Clears every widget's paint flags (after a repaint).
-    #[cfg_attr(not(test), allow(dead_code))]
-    pub(crate) fn clear_paint_flags(&mut self) {
-        self.tree.clear_flags(WidgetFlags::PAINT);
-    }
-
     /// Runs a handler on one widget with an event context; returns whether it
     /// set `handled`, or `None` if the widget is gone or busy.
     fn with_event_ctx(
@@ -583,6 +576,7 @@ impl Ui {
             let mut cx = EventCtx {
                 tree: &mut self.tree,
                 state: &mut self.st,
+                text: &self.gfx.text,
                 id,
                 pointer,
                 handled: false,

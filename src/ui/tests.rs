@@ -1,4 +1,4 @@
-//! The crate-internal paint iteration the render pass drives.
+//! Paint iteration and damage as the render pass drives them.
 
 use glam::Vec2;
 
@@ -6,7 +6,14 @@ use super::Ui;
 use crate::geom::{Rect, Size};
 use crate::input::{PointerButton, PointerId, PointerInput};
 use crate::layout::BoxConstraints;
-use crate::widget::{LayoutCtx, Widget};
+use crate::widget::{LayoutCtx, PaintCtx, Widget};
+use crate::{PixelRect, WidgetId};
+
+type Seen = (WidgetId, Rect, bool, bool, bool);
+
+thread_local! {
+    static PAINTED: std::cell::RefCell<Vec<Seen>> = const { std::cell::RefCell::new(Vec::new()) };
+}
 
 struct Boxy {
     size: Size,
@@ -21,6 +28,16 @@ impl Widget for Boxy {
             cx.place_child(c, r.min);
         }
         bc.constrain(self.size)
+    }
+    fn paint(&mut self, cx: &mut PaintCtx<'_>) {
+        let seen = (
+            cx.id(),
+            cx.rect(),
+            cx.is_hovered(),
+            cx.is_pressed(),
+            cx.is_focused(),
+        );
+        PAINTED.with(|p| p.borrow_mut().push(seen));
     }
     fn accepts_pointer(&self) -> bool {
         self.kids.is_empty()
@@ -57,16 +74,11 @@ fn paint_iteration_is_back_to_front_with_interaction_state() {
         PointerInput::Down(PointerButton::Primary),
         Vec2::new(15.0, 15.0),
     );
-    let mut seen = Vec::new();
-    ui.paint_with(|_, cx| {
-        seen.push((
-            cx.id(),
-            cx.rect(),
-            cx.is_hovered(),
-            cx.is_pressed(),
-            cx.is_focused(),
-        ))
-    });
+    PAINTED.with(|p| p.borrow_mut().clear());
+    assert!(ui.needs_paint());
+    let damage = ui.render().to_vec();
+    assert_eq!(damage, vec![PixelRect::new(0, 0, 50, 50)], "first frame");
+    let seen = PAINTED.with(|p| p.borrow_mut().split_off(0));
     // `a` has the higher z-index: painted last, hit first.
     assert_eq!(ui.hit_test(Vec2::new(15.0, 15.0)), Some(a));
     let ids: Vec<_> = seen.iter().map(|s| s.0).collect();
@@ -75,10 +87,12 @@ fn paint_iteration_is_back_to_front_with_interaction_state() {
         seen[2],
         (a, Rect::new(0.0, 0.0, 20.0, 20.0), true, true, true)
     );
-    assert!(ui.needs_paint());
-    ui.clear_paint_flags();
-    let _ = ui.drain_damage().count();
     assert!(!ui.needs_paint());
+    assert!(ui.render().is_empty(), "idle frame");
+    assert!(
+        PAINTED.with(|p| p.borrow().is_empty()),
+        "nothing painted when idle"
+    );
 }
 
 #[test]

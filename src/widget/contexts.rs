@@ -9,6 +9,7 @@ use crate::geom::{Rect, Size};
 use crate::input::{Action, ActionEvent, PointerId, Popup, PopupOptions};
 use crate::layout::BoxConstraints;
 use crate::layout::pass::layout_widget;
+use crate::render::{Painter, TextSystem};
 use crate::tree::{ChildIds, Tree, TreeError, WidgetFlags, WidgetId, WidgetMut};
 use crate::ui::state::UiState;
 
@@ -41,6 +42,7 @@ impl InsertCtx<'_> {
 /// Given to [`Widget::layout`]: lay out and place children, in texels.
 pub struct LayoutCtx<'a> {
     pub(crate) tree: &'a mut Tree,
+    pub(crate) text: &'a TextSystem,
     pub(crate) id: WidgetId,
 }
 
@@ -48,6 +50,12 @@ impl LayoutCtx<'_> {
     /// The widget being laid out.
     pub fn id(&self) -> WidgetId {
         self.id
+    }
+
+    /// The UI's fonts, for measuring text (e.g. [`CachedText::layout`]
+    /// (crate::CachedText::layout) with the width offered by the constraints).
+    pub fn text(&self) -> &TextSystem {
+        self.text
     }
 
     /// The widget's children in tree order (a copy, so children can be laid
@@ -63,7 +71,7 @@ impl LayoutCtx<'_> {
         if self.tree.parent(child) != Some(self.id) {
             return Size::ZERO;
         }
-        layout_widget(self.tree, child, bc)
+        layout_widget(self.tree, self.text, child, bc)
     }
 
     /// Places a child's top-left corner at `origin`, texels relative to this
@@ -124,6 +132,7 @@ impl LayoutCtx<'_> {
 pub struct EventCtx<'a> {
     pub(crate) tree: &'a mut Tree,
     pub(crate) state: &'a mut UiState,
+    pub(crate) text: &'a TextSystem,
     pub(crate) id: WidgetId,
     pub(crate) pointer: Option<PointerId>,
     pub(crate) handled: bool,
@@ -133,6 +142,12 @@ impl EventCtx<'_> {
     /// The widget receiving the event.
     pub fn id(&self) -> WidgetId {
         self.id
+    }
+
+    /// The UI's fonts, e.g. to map a pointer x to a caret position with the
+    /// widget's [`TextLayout`](crate::TextLayout).
+    pub fn text(&self) -> &TextSystem {
+        self.text
     }
 
     /// The widget's rect in canvas texels, from the last update.
@@ -388,16 +403,35 @@ pub(crate) fn open_popup(
     root
 }
 
-/// Given to [`Widget::paint`]. The render pass adds the painter; this holds
-/// what a widget needs to decide how it looks.
+/// Given to [`Widget::paint`]: the painter, positioned and clipped for this
+/// widget, and what the widget needs to decide how it looks.
 pub struct PaintCtx<'a> {
     pub(crate) item: &'a crate::ui::PaintItem,
+    pub(crate) painter: &'a mut Painter<'a>,
     pub(crate) hovered: bool,
     pub(crate) pressed: bool,
     pub(crate) focused: bool,
 }
 
-impl PaintCtx<'_> {
+impl<'a> PaintCtx<'a> {
+    /// The painter for this widget. Coordinates are canvas texels (the same
+    /// space as [`PaintCtx::rect`]); drawing is clipped to the widget's paint
+    /// bounds ([`Widget::paint_bounds`]) ∩ its effective clip (ancestors'
+    /// clips ∩ canvas) ∩ the damage rect being repainted. Clips the widget
+    /// pushes nest inside that and cannot widen it.
+    pub fn painter(&mut self) -> &mut Painter<'a> {
+        self.painter
+    }
+    /// The UI's fonts (also reachable through the painter), e.g. for
+    /// [`CachedText::layout`](crate::CachedText::layout).
+    pub fn text(&self) -> &TextSystem {
+        self.painter.text_system()
+    }
+    /// Where the widget may paint, canvas texels: [`Widget::paint_bounds`] of
+    /// its rect ∩ its effective clip.
+    pub fn paint_bounds(&self) -> Rect {
+        self.item.paint_bounds()
+    }
     /// The widget being painted.
     pub fn id(&self) -> WidgetId {
         self.item.id()

@@ -9,7 +9,7 @@ use glam::Vec2;
 pub(crate) use contexts::open_popup;
 pub use contexts::{AccessCtx, EventCtx, InsertCtx, LayoutCtx, PaintCtx};
 
-use crate::geom::Size;
+use crate::geom::{Rect, Size};
 use crate::input::{KeyEvent, PointerEvent, StatusChange};
 use crate::layout::BoxConstraints;
 
@@ -97,10 +97,31 @@ pub trait Widget: Any {
     /// The result is clamped to `bc`; non-finite sizes become 0.
     fn layout(&mut self, cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size;
 
-    /// Draws the widget within its rect. Children are painted after (above) it
-    /// by the render pass; a widget never paints its children itself.
+    /// Draws the widget with [`PaintCtx::painter`] (canvas texels). Children
+    /// are painted after (above) it by the render pass; a widget never paints
+    /// its children itself.
+    ///
+    /// The painter is clipped to the widget's paint bounds
+    /// ([`Widget::paint_bounds`] of its rect, by default the rect itself) ∩ its
+    /// effective clip ∩ the damage rect being repainted: anything drawn outside
+    /// is cut. That is what makes partial repaint exact.
+    ///
+    /// Paint only from the widget's own state and the context's flags
+    /// (hover, press, focus, …): after changing that state, call
+    /// `request_paint` (hover / press / focus / active changes request it
+    /// automatically). Painting is called only for the damaged regions, and
+    /// possibly several times per frame.
     fn paint(&mut self, cx: &mut PaintCtx<'_>) {
         let _ = cx;
+    }
+
+    /// The rect the widget may paint into, canvas texels, given its layout
+    /// `rect` (canvas texels). Default: `rect`. Override to draw a little
+    /// outside, e.g. `rect.inflate(3.0)` for a focus ring or shadow. It is
+    /// re-evaluated at every geometry change and every paint request (old and
+    /// new bounds are both damaged), so it may depend on the widget's state.
+    fn paint_bounds(&self, rect: Rect) -> Rect {
+        rect
     }
 
     /// A pointer event. It goes to the target (the captured widget, or the one
