@@ -16,6 +16,7 @@ pub(crate) mod shape;
 mod style;
 
 use std::fmt;
+use std::sync::{Arc, OnceLock};
 
 pub use cached::CachedText;
 pub use layout::{LineLayout, PositionedGlyph, TextLayout};
@@ -61,7 +62,9 @@ impl std::error::Error for FontError {}
 
 /// Fonts plus the glyph cache. One per UI; the painter borrows it to draw text.
 pub struct TextSystem {
-    fonts: Vec<fontdue::Font>,
+    /// Shared so the embedded fonts are parsed once per process, not per UI
+    /// (parsing DejaVu Sans takes tens of milliseconds).
+    fonts: Vec<Arc<fontdue::Font>>,
     cache: GlyphCache,
     #[cfg(feature = "default-font")]
     bold: Option<FontId>,
@@ -91,8 +94,11 @@ impl TextSystem {
         let mut ts = TextSystem::without_fonts();
         #[cfg(feature = "default-font")]
         {
+            static REGULAR: OnceLock<Option<Arc<fontdue::Font>>> = OnceLock::new();
             // The embedded font is known-good; failure would only mean a broken build.
-            let _ = ts.add_font(dejavu::sans::regular());
+            if let Some(f) = REGULAR.get_or_init(|| parse_font(dejavu::sans::regular()).ok()) {
+                ts.fonts.push(Arc::clone(f));
+            }
         }
         ts
     }
@@ -109,17 +115,14 @@ impl TextSystem {
 
     /// Loads a TrueType / OpenType font from bytes.
     pub fn add_font(&mut self, bytes: &[u8]) -> Result<FontId, FontError> {
-        let settings = fontdue::FontSettings::default();
-        // fontdue parses untrusted tables; a malformed font must be an error, not a crash.
-        let parsed = std::panic::catch_unwind(|| fontdue::Font::from_bytes(bytes, settings))
-            .map_err(|_| FontError::Invalid("font parser failed"))?;
-        let font = parsed.map_err(FontError::Invalid)?;
-        if font.glyph_count() == 0 {
-            return Err(FontError::NoGlyphs);
-        }
+        let font = parse_font(bytes)?;
+        Ok(self.push_font(font))
+    }
+
+    fn push_font(&mut self, font: Arc<fontdue::Font>) -> FontId {
         let id = FontId(self.fonts.len() as u32);
         self.fonts.push(font);
-        Ok(id)
+        id
     }
 
     /// DejaVu Sans Bold, loaded on first use.
@@ -128,7 +131,11 @@ impl TextSystem {
         if let Some(id) = self.bold {
             return Ok(id);
         }
-        let id = self.add_font(dejavu::sans::bold())?;
+        static BOLD: OnceLock<Result<Arc<fontdue::Font>, FontError>> = OnceLock::new();
+        let font = BOLD
+            .get_or_init(|| parse_font(dejavu::sans::bold()))
+            .clone()?;
+        let id = self.push_font(font);
         self.bold = Some(id);
         Ok(id)
     }
@@ -145,8 +152,8 @@ impl TextSystem {
 
     fn resolve(&self, id: FontId) -> Option<(FontId, &fontdue::Font)> {
         match self.fonts.get(id.0 as usize) {
-            Some(f) => Some((id, f)),
-            None => self.fonts.first().map(|f| (FontId::DEFAULT, f)),
+            Some(f) => Some((id, &**f)),
+            None => self.fonts.first().map(|f| (FontId::DEFAULT, &**f)),
         }
     }
 
@@ -208,4 +215,17 @@ impl TextSystem {
         };
         Some(self.cache.get_or_rasterize(key, f))
     }
+}
+
+/// Parses font bytes. fontdue parses untrusted tables; a malformed font must
+/// be an error, not a crash.
+fn parse_font(bytes: &[u8]) -> Result<Arc<fontdue::Font>, FontError> {
+    let settings = fontdue::FontSettings::default();
+    let parsed = std::panic::catch_unwind(|| fontdue::Font::from_bytes(bytes, settings))
+        .map_err(|_| FontError::Invalid("font parser failed"))?;
+    let font = parsed.map_err(FontError::Invalid)?;
+    if font.glyph_count() == 0 {
+        return Err(FontError::NoGlyphs);
+    }
+    Ok(Arc::new(font))
 }
