@@ -11,11 +11,12 @@ mod a_support;
 
 use diegetic::testing::Harness;
 use diegetic::{
-    BoxConstraints, Color, Insets, LayoutCtx, PaintCtx, PointerId, Size, TextAlign, Widget,
-    WidgetId,
+    BoxConstraints, Color, ImageQuality, Insets, LayoutCtx, PaintCtx, PointerId, Size, TextAlign,
+    Widget, WidgetId,
 };
 use diegetic_widgets::{
-    Button, Checkbox, Column, CrossAxisAlignment, Image, ImageFit, Label, ProgressBar, Row, Slider, Theme, Toggle,
+    Button, Checkbox, Column, CrossAxisAlignment, Image, ImageFit, Label, ProgressBar, Row, Slider,
+    Theme, Toggle,
 };
 
 /// A pointer that only hovers, one that presses and holds.
@@ -97,7 +98,8 @@ fn states(h: &mut Harness, hovered: usize, pressed: usize, focused: Option<usize
     }
     // One focus per UI: the dark panel shows it.
     if let Some(f) = focused {
-        h.ui_mut().set_focus(Some(item(h, 0, f))).unwrap();
+        let id = item(h, 0, f);
+        h.ui_mut().set_focus(Some(id)).unwrap();
     }
     h.render();
 }
@@ -112,7 +114,13 @@ fn golden_buttons() {
             .with_child(Button::new("Pressed").with_theme(t.clone()))
             .with_child(Button::new("Focused").with_theme(t.clone()))
             .with_child(Button::new("Disabled").with_theme(t.clone()).enabled(false))
-            .with_child(Button::new("Launch").with_theme(t.clone()).with_image(icon.clone()))
+            .with_child(
+                Button::new("Launch")
+                    .with_theme(t.clone())
+                    .with_image(icon.clone())
+                    .with_image_size(24.0)
+                    .with_image_quality(ImageQuality::Nearest),
+            )
     });
     states(&mut h, 1, 2, Some(3));
     a_support::check_golden("a_buttons", h.canvas());
@@ -120,7 +128,7 @@ fn golden_buttons() {
 
 #[test]
 fn golden_checkboxes_and_toggles() {
-    let mut h = panels(Size::new(560.0, 330.0), |t| {
+    let mut h = panels(Size::new(560.0, 470.0), |t| {
         let c = |s: &str| Checkbox::new(s).with_theme(t.clone());
         let s = |s: &str| Toggle::new(s).with_theme(t.clone());
         Column::new()
@@ -146,7 +154,7 @@ fn golden_checkboxes_and_toggles() {
 
 #[test]
 fn golden_sliders() {
-    let mut h = panels(Size::new(560.0, 330.0), |t| {
+    let mut h = panels(Size::new(560.0, 400.0), |t| {
         let s = |v: f32| Slider::new(0.0..=1.0).with_value(v).with_theme(t.clone());
         Column::new()
             .with_child(s(0.0))
@@ -160,11 +168,7 @@ fn golden_sliders() {
                     .with_child(s(0.2).vertical().with_length(100.0))
                     .with_child(s(0.7).vertical().with_length(100.0))
                     .with_child(s(0.9).vertical().with_length(100.0).enabled(false))
-                    .with_child(
-                        Label::new("Volume 0–1, step 0.25")
-                            .with_theme(t.clone())
-                            .with_size(14.0),
-                    ),
+                    .with_child(Label::new("Vertical").with_theme(t.clone()).with_size(14.0)),
             )
     });
     // Slider 1 hovered, slider 2 dragged (pressed on its thumb), 3 focused.
@@ -178,7 +182,8 @@ fn golden_sliders() {
         let (a, b) = h.ui().widget::<Slider>(s).unwrap().thumb_travel(r);
         h.pointer_move(PointerId(HOVER.0 + 2 * i as u32), a.lerp(b, 0.3));
     }
-    h.ui_mut().set_focus(Some(item(&h, 0, 3))).unwrap();
+    let id = item(&h, 0, 3);
+    h.ui_mut().set_focus(Some(id)).unwrap();
     h.render();
     a_support::check_golden("a_sliders", h.canvas());
 }
@@ -196,6 +201,7 @@ fn golden_labels_images_progress() {
             )
         };
         Column::new()
+            .cross_alignment(CrossAxisAlignment::Stretch)
             .with_child(Label::new("STATUS").with_theme(t.clone()).with_size(t.title_size))
             .with_child(
                 Label::new("Hull integrity nominal. Shields at full strength; reroute power to the aft array before jumping.")
@@ -217,6 +223,7 @@ fn golden_labels_images_progress() {
             .with_child(
                 Row::new()
                     .gap(8.0)
+                    .main_alignment(diegetic_widgets::MainAxisAlignment::Center)
                     .with_child(fit(ImageFit::Fill))
                     .with_child(fit(ImageFit::Contain))
                     .with_child(fit(ImageFit::Cover))
@@ -261,7 +268,11 @@ fn sunset(w: u32, h: u32) -> Vec<u8> {
             } else if dx * dx + dy * dy < 16.0 {
                 [255, 220, 90]
             } else {
-                [(250.0 * t + 40.0) as u8, (80.0 + 60.0 * t) as u8, (160.0 - 100.0 * t) as u8]
+                [
+                    (250.0 * t + 40.0) as u8,
+                    (80.0 + 60.0 * t) as u8,
+                    (160.0 - 100.0 * t) as u8,
+                ]
             };
             px.extend_from_slice(&[c[0], c[1], c[2], 255]);
         }

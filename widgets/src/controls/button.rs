@@ -1,7 +1,5 @@
 //! `Button`: a push button with text and an optional image.
 
-#[allow(unused_imports)]
-use super::{LayoutShim as _, PaintShim as _};
 use std::sync::Arc;
 
 use diegetic::glam::Vec2;
@@ -40,6 +38,7 @@ pub struct Button {
     label: CachedText,
     image: Option<Arc<diegetic::Image>>,
     image_size: Option<f32>,
+    image_quality: ImageQuality,
     theme: Theme,
     enabled: bool,
     /// The pointer whose press may turn into a click.
@@ -54,6 +53,7 @@ impl Button {
             label: CachedText::new(text, TextStyle::sized(theme.font_size)),
             image: None,
             image_size: None,
+            image_quality: ImageQuality::Bilinear,
             theme,
             enabled: true,
             press: None,
@@ -77,6 +77,13 @@ impl Button {
     /// Builder: the side of the image's square, texels.
     pub fn with_image_size(mut self, side: f32) -> Button {
         self.image_size = Some(side);
+        self
+    }
+
+    /// Builder: how the image is sampled when scaled (default bilinear;
+    /// [`ImageQuality::Nearest`] keeps pixel-art icons crisp).
+    pub fn with_image_quality(mut self, quality: ImageQuality) -> Button {
+        self.image_quality = quality;
         self
     }
 
@@ -183,7 +190,7 @@ impl Widget for Button {
             let square = Rect::new(x0, (cy - side / 2.0).round(), side, side);
             let dest = fit_rect(img.width(), img.height(), square, ImageFit::Contain);
             let opacity = if look.disabled { 0.4 } else { 1.0 };
-            p.draw_image_with_opacity(img, dest, ImageQuality::Bilinear, opacity);
+            p.draw_image_with_opacity(img, dest, self.image_quality, opacity);
         }
         if text_size.width > 0.0 {
             let text_rect = Rect::from_min_max(

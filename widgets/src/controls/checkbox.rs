@@ -1,8 +1,6 @@
 //! `Checkbox` and `Toggle` (a switch): two-state controls with a text label.
 //! They share behaviour ([`TwoState`]) and differ in their indicator.
 
-#[allow(unused_imports)]
-use super::{LayoutShim as _, PaintShim as _};
 use diegetic::glam::Vec2;
 use diegetic::render::{LineCap, LineJoin, PathBuilder, Stroke};
 use diegetic::{
@@ -355,7 +353,9 @@ impl Widget for Toggle {
         }
         let knob_r = r - 3.0;
         let cx_knob = if on { track.max.x - r } else { track.min.x + r };
-        let knob = if look.disabled {
+        let knob = if look.disabled && on {
+            t.surface
+        } else if look.disabled {
             t.disabled
         } else if on {
             t.on_accent

@@ -1,7 +1,5 @@
 //! `Image`: shows a [`diegetic::Image`] (premultiplied RGBA) in its rect.
 
-#[allow(unused_imports)]
-use super::{LayoutShim as _, PaintShim as _};
 use std::sync::Arc;
 
 use diegetic::glam::Vec2;

@@ -1,7 +1,5 @@
 //! `Label`: static text with wrapping, alignment, ellipsis, colour and size.
 
-#[allow(unused_imports)]
-use super::{LayoutShim as _, PaintShim as _};
 use diegetic::render::{TextOverflow, TextWrap};
 use diegetic::{
     AccessCtx, BoxConstraints, CachedText, Color, LayoutCtx, PaintCtx, Size, TextAlign, TextStyle,

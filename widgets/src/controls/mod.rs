@@ -11,11 +11,8 @@ mod checkbox;
 mod image;
 mod label;
 mod progress;
-mod shim_tmp;
 mod slider;
 mod visual;
-#[allow(unused_imports)]
-pub(crate) use shim_tmp::{LayoutShim, PaintShim};
 
 pub use button::Button;
 pub use checkbox::{Checkbox, Toggle};

@@ -1,7 +1,5 @@
 //! `ProgressBar`: how much of a task is done.
 
-#[allow(unused_imports)]
-use super::{LayoutShim as _, PaintShim as _};
 use diegetic::render::TextAlign;
 use diegetic::{
     AccessCtx, BoxConstraints, CachedText, LayoutCtx, PaintCtx, Rect, Size, TextStyle, Widget,

@@ -1,7 +1,5 @@
 //! `Slider`: a value in a range, dragged along a horizontal or vertical track.
 
-#[allow(unused_imports)]
-use super::{LayoutShim as _, PaintShim as _};
 use std::ops::RangeInclusive;
 
 use diegetic::glam::Vec2;
@@ -26,6 +24,9 @@ pub enum Orientation {
 
 /// Track length used when the constraints leave the long axis unbounded, texels.
 const DEFAULT_LENGTH: f32 = 200.0;
+
+/// How far the hover / drag halo reaches beyond the thumb, texels.
+const HALO: f32 = 4.0;
 
 /// A value in `min..=max` (the slider's own units), optionally snapped to
 /// `min + k * step`, chosen by dragging a thumb along a track.
@@ -258,7 +259,8 @@ impl Slider {
     /// The thumb centre's travel in local texels along the track axis:
     /// `(at min, at max)`. Local x for horizontal, local y for vertical.
     fn travel(&self, size: Size) -> (f32, f32) {
-        let inset = self.thumb_radius() + visual::ring_space(&self.theme);
+        // Room for the hover halo and the focus ring at both ends.
+        let inset = self.thumb_radius() + HALO + visual::ring_space(&self.theme);
         match self.orientation {
             Orientation::Horizontal => (inset, (size.width - inset).max(inset)),
             Orientation::Vertical => ((size.height - inset).max(inset), inset),
@@ -348,27 +350,27 @@ impl Widget for Slider {
         let centre = centre + origin;
         let p = cx.painter();
         let track_color = if look.disabled {
-            t.surface.with_opacity(0.6)
+            t.disabled.with_opacity(0.35)
         } else {
-            t.surface_hover
+            t.border.with_opacity(0.55)
         };
         p.fill_rounded_rect(track, thick / 2.0, track_color);
         p.fill_rounded_rect(fill, thick / 2.0, look.accent(t));
-        // Thumb: a halo when hovered / dragged, a ring in the accent colour.
-        let active = look.pressed || (self.drag.is_some() && !look.disabled);
-        if (look.hovered || active) && !look.disabled {
-            let halo = if active { 0.35 } else { 0.2 };
-            p.fill_circle(centre, r + 3.0, t.accent.with_opacity(halo));
+        // Thumb: a disc ringed in the accent; a halo when hovered, lit while dragged.
+        let active = !look.disabled && (look.pressed || self.drag.is_some());
+        if look.hovered || active {
+            let halo = if active { 0.35 } else { 0.22 };
+            p.fill_circle(centre, r + HALO, t.accent.with_opacity(halo));
         }
-        let body = if look.disabled {
-            t.disabled
+        let (disc, ring) = if look.disabled {
+            (t.surface, t.disabled)
         } else if active {
-            t.accent
+            (t.accent, t.accent)
         } else {
-            t.text
+            (t.surface, t.accent)
         };
-        p.fill_circle(centre, r - 1.0, body);
-        p.stroke_circle(centre, r - 1.0, 2.0, t.background.with_opacity(0.8));
+        p.fill_circle(centre, r, disc);
+        p.stroke_circle(centre, r, 2.5, ring);
         if look.focused {
             visual::focus_ring(p, rect, t.radius, t);
         }

@@ -1,8 +1,6 @@
 //! The look shared by the controls: interaction state → colours, the focus
 //! ring, texel snapping and text placement. Lengths are canvas texels.
 
-#[allow(unused_imports)]
-use super::{LayoutShim as _, PaintShim as _};
 use diegetic::glam::Vec2;
 use diegetic::{CachedText, Color, LayoutCtx, PaintCtx, Painter, Rect, Size};
 
@@ -44,7 +42,8 @@ impl Look {
         if self.disabled {
             theme.surface.with_opacity(0.45)
         } else if self.pressed {
-            theme.surface_pressed
+            // Pressed reads as "lit": the accent glows through the body.
+            mix(theme.surface_pressed, theme.accent, 0.28)
         } else if self.hovered {
             theme.surface_hover
         } else {
@@ -80,6 +79,13 @@ impl Look {
             theme.accent
         }
     }
+}
+
+/// `a` blended towards `b` by `t` in `0.0..=1.0` (per sRGB channel, alpha too).
+pub(crate) fn mix(a: Color, b: Color, t: f32) -> Color {
+    let t = t.clamp(0.0, 1.0);
+    let l = |x: u8, y: u8| (f32::from(x) + (f32::from(y) - f32::from(x)) * t).round() as u8;
+    Color::rgba(l(a.r, b.r), l(a.g, b.g), l(a.b, b.b), l(a.a, b.a))
 }
 
 /// `rect` with its edges rounded to whole texels, so fills are crisp.

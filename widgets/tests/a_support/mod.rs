@@ -36,8 +36,7 @@ pub fn check_golden(name: &str, canvas: &Canvas) {
     let actual = straight_rgba(canvas);
     let expected = decode(&golden);
     let (w, h) = (canvas.width(), canvas.height());
-    let same =
-        matches!(&expected, Some((ew, eh, px)) if *ew == w && *eh == h && *px == actual);
+    let same = matches!(&expected, Some((ew, eh, px)) if *ew == w && *eh == h && *px == actual);
     if same {
         return;
     }
