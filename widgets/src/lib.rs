@@ -11,11 +11,10 @@ pub use containers::{
     Alignment, Column, CrossAxisAlignment, Frame, Grid, MainAxisAlignment, Padding, Row, SizedBox,
     Stack,
 };
-
-pub mod theme;
-
 pub use controls::{
     Button, Checkbox, Image, ImageFit, Label, Orientation, ProgressBar, Slider, Toggle,
 };
+
+pub mod theme;
 
 pub use theme::Theme;

@@ -203,6 +203,6 @@ fn accessibility_role() {
     use diegetic::Widget;
     assert_eq!(
         Button::new("x").accessibility_role(),
-        accesskit::Role::Button
+        diegetic::accesskit::Role::Button
     );
 }

@@ -146,10 +146,16 @@ fn progress_bar_clamps_and_reports() {
 #[test]
 fn accessibility_roles() {
     let img = diegetic::Image::from_straight_rgba(1, 1, &[0u8; 4]).unwrap();
-    assert_eq!(Label::new("a").accessibility_role(), accesskit::Role::Label);
-    assert_eq!(Image::new(img).accessibility_role(), accesskit::Role::Image);
+    assert_eq!(
+        Label::new("a").accessibility_role(),
+        diegetic::accesskit::Role::Label
+    );
+    assert_eq!(
+        Image::new(img).accessibility_role(),
+        diegetic::accesskit::Role::Image
+    );
     assert_eq!(
         ProgressBar::new(0.0).accessibility_role(),
-        accesskit::Role::ProgressIndicator
+        diegetic::accesskit::Role::ProgressIndicator
     );
 }

@@ -361,6 +361,6 @@ fn accessibility_role() {
     use diegetic::Widget;
     assert_eq!(
         Slider::new(0.0..=1.0).accessibility_role(),
-        accesskit::Role::Slider
+        diegetic::accesskit::Role::Slider
     );
 }

@@ -142,10 +142,10 @@ fn set_checked_from_the_app_emits_nothing() {
 fn accessibility_roles() {
     assert_eq!(
         Checkbox::new("a").accessibility_role(),
-        accesskit::Role::CheckBox
+        diegetic::accesskit::Role::CheckBox
     );
     assert_eq!(
         Toggle::new("a").accessibility_role(),
-        accesskit::Role::Switch
+        diegetic::accesskit::Role::Switch
     );
 }

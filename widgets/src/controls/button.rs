@@ -258,14 +258,14 @@ impl Widget for Button {
         diegetic::widget::rounded_rect_contains(local, size, self.radius())
     }
 
-    fn accessibility_role(&self) -> accesskit::Role {
-        accesskit::Role::Button
+    fn accessibility_role(&self) -> diegetic::accesskit::Role {
+        diegetic::accesskit::Role::Button
     }
 
-    fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut accesskit::Node) {
+    fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut diegetic::accesskit::Node) {
         node.set_label(self.label.text());
         if self.enabled {
-            node.add_action(accesskit::Action::Click);
+            node.add_action(diegetic::accesskit::Action::Click);
         } else {
             node.set_disabled();
         }

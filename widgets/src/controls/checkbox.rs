@@ -128,15 +128,15 @@ impl TwoState {
         }
     }
 
-    fn accessibility(&self, node: &mut accesskit::Node) {
+    fn accessibility(&self, node: &mut diegetic::accesskit::Node) {
         node.set_label(self.label.text());
         node.set_toggled(if self.checked {
-            accesskit::Toggled::True
+            diegetic::accesskit::Toggled::True
         } else {
-            accesskit::Toggled::False
+            diegetic::accesskit::Toggled::False
         });
         if self.enabled {
-            node.add_action(accesskit::Action::Click);
+            node.add_action(diegetic::accesskit::Action::Click);
         } else {
             node.set_disabled();
         }
@@ -302,11 +302,11 @@ impl Widget for Checkbox {
         self.0.enabled
     }
 
-    fn accessibility_role(&self) -> accesskit::Role {
-        accesskit::Role::CheckBox
+    fn accessibility_role(&self) -> diegetic::accesskit::Role {
+        diegetic::accesskit::Role::CheckBox
     }
 
-    fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut accesskit::Node) {
+    fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut diegetic::accesskit::Node) {
         self.0.accessibility(node);
     }
 }
@@ -384,11 +384,11 @@ impl Widget for Toggle {
         self.0.enabled
     }
 
-    fn accessibility_role(&self) -> accesskit::Role {
-        accesskit::Role::Switch
+    fn accessibility_role(&self) -> diegetic::accesskit::Role {
+        diegetic::accesskit::Role::Switch
     }
 
-    fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut accesskit::Node) {
+    fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut diegetic::accesskit::Node) {
         self.0.accessibility(node);
     }
 }

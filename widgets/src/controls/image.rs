@@ -171,11 +171,11 @@ impl Widget for Image {
         p.pop_clip();
     }
 
-    fn accessibility_role(&self) -> accesskit::Role {
-        accesskit::Role::Image
+    fn accessibility_role(&self) -> diegetic::accesskit::Role {
+        diegetic::accesskit::Role::Image
     }
 
-    fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut accesskit::Node) {
+    fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut diegetic::accesskit::Node) {
         if !self.alt.is_empty() {
             node.set_label(self.alt.as_str());
         }

@@ -195,11 +195,11 @@ impl Widget for Label {
         p.pop_clip();
     }
 
-    fn accessibility_role(&self) -> accesskit::Role {
-        accesskit::Role::Label
+    fn accessibility_role(&self) -> diegetic::accesskit::Role {
+        diegetic::accesskit::Role::Label
     }
 
-    fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut accesskit::Node) {
+    fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut diegetic::accesskit::Node) {
         // AccessKit wants a label's text content in `value`, not `label`.
         node.set_value(self.text.text());
         if !self.enabled {

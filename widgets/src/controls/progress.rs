@@ -152,11 +152,11 @@ impl Widget for ProgressBar {
         }
     }
 
-    fn accessibility_role(&self) -> accesskit::Role {
-        accesskit::Role::ProgressIndicator
+    fn accessibility_role(&self) -> diegetic::accesskit::Role {
+        diegetic::accesskit::Role::ProgressIndicator
     }
 
-    fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut accesskit::Node) {
+    fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut diegetic::accesskit::Node) {
         node.set_numeric_value(f64::from(self.progress));
         node.set_min_numeric_value(0.0);
         node.set_max_numeric_value(1.0);

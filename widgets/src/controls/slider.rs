@@ -450,23 +450,23 @@ impl Widget for Slider {
         self.enabled
     }
 
-    fn accessibility_role(&self) -> accesskit::Role {
-        accesskit::Role::Slider
+    fn accessibility_role(&self) -> diegetic::accesskit::Role {
+        diegetic::accesskit::Role::Slider
     }
 
-    fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut accesskit::Node) {
+    fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut diegetic::accesskit::Node) {
         node.set_numeric_value(f64::from(self.value));
         node.set_min_numeric_value(f64::from(self.min));
         node.set_max_numeric_value(f64::from(self.max));
         node.set_numeric_value_step(f64::from(self.key_step()));
         node.set_orientation(match self.orientation {
-            Orientation::Horizontal => accesskit::Orientation::Horizontal,
-            Orientation::Vertical => accesskit::Orientation::Vertical,
+            Orientation::Horizontal => diegetic::accesskit::Orientation::Horizontal,
+            Orientation::Vertical => diegetic::accesskit::Orientation::Vertical,
         });
         if self.enabled {
-            node.add_action(accesskit::Action::Increment);
-            node.add_action(accesskit::Action::Decrement);
-            node.add_action(accesskit::Action::SetValue);
+            node.add_action(diegetic::accesskit::Action::Increment);
+            node.add_action(diegetic::accesskit::Action::Decrement);
+            node.add_action(diegetic::accesskit::Action::SetValue);
         } else {
             node.set_disabled();
         }
