@@ -148,6 +148,7 @@ impl Geometry {
         let visible = v.visible && st.visible;
         let enabled = v.enabled && st.enabled;
         let old_bounds = st.paint_bounds;
+        let old_rect = st.abs_rect;
         let new_bounds = if visible {
             paint_bounds_of(node.widget.as_deref(), rect, v.clip)
         } else {
@@ -160,7 +161,9 @@ impl Geometry {
         st.layer = v.layer;
         st.placed = true;
         st.paint_bounds = new_bounds;
-        let moved = old_bounds != new_bounds;
+        // Also when only the rect changed: a widget larger than its clip can
+        // move (or scroll) under an unchanged visible region.
+        let moved = old_bounds != new_bounds || (!new_bounds.is_empty() && old_rect != rect);
         let child_clip = if st.clip || v.force_clip {
             v.clip.intersect(&rect)
         } else {
