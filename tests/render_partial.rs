@@ -12,9 +12,9 @@
 use diegetic::glam::Vec2;
 use diegetic::render::{FillRule, Image, ImageQuality, PathBuilder};
 use diegetic::{
-    BoxConstraints, CachedText, Canvas, Color, CornerRadii, EventCtx, LayoutCtx,
-    PaintCtx, PixelRect, PointerButton, PointerId, PointerInput, PopupOptions, Rect, Size,
-    StatusChange, TextAlign, TextStyle, Ui, Widget, WidgetId,
+    BoxConstraints, CachedText, Canvas, Color, CornerRadii, EventCtx, LayoutCtx, PaintCtx,
+    PixelRect, PointerButton, PointerId, PointerInput, PopupOptions, Rect, Size, StatusChange,
+    TextAlign, TextStyle, Ui, Widget, WidgetId,
 };
 use proptest::prelude::*;
 
@@ -160,7 +160,9 @@ impl Widget for W {
 
     fn paint_bounds(&self, rect: Rect) -> Rect {
         match self.kind {
-            Kind::Blob { outset } => rect.inflate(outset),
+            // State-dependent bounds (like a focus ring): a click grows them
+            // without any geometry change.
+            Kind::Blob { outset } => rect.inflate(if self.on { outset + 2.5 } else { outset }),
             _ => rect,
         }
     }
@@ -205,13 +207,34 @@ enum Op {
     ClosePopup,
     CanvasResize(u8, u8),
     Background(u8),
+    /// Inserts a clipping panel holding a small unclipped panel holding a
+    /// picture larger than the clip: moving the picture changes its texels
+    /// while its clipped bounds stay the same.
+    Nest(u8, u8),
     Nothing,
+}
+
+fn insert() -> impl Strategy<Value = Op> {
+    (
+        any::<u8>(),
+        0u8..4,
+        (-10i16..100, -10i16..80, 1u8..60, 1u8..40),
+        any::<u8>(),
+        any::<u8>(),
+    )
+        .prop_map(|(parent, kind, rect, hue, param)| Op::Insert {
+            parent,
+            kind,
+            rect,
+            hue,
+            param,
+        })
 }
 
 fn op() -> impl Strategy<Value = Op> {
     prop_oneof![
-        4 => (any::<u8>(), 0u8..4, (-10i16..100, -10i16..80, 1u8..60, 1u8..40), any::<u8>(), any::<u8>())
-            .prop_map(|(parent, kind, rect, hue, param)| Op::Insert { parent, kind, rect, hue, param }),
+        4 => insert(),
+        1 => (any::<u8>(), any::<u8>()).prop_map(|(i, hue)| Op::Nest(i, hue)),
         1 => any::<u8>().prop_map(Op::Remove),
         2 => (any::<u8>(), -12i8..12, -12i8..12).prop_map(|(i, x, y)| Op::Move(i, x, y)),
         1 => (any::<u8>(), 1u8..60, 1u8..40).prop_map(|(i, w, h)| Op::Resize(i, w, h)),
@@ -233,7 +256,15 @@ fn op() -> impl Strategy<Value = Op> {
     ]
 }
 
-const WORDS: &[&str] = &["Go", "AVAWAY", "Settings", "Hi there, pilot", "Volume 11", "ÿé", ""];
+const WORDS: &[&str] = &[
+    "Go",
+    "AVAWAY",
+    "Settings",
+    "Hi there, pilot",
+    "Volume 11",
+    "ÿé",
+    "",
+];
 
 /// Test-side model: which widgets exist (ids may go stale through removals).
 struct World {
@@ -243,12 +274,46 @@ struct World {
 
 impl World {
     fn live(&self, i: u8) -> Option<WidgetId> {
-        let live: Vec<WidgetId> = self.ids.iter().copied().filter(|id| self.ui.contains(*id)).collect();
+        let live: Vec<WidgetId> = self
+            .ids
+            .iter()
+            .copied()
+            .filter(|id| self.ui.contains(*id))
+            .collect();
         if live.is_empty() {
             None
         } else {
             Some(live[i as usize % live.len()])
         }
+    }
+
+    /// Like `live`, but among widgets with at least `n` children when any
+    /// (subtree-wide changes only show with descendants).
+    fn live_parent(&self, i: u8, n: usize) -> Option<WidgetId> {
+        let live: Vec<WidgetId> = self
+            .ids
+            .iter()
+            .copied()
+            .filter(|id| self.ui.contains(*id) && self.ui.children(*id).len() >= n)
+            .collect();
+        if live.is_empty() {
+            self.live(i)
+        } else {
+            Some(live[i as usize % live.len()])
+        }
+    }
+
+    fn add(&mut self, parent: WidgetId, rect: Rect, w: W) -> Option<WidgetId> {
+        let index = self.ui.children(parent).len();
+        if let Ok(mut h) = self.ui.widget_mut(parent)
+            && let Some(pw) = h.downcast_mut::<W>()
+        {
+            pw.kids.resize(index, Rect::ZERO);
+            pw.kids.push(rect);
+        }
+        let id = self.ui.add_child(parent, w).ok()?;
+        self.ids.push(id);
+        Some(id)
     }
 
     /// Edits the parent's rect for `id` (child rects live in the parent).
@@ -270,11 +335,22 @@ impl World {
     fn apply(&mut self, op: &Op) {
         let q = |v: i16| f32::from(v) * 0.75; // quarter-texel positions
         match op.clone() {
-            Op::Insert { parent, kind, rect, hue, param } => {
+            Op::Insert {
+                parent,
+                kind,
+                rect,
+                hue,
+                param,
+            } => {
                 let Some(parent) = self.live(parent) else {
                     return;
                 };
-                let r = Rect::new(q(rect.0), q(rect.1), f32::from(rect.2), f32::from(rect.3) * 0.5 + 1.0);
+                let r = Rect::new(
+                    q(rect.0),
+                    q(rect.1),
+                    f32::from(rect.2),
+                    f32::from(rect.3) * 0.5 + 1.0,
+                );
                 let kind = match kind {
                     0 => Kind::Panel {
                         radius: f32::from(param % 12),
@@ -287,19 +363,38 @@ impl World {
                     2 => Kind::Blob {
                         outset: f32::from(param % 4) * 1.5,
                     },
-                    _ => Kind::Picture { smooth: param % 2 == 0 },
+                    _ => Kind::Picture {
+                        smooth: param % 2 == 0,
+                    },
                 };
-                let index = self.ui.children(parent).len();
-                if let Ok(mut h) = self.ui.widget_mut(parent)
-                    && let Some(w) = h.downcast_mut::<W>()
-                {
-                    w.kids.truncate(index);
-                    w.kids.resize(index, Rect::ZERO);
-                    w.kids.push(r);
-                }
-                if let Ok(id) = self.ui.add_child(parent, W::new(kind, hue, r.size())) {
-                    self.ids.push(id);
-                }
+                self.add(parent, r, W::new(kind, hue, r.size()));
+            }
+            Op::Nest(i, hue) => {
+                let Some(parent) = self.live(i) else {
+                    return;
+                };
+                let outer = Rect::new(f32::from(hue % 40), f32::from(hue % 30), 30.0, 20.0);
+                let clip = Kind::Panel {
+                    radius: 2.0,
+                    clip: true,
+                };
+                let Some(a) = self.add(parent, outer, W::new(clip, hue, outer.size())) else {
+                    return;
+                };
+                let small = Rect::new(10.0, 6.0, 8.0, 6.0);
+                let plain = Kind::Panel {
+                    radius: 0.0,
+                    clip: false,
+                };
+                let Some(b) = self.add(a, small, W::new(plain, hue / 2, small.size())) else {
+                    return;
+                };
+                let big = Rect::new(-16.0, -12.0, 50.0, 34.0);
+                self.add(
+                    b,
+                    big,
+                    W::new(Kind::Picture { smooth: true }, hue, big.size()),
+                );
             }
             Op::Remove(i) => {
                 if let Some(id) = self.live(i)
@@ -310,25 +405,43 @@ impl World {
             }
             Op::Move(i, dx, dy) => {
                 if let Some(id) = self.live(i) {
-                    self.edit_rect(id, |r| *r = r.translate(Vec2::new(f32::from(dx) * 0.5, f32::from(dy) * 0.5)));
+                    self.edit_rect(id, |r| {
+                        *r = r.translate(Vec2::new(f32::from(dx) * 0.5, f32::from(dy) * 0.5))
+                    });
                 }
             }
             Op::Resize(i, w, h) => {
                 if let Some(id) = self.live(i) {
-                    self.edit_rect(id, |r| *r = Rect::new(r.min.x, r.min.y, f32::from(w), f32::from(h) * 0.75));
+                    self.edit_rect(id, |r| {
+                        *r = Rect::new(r.min.x, r.min.y, f32::from(w), f32::from(h) * 0.75)
+                    });
                 }
             }
             Op::Hover(x, y) => {
-                self.ui.pointer_event(PointerId::MOUSE, PointerInput::Move, Vec2::new(f32::from(x) * 0.25, f32::from(y) * 0.25));
+                self.ui.pointer_event(
+                    PointerId::MOUSE,
+                    PointerInput::Move,
+                    Vec2::new(f32::from(x) * 0.25, f32::from(y) * 0.25),
+                );
             }
             Op::Click(x, y) => {
                 let p = Vec2::new(f32::from(x) * 0.25, f32::from(y) * 0.25);
-                self.ui.pointer_event(PointerId::MOUSE, PointerInput::Move, p);
-                self.ui.pointer_event(PointerId::MOUSE, PointerInput::Down(PointerButton::Primary), p);
-                self.ui.pointer_event(PointerId::MOUSE, PointerInput::Up(PointerButton::Primary), p);
+                self.ui
+                    .pointer_event(PointerId::MOUSE, PointerInput::Move, p);
+                self.ui.pointer_event(
+                    PointerId::MOUSE,
+                    PointerInput::Down(PointerButton::Primary),
+                    p,
+                );
+                self.ui.pointer_event(
+                    PointerId::MOUSE,
+                    PointerInput::Up(PointerButton::Primary),
+                    p,
+                );
             }
             Op::Leave => {
-                self.ui.pointer_event(PointerId::MOUSE, PointerInput::Leave, Vec2::ZERO);
+                self.ui
+                    .pointer_event(PointerId::MOUSE, PointerInput::Leave, Vec2::ZERO);
             }
             Op::EditText(i, t) => {
                 if let Some(id) = self.live(i)
@@ -360,14 +473,14 @@ impl World {
                 }
             }
             Op::ZIndex(i, z) => {
-                if let Some(id) = self.live(i)
+                if let Some(id) = self.live_parent(i, 1)
                     && let Ok(mut h) = self.ui.widget_mut(id)
                 {
                     h.set_z_index(i32::from(z));
                 }
             }
             Op::Reorder(i, a, b) => {
-                if let Some(id) = self.live(i) {
+                if let Some(id) = self.live_parent(i, 2) {
                     let n = self.ui.children(id).len();
                     if n > 1 {
                         let (a, b) = (a as usize % n, b as usize % n);
@@ -393,12 +506,28 @@ impl World {
             Op::OpenPopup(x, y, w, h, hue) => {
                 let anchor = Rect::new(f32::from(x) * 0.25, f32::from(y) * 0.25, 10.0, 6.0);
                 let size = Size::new(f32::from(w), f32::from(h));
-                let mut panel = W::new(Kind::Panel { radius: 4.0, clip: false }, hue, size);
+                let mut panel = W::new(
+                    Kind::Panel {
+                        radius: 4.0,
+                        clip: false,
+                    },
+                    hue,
+                    size,
+                );
                 panel.kids.push(Rect::new(2.0, 2.0, size.width - 4.0, 12.0));
-                if let Ok(root) = self.ui.open_popup(None, panel, PopupOptions::anchored(anchor)) {
+                if let Ok(root) = self
+                    .ui
+                    .open_popup(None, panel, PopupOptions::anchored(anchor))
+                {
                     self.ids.push(root);
-                    let text = Kind::Text { size: 11.0, text: "Item".into() };
-                    if let Ok(t) = self.ui.add_child(root, W::new(text, hue, Size::new(10.0, 10.0))) {
+                    let text = Kind::Text {
+                        size: 11.0,
+                        text: "Item".into(),
+                    };
+                    if let Ok(t) = self
+                        .ui
+                        .add_child(root, W::new(text, hue, Size::new(10.0, 10.0)))
+                    {
                         self.ids.push(t);
                     }
                 }
@@ -407,10 +536,12 @@ impl World {
                 self.ui.close_topmost_popup();
             }
             Op::CanvasResize(w, h) => {
-                self.ui.set_canvas_size(Size::new(f32::from(w), f32::from(h)));
+                self.ui
+                    .set_canvas_size(Size::new(f32::from(w), f32::from(h)));
             }
             Op::Background(c) => {
-                self.ui.set_background(Color::rgba(c, 40, 60, if c % 2 == 0 { 255 } else { 0 }));
+                self.ui
+                    .set_background(Color::rgba(c, 40, 60, if c % 2 == 0 { 255 } else { 0 }));
             }
             Op::Nothing => {}
         }
@@ -452,13 +583,19 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 500, ..ProptestConfig::default() })]
 
     #[test]
-    fn incremental_repaint_equals_full_repaint(ops in proptest::collection::vec(op(), 1..28)) {
+    fn incremental_repaint_equals_full_repaint(
+        build in proptest::collection::vec(insert(), 2..10),
+        ops in proptest::collection::vec(op(), 1..24),
+    ) {
         let mut ui = Ui::new(Size::new(100.0, 80.0));
         let root = ui.set_root(W::new(Kind::Panel { radius: 0.0, clip: false }, 30, Size::new(100.0, 80.0)));
         let mut world = World { ui, ids: vec![root] };
         let mut previous = Vec::new();
         check(&mut world, &previous, 0)?;
         previous.extend_from_slice(world.ui.canvas().pixels());
+        for op in &build {
+            world.apply(op);
+        }
         for (step, op) in ops.iter().enumerate() {
             world.apply(op);
             check(&mut world, &previous, step + 1)?;
