@@ -58,6 +58,7 @@ pub use multi::{RoutedPointer, route_pointer_ray};
 pub use pointer::{Contact, PointerOutcome};
 
 use crate::effects::{Crt, CrtFrame};
+use crate::render::{Canvas, PixelRect};
 use crate::input::{PointerId, PointerInput, PointerOptions};
 use crate::surface::{CanvasMapping, Ray, SurfaceHit, SurfaceRaycaster};
 use crate::ui::Ui;
@@ -189,6 +190,20 @@ impl Panel {
         let s = self.ui.canvas_size();
         // Ui sanitises its size to finite, non-negative values; `as` saturates.
         (s.width.ceil() as u32, s.height.ceil() as u32)
+    }
+
+    /// Repaints what changed since the last call and returns the canvas
+    /// texel rects that changed, for a partial upload (`queue.write_texture`
+    /// / `glTexSubImage2D` per rect; see [`crate::render::upload`]). Empty
+    /// when nothing changed. Same as [`Ui::render`].
+    pub fn render(&mut self) -> &[PixelRect] {
+        self.ui.render()
+    }
+
+    /// The canvas the host uploads: premultiplied, sRGB-encoded RGBA8,
+    /// [`texture_size`](Self::texture_size) texels, stride `width * 4`.
+    pub fn canvas(&self) -> &Canvas {
+        self.ui.canvas()
     }
 
     /// Whether the canvas texture must be redrawn: some widget asked for
