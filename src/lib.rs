@@ -13,6 +13,7 @@
 
 #![forbid(unsafe_code)]
 
+pub use accesskit;
 pub use glam;
 
 pub mod effects;

@@ -314,6 +314,11 @@ impl Ui {
         if let Some(n) = new {
             self.tree.mark(n, bits);
             self.deliver_status_no_pointer(n, StatusChange::Focused(true));
+            let mut up = self.tree.parent(n);
+            while let Some(a) = up {
+                self.deliver_status_no_pointer(a, StatusChange::DescendantFocused(n));
+                up = self.tree.parent(a);
+            }
         }
     }
 

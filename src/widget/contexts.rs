@@ -202,6 +202,16 @@ impl EventCtx<'_> {
         }
     }
 
+    /// Where the current pointer's press began, canvas texels, while its
+    /// button is held (whichever widget it pressed). Lets an ancestor such as a
+    /// scroll view turn a drag that started on a child into scrolling, even
+    /// when the child handled the `Down`. `None` when not pressed.
+    pub fn press_origin(&self) -> Option<Vec2> {
+        self.pointer
+            .and_then(|p| self.state.pointer(p))
+            .and_then(|p| p.press.map(|pr| pr.origin))
+    }
+
     /// Whether the current pointer is captured by this widget.
     pub fn has_capture(&self) -> bool {
         self.pointer

@@ -14,3 +14,11 @@ pub use containers::{
 pub mod theme;
 
 pub use theme::Theme;
+
+pub mod dropdown;
+pub mod scroll_view;
+pub mod text_input;
+
+pub use dropdown::Dropdown;
+pub use scroll_view::ScrollView;
+pub use text_input::{Clipboard, MemoryClipboard, TextEditor, TextInput};

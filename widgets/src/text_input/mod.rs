@@ -1,0 +1,428 @@
+//! `TextInput`: a single-line text field with caret, selection, clipboard
+//! hooks, placeholder, length limit and horizontal scrolling.
+//!
+//! The editing rules live in [`TextEditor`] (byte offsets on char
+//! boundaries, so multi-byte UTF-8 is safe everywhere); this module adds
+//! input handling, layout and painting.
+
+mod caret;
+mod clipboard;
+mod editor;
+
+pub use caret::{byte_at_x, caret_x};
+pub use clipboard::{Clipboard, MemoryClipboard};
+pub use editor::TextEditor;
+
+use diegetic::accesskit;
+use diegetic::glam::Vec2;
+use diegetic::{
+    AccessCtx, Action, BoxConstraints, CachedText, EventCtx, Key, KeyEvent, LayoutCtx, PaintCtx,
+    PointerButton, PointerEvent, PointerEventKind, PointerId, Rect, Size, StatusChange, TextStyle,
+    TextWrap, Widget,
+};
+
+use crate::Theme;
+
+/// Width of the caret bar, texels.
+const CARET_WIDTH: f32 = 2.0;
+/// Width the field asks for when its parent leaves it unbounded, texels.
+const DEFAULT_WIDTH: f32 = 240.0;
+
+/// A single-line text field (see the module docs).
+///
+/// Keys: Left / Right (Ctrl: by word; Shift: extend the selection), Home /
+/// End, Backspace / Delete (Ctrl: by word), Ctrl+A select all, Ctrl+C / X / V
+/// through the [`Clipboard`] hook, Enter submits. Typed text arrives through
+/// text events. A pointer press places the caret; dragging selects.
+///
+/// Actions: [`Action::TextChanged`] after every edit that changed the text,
+/// [`Action::Submitted`] on Enter.
+pub struct TextInput {
+    editor: TextEditor,
+    theme: Theme,
+    placeholder: String,
+    label: Option<String>,
+    clipboard: Option<Box<dyn Clipboard>>,
+    width: f32,
+    text: CachedText,
+    placeholder_text: CachedText,
+    /// How far the text is scrolled left, texels.
+    scroll_x: f32,
+    drag: Option<PointerId>,
+}
+
+impl TextInput {
+    /// An empty field in the default theme.
+    pub fn new() -> TextInput {
+        TextInput::with_text("")
+    }
+
+    /// A field holding `text` (control characters dropped), caret at the end.
+    pub fn with_text(text: &str) -> TextInput {
+        let theme = Theme::default();
+        let style = style_for(&theme);
+        let editor = TextEditor::new(text);
+        TextInput {
+            text: CachedText::new(editor.text(), style),
+            placeholder_text: CachedText::new("", style),
+            editor,
+            theme,
+            placeholder: String::new(),
+            label: None,
+            clipboard: None,
+            width: DEFAULT_WIDTH,
+            scroll_x: 0.0,
+            drag: None,
+        }
+    }
+
+    /// Builder: the theme.
+    pub fn with_theme(mut self, theme: Theme) -> TextInput {
+        let style = style_for(&theme);
+        self.text.set_style(style);
+        self.placeholder_text.set_style(style);
+        self.theme = theme;
+        self
+    }
+
+    /// Builder: text shown dimmed while the field is empty.
+    pub fn with_placeholder(mut self, placeholder: &str) -> TextInput {
+        self.placeholder = placeholder.to_owned();
+        self.placeholder_text.set_text(placeholder);
+        self
+    }
+
+    /// Builder: at most `max` chars (not bytes); longer text is cut.
+    pub fn with_max_chars(mut self, max: usize) -> TextInput {
+        self.editor.set_max_chars(Some(max));
+        self.text.set_text(self.editor.text());
+        self
+    }
+
+    /// Builder: the clipboard used for copy / cut / paste.
+    pub fn with_clipboard(mut self, clipboard: impl Clipboard + 'static) -> TextInput {
+        self.clipboard = Some(Box::new(clipboard));
+        self
+    }
+
+    /// Builder: the accessible name (what a screen reader announces).
+    pub fn with_label(mut self, label: &str) -> TextInput {
+        self.label = Some(label.to_owned());
+        self
+    }
+
+    /// Builder: preferred width when the parent does not fix it, texels.
+    pub fn with_width(mut self, width: f32) -> TextInput {
+        if width.is_finite() && width > 0.0 {
+            self.width = width;
+        }
+        self
+    }
+
+    /// The text.
+    pub fn text(&self) -> &str {
+        self.editor.text()
+    }
+
+    /// The editing state (caret, selection, limit).
+    pub fn editor(&self) -> &TextEditor {
+        &self.editor
+    }
+
+    /// Replaces the text (no action is emitted; use through
+    /// `WidgetMut::downcast_mut`, which relays out).
+    pub fn set_text(&mut self, text: &str) {
+        self.editor.set_text(text);
+        self.text.set_text(self.editor.text());
+    }
+
+    /// Moves the caret / selection (byte offsets, snapped to char boundaries).
+    pub fn set_selection(&mut self, anchor: usize, caret: usize) {
+        self.editor.set_caret(anchor, false);
+        self.editor.set_caret(caret, true);
+    }
+
+    /// How far the text is scrolled left to keep the caret visible, texels.
+    pub fn scroll_x(&self) -> f32 {
+        self.scroll_x
+    }
+
+    /// The caret's rect in canvas texels for a field at `field` (as of the
+    /// last layout); useful for IME placement and tests.
+    pub fn caret_rect(&self, field: Rect) -> Rect {
+        let x = self.text_origin(field).x + self.caret_offset();
+        let h = self.theme.font_size * 1.2;
+        Rect::new(x, field.center().y - h / 2.0, CARET_WIDTH, h)
+    }
+
+    fn caret_offset(&self) -> f32 {
+        self.text
+            .current_layout()
+            .map_or(0.0, |l| caret_x(l, self.editor.caret()))
+    }
+
+    /// Canvas position of the text layout's top-left for a field at `field`.
+    fn text_origin(&self, field: Rect) -> Vec2 {
+        let h = self.text.current_layout().map_or(0.0, |l| l.size().height);
+        Vec2::new(
+            field.min.x + self.theme.padding - self.scroll_x,
+            (field.center().y - h / 2.0).round(),
+        )
+    }
+
+    /// The caret byte under canvas x `x`.
+    fn byte_at(&mut self, cx: &EventCtx<'_>, x: f32) -> usize {
+        let origin = self.text_origin(cx.rect());
+        let len = self.editor.text().len();
+        let layout = self.text.layout(cx.text(), f32::INFINITY);
+        byte_at_x(layout, len, x - origin.x)
+    }
+
+    /// After an edit: sync the shaped text, relayout (scroll), tell the app.
+    fn changed(&mut self, cx: &mut EventCtx<'_>, text_changed: bool) {
+        if text_changed {
+            self.text.set_text(self.editor.text());
+            cx.emit(Action::TextChanged(self.editor.text().to_owned()));
+            cx.request_accessibility();
+        }
+        cx.request_layout();
+    }
+
+    fn copy(&mut self) {
+        let sel = self.editor.selected_text();
+        if let Some(c) = &mut self.clipboard
+            && !sel.is_empty()
+        {
+            c.set(sel);
+        }
+    }
+
+    fn paste(&mut self) -> bool {
+        match self.clipboard.as_mut().and_then(|c| c.get()) {
+            Some(t) => self.editor.insert(&t),
+            None => false,
+        }
+    }
+}
+
+impl Default for TextInput {
+    fn default() -> Self {
+        TextInput::new()
+    }
+}
+
+fn style_for(theme: &Theme) -> TextStyle {
+    TextStyle::sized(theme.font_size).with_wrap(TextWrap::None)
+}
+
+impl Widget for TextInput {
+    fn layout(&mut self, cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
+        let w = if bc.max.width.is_finite() {
+            bc.max.width
+        } else {
+            self.width
+        };
+        let size = bc.constrain(Size::new(w, self.theme.control_height));
+        let inner = (size.width - 2.0 * self.theme.padding).max(0.0);
+        self.placeholder_text.layout(cx.text(), f32::INFINITY);
+        let layout = self.text.layout(cx.text(), f32::INFINITY);
+        let caret = caret_x(layout, self.editor.caret());
+        let text_w = layout.size().width;
+        if caret - self.scroll_x < 0.0 {
+            self.scroll_x = caret;
+        }
+        if caret + CARET_WIDTH - self.scroll_x > inner {
+            self.scroll_x = caret + CARET_WIDTH - inner;
+        }
+        let max_scroll = (text_w + CARET_WIDTH - inner).max(0.0);
+        self.scroll_x = self.scroll_x.clamp(0.0, max_scroll);
+        size
+    }
+
+    fn paint(&mut self, cx: &mut PaintCtx<'_>) {
+        let t = &self.theme;
+        let r = cx.rect();
+        let disabled = cx.is_disabled();
+        let focused = cx.is_focused();
+        let border = if disabled {
+            t.disabled
+        } else if focused {
+            t.accent
+        } else if cx.is_hovered() {
+            t.text_dim
+        } else {
+            t.border
+        };
+        let half = t.border_width / 2.0;
+        let p = cx.painter();
+        p.fill_rounded_rect(r, t.radius, t.popup);
+        p.stroke_rounded_rect(r.inflate(-half), t.radius, t.border_width, border);
+        let inner = Rect::from_min_max(
+            Vec2::new(r.min.x + t.padding * 0.5, r.min.y + t.border_width),
+            Vec2::new(r.max.x - t.padding * 0.5, r.max.y - t.border_width),
+        );
+        let origin = self.text_origin(r);
+        p.push_clip(inner);
+        if self.editor.text().is_empty() {
+            if let Some(l) = self.placeholder_text.current_layout() {
+                let color = if disabled { t.disabled } else { t.text_dim };
+                p.draw_text(l, Vec2::new(r.min.x + t.padding, origin.y), color);
+            }
+        } else if let Some(l) = self.text.current_layout() {
+            let sel = self.editor.selection();
+            if !sel.is_empty() {
+                let x0 = caret_x(l, sel.start);
+                let x1 = caret_x(l, sel.end);
+                let h = l.size().height;
+                let color = if focused {
+                    t.accent.with_opacity(0.35)
+                } else {
+                    t.text_dim.with_opacity(0.3)
+                };
+                p.fill_rect(
+                    Rect::new(origin.x + x0, origin.y, x1 - x0, h),
+                    color,
+                );
+            }
+            let color = if disabled { t.disabled } else { t.text };
+            p.draw_text(l, origin, color);
+        }
+        if focused && !disabled {
+            let caret = self.caret_rect(r);
+            p.fill_rect(
+                Rect::new(caret.min.x.round(), caret.min.y, CARET_WIDTH, caret.height()),
+                t.accent,
+            );
+        }
+        p.pop_clip();
+        if focused && !disabled {
+            let inset = t.border_width + t.focus_width / 2.0 + 1.0;
+            p.stroke_rounded_rect(
+                r.inflate(-inset),
+                (t.radius - inset).max(1.0),
+                t.focus_width * 0.5,
+                t.focus_ring.with_opacity(0.6),
+            );
+        }
+    }
+
+    fn on_pointer(&mut self, cx: &mut EventCtx<'_>, event: &PointerEvent) {
+        match event.kind {
+            PointerEventKind::Down(PointerButton::Primary) => {
+                let b = self.byte_at(cx, event.position.x);
+                self.editor.set_caret(b, false);
+                self.drag = Some(event.pointer);
+                cx.request_focus();
+                self.changed(cx, false);
+                cx.set_handled();
+            }
+            PointerEventKind::Move if self.drag == Some(event.pointer) => {
+                if cx.has_capture() {
+                    let b = self.byte_at(cx, event.position.x);
+                    self.editor.set_caret(b, true);
+                    self.changed(cx, false);
+                } else {
+                    self.drag = None;
+                }
+                cx.set_handled();
+            }
+            PointerEventKind::Up(_) | PointerEventKind::Cancel
+                if self.drag == Some(event.pointer) =>
+            {
+                self.drag = None;
+                cx.set_handled();
+            }
+            _ => {}
+        }
+    }
+
+    fn on_key(&mut self, cx: &mut EventCtx<'_>, event: &KeyEvent) {
+        if !event.is_press() {
+            return;
+        }
+        let m = event.modifiers;
+        let (word, extend) = (m.ctrl, m.shift);
+        let e = &mut self.editor;
+        let text_changed = match event.key {
+            Key::ArrowLeft => {
+                e.move_left(word, extend);
+                false
+            }
+            Key::ArrowRight => {
+                e.move_right(word, extend);
+                false
+            }
+            Key::Home => {
+                e.move_home(extend);
+                false
+            }
+            Key::End => {
+                e.move_end(extend);
+                false
+            }
+            Key::Backspace => e.backspace(word),
+            Key::Delete => e.delete_forward(word),
+            Key::Enter => {
+                cx.emit(Action::Submitted(e.text().to_owned()));
+                cx.set_handled();
+                return;
+            }
+            // The character arrives as a text event; keep the key from
+            // activating anything.
+            Key::Space => false,
+            Key::Character(c) if m.ctrl => match c.to_ascii_lowercase() {
+                'a' => {
+                    e.select_all();
+                    false
+                }
+                'c' => {
+                    self.copy();
+                    false
+                }
+                'x' => {
+                    self.copy();
+                    self.editor.delete_selection()
+                }
+                'v' => self.paste(),
+                _ => return,
+            },
+            _ => return,
+        };
+        self.changed(cx, text_changed);
+        cx.set_handled();
+    }
+
+    fn on_text(&mut self, cx: &mut EventCtx<'_>, text: &str) {
+        let changed = self.editor.insert(text);
+        self.changed(cx, changed);
+        cx.set_handled();
+    }
+
+    fn on_status(&mut self, cx: &mut EventCtx<'_>, status: &StatusChange) {
+        if let StatusChange::Focused(_) = status {
+            cx.request_paint();
+        }
+    }
+
+    fn accepts_pointer(&self) -> bool {
+        true
+    }
+
+    fn accepts_focus(&self) -> bool {
+        true
+    }
+
+    fn accessibility_role(&self) -> accesskit::Role {
+        accesskit::Role::TextInput
+    }
+
+    fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut accesskit::Node) {
+        if let Some(l) = &self.label {
+            node.set_label(l.as_str());
+        }
+        node.set_value(self.editor.text());
+        if !self.placeholder.is_empty() {
+            node.set_placeholder(self.placeholder.as_str());
+        }
+    }
+}
