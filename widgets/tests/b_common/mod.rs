@@ -1,0 +1,246 @@
+//! Shared helpers for the `b_*` widget tests: a backdrop that places children
+//! at fixed rects, a click-counting button, and golden PNG comparison.
+//!
+//! Bless goldens with `DIEGETIC_BLESS=1 cargo test -p diegetic-widgets`; a
+//! mismatch writes `<name>.actual.png` / `<name>.diff.png` under
+//! `widgets/target/golden/`.
+
+#![allow(dead_code)]
+
+use diegetic::glam::Vec2;
+use diegetic::render::Canvas;
+use diegetic::testing::Harness;
+use diegetic::{
+    Action, BoxConstraints, Color, EventCtx, InsertCtx, LayoutCtx, PaintCtx, PointerButton,
+    PointerEvent, PointerEventKind, Rect, Size, Widget,
+};
+
+/// Fills the canvas with the theme background and places each child at a
+/// fixed rect (texels).
+pub struct Place {
+    background: Color,
+    slots: Vec<Rect>,
+    pending: Vec<Box<dyn Widget>>,
+}
+
+impl Place {
+    pub fn new() -> Place {
+        Place {
+            background: diegetic_widgets::Theme::dark().background,
+            slots: Vec::new(),
+            pending: Vec::new(),
+        }
+    }
+
+    pub fn at(mut self, rect: Rect, w: impl Widget) -> Place {
+        self.slots.push(rect);
+        self.pending.push(Box::new(w));
+        self
+    }
+}
+
+impl Widget for Place {
+    fn on_insert(&mut self, cx: &mut InsertCtx<'_>) {
+        for w in self.pending.drain(..) {
+            cx.add_child_boxed(w);
+        }
+    }
+
+    fn layout(&mut self, cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
+        for (c, r) in cx.children().iter().zip(self.slots.clone()) {
+            cx.layout_child(*c, BoxConstraints::tight(r.size()));
+            cx.place_child(*c, r.min);
+        }
+        bc.max
+    }
+
+    fn paint(&mut self, cx: &mut PaintCtx<'_>) {
+        let r = cx.rect();
+        cx.painter().fill_rect(r, self.background);
+    }
+}
+
+/// A button that emits `Clicked` on a click (stand-in for the real Button,
+/// which lives on another branch).
+pub struct ClickTarget;
+
+impl Widget for ClickTarget {
+    fn layout(&mut self, _cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
+        bc.constrain(Size::new(80.0, 30.0))
+    }
+
+    fn on_pointer(&mut self, cx: &mut EventCtx<'_>, event: &PointerEvent) {
+        if let PointerEventKind::Click(PointerButton::Primary) = event.kind {
+            cx.emit(Action::Clicked);
+            cx.set_handled();
+        }
+    }
+
+    fn paint(&mut self, cx: &mut PaintCtx<'_>) {
+        let r = cx.rect();
+        cx.painter()
+            .fill_rounded_rect(r, 4.0, Color::from_rgb_u32(0x30506a));
+    }
+
+    fn accepts_pointer(&self) -> bool {
+        true
+    }
+
+    fn accepts_focus(&self) -> bool {
+        true
+    }
+}
+
+/// A fixed-size row that paints a label-like bar (content for scroll tests).
+pub struct Row {
+    pub height: f32,
+    pub index: usize,
+    pub focusable: bool,
+    text: Option<diegetic::CachedText>,
+}
+
+impl Row {
+    pub fn new(index: usize, height: f32) -> Row {
+        Row {
+            height,
+            index,
+            focusable: false,
+            text: Some(diegetic::CachedText::new(
+                format!("Log entry {index:02}  ·  sector {}", index * 7 % 13),
+                diegetic::TextStyle::sized(16.0).with_wrap(diegetic::TextWrap::None),
+            )),
+        }
+    }
+
+    pub fn focusable(mut self) -> Row {
+        self.focusable = true;
+        self
+    }
+}
+
+impl Widget for Row {
+    fn layout(&mut self, cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
+        if let Some(t) = &mut self.text {
+            t.layout(cx.text(), f32::INFINITY);
+        }
+        bc.constrain(Size::new(bc.min.width.max(100.0), self.height))
+    }
+
+    fn paint(&mut self, cx: &mut PaintCtx<'_>) {
+        let theme = diegetic_widgets::Theme::dark();
+        let r = cx.rect();
+        let focused = cx.is_focused();
+        let hovered = cx.is_hovered();
+        let p = cx.painter();
+        let fill = if focused || hovered {
+            theme.surface_hover
+        } else if self.index % 2 == 0 {
+            theme.surface
+        } else {
+            theme.popup
+        };
+        p.fill_rect(r.inflate(-1.0), fill);
+        if let Some(l) = self.text.as_ref().and_then(|t| t.current_layout()) {
+            let y = (r.center().y - l.size().height / 2.0).round();
+            p.draw_text(l, Vec2::new(r.min.x + 10.0, y), theme.text);
+        }
+        if focused {
+            p.stroke_rect(r.inflate(-2.0), 2.0, theme.focus_ring);
+        }
+    }
+
+    fn on_pointer(&mut self, cx: &mut EventCtx<'_>, event: &PointerEvent) {
+        if let PointerEventKind::Click(PointerButton::Primary) = event.kind {
+            cx.emit(Action::Selected(self.index));
+            cx.set_handled();
+        }
+    }
+
+    fn accepts_pointer(&self) -> bool {
+        true
+    }
+
+    fn accepts_focus(&self) -> bool {
+        self.focusable
+    }
+}
+
+fn straight_rgba(canvas: &Canvas) -> Vec<u8> {
+    let mut px = canvas.pixels().to_vec();
+    diegetic::render::upload::unpremultiply(&mut px);
+    px
+}
+
+fn decode(path: &std::path::Path) -> Option<(u32, u32, Vec<u8>)> {
+    let file = std::fs::File::open(path).ok()?;
+    let mut reader = png::Decoder::new(file).read_info().ok()?;
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).ok()?;
+    if info.color_type != png::ColorType::Rgba || info.bit_depth != png::BitDepth::Eight {
+        return None;
+    }
+    buf.truncate(info.buffer_size());
+    Some((info.width, info.height, buf))
+}
+
+/// Renders the harness and compares with `tests/golden/<name>.png`.
+pub fn check_golden(name: &str, h: &mut Harness) {
+    h.render();
+    let canvas = h.canvas();
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let golden = root.join("tests/golden").join(format!("{name}.png"));
+    if std::env::var_os("DIEGETIC_BLESS").is_some() {
+        canvas.save_png(&golden).expect("write golden");
+        return;
+    }
+    let actual = straight_rgba(canvas);
+    let expected = decode(&golden);
+    let same = matches!(&expected, Some((w, h, px)) if *w == canvas.width() && *h == canvas.height() && *px == actual);
+    if same {
+        return;
+    }
+    let out = root.join("target/golden");
+    std::fs::create_dir_all(&out).expect("mkdir target/golden");
+    canvas
+        .save_png(out.join(format!("{name}.actual.png")))
+        .expect("write actual");
+    let mut diff = Canvas::new(canvas.width(), canvas.height()).expect("diff canvas");
+    let (w, hgt) = (canvas.width(), canvas.height());
+    let mut differing = 0;
+    {
+        let d = diff.pixels_mut();
+        for i in 0..(w * hgt) as usize {
+            let a = actual.get(i * 4..i * 4 + 4);
+            let e = expected
+                .as_ref()
+                .and_then(|(_, _, px)| px.get(i * 4..i * 4 + 4));
+            let px = if a == e {
+                let g = a.map_or(0, |a| a[0] / 4 + a[1] / 4 + a[2] / 4);
+                [g / 2, g / 2, g / 2, 255]
+            } else {
+                differing += 1;
+                [255, 0, 0, 255]
+            };
+            d[i * 4..i * 4 + 4].copy_from_slice(&px);
+        }
+    }
+    diff.save_png(out.join(format!("{name}.diff.png")))
+        .expect("write diff");
+    panic!(
+        "golden {name} differs ({differing} texels; missing golden: {}); see widgets/target/golden/. \
+         Bless with DIEGETIC_BLESS=1 cargo test -p diegetic-widgets",
+        expected.is_none()
+    );
+}
+
+/// Whether `inner` lies inside `outer` (with a small float slack).
+pub fn inside(inner: Rect, outer: Rect) -> bool {
+    inner.min.x >= outer.min.x - 0.01
+        && inner.min.y >= outer.min.y - 0.01
+        && inner.max.x <= outer.max.x + 0.01
+        && inner.max.y <= outer.max.y + 0.01
+}
+
+pub fn canvas_rect(h: &Harness) -> Rect {
+    Rect::from_origin_size(Vec2::ZERO, h.ui().canvas_size())
+}
