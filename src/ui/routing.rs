@@ -22,7 +22,8 @@ impl Ui {
     /// target (see [`Ui::hit_test_with_radius`], with the pointer's search
     /// radius), bubbling to ancestors until handled. `Down` presses and
     /// implicitly captures the target and focuses its nearest focusable
-    /// ancestor-or-self (clearing focus when there is none); `Up` over the
+    /// ancestor-or-self (a popup's owner counts as the parent of the popup's
+    /// root; focus is cleared when there is none); `Up` over the
     /// pressed widget, within the drag threshold, also sends it a `Click`. A
     /// `Down` outside the topmost popup is consumed when that popup is
     /// [`PopupClose::OnOutsidePress`] (which also closes it) or
@@ -113,12 +114,17 @@ impl Ui {
             self.set_focus_internal(None);
             return false;
         };
+        // A popup belongs to its owner: a press on a non-focusable part of
+        // it (a dropdown's list) keeps focus on the owner instead of clearing it.
         let mut focus_target = Some(target);
         while let Some(f) = focus_target {
             if self.can_focus(f) {
                 break;
             }
-            focus_target = self.tree.parent(f);
+            focus_target = self.tree.parent(f).or_else(|| {
+                let i = self.st.popup_index(f)?;
+                self.st.popups.get(i).and_then(|p| p.owner)
+            });
         }
         self.set_focus_internal(focus_target);
         let ps = self.st.pointer_mut(pointer);

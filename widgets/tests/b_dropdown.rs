@@ -74,7 +74,7 @@ fn list_stays_inside_the_canvas_near_every_edge() {
         ("bottom-right", Rect::new(310.0, 270.0, 50.0, 30.0)),
     ];
     for (name, field) in cases {
-        let (mut h, id) = setup(canvas, field, Dropdown::new(many.clone()));
+        let (mut h, id) = setup(canvas, field, Dropdown::new(many.clone()).with_max_visible(6));
         h.click_widget(id).unwrap();
         let p = popup(&h).unwrap_or_else(|| panic!("{name}: opened"));
         let c = canvas_rect(&h);
@@ -83,6 +83,7 @@ fn list_stays_inside_the_canvas_near_every_edge() {
             let visible = h.ui().rect(item).unwrap().intersect(&h.ui().clip_rect(item).unwrap());
             assert!(visible.is_empty() || inside(visible, c), "{name}: item inside");
         }
+        assert!(!p.rect.intersects(&field), "{name}: the list does not cover the field");
         match name {
             "top" => assert!(p.rect.min.y >= field.max.y, "top: below"),
             "bottom" => assert!(p.rect.max.y <= field.min.y, "bottom: flipped above"),
@@ -293,8 +294,13 @@ fn long_list_scrolls_and_keeps_the_highlight_visible() {
     assert!(dragged.min.y < after.min.y - 40.0);
     assert!(h.take_actions().is_empty());
     assert!(dd(&h, id).is_open());
+    assert_eq!(h.focused(), Some(id), "pressing in the list keeps focus on the field");
+    // The pointer highlighted the item it pressed; keys continue from there.
+    let hl = dd(&h, id).highlighted().unwrap();
+    h.key(Key::ArrowDown);
+    assert!(visible(&h, hl + 1));
     h.key(Key::Enter);
-    assert_eq!(h.pop_action().unwrap().action, Action::Selected(hl));
+    assert_eq!(h.pop_action().unwrap().action, Action::Selected(hl + 1));
 }
 
 #[test]

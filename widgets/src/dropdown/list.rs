@@ -11,9 +11,10 @@ use std::rc::Rc;
 
 use diegetic::accesskit;
 use diegetic::glam::Vec2;
+use diegetic::render::TextWrap;
 use diegetic::{
     AccessCtx, BoxConstraints, CachedText, EventCtx, InsertCtx, LayoutCtx, PaintCtx,
-    PointerButton, PointerEvent, PointerEventKind, Rect, Size, StatusChange, TextStyle, TextWrap,
+    PointerButton, PointerEvent, PointerEventKind, Rect, Size, StatusChange, TextStyle,
     Widget, WidgetId,
 };
 
@@ -54,6 +55,7 @@ pub(crate) struct DropdownList {
     theme: Theme,
     labels: Vec<String>,
     max_visible: usize,
+    max_height: f32,
     shared: Rc<ListShared>,
     reveal: Option<usize>,
     text_width: Option<f32>,
@@ -65,6 +67,7 @@ impl DropdownList {
         theme: Theme,
         labels: Vec<String>,
         max_visible: usize,
+        max_height: f32,
         shared: Rc<ListShared>,
         reveal: Option<usize>,
     ) -> DropdownList {
@@ -72,6 +75,7 @@ impl DropdownList {
             theme,
             labels,
             max_visible,
+            max_height,
             shared,
             reveal,
             text_width: None,
@@ -115,7 +119,7 @@ impl Widget for DropdownList {
         let visible = n.min(self.max_visible.max(1));
         let h = t.control_height;
         let natural_h = visible as f32 * h + 2.0 * inset;
-        let height = natural_h.min(bc.max.height);
+        let height = natural_h.min(self.max_height).min(bc.max.height);
         let scrolls = (n as f32 * h + 2.0 * inset) > height + 0.5;
         let gutter = if scrolls { SCROLLBAR_GUTTER } else { 0.0 };
         let width = text_w + 2.0 * t.padding + ItemLook::MARK_ROOM + gutter + 2.0 * inset;

@@ -13,11 +13,12 @@ use std::rc::Rc;
 
 use diegetic::accesskit;
 use diegetic::glam::Vec2;
+use diegetic::render::TextWrap;
 use diegetic::render::{LineCap, LineJoin, PathBuilder, Stroke};
 use diegetic::{
     AccessCtx, Action, BoxConstraints, CachedText, EventCtx, Key, KeyEvent, LayoutCtx, PaintCtx,
     PointerButton, PointerEvent, PointerEventKind, PopupClose, PopupOptions, Rect, Size,
-    StatusChange, TextStyle, TextWrap, Widget, WidgetId,
+    StatusChange, TextStyle, Widget, WidgetId,
 };
 
 use crate::Theme;
@@ -180,14 +181,22 @@ impl Dropdown {
             ..ListShared::default()
         });
         shared.highlight.set(Some(highlight));
+        // Prefer a shorter, scrolling list on one side of the field over one
+        // that covers the field; overlap only when neither side fits 3 items.
+        let field = cx.rect();
+        let canvas_h = cx.canvas_size().height;
+        let room = (canvas_h - field.max.y).max(field.min.y);
+        let min_room = 3.0 * self.theme.control_height + 2.0 * list::frame_inset(&self.theme);
+        let max_height = if room >= min_room { room } else { canvas_h };
         let list = DropdownList::new(
             self.theme.clone(),
             self.items.clone(),
             self.max_visible,
+            max_height,
             shared.clone(),
             Some(highlight),
         );
-        let options = PopupOptions::anchored(cx.rect())
+        let options = PopupOptions::anchored(field)
             .with_close(PopupClose::OnOutsidePress)
             .matching_anchor_width();
         let root = cx.open_popup(list, options);

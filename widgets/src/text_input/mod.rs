@@ -15,10 +15,11 @@ pub use editor::TextEditor;
 
 use diegetic::accesskit;
 use diegetic::glam::Vec2;
+use diegetic::render::TextWrap;
 use diegetic::{
     AccessCtx, Action, BoxConstraints, CachedText, EventCtx, Key, KeyEvent, LayoutCtx, PaintCtx,
     PointerButton, PointerEvent, PointerEventKind, PointerId, Rect, Size, StatusChange, TextStyle,
-    TextWrap, Widget,
+    Widget,
 };
 
 use crate::Theme;
