@@ -12,9 +12,9 @@
 use diegetic::glam::Vec2;
 use diegetic::render::{FillRule, Image, ImageQuality, PathBuilder};
 use diegetic::{
-    BoxConstraints, CachedText, Canvas, Color, CornerRadii, EventCtx, LayoutCtx,
-    PaintCtx, PixelRect, PointerButton, PointerId, PointerInput, PopupOptions, Rect, Size,
-    StatusChange, TextAlign, TextStyle, Ui, Widget, WidgetId,
+    BoxConstraints, CachedText, Canvas, Color, CornerRadii, EventCtx, LayoutCtx, PaintCtx,
+    PixelRect, PointerButton, PointerId, PointerInput, PopupOptions, Rect, Size, StatusChange,
+    TextAlign, TextStyle, Ui, Widget, WidgetId,
 };
 use proptest::prelude::*;
 
@@ -233,7 +233,15 @@ fn op() -> impl Strategy<Value = Op> {
     ]
 }
 
-const WORDS: &[&str] = &["Go", "AVAWAY", "Settings", "Hi there, pilot", "Volume 11", "ÿé", ""];
+const WORDS: &[&str] = &[
+    "Go",
+    "AVAWAY",
+    "Settings",
+    "Hi there, pilot",
+    "Volume 11",
+    "ÿé",
+    "",
+];
 
 /// Test-side model: which widgets exist (ids may go stale through removals).
 struct World {
@@ -243,7 +251,12 @@ struct World {
 
 impl World {
     fn live(&self, i: u8) -> Option<WidgetId> {
-        let live: Vec<WidgetId> = self.ids.iter().copied().filter(|id| self.ui.contains(*id)).collect();
+        let live: Vec<WidgetId> = self
+            .ids
+            .iter()
+            .copied()
+            .filter(|id| self.ui.contains(*id))
+            .collect();
         if live.is_empty() {
             None
         } else {
@@ -270,11 +283,22 @@ impl World {
     fn apply(&mut self, op: &Op) {
         let q = |v: i16| f32::from(v) * 0.75; // quarter-texel positions
         match op.clone() {
-            Op::Insert { parent, kind, rect, hue, param } => {
+            Op::Insert {
+                parent,
+                kind,
+                rect,
+                hue,
+                param,
+            } => {
                 let Some(parent) = self.live(parent) else {
                     return;
                 };
-                let r = Rect::new(q(rect.0), q(rect.1), f32::from(rect.2), f32::from(rect.3) * 0.5 + 1.0);
+                let r = Rect::new(
+                    q(rect.0),
+                    q(rect.1),
+                    f32::from(rect.2),
+                    f32::from(rect.3) * 0.5 + 1.0,
+                );
                 let kind = match kind {
                     0 => Kind::Panel {
                         radius: f32::from(param % 12),
@@ -287,7 +311,9 @@ impl World {
                     2 => Kind::Blob {
                         outset: f32::from(param % 4) * 1.5,
                     },
-                    _ => Kind::Picture { smooth: param % 2 == 0 },
+                    _ => Kind::Picture {
+                        smooth: param % 2 == 0,
+                    },
                 };
                 let index = self.ui.children(parent).len();
                 if let Ok(mut h) = self.ui.widget_mut(parent)
@@ -310,25 +336,43 @@ impl World {
             }
             Op::Move(i, dx, dy) => {
                 if let Some(id) = self.live(i) {
-                    self.edit_rect(id, |r| *r = r.translate(Vec2::new(f32::from(dx) * 0.5, f32::from(dy) * 0.5)));
+                    self.edit_rect(id, |r| {
+                        *r = r.translate(Vec2::new(f32::from(dx) * 0.5, f32::from(dy) * 0.5))
+                    });
                 }
             }
             Op::Resize(i, w, h) => {
                 if let Some(id) = self.live(i) {
-                    self.edit_rect(id, |r| *r = Rect::new(r.min.x, r.min.y, f32::from(w), f32::from(h) * 0.75));
+                    self.edit_rect(id, |r| {
+                        *r = Rect::new(r.min.x, r.min.y, f32::from(w), f32::from(h) * 0.75)
+                    });
                 }
             }
             Op::Hover(x, y) => {
-                self.ui.pointer_event(PointerId::MOUSE, PointerInput::Move, Vec2::new(f32::from(x) * 0.25, f32::from(y) * 0.25));
+                self.ui.pointer_event(
+                    PointerId::MOUSE,
+                    PointerInput::Move,
+                    Vec2::new(f32::from(x) * 0.25, f32::from(y) * 0.25),
+                );
             }
             Op::Click(x, y) => {
                 let p = Vec2::new(f32::from(x) * 0.25, f32::from(y) * 0.25);
-                self.ui.pointer_event(PointerId::MOUSE, PointerInput::Move, p);
-                self.ui.pointer_event(PointerId::MOUSE, PointerInput::Down(PointerButton::Primary), p);
-                self.ui.pointer_event(PointerId::MOUSE, PointerInput::Up(PointerButton::Primary), p);
+                self.ui
+                    .pointer_event(PointerId::MOUSE, PointerInput::Move, p);
+                self.ui.pointer_event(
+                    PointerId::MOUSE,
+                    PointerInput::Down(PointerButton::Primary),
+                    p,
+                );
+                self.ui.pointer_event(
+                    PointerId::MOUSE,
+                    PointerInput::Up(PointerButton::Primary),
+                    p,
+                );
             }
             Op::Leave => {
-                self.ui.pointer_event(PointerId::MOUSE, PointerInput::Leave, Vec2::ZERO);
+                self.ui
+                    .pointer_event(PointerId::MOUSE, PointerInput::Leave, Vec2::ZERO);
             }
             Op::EditText(i, t) => {
                 if let Some(id) = self.live(i)
@@ -393,12 +437,28 @@ impl World {
             Op::OpenPopup(x, y, w, h, hue) => {
                 let anchor = Rect::new(f32::from(x) * 0.25, f32::from(y) * 0.25, 10.0, 6.0);
                 let size = Size::new(f32::from(w), f32::from(h));
-                let mut panel = W::new(Kind::Panel { radius: 4.0, clip: false }, hue, size);
+                let mut panel = W::new(
+                    Kind::Panel {
+                        radius: 4.0,
+                        clip: false,
+                    },
+                    hue,
+                    size,
+                );
                 panel.kids.push(Rect::new(2.0, 2.0, size.width - 4.0, 12.0));
-                if let Ok(root) = self.ui.open_popup(None, panel, PopupOptions::anchored(anchor)) {
+                if let Ok(root) = self
+                    .ui
+                    .open_popup(None, panel, PopupOptions::anchored(anchor))
+                {
                     self.ids.push(root);
-                    let text = Kind::Text { size: 11.0, text: "Item".into() };
-                    if let Ok(t) = self.ui.add_child(root, W::new(text, hue, Size::new(10.0, 10.0))) {
+                    let text = Kind::Text {
+                        size: 11.0,
+                        text: "Item".into(),
+                    };
+                    if let Ok(t) = self
+                        .ui
+                        .add_child(root, W::new(text, hue, Size::new(10.0, 10.0)))
+                    {
                         self.ids.push(t);
                     }
                 }
@@ -407,10 +467,12 @@ impl World {
                 self.ui.close_topmost_popup();
             }
             Op::CanvasResize(w, h) => {
-                self.ui.set_canvas_size(Size::new(f32::from(w), f32::from(h)));
+                self.ui
+                    .set_canvas_size(Size::new(f32::from(w), f32::from(h)));
             }
             Op::Background(c) => {
-                self.ui.set_background(Color::rgba(c, 40, 60, if c % 2 == 0 { 255 } else { 0 }));
+                self.ui
+                    .set_background(Color::rgba(c, 40, 60, if c % 2 == 0 { 255 } else { 0 }));
             }
             Op::Nothing => {}
         }

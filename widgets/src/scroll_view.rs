@@ -273,7 +273,11 @@ impl ScrollView {
             return Size::ZERO;
         };
         let max = Size::new(
-            if self.axes[0] { f32::INFINITY } else { avail.width },
+            if self.axes[0] {
+                f32::INFINITY
+            } else {
+                avail.width
+            },
             if self.axes[1] {
                 f32::INFINITY
             } else {
@@ -281,7 +285,11 @@ impl ScrollView {
             },
         );
         let min = Size::new(
-            if avail.width.is_finite() { avail.width } else { 0.0 },
+            if avail.width.is_finite() {
+                avail.width
+            } else {
+                0.0
+            },
             0.0,
         );
         cx.layout_child(c, BoxConstraints::new(min, max))
@@ -361,10 +369,8 @@ impl Widget for ScrollView {
         let size = cx.size();
         let local = event.local;
         match event.kind {
-            PointerEventKind::Scroll(delta) => {
-                if self.apply_offset(cx, self.offset + delta) {
-                    cx.set_handled();
-                }
+            PointerEventKind::Scroll(delta) if self.apply_offset(cx, self.offset + delta) => {
+                cx.set_handled();
             }
             PointerEventKind::Down(_) => {
                 for a in 0..2 {

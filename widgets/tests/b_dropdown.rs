@@ -42,13 +42,21 @@ fn click_opens_list_below_and_choosing_emits_selected_from_the_dropdown() {
     assert_eq!(p.owner, Some(id));
     assert_eq!(p.layer, 1, "a popup layer of the same Ui");
     assert_eq!(p.rect.min.y, field.max.y, "directly below the field");
-    assert!(p.rect.width() >= field.width(), "at least as wide as the field");
+    assert!(
+        p.rect.width() >= field.width(),
+        "at least as wide as the field"
+    );
     assert_eq!(dd(&h, id).highlighted(), Some(1), "opens on the selection");
     let items = dd(&h, id).list_items();
     assert_eq!(items.len(), RES.len());
     h.click_widget(items[3]).unwrap();
-    assert_eq!(h.take_actions().iter().map(|a| (a.widget, a.action.clone())).collect::<Vec<_>>(),
-        vec![(id, Action::Selected(3))]);
+    assert_eq!(
+        h.take_actions()
+            .iter()
+            .map(|a| (a.widget, a.action.clone()))
+            .collect::<Vec<_>>(),
+        vec![(id, Action::Selected(3))]
+    );
     assert!(popup(&h).is_none(), "choosing closes the list");
     assert_eq!(dd(&h, id).selected(), Some(3));
     assert_eq!(dd(&h, id).selected_text(), Some("2560×1440"));
@@ -74,16 +82,34 @@ fn list_stays_inside_the_canvas_near_every_edge() {
         ("bottom-right", Rect::new(310.0, 270.0, 50.0, 30.0)),
     ];
     for (name, field) in cases {
-        let (mut h, id) = setup(canvas, field, Dropdown::new(many.clone()).with_max_visible(6));
+        let (mut h, id) = setup(
+            canvas,
+            field,
+            Dropdown::new(many.clone()).with_max_visible(6),
+        );
         h.click_widget(id).unwrap();
         let p = popup(&h).unwrap_or_else(|| panic!("{name}: opened"));
         let c = canvas_rect(&h);
-        assert!(inside(p.rect, c), "{name}: popup {:?} inside canvas", p.rect);
+        assert!(
+            inside(p.rect, c),
+            "{name}: popup {:?} inside canvas",
+            p.rect
+        );
         for item in dd(&h, id).list_items() {
-            let visible = h.ui().rect(item).unwrap().intersect(&h.ui().clip_rect(item).unwrap());
-            assert!(visible.is_empty() || inside(visible, c), "{name}: item inside");
+            let visible = h
+                .ui()
+                .rect(item)
+                .unwrap()
+                .intersect(&h.ui().clip_rect(item).unwrap());
+            assert!(
+                visible.is_empty() || inside(visible, c),
+                "{name}: item inside"
+            );
         }
-        assert!(!p.rect.intersects(&field), "{name}: the list does not cover the field");
+        assert!(
+            !p.rect.intersects(&field),
+            "{name}: the list does not cover the field"
+        );
         match name {
             "top" => assert!(p.rect.min.y >= field.max.y, "top: below"),
             "bottom" => assert!(p.rect.max.y <= field.min.y, "bottom: flipped above"),
@@ -114,12 +140,22 @@ fn item_over_a_button_gets_the_click_and_the_button_does_not() {
         .expect("an item overlaps the button");
     let at = h.center_of(items[over]).unwrap();
     assert!(button.contains(at));
-    assert_eq!(h.ui().hit_test(at), Some(items[over]), "the popup is in front");
+    assert_eq!(
+        h.ui().hit_test(at),
+        Some(items[over]),
+        "the popup is in front"
+    );
     h.click_at(at);
     let actions = h.take_actions();
     assert_eq!(actions.len(), 1);
-    assert_eq!((actions[0].widget, &actions[0].action), (id, &Action::Selected(over)));
-    assert!(!actions.iter().any(|a| a.widget == btn), "button not clicked");
+    assert_eq!(
+        (actions[0].widget, &actions[0].action),
+        (id, &Action::Selected(over))
+    );
+    assert!(
+        !actions.iter().any(|a| a.widget == btn),
+        "button not clicked"
+    );
 }
 
 #[test]
@@ -237,9 +273,11 @@ fn hover_highlights_the_item_under_the_pointer() {
     );
     h.click_widget(id).unwrap();
     let items = dd(&h, id).list_items();
-    h.hover_widget(diegetic::PointerId::MOUSE, items[3]).unwrap();
+    h.hover_widget(diegetic::PointerId::MOUSE, items[3])
+        .unwrap();
     assert_eq!(dd(&h, id).highlighted(), Some(3));
-    h.hover_widget(diegetic::PointerId::MOUSE, items[2]).unwrap();
+    h.hover_widget(diegetic::PointerId::MOUSE, items[2])
+        .unwrap();
     assert_eq!(dd(&h, id).highlighted(), Some(2));
     assert_eq!(h.focused(), Some(id), "the press focused the field");
     h.key(Key::Enter);
@@ -257,7 +295,10 @@ fn long_list_scrolls_and_keeps_the_highlight_visible() {
     h.ui_mut().set_focus(Some(id)).unwrap();
     h.key(Key::Enter);
     let p = popup(&h).unwrap();
-    assert!(p.rect.height() < 100.0 * 36.0, "the list does not show everything");
+    assert!(
+        p.rect.height() < 100.0 * 36.0,
+        "the list does not show everything"
+    );
     let visible = |h: &Harness, i: usize| {
         let item = dd(h, id).list_items()[i];
         let r = h.ui().rect(item).unwrap();
@@ -294,7 +335,11 @@ fn long_list_scrolls_and_keeps_the_highlight_visible() {
     assert!(dragged.min.y < after.min.y - 40.0);
     assert!(h.take_actions().is_empty());
     assert!(dd(&h, id).is_open());
-    assert_eq!(h.focused(), Some(id), "pressing in the list keeps focus on the field");
+    assert_eq!(
+        h.focused(),
+        Some(id),
+        "pressing in the list keeps focus on the field"
+    );
     // The pointer highlighted the item it pressed; keys continue from there.
     let hl = dd(&h, id).highlighted().unwrap();
     h.key(Key::ArrowDown);
@@ -392,7 +437,10 @@ fn golden_dropdown_closed_and_open_with_hover() {
                 Rect::new(16.0, 70.0, 165.0, 36.0),
                 Dropdown::new(RES).with_placeholder("Resolution…"),
             )
-            .at(Rect::new(16.0, 124.0, 165.0, 36.0), Dropdown::new(RES).with_selected(0)),
+            .at(
+                Rect::new(16.0, 124.0, 165.0, 36.0),
+                Dropdown::new(RES).with_selected(0),
+            ),
     );
     let kids = h.ui().children(h.root().unwrap()).to_vec();
     // Focused closed field, a disabled one, and an open list with hover.
@@ -401,6 +449,7 @@ fn golden_dropdown_closed_and_open_with_hover() {
     check_golden("b_dropdown_closed", &mut h);
     h.click_widget(kids[1]).unwrap();
     let items = dd(&h, kids[1]).list_items();
-    h.hover_widget(diegetic::PointerId::MOUSE, items[3]).unwrap();
+    h.hover_widget(diegetic::PointerId::MOUSE, items[3])
+        .unwrap();
     check_golden("b_dropdown_open", &mut h);
 }

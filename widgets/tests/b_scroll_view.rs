@@ -60,8 +60,15 @@ fn wheel_scrolls_and_clamps() {
     assert_eq!(offset(&h, sv), Vec2::ZERO);
     // Hits follow the scroll and respect the clip.
     h.scroll_at(VIEW.center(), Vec2::new(0.0, 60.0));
-    assert_eq!(h.ui().hit_test(Vec2::new(100.0, VIEW.min.y + 1.0)), Some(rows[2]));
-    assert_ne!(h.ui().hit_test(Vec2::new(100.0, VIEW.min.y - 1.0)), Some(rows[1]), "clipped");
+    assert_eq!(
+        h.ui().hit_test(Vec2::new(100.0, VIEW.min.y + 1.0)),
+        Some(rows[2])
+    );
+    assert_ne!(
+        h.ui().hit_test(Vec2::new(100.0, VIEW.min.y - 1.0)),
+        Some(rows[1]),
+        "clipped"
+    );
 }
 
 #[test]
@@ -84,7 +91,12 @@ fn content_drag_scrolls_but_clicks_still_reach_children() {
 #[test]
 fn scrollbar_thumb_drags_with_capture() {
     let (mut h, sv, _) = setup(40, false);
-    let thumb = h.ui().widget::<ScrollView>(sv).unwrap().vertical_thumb().unwrap();
+    let thumb = h
+        .ui()
+        .widget::<ScrollView>(sv)
+        .unwrap()
+        .vertical_thumb()
+        .unwrap();
     let tr = h.ui().rect(thumb).unwrap();
     assert!(tr.height() > 0.0 && tr.max.x <= VIEW.max.x && tr.min.x > VIEW.max.x - 12.0);
     let max = h.ui().widget::<ScrollView>(sv).unwrap().max_offset().y;
@@ -93,9 +105,15 @@ fn scrollbar_thumb_drags_with_capture() {
     h.pointer_move(PointerId::MOUSE, c + Vec2::new(0.0, 40.0));
     let o = offset(&h, sv).y;
     let track_room = VIEW.height() - 4.0 - tr.height();
-    assert!((o - 40.0 / track_room * max).abs() < 1.0, "proportional: {o}");
+    assert!(
+        (o - 40.0 / track_room * max).abs() < 1.0,
+        "proportional: {o}"
+    );
     let tr2 = h.ui().rect(thumb).unwrap();
-    assert!((tr2.min.y - tr.min.y - 40.0).abs() < 1.0, "thumb follows: {tr2:?}");
+    assert!(
+        (tr2.min.y - tr.min.y - 40.0).abs() < 1.0,
+        "thumb follows: {tr2:?}"
+    );
     // Far outside the canvas the capture keeps tracking: pinned at the end.
     h.pointer_move(PointerId::MOUSE, Vec2::new(900.0, 900.0));
     assert_eq!(offset(&h, sv).y, max);
@@ -129,9 +147,18 @@ fn short_content_does_not_scroll_or_show_a_bar() {
     let (mut h, sv, rows) = setup(3, false);
     h.scroll_at(VIEW.center(), Vec2::new(0.0, 50.0));
     assert_eq!(offset(&h, sv), Vec2::ZERO);
-    let thumb = h.ui().widget::<ScrollView>(sv).unwrap().vertical_thumb().unwrap();
+    let thumb = h
+        .ui()
+        .widget::<ScrollView>(sv)
+        .unwrap()
+        .vertical_thumb()
+        .unwrap();
     assert!(h.ui().rect(thumb).unwrap().is_empty());
-    assert_eq!(h.ui().rect(rows[0]).unwrap().width(), VIEW.width(), "no gutter");
+    assert_eq!(
+        h.ui().rect(rows[0]).unwrap().width(),
+        VIEW.width(),
+        "no gutter"
+    );
 }
 
 #[test]
@@ -151,7 +178,10 @@ fn horizontal_scrolling() {
     assert!(v.horizontal_thumb().is_some());
     assert_eq!(
         v.max_offset(),
-        Vec2::new(900.0 - (VIEW.width() - 10.0), 400.0 - (VIEW.height() - 10.0))
+        Vec2::new(
+            900.0 - (VIEW.width() - 10.0),
+            400.0 - (VIEW.height() - 10.0)
+        )
     );
     assert_eq!(
         h.ui().widget_dyn(sv).unwrap().accessibility_role(),
@@ -161,11 +191,13 @@ fn horizontal_scrolling() {
 
 #[test]
 fn golden_scrolled_list_with_scrollbar() {
-    let (mut h, _sv, _rows) = setup(30, true);
-    h.scroll_at(VIEW.center(), Vec2::new(0.0, 200.0));
+    let (mut h, sv, rows) = setup(30, true);
+    // Focus a row, then scroll by wheel with the pointer resting on a row.
     h.tab();
-    h.ui_mut().set_focus(None).unwrap();
-    let c = h.center_of(_rows[9]).unwrap();
+    h.tab();
+    h.scroll_at(VIEW.center(), Vec2::new(0.0, 215.0));
+    assert_eq!(offset(&h, sv).y, 215.0);
+    let c = h.center_of(rows[10]).unwrap();
     h.mouse_move(c);
     check_golden("b_scroll_view", &mut h);
 }

@@ -83,6 +83,7 @@ fn typing_and_editing_keys() {
 #[test]
 fn word_jumps_and_word_deletion() {
     let (mut h, id) = setup(TextInput::with_text("alpha beta, gamma"));
+    h.key(Key::End);
     h.key_with(Key::ArrowLeft, CTRL);
     assert_eq!(ti(&h, id).editor().caret(), 12, "start of gamma");
     h.key_with(Key::ArrowLeft, CTRL);
@@ -140,7 +141,11 @@ fn max_length_counts_chars() {
     assert_eq!(ti(&h, id).text(), "日本語テキ", "full: typing is ignored");
     h.key_with(Key::ArrowLeft, SHIFT);
     h.type_text("yz");
-    assert_eq!(ti(&h, id).text(), "日本語テy", "replacing a selection keeps the limit");
+    assert_eq!(
+        ti(&h, id).text(),
+        "日本語テy",
+        "replacing a selection keeps the limit"
+    );
 }
 
 #[test]
@@ -149,25 +154,50 @@ fn pointer_drag_selects_and_click_places_the_caret() {
     let left = FIELD.min.x + 10.0; // theme padding: the text starts here
     // Drag from the text start to far right: everything is selected.
     let y = FIELD.center().y;
-    h.drag(PointerId::MOUSE, Vec2::new(left - 2.0, y), Vec2::new(FIELD.max.x - 2.0, y), 6);
+    h.drag(
+        PointerId::MOUSE,
+        Vec2::new(left - 2.0, y),
+        Vec2::new(FIELD.max.x - 2.0, y),
+        6,
+    );
     assert_eq!(ti(&h, id).editor().selected_text(), "héllo wörld");
     // Drag back from the end to the middle: a suffix is selected, ending on a
     // char boundary.
     let mid = left + 40.0;
-    h.drag(PointerId::MOUSE, Vec2::new(FIELD.max.x - 2.0, y), Vec2::new(mid, y), 6);
+    h.drag(
+        PointerId::MOUSE,
+        Vec2::new(FIELD.max.x - 2.0, y),
+        Vec2::new(mid, y),
+        6,
+    );
     let e = ti(&h, id).editor();
     let sel = e.selected_text().to_owned();
-    assert!(!sel.is_empty() && sel.len() < "héllo wörld".len(), "{sel:?}");
+    assert!(
+        !sel.is_empty() && sel.len() < "héllo wörld".len(),
+        "{sel:?}"
+    );
     assert!("héllo wörld".ends_with(&sel));
-    assert!(ti(&h, id).text().is_char_boundary(ti(&h, id).editor().caret()));
+    assert!(
+        ti(&h, id)
+            .text()
+            .is_char_boundary(ti(&h, id).editor().caret())
+    );
     // A drag past the field's left edge (captured) selects to the start.
-    h.drag(PointerId::MOUSE, Vec2::new(mid, y), Vec2::new(-50.0, y + 30.0), 6);
+    h.drag(
+        PointerId::MOUSE,
+        Vec2::new(mid, y),
+        Vec2::new(-50.0, y + 30.0),
+        6,
+    );
     assert_eq!(ti(&h, id).editor().selection().start, 0);
     // A plain click collapses the selection at the pointer.
     h.click_at(Vec2::new(left + 1.0, y));
     assert!(!ti(&h, id).editor().has_selection());
     assert_eq!(ti(&h, id).editor().caret(), 0);
-    assert!(changes(&mut h).is_empty(), "selection alone is no text change");
+    assert!(
+        changes(&mut h).is_empty(),
+        "selection alone is no text change"
+    );
 }
 
 #[test]

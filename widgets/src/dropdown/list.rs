@@ -13,14 +13,13 @@ use diegetic::accesskit;
 use diegetic::glam::Vec2;
 use diegetic::render::TextWrap;
 use diegetic::{
-    AccessCtx, BoxConstraints, CachedText, EventCtx, InsertCtx, LayoutCtx, PaintCtx,
-    PointerButton, PointerEvent, PointerEventKind, Rect, Size, StatusChange, TextStyle,
-    Widget, WidgetId,
+    AccessCtx, BoxConstraints, CachedText, EventCtx, InsertCtx, LayoutCtx, PaintCtx, PointerButton,
+    PointerEvent, PointerEventKind, Rect, Size, StatusChange, TextStyle, Widget, WidgetId,
 };
 
+use crate::Theme;
 use crate::containers::{Column, CrossAxisAlignment};
 use crate::scroll_view::{SCROLLBAR_GUTTER, ScrollView};
-use crate::Theme;
 
 /// State shared by an open dropdown and its list.
 #[derive(Debug, Default)]

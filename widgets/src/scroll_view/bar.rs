@@ -14,7 +14,7 @@ pub(crate) struct ScrollTrack {
 impl ScrollTrack {
     pub(crate) fn new(theme: &Theme) -> ScrollTrack {
         ScrollTrack {
-            color: theme.border.with_opacity(0.25),
+            color: theme.border.with_opacity(0.35),
         }
     }
 }
@@ -44,7 +44,7 @@ pub(crate) struct ScrollThumb {
 impl ScrollThumb {
     pub(crate) fn new(theme: &Theme) -> ScrollThumb {
         ScrollThumb {
-            rest: theme.border,
+            rest: theme.text_dim,
             hot: theme.accent,
         }
     }

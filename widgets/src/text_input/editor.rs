@@ -158,7 +158,10 @@ impl TextEditor {
     /// Start of the word before `from`: skip spaces, then one run of a class.
     fn word_left(&self, from: usize) -> usize {
         let mut at = from;
-        while self.char_before(at).is_some_and(|c| class(c) == CharClass::Space) {
+        while self
+            .char_before(at)
+            .is_some_and(|c| class(c) == CharClass::Space)
+        {
             at = self.prev_boundary(at);
         }
         if let Some(k) = self.char_before(at).map(class) {
@@ -179,7 +182,10 @@ impl TextEditor {
                 at = self.next_boundary(at);
             }
         }
-        while self.char_after(at).is_some_and(|c| class(c) == CharClass::Space) {
+        while self
+            .char_after(at)
+            .is_some_and(|c| class(c) == CharClass::Space)
+        {
             at = self.next_boundary(at);
         }
         at
@@ -249,7 +255,10 @@ impl TextEditor {
             Some(m) => m.saturating_sub(self.text.chars().count() - removed),
             None => usize::MAX,
         };
-        let cut = clean.char_indices().nth(room).map_or(clean.len(), |(i, _)| i);
+        let cut = clean
+            .char_indices()
+            .nth(room)
+            .map_or(clean.len(), |(i, _)| i);
         let ins = clean.get(..cut).unwrap_or("");
         if ins.is_empty() {
             // Nothing fits: typing over a selection must not just delete it.

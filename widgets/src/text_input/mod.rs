@@ -280,10 +280,7 @@ impl Widget for TextInput {
                 } else {
                     t.text_dim.with_opacity(0.3)
                 };
-                p.fill_rect(
-                    Rect::new(origin.x + x0, origin.y, x1 - x0, h),
-                    color,
-                );
+                p.fill_rect(Rect::new(origin.x + x0, origin.y, x1 - x0, h), color);
             }
             let color = if disabled { t.disabled } else { t.text };
             p.draw_text(l, origin, color);
@@ -291,7 +288,12 @@ impl Widget for TextInput {
         if focused && !disabled {
             let caret = self.caret_rect(r);
             p.fill_rect(
-                Rect::new(caret.min.x.round(), caret.min.y, CARET_WIDTH, caret.height()),
+                Rect::new(
+                    caret.min.x.round(),
+                    caret.min.y,
+                    CARET_WIDTH,
+                    caret.height(),
+                ),
                 t.accent,
             );
         }

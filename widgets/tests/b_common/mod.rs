@@ -107,7 +107,7 @@ impl Row {
             focusable: false,
             text: Some(diegetic::CachedText::new(
                 format!("Log entry {index:02}  ·  sector {}", index * 7 % 13),
-                diegetic::TextStyle::sized(16.0).with_wrap(diegetic::TextWrap::None),
+                diegetic::TextStyle::sized(16.0).with_wrap(diegetic::render::TextWrap::None),
             )),
         }
     }
@@ -134,7 +134,7 @@ impl Widget for Row {
         let p = cx.painter();
         let fill = if focused || hovered {
             theme.surface_hover
-        } else if self.index % 2 == 0 {
+        } else if self.index.is_multiple_of(2) {
             theme.surface
         } else {
             theme.popup
