@@ -11,8 +11,8 @@ mod bar;
 use diegetic::accesskit;
 use diegetic::glam::Vec2;
 use diegetic::{
-    BoxConstraints, EventCtx, InsertCtx, LayoutCtx, PointerEvent, PointerEventKind, PointerId,
-    Rect, Size, StatusChange, Widget, WidgetId,
+    AccessCtx, BoxConstraints, EventCtx, InsertCtx, LayoutCtx, PointerEvent, PointerEventKind,
+    PointerId, Rect, Size, StatusChange, Widget, WidgetId,
 };
 
 use crate::Theme;
@@ -206,6 +206,7 @@ impl ScrollView {
         self.offset = o;
         cx.set_scroll_offset(o);
         cx.request_layout();
+        cx.request_accessibility();
         true
     }
 
@@ -480,5 +481,19 @@ impl Widget for ScrollView {
 
     fn accessibility_role(&self) -> accesskit::Role {
         accesskit::Role::ScrollView
+    }
+
+    fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut accesskit::Node) {
+        let max = self.max_offset();
+        if self.axes[1] {
+            node.set_scroll_y(f64::from(self.offset.y));
+            node.set_scroll_y_min(0.0);
+            node.set_scroll_y_max(f64::from(max.y));
+        }
+        if self.axes[0] {
+            node.set_scroll_x(f64::from(self.offset.x));
+            node.set_scroll_x_min(0.0);
+            node.set_scroll_x_max(f64::from(max.x));
+        }
     }
 }

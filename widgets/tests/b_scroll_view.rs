@@ -89,6 +89,26 @@ fn content_drag_scrolls_but_clicks_still_reach_children() {
 }
 
 #[test]
+fn content_drag_works_even_when_the_child_handles_down() {
+    let mut col = Column::new().cross_alignment(CrossAxisAlignment::Stretch);
+    for i in 0..20 {
+        col = col.with_child(Row::new(i, ROW_H).eating_down());
+    }
+    let mut h = Harness::new(
+        Size::new(300.0, 240.0),
+        Place::new().at(VIEW, ScrollView::new(col)),
+    );
+    let sv = h.ui().children(h.root().unwrap())[0];
+    let rows = h.ui().children(h.ui().children(sv)[0]).to_vec();
+    let c = h.center_of(rows[4]).unwrap();
+    h.drag(PointerId::MOUSE, c, c - Vec2::new(0.0, 60.0), 10);
+    assert!(offset(&h, sv).y > 40.0, "scrolled: {:?}", offset(&h, sv));
+    assert!(h.take_actions().is_empty(), "the drag clicked nothing");
+    h.click_widget(rows[6]).unwrap();
+    assert_eq!(h.pop_action().map(|a| a.action), Some(Action::Selected(6)));
+}
+
+#[test]
 fn scrollbar_thumb_drags_with_capture() {
     let (mut h, sv, _) = setup(40, false);
     let thumb = h

@@ -96,6 +96,8 @@ pub struct Row {
     pub height: f32,
     pub index: usize,
     pub focusable: bool,
+    /// Handles `Down` itself (like a button that shows its pressed state).
+    pub eats_down: bool,
     text: Option<diegetic::CachedText>,
 }
 
@@ -105,6 +107,7 @@ impl Row {
             height,
             index,
             focusable: false,
+            eats_down: false,
             text: Some(diegetic::CachedText::new(
                 format!("Log entry {index:02}  ·  sector {}", index * 7 % 13),
                 diegetic::TextStyle::sized(16.0).with_wrap(diegetic::render::TextWrap::None),
@@ -114,6 +117,11 @@ impl Row {
 
     pub fn focusable(mut self) -> Row {
         self.focusable = true;
+        self
+    }
+
+    pub fn eating_down(mut self) -> Row {
+        self.eats_down = true;
         self
     }
 }
@@ -150,9 +158,13 @@ impl Widget for Row {
     }
 
     fn on_pointer(&mut self, cx: &mut EventCtx<'_>, event: &PointerEvent) {
-        if let PointerEventKind::Click(PointerButton::Primary) = event.kind {
-            cx.emit(Action::Selected(self.index));
-            cx.set_handled();
+        match event.kind {
+            PointerEventKind::Click(PointerButton::Primary) => {
+                cx.emit(Action::Selected(self.index));
+                cx.set_handled();
+            }
+            PointerEventKind::Down(_) if self.eats_down => cx.set_handled(),
+            _ => {}
         }
     }
 
