@@ -160,7 +160,9 @@ impl Widget for W {
 
     fn paint_bounds(&self, rect: Rect) -> Rect {
         match self.kind {
-            Kind::Blob { outset } => rect.inflate(outset),
+            // State-dependent bounds (like a focus ring): a click grows them
+            // without any geometry change.
+            Kind::Blob { outset } => rect.inflate(if self.on { outset + 2.5 } else { outset }),
             _ => rect,
         }
     }
@@ -205,13 +207,34 @@ enum Op {
     ClosePopup,
     CanvasResize(u8, u8),
     Background(u8),
+    /// Inserts a clipping panel holding a small unclipped panel holding a
+    /// picture larger than the clip: moving the picture changes its texels
+    /// while its clipped bounds stay the same.
+    Nest(u8, u8),
     Nothing,
+}
+
+fn insert() -> impl Strategy<Value = Op> {
+    (
+        any::<u8>(),
+        0u8..4,
+        (-10i16..100, -10i16..80, 1u8..60, 1u8..40),
+        any::<u8>(),
+        any::<u8>(),
+    )
+        .prop_map(|(parent, kind, rect, hue, param)| Op::Insert {
+            parent,
+            kind,
+            rect,
+            hue,
+            param,
+        })
 }
 
 fn op() -> impl Strategy<Value = Op> {
     prop_oneof![
-        4 => (any::<u8>(), 0u8..4, (-10i16..100, -10i16..80, 1u8..60, 1u8..40), any::<u8>(), any::<u8>())
-            .prop_map(|(parent, kind, rect, hue, param)| Op::Insert { parent, kind, rect, hue, param }),
+        4 => insert(),
+        1 => (any::<u8>(), any::<u8>()).prop_map(|(i, hue)| Op::Nest(i, hue)),
         1 => any::<u8>().prop_map(Op::Remove),
         2 => (any::<u8>(), -12i8..12, -12i8..12).prop_map(|(i, x, y)| Op::Move(i, x, y)),
         1 => (any::<u8>(), 1u8..60, 1u8..40).prop_map(|(i, w, h)| Op::Resize(i, w, h)),
@@ -262,6 +285,35 @@ impl World {
         } else {
             Some(live[i as usize % live.len()])
         }
+    }
+
+    /// Like `live`, but among widgets with at least `n` children when any
+    /// (subtree-wide changes only show with descendants).
+    fn live_parent(&self, i: u8, n: usize) -> Option<WidgetId> {
+        let live: Vec<WidgetId> = self
+            .ids
+            .iter()
+            .copied()
+            .filter(|id| self.ui.contains(*id) && self.ui.children(*id).len() >= n)
+            .collect();
+        if live.is_empty() {
+            self.live(i)
+        } else {
+            Some(live[i as usize % live.len()])
+        }
+    }
+
+    fn add(&mut self, parent: WidgetId, rect: Rect, w: W) -> Option<WidgetId> {
+        let index = self.ui.children(parent).len();
+        if let Ok(mut h) = self.ui.widget_mut(parent)
+            && let Some(pw) = h.downcast_mut::<W>()
+        {
+            pw.kids.resize(index, Rect::ZERO);
+            pw.kids.push(rect);
+        }
+        let id = self.ui.add_child(parent, w).ok()?;
+        self.ids.push(id);
+        Some(id)
     }
 
     /// Edits the parent's rect for `id` (child rects live in the parent).
@@ -315,17 +367,34 @@ impl World {
                         smooth: param % 2 == 0,
                     },
                 };
-                let index = self.ui.children(parent).len();
-                if let Ok(mut h) = self.ui.widget_mut(parent)
-                    && let Some(w) = h.downcast_mut::<W>()
-                {
-                    w.kids.truncate(index);
-                    w.kids.resize(index, Rect::ZERO);
-                    w.kids.push(r);
-                }
-                if let Ok(id) = self.ui.add_child(parent, W::new(kind, hue, r.size())) {
-                    self.ids.push(id);
-                }
+                self.add(parent, r, W::new(kind, hue, r.size()));
+            }
+            Op::Nest(i, hue) => {
+                let Some(parent) = self.live(i) else {
+                    return;
+                };
+                let outer = Rect::new(f32::from(hue % 40), f32::from(hue % 30), 30.0, 20.0);
+                let clip = Kind::Panel {
+                    radius: 2.0,
+                    clip: true,
+                };
+                let Some(a) = self.add(parent, outer, W::new(clip, hue, outer.size())) else {
+                    return;
+                };
+                let small = Rect::new(10.0, 6.0, 8.0, 6.0);
+                let plain = Kind::Panel {
+                    radius: 0.0,
+                    clip: false,
+                };
+                let Some(b) = self.add(a, small, W::new(plain, hue / 2, small.size())) else {
+                    return;
+                };
+                let big = Rect::new(-16.0, -12.0, 50.0, 34.0);
+                self.add(
+                    b,
+                    big,
+                    W::new(Kind::Picture { smooth: true }, hue, big.size()),
+                );
             }
             Op::Remove(i) => {
                 if let Some(id) = self.live(i)
@@ -404,14 +473,14 @@ impl World {
                 }
             }
             Op::ZIndex(i, z) => {
-                if let Some(id) = self.live(i)
+                if let Some(id) = self.live_parent(i, 1)
                     && let Ok(mut h) = self.ui.widget_mut(id)
                 {
                     h.set_z_index(i32::from(z));
                 }
             }
             Op::Reorder(i, a, b) => {
-                if let Some(id) = self.live(i) {
+                if let Some(id) = self.live_parent(i, 2) {
                     let n = self.ui.children(id).len();
                     if n > 1 {
                         let (a, b) = (a as usize % n, b as usize % n);
@@ -514,13 +583,19 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 500, ..ProptestConfig::default() })]
 
     #[test]
-    fn incremental_repaint_equals_full_repaint(ops in proptest::collection::vec(op(), 1..28)) {
+    fn incremental_repaint_equals_full_repaint(
+        build in proptest::collection::vec(insert(), 2..10),
+        ops in proptest::collection::vec(op(), 1..24),
+    ) {
         let mut ui = Ui::new(Size::new(100.0, 80.0));
         let root = ui.set_root(W::new(Kind::Panel { radius: 0.0, clip: false }, 30, Size::new(100.0, 80.0)));
         let mut world = World { ui, ids: vec![root] };
         let mut previous = Vec::new();
         check(&mut world, &previous, 0)?;
         previous.extend_from_slice(world.ui.canvas().pixels());
+        for op in &build {
+            world.apply(op);
+        }
         for (step, op) in ops.iter().enumerate() {
             world.apply(op);
             check(&mut world, &previous, step + 1)?;
