@@ -229,6 +229,13 @@ fn keyboard_only_selection() {
     h.tab();
     assert!(!dd(&h, id).is_open());
     assert_ne!(h.focused(), Some(id));
+    // Gamepad navigation moving focus away closes the list too.
+    h.ui_mut().set_focus(Some(id)).unwrap();
+    h.key(Key::Enter);
+    assert!(dd(&h, id).is_open());
+    assert!(h.navigate(diegetic::NavDirection::Up));
+    assert!(!dd(&h, id).is_open());
+    assert!(h.take_actions().is_empty());
     // Gamepad "A" (activate) opens and chooses too.
     h.ui_mut().set_focus(Some(id)).unwrap();
     assert!(h.ui_mut().activate_focused());

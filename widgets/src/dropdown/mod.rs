@@ -226,6 +226,20 @@ impl Dropdown {
                 w.request_paint();
             }
         }
+        // Scroll only when needed: a reveal relayouts (and repaints) the
+        // whole list, a plain highlight move repaints two items.
+        let shown = match (
+            o.shared.item(to).and_then(|i| cx.widget_rect(i)),
+            o.shared.scroll.get(),
+        ) {
+            (Some(item), Some(sv)) => cx
+                .widget_rect(sv)
+                .is_some_and(|v| item.min.y >= v.min.y - 0.01 && item.max.y <= v.max.y + 0.01),
+            _ => false,
+        };
+        if shown {
+            return;
+        }
         let h = self.theme.control_height;
         if let Some(sv) = o.shared.scroll.get()
             && let Ok(mut w) = cx.widget_mut(sv)
@@ -434,6 +448,11 @@ impl Widget for Dropdown {
     }
 
     fn on_status(&mut self, cx: &mut EventCtx<'_>, status: &StatusChange) {
+        // Focus moving elsewhere (Tab, gamepad navigation, the app) closes
+        // the list; presses inside the list keep focus here.
+        if let StatusChange::Focused(false) = *status {
+            self.close_list(cx);
+        }
         if let StatusChange::PopupClosed(root) = *status
             && self.open.as_ref().is_some_and(|o| o.root == root)
         {
