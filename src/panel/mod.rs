@@ -58,8 +58,8 @@ pub use multi::{RoutedPointer, route_pointer_ray};
 pub use pointer::{Contact, PointerOutcome};
 
 use crate::effects::{Crt, CrtFrame};
-use crate::render::{Canvas, PixelRect};
 use crate::input::{PointerId, PointerInput, PointerOptions};
+use crate::render::{Canvas, PixelRect};
 use crate::surface::{CanvasMapping, Ray, SurfaceHit, SurfaceRaycaster};
 use crate::ui::Ui;
 use pointer::PointerTrack;
