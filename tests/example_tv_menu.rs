@@ -39,14 +39,18 @@ fn the_scripted_tv_session_emits_the_expected_actions() {
     assert_eq!(hits[7], Some("Slider"));
     assert_eq!(hits[9], Some("TextInput"));
 
-    // Every aimed step landed on the canvas, inside it.
+    // Every ray landed on the texel it was aimed at, through the bulged
+    // glass and the CRT warp (within the effect's texel snapping).
     for step in &report.steps[1..] {
         let t = step
             .texel
             .unwrap_or_else(|| panic!("{}: no texel", step.name));
+        let aimed = step
+            .aimed
+            .unwrap_or_else(|| panic!("{}: not aimed", step.name));
         assert!(
-            t.x >= 0.0 && t.y >= 0.0 && t.x < 640.0 && t.y < 480.0,
-            "{}: {t}",
+            t.distance(aimed) < 1.0,
+            "{}: landed at {t}, aimed at {aimed}",
             step.name
         );
     }

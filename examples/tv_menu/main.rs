@@ -27,7 +27,13 @@ fn main() -> ExitCode {
     for (i, step) in report.steps.iter().enumerate() {
         println!("step {i}: {}", step.name);
         match step.texel {
-            Some(t) => println!("  pointer texel: ({:.1}, {:.1})", t.x, t.y),
+            Some(t) => println!(
+                "  pointer texel: ({:.1}, {:.1}), aimed at ({:.1}, {:.1})",
+                t.x,
+                t.y,
+                step.aimed.map_or(f32::NAN, |a| a.x),
+                step.aimed.map_or(f32::NAN, |a| a.y)
+            ),
             None => println!("  pointer texel: -"),
         }
         // Type names carry the module path; the last segment reads best.

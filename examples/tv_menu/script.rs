@@ -127,7 +127,11 @@ fn set_flex(ui: &mut Ui, row: WidgetId, child: WidgetId) -> Result<(), Box<dyn E
 pub struct Step {
     /// What the script did.
     pub name: String,
-    /// The pointer's canvas texel after the step's last ray, if it landed.
+    /// The canvas texel the script aimed its last ray at (where that texel
+    /// is displayed through the effect).
+    pub aimed: Option<Vec2>,
+    /// The canvas texel the panel computed from that ray's hit: what the UI
+    /// received.
     pub texel: Option<Vec2>,
     /// Type name of the widget under the pointer, if any.
     pub hit: Option<&'static str>,
@@ -186,6 +190,7 @@ struct Session {
     images: Vec<PathBuf>,
     out: Option<PathBuf>,
     last_hit: Option<Vec3>,
+    last_texel: Option<Vec2>,
 }
 
 const POINTER: PointerId = PointerId::MOUSE;
@@ -209,6 +214,7 @@ impl Session {
         if let Some(hit) = out.hit {
             self.last_hit = Some(hit.position);
         }
+        self.last_texel = out.texel;
         Ok(())
     }
 
@@ -219,7 +225,7 @@ impl Session {
     }
 
     /// Ends a step: renders, records what happened, advances effect time.
-    fn finish(&mut self, name: &str, texel: Option<Vec2>) {
+    fn finish(&mut self, name: &str, aimed: Option<Vec2>) {
         self.panel.update();
         let damage = self.panel.render().to_vec();
         let actions: Vec<ActionEvent> = self.panel.ui_mut().drain_actions().collect();
@@ -229,8 +235,10 @@ impl Session {
             .hovered(POINTER)
             .and_then(|id| self.panel.ui().widget_dyn(id))
             .map(|w| w.type_name());
+        let texel = aimed.and(self.last_texel);
         self.steps.push(Step {
             name: name.to_string(),
+            aimed,
             texel,
             hit,
             actions,
@@ -312,6 +320,7 @@ pub fn run(out: Option<&Path>) -> Result<Report, Box<dyn Error>> {
         images: Vec::new(),
         out: out.map(Path::to_path_buf),
         last_hit: None,
+        last_texel: None,
     };
     s.panel.set_effect_time(s.time);
     s.finish("first frame", None);
