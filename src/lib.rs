@@ -54,3 +54,8 @@ pub use panel::{
     Contact, DwellClick, DwellOptions, DwellStatus, Panel, PointerOutcome, RoutedPointer,
     route_pointer_ray,
 };
+
+/// The README's quick-start, compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

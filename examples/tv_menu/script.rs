@@ -195,6 +195,9 @@ struct Session {
 
 const POINTER: PointerId = PointerId::MOUSE;
 
+/// The snapshot that also becomes `docs/tv_menu.png` in the README.
+const README_SHOT: &str = "2_dropdown_open";
+
 impl Session {
     /// The ray from the eye to where `texel` (canvas texels) is *displayed*.
     fn ray_at(&self, texel: Vec2) -> Option<Ray> {
@@ -303,6 +306,14 @@ impl Session {
         view::save_png(&view_path, &img, vw, vh)?;
         self.images.push(ui_path);
         self.images.push(view_path);
+        if tag == README_SHOT {
+            // The README's picture: the same view, small enough to commit.
+            let (rw, rh) = (480, 360);
+            let img = view::render(&objects, &self.camera, &markers, rw, rh, 3);
+            let path = dir.join("readme.png");
+            view::save_png(&path, &img, rw, rh)?;
+            self.images.push(path);
+        }
         Ok(())
     }
 }
