@@ -13,6 +13,7 @@
 
 #![forbid(unsafe_code)]
 
+pub use accesskit;
 pub use glam;
 
 pub mod effects;
@@ -31,6 +32,7 @@ pub use surface::{
     Ray, ShapeError, SphereCapSurface, SurfaceHit, SurfacePoint, SurfaceRaycaster, TriangleMesh,
 };
 
+pub mod a11y;
 pub mod input;
 pub mod layout;
 pub mod testing;
@@ -46,6 +48,7 @@ pub use input::{
 pub use layout::{BoxConstraints, Insets};
 pub use tree::{ChildIds, TreeError, WidgetFlags, WidgetId, WidgetMut};
 pub use ui::{PaintItem, Ui};
+pub use a11y::AccessAction;
 pub use widget::{AccessCtx, EventCtx, InsertCtx, LayoutCtx, PaintCtx, Widget};
 
 pub mod panel;

@@ -125,6 +125,9 @@ impl Geometry {
         let enabled = v.enabled && st.enabled;
         let old_visible = st.placed && st.eff_visible;
         let old_rect = st.visible_rect();
+        // Accessibility nodes carry the layout rect and the effective enabled
+        // state, so a change of either must resend the node.
+        let access_changed = st.placed && (st.abs_rect != rect || st.eff_enabled != enabled);
         st.abs_rect = rect;
         st.clip_rect = v.clip;
         st.eff_visible = visible;
@@ -153,6 +156,9 @@ impl Geometry {
         self.kids.clear();
         self.kids
             .extend(node.children.iter().enumerate().map(|(i, c)| (0, i, *c)));
+        if access_changed {
+            tree.mark(v.id, crate::tree::WidgetFlags::REQUEST_ACCESSIBILITY);
+        }
         if moved {
             if old_visible && !old_rect.is_empty() {
                 tree.damage.push(old_rect);

@@ -1,5 +1,6 @@
 //! [`Ui`]: one widget tree with its layout, hit testing and input routing.
 
+mod a11y;
 mod geometry;
 mod routing;
 pub(crate) mod state;
@@ -31,6 +32,7 @@ pub struct Ui {
     tree: Tree,
     st: UiState,
     geo: Geometry,
+    a11y: crate::a11y::AccessState,
 }
 
 fn sanitize_canvas(size: Size) -> Size {
@@ -47,6 +49,7 @@ impl Ui {
             tree: Tree::default(),
             st: UiState::new(sanitize_canvas(canvas)),
             geo: Geometry::default(),
+            a11y: crate::a11y::AccessState::default(),
         }
     }
 

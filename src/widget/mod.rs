@@ -9,6 +9,7 @@ use glam::Vec2;
 pub(crate) use contexts::open_popup;
 pub use contexts::{AccessCtx, EventCtx, InsertCtx, LayoutCtx, PaintCtx};
 
+use crate::a11y::AccessAction;
 use crate::geom::Size;
 use crate::input::{KeyEvent, PointerEvent, StatusChange};
 use crate::layout::BoxConstraints;
@@ -162,6 +163,27 @@ pub trait Widget: Any {
     /// children and focus are filled by the accessibility pass.
     fn accessibility(&mut self, cx: &mut AccessCtx<'_>, node: &mut accesskit::Node) {
         let _ = (cx, node);
+    }
+
+    /// An assistive-technology request (see [`AccessAction`]), routed by
+    /// [`Ui::accessibility_action`](crate::Ui::accessibility_action). Respond
+    /// as to the equivalent pointer / keyboard input (same actions emitted)
+    /// and call [`EventCtx::set_handled`] when it did something. The default
+    /// handles `Click` with [`Widget::on_activate`], `Focus` by requesting
+    /// focus (when [`Widget::accepts_focus`]) and `Blur` by resigning it.
+    fn on_access_action(&mut self, cx: &mut EventCtx<'_>, action: &AccessAction) {
+        match action {
+            AccessAction::Click => self.on_activate(cx),
+            AccessAction::Focus if self.accepts_focus() => {
+                cx.request_focus();
+                cx.set_handled();
+            }
+            AccessAction::Blur if cx.is_focused() => {
+                cx.resign_focus();
+                cx.set_handled();
+            }
+            _ => {}
+        }
     }
 
     /// A short name for debugging output.
