@@ -40,6 +40,7 @@ pub mod tree;
 pub mod ui;
 pub mod widget;
 
+pub use a11y::AccessAction;
 pub use input::{
     Action, ActionEvent, CustomAction, Key, KeyEvent, KeyState, Modifiers, NavDirection,
     PointerButton, PointerEvent, PointerEventKind, PointerId, PointerInput, PointerOptions,
@@ -48,7 +49,6 @@ pub use input::{
 pub use layout::{BoxConstraints, Insets};
 pub use tree::{ChildIds, TreeError, WidgetFlags, WidgetId, WidgetMut};
 pub use ui::{PaintItem, Ui};
-pub use a11y::AccessAction;
 pub use widget::{AccessCtx, EventCtx, InsertCtx, LayoutCtx, PaintCtx, Widget};
 
 pub mod panel;

@@ -9,7 +9,9 @@ use std::cell::Cell;
 
 use a11y_support::local::{Btn, Column, Combo, Num, Scroller, Text};
 use a11y_support::{Screen, check_tree};
-use accesskit::{Action as AkAction, ActionData, ActionRequest, Node, NodeId, Role, TreeId, TreeUpdate};
+use accesskit::{
+    Action as AkAction, ActionData, ActionRequest, Node, NodeId, Role, TreeId, TreeUpdate,
+};
 use accesskit_consumer::Tree;
 use diegetic::a11y::{ROOT_NODE_ID, graft_node, node_id, subtree_id};
 use diegetic::glam::{Affine2, Vec2};
@@ -103,8 +105,14 @@ fn first_update_is_complete_and_idle_sends_nothing() {
     assert_eq!(state.root().role(), Role::Pane);
     assert_eq!(state.toolkit_name(), "diegetic");
     let ok = screen.node(s.ok).expect("button node");
-    assert_eq!((ok.role(), ok.label().as_deref()), (Role::Button, Some("OK")));
-    assert_eq!(screen.node(s.label).and_then(|n| n.value()).as_deref(), Some("Hello"));
+    assert_eq!(
+        (ok.role(), ok.label().as_deref()),
+        (Role::Button, Some("OK"))
+    );
+    assert_eq!(
+        screen.node(s.label).and_then(|n| n.value()).as_deref(),
+        Some("Hello")
+    );
     assert!(s.ui.accessibility_update().is_none());
     assert!(s.ui.accessibility_update().is_none());
 }
@@ -129,7 +137,10 @@ fn one_label_change_sends_at_most_three_nodes() {
     set_text(&mut s.ui, s.label, "World"); // same width: nothing else moves
     let n = screen.sync(&mut s.ui).expect("an update");
     assert!(n <= 3, "{n} nodes");
-    assert_eq!(screen.node(s.label).and_then(|n| n.value()).as_deref(), Some("World"));
+    assert_eq!(
+        screen.node(s.label).and_then(|n| n.value()).as_deref(),
+        Some("World")
+    );
     // A longer text changes the label's bounds (its own node) but nothing else.
     set_text(&mut s.ui, s.label, "A much longer text");
     let n = screen.sync(&mut s.ui).expect("an update");
@@ -195,16 +206,25 @@ fn expand_opens_the_list_as_children_of_the_owner() {
     // Clicking an option through AT works like any button.
     let green = s.ui.children(list)[1];
     assert!(s.ui.accessibility_action(request(&s.ui, AkAction::Click, green, None)));
-    assert_eq!(s.ui.pop_action().map(|a| (a.widget, a.action)), Some((green, Action::Clicked)));
+    assert_eq!(
+        s.ui.pop_action().map(|a| (a.widget, a.action)),
+        Some((green, Action::Clicked))
+    );
     // Collapse closes it: the options leave the tree.
     assert!(s.ui.accessibility_action(request(&s.ui, AkAction::Collapse, s.combo, None)));
     screen.sync(&mut s.ui);
     assert!(screen.node(list).is_none());
-    assert_eq!(screen.node(s.combo).and_then(|c| c.data().is_expanded()), Some(false));
+    assert_eq!(
+        screen.node(s.combo).and_then(|c| c.data().is_expanded()),
+        Some(false)
+    );
     assert_eq!(screen.node(s.combo).map(|c| c.children().count()), Some(0));
     // Expanding twice in a row: the second is not handled.
     assert!(s.ui.accessibility_action(request(&s.ui, AkAction::Expand, s.combo, None)));
-    assert!(!s.ui.accessibility_action(request(&s.ui, AkAction::Expand, s.combo, None)));
+    assert!(
+        !s.ui
+            .accessibility_action(request(&s.ui, AkAction::Expand, s.combo, None))
+    );
     screen.sync(&mut s.ui);
     // Escape closes it the keyboard way; the tree follows.
     s.ui.close_topmost_popup();
@@ -216,12 +236,21 @@ fn expand_opens_the_list_as_children_of_the_owner() {
 fn ownerless_popups_hang_off_the_root() {
     let mut s = scene();
     let mut screen = Screen::new(&mut s.ui);
-    let tip = s
-        .ui
-        .open_popup(None, Text("tip".into()), diegetic::PopupOptions::anchored(diegetic::Rect::new(0.0, 0.0, 10.0, 10.0)))
+    let tip =
+        s.ui.open_popup(
+            None,
+            Text("tip".into()),
+            diegetic::PopupOptions::anchored(diegetic::Rect::new(0.0, 0.0, 10.0, 10.0)),
+        )
         .expect("opens");
     screen.sync(&mut s.ui);
-    let kids: Vec<_> = screen.tree.state().root().children().map(|c| c.locate().0).collect();
+    let kids: Vec<_> = screen
+        .tree
+        .state()
+        .root()
+        .children()
+        .map(|c| c.locate().0)
+        .collect();
     assert_eq!(kids, vec![node_id(s.col), node_id(tip)]);
     s.ui.close_popup(tip);
     screen.sync(&mut s.ui);
@@ -232,21 +261,31 @@ fn ownerless_popups_hang_off_the_root() {
 fn set_value_increment_decrement_emit_value_changed() {
     let mut s = scene();
     let mut screen = Screen::new(&mut s.ui);
-    let set = request(&s.ui, AkAction::SetValue, s.num, Some(ActionData::NumericValue(7.5)));
+    let set = request(
+        &s.ui,
+        AkAction::SetValue,
+        s.num,
+        Some(ActionData::NumericValue(7.5)),
+    );
     assert!(s.ui.accessibility_action(set));
     let inc = request(&s.ui, AkAction::Increment, s.num, None);
     assert!(s.ui.accessibility_action(inc));
-    let txt = request(&s.ui, AkAction::SetValue, s.num, Some(ActionData::Value("2".into())));
+    let txt = request(
+        &s.ui,
+        AkAction::SetValue,
+        s.num,
+        Some(ActionData::Value("2".into())),
+    );
     assert!(s.ui.accessibility_action(txt));
     let dec = request(&s.ui, AkAction::Decrement, s.num, None);
     assert!(s.ui.accessibility_action(dec));
     let got: Vec<_> = s.ui.drain_actions().map(|a| a.action).collect();
-    assert_eq!(
-        got,
-        [7.5, 8.5, 2.0, 1.0].map(Action::ValueChanged).to_vec()
-    );
+    assert_eq!(got, [7.5, 8.5, 2.0, 1.0].map(Action::ValueChanged).to_vec());
     screen.sync(&mut s.ui);
-    assert_eq!(screen.node(s.num).and_then(|n| n.numeric_value()), Some(1.0));
+    assert_eq!(
+        screen.node(s.num).and_then(|n| n.numeric_value()),
+        Some(1.0)
+    );
 }
 
 #[test]
@@ -266,9 +305,18 @@ fn bad_requests_are_harmless_no_ops() {
     assert!(!s.ui.accessibility_action(root));
     let gone = s.ui.add_child(s.col, Btn("gone")).expect("live");
     s.ui.remove(gone).expect("live");
-    assert!(!s.ui.accessibility_action(request(&s.ui, AkAction::Click, gone, None)));
-    assert!(!s.ui.accessibility_action(request(&s.ui, AkAction::SetValue, s.num, None)));
-    assert!(!s.ui.accessibility_action(request(&s.ui, AkAction::ShowContextMenu, s.ok, None)));
+    assert!(
+        !s.ui
+            .accessibility_action(request(&s.ui, AkAction::Click, gone, None))
+    );
+    assert!(
+        !s.ui
+            .accessibility_action(request(&s.ui, AkAction::SetValue, s.num, None))
+    );
+    assert!(
+        !s.ui
+            .accessibility_action(request(&s.ui, AkAction::ShowContextMenu, s.ok, None))
+    );
     let junk = ActionRequest {
         action: AkAction::Click,
         target_tree: TreeId::ROOT,
@@ -278,10 +326,16 @@ fn bad_requests_are_harmless_no_ops() {
     assert!(!s.ui.accessibility_action(junk));
     // Disabled (through an ancestor) and hidden widgets refuse actions.
     s.ui.widget_mut(s.col).expect("live").set_enabled(false);
-    assert!(!s.ui.accessibility_action(request(&s.ui, AkAction::Click, s.ok, None)));
+    assert!(
+        !s.ui
+            .accessibility_action(request(&s.ui, AkAction::Click, s.ok, None))
+    );
     s.ui.widget_mut(s.col).expect("live").set_enabled(true);
     s.ui.widget_mut(s.ok).expect("live").set_visible(false);
-    assert!(!s.ui.accessibility_action(request(&s.ui, AkAction::Click, s.ok, None)));
+    assert!(
+        !s.ui
+            .accessibility_action(request(&s.ui, AkAction::Click, s.ok, None))
+    );
     assert_eq!(s.ui.pop_action(), None);
     screen.sync(&mut s.ui);
 }
@@ -293,7 +347,10 @@ fn structure_edits_keep_the_consumer_in_step() {
     // Insert at the front: everything below moves, so their bounds are resent.
     let first = s.ui.insert_child(s.col, 0, Btn("first")).expect("live");
     screen.sync(&mut s.ui);
-    assert_eq!(screen.node(first).and_then(|n| n.label()).as_deref(), Some("first"));
+    assert_eq!(
+        screen.node(first).and_then(|n| n.label()).as_deref(),
+        Some("first")
+    );
     // Remove a widget: the parent's children shrink, the node goes.
     s.ui.remove(s.ok).expect("live");
     screen.sync(&mut s.ui);
@@ -301,7 +358,9 @@ fn structure_edits_keep_the_consumer_in_step() {
     // Reorder and reparent.
     s.ui.move_child(s.col, 0, 2).expect("in range");
     screen.sync(&mut s.ui);
-    let inner = s.ui.add_child(s.col, Column { child_h: 10.0 }).expect("live");
+    let inner =
+        s.ui.add_child(s.col, Column { child_h: 10.0 })
+            .expect("live");
     s.ui.reparent(s.label, inner, None).expect("ok");
     screen.sync(&mut s.ui);
     // Hide: the widget's own node says hidden, the consumer's filter drops it.
@@ -349,7 +408,11 @@ fn host_transform_only_resends_the_root() {
     let t = Affine2::from_scale_angle_translation(Vec2::splat(2.0), 0.0, Vec2::new(100.0, 50.0));
     s.ui.set_accessibility_transform(Some(t));
     assert_eq!(screen.sync(&mut s.ui), Some(1));
-    let ok = screen.node(s.ok).expect("ok").bounding_box().expect("bounds");
+    let ok = screen
+        .node(s.ok)
+        .expect("ok")
+        .bounding_box()
+        .expect("bounds");
     let r = s.ui.rect(s.ok).expect("live");
     assert_eq!(
         (ok.x0, ok.y0, ok.x1, ok.y1),
@@ -366,7 +429,10 @@ fn host_transform_only_resends_the_root() {
     assert!(s.ui.accessibility_update().is_none());
     s.ui.set_accessibility_name(Some("Console"));
     assert_eq!(screen.sync(&mut s.ui), Some(1));
-    assert_eq!(screen.tree.state().root().label().as_deref(), Some("Console"));
+    assert_eq!(
+        screen.tree.state().root().label().as_deref(),
+        Some("Console")
+    );
     s.ui.set_canvas_size(Size::new(300.0, 200.0));
     screen.sync(&mut s.ui);
 }
@@ -375,9 +441,13 @@ fn host_transform_only_resends_the_root() {
 fn scroll_into_view_scrolls_the_container_and_resends_moved_bounds() {
     let mut ui = Ui::new(Size::new(100.0, 100.0));
     let outer = ui.set_root(Column { child_h: 40.0 });
-    let sc = ui.add_child(outer, Scroller { height: 40.0 }).expect("live");
+    let sc = ui
+        .add_child(outer, Scroller { height: 40.0 })
+        .expect("live");
     let col = ui.add_child(sc, Column { child_h: 20.0 }).expect("live");
-    let items: Vec<_> = (0..10).map(|_| ui.add_child(col, Btn("x")).expect("live")).collect();
+    let items: Vec<_> = (0..10)
+        .map(|_| ui.add_child(col, Btn("x")).expect("live"))
+        .collect();
     let mut screen = Screen::new(&mut ui);
     let r = request(&ui, AkAction::ScrollIntoView, items[7], None);
     assert!(ui.accessibility_action(r));
@@ -441,15 +511,30 @@ fn several_panels_graft_into_one_window_tree() {
     check_tree(&window, tb, &mut b.ui);
     // Same widget ids in both panels, told apart by their trees.
     assert_eq!(a.ok, b.ok);
-    let graft_a = window.state().node_by_tree_local_id(NodeId(2), TreeId::ROOT).expect("graft");
-    assert_eq!(graft_a.children().next().map(|c| c.locate()), Some((ROOT_NODE_ID, ta)));
+    let graft_a = window
+        .state()
+        .node_by_tree_local_id(NodeId(2), TreeId::ROOT)
+        .expect("graft");
+    assert_eq!(
+        graft_a.children().next().map(|c| c.locate()),
+        Some((ROOT_NODE_ID, ta))
+    );
     // Increments apply per panel.
     set_text(&mut b.ui, b.label, "Right");
     window.update_and_process_changes(b.ui.accessibility_update().expect("change"), &mut ch);
     assert!(a.ui.accessibility_update().is_none());
-    let lb = window.state().node_by_tree_local_id(node_id(b.label), tb).expect("label");
-    let la = window.state().node_by_tree_local_id(node_id(a.label), ta).expect("label");
-    assert_eq!((la.value().as_deref(), lb.value().as_deref()), (Some("Hello"), Some("Right")));
+    let lb = window
+        .state()
+        .node_by_tree_local_id(node_id(b.label), tb)
+        .expect("label");
+    let la = window
+        .state()
+        .node_by_tree_local_id(node_id(a.label), ta)
+        .expect("label");
+    assert_eq!(
+        (la.value().as_deref(), lb.value().as_deref()),
+        (Some("Hello"), Some("Right"))
+    );
     // Actions for panel b's tree do nothing in panel a.
     let r = request(&b.ui, AkAction::Click, b.ok, None);
     assert!(!a.ui.accessibility_action(r.clone()));

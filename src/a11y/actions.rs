@@ -94,9 +94,15 @@ mod tests {
 
     #[test]
     fn set_value_needs_usable_data() {
-        assert_eq!(AccessAction::from_request(&req(Action::SetValue, None)), None);
+        assert_eq!(
+            AccessAction::from_request(&req(Action::SetValue, None)),
+            None
+        );
         let nan = Some(ActionData::NumericValue(f64::NAN));
-        assert_eq!(AccessAction::from_request(&req(Action::SetValue, nan)), None);
+        assert_eq!(
+            AccessAction::from_request(&req(Action::SetValue, nan)),
+            None
+        );
         let v = Some(ActionData::NumericValue(0.5));
         assert_eq!(
             AccessAction::from_request(&req(Action::SetValue, v)),
@@ -107,6 +113,9 @@ mod tests {
             AccessAction::from_request(&req(Action::ReplaceSelectedText, t)),
             Some(AccessAction::ReplaceSelectedText("hi".into()))
         );
-        assert_eq!(AccessAction::from_request(&req(Action::ShowContextMenu, None)), None);
+        assert_eq!(
+            AccessAction::from_request(&req(Action::ShowContextMenu, None)),
+            None
+        );
     }
 }

@@ -34,7 +34,9 @@ pub fn rect_from_accesskit(r: accesskit::Rect) -> Rect {
 pub fn affine_to_accesskit(t: Affine2) -> accesskit::Affine {
     let m = t.matrix2;
     let d = t.translation;
-    accesskit::Affine::new([m.x_axis.x, m.x_axis.y, m.y_axis.x, m.y_axis.y, d.x, d.y].map(f64::from))
+    accesskit::Affine::new(
+        [m.x_axis.x, m.x_axis.y, m.y_axis.x, m.y_axis.y, d.x, d.y].map(f64::from),
+    )
 }
 
 /// Projects a world-space point to window pixels (origin top-left, y down)
@@ -213,13 +215,19 @@ mod tests {
     #[test]
     fn fit_recovers_an_exact_affine() {
         let truth = Affine2::from_cols_array(&[2.0, 0.5, -0.25, 1.5, 30.0, -7.0]);
-        let pairs: Vec<_> = [(0.0, 0.0), (100.0, 0.0), (0.0, 50.0), (100.0, 50.0), (30.0, 20.0)]
-            .into_iter()
-            .map(|(x, y)| {
-                let s = Vec2::new(x, y);
-                (s, truth.transform_point2(s))
-            })
-            .collect();
+        let pairs: Vec<_> = [
+            (0.0, 0.0),
+            (100.0, 0.0),
+            (0.0, 50.0),
+            (100.0, 50.0),
+            (30.0, 20.0),
+        ]
+        .into_iter()
+        .map(|(x, y)| {
+            let s = Vec2::new(x, y);
+            (s, truth.transform_point2(s))
+        })
+        .collect();
         let fit = fit_affine(&pairs).expect("well-posed");
         assert!(fit.abs_diff_eq(truth, 1e-3), "{fit:?}");
     }
@@ -235,7 +243,9 @@ mod tests {
     #[test]
     fn projection_behind_camera_is_none() {
         let vp = Mat4::perspective_rh(1.0, 1.0, 0.1, 100.0);
-        assert!(project_to_window(glam::Vec3::new(0.0, 0.0, 5.0), vp, Vec2::splat(100.0)).is_none());
+        assert!(
+            project_to_window(glam::Vec3::new(0.0, 0.0, 5.0), vp, Vec2::splat(100.0)).is_none()
+        );
         let c = project_to_window(glam::Vec3::new(0.0, 0.0, -5.0), vp, Vec2::splat(100.0));
         assert_eq!(c, Some(Vec2::splat(50.0)));
     }

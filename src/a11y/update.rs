@@ -25,8 +25,7 @@ pub(crate) fn build_update(
     let root = live(st.root);
     let focus = live(st.focus).map_or(ROOT_NODE_ID, node_id);
     let popups_changed = a.sent_popups.len() != st.popups.len()
-        || a
-            .sent_popups
+        || a.sent_popups
             .iter()
             .zip(&st.popups)
             .any(|(s, p)| *s != (p.root, p.owner));
@@ -131,7 +130,11 @@ fn tree_info() -> TreeInfo {
 /// root) differs from the last update.
 fn ownerless_changed(a: &AccessState, st: &UiState) -> bool {
     let old = a.sent_popups.iter().filter(|p| p.1.is_none()).map(|p| p.0);
-    let new = st.popups.iter().filter(|p| p.owner.is_none()).map(|p| p.root);
+    let new = st
+        .popups
+        .iter()
+        .filter(|p| p.owner.is_none())
+        .map(|p| p.root);
     !old.eq(new)
 }
 
@@ -161,11 +164,7 @@ fn widget_node(tree: &mut Tree, st: &UiState, id: WidgetId, focused: bool) -> Op
     let mut w = tree.take_widget(id)?;
     let mut node = Node::new(w.accessibility_role());
     {
-        let mut cx = AccessCtx {
-            tree,
-            id,
-            focused,
-        };
+        let mut cx = AccessCtx { tree, id, focused };
         w.accessibility(&mut cx, &mut node);
     }
     let accepts_focus = w.accepts_focus();

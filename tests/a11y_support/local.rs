@@ -83,7 +83,8 @@ impl Combo {
     fn toggle(&mut self, cx: &mut EventCtx<'_>, open: bool) -> bool {
         match (self.open, open) {
             (None, true) => {
-                let list = cx.open_popup(Column { child_h: 20.0 }, PopupOptions::anchored(cx.rect()));
+                let list =
+                    cx.open_popup(Column { child_h: 20.0 }, PopupOptions::anchored(cx.rect()));
                 for it in &self.items {
                     if let Ok(mut l) = cx.widget_mut(list) {
                         l.add_child(Btn(it));
@@ -192,7 +193,10 @@ impl Widget for Scroller {
     fn layout(&mut self, cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
         cx.set_clip(true);
         for c in cx.children() {
-            cx.layout_child(c, BoxConstraints::new(Size::ZERO, Size::new(bc.max.width, f32::INFINITY)));
+            cx.layout_child(
+                c,
+                BoxConstraints::new(Size::ZERO, Size::new(bc.max.width, f32::INFINITY)),
+            );
             cx.place_child(c, Vec2::ZERO);
         }
         bc.constrain(Size::new(bc.max.width, self.height))

@@ -124,7 +124,12 @@ pub fn check_tree(tree: &Tree, tree_id: TreeId, ui: &mut Ui) {
             None => ui.root().map(node_id).into_iter().collect(),
         };
         base.into_iter()
-            .chain(popups.iter().filter(|p| p.owner == w).map(|p| node_id(p.root)))
+            .chain(
+                popups
+                    .iter()
+                    .filter(|p| p.owner == w)
+                    .map(|p| node_id(p.root)),
+            )
             .collect()
     };
     let child_ids = |n: &NodeRef| -> Vec<NodeId> { n.children().map(|c| c.locate().0).collect() };
@@ -148,11 +153,23 @@ pub fn check_tree(tree: &Tree, tree_id: TreeId, ui: &mut Ui) {
             (rect.min.x, rect.min.y, rect.max.x, rect.max.y),
             "bounds of {w:?}"
         );
-        assert_eq!(n.is_disabled(), !ui.is_enabled(w), "disabled state of {w:?}");
+        assert_eq!(
+            n.is_disabled(),
+            !ui.is_enabled(w),
+            "disabled state of {w:?}"
+        );
         stack.extend(ui.children(w).iter().copied());
     }
-    assert_eq!(snap.focus, ui.focused().map_or(ROOT_NODE_ID, node_id), "focus");
+    assert_eq!(
+        snap.focus,
+        ui.focused().map_or(ROOT_NODE_ID, node_id),
+        "focus"
+    );
     if tree_id == TreeId::ROOT {
-        assert_eq!(state.focus_in_tree().locate().0, snap.focus, "consumer focus");
+        assert_eq!(
+            state.focus_in_tree().locate().0,
+            snap.focus,
+            "consumer focus"
+        );
     }
 }
