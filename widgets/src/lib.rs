@@ -5,10 +5,14 @@
 #![forbid(unsafe_code)]
 
 pub mod containers;
+pub mod controls;
 
 pub use containers::{
     Alignment, Column, CrossAxisAlignment, Frame, Grid, MainAxisAlignment, Padding, Row, SizedBox,
     Stack,
+};
+pub use controls::{
+    Button, Checkbox, Image, ImageFit, Label, Orientation, ProgressBar, Slider, Toggle,
 };
 
 pub mod theme;
