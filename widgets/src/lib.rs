@@ -18,3 +18,11 @@ pub use controls::{
 pub mod theme;
 
 pub use theme::Theme;
+
+pub mod dropdown;
+pub mod scroll_view;
+pub mod text_input;
+
+pub use dropdown::Dropdown;
+pub use scroll_view::ScrollView;
+pub use text_input::{Clipboard, MemoryClipboard, TextEditor, TextInput};
