@@ -481,4 +481,15 @@ impl Widget for ScrollView {
     fn accessibility_role(&self) -> accesskit::Role {
         accesskit::Role::ScrollView
     }
+
+    // Reveals a descendant the way focusing it would (DescendantFocused).
+    fn on_access_action(&mut self, cx: &mut EventCtx<'_>, action: &diegetic::AccessAction) {
+        if let diegetic::AccessAction::ScrollIntoView { rect } = action {
+            let content_rect = rect.translate(self.offset - cx.rect().min);
+            let o = self.revealed(self.offset, content_rect);
+            if self.apply_offset(cx, o) {
+                cx.set_handled();
+            }
+        }
+    }
 }

@@ -454,6 +454,32 @@ impl Widget for Slider {
         diegetic::accesskit::Role::Slider
     }
 
+    // Same path as the arrow keys and drags: `change` snaps, emits
+    // `ValueChanged` only for a new value, repaints.
+    fn on_access_action(&mut self, cx: &mut EventCtx<'_>, action: &diegetic::AccessAction) {
+        use diegetic::AccessAction as A;
+        if !self.enabled {
+            return;
+        }
+        let target = match action {
+            A::SetNumericValue(v) => *v as f32,
+            A::SetValue(s) => match s.trim().parse::<f32>() {
+                Ok(v) if v.is_finite() => v,
+                _ => return,
+            },
+            A::Increment => self.value + self.key_step(),
+            A::Decrement => self.value - self.key_step(),
+            A::Focus => {
+                cx.request_focus();
+                cx.set_handled();
+                return;
+            }
+            _ => return,
+        };
+        self.change(cx, target);
+        cx.set_handled();
+    }
+
     fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut diegetic::accesskit::Node) {
         node.set_numeric_value(f64::from(self.value));
         node.set_min_numeric_value(f64::from(self.min));

@@ -175,6 +175,14 @@ pub(crate) struct DropdownItem {
 }
 
 impl DropdownItem {
+    fn choose(&mut self, cx: &mut EventCtx<'_>) {
+        self.shared.chosen.set(Some(self.index));
+        if let Some(root) = self.shared.root.get() {
+            cx.close_popup(root);
+        }
+        cx.set_handled();
+    }
+
     fn new(theme: Theme, index: usize, label: &str, shared: Rc<ListShared>) -> DropdownItem {
         let style = TextStyle::sized(theme.font_size).with_wrap(TextWrap::None);
         DropdownItem {
@@ -249,14 +257,16 @@ impl Widget for DropdownItem {
     fn on_pointer(&mut self, cx: &mut EventCtx<'_>, event: &PointerEvent) {
         match event.kind {
             PointerEventKind::Move => self.highlight(cx),
-            PointerEventKind::Click(PointerButton::Primary) => {
-                self.shared.chosen.set(Some(self.index));
-                if let Some(root) = self.shared.root.get() {
-                    cx.close_popup(root);
-                }
-                cx.set_handled();
-            }
+            PointerEventKind::Click(PointerButton::Primary) => self.choose(cx),
             _ => {}
+        }
+    }
+
+    // An assistive-technology click chooses the option exactly like a
+    // pointer click (the dropdown emits `Selected` when the list closes).
+    fn on_access_action(&mut self, cx: &mut EventCtx<'_>, action: &diegetic::AccessAction) {
+        if let diegetic::AccessAction::Click = action {
+            self.choose(cx);
         }
     }
 
@@ -275,6 +285,7 @@ impl Widget for DropdownItem {
     }
 
     fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut accesskit::Node) {
+        node.add_action(accesskit::Action::Click);
         node.set_label(self.text.text());
         node.set_selected(self.shared.selected == Some(self.index));
         node.set_position_in_set(self.index + 1);

@@ -467,5 +467,33 @@ impl Widget for Dropdown {
             node.set_value(s);
         }
         node.set_expanded(self.open.is_some());
+        node.add_action(accesskit::Action::Click);
+        node.add_action(if self.open.is_some() {
+            accesskit::Action::Collapse
+        } else {
+            accesskit::Action::Expand
+        });
+    }
+
+    // Click is Enter / Space (open, or choose the highlighted item); Expand
+    // opens like a click on the closed field; Collapse closes like Escape.
+    fn on_access_action(&mut self, cx: &mut EventCtx<'_>, action: &diegetic::AccessAction) {
+        use diegetic::AccessAction as A;
+        match action {
+            A::Click => self.on_activate(cx),
+            A::Expand if self.open.is_none() => {
+                self.open_list(cx);
+                cx.set_handled();
+            }
+            A::Collapse if self.open.is_some() => {
+                self.close_list(cx);
+                cx.set_handled();
+            }
+            A::Focus => {
+                cx.request_focus();
+                cx.set_handled();
+            }
+            _ => {}
+        }
     }
 }

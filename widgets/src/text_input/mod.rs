@@ -419,11 +419,38 @@ impl Widget for TextInput {
         accesskit::Role::TextInput
     }
 
+    // SetValue replaces the whole text, ReplaceSelectedText types over the
+    // selection — the same edits (and `TextChanged`) as the keyboard.
+    fn on_access_action(&mut self, cx: &mut EventCtx<'_>, action: &diegetic::AccessAction) {
+        use diegetic::AccessAction as A;
+        let before = self.editor.text().to_owned();
+        match action {
+            A::SetValue(text) => {
+                self.editor.set_text(text);
+            }
+            A::ReplaceSelectedText(text) => {
+                self.editor.insert(text);
+            }
+            A::Focus => {
+                cx.request_focus();
+                cx.set_handled();
+                return;
+            }
+            _ => return,
+        }
+        let changed = self.editor.text() != before;
+        self.changed(cx, changed);
+        cx.request_paint();
+        cx.set_handled();
+    }
+
     fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut accesskit::Node) {
         if let Some(l) = &self.label {
             node.set_label(l.as_str());
         }
         node.set_value(self.editor.text());
+        node.add_action(accesskit::Action::SetValue);
+        node.add_action(accesskit::Action::ReplaceSelectedText);
         if !self.placeholder.is_empty() {
             node.set_placeholder(self.placeholder.as_str());
         }
