@@ -4,6 +4,7 @@
 //! every section runs. Figures are ratios against baselines measured in the same
 //! run wherever possible, because absolute times drift on shared machines.
 
+mod a11y;
 mod alloc_counter;
 mod crt;
 mod hittest;
@@ -34,6 +35,10 @@ const SECTIONS: &[Section] = &[
     Section {
         name: "hittest",
         run: hittest::run,
+    },
+    Section {
+        name: "a11y",
+        run: a11y::run,
     },
 ];
 
