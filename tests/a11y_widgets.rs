@@ -29,49 +29,18 @@ struct Ids {
 fn ui() -> (Harness, Ids) {
     let mut ui = Ui::new(Size::new(320.0, 480.0));
     let col = ui.set_root(Column::new());
-    let add = |ui: &mut Ui, w: Box<dyn FnOnce(&mut Ui, WidgetId) -> WidgetId>| w(ui, col);
-    let title = add(
-        &mut ui,
-        Box::new(|ui, c| ui.add_child(c, Label::new("Settings")).expect("live")),
-    );
-    let go = add(
-        &mut ui,
-        Box::new(|ui, c| ui.add_child(c, Button::new("Go")).expect("live")),
-    );
-    let opt = add(
-        &mut ui,
-        Box::new(|ui, c| ui.add_child(c, Checkbox::new("Subtitles")).expect("live")),
-    );
-    let slider = add(
-        &mut ui,
-        Box::new(|ui, c| {
-            ui.add_child(
-                c,
-                Slider::new(0.0..=100.0)
-                    .with_step(1.0)
-                    .with_value(50.0)
-                    .with_length(200.0),
-            )
-            .expect("live")
-        }),
-    );
-    let colour = add(
-        &mut ui,
-        Box::new(|ui, c| {
-            ui.add_child(
-                c,
-                Dropdown::new(["Red", "Green", "Blue"]).with_label("Colour"),
-            )
-            .expect("live")
-        }),
-    );
-    let name = add(
-        &mut ui,
-        Box::new(|ui, c| {
-            ui.add_child(c, TextInput::new().with_label("Name").with_width(200.0))
-                .expect("live")
-        }),
-    );
+    let title = ui.add_child(col, Label::new("Settings")).expect("live");
+    let go = ui.add_child(col, Button::new("Go")).expect("live");
+    let opt = ui.add_child(col, Checkbox::new("Subtitles")).expect("live");
+    let slider = Slider::new(0.0..=100.0)
+        .with_step(1.0)
+        .with_value(50.0)
+        .with_length(200.0);
+    let slider = ui.add_child(col, slider).expect("live");
+    let colour = Dropdown::new(["Red", "Green", "Blue"]).with_label("Colour");
+    let colour = ui.add_child(col, colour).expect("live");
+    let name = TextInput::new().with_label("Name").with_width(200.0);
+    let name = ui.add_child(col, name).expect("live");
     ui.add_child(col, ProgressBar::new(0.25)).expect("live");
     let mut list = Column::new();
     for i in 0..20 {

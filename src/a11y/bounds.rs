@@ -45,7 +45,7 @@ pub fn affine_to_accesskit(t: Affine2) -> accesskit::Affine {
 /// camera or for non-finite results.
 pub fn project_to_window(world: glam::Vec3, view_proj: Mat4, viewport: Vec2) -> Option<Vec2> {
     let clip: Vec4 = view_proj * world.extend(1.0);
-    if !(clip.w > f32::EPSILON) {
+    if clip.w.is_nan() || clip.w <= f32::EPSILON {
         return None;
     }
     let ndc = clip.truncate() / clip.w;
@@ -242,7 +242,13 @@ mod tests {
 
     #[test]
     fn projection_behind_camera_is_none() {
-        let vp = Mat4::perspective_rh(1.0, 1.0, 0.1, 100.0);
+        // A right-handed perspective looking down -z: clip.w = -z.
+        let vp = Mat4::from_cols(
+            Vec4::new(1.0, 0.0, 0.0, 0.0),
+            Vec4::new(0.0, 1.0, 0.0, 0.0),
+            Vec4::new(0.0, 0.0, -1.0, -1.0),
+            Vec4::new(0.0, 0.0, -0.2, 0.0),
+        );
         assert!(
             project_to_window(glam::Vec3::new(0.0, 0.0, 5.0), vp, Vec2::splat(100.0)).is_none()
         );

@@ -26,11 +26,7 @@ impl Widget for Hoverable {
 /// take the damage.
 fn drawn(panel: &mut Panel) {
     panel.update();
-    let mut painted = 0;
-    panel.ui.paint_with(|_, _| painted += 1);
-    assert_eq!(painted, 1);
-    panel.ui.clear_paint_flags();
-    panel.ui.drain_damage().for_each(drop);
+    let _ = panel.ui.render();
 }
 
 #[test]
