@@ -32,6 +32,7 @@ pub use surface::{
     Ray, ShapeError, SphereCapSurface, SurfaceHit, SurfacePoint, SurfaceRaycaster, TriangleMesh,
 };
 
+pub mod a11y;
 pub mod input;
 pub mod layout;
 pub mod testing;
@@ -39,6 +40,7 @@ pub mod tree;
 pub mod ui;
 pub mod widget;
 
+pub use a11y::AccessAction;
 pub use input::{
     Action, ActionEvent, CustomAction, Key, KeyEvent, KeyState, Modifiers, NavDirection,
     PointerButton, PointerEvent, PointerEventKind, PointerId, PointerInput, PointerOptions,

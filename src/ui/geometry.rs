@@ -147,6 +147,9 @@ impl Geometry {
         let rect = Rect::from_origin_size(v.content_origin + st.origin, st.size);
         let visible = v.visible && st.visible;
         let enabled = v.enabled && st.enabled;
+        // Accessibility nodes carry the layout rect and the effective enabled
+        // state, so a change of either must resend the node.
+        let access_changed = st.placed && (st.abs_rect != rect || st.eff_enabled != enabled);
         let old_bounds = st.paint_bounds;
         let old_rect = st.abs_rect;
         let new_bounds = if visible {
@@ -185,6 +188,9 @@ impl Geometry {
         self.kids.clear();
         self.kids
             .extend(node.children.iter().enumerate().map(|(i, c)| (0, i, *c)));
+        if access_changed {
+            tree.mark(v.id, crate::tree::WidgetFlags::REQUEST_ACCESSIBILITY);
+        }
         if moved {
             // Slint's rule: a geometry change damages both where the widget
             // was and where it is now.

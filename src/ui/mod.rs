@@ -1,5 +1,6 @@
 //! [`Ui`]: one widget tree with its layout, hit testing and input routing.
 
+mod a11y;
 mod geometry;
 mod render;
 mod routing;
@@ -32,6 +33,7 @@ pub struct Ui {
     tree: Tree,
     st: UiState,
     geo: Geometry,
+    a11y: crate::a11y::AccessState,
     gfx: render::Gfx,
 }
 
@@ -59,6 +61,7 @@ impl Ui {
             tree: Tree::default(),
             st: UiState::new(sanitize_canvas(canvas)),
             geo: Geometry::default(),
+            a11y: crate::a11y::AccessState::default(),
             gfx: render::Gfx::new(),
         }
     }

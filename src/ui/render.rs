@@ -147,7 +147,9 @@ impl Ui {
                 self.gfx.dirty.add(r);
             }
         }
-        let Ui { tree, st, geo, gfx } = self;
+        let Ui {
+            tree, st, geo, gfx, ..
+        } = self;
         let whole = PixelRect::new(0, 0, w, h);
         for &rect in gfx.dirty.rects() {
             let paint = |p: &mut Painter<'_>| paint_items(tree, st, &geo.items, p);
@@ -185,7 +187,9 @@ impl Ui {
         self.update();
         let (w, h) = pixel_size(self.st.canvas);
         let _ = target.resize(w, h);
-        let Ui { tree, st, geo, gfx } = self;
+        let Ui {
+            tree, st, geo, gfx, ..
+        } = self;
         target.repaint_rect_in_place(
             PixelRect::new(0, 0, w, h),
             gfx.background,
