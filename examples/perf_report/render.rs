@@ -1,14 +1,14 @@
-//! `render` section: full redraw vs one fill, partial repaint of one hover,
-//! idle frame, text re-render rasterizations. Standalone render layer (no
-//! widget tree yet): ~500 widgets are a flat list of primitives with bounds.
+//! `render` section: a real `Ui` on a 1024×1024 canvas with ~500 widgets
+//! (16 panels of 15 buttons with labels and 16 text labels): full redraw vs
+//! one `Pixmap::fill`, the frame after one button's hover change, an idle
+//! frame, and glyph rasterizations when unchanged text is drawn again.
 
 use std::time::Instant;
 
-use diegetic::Rect;
 use diegetic::glam::Vec2;
-use diegetic::render::{
-    Canvas, Color, DirtyRegion, PaintScratch, Painter, PixelRect, TextAlign, TextLayout, TextStyle,
-    TextSystem,
+use diegetic::{
+    BoxConstraints, CachedText, Color, LayoutCtx, PaintCtx, PointerId, PointerInput, Rect, Size,
+    TextAlign, TextStyle, Ui, Widget,
 };
 
 use crate::alloc_counter::allocations;
@@ -16,142 +16,196 @@ use crate::alloc_counter::allocations;
 const SIDE: u32 = 1024;
 const BG: Color = Color::rgb(20, 22, 28);
 
-struct Widget {
-    bounds: Rect,
-    kind: Kind,
-    hovered: bool,
+/// Places children at fixed local rects; paints a rounded, outlined panel
+/// (the root paints nothing: the background clear is its backdrop).
+struct Panel {
+    kids: Vec<Rect>,
+    visible: bool,
 }
 
-enum Kind {
-    Panel,
-    Button(TextLayout),
-    Label(TextLayout),
+impl Widget for Panel {
+    fn layout(&mut self, cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
+        for (i, c) in cx.children().into_iter().enumerate() {
+            let r = self.kids.get(i).copied().unwrap_or(Rect::ZERO);
+            cx.layout_child(c, BoxConstraints::tight(r.size()));
+            cx.place_child(c, r.min);
+        }
+        bc.max
+    }
+    fn paint(&mut self, cx: &mut PaintCtx<'_>) {
+        if self.visible {
+            let r = cx.rect();
+            let p = cx.painter();
+            p.fill_rounded_rect(r, 8.0, Color::from_rgb_u32(0x1f2430));
+            p.stroke_rounded_rect(r, 8.0, 1.0, Color::from_rgb_u32(0x3a4256));
+        }
+    }
 }
 
-fn build(text: &TextSystem) -> Vec<Widget> {
-    let mut w = Vec::new();
+/// A hoverable button with a centred label.
+struct Button {
+    label: CachedText,
+}
+
+impl Widget for Button {
+    fn layout(&mut self, cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
+        let _ = self.label.measure(cx.text(), bc.max.width);
+        bc.max
+    }
+    fn paint(&mut self, cx: &mut PaintCtx<'_>) {
+        let r = cx.rect();
+        let bg = if cx.is_hovered() { 0x3d63dd } else { 0x2b3142 };
+        let layout = self.label.layout(cx.text(), r.width());
+        let p = cx.painter();
+        p.fill_rounded_rect(r, 4.0, Color::from_rgb_u32(bg));
+        p.draw_text(
+            layout,
+            r.min + Vec2::new(0.0, -1.0),
+            Color::from_rgb_u32(0xf0f2f8),
+        );
+    }
+    fn accepts_pointer(&self) -> bool {
+        true
+    }
+}
+
+/// A text label.
+struct Label {
+    text: CachedText,
+}
+
+impl Widget for Label {
+    fn layout(&mut self, cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
+        let _ = self.text.measure(cx.text(), bc.max.width);
+        bc.max
+    }
+    fn paint(&mut self, cx: &mut PaintCtx<'_>) {
+        let r = cx.rect();
+        let layout = self.text.layout(cx.text(), r.width());
+        cx.painter()
+            .draw_text(layout, r.min, Color::from_rgb_u32(0xa0a8b8));
+    }
+}
+
+/// The UI and the rect of its first button.
+fn build() -> (Ui, Rect) {
+    let mut ui = Ui::new(Size::new(SIDE as f32, SIDE as f32));
+    ui.set_background(BG);
+    let panels: Vec<Rect> = (0..16)
+        .map(|p| {
+            let (px, py) = ((p % 4) as f32 * 256.0 + 4.0, (p / 4) as f32 * 256.0 + 4.0);
+            Rect::new(px, py, 248.0, 248.0)
+        })
+        .collect();
+    let root = ui.set_root(Panel {
+        kids: panels,
+        visible: false,
+    });
     let btn = TextStyle::sized(14.0).with_align(TextAlign::Center);
     let lbl = TextStyle::sized(12.0);
-    // 16 panels, each with 15 buttons and 16 labels: 16 * 32 = 512 widgets.
+    let mut kids = Vec::new();
+    for i in 0..15 {
+        kids.push(Rect::new(8.0, 8.0 + i as f32 * 16.0, 110.0, 14.0));
+    }
+    for i in 0..16 {
+        kids.push(Rect::new(126.0, 8.0 + i as f32 * 15.0, 116.0, 14.0));
+    }
     for p in 0..16 {
-        let (px, py) = ((p % 4) as f32 * 256.0 + 4.0, (p / 4) as f32 * 256.0 + 4.0);
-        w.push(Widget {
-            bounds: Rect::new(px, py, 248.0, 248.0),
-            kind: Kind::Panel,
-            hovered: false,
-        });
+        let Ok(panel) = ui.add_child(
+            root,
+            Panel {
+                kids: kids.clone(),
+                visible: true,
+            },
+        ) else {
+            continue;
+        };
         for i in 0..15 {
-            let r = Rect::new(px + 8.0, py + 8.0 + i as f32 * 16.0, 110.0, 14.0);
-            let l = text.layout(&format!("Button {i}"), &btn, r.width());
-            w.push(Widget {
-                bounds: r,
-                kind: Kind::Button(l),
-                hovered: false,
-            });
+            let label = CachedText::new(format!("Button {i}"), btn.clone());
+            let _ = ui.add_child(panel, Button { label });
         }
         for i in 0..16 {
-            let r = Rect::new(px + 126.0, py + 8.0 + i as f32 * 15.0, 116.0, 14.0);
-            let l = text.layout(&format!("Label {p}.{i} value"), &lbl, r.width());
-            w.push(Widget {
-                bounds: r,
-                kind: Kind::Label(l),
-                hovered: false,
-            });
+            let text = CachedText::new(format!("Label {p}.{i} value"), lbl.clone());
+            let _ = ui.add_child(panel, Label { text });
         }
     }
-    w
+    ui.update();
+    let first = ui
+        .children(root)
+        .first()
+        .and_then(|p| ui.children(*p).first())
+        .and_then(|b| ui.rect(*b))
+        .unwrap_or(Rect::ZERO);
+    (ui, first)
 }
 
-fn paint(p: &mut Painter<'_>, widgets: &[Widget]) {
-    for w in widgets {
-        if !p.is_visible(w.bounds) {
-            continue;
-        }
-        match &w.kind {
-            Kind::Panel => {
-                p.fill_rounded_rect(w.bounds, 8.0, Color::from_rgb_u32(0x1f2430));
-                p.stroke_rounded_rect(w.bounds, 8.0, 1.0, Color::from_rgb_u32(0x3a4256));
-            }
-            Kind::Button(l) => {
-                let bg = if w.hovered { 0x3d63dd } else { 0x2b3142 };
-                p.fill_rounded_rect(w.bounds, 4.0, Color::from_rgb_u32(bg));
-                p.draw_text(
-                    l,
-                    w.bounds.min + Vec2::new(0.0, -1.0),
-                    Color::from_rgb_u32(0xf0f2f8),
-                );
-            }
-            Kind::Label(l) => p.draw_text(l, w.bounds.min, Color::from_rgb_u32(0xa0a8b8)),
-        }
-    }
-}
-
-fn median_ns(mut f: impl FnMut(), runs: usize) -> f64 {
-    let mut t: Vec<f64> = (0..runs)
+/// The fastest of `runs` timings, ns. The minimum, not the median: the
+/// machines this runs on are shared, and a 2 ms frame is preempted far more
+/// often than a 70 µs fill, which would skew the ratios; the minimum is the
+/// same estimator for both sides of every ratio.
+fn min_ns(mut f: impl FnMut(), runs: usize) -> f64 {
+    (0..runs)
         .map(|_| {
             let s = Instant::now();
             f();
             s.elapsed().as_nanos() as f64
         })
-        .collect();
-    t.sort_by(f64::total_cmp);
-    t[runs / 2]
+        .fold(f64::INFINITY, f64::min)
 }
 
 pub fn run() {
-    let mut text = TextSystem::new();
-    let mut widgets = build(&text);
-    let mut canvas = Canvas::new(SIDE, SIDE).expect("canvas");
-    let mut scratch = PaintScratch::new();
-    let full = PixelRect::new(0, 0, SIDE, SIDE);
+    let (mut ui, button) = build();
 
     let mut pixmap = tiny_skia::Pixmap::new(SIDE, SIDE).expect("pixmap");
-    let fill = median_ns(
+    let fill = min_ns(
         || pixmap.fill(tiny_skia::Color::from_rgba8(20, 22, 28, 255)),
-        31,
+        101,
     );
 
-    let mut redraw = || {
-        canvas.repaint_rect_in_place(full, BG, &mut text, &mut scratch.masks, |p| {
-            paint(p, &widgets)
-        });
-    };
-    redraw(); // warm the glyph cache
-    let full_ns = median_ns(&mut redraw, 15);
-    let raster_before = text.rasterizations();
-    canvas.repaint_rect_in_place(full, BG, &mut text, &mut scratch.masks, |p| {
-        paint(p, &widgets)
-    });
-    let rerender_raster = text.rasterizations() - raster_before;
-
-    // Hover one button: its bounds become damage; repaint through scratch.
-    let mut region = DirtyRegion::new(SIDE, SIDE);
-    let hover_ns = median_ns(
+    ui.render(); // first frame: allocates the canvas, warms the glyph cache
+    let full_ns = min_ns(
         || {
-            widgets[1].hovered = !widgets[1].hovered;
-            region.add(widgets[1].bounds);
-            for r in region.rects() {
-                canvas.repaint_rect(*r, BG, &mut text, &mut scratch, |p| paint(p, &widgets));
-            }
-            region.clear();
+            ui.request_full_repaint();
+            ui.render();
+        },
+        61,
+    );
+    let raster_before = ui.text().rasterizations();
+    ui.request_full_repaint();
+    ui.render();
+    let rerender_raster = ui.text().rasterizations() - raster_before;
+
+    // Hover one button, then move off it onto the panel: each frame repaints
+    // exactly one button's hover change.
+    let on = button.center();
+    let off = Vec2::new(button.max.x + 4.0, button.center().y);
+    let mut hovered = false;
+    let mut hover_px = 0u64;
+    let mut hover_allocs = 0u64;
+    let mut frames = 0u64;
+    let hover_ns = min_ns(
+        || {
+            hovered = !hovered;
+            let at = if hovered { on } else { off };
+            ui.pointer_event(PointerId::MOUSE, PointerInput::Move, at);
+            let a0 = allocations();
+            let damage = ui.render();
+            hover_allocs += allocations() - a0;
+            hover_px = hover_px.max(damage.iter().map(|r| r.area()).sum());
+            frames += 1;
         },
         51,
     );
-    region.add(widgets[1].bounds);
-    let hover_px = region.area() as f64 / f64::from(SIDE * SIDE);
-    region.clear();
+    let hover_px = hover_px as f64 / f64::from(SIDE * SIDE);
 
-    // Idle frame: empty damage.
+    // Idle frame: nothing changed.
+    ui.render();
     let a0 = allocations();
-    for r in region.rects() {
-        canvas.repaint_rect(*r, BG, &mut text, &mut scratch, |p| paint(p, &widgets));
-    }
+    let idle_damage = ui.render().len();
     let idle_allocs = allocations() - a0;
-    let idle_ns = median_ns(
+    let idle_ns = min_ns(
         || {
-            for r in region.rects() {
-                canvas.repaint_rect(*r, BG, &mut text, &mut scratch, |p| paint(p, &widgets));
-            }
+            ui.render();
         },
         101,
     );
@@ -162,6 +216,12 @@ pub fn run() {
     println!("hover_repaint_pixel_fraction: {:.5}", hover_px);
     println!("idle_frame_ns: {idle_ns:.0}");
     println!("idle_frame_allocs: {idle_allocs}");
+    println!("idle_frame_damage_rects: {idle_damage}");
     println!("text_rerender_rasterizations: {rerender_raster}");
-    println!("widgets: {}", widgets.len());
+    println!(
+        "hover_frame_allocs_per_frame: {:.2}",
+        hover_allocs as f64 / frames.max(1) as f64
+    );
+    println!("fill_ms: {:.3}", fill / 1e6);
+    println!("widgets: {}", ui.len());
 }
