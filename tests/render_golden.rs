@@ -3,7 +3,7 @@
 //! Bless (re-write the reference PNGs in `tests/golden/`) with:
 //!
 //! ```sh
-//! DIEGETIC_BLESS=1 cargo test -p diegetic --test render_golden
+//! DIEGETIC_BLESS=1 cargo test --workspace
 //! ```
 //!
 //! A mismatch fails and writes `<name>.actual.png` and `<name>.diff.png`

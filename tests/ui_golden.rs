@@ -8,12 +8,12 @@
 mod golden_support;
 
 use diegetic::glam::Vec2;
+use diegetic::render::TextWrap;
 use diegetic::testing::Harness;
 use diegetic::{
     BoxConstraints, CachedText, Canvas, Color, EventCtx, LayoutCtx, PaintCtx, PointerEvent,
     PointerEventKind, PopupOptions, Rect, Size, TextAlign, TextStyle, Ui, Widget,
 };
-use diegetic::render::TextWrap;
 use golden_support::check_golden;
 
 const PANEL: u32 = 0x17202a;
@@ -128,7 +128,10 @@ impl Widget for Button {
             && !self.items.is_empty()
         {
             let list = List::new(self.items);
-            cx.open_popup(list, PopupOptions::anchored(cx.rect()).matching_anchor_width());
+            cx.open_popup(
+                list,
+                PopupOptions::anchored(cx.rect()).matching_anchor_width(),
+            );
             cx.set_active(true);
             cx.set_handled();
         }
@@ -243,9 +246,7 @@ fn scene() -> (Harness, diegetic::WidgetId, diegetic::WidgetId) {
     ui.set_background(Color::from_rgb_u32(0x0b1016));
     let root = ui.set_root(Panel {
         size: Size::new(240.0, 180.0),
-        kids: vec![
-            Rect::new(8.0, 8.0, 224.0, 164.0),
-        ],
+        kids: vec![Rect::new(8.0, 8.0, 224.0, 164.0)],
     });
     let panel = ui
         .add_child(

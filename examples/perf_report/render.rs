@@ -121,11 +121,11 @@ fn build() -> (Ui, Rect) {
             continue;
         };
         for i in 0..15 {
-            let label = CachedText::new(format!("Button {i}"), btn.clone());
+            let label = CachedText::new(format!("Button {i}"), btn);
             let _ = ui.add_child(panel, Button { label });
         }
         for i in 0..16 {
-            let text = CachedText::new(format!("Label {p}.{i} value"), lbl.clone());
+            let text = CachedText::new(format!("Label {p}.{i} value"), lbl);
             let _ = ui.add_child(panel, Label { text });
         }
     }

@@ -71,4 +71,3 @@ pub fn check_golden(name: &str, canvas: &Canvas) {
         expected.is_none()
     );
 }
-
