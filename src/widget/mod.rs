@@ -30,8 +30,8 @@ use crate::layout::BoxConstraints;
 /// use diegetic::glam::Vec2;
 /// use diegetic::testing::Harness;
 /// use diegetic::{
-///     Action, BoxConstraints, EventCtx, LayoutCtx, PaintCtx, PointerEvent, PointerEventKind,
-///     Size, Widget,
+///     Action, BoxConstraints, Color, EventCtx, LayoutCtx, PaintCtx, PointerEvent,
+///     PointerEventKind, Size, Widget,
 /// };
 ///
 /// struct Toggle {
@@ -44,8 +44,14 @@ use crate::layout::BoxConstraints;
 ///     }
 ///
 ///     fn paint(&mut self, cx: &mut PaintCtx<'_>) {
-///         // The renderer's painter draws here; the state is all available:
-///         let _ = (cx.rect(), cx.is_hovered(), cx.is_pressed(), self.on);
+///         let r = cx.rect();
+///         let fill = match (self.on, cx.is_hovered()) {
+///             (true, _) => Color::rgb(61, 220, 151),
+///             (false, true) => Color::rgb(70, 80, 96),
+///             (false, false) => Color::rgb(43, 49, 66),
+///         };
+///         // Canvas texels; clipped to the widget's rect and clips.
+///         cx.painter().fill_rounded_rect(r, r.height() / 2.0, fill);
 ///     }
 ///
 ///     fn on_pointer(&mut self, cx: &mut EventCtx<'_>, event: &PointerEvent) {
@@ -84,6 +90,9 @@ use crate::layout::BoxConstraints;
 /// assert_eq!((action.widget, action.action), (toggle, Action::Toggled(true)));
 /// // The corner of the rect is outside the rounded hit shape.
 /// assert_eq!(h.ui().hit_test(Vec2::new(1.0, 1.0)), None);
+/// // Rendering paints the "on" colour in the middle of the toggle.
+/// h.render();
+/// assert_eq!(h.canvas().pixel(20, 10), Some([61, 220, 151, 255]));
 /// ```
 pub trait Widget: Any {
     /// Called once right after the widget enters the tree: add its initial
