@@ -382,8 +382,20 @@ impl Ui {
                 p.press = None;
             }
         }
+        // A popup belongs to its owner's interaction: a dropdown disabled or
+        // hidden while its list is open must not keep accepting choices.
+        let orphaned: smallvec::SmallVec<[WidgetId; 2]> = self
+            .st
+            .popups
+            .iter()
+            .filter(|p| p.owner.is_some_and(|o| !usable(o)))
+            .map(|p| p.root)
+            .collect();
         for (p, _) in lost_hover {
             self.set_hover(p, None);
+        }
+        for root in orphaned {
+            self.close_popup_now(root);
         }
         self.process_pending();
     }

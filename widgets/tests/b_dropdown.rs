@@ -460,3 +460,37 @@ fn golden_dropdown_closed_and_open_with_hover() {
         .unwrap();
     check_golden("b_dropdown_open", &mut h);
 }
+
+#[test]
+fn disabling_the_dropdown_while_its_list_is_open_closes_the_list() {
+    let (mut h, id) = setup(
+        Size::new(300.0, 300.0),
+        Rect::new(20.0, 20.0, 160.0, 36.0),
+        Dropdown::new(RES).with_selected(0),
+    );
+    // Opened by assistive technology: the dropdown does not take focus, so
+    // no focus loss closes the list when it is disabled.
+    let expand = accesskit::ActionRequest {
+        action: accesskit::Action::Expand,
+        target_tree: h.ui().accessibility_tree_id(),
+        target_node: diegetic::a11y::node_id(id),
+        data: None,
+    };
+    assert!(h.ui_mut().accessibility_action(expand));
+    let items = dd(&h, id).list_items();
+    assert!(popup(&h).is_some(), "open");
+    assert_ne!(h.focused(), Some(id));
+    let item_center = h.center_of(items[2]).unwrap();
+    h.ui_mut().widget_mut(id).unwrap().set_enabled(false);
+    h.update();
+    assert!(
+        popup(&h).is_none(),
+        "the list closed with its owner disabled"
+    );
+    h.click_at(item_center);
+    assert!(
+        h.take_actions().is_empty(),
+        "no choice through a stale list"
+    );
+    assert_eq!(dd(&h, id).selected(), Some(0));
+}
