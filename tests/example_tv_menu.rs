@@ -2,6 +2,8 @@
 //! checks that the rays did what the script says: every step landed on the
 //! widget it aimed at, through the CRT warp on the bulged screen.
 
+#[path = "../examples/common/menu.rs"]
+mod menu;
 #[path = "../examples/tv_menu/scene.rs"]
 mod scene;
 #[path = "../examples/tv_menu/script.rs"]
@@ -18,7 +20,7 @@ fn the_scripted_tv_session_emits_the_expected_actions() {
     let s = script::summary(&report);
     assert_eq!(s.clicked, vec!["CONTINUE".to_string()]);
     assert_eq!(s.selected, vec![3]);
-    assert_eq!(s.resolution.as_deref(), Some(script::RESOLUTIONS[3]));
+    assert_eq!(s.resolution.as_deref(), Some(menu::RESOLUTIONS[3]));
     assert_eq!(s.scanlines, Some(false));
     let volume = s.volume.unwrap_or(f32::NAN);
     assert!((volume - 0.8).abs() < 1e-4, "volume {volume}");

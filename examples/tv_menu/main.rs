@@ -10,6 +10,8 @@
 #[path = "../common/view.rs"]
 mod view;
 
+#[path = "../common/menu.rs"]
+mod menu;
 mod scene;
 mod script;
 
