@@ -7,6 +7,10 @@
 mod alloc_counter;
 mod crt;
 mod hittest;
+// The examples' game menu (the `crt` section's hover frame); only part of it is used here.
+#[allow(dead_code)]
+#[path = "../common/menu.rs"]
+mod menu;
 mod raycast;
 mod render;
 

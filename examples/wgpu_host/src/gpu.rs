@@ -5,7 +5,9 @@ use std::sync::mpsc;
 use diegetic::effects::{CRT_WGSL, CrtFrame, CrtUniforms};
 
 use crate::block_on::block_on;
-use crate::{DamageRect, HostError};
+use diegetic::PixelRect;
+
+use crate::HostError;
 
 const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
@@ -169,11 +171,12 @@ impl GpuCrt {
         (self.width, self.height)
     }
 
-    /// Uploads the `damage` rects of `canvas` (the whole premultiplied RGBA8
-    /// canvas, stride `width * 4`) into the canvas texture, one
-    /// `queue.write_texture` per rect. Rects are clipped to the canvas; empty
-    /// ones are skipped. Returns the texel bytes sent by this call.
-    pub fn upload(&mut self, canvas: &[u8], damage: &[DamageRect]) -> Result<u64, HostError> {
+    /// Uploads the `damage` rects (texels, as returned by `Ui::render`) of
+    /// `canvas` (the whole premultiplied RGBA8 canvas, stride `width * 4`)
+    /// into the canvas texture, one `queue.write_texture` per rect. Rects are
+    /// clipped to the canvas; empty ones are skipped. Returns the texel bytes
+    /// sent by this call.
+    pub fn upload(&mut self, canvas: &[u8], damage: &[PixelRect]) -> Result<u64, HostError> {
         let stride = self.width as usize * 4;
         let expected = stride * self.height as usize;
         if canvas.len() != expected {
@@ -183,9 +186,11 @@ impl GpuCrt {
             });
         }
         let mut sent = 0u64;
+        let whole = PixelRect::new(0, 0, self.width, self.height);
         for rect in damage
             .iter()
-            .filter_map(|r| r.clip(self.width, self.height))
+            .map(|r| r.intersect(&whole))
+            .filter(|r| !r.is_empty())
         {
             // Hand wgpu exactly the bytes the rect spans, from its first texel
             // to its last, so nothing outside the damage is read.

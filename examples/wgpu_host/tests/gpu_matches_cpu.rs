@@ -6,9 +6,9 @@
 
 use std::io::Write;
 
-use diegetic::Size;
+use diegetic::{PixelRect, Size};
 use diegetic::effects::{CanvasRef, Crt, render_cpu};
-use diegetic_wgpu_host::{DamageRect, GpuCrt, HostError};
+use diegetic_wgpu_host::{GpuCrt, HostError};
 use tiny_skia::{
     Color, GradientStop, LinearGradient, Paint, Pixmap, Point, Rect, SpreadMode, Transform,
 };
@@ -131,7 +131,7 @@ fn shader_on_gpu_matches_the_cpu_reference() {
     let (w, h) = (320, 240);
     let Some(mut gpu) = gpu(w, h) else { return };
     let canvas = test_canvas(w, h);
-    gpu.upload(canvas.data(), &[DamageRect::new(0, 0, w, h)])
+    gpu.upload(canvas.data(), &[PixelRect::new(0, 0, w, h)])
         .expect("upload");
 
     let mut cases: Vec<(&str, Crt)> = Crt::paper_steps().to_vec();
@@ -164,7 +164,7 @@ fn damage_rect_uploads_update_only_what_they_cover() {
     let Some(mut gpu) = gpu(w, h) else { return };
     let mut canvas = test_canvas(w, h);
     let full = gpu
-        .upload(canvas.data(), &[DamageRect::new(0, 0, w, h)])
+        .upload(canvas.data(), &[PixelRect::new(0, 0, w, h)])
         .expect("upload");
     assert_eq!(full, u64::from(w * h * 4));
 
@@ -185,8 +185,8 @@ fn damage_rect_uploads_update_only_what_they_cover() {
         None,
     );
     let damage = [
-        DamageRect::new(30, 40, 25, 12),
-        DamageRect::new(190, 140, 50, 50),
+        PixelRect::new(30, 40, 25, 12),
+        PixelRect::new(190, 140, 50, 50),
     ];
     let sent = gpu.upload(canvas.data(), &damage).expect("upload");
     assert_eq!(
@@ -223,7 +223,7 @@ fn damage_rect_uploads_update_only_what_they_cover() {
 fn bad_input_is_an_error_not_a_panic() {
     let Some(mut gpu) = gpu(16, 16) else { return };
     assert!(matches!(
-        gpu.upload(&[0; 10], &[DamageRect::new(0, 0, 16, 16)]),
+        gpu.upload(&[0; 10], &[PixelRect::new(0, 0, 16, 16)]),
         Err(HostError::CanvasSize { .. })
     ));
     let frame = Crt::off().frame(0.0, Size::new(16.0, 16.0));
@@ -232,7 +232,7 @@ fn bad_input_is_an_error_not_a_panic() {
         Err(HostError::BadSize { .. })
     ));
     assert_eq!(
-        gpu.upload(&[0; 16 * 16 * 4], &[DamageRect::new(99, 99, 4, 4)]),
+        gpu.upload(&[0; 16 * 16 * 4], &[PixelRect::new(99, 99, 4, 4)]),
         Ok(0)
     );
 }
