@@ -35,7 +35,9 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let (mut ui, ids) = menu::build_menu()?;
     // A hovered button, so the stills show a live menu rather than a mock-up.
     ui.update();
-    let hover = ui.rect(ids.new_game).ok_or("the menu has no NEW GAME button")?;
+    let hover = ui
+        .rect(ids.new_game)
+        .ok_or("the menu has no NEW GAME button")?;
     ui.pointer_event(PointerId::MOUSE, PointerInput::Move, hover.center());
     ui.render();
     let canvas = ui.canvas();

@@ -6,8 +6,8 @@
 
 use std::io::Write;
 
-use diegetic::{PixelRect, Size};
 use diegetic::effects::{CanvasRef, Crt, render_cpu};
+use diegetic::{PixelRect, Size};
 use diegetic_wgpu_host::{GpuCrt, HostError};
 use tiny_skia::{
     Color, GradientStop, LinearGradient, Paint, Pixmap, Point, Rect, SpreadMode, Transform,
