@@ -1,5 +1,4 @@
-//! Unit tests that need crate internals (clearing paint flags, which the
-//! render pass will do).
+//! Unit tests of the panel with a minimal in-crate widget (no widgets crate).
 
 use glam::Vec3;
 
@@ -22,15 +21,11 @@ impl Widget for Hoverable {
     }
 }
 
-/// What the render pass will do: paint everything, clear the flags and
-/// take the damage.
+/// One host frame: lay out, repaint what changed (clearing the paint flags)
+/// and take the damage.
 fn drawn(panel: &mut Panel) {
     panel.update();
-    let mut painted = 0;
-    panel.ui.paint_with(|_, _| painted += 1);
-    assert_eq!(painted, 1);
-    panel.ui.clear_paint_flags();
-    panel.ui.drain_damage().for_each(drop);
+    assert!(!panel.render().is_empty(), "a redraw was wanted: something repaints");
 }
 
 #[test]
