@@ -25,7 +25,10 @@ impl Widget for Hoverable {
 /// and take the damage.
 fn drawn(panel: &mut Panel) {
     panel.update();
-    assert!(!panel.render().is_empty(), "a redraw was wanted: something repaints");
+    assert!(
+        !panel.render().is_empty(),
+        "a redraw was wanted: something repaints"
+    );
 }
 
 #[test]
