@@ -3,7 +3,10 @@
 //!
 //! Every input runs [`Ui::update`] afterwards, so geometry queries always see
 //! the result of the input. [`Harness::render`] repaints the canvas like a
-//! host frame would; [`Harness::save_png`] snapshots it.
+//! host frame would; [`Harness::save_png`] snapshots it. [`golden`] compares
+//! a rendered canvas with a committed reference PNG.
+
+pub mod golden;
 
 use glam::Vec2;
 

@@ -1,11 +1,11 @@
 //! The accessibility tree of the core `Ui`, consumed the way a screen reader
 //! consumes it (`accesskit_consumer`), with test-local widgets.
-#![allow(unsafe_code)]
+
+#[path = "support/alloc_counter.rs"]
+mod alloc_counter;
+use alloc_counter::allocations;
 
 mod a11y_support;
-
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
 
 use a11y_support::local::{Btn, Column, Combo, Num, Scroller, Text};
 use a11y_support::{Screen, check_tree};
@@ -17,37 +17,6 @@ use diegetic::a11y::{ROOT_NODE_ID, graft_node, node_id, subtree_id};
 use diegetic::glam::{Affine2, Vec2};
 use diegetic::testing::Harness;
 use diegetic::{Action, Size, Ui, WidgetId};
-
-struct Counting;
-
-thread_local! {
-    static ALLOCS: Cell<u64> = const { Cell::new(0) };
-}
-
-// GlobalAlloc is an unsafe trait; this impl only forwards to the system allocator.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        let _ = ALLOCS.try_with(|c| c.set(c.get() + 1));
-        // SAFETY: forwarded verbatim to the system allocator.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: forwarded verbatim to the system allocator.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        let _ = ALLOCS.try_with(|c| c.set(c.get() + 1));
-        // SAFETY: forwarded verbatim to the system allocator.
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
-
-fn allocs() -> u64 {
-    ALLOCS.with(|c| c.get())
-}
 
 struct Scene {
     ui: Ui,
@@ -123,11 +92,11 @@ fn idle_update_allocates_nothing() {
     let mut screen = Screen::new(&mut s.ui);
     s.ui.set_focus(Some(s.ok)).expect("focusable");
     screen.sync(&mut s.ui);
-    let before = allocs();
+    let before = allocations();
     for _ in 0..100 {
         assert!(s.ui.accessibility_update().is_none());
     }
-    assert_eq!(allocs() - before, 0);
+    assert_eq!(allocations() - before, 0);
 }
 
 #[test]

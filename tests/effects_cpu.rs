@@ -1,9 +1,10 @@
 //! The CPU reference: it shows, at every displayed pixel, the canvas at the
 //! warp of that pixel; it is deterministic and refuses bad buffers.
 
-use diegetic::Size;
 use diegetic::effects::{CanvasRef, Crt, CrtError, Displacement, Noise, Stripes, render_cpu};
 use diegetic::glam::Vec2;
+use diegetic::testing::golden::Golden;
+use diegetic::{Canvas, Size};
 use std::path::PathBuf;
 
 const CELL: u32 = 16;
@@ -171,47 +172,17 @@ fn bad_buffers_are_errors() {
 }
 
 /// A small golden picture of the combined effect; bless with `DIEGETIC_BLESS=1`.
+/// Channels may differ by 1 (the effect's float maths may round differently
+/// across machines).
 #[test]
 fn broken_tv_golden() {
     let (w, h) = (96, 72);
     let out = render(&Crt::broken_tv(), 1.3, &cells(w, h), w, h, w, h);
-    let golden =
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/golden/effects_broken_tv.png");
-    let mut actual = tiny_skia::Pixmap::new(w, h).expect("size");
-    actual.data_mut().copy_from_slice(&out);
-    if std::env::var_os("DIEGETIC_BLESS").is_some() {
-        actual.save_png(&golden).expect("write golden");
-        return;
-    }
-    let want = tiny_skia::Pixmap::load_png(&golden)
-        .expect("golden PNG exists (bless with DIEGETIC_BLESS=1)");
-    let worst = want
-        .data()
-        .iter()
-        .zip(actual.data())
-        .map(|(a, b)| a.abs_diff(*b))
-        .max()
-        .unwrap_or(255);
-    if want.data().len() != out.len() || worst > 1 {
-        let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/golden-mismatch");
-        std::fs::create_dir_all(&dir).expect("mkdir");
-        actual
-            .save_png(dir.join("effects_broken_tv.actual.png"))
-            .expect("write");
-        let mut diff = tiny_skia::Pixmap::new(w, h).expect("size");
-        for (d, (a, b)) in diff.data_mut().chunks_exact_mut(4).zip(
-            want.data()
-                .chunks_exact(4)
-                .zip(actual.data().chunks_exact(4)),
-        ) {
-            let m = (0..3).map(|i| a[i].abs_diff(b[i])).max().unwrap_or(0);
-            d.copy_from_slice(&[m.saturating_mul(8), 0, 0, 255]);
-        }
-        diff.save_png(dir.join("effects_broken_tv.diff.png"))
-            .expect("write");
-        panic!(
-            "golden mismatch (max channel diff {worst}); see {}",
-            dir.display()
-        );
-    }
+    let mut actual = Canvas::new(w, h).expect("size");
+    actual.pixels_mut().copy_from_slice(&out);
+    Golden::new(
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/golden/effects_broken_tv.png"),
+    )
+    .with_tolerance(1)
+    .assert(&actual);
 }

@@ -1,9 +1,9 @@
 //! Idle is free: painting nothing, and steady-state repaints of cached content,
 //! make no heap allocation (counted with a global allocator).
-#![allow(unsafe_code)]
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
+#[path = "support/alloc_counter.rs"]
+mod alloc_counter;
+use alloc_counter::allocations;
 
 use diegetic::Rect;
 use diegetic::glam::Vec2;
@@ -11,37 +11,6 @@ use diegetic::render::{
     Canvas, Color, DirtyRegion, Image, ImageQuality, PaintScratch, Painter, PixelRect, TextLayout,
     TextStyle, TextSystem,
 };
-
-struct Counting;
-
-thread_local! {
-    static ALLOCS: Cell<u64> = const { Cell::new(0) };
-}
-
-// GlobalAlloc is an unsafe trait; this impl only forwards to the system allocator.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        let _ = ALLOCS.try_with(|c| c.set(c.get() + 1));
-        // SAFETY: forwarded verbatim to the system allocator.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: forwarded verbatim to the system allocator.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        let _ = ALLOCS.try_with(|c| c.set(c.get() + 1));
-        // SAFETY: forwarded verbatim to the system allocator.
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
-
-fn allocs() -> u64 {
-    ALLOCS.with(|c| c.get())
-}
 
 fn scene(p: &mut Painter<'_>, label: &TextLayout, image: &Image) {
     p.fill_rect(
@@ -85,7 +54,7 @@ fn idle_and_cached_repaints_allocate_nothing() {
 
     // An idle frame: no damage, so no repaint and no upload.
     let region = DirtyRegion::new(200, 100);
-    let before = allocs();
+    let before = allocations();
     for r in region.rects() {
         canvas.repaint_rect(*r, Color::BLACK, &mut text, &mut scratch, |p| {
             scene(p, &label, &image)
@@ -94,17 +63,17 @@ fn idle_and_cached_repaints_allocate_nothing() {
     {
         let _idle = canvas.painter(&mut text, &mut scratch.masks);
     }
-    assert_eq!(allocs() - before, 0, "idle frame allocated");
+    assert_eq!(allocations() - before, 0, "idle frame allocated");
     assert_eq!(canvas.pixels(), &warm[..], "idle frame wrote pixels");
 
     // Steady-state repaint of cached content (text, shapes, image, clips).
-    let before = allocs();
+    let before = allocations();
     canvas.repaint_rect(damage, Color::BLACK, &mut text, &mut scratch, |p| {
         scene(p, &label, &image)
     });
     canvas.repaint_rect_in_place(damage, Color::BLACK, &mut text, &mut scratch.masks, |p| {
         scene(p, &label, &image)
     });
-    assert_eq!(allocs() - before, 0, "cached repaint allocated");
+    assert_eq!(allocations() - before, 0, "cached repaint allocated");
     assert_eq!(canvas.pixels(), &warm[..]);
 }

@@ -7,7 +7,8 @@
 //! ```
 //!
 //! A mismatch fails and writes `<name>.actual.png` and `<name>.diff.png`
-//! (differing texels in red) under `target/golden/`.
+//! (differing texels in red) under `target/golden/` (see
+//! `diegetic::testing::golden`).
 
 use diegetic::Rect;
 use diegetic::glam::Vec2;
@@ -16,8 +17,12 @@ use diegetic::render::{
     Painter, PathBuilder, Stroke, TextAlign, TextOverflow, TextStyle, TextSystem, TextWrap,
 };
 
-mod golden_support;
-use golden_support::check_golden;
+use diegetic::testing::golden::assert_golden;
+
+/// The committed reference PNG `tests/golden/<name>.png`.
+fn golden(name: &str) -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("tests/golden/{name}.png"))
+}
 
 fn render(w: u32, h: u32, text: &mut TextSystem, f: impl FnOnce(&mut Painter<'_>)) -> Canvas {
     let mut canvas = Canvas::new(w, h).expect("canvas");
@@ -133,7 +138,7 @@ fn golden_shapes() {
             0.5,
         );
     });
-    check_golden("shapes", &canvas);
+    assert_golden(&canvas, golden("shapes"));
 }
 
 #[test]
@@ -224,7 +229,7 @@ fn golden_text() {
         p.draw_text(&clipped, Vec2::new(8.0, 198.0), white);
         p.pop_clip();
     });
-    check_golden("text", &canvas);
+    assert_golden(&canvas, golden("text"));
 }
 
 #[test]
@@ -289,5 +294,5 @@ fn golden_menu() {
             p.stroke_path(&check, &s, Color::WHITE);
         }
     });
-    check_golden("menu", &canvas);
+    assert_golden(&canvas, golden("menu"));
 }

@@ -3,18 +3,22 @@
 //! open dropdown list (a popup on the same canvas). The second scene is an
 //! incremental frame after hovering a button and opening the list.
 //!
-//! Bless with `DIEGETIC_BLESS=1 cargo test --workspace` (see `golden_support`).
-
-mod golden_support;
+//! Bless with `DIEGETIC_BLESS=1 cargo test --workspace` (see
+//! `diegetic::testing::golden`).
 
 use diegetic::glam::Vec2;
 use diegetic::render::TextWrap;
 use diegetic::testing::Harness;
+use diegetic::testing::golden::assert_golden;
 use diegetic::{
     BoxConstraints, CachedText, Canvas, Color, EventCtx, LayoutCtx, PaintCtx, PointerEvent,
     PointerEventKind, PopupOptions, Rect, Size, TextAlign, TextStyle, Ui, Widget,
 };
-use golden_support::check_golden;
+
+/// The committed reference PNG `tests/golden/<name>.png`.
+fn golden(name: &str) -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("tests/golden/{name}.png"))
+}
 
 const PANEL: u32 = 0x17202a;
 const EDGE: u32 = 0x3a4a5c;
@@ -307,7 +311,7 @@ fn reference(h: &mut Harness) -> Canvas {
 fn cockpit_panel() {
     let (mut h, _, _) = scene();
     h.render();
-    check_golden("ui_panel", h.canvas());
+    assert_golden(h.canvas(), golden("ui_panel"));
 }
 
 #[test]
@@ -323,5 +327,5 @@ fn cockpit_panel_hover_and_open_dropdown_incrementally() {
     assert!(area < 240 * 180 / 2, "only the changed parts: {damage:?}");
     let full = reference(&mut h);
     assert_eq!(h.canvas().pixels(), full.pixels(), "incremental == full");
-    check_golden("ui_panel_open", h.canvas());
+    assert_golden(h.canvas(), golden("ui_panel_open"));
 }

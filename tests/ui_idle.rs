@@ -1,9 +1,11 @@
 //! Invariant 4 through a real `Ui`: a frame in which nothing changed returns
 //! no damage, paints nothing, leaves every texel alone and makes no heap
 //! allocation; re-rendering unchanged text rasterizes no glyph.
-#![allow(unsafe_code)]
 
-use std::alloc::{GlobalAlloc, Layout, System};
+#[path = "support/alloc_counter.rs"]
+mod alloc_counter;
+use alloc_counter::allocations;
+
 use std::cell::Cell;
 use std::rc::Rc;
 
@@ -12,37 +14,6 @@ use diegetic::{
     BoxConstraints, CachedText, Color, LayoutCtx, PaintCtx, PointerId, PointerInput, Rect, Size,
     TextStyle, Ui, Widget,
 };
-
-struct Counting;
-
-thread_local! {
-    static ALLOCS: Cell<u64> = const { Cell::new(0) };
-}
-
-// GlobalAlloc is an unsafe trait; this impl only forwards to the system allocator.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        let _ = ALLOCS.try_with(|c| c.set(c.get() + 1));
-        // SAFETY: forwarded verbatim to the system allocator.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: forwarded verbatim to the system allocator.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        let _ = ALLOCS.try_with(|c| c.set(c.get() + 1));
-        // SAFETY: forwarded verbatim to the system allocator.
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
-
-fn allocs() -> u64 {
-    ALLOCS.with(|c| c.get())
-}
 
 /// A column of children at fixed rects; paints a panel.
 struct Column {
@@ -123,9 +94,9 @@ fn ui(paints: &Rc<Cell<u32>>) -> Ui {
 fn idle_frame_is_free() {
     let paints = Rc::new(Cell::new(0));
     let mut ui = ui(&paints);
-    let a0 = allocs();
+    let a0 = allocations();
     assert!(!ui.render().is_empty(), "first frame paints");
-    assert!(allocs() > a0, "the counter sees the canvas allocation");
+    assert!(allocations() > a0, "the counter sees the canvas allocation");
     // Warm up hover once so every buffer has grown to its steady size.
     let on = Vec2::new(20.0, 15.0);
     ui.pointer_event(PointerId::MOUSE, PointerInput::Move, on);
@@ -134,9 +105,9 @@ fn idle_frame_is_free() {
     ui.render();
     let before = ui.canvas().pixels().to_vec();
     let painted = paints.get();
-    let a0 = allocs();
+    let a0 = allocations();
     let damage = ui.render().len();
-    let a1 = allocs();
+    let a1 = allocations();
     assert_eq!(damage, 0, "nothing changed: no damage");
     assert_eq!(a1 - a0, 0, "idle frame allocated");
     assert_eq!(paints.get(), painted, "idle frame painted a widget");
@@ -146,11 +117,11 @@ fn idle_frame_is_free() {
         "idle frame changed texels"
     );
     // Many idle frames in a row stay free.
-    let a0 = allocs();
+    let a0 = allocations();
     for _ in 0..100 {
         assert!(ui.render().is_empty());
     }
-    assert_eq!(allocs() - a0, 0);
+    assert_eq!(allocations() - a0, 0);
 }
 
 #[test]
@@ -163,12 +134,12 @@ fn steady_hover_repaint_allocates_nothing() {
         ui.pointer_event(PointerId::MOUSE, PointerInput::Move, p);
         ui.render();
     }
-    let a0 = allocs();
+    let a0 = allocations();
     for p in [on, off, on, off] {
         ui.pointer_event(PointerId::MOUSE, PointerInput::Move, p);
         assert!(!ui.render().is_empty());
     }
-    assert_eq!(allocs() - a0, 0, "hover frames allocated once warm");
+    assert_eq!(allocations() - a0, 0, "hover frames allocated once warm");
 }
 
 #[test]

@@ -5,6 +5,8 @@
 //! run wherever possible, because absolute times drift on shared machines.
 
 mod a11y;
+// The counting global allocator the allocation tests use too.
+#[path = "../../tests/support/alloc_counter.rs"]
 mod alloc_counter;
 mod crt;
 mod hittest;

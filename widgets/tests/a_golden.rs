@@ -3,13 +3,14 @@
 //! dark and the light theme. Hover and press come from real pointer input,
 //! each state from its own pointer so all show at once.
 //!
-//! Bless with `DIEGETIC_BLESS=1 cargo test -p diegetic-widgets --test a_golden`.
+//! Bless with `DIEGETIC_BLESS=1 cargo test -p diegetic-widgets --test a_golden`;
+//! a mismatch writes actual and diff PNGs under `target/golden/` (see
+//! `diegetic::testing::golden`).
 
 #![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
 
-mod a_support;
-
 use diegetic::testing::Harness;
+use diegetic::testing::golden::assert_golden;
 use diegetic::{
     BoxConstraints, Color, ImageQuality, Insets, LayoutCtx, PaintCtx, PointerId, Size, TextAlign,
     Widget, WidgetId,
@@ -18,6 +19,11 @@ use diegetic_widgets::{
     Button, Checkbox, Column, CrossAxisAlignment, Image, ImageFit, Label, ProgressBar, Row, Slider,
     Theme, Toggle,
 };
+
+/// The committed reference PNG `widgets/tests/golden/<name>.png`.
+fn golden(name: &str) -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("tests/golden/{name}.png"))
+}
 
 /// A pointer that only hovers, one that presses and holds.
 const HOVER: PointerId = PointerId(10);
@@ -123,7 +129,7 @@ fn golden_buttons() {
             )
     });
     states(&mut h, 1, 2, Some(3));
-    a_support::check_golden("a_buttons", h.canvas());
+    assert_golden(h.canvas(), golden("a_buttons"));
 }
 
 #[test]
@@ -149,7 +155,7 @@ fn golden_checkboxes_and_toggles() {
         h.pointer_move(PointerId(20 + i as u32), c);
     }
     states(&mut h, 8, 3, Some(4));
-    a_support::check_golden("a_toggles", h.canvas());
+    assert_golden(h.canvas(), golden("a_toggles"));
 }
 
 #[test]
@@ -185,7 +191,7 @@ fn golden_sliders() {
     let id = item(&h, 0, 3);
     h.ui_mut().set_focus(Some(id)).unwrap();
     h.render();
-    a_support::check_golden("a_sliders", h.canvas());
+    assert_golden(h.canvas(), golden("a_sliders"));
 }
 
 #[test]
@@ -233,7 +239,7 @@ fn golden_labels_images_progress() {
             .with_child(ProgressBar::new(0.62).with_theme(t.clone()).show_percentage(true))
     });
     h.render();
-    a_support::check_golden("a_display", h.canvas());
+    assert_golden(h.canvas(), golden("a_display"));
 }
 
 /// An 8×8 pixel-art rocket icon (straight RGBA).
