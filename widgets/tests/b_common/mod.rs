@@ -179,6 +179,7 @@ impl Widget for Row {
 
 /// Renders the harness and compares with `tests/golden/<name>.png` (see
 /// `diegetic::testing::golden`).
+#[track_caller]
 pub fn check_golden(name: &str, h: &mut Harness) {
     h.render();
     let path =
