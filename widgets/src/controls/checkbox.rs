@@ -199,6 +199,37 @@ macro_rules! two_state_api {
     };
 }
 
+/// The [`Widget`] methods that [`Checkbox`] and [`Toggle`] forward to their
+/// [`TwoState`] unchanged (input, focus, accessibility), so the two controls
+/// cannot drift apart; `$role` is the accesskit role.
+macro_rules! two_state_widget {
+    ($role:ident) => {
+        fn on_pointer(&mut self, cx: &mut EventCtx<'_>, event: &PointerEvent) {
+            self.0.on_pointer(cx, event);
+        }
+
+        fn on_activate(&mut self, cx: &mut EventCtx<'_>) {
+            self.0.on_activate(cx);
+        }
+
+        fn accepts_pointer(&self) -> bool {
+            self.0.enabled
+        }
+
+        fn accepts_focus(&self) -> bool {
+            self.0.enabled
+        }
+
+        fn accessibility_role(&self) -> diegetic::accesskit::Role {
+            diegetic::accesskit::Role::$role
+        }
+
+        fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut diegetic::accesskit::Node) {
+            self.0.accessibility(node);
+        }
+    };
+}
+
 /// A check box with a text label right of it. Clicking anywhere on the row
 /// (press and release over it), Enter, Space or gamepad confirm flips it and
 /// emits [`Action::Toggled`] with the new state.
@@ -286,29 +317,7 @@ impl Widget for Checkbox {
         }
     }
 
-    fn on_pointer(&mut self, cx: &mut EventCtx<'_>, event: &PointerEvent) {
-        self.0.on_pointer(cx, event);
-    }
-
-    fn on_activate(&mut self, cx: &mut EventCtx<'_>) {
-        self.0.on_activate(cx);
-    }
-
-    fn accepts_pointer(&self) -> bool {
-        self.0.enabled
-    }
-
-    fn accepts_focus(&self) -> bool {
-        self.0.enabled
-    }
-
-    fn accessibility_role(&self) -> diegetic::accesskit::Role {
-        diegetic::accesskit::Role::CheckBox
-    }
-
-    fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut diegetic::accesskit::Node) {
-        self.0.accessibility(node);
-    }
+    two_state_widget!(CheckBox);
 }
 
 /// A switch (pill track with a sliding knob) with a text label right of it.
@@ -368,27 +377,5 @@ impl Widget for Toggle {
         p.fill_circle(Vec2::new(cx_knob, track.center().y), knob_r + grow, knob);
     }
 
-    fn on_pointer(&mut self, cx: &mut EventCtx<'_>, event: &PointerEvent) {
-        self.0.on_pointer(cx, event);
-    }
-
-    fn on_activate(&mut self, cx: &mut EventCtx<'_>) {
-        self.0.on_activate(cx);
-    }
-
-    fn accepts_pointer(&self) -> bool {
-        self.0.enabled
-    }
-
-    fn accepts_focus(&self) -> bool {
-        self.0.enabled
-    }
-
-    fn accessibility_role(&self) -> diegetic::accesskit::Role {
-        diegetic::accesskit::Role::Switch
-    }
-
-    fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut diegetic::accesskit::Node) {
-        self.0.accessibility(node);
-    }
+    two_state_widget!(Switch);
 }
