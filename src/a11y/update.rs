@@ -76,8 +76,17 @@ pub(crate) fn build_update(
                 nodes.push((node_id(id), node));
             }
         }
-        if full || flags.needs_accessibility() {
+        if full {
             a.stack.extend_from_slice(tree.children(id));
+        } else if flags.needs_accessibility() {
+            // Descend only where something asked: a wide container with one
+            // changed child costs a flag read per child, not a visit.
+            let asked = tree
+                .children(id)
+                .iter()
+                .copied()
+                .filter(|&c| tree.state(c).is_some_and(|s| s.flags.needs_accessibility()));
+            a.stack.extend(asked);
         }
     }
 
