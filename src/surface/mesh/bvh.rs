@@ -28,9 +28,17 @@ use super::triangle::{RtTri, TriHit, is_degenerate};
 /// deeper than this.
 const CWBVH_SAFE_DEPTH: usize = 31;
 
+/// obvhs 0.4 `cwbvh::node::EPSILON`: its CWBVH child test raises every box's
+/// entry distance to at least this (ray units, absolute, ignoring `tmin`), so
+/// a box the ray leaves before it is culled. Hits closer than this are
+/// searched in the BVH2, whose box test has no such floor.
+const CWBVH_MIN_ENTRY: f32 = 1e-4;
+
 enum Accel {
     Empty,
-    Wide(CwBvh),
+    /// The CWBVH, plus the BVH2 it was built from for hits nearer than
+    /// [`CWBVH_MIN_ENTRY`].
+    Wide(CwBvh, Bvh2),
     Binary(Bvh2),
 }
 
@@ -41,6 +49,9 @@ pub(crate) struct MeshBvh {
     tris: Vec<RtTri>,
     /// Original triangle index of each entry of `tris`.
     ids: Vec<u32>,
+    /// Entry of `tris` for each BVH2 primitive index (the BVH2's leaf order
+    /// differs from the CWBVH's).
+    slot_of_prim: Vec<u32>,
 }
 
 /// The closest hit: original triangle index and the mesh-space hit.
@@ -69,6 +80,7 @@ impl MeshBvh {
                 accel: Accel::Empty,
                 tris: Vec::new(),
                 ids: Vec::new(),
+                slot_of_prim: Vec::new(),
             };
         }
         // Pad leaf boxes a little: obvhs's slab test clamps 1/dir at
@@ -98,28 +110,37 @@ impl MeshBvh {
         );
         ReinsertionOptimizer::default().run(&mut bvh2, 0.02, None);
         let depth = bvh2_depth(&bvh2);
+        bvh2.max_depth = depth.max(1);
         let (accel, order) = if depth <= CWBVH_SAFE_DEPTH {
             let wide = bvh2_to_cwbvh(&bvh2, 3, true, false);
             let order = wide.primitive_indices.clone();
-            (Accel::Wide(wide), order)
+            (Accel::Wide(wide, bvh2), order)
         } else {
-            bvh2.max_depth = depth.max(1);
             let order = bvh2.primitive_indices.clone();
             (Accel::Binary(bvh2), order)
         };
         let mut tris = Vec::with_capacity(order.len());
         let mut ids = Vec::with_capacity(order.len());
-        for slot in order {
-            let Some(&id) = kept.get(slot as usize) else {
+        let mut slot_of_prim = vec![u32::MAX; kept.len()];
+        for prim in order {
+            let Some(&id) = kept.get(prim as usize) else {
                 continue;
             };
             let Some(t) = triangles.get(id as usize) else {
                 continue;
             };
+            if let Some(s) = slot_of_prim.get_mut(prim as usize) {
+                *s = tris.len() as u32;
+            }
             tris.push(RtTri::new(corner(t[0]), corner(t[1]), corner(t[2])));
             ids.push(id);
         }
-        MeshBvh { accel, tris, ids }
+        MeshBvh {
+            accel,
+            tris,
+            ids,
+            slot_of_prim,
+        }
     }
 
     /// Closest hit of a mesh-space ray with unit `dir`, `0 <= t < t_max`.
@@ -135,38 +156,115 @@ impl MeshBvh {
         // `+ 0.0` turns -0.0 into +0.0: obvhs picks slab order from
         // `direction < 0` but inverts -0.0 to -1/ε, which would swap the slabs.
         let dir = dir + Vec3::ZERO;
-        let ray = BvhRay::new(origin.into(), dir.into(), 0.0, t_max);
-        let mut best: Option<(usize, TriHit)> = None;
-        let tris = &self.tris;
-        let mut test = |r: &BvhRay, slot: usize| -> f32 {
-            match tris
-                .get(slot)
-                .and_then(|tri| tri.intersect(r.origin, r.direction, r.tmax, two_sided))
-            {
-                // The traversal accepts exactly the t below its current tmax,
-                // which `intersect` already required, so this is the new best.
-                Some(h) => {
-                    best = Some((slot, h));
-                    h.t
-                }
-                None => f32::INFINITY,
-            }
+        let mut search = Search {
+            tris: &self.tris,
+            origin: origin.into(),
+            dir: dir.into(),
+            two_sided,
+            best: None,
+            best_t: t_max,
+        };
+        let slot_of = |prim: usize, bvh2: &Bvh2| -> usize {
+            bvh2.primitive_indices
+                .get(prim)
+                .and_then(|&p| self.slot_of_prim.get(p as usize))
+                .map_or(usize::MAX, |&s| s as usize)
         };
         let mut record = RayHit::none();
         match &self.accel {
             Accel::Empty => return None,
-            Accel::Wide(b) => {
-                b.ray_traverse(ray, &mut record, &mut test);
+            Accel::Wide(wide, bvh2) => {
+                // Any hit nearer than `near` is found here (the BVH2 has no
+                // entry floor) and is then the closest; only without one is
+                // the CWBVH asked, which misses nothing from `near` on.
+                let near = t_max.min(2.0 * CWBVH_MIN_ENTRY);
+                search.best_t = near;
+                let ray = bvh2_ray(origin, dir, near);
+                bvh2.ray_traverse(ray, &mut record, |_, prim| {
+                    search.test(slot_of(prim, bvh2))
+                });
+                if search.best.is_none() {
+                    search.best_t = t_max;
+                    let ray = BvhRay {
+                        origin: origin.into(),
+                        direction: dir.into(),
+                        inv_direction: exact_inverse(dir),
+                        tmin: 0.0,
+                        tmax: t_max,
+                    };
+                    let mut record = RayHit::none();
+                    wide.ray_traverse(ray, &mut record, |_, slot| search.test(slot));
+                }
             }
-            Accel::Binary(b) => {
-                b.ray_traverse(ray, &mut record, &mut test);
+            Accel::Binary(bvh2) => {
+                let ray = bvh2_ray(origin, dir, t_max);
+                bvh2.ray_traverse(ray, &mut record, |_, prim| {
+                    search.test(slot_of(prim, bvh2))
+                });
             }
         }
+        let best = search.best;
         let (slot, hit) = best?;
         Some(ClosestHit {
             triangle: *self.ids.get(slot)?,
             hit,
         })
+    }
+}
+
+/// Closest-hit state shared by the traversals. The triangle test decides;
+/// traversals only cull, each keeping its own tmax from the returned
+/// distances.
+struct Search<'a> {
+    tris: &'a [RtTri],
+    origin: Vec3A,
+    dir: Vec3A,
+    two_sided: bool,
+    best: Option<(usize, TriHit)>,
+    /// Closest accepted distance so far (or the search limit).
+    best_t: f32,
+}
+
+impl Search<'_> {
+    fn test(&mut self, slot: usize) -> f32 {
+        let hit = self.tris.get(slot).and_then(|tri| {
+            tri.intersect(self.origin, self.dir, self.best_t, self.two_sided)
+        });
+        match hit {
+            // `intersect` only accepts t below the best so far.
+            Some(h) => {
+                self.best = Some((slot, h));
+                self.best_t = h.t;
+                h.t
+            }
+            None => f32::INFINITY,
+        }
+    }
+}
+
+/// `1 / dir` for the CWBVH slab test. obvhs's `Ray::new` (`safe_inverse`)
+/// clamps it to `±1/f32::EPSILON` for components below `f32::EPSILON`, which
+/// shrinks the slab intervals of near-axis-aligned rays (`dir.x = 1e-9`, a
+/// camera looking straight down from far away) and culls boxes the ray does
+/// enter. The CWBVH child test is exact with the true inverse: an infinite
+/// one can only produce NaN slab bounds, and its SSE `max_ps`/`min_ps` (like
+/// the scalar `f32::max`/`min` fallback) then return the other operand, i.e.
+/// that slab stops constraining — conservative.
+fn exact_inverse(dir: Vec3) -> Vec3A {
+    Vec3A::from(dir.recip())
+}
+
+/// A BVH2 traversal ray. Its box test is not NaN-safe (`Vec3A::min` returns
+/// the NaN's partner, which can cull), so the inverse stays finite: exact for
+/// every normal component, clamped only for subnormal ones.
+fn bvh2_ray(origin: Vec3, dir: Vec3, t_max: f32) -> BvhRay {
+    let limit = 1.0 / f32::MIN_POSITIVE;
+    BvhRay {
+        origin: origin.into(),
+        direction: dir.into(),
+        inv_direction: Vec3A::from(dir.recip().clamp(Vec3::splat(-limit), Vec3::splat(limit))),
+        tmin: 0.0,
+        tmax: t_max,
     }
 }
 

@@ -1,0 +1,9 @@
+//! Fuzz target `hit_test`: see `tests/fuzz_checks/hit_test.rs` (shared with `cargo test`).
+#![no_main]
+
+#[path = "../../tests/fuzz_checks/common.rs"]
+mod common;
+#[path = "../../tests/fuzz_checks/hit_test.rs"]
+mod hit_test;
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| hit_test::check(data));
