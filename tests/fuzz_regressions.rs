@@ -46,3 +46,17 @@ fn near_axis_ray_far_away_is_found() {
         .expect("the ray crosses the triangle at z = 1e6");
     assert!((hit.distance - 1e6).abs() < 10.0, "{}", hit.distance);
 }
+
+/// `raycast`: a ray from near `f32::MAX` through a scaling transform hit
+/// with `distance == inf`; such hits are now misses (documented).
+#[test]
+fn hits_beyond_f32_range_are_misses() {
+    let mesh = quad(0.0, 1.0)
+        .with_transform(diegetic::glam::Mat4::from_scale(Vec3::splat(3.0)))
+        .expect("invertible");
+    let ray = Ray::new(Vec3::new(0.0, 0.0, -f32::MAX), Vec3::Z);
+    if let Some(hit) = mesh.cast(&ray) {
+        assert!(hit.distance.is_finite() && hit.position.is_finite(), "{hit:?}");
+    }
+    assert!(mesh.cast(&Ray::new(Vec3::new(0.0, 0.0, 5.0), -Vec3::Z)).is_some());
+}

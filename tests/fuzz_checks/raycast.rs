@@ -365,7 +365,10 @@ fn exact_tri(tri: &[Vec3; 3], o: DVec3, d: DVec3, o32_mag: f64) -> Option<Exact>
     // Rounding of o - v0 is relative to |o| + |v0|, not to |tvec|.
     let mag = o32_mag + v0.length() + tvec.length();
     let cond = e1.length() * e2.length() / det.abs();
-    let bary = K * eps * mag * (e1.length() + e2.length()) / det.abs();
+    // Two sources: rounding of tvec (|o| + |v0|), and the direction's own
+    // rounding (normalisation, transform), which moves det — and so every
+    // weight — by a relative eps·cond (rays grazing the plane).
+    let bary = K * eps * (mag * (e1.length() + e2.length()) / det.abs() + cond * (1.0 + u.abs() + v.abs()));
     let t_err = K * eps * cond * (mag + t.abs() + e1.length() + e2.length());
     Some(Exact {
         t,
@@ -446,9 +449,10 @@ fn exact_check(tris: &[[Vec3; 3]], input: &Input, ray: &Ray, ours: Option<&diege
             }
             assert!(
                 ex.min_bary >= -(ex.bounds.bary + f64::from(MAX_SLACK)),
-                "hit triangle {tri} outside it (min barycentric {}, bound {}) for {ray:?}",
+                "hit triangle {tri} outside it (min barycentric {}, bound {}, exact t {}) for {ray:?}: {h:?}",
                 ex.min_bary,
-                ex.bounds.bary
+                ex.bounds.bary,
+                ex.t
             );
             let ours_t = f64::from(h.distance) * len;
             assert!(

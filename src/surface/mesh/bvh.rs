@@ -111,7 +111,16 @@ impl MeshBvh {
         ReinsertionOptimizer::default().run(&mut bvh2, 0.02, None);
         let depth = bvh2_depth(&bvh2);
         bvh2.max_depth = depth.max(1);
-        let (accel, order) = if depth <= CWBVH_SAFE_DEPTH {
+        // obvhs's BVH2 → CWBVH conversion sums surface-area costs over the
+        // tree; once they overflow (coordinates near f32::MAX) it finds no
+        // valid split and trips its own debug assertion (or indexes out of
+        // its tables). The sum is at most the root's half area per node.
+        let root_area = aabbs
+            .iter()
+            .fold(Aabb::empty(), |acc, b| acc.union(b))
+            .half_area();
+        let costs_finite = (root_area * (aabbs.len() as f32 * 8.0 + 64.0)).is_finite();
+        let (accel, order) = if depth <= CWBVH_SAFE_DEPTH && costs_finite {
             let wide = bvh2_to_cwbvh(&bvh2, 3, true, false);
             let order = wide.primitive_indices.clone();
             (Accel::Wide(wide, bvh2), order)

@@ -24,7 +24,9 @@ use uv_grid::{UvGrid, inside, uv_barycentric};
 ///
 /// Triangles are counter-clockwise seen from the front. Degenerate triangles
 /// (repeated or collinear vertices) are kept in the index numbering but never
-/// hit and are never located. An empty mesh is valid and never hits.
+/// hit and are never located. An empty mesh is valid and never hits. A hit
+/// whose world distance or position overflows f32 (origins near `f32::MAX`)
+/// is reported as a miss.
 ///
 /// ```
 /// use diegetic::glam::{Vec2, Vec3};
@@ -269,7 +271,13 @@ impl SurfaceRaycaster for MeshSurface {
         let h = found.hit;
         let bary = Vec3::new(1.0 - h.u - h.v, h.u, h.v);
         let point = self.point_at(found.triangle, bary)?;
-        let mut hit = SurfaceHit::from_point(point, ray, h.t / scale);
+        // A hit beyond f32 range (ray origins near f32::MAX under a scaling
+        // transform) has no representable distance: report a miss.
+        let distance = h.t / scale;
+        if !distance.is_finite() || !point.position.is_finite() {
+            return None;
+        }
+        let mut hit = SurfaceHit::from_point(point, ray, distance);
         hit.front_face = h.front;
         Some(hit)
     }
