@@ -1,0 +1,34 @@
+//! The `text` fuzz checker (`tests/fuzz_checks/text.rs`) on stable:
+//! over the committed corpus `fuzz/corpus/text/`, fixed-seed random
+//! bytes, and a proptest budget.
+
+#[path = "fuzz_checks/common.rs"]
+mod common;
+#[path = "fuzz_checks/text.rs"]
+mod text;
+
+use proptest::prelude::*;
+
+#[test]
+fn corpus() {
+    assert!(common::run_corpus("text", text::check) > 0);
+}
+
+#[test]
+fn replay() {
+    // `DIEGETIC_FUZZ_INPUT=path cargo test --test fuzz_text replay` reruns one input.
+    common::replay_env(text::check);
+}
+
+#[test]
+fn random_inputs() {
+    common::run_random(0x5eed_0005, 120, 400, text::check);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 32, ..ProptestConfig::default() })]
+    #[test]
+    fn proptest_bytes(data in prop::collection::vec(any::<u8>(), 0..400)) {
+        text::check(&data);
+    }
+}
