@@ -433,21 +433,31 @@ impl Ui {
             .unwrap_or_default()
     }
 
+    // The queries below filter by liveness: a widget removed through a
+    // `WidgetMut` handle (`remove_child`) is only pruned from the input state
+    // at the next update or input, and a stale id must never be reported.
+
     /// The widget a pointer hovers.
     pub fn hovered(&self, pointer: PointerId) -> Option<WidgetId> {
-        self.st.pointer(pointer).and_then(|p| p.hovered)
+        self.live(self.st.pointer(pointer).and_then(|p| p.hovered))
     }
 
     /// The widget holding a pointer's capture.
     pub fn captured(&self, pointer: PointerId) -> Option<WidgetId> {
-        self.st.pointer(pointer).and_then(|p| p.capture)
+        self.live(self.st.pointer(pointer).and_then(|p| p.capture))
     }
 
     /// The widget a pointer is pressing (it gets the click on release).
     pub fn pressed(&self, pointer: PointerId) -> Option<WidgetId> {
-        self.st
-            .pointer(pointer)
-            .and_then(|p| p.press.map(|pr| pr.widget))
+        self.live(
+            self.st
+                .pointer(pointer)
+                .and_then(|p| p.press.map(|pr| pr.widget)),
+        )
+    }
+
+    fn live(&self, id: Option<WidgetId>) -> Option<WidgetId> {
+        id.filter(|i| self.tree.contains(*i))
     }
 
     /// The last position of a pointer, canvas texels (`None` after `Leave`).
@@ -517,9 +527,19 @@ impl Ui {
         closed
     }
 
-    /// The open popups, bottom to top.
+    /// The open popups, bottom to top. A popup whose root or owner was just
+    /// removed through a `WidgetMut` handle is closing (at the next update)
+    /// and is not listed.
     pub fn popups(&self) -> impl Iterator<Item = PopupInfo> + '_ {
-        self.st.popups.iter().enumerate().map(|(i, p)| PopupInfo {
+        let tree = &self.tree;
+        self.st
+            .popups
+            .iter()
+            .enumerate()
+            .filter(move |(_, p)| {
+                tree.contains(p.root) && p.owner.is_none_or(|o| tree.contains(o))
+            })
+            .map(|(i, p)| PopupInfo {
             root: p.root,
             owner: p.owner,
             layer: (i + 1).min(u16::MAX as usize) as u16,

@@ -1,0 +1,658 @@
+//! Checker `events`: random event sequences over four pointers and the
+//! keyboard, mixed with tree mutations (insert, remove — also of the hovered,
+//! captured, focused widget and of popup roots and owners —, reparent,
+//! reorder, hide, disable, canvas resize, root replacement). Widgets react
+//! from a decoded script: they handle, emit, capture / release, take / resign
+//! focus, open / close popups, add children and remove themselves or others
+//! from inside their handlers.
+//!
+//! Invariants after every step: no panic; every id the `Ui` reports (hover,
+//! capture, press per pointer, focus, popup roots and owners, paint order)
+//! is live; a press is held by the capturer; the tree is consistent (parent
+//! links, no cycles, every live widget reachable); actions name widgets that
+//! were live during the step. After an update, hover / capture / focus sit
+//! only on visible, enabled widgets and popups lie inside the canvas.
+
+use std::cell::RefCell;
+use std::collections::HashSet;
+use std::rc::Rc;
+
+use arbitrary::{Arbitrary, Result, Unstructured};
+use diegetic::glam::Vec2;
+use diegetic::{
+    Action, BoxConstraints, EventCtx, Key, KeyEvent, LayoutCtx, Modifiers, NavDirection,
+    PointerButton, PointerEvent, PointerEventKind, PointerId, PointerInput, PointerOptions,
+    PopupClose, PopupOptions, Rect, Size, StatusChange, Ui, Widget, WidgetId,
+};
+
+use crate::common::{half, wild_f32};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Arbitrary)]
+enum Trigger {
+    Down,
+    Up,
+    Click,
+    Move,
+    Scroll,
+    Cancel,
+    Key,
+    Text,
+    Activate,
+    HoverOn,
+    HoverOff,
+    FocusOn,
+    FocusOff,
+    PopupClosed,
+}
+
+#[derive(Clone, Copy, Debug, Arbitrary)]
+enum Reaction {
+    Handle,
+    Emit,
+    RequestFocus,
+    ResignFocus,
+    Capture,
+    Release,
+    OpenPopup(u8),
+    CloseOwnPopups,
+    RemoveSelf,
+    RemoveOther(u8),
+    AddChild,
+    HideOther(u8),
+    DisableOther(u8),
+    RequestLayout,
+    SetActive(bool),
+}
+
+type Script = Vec<(Trigger, Reaction)>;
+
+/// State shared by all scripted widgets of one run.
+#[derive(Default)]
+struct Shared {
+    /// Every widget id ever created, in creation order.
+    created: Vec<WidgetId>,
+    scripts: Vec<Script>,
+    next_tag: usize,
+}
+
+type SharedRef = Rc<RefCell<Shared>>;
+
+struct Scripted {
+    tag: usize,
+    cols: u32,
+    accepts_pointer: bool,
+    accepts_focus: bool,
+    shared: SharedRef,
+}
+
+impl Scripted {
+    fn new(shared: &SharedRef) -> Scripted {
+        let mut s = shared.borrow_mut();
+        let tag = s.next_tag;
+        s.next_tag += 1;
+        Scripted {
+            tag,
+            cols: 1 + (tag as u32 * 7 + 3) % 3,
+            accepts_pointer: !tag.is_multiple_of(5),
+            accepts_focus: tag % 3 != 1,
+            shared: shared.clone(),
+        }
+    }
+
+    fn react(&mut self, cx: &mut EventCtx<'_>, trigger: Trigger) {
+        let script = {
+            let s = self.shared.borrow();
+            if s.scripts.is_empty() {
+                return;
+            }
+            s.scripts[self.tag % s.scripts.len()].clone()
+        };
+        for (t, r) in script {
+            if t != trigger {
+                continue;
+            }
+            let pick = |k: u8| {
+                let s = self.shared.borrow();
+                s.created.get(k as usize % s.created.len().max(1)).copied()
+            };
+            match r {
+                Reaction::Handle => cx.set_handled(),
+                Reaction::Emit => cx.emit(Action::Selected(self.tag)),
+                Reaction::RequestFocus => cx.request_focus(),
+                Reaction::ResignFocus => cx.resign_focus(),
+                Reaction::Capture => cx.capture_pointer(),
+                Reaction::Release => cx.release_pointer(),
+                Reaction::OpenPopup(k) => {
+                    let close = [
+                        PopupClose::OnOutsidePress,
+                        PopupClose::Ignore,
+                        PopupClose::Modal,
+                    ][k as usize % 3];
+                    let anchor = cx.rect();
+                    let w = Scripted::new(&self.shared);
+                    let id = cx.open_popup(w, PopupOptions::anchored(anchor).with_close(close));
+                    self.shared.borrow_mut().created.push(id);
+                }
+                Reaction::CloseOwnPopups => cx.close_own_popups(),
+                Reaction::RemoveSelf => {
+                    let _ = cx.remove(cx.id());
+                }
+                Reaction::RemoveOther(k) => {
+                    if let Some(id) = pick(k) {
+                        let _ = cx.remove(id);
+                    }
+                }
+                Reaction::AddChild => {
+                    let w = Scripted::new(&self.shared);
+                    let id = cx.add_child(w);
+                    self.shared.borrow_mut().created.push(id);
+                }
+                Reaction::HideOther(k) => {
+                    if let Some(id) = pick(k)
+                        && let Ok(mut h) = cx.widget_mut(id)
+                    {
+                        h.set_visible(false);
+                    }
+                }
+                Reaction::DisableOther(k) => {
+                    if let Some(id) = pick(k)
+                        && let Ok(mut h) = cx.widget_mut(id)
+                    {
+                        h.set_enabled(false);
+                    }
+                }
+                Reaction::RequestLayout => cx.request_layout(),
+                Reaction::SetActive(a) => cx.set_active(a),
+            }
+        }
+    }
+}
+
+impl Widget for Scripted {
+    fn layout(&mut self, cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
+        let size = bc.constrain(Size::new(60.0, 40.0));
+        let cols = self.cols;
+        let cell = Size::new(size.width / cols as f32, size.height / cols as f32);
+        for (i, c) in cx.children().into_iter().enumerate() {
+            let i = i as u32;
+            let child = Size::new(cell.width * 1.25, cell.height * 1.25);
+            cx.layout_child(c, BoxConstraints::tight(child));
+            let (x, y) = (i % cols, (i / cols) % cols);
+            cx.place_child(
+                c,
+                Vec2::new(x as f32 * cell.width, y as f32 * cell.height),
+            );
+        }
+        size
+    }
+
+    fn on_pointer(&mut self, cx: &mut EventCtx<'_>, event: &PointerEvent) {
+        let t = match event.kind {
+            PointerEventKind::Down(_) => Trigger::Down,
+            PointerEventKind::Up(_) => Trigger::Up,
+            PointerEventKind::Click(_) => Trigger::Click,
+            PointerEventKind::Move => Trigger::Move,
+            PointerEventKind::Scroll(_) => Trigger::Scroll,
+            PointerEventKind::Cancel => Trigger::Cancel,
+        };
+        self.react(cx, t);
+    }
+
+    fn on_key(&mut self, cx: &mut EventCtx<'_>, _event: &KeyEvent) {
+        self.react(cx, Trigger::Key);
+    }
+
+    fn on_text(&mut self, cx: &mut EventCtx<'_>, _text: &str) {
+        self.react(cx, Trigger::Text);
+    }
+
+    fn on_activate(&mut self, cx: &mut EventCtx<'_>) {
+        self.react(cx, Trigger::Activate);
+    }
+
+    fn on_status(&mut self, cx: &mut EventCtx<'_>, status: &StatusChange) {
+        let t = match status {
+            StatusChange::Hovered { hovered: true, .. } => Trigger::HoverOn,
+            StatusChange::Hovered { hovered: false, .. } => Trigger::HoverOff,
+            StatusChange::Focused(true) => Trigger::FocusOn,
+            StatusChange::Focused(false) => Trigger::FocusOff,
+            StatusChange::PopupClosed(_) => Trigger::PopupClosed,
+        };
+        self.react(cx, t);
+    }
+
+    fn accepts_pointer(&self) -> bool {
+        self.accepts_pointer
+    }
+
+    fn accepts_focus(&self) -> bool {
+        self.accepts_focus
+    }
+}
+
+#[derive(Clone, Copy, Debug, Arbitrary)]
+enum Op {
+    Pointer(u8, u8, u8, u8),
+    Key(u8, bool, bool),
+    Text(u8),
+    Insert(u8),
+    InsertAt(u8, u8),
+    Remove(u8),
+    RemoveHovered(u8),
+    RemoveCaptured(u8),
+    RemoveFocused,
+    RemovePopupRoot(u8),
+    RemovePopupOwner(u8),
+    RemoveChildViaHandle(u8),
+    Reparent(u8, u8, u8),
+    MoveChild(u8, u8, u8),
+    SetVisible(u8, bool),
+    SetEnabled(u8, bool),
+    SetZ(u8, i8),
+    SetClip(u8, bool),
+    Resize(u8, u8),
+    SetFocus(u8),
+    OpenPopup(u8, u8),
+    ClosePopup(u8),
+    CloseTopmost,
+    FocusNext(bool),
+    Navigate(u8),
+    Activate,
+    SetRoot,
+    PointerOptions(u8, u8),
+    Update,
+}
+
+const POINTERS: u32 = 4;
+
+fn pointer_input(kind: u8, extra: u8) -> PointerInput {
+    let button = match extra % 4 {
+        0 | 1 => PointerButton::Primary,
+        2 => PointerButton::Secondary,
+        _ => PointerButton::Other(u16::from(extra)),
+    };
+    match kind % 8 {
+        0..=2 => PointerInput::Move,
+        3 => PointerInput::Down(button),
+        4 => PointerInput::Up(button),
+        5 => PointerInput::Scroll(Vec2::new(0.0, f32::from(extra) - 128.0)),
+        6 => PointerInput::Leave,
+        _ => PointerInput::Cancel,
+    }
+}
+
+const KEYS: [Key; 12] = [
+    Key::Tab,
+    Key::Enter,
+    Key::Space,
+    Key::Escape,
+    Key::ArrowUp,
+    Key::ArrowDown,
+    Key::ArrowLeft,
+    Key::ArrowRight,
+    Key::Backspace,
+    Key::Home,
+    Key::Character('a'),
+    Key::PageDown,
+];
+
+struct Run {
+    ui: Ui,
+    shared: SharedRef,
+}
+
+impl Run {
+    fn pick(&self, k: u8) -> Option<WidgetId> {
+        let s = self.shared.borrow();
+        s.created.get(k as usize % s.created.len().max(1)).copied()
+    }
+
+    fn add(&mut self, parent: WidgetId, index: Option<usize>) {
+        let w = Scripted::new(&self.shared);
+        let r = match index {
+            Some(i) => self.ui.insert_child(parent, i, w),
+            None => self.ui.add_child(parent, w),
+        };
+        if let Ok(id) = r {
+            self.shared.borrow_mut().created.push(id);
+        }
+    }
+
+    fn apply(&mut self, op: Op, u: &mut Unstructured<'_>) -> Result<()> {
+        let ui = &mut self.ui;
+        match op {
+            Op::Pointer(p, kind, x, y) => {
+                let pos = Vec2::new(
+                    f32::from(x) / 2.0 - 10.0 + f32::from(kind & 1) * 0.25,
+                    f32::from(y) / 2.0 - 10.0,
+                );
+                let pos = if u.ratio(1, 32)? {
+                    Vec2::new(wild_f32(u, pos.x)?, pos.y)
+                } else {
+                    pos
+                };
+                ui.pointer_event(
+                    PointerId(u32::from(p) % POINTERS),
+                    pointer_input(kind, x ^ y),
+                    pos,
+                );
+            }
+            Op::Key(k, release, shift) => {
+                let key = KEYS[k as usize % KEYS.len()];
+                let ev = if release {
+                    KeyEvent::release(key)
+                } else {
+                    KeyEvent::press(key)
+                };
+                let ev = if shift {
+                    ev.with_modifiers(Modifiers::SHIFT)
+                } else {
+                    ev
+                };
+                ui.key_event(ev);
+            }
+            Op::Text(t) => {
+                let text = ["a", "", "\u{0}", "é\u{301}", "\n", "日本"][t as usize % 6];
+                ui.text_event(text);
+            }
+            Op::Insert(k) => {
+                if let Some(parent) = self.pick(k) {
+                    self.add(parent, None);
+                }
+            }
+            Op::InsertAt(k, i) => {
+                if let Some(parent) = self.pick(k) {
+                    self.add(parent, Some(i as usize % 5));
+                }
+            }
+            Op::Remove(k) => {
+                if let Some(id) = self.pick(k) {
+                    let _ = self.ui.remove(id);
+                }
+            }
+            Op::RemoveHovered(p) => {
+                if let Some(id) = ui.hovered(PointerId(u32::from(p) % POINTERS)) {
+                    let _ = ui.remove(id);
+                }
+            }
+            Op::RemoveCaptured(p) => {
+                if let Some(id) = ui.captured(PointerId(u32::from(p) % POINTERS)) {
+                    let _ = ui.remove(id);
+                }
+            }
+            Op::RemoveFocused => {
+                if let Some(id) = ui.focused() {
+                    let _ = ui.remove(id);
+                }
+            }
+            Op::RemovePopupRoot(i) => {
+                let roots: Vec<_> = ui.popups().map(|p| p.root).collect();
+                if let Some(&r) = roots.get(i as usize % roots.len().max(1)) {
+                    let _ = ui.remove(r);
+                }
+            }
+            Op::RemovePopupOwner(i) => {
+                let owners: Vec<_> = ui.popups().filter_map(|p| p.owner).collect();
+                if let Some(&o) = owners.get(i as usize % owners.len().max(1)) {
+                    let _ = ui.remove(o);
+                }
+            }
+            Op::RemoveChildViaHandle(k) => {
+                if let Some(id) = self.pick(k)
+                    && let Some(parent) = self.ui.parent(id)
+                    && let Ok(mut h) = self.ui.widget_mut(parent)
+                {
+                    let _ = h.remove_child(id);
+                }
+            }
+            Op::Reparent(k, j, i) => {
+                if let (Some(id), Some(np)) = (self.pick(k), self.pick(j)) {
+                    let index = (i < 200).then_some(i as usize % 4);
+                    let _ = self.ui.reparent(id, np, index);
+                }
+            }
+            Op::MoveChild(k, from, to) => {
+                if let Some(id) = self.pick(k) {
+                    let _ = self
+                        .ui
+                        .move_child(id, from as usize % 4, to as usize % 4);
+                }
+            }
+            Op::SetVisible(k, v) => {
+                if let Some(id) = self.pick(k)
+                    && let Ok(mut h) = self.ui.widget_mut(id)
+                {
+                    h.set_visible(v);
+                }
+            }
+            Op::SetEnabled(k, v) => {
+                if let Some(id) = self.pick(k)
+                    && let Ok(mut h) = self.ui.widget_mut(id)
+                {
+                    h.set_enabled(v);
+                }
+            }
+            Op::SetZ(k, z) => {
+                if let Some(id) = self.pick(k)
+                    && let Ok(mut h) = self.ui.widget_mut(id)
+                {
+                    h.set_z_index(i32::from(z));
+                }
+            }
+            Op::SetClip(k, c) => {
+                if let Some(id) = self.pick(k)
+                    && let Ok(mut h) = self.ui.widget_mut(id)
+                {
+                    h.set_clip(c);
+                }
+            }
+            Op::Resize(w, h) => {
+                let dim = |v: u8| match v % 8 {
+                    0 => 0.0,
+                    1 => f32::NAN,
+                    2 => -5.0,
+                    3 => 1.0,
+                    _ => f32::from(v),
+                };
+                ui.set_canvas_size(Size::new(dim(w), dim(h)));
+            }
+            Op::SetFocus(k) => {
+                let id = if k == 255 { None } else { self.pick(k) };
+                let _ = self.ui.set_focus(id);
+            }
+            Op::OpenPopup(k, c) => {
+                let owner = if c & 4 == 0 { self.pick(k) } else { None };
+                let close = [
+                    PopupClose::OnOutsidePress,
+                    PopupClose::Ignore,
+                    PopupClose::Modal,
+                ][c as usize % 3];
+                let anchor = Rect::new(half(u, -10, 110)?, half(u, -10, 110)?, 20.0, 10.0);
+                let w = Scripted::new(&self.shared);
+                if let Ok(id) = self
+                    .ui
+                    .open_popup(owner, w, PopupOptions::anchored(anchor).with_close(close))
+                {
+                    self.shared.borrow_mut().created.push(id);
+                }
+            }
+            Op::ClosePopup(i) => {
+                let roots: Vec<_> = ui.popups().map(|p| p.root).collect();
+                if let Some(&r) = roots.get(i as usize % roots.len().max(1)) {
+                    ui.close_popup(r);
+                }
+            }
+            Op::CloseTopmost => {
+                ui.close_topmost_popup();
+            }
+            Op::FocusNext(back) => {
+                if back {
+                    ui.focus_previous();
+                } else {
+                    ui.focus_next();
+                }
+            }
+            Op::Navigate(d) => {
+                let dir = [
+                    NavDirection::Up,
+                    NavDirection::Down,
+                    NavDirection::Left,
+                    NavDirection::Right,
+                ][d as usize % 4];
+                ui.navigate(dir);
+            }
+            Op::Activate => {
+                ui.activate_focused();
+            }
+            Op::SetRoot => {
+                let id = self.ui.set_root(Scripted::new(&self.shared));
+                self.shared.borrow_mut().created.push(id);
+            }
+            Op::PointerOptions(p, v) => {
+                ui.set_pointer_options(
+                    PointerId(u32::from(p) % POINTERS),
+                    PointerOptions {
+                        drag_threshold: f32::from(v % 16),
+                        search_radius: f32::from(v / 16),
+                    },
+                );
+            }
+            Op::Update => ui.update(),
+        }
+        Ok(())
+    }
+}
+
+/// Every widget reachable from the root and the popup roots, checking parent
+/// links and that nothing is reached twice (no cycles, no sharing).
+fn reachable(ui: &Ui) -> HashSet<WidgetId> {
+    let mut seen = HashSet::new();
+    let mut stack: Vec<WidgetId> = ui.root().into_iter().collect();
+    for p in ui.popups() {
+        stack.push(p.root);
+    }
+    while let Some(id) = stack.pop() {
+        assert!(seen.insert(id), "{id:?} reached twice");
+        assert!(ui.contains(id), "dead {id:?} in the tree");
+        for &c in ui.children(id) {
+            assert_eq!(ui.parent(c), Some(id), "parent link of {c:?}");
+            stack.push(c);
+        }
+    }
+    seen
+}
+
+fn check_invariants(ui: &Ui, after_update: bool) {
+    let live = reachable(ui);
+    // Between a `WidgetMut` removal and the next update, a popup whose owner
+    // died is closing: unlisted but not yet removed.
+    assert!(
+        live.len() == ui.len() || (!after_update && live.len() < ui.len()),
+        "{} live widgets unreachable from the root and popups",
+        ui.len() - live.len()
+    );
+    let usable = |id: WidgetId| ui.is_visible(id) && ui.is_enabled(id);
+    for p in 0..POINTERS + 1 {
+        let p = PointerId(p);
+        for (what, id) in [
+            ("hovered", ui.hovered(p)),
+            ("captured", ui.captured(p)),
+            ("pressed", ui.pressed(p)),
+        ] {
+            if let Some(id) = id {
+                assert!(ui.contains(id), "{what} {id:?} of {p:?} is stale");
+                if after_update && what != "pressed" {
+                    assert!(usable(id), "{what} {id:?} of {p:?} is hidden or disabled");
+                }
+            }
+        }
+        if let Some(pr) = ui.pressed(p) {
+            assert_eq!(ui.captured(p), Some(pr), "press of {p:?} without its capture");
+        }
+    }
+    if let Some(f) = ui.focused() {
+        assert!(ui.contains(f), "focus {f:?} is stale");
+        if after_update {
+            assert!(usable(f), "focus {f:?} is hidden or disabled");
+        }
+    }
+    let canvas = ui.canvas_size();
+    let mut last_layer = 0;
+    for p in ui.popups() {
+        assert!(ui.contains(p.root), "popup root {:?} is stale", p.root);
+        assert_eq!(ui.parent(p.root), None, "popup root has a parent");
+        assert!(p.layer > last_layer, "popup layers must increase");
+        last_layer = p.layer;
+        if let Some(o) = p.owner {
+            assert!(ui.contains(o), "popup owner {o:?} is stale");
+        }
+        if after_update {
+            let r = p.rect;
+            assert!(
+                r.min.x >= 0.0
+                    && r.min.y >= 0.0
+                    && r.max.x <= canvas.width
+                    && r.max.y <= canvas.height,
+                "popup {r:?} outside the canvas {canvas:?}"
+            );
+        }
+    }
+    if after_update {
+        for item in ui.paint_order() {
+            assert!(
+                ui.contains(item.id()) && ui.is_visible(item.id()),
+                "painted {:?}",
+                item.id()
+            );
+        }
+    }
+}
+
+/// Decodes a script and an op sequence from `data`, runs it and checks the
+/// invariants after every step.
+pub fn check(data: &[u8]) {
+    let mut u = Unstructured::new(data);
+    let shared: SharedRef = Rc::default();
+    let Ok(nscripts) = u.int_in_range(1..=6) else {
+        return;
+    };
+    for _ in 0..nscripts {
+        let Ok(script) = Script::arbitrary(&mut u) else {
+            return;
+        };
+        shared.borrow_mut().scripts.push(script.into_iter().take(6).collect());
+    }
+    let mut run = Run {
+        ui: Ui::new(Size::new(100.0, 100.0)),
+        shared: shared.clone(),
+    };
+    let root = run.ui.set_root(Scripted::new(&shared));
+    shared.borrow_mut().created.push(root);
+    for _ in 0..200 {
+        let Ok(op) = Op::arbitrary(&mut u) else {
+            break;
+        };
+        crate::common::debug_input(&op);
+        let before = reachable(&run.ui);
+        let created_before = shared.borrow().created.len();
+        if run.apply(op, &mut u).is_err() {
+            break;
+        }
+        let allowed: HashSet<WidgetId> = before
+            .into_iter()
+            .chain(shared.borrow().created[created_before..].iter().copied())
+            .collect();
+        for a in run.ui.drain_actions() {
+            assert!(
+                allowed.contains(&a.widget),
+                "{op:?}: action from {:?}, never live during the step",
+                a.widget
+            );
+        }
+        check_invariants(&run.ui, false);
+        if matches!(op, Op::Update) || u.ratio(1, 4).unwrap_or(false) {
+            run.ui.update();
+            check_invariants(&run.ui, true);
+        }
+    }
+}

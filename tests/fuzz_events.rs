@@ -1,0 +1,34 @@
+//! The `events` fuzz checker (`tests/fuzz_checks/events.rs`) on stable:
+//! over the committed corpus `fuzz/corpus/events/`, fixed-seed random
+//! bytes, and a proptest budget.
+
+#[path = "fuzz_checks/common.rs"]
+mod common;
+#[path = "fuzz_checks/events.rs"]
+mod events;
+
+use proptest::prelude::*;
+
+#[test]
+fn corpus() {
+    assert!(common::run_corpus("events", events::check) > 0);
+}
+
+#[test]
+fn replay() {
+    // `DIEGETIC_FUZZ_INPUT=path cargo test --test fuzz_events replay` reruns one input.
+    common::replay_env(events::check);
+}
+
+#[test]
+fn random_inputs() {
+    common::run_random(0x5eed_0002, 1500, 800, events::check);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 128, ..ProptestConfig::default() })]
+    #[test]
+    fn proptest_bytes(data in prop::collection::vec(any::<u8>(), 0..800)) {
+        events::check(&data);
+    }
+}
