@@ -9,7 +9,7 @@ use glam::Vec2;
 pub(crate) use contexts::open_popup;
 pub use contexts::{AccessCtx, EventCtx, InsertCtx, LayoutCtx, PaintCtx};
 
-use crate::geom::Size;
+use crate::geom::{Rect, Size};
 use crate::input::{KeyEvent, PointerEvent, StatusChange};
 use crate::layout::BoxConstraints;
 
@@ -30,8 +30,8 @@ use crate::layout::BoxConstraints;
 /// use diegetic::glam::Vec2;
 /// use diegetic::testing::Harness;
 /// use diegetic::{
-///     Action, BoxConstraints, EventCtx, LayoutCtx, PaintCtx, PointerEvent, PointerEventKind,
-///     Size, Widget,
+///     Action, BoxConstraints, Color, EventCtx, LayoutCtx, PaintCtx, PointerEvent,
+///     PointerEventKind, Size, Widget,
 /// };
 ///
 /// struct Toggle {
@@ -44,8 +44,14 @@ use crate::layout::BoxConstraints;
 ///     }
 ///
 ///     fn paint(&mut self, cx: &mut PaintCtx<'_>) {
-///         // The renderer's painter draws here; the state is all available:
-///         let _ = (cx.rect(), cx.is_hovered(), cx.is_pressed(), self.on);
+///         let r = cx.rect();
+///         let fill = match (self.on, cx.is_hovered()) {
+///             (true, _) => Color::rgb(61, 220, 151),
+///             (false, true) => Color::rgb(70, 80, 96),
+///             (false, false) => Color::rgb(43, 49, 66),
+///         };
+///         // Canvas texels; clipped to the widget's rect and clips.
+///         cx.painter().fill_rounded_rect(r, r.height() / 2.0, fill);
 ///     }
 ///
 ///     fn on_pointer(&mut self, cx: &mut EventCtx<'_>, event: &PointerEvent) {
@@ -84,6 +90,9 @@ use crate::layout::BoxConstraints;
 /// assert_eq!((action.widget, action.action), (toggle, Action::Toggled(true)));
 /// // The corner of the rect is outside the rounded hit shape.
 /// assert_eq!(h.ui().hit_test(Vec2::new(1.0, 1.0)), None);
+/// // Rendering paints the "on" colour in the middle of the toggle.
+/// h.render();
+/// assert_eq!(h.canvas().pixel(20, 10), Some([61, 220, 151, 255]));
 /// ```
 pub trait Widget: Any {
     /// Called once right after the widget enters the tree: add its initial
@@ -97,10 +106,31 @@ pub trait Widget: Any {
     /// The result is clamped to `bc`; non-finite sizes become 0.
     fn layout(&mut self, cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size;
 
-    /// Draws the widget within its rect. Children are painted after (above) it
-    /// by the render pass; a widget never paints its children itself.
+    /// Draws the widget with [`PaintCtx::painter`] (canvas texels). Children
+    /// are painted after (above) it by the render pass; a widget never paints
+    /// its children itself.
+    ///
+    /// The painter is clipped to the widget's paint bounds
+    /// ([`Widget::paint_bounds`] of its rect, by default the rect itself) ∩ its
+    /// effective clip ∩ the damage rect being repainted: anything drawn outside
+    /// is cut. That is what makes partial repaint exact.
+    ///
+    /// Paint only from the widget's own state and the context's flags
+    /// (hover, press, focus, …): after changing that state, call
+    /// `request_paint` (hover / press / focus / active changes request it
+    /// automatically). Painting is called only for the damaged regions, and
+    /// possibly several times per frame.
     fn paint(&mut self, cx: &mut PaintCtx<'_>) {
         let _ = cx;
+    }
+
+    /// The rect the widget may paint into, canvas texels, given its layout
+    /// `rect` (canvas texels). Default: `rect`. Override to draw a little
+    /// outside, e.g. `rect.inflate(3.0)` for a focus ring or shadow. It is
+    /// re-evaluated at every geometry change and every paint request (old and
+    /// new bounds are both damaged), so it may depend on the widget's state.
+    fn paint_bounds(&self, rect: Rect) -> Rect {
+        rect
     }
 
     /// A pointer event. It goes to the target (the captured widget, or the one
