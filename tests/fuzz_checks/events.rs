@@ -20,9 +20,10 @@ use std::rc::Rc;
 use arbitrary::{Arbitrary, Result, Unstructured};
 use diegetic::glam::Vec2;
 use diegetic::{
-    Action, BoxConstraints, EventCtx, Key, KeyEvent, LayoutCtx, Modifiers, NavDirection,
-    PointerButton, PointerEvent, PointerEventKind, PointerId, PointerInput, PointerOptions,
-    PopupClose, PopupOptions, Rect, Size, StatusChange, Ui, Widget, WidgetId,
+    Action, BoxConstraints, Color, EventCtx, Key, KeyEvent, LayoutCtx, Modifiers, NavDirection,
+    PaintCtx, PointerButton, PointerEvent, PointerEventKind, PointerId, PointerInput,
+    PointerOptions, PopupClose, PopupOptions, Rect, Size, StatusChange, TextStyle, Ui, Widget,
+    WidgetId,
 };
 
 use crate::common::{half, wild_f32};
@@ -184,6 +185,25 @@ impl Widget for Scripted {
             );
         }
         size
+    }
+
+    /// Only the `damage` checker renders: a rounded rect overflowing the rect
+    /// (cut by the paint bounds) in a colour that follows the interaction
+    /// state, and the tag as text.
+    fn paint(&mut self, cx: &mut PaintCtx<'_>) {
+        let rect = cx.rect();
+        let state = u8::from(cx.is_hovered())
+            | u8::from(cx.is_pressed()) << 1
+            | u8::from(cx.is_focused()) << 2
+            | u8::from(cx.is_active()) << 3;
+        let t = self.tag as u8;
+        let color = Color::rgba(t.wrapping_mul(37), state.wrapping_mul(31), 90, 120 + t % 100);
+        let label = cx
+            .text()
+            .layout(&self.tag.to_string(), &TextStyle::sized(9.0), rect.width());
+        let p = cx.painter();
+        p.fill_rounded_rect(rect.inflate(1.5), 4.0, color);
+        p.draw_text(&label, rect.min, Color::WHITE);
     }
 
     fn on_pointer(&mut self, cx: &mut EventCtx<'_>, event: &PointerEvent) {
@@ -611,6 +631,20 @@ fn check_invariants(ui: &Ui, after_update: bool) {
 /// Decodes a script and an op sequence from `data`, runs it and checks the
 /// invariants after every step.
 pub fn check(data: &[u8]) {
+    drive(data, 200, |ui, update| {
+        check_invariants(ui, false);
+        if update {
+            ui.update();
+            check_invariants(ui, true);
+        }
+    });
+}
+
+/// Runs the decoded steps; after each one checks the actions and calls
+/// `after_step(ui, update)` (`update`: the input asks for an update now).
+/// At most `max_steps` steps.
+/// Shared with the `damage` checker.
+pub fn drive(data: &[u8], max_steps: usize, mut after_step: impl FnMut(&mut Ui, bool)) {
     let mut u = Unstructured::new(data);
     let shared: SharedRef = Rc::default();
     let Ok(nscripts) = u.int_in_range(1..=6) else {
@@ -628,7 +662,7 @@ pub fn check(data: &[u8]) {
     };
     let root = run.ui.set_root(Scripted::new(&shared));
     shared.borrow_mut().created.push(root);
-    for _ in 0..200 {
+    for _ in 0..max_steps {
         let Ok(op) = Op::arbitrary(&mut u) else {
             break;
         };
@@ -649,10 +683,7 @@ pub fn check(data: &[u8]) {
                 a.widget
             );
         }
-        check_invariants(&run.ui, false);
-        if matches!(op, Op::Update) || u.ratio(1, 4).unwrap_or(false) {
-            run.ui.update();
-            check_invariants(&run.ui, true);
-        }
+        let update = matches!(op, Op::Update) || u.ratio(1, 4).unwrap_or(false);
+        after_step(&mut run.ui, update);
     }
 }

@@ -1,0 +1,54 @@
+//! Checker `damage` (invariant 1, partial repaint is exact): the `events`
+//! checker's random steps (input, handler reactions, tree mutations, canvas
+//! resizes) over painting widgets; after every step the incrementally
+//! rendered canvas must equal a full repaint byte for byte, and every texel
+//! that changed since the previous frame must lie inside the returned damage.
+
+use diegetic::{Canvas, PixelRect};
+
+/// Decodes and runs `data` (see `events::drive`), comparing renders.
+pub fn check(data: &[u8]) {
+    let mut full = Canvas::new(1, 1).expect("1x1 canvas");
+    let mut prev: Option<(u32, u32, Vec<u8>)> = None;
+    let mut step = 0;
+    // Two renders per step: fewer steps than `events` keeps inputs fast.
+    crate::events::drive(data, 48, |ui, _| {
+        step += 1;
+        let damage: Vec<PixelRect> = ui.render().to_vec();
+        let (w, h) = (ui.canvas().width(), ui.canvas().height());
+        let now = ui.canvas().pixels().to_vec();
+        ui.render_full_into(&mut full);
+        assert_eq!((full.width(), full.height()), (w, h), "step {step}: size");
+        if let Some(i) = now.iter().zip(full.pixels()).position(|(a, b)| a != b) {
+            let texel = i / 4;
+            panic!(
+                "step {step}: incremental != full repaint at texel ({}, {}), damage {damage:?}",
+                texel as u32 % w.max(1),
+                texel as u32 / w.max(1)
+            );
+        }
+        for r in &damage {
+            assert!(
+                r.x + r.width <= w && r.y + r.height <= h,
+                "step {step}: damage {r:?} outside {w}x{h}"
+            );
+        }
+        if let Some((pw, ph, before)) = &prev
+            && (*pw, *ph) == (w, h)
+        {
+            for (i, (a, b)) in before.chunks(4).zip(now.chunks(4)).enumerate() {
+                if a != b {
+                    let (x, y) = (i as u32 % w, i as u32 / w);
+                    assert!(
+                        damage.iter().any(|r| x >= r.x
+                            && x < r.x + r.width
+                            && y >= r.y
+                            && y < r.y + r.height),
+                        "step {step}: texel ({x}, {y}) changed outside the damage {damage:?}"
+                    );
+                }
+            }
+        }
+        prev = Some((w, h, now));
+    });
+}

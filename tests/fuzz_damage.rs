@@ -1,0 +1,38 @@
+//! The `damage` fuzz checker (`tests/fuzz_checks/damage.rs`) on stable:
+//! over the committed corpus `fuzz/corpus/damage/`, fixed-seed random
+//! bytes, and a proptest budget.
+
+#[path = "fuzz_checks/common.rs"]
+mod common;
+#[path = "fuzz_checks/damage.rs"]
+mod damage;
+// Only its `drive` is used here.
+#[allow(dead_code)]
+#[path = "fuzz_checks/events.rs"]
+mod events;
+
+use proptest::prelude::*;
+
+#[test]
+fn corpus() {
+    assert!(common::run_corpus("damage", damage::check) > 0);
+}
+
+#[test]
+fn replay() {
+    // `DIEGETIC_FUZZ_INPUT=path cargo test --test fuzz_damage replay` reruns one input.
+    common::replay_env(damage::check);
+}
+
+#[test]
+fn random_inputs() {
+    common::run_random(0x5eed_0004, 300, 800, damage::check);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+    #[test]
+    fn proptest_bytes(data in prop::collection::vec(any::<u8>(), 0..800)) {
+        damage::check(&data);
+    }
+}
