@@ -10,6 +10,35 @@
 //! - **texture space**: origin top-left, x right, y down, in texels;
 //! - **UV space**: `(0,0)` top-left by default (glTF convention), `(1,1)` bottom-right;
 //! - **world space**: right-handed, in whatever units the host uses.
+//!
+//! # Errors and no-ops
+//!
+//! Bad input never panics (DESIGN §4.5; the `fuzz/` targets check it). It is
+//! either a typed error or a documented no-op:
+//!
+//! - **Errors** (`Result`): building surfaces — [`MeshSurface::new`] and
+//!   its `with_*` builders ([`MeshError`]: buffer length mismatch, index count
+//!   not a multiple of 3, index out of range, NaN / infinite positions, UVs or
+//!   normals, singular transform, negative max distance), the analytic shapes
+//!   ([`ShapeError`]); pixel buffers — [`Canvas::new`] / `resize` beyond the
+//!   size limit, images with wrong data lengths, PNG decoding
+//!   ([`RenderError`]); font bytes ([`render::FontError`]); hex colours;
+//!   CRT input buffers ([`effects::CrtError`]); tree edits and focus
+//!   ([`TreeError`]: stale id, cycle, index out of range, the widget is busy
+//!   running a handler, not focusable, reparenting a root).
+//! - **No-ops**: an invalid [`Ray`] (NaN / infinite origin, zero or
+//!   non-finite direction) hits nothing; a hit whose distance overflows f32
+//!   is a miss; degenerate triangles never hit; NaN / infinite pointer
+//!   positions are ignored ([`Ui::pointer_event`] returns false) and hit
+//!   nothing in [`Ui::hit_test`]; NaN / negative canvas sizes count as 0 and
+//!   a zero-sized canvas is valid; NaN / negative pointer options, scroll
+//!   offsets and child origins are ignored or treated as 0; queries with a
+//!   stale [`WidgetId`] return `None` / empty, and the input state (hover,
+//!   capture, press, focus, popups) never reports a removed widget, even one
+//!   removed from inside its own handler; text with a NaN, zero or negative
+//!   size lays out empty, sizes above `MAX_FONT_PX` (512 texels) are clamped,
+//!   NaN / infinite widths mean unbounded, and any string (control
+//!   characters, combining marks, 100k characters) gives a finite layout.
 
 #![forbid(unsafe_code)]
 

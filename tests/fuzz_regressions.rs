@@ -56,7 +56,13 @@ fn hits_beyond_f32_range_are_misses() {
         .expect("invertible");
     let ray = Ray::new(Vec3::new(0.0, 0.0, -f32::MAX), Vec3::Z);
     if let Some(hit) = mesh.cast(&ray) {
-        assert!(hit.distance.is_finite() && hit.position.is_finite(), "{hit:?}");
+        assert!(
+            hit.distance.is_finite() && hit.position.is_finite(),
+            "{hit:?}"
+        );
     }
-    assert!(mesh.cast(&Ray::new(Vec3::new(0.0, 0.0, 5.0), -Vec3::Z)).is_some());
+    assert!(
+        mesh.cast(&Ray::new(Vec3::new(0.0, 0.0, 5.0), -Vec3::Z))
+            .is_some()
+    );
 }

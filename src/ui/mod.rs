@@ -557,16 +557,14 @@ impl Ui {
             .popups
             .iter()
             .enumerate()
-            .filter(move |(_, p)| {
-                tree.contains(p.root) && p.owner.is_none_or(|o| tree.contains(o))
-            })
+            .filter(move |(_, p)| tree.contains(p.root) && p.owner.is_none_or(|o| tree.contains(o)))
             .map(|(i, p)| PopupInfo {
-            root: p.root,
-            owner: p.owner,
-            layer: (i + 1).min(u16::MAX as usize) as u16,
-            rect: p.rect,
-            close: p.options.close,
-        })
+                root: p.root,
+                owner: p.owner,
+                layer: (i + 1).min(u16::MAX as usize) as u16,
+                rect: p.rect,
+                close: p.options.close,
+            })
     }
 
     // ----- actions -----------------------------------------------------------------

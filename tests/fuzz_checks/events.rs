@@ -78,6 +78,16 @@ struct Shared {
 
 type SharedRef = Rc<RefCell<Shared>>;
 
+/// Most widgets one input may create. Scripts that add a child on every
+/// move grow the tree by hundreds per step; past a few thousand mutually
+/// overlapping widgets the hit index build (O(widgets × covered cells)) makes
+/// one input take seconds, which is the script's doing, not a bug.
+const MAX_WIDGETS: usize = 400;
+
+fn full(shared: &SharedRef) -> bool {
+    shared.borrow().created.len() >= MAX_WIDGETS
+}
+
 struct Scripted {
     tag: usize,
     cols: u32,
@@ -123,6 +133,7 @@ impl Scripted {
                 Reaction::ResignFocus => cx.resign_focus(),
                 Reaction::Capture => cx.capture_pointer(),
                 Reaction::Release => cx.release_pointer(),
+                Reaction::OpenPopup(_) | Reaction::AddChild if full(&self.shared) => {}
                 Reaction::OpenPopup(k) => {
                     let close = [
                         PopupClose::OnOutsidePress,
@@ -179,10 +190,7 @@ impl Widget for Scripted {
             let child = Size::new(cell.width * 1.25, cell.height * 1.25);
             cx.layout_child(c, BoxConstraints::tight(child));
             let (x, y) = (i % cols, (i / cols) % cols);
-            cx.place_child(
-                c,
-                Vec2::new(x as f32 * cell.width, y as f32 * cell.height),
-            );
+            cx.place_child(c, Vec2::new(x as f32 * cell.width, y as f32 * cell.height));
         }
         size
     }
@@ -197,7 +205,12 @@ impl Widget for Scripted {
             | u8::from(cx.is_focused()) << 2
             | u8::from(cx.is_active()) << 3;
         let t = self.tag as u8;
-        let color = Color::rgba(t.wrapping_mul(37), state.wrapping_mul(31), 90, 120 + t % 100);
+        let color = Color::rgba(
+            t.wrapping_mul(37),
+            state.wrapping_mul(31),
+            90,
+            120 + t % 100,
+        );
         let label = cx
             .text()
             .layout(&self.tag.to_string(), &TextStyle::sized(9.0), rect.width());
@@ -328,6 +341,9 @@ impl Run {
     }
 
     fn add(&mut self, parent: WidgetId, index: Option<usize>) {
+        if full(&self.shared) {
+            return;
+        }
         let w = Scripted::new(&self.shared);
         let r = match index {
             Some(i) => self.ui.insert_child(parent, i, w),
@@ -433,9 +449,7 @@ impl Run {
             }
             Op::MoveChild(k, from, to) => {
                 if let Some(id) = self.pick(k) {
-                    let _ = self
-                        .ui
-                        .move_child(id, from as usize % 4, to as usize % 4);
+                    let _ = self.ui.move_child(id, from as usize % 4, to as usize % 4);
                 }
             }
             Op::SetVisible(k, v) => {
@@ -480,6 +494,7 @@ impl Run {
                 let id = if k == 255 { None } else { self.pick(k) };
                 let _ = self.ui.set_focus(id);
             }
+            Op::OpenPopup(..) | Op::SetRoot if full(&self.shared) => {}
             Op::OpenPopup(k, c) => {
                 let owner = if c & 4 == 0 { self.pick(k) } else { None };
                 let close = [
@@ -489,9 +504,9 @@ impl Run {
                 ][c as usize % 3];
                 let anchor = Rect::new(half(u, -10, 110)?, half(u, -10, 110)?, 20.0, 10.0);
                 let w = Scripted::new(&self.shared);
-                if let Ok(id) = self
-                    .ui
-                    .open_popup(owner, w, PopupOptions::anchored(anchor).with_close(close))
+                if let Ok(id) =
+                    self.ui
+                        .open_popup(owner, w, PopupOptions::anchored(anchor).with_close(close))
                 {
                     self.shared.borrow_mut().created.push(id);
                 }
@@ -587,7 +602,11 @@ fn check_invariants(ui: &Ui, after_update: bool) {
             }
         }
         if let Some(pr) = ui.pressed(p) {
-            assert_eq!(ui.captured(p), Some(pr), "press of {p:?} without its capture");
+            assert_eq!(
+                ui.captured(p),
+                Some(pr),
+                "press of {p:?} without its capture"
+            );
         }
     }
     if let Some(f) = ui.focused() {
@@ -654,7 +673,10 @@ pub fn drive(data: &[u8], max_steps: usize, mut after_step: impl FnMut(&mut Ui, 
         let Ok(script) = Script::arbitrary(&mut u) else {
             return;
         };
-        shared.borrow_mut().scripts.push(script.into_iter().take(6).collect());
+        shared
+            .borrow_mut()
+            .scripts
+            .push(script.into_iter().take(6).collect());
     }
     let mut run = Run {
         ui: Ui::new(Size::new(100.0, 100.0)),
@@ -666,7 +688,7 @@ pub fn drive(data: &[u8], max_steps: usize, mut after_step: impl FnMut(&mut Ui, 
         let Ok(op) = Op::arbitrary(&mut u) else {
             break;
         };
-        crate::common::debug_input(&op);
+        crate::common::debug_input(&(op, run.ui.len()));
         let before = reachable(&run.ui);
         let created_before = shared.borrow().created.len();
         if run.apply(op, &mut u).is_err() {

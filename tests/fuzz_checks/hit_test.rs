@@ -218,11 +218,7 @@ fn build_layer(
         child_rects.push(vec![]);
     }
     for (k, rects_k) in child_rects.into_iter().enumerate() {
-        if let Some(w) = ui
-            .widget_mut(ids[k])
-            .expect("live")
-            .downcast_mut::<Node>()
-        {
+        if let Some(w) = ui.widget_mut(ids[k]).expect("live").downcast_mut::<Node>() {
             w.child_rects = rects_k;
         }
     }
@@ -404,7 +400,11 @@ fn check_self_consistent(ui: &Ui, input: &Input) {
     for &p in &input.points {
         let all = ui.hit_test_all(p);
         let first = ui.hit_test(p);
-        assert_eq!(first, all.first().copied(), "hit_test vs hit_test_all at {p:?}");
+        assert_eq!(
+            first,
+            all.first().copied(),
+            "hit_test vs hit_test_all at {p:?}"
+        );
         if !p.is_finite() {
             assert!(all.is_empty(), "non-finite point {p:?} hit {all:?}");
         }
@@ -412,7 +412,10 @@ fn check_self_consistent(ui: &Ui, input: &Input) {
             assert!(ui.contains(*id) && ui.is_visible(*id) && ui.is_enabled(*id));
             let r = ui.rect(*id).expect("live");
             let c = ui.clip_rect(*id).expect("live");
-            assert!(r.contains(p) && c.contains(p), "{id:?} at {p:?}: {r:?} {c:?}");
+            assert!(
+                r.contains(p) && c.contains(p),
+                "{id:?} at {p:?}: {r:?} {c:?}"
+            );
         }
         let near = ui.hit_test_with_radius(p, input.radius);
         if first.is_some() {

@@ -13,12 +13,14 @@
 //!    hit/miss decision and the distance must agree within that bound.
 //!    Near edges and near-ties either answer is right.
 
+// NaN-rejecting negated comparisons, as in the library code mirrored here.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 use arbitrary::{Result, Unstructured};
 use diegetic::glam::{DMat4, DVec3, Mat4, Quat, Vec2, Vec3, Vec3A};
 use diegetic::{MeshError, MeshSurface, Ray, SurfaceRaycaster};
 
 use crate::common::{half, wild_f32};
-
 
 #[derive(Debug)]
 struct Input {
@@ -284,7 +286,12 @@ fn box_ambiguous(tri: &[Vec3; 3], o: Vec3, d: Vec3, t: f32) -> bool {
     !(q.cmpge(lo).all() && q.cmple(hi).all())
 }
 
-fn mirror_check(tris: &[[Vec3; 3]], two_sided: bool, ray: &Ray, ours: Option<&diegetic::SurfaceHit>) {
+fn mirror_check(
+    tris: &[[Vec3; 3]],
+    two_sided: bool,
+    ray: &Ray,
+    ours: Option<&diegetic::SurfaceHit>,
+) {
     let o = ray.origin();
     let d = ray.direction();
     let len = d.length();
@@ -368,7 +375,9 @@ fn exact_tri(tri: &[Vec3; 3], o: DVec3, d: DVec3, o32_mag: f64) -> Option<Exact>
     // Two sources: rounding of tvec (|o| + |v0|), and the direction's own
     // rounding (normalisation, transform), which moves det — and so every
     // weight — by a relative eps·cond (rays grazing the plane).
-    let bary = K * eps * (mag * (e1.length() + e2.length()) / det.abs() + cond * (1.0 + u.abs() + v.abs()));
+    let bary = K
+        * eps
+        * (mag * (e1.length() + e2.length()) / det.abs() + cond * (1.0 + u.abs() + v.abs()));
     let t_err = K * eps * cond * (mag + t.abs() + e1.length() + e2.length());
     Some(Exact {
         t,
@@ -401,7 +410,9 @@ fn exact_check(tris: &[[Vec3; 3]], input: &Input, ray: &Ray, ours: Option<&diege
     let mut info: Vec<Option<Exact>> = Vec::with_capacity(tris.len());
     for (i, tri) in tris.iter().enumerate() {
         if is_degenerate(tri[0], tri[1], tri[2])
-            || tri.iter().any(|p| !p.is_finite() || p.abs().max_element() > 1e15)
+            || tri
+                .iter()
+                .any(|p| !p.is_finite() || p.abs().max_element() > 1e15)
         {
             info.push(None);
             continue;
@@ -414,7 +425,9 @@ fn exact_check(tris: &[[Vec3; 3]], input: &Input, ray: &Ray, ours: Option<&diege
         let tiny = |e: Vec3| e != Vec3::ZERO && e.abs().max_element() < 1e-15;
         let comparable = ex.bounds.bary < 1e-4 && !tiny(e1) && !tiny(e2);
         let facing = input.two_sided || {
-            let det = (tri[1] - tri[0]).as_dvec3().dot(d.cross((tri[2] - tri[0]).as_dvec3()));
+            let det = (tri[1] - tri[0])
+                .as_dvec3()
+                .dot(d.cross((tri[2] - tri[0]).as_dvec3()));
             det > 0.0
         };
         if comparable
@@ -429,8 +442,14 @@ fn exact_check(tris: &[[Vec3; 3]], input: &Input, ray: &Ray, ours: Option<&diege
     }
     match ours {
         None => {
-            if let Some((tri, t, _)) = robust_best {
-                let f32_says = intersect32(&tris[tri], o.as_vec3().into(), d.as_vec3().into(), f32::INFINITY, input.two_sided);
+            if let Some((tri, _, _)) = robust_best {
+                let f32_says = intersect32(
+                    &tris[tri],
+                    o.as_vec3().into(),
+                    d.as_vec3().into(),
+                    f32::INFINITY,
+                    input.two_sided,
+                );
                 let ex = info[tri].as_ref().map(|e| (e.t, e.min_bary, e.bounds.bary));
                 panic!(
                     "missed triangle {tri} {:?} (exact t, min barycentric, bound: {ex:?}; \

@@ -72,7 +72,10 @@ fn text_style(u: &mut Unstructured<'_>) -> Result<TextStyle> {
         } else {
             FontId::DEFAULT
         },
-        size: float(u, &[0.0, 0.5, 1.0, 7.0, 12.0, 16.0, 33.3, 511.0, 512.0, 1e6])?,
+        size: float(
+            u,
+            &[0.0, 0.5, 1.0, 7.0, 12.0, 16.0, 33.3, 511.0, 512.0, 1e6],
+        )?,
         line_height: float(u, &[1.0, 0.0, 0.5, 1.5, 10.0, 11.0, -1.0])?,
         align: *u.choose(&[TextAlign::Start, TextAlign::Center, TextAlign::End])?,
         wrap: if u.arbitrary()? {
@@ -158,7 +161,10 @@ fn check_layout(text: &str, layout: &diegetic::TextLayout, what: &str) {
     );
     assert!(layout.font_size().is_finite(), "{what}: font size");
     let ink = layout.ink_bounds();
-    assert!(ink.min.is_finite() && ink.max.is_finite(), "{what}: ink {ink:?}");
+    assert!(
+        ink.min.is_finite() && ink.max.is_finite(),
+        "{what}: ink {ink:?}"
+    );
     let glyphs = layout.glyphs();
     for g in glyphs {
         assert!(
@@ -196,7 +202,10 @@ fn check_layout(text: &str, layout: &diegetic::TextLayout, what: &str) {
             "{what}: line bytes {b:?} of {}",
             text.len()
         );
-        assert!(line.ink_y.0 <= line.ink_y.1 || g.is_empty(), "{what}: ink_y");
+        assert!(
+            line.ink_y.0 <= line.ink_y.1 || g.is_empty(),
+            "{what}: ink_y"
+        );
     }
 }
 

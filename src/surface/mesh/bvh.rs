@@ -189,9 +189,7 @@ impl MeshBvh {
                 let near = t_max.min(2.0 * CWBVH_MIN_ENTRY);
                 search.best_t = near;
                 let ray = bvh2_ray(origin, dir, near);
-                bvh2.ray_traverse(ray, &mut record, |_, prim| {
-                    search.test(slot_of(prim, bvh2))
-                });
+                bvh2.ray_traverse(ray, &mut record, |_, prim| search.test(slot_of(prim, bvh2)));
                 if search.best.is_none() {
                     search.best_t = t_max;
                     let ray = BvhRay {
@@ -207,9 +205,7 @@ impl MeshBvh {
             }
             Accel::Binary(bvh2) => {
                 let ray = bvh2_ray(origin, dir, t_max);
-                bvh2.ray_traverse(ray, &mut record, |_, prim| {
-                    search.test(slot_of(prim, bvh2))
-                });
+                bvh2.ray_traverse(ray, &mut record, |_, prim| search.test(slot_of(prim, bvh2)));
             }
         }
         let best = search.best;
@@ -236,9 +232,10 @@ struct Search<'a> {
 
 impl Search<'_> {
     fn test(&mut self, slot: usize) -> f32 {
-        let hit = self.tris.get(slot).and_then(|tri| {
-            tri.intersect(self.origin, self.dir, self.best_t, self.two_sided)
-        });
+        let hit = self
+            .tris
+            .get(slot)
+            .and_then(|tri| tri.intersect(self.origin, self.dir, self.best_t, self.two_sided));
         match hit {
             // `intersect` only accepts t below the best so far.
             Some(h) => {
