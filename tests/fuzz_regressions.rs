@@ -66,3 +66,95 @@ fn hits_beyond_f32_range_are_misses() {
             .is_some()
     );
 }
+
+mod ui {
+    use diegetic::glam::Vec2;
+    use diegetic::{
+        BoxConstraints, Color, EventCtx, LayoutCtx, PaintCtx, PointerId, PointerInput,
+        PopupOptions, Rect, Size, StatusChange, Ui, Widget, WidgetId,
+    };
+
+    /// A row of 20×20 cells (the root) or one cell; a cell that loses its
+    /// hover hides `next`.
+    struct Cell {
+        next: Option<WidgetId>,
+    }
+
+    impl Widget for Cell {
+        fn layout(&mut self, cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
+            for (i, c) in cx.children().into_iter().enumerate() {
+                cx.layout_child(c, BoxConstraints::tight(Size::new(20.0, 20.0)));
+                cx.place_child(c, Vec2::new(i as f32 * 20.0, 0.0));
+            }
+            bc.constrain(Size::new(20.0, 20.0))
+        }
+        fn paint(&mut self, cx: &mut PaintCtx<'_>) {
+            let r = cx.rect();
+            cx.painter().fill_rect(r, Color::rgb(200, 50, 50));
+        }
+        fn accepts_pointer(&self) -> bool {
+            true
+        }
+        fn on_status(&mut self, cx: &mut EventCtx<'_>, status: &StatusChange) {
+            if let (StatusChange::Hovered { hovered: false, .. }, Some(next)) = (status, self.next)
+                && let Ok(mut h) = cx.widget_mut(next)
+            {
+                h.set_visible(false);
+            }
+        }
+    }
+
+    fn row(n: usize) -> (Ui, Vec<WidgetId>) {
+        let mut ui = Ui::new(Size::new(20.0 * n as f32, 20.0));
+        let root = ui.set_root(Cell { next: None });
+        let cells: Vec<WidgetId> = (0..n)
+            .map(|_| ui.add_child(root, Cell { next: None }).expect("live root"))
+            .collect();
+        for w in cells.windows(2) {
+            ui.widget_mut(w[0])
+                .expect("live")
+                .downcast_mut::<Cell>()
+                .expect("a cell")
+                .next = Some(w[1]);
+        }
+        ui.update();
+        (ui, cells)
+    }
+
+    /// `events`: a widget removed through a `WidgetMut` handle stayed
+    /// reported as hovered / captured / pressed, and popups it owned stayed
+    /// listed, until the next update.
+    #[test]
+    fn handle_removal_never_leaves_stale_ids() {
+        let (mut ui, cells) = row(2);
+        let p = PointerId::MOUSE;
+        ui.pointer_event(p, PointerInput::Move, Vec2::new(5.0, 5.0));
+        ui.pointer_event(
+            p,
+            PointerInput::Down(diegetic::PointerButton::Primary),
+            Vec2::new(5.0, 5.0),
+        );
+        assert_eq!(ui.hovered(p), Some(cells[0]));
+        let popup = ui
+            .open_popup(
+                Some(cells[0]),
+                Cell { next: None },
+                PopupOptions::anchored(Rect::ZERO),
+            )
+            .expect("live owner");
+        let root = ui.root().expect("root");
+        ui.widget_mut(root)
+            .expect("live")
+            .remove_child(cells[0])
+            .expect("a child");
+        assert_eq!(ui.hovered(p), None);
+        assert_eq!(ui.captured(p), None);
+        assert_eq!(ui.pressed(p), None);
+        assert!(ui.popups().all(|i| i.root != popup));
+        ui.update();
+        assert!(
+            !ui.contains(popup),
+            "the orphaned popup closes at the update"
+        );
+    }
+}
