@@ -157,4 +157,47 @@ mod ui {
             "the orphaned popup closes at the update"
         );
     }
+
+    /// Paints red, or green while active; a click makes it active.
+    struct Toggle;
+
+    impl Widget for Toggle {
+        fn layout(&mut self, _cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
+            bc.constrain(Size::new(20.0, 20.0))
+        }
+        fn paint(&mut self, cx: &mut PaintCtx<'_>) {
+            let r = cx.rect();
+            let c = if cx.is_active() {
+                Color::rgb(0, 255, 0)
+            } else {
+                Color::rgb(255, 0, 0)
+            };
+            cx.painter().fill_rect(r, c);
+        }
+        fn accepts_pointer(&self) -> bool {
+            true
+        }
+        fn on_pointer(&mut self, cx: &mut EventCtx<'_>, e: &diegetic::PointerEvent) {
+            if let diegetic::PointerEventKind::Click(_) = e.kind {
+                cx.set_active(true);
+            }
+        }
+    }
+
+    /// `damage`: `EventCtx::set_active` requested a repaint, but paint items
+    /// snapshot `active` at the geometry rebuild, so the repaint still drew
+    /// the inactive look (and a later full repaint the active one).
+    #[test]
+    fn set_active_repaints_with_the_new_state() {
+        let mut ui = Ui::new(Size::new(20.0, 20.0));
+        ui.set_root(Toggle);
+        ui.render();
+        let p = PointerId::MOUSE;
+        let at = Vec2::new(5.0, 5.0);
+        ui.pointer_event(p, PointerInput::Down(diegetic::PointerButton::Primary), at);
+        ui.pointer_event(p, PointerInput::Up(diegetic::PointerButton::Primary), at);
+        ui.render();
+        let px = ui.canvas().pixel(5, 5).expect("inside");
+        assert_eq!(px, [0, 255, 0, 255], "the active look after the click");
+    }
 }

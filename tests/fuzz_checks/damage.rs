@@ -19,12 +19,33 @@ pub fn check(data: &[u8]) {
         let now = ui.canvas().pixels().to_vec();
         ui.render_full_into(&mut full);
         assert_eq!((full.width(), full.height()), (w, h), "step {step}: size");
-        if let Some(i) = now.iter().zip(full.pixels()).position(|(a, b)| a != b) {
-            let texel = i / 4;
+        if now != full.pixels() {
+            if std::env::var_os("DIEGETIC_FUZZ_DEBUG").is_some() {
+                let root = ui.root();
+                let hov: Vec<_> = (0..5).map(|p| ui.hovered(diegetic::PointerId(p))).collect();
+                let prs: Vec<_> = (0..5).map(|p| ui.pressed(diegetic::PointerId(p))).collect();
+                eprintln!(
+                    "root {root:?} focus {:?} hovered {hov:?} pressed {prs:?}",
+                    ui.focused()
+                );
+                let pd = prev.as_ref().map(|(_, _, b)| b[..8].to_vec());
+                eprintln!(
+                    "texel0 now {:?} full {:?} prev {pd:?}",
+                    &now[..8],
+                    &full.pixels()[..8]
+                );
+            }
+            // Bounding box of the differing texels, for the report.
+            let (mut x0, mut y0, mut x1, mut y1) = (u32::MAX, u32::MAX, 0, 0);
+            for (i, (a, b)) in now.chunks(4).zip(full.pixels().chunks(4)).enumerate() {
+                if a != b {
+                    let (x, y) = (i as u32 % w.max(1), i as u32 / w.max(1));
+                    (x0, y0, x1, y1) = (x0.min(x), y0.min(y), x1.max(x), y1.max(y));
+                }
+            }
             panic!(
-                "step {step}: incremental != full repaint at texel ({}, {}), damage {damage:?}",
-                texel as u32 % w.max(1),
-                texel as u32 / w.max(1)
+                "step {step}: incremental != full repaint in texels ({x0}, {y0})..=({x1}, {y1}), \
+                 damage {damage:?}, canvas {w}x{h}"
             );
         }
         for r in &damage {
