@@ -280,6 +280,17 @@ impl Ui {
             self.geo.rebuild(&mut self.tree, &self.st);
             self.validate_interaction();
         }
+        // Handlers run by the last validation (status changes) may have edited
+        // the tree again. Bring geometry up to date once more without running
+        // handlers, so painting and hit testing never see a stale paint order
+        // (found by the `damage` fuzz target: a render then differed from a
+        // full repaint, whose own update changed the tree); hover / focus
+        // validation catches up at the next update.
+        if self.tree.geometry_dirty {
+            self.prune();
+            self.layout_roots();
+            self.geo.rebuild(&mut self.tree, &self.st);
+        }
     }
 
     fn layout_roots(&mut self) {
@@ -469,21 +480,31 @@ impl Ui {
             .unwrap_or_default()
     }
 
+    // The queries below filter by liveness: a widget removed through a
+    // `WidgetMut` handle (`remove_child`) is only pruned from the input state
+    // at the next update or input, and a stale id must never be reported.
+
     /// The widget a pointer hovers.
     pub fn hovered(&self, pointer: PointerId) -> Option<WidgetId> {
-        self.st.pointer(pointer).and_then(|p| p.hovered)
+        self.live(self.st.pointer(pointer).and_then(|p| p.hovered))
     }
 
     /// The widget holding a pointer's capture.
     pub fn captured(&self, pointer: PointerId) -> Option<WidgetId> {
-        self.st.pointer(pointer).and_then(|p| p.capture)
+        self.live(self.st.pointer(pointer).and_then(|p| p.capture))
     }
 
     /// The widget a pointer is pressing (it gets the click on release).
     pub fn pressed(&self, pointer: PointerId) -> Option<WidgetId> {
-        self.st
-            .pointer(pointer)
-            .and_then(|p| p.press.map(|pr| pr.widget))
+        self.live(
+            self.st
+                .pointer(pointer)
+                .and_then(|p| p.press.map(|pr| pr.widget)),
+        )
+    }
+
+    fn live(&self, id: Option<WidgetId>) -> Option<WidgetId> {
+        id.filter(|i| self.tree.contains(*i))
     }
 
     /// The last position of a pointer, canvas texels (`None` after `Leave`).
@@ -553,15 +574,23 @@ impl Ui {
         closed
     }
 
-    /// The open popups, bottom to top.
+    /// The open popups, bottom to top. A popup whose root or owner was just
+    /// removed through a `WidgetMut` handle is closing (at the next update)
+    /// and is not listed.
     pub fn popups(&self) -> impl Iterator<Item = PopupInfo> + '_ {
-        self.st.popups.iter().enumerate().map(|(i, p)| PopupInfo {
-            root: p.root,
-            owner: p.owner,
-            layer: (i + 1).min(u16::MAX as usize) as u16,
-            rect: p.rect,
-            close: p.options.close,
-        })
+        let tree = &self.tree;
+        self.st
+            .popups
+            .iter()
+            .enumerate()
+            .filter(move |(_, p)| tree.contains(p.root) && p.owner.is_none_or(|o| tree.contains(o)))
+            .map(|(i, p)| PopupInfo {
+                root: p.root,
+                owner: p.owner,
+                layer: (i + 1).min(u16::MAX as usize) as u16,
+                rect: p.rect,
+                close: p.options.close,
+            })
     }
 
     // ----- actions -----------------------------------------------------------------
