@@ -250,6 +250,8 @@ impl Widget for Scripted {
             StatusChange::Focused(true) => Trigger::FocusOn,
             StatusChange::Focused(false) => Trigger::FocusOff,
             StatusChange::PopupClosed(_) => Trigger::PopupClosed,
+            // Not a trigger of its own: the corpus was built without it.
+            StatusChange::DescendantFocused(_) => return,
         };
         self.react(cx, t);
     }
