@@ -114,19 +114,35 @@ impl MeshBvh {
         // obvhs's BVH2 → CWBVH conversion sums surface-area costs over the
         // tree; once they overflow (coordinates near f32::MAX) it finds no
         // valid split and trips its own debug assertion (or indexes out of
-        // its tables). The sum is at most the root's half area per node.
-        let root_area = aabbs
-            .iter()
-            .fold(Aabb::empty(), |acc, b| acc.union(b))
-            .half_area();
-        let costs_finite = (root_area * (aabbs.len() as f32 * 8.0 + 64.0)).is_finite();
-        let (accel, order) = if depth <= CWBVH_SAFE_DEPTH && costs_finite {
-            let wide = bvh2_to_cwbvh(&bvh2, 3, true, false);
-            let order = wide.primitive_indices.clone();
-            (Accel::Wide(wide, bvh2), order)
-        } else {
-            let order = bvh2.primitive_indices.clone();
-            (Accel::Binary(bvh2), order)
+        // its tables). Bound every node's half area by 3 × (largest root
+        // extent)² rather than by the root's own half area, which stays finite
+        // for needle-thin roots whose children's cost terms overflow.
+        let root = aabbs.iter().fold(Aabb::empty(), |acc, b| acc.union(b));
+        let extent = (root.max - root.min).max_element();
+        // Tiny extents make its cost terms underflow to 0/0 the same way. Not
+        // every such input is caught yet (fuzz/known_crashes/README.md).
+        let costs_finite = (3.0 * extent * extent * (aabbs.len() as f32 * 8.0 + 64.0)).is_finite()
+            && extent > 1e-12;
+        let wide = (depth <= CWBVH_SAFE_DEPTH && costs_finite)
+            .then(|| {
+                // Last resort against other inputs that trip the conversion:
+                // its panic must not reach the host's game loop; BVH2 alone
+                // gives the same hits.
+                std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                    bvh2_to_cwbvh(&bvh2, 3, true, false)
+                }))
+                .ok()
+            })
+            .flatten();
+        let (accel, order) = match wide {
+            Some(wide) => {
+                let order = wide.primitive_indices.clone();
+                (Accel::Wide(wide, bvh2), order)
+            }
+            None => {
+                let order = bvh2.primitive_indices.clone();
+                (Accel::Binary(bvh2), order)
+            }
         };
         let mut tris = Vec::with_capacity(order.len());
         let mut ids = Vec::with_capacity(order.len());
@@ -187,9 +203,21 @@ impl MeshBvh {
                 // entry floor) and is then the closest; only without one is
                 // the CWBVH asked, which misses nothing from `near` on.
                 let near = t_max.min(2.0 * CWBVH_MIN_ENTRY);
-                search.best_t = near;
-                let ray = bvh2_ray(origin, dir, near);
-                bvh2.ray_traverse(ray, &mut record, |_, prim| search.test(slot_of(prim, bvh2)));
+                // No hit is nearer than the origin's distance to the mesh's
+                // bounds, so rays from outside skip this pass (it cost ~0.4 µs
+                // per ray). The slack covers rounding of far-out coordinates;
+                // a NaN distance runs the pass.
+                let origin_a: Vec3A = origin.into();
+                let slack = near + 8.0 * f32::EPSILON * origin_a.abs().max_element();
+                let may_be_near = bvh2.nodes.first().is_none_or(|root| {
+                    let gap = (root.aabb.min - origin_a).max(origin_a - root.aabb.max);
+                    !(gap.max(Vec3A::ZERO).length() > near + slack)
+                });
+                if may_be_near {
+                    search.best_t = near;
+                    let ray = bvh2_ray(origin, dir, near);
+                    bvh2.ray_traverse(ray, &mut record, |_, prim| search.test(slot_of(prim, bvh2)));
+                }
                 if search.best.is_none() {
                     search.best_t = t_max;
                     let ray = BvhRay {
