@@ -246,15 +246,22 @@ impl MeshSurface {
         Some((o, d / len, len))
     }
 
-    /// Whether a world-space ray direction meets `triangle`'s front (CCW) side.
-    fn faces_front(&self, triangle: u32, world_dir: Vec3) -> Option<bool> {
+    /// The mesh-space corner positions of `triangle`; `None` out of range.
+    /// Indices were validated in [`MeshSurface::new`], so the fallback never
+    /// applies.
+    pub(crate) fn corners(&self, triangle: u32) -> Option<[Vec3; 3]> {
         let tri = self.triangles.get(triangle as usize)?;
-        let [a, b, c] = tri.map(|i| {
+        Some(tri.map(|i| {
             self.positions
                 .get(i as usize)
                 .copied()
                 .unwrap_or(Vec3::ZERO)
-        });
+        }))
+    }
+
+    /// Whether a world-space ray direction meets `triangle`'s front (CCW) side.
+    fn faces_front(&self, triangle: u32, world_dir: Vec3) -> Option<bool> {
+        let [a, b, c] = self.corners(triangle)?;
         let d = match &self.placement {
             Some(p) => p.vector_to_local(world_dir),
             None => world_dir,

@@ -55,13 +55,7 @@ impl MeshSurface {
         world_point: Vec3,
         ray: &Ray,
     ) -> Option<SurfaceHit> {
-        let tri = self.triangles.get(triangle as usize)?;
-        let [a, b, c] = tri.map(|i| {
-            self.positions
-                .get(i as usize)
-                .copied()
-                .unwrap_or(Vec3::ZERO)
-        });
+        let [a, b, c] = self.corners(triangle)?;
         let p = match &self.placement {
             Some(pl) => pl.point_to_local(world_point),
             None => world_point,
