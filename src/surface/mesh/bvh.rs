@@ -1,44 +1,27 @@
 //! The obvhs BVH over a mesh's triangles and closest-hit traversal.
 //!
-//! Why CWBVH: `perf_report -- raycast` (100k-triangle displaced sphere, 10k
-//! rays) prints `cwbvh_vs_bvh2`, obvhs's BVH2 time over its CWBVH time with
-//! the same triangles and traversal closure. On the shared 2-core dev machine
-//! (load ~6) it read 0.91–1.51 across runs, i.e. no reliable speed difference;
-//! CWBVH wins on what is certain: its traversal stack is a fixed 32-entry array
-//! (a cast never touches the heap), whereas BVH2 falls back to a heap stack for
-//! trees deeper than 192, and its nodes are 80-byte compressed (less memory).
-//!
-//! The CWBVH stack holds one entry per level, and overflowing it silently
-//! drops nodes; for a tree deeper than that (pathological inputs) we keep the
-//! BVH2, whose stack is sized to the measured depth.
+//! Why BVH2 and not obvhs's CWBVH: `perf_report -- raycast` prints
+//! `cwbvh_vs_bvh2` (obvhs's BVH2 time over its CWBVH time, same triangles and
+//! closure), which read 0.91–1.51 on the shared dev machine: no reliable speed
+//! difference. Meanwhile the CWBVH needed three workarounds (a box entry floor
+//! of 1e-4 that missed near hits, clamped inverses that missed near-axis rays,
+//! a depth cap) and obvhs 0.4's BVH2 → CWBVH conversion indexes out of range
+//! on some valid but extreme meshes (fuzzing found needle-thin ones), which
+//! would panic inside `MeshSurface::new`. The BVH2's traversal stack lives on
+//! the call stack up to depth 192 (measured depth is set below), so casts on
+//! any sane mesh never allocate.
 
 use glam::{Vec3, Vec3A};
 use obvhs::aabb::Aabb;
 use obvhs::bvh2::Bvh2;
 use obvhs::bvh2::reinsertion::ReinsertionOptimizer;
-use obvhs::cwbvh::CwBvh;
-use obvhs::cwbvh::bvh2_to_cwbvh::bvh2_to_cwbvh;
 use obvhs::ploc::{PlocBuilder, PlocSearchDistance, SortPrecision};
 use obvhs::ray::{Ray as BvhRay, RayHit};
 
 use super::triangle::{RtTri, TriHit, is_degenerate};
 
-/// CWBVH traversal keeps at most 31 stack entries (obvhs `TRAVERSAL_STACK_SIZE`
-/// is 32 and saturates); a BVH2 no deeper than this converts to a CWBVH no
-/// deeper than this.
-const CWBVH_SAFE_DEPTH: usize = 31;
-
-/// obvhs 0.4 `cwbvh::node::EPSILON`: its CWBVH child test raises every box's
-/// entry distance to at least this (ray units, absolute, ignoring `tmin`), so
-/// a box the ray leaves before it is culled. Hits closer than this are
-/// searched in the BVH2, whose box test has no such floor.
-const CWBVH_MIN_ENTRY: f32 = 1e-4;
-
 enum Accel {
     Empty,
-    /// The CWBVH, plus the BVH2 it was built from for hits nearer than
-    /// [`CWBVH_MIN_ENTRY`].
-    Wide(CwBvh, Bvh2),
     Binary(Bvh2),
 }
 
@@ -49,8 +32,7 @@ pub(crate) struct MeshBvh {
     tris: Vec<RtTri>,
     /// Original triangle index of each entry of `tris`.
     ids: Vec<u32>,
-    /// Entry of `tris` for each BVH2 primitive index (the BVH2's leaf order
-    /// differs from the CWBVH's).
+    /// Entry of `tris` for each BVH2 primitive index.
     slot_of_prim: Vec<u32>,
 }
 
@@ -111,39 +93,8 @@ impl MeshBvh {
         ReinsertionOptimizer::default().run(&mut bvh2, 0.02, None);
         let depth = bvh2_depth(&bvh2);
         bvh2.max_depth = depth.max(1);
-        // obvhs's BVH2 → CWBVH conversion sums surface-area costs over the
-        // tree; once they overflow (coordinates near f32::MAX) it finds no
-        // valid split and trips its own debug assertion (or indexes out of
-        // its tables). Bound every node's half area by 3 × (largest root
-        // extent)² rather than by the root's own half area, which stays finite
-        // for needle-thin roots whose children's cost terms overflow.
-        let root = aabbs.iter().fold(Aabb::empty(), |acc, b| acc.union(b));
-        let extent = (root.max - root.min).max_element();
-        // Tiny extents make its cost terms underflow to 0/0 the same way. Not
-        // every such input is caught yet (fuzz/known_crashes/README.md).
-        let costs_finite = (3.0 * extent * extent * (aabbs.len() as f32 * 8.0 + 64.0)).is_finite()
-            && extent > 1e-12;
-        let wide = (depth <= CWBVH_SAFE_DEPTH && costs_finite)
-            .then(|| {
-                // Last resort against other inputs that trip the conversion:
-                // its panic must not reach the host's game loop; BVH2 alone
-                // gives the same hits.
-                std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                    bvh2_to_cwbvh(&bvh2, 3, true, false)
-                }))
-                .ok()
-            })
-            .flatten();
-        let (accel, order) = match wide {
-            Some(wide) => {
-                let order = wide.primitive_indices.clone();
-                (Accel::Wide(wide, bvh2), order)
-            }
-            None => {
-                let order = bvh2.primitive_indices.clone();
-                (Accel::Binary(bvh2), order)
-            }
-        };
+        let order = bvh2.primitive_indices.clone();
+        let accel = Accel::Binary(bvh2);
         let mut tris = Vec::with_capacity(order.len());
         let mut ids = Vec::with_capacity(order.len());
         let mut slot_of_prim = vec![u32::MAX; kept.len()];
@@ -198,39 +149,6 @@ impl MeshBvh {
         let mut record = RayHit::none();
         match &self.accel {
             Accel::Empty => return None,
-            Accel::Wide(wide, bvh2) => {
-                // Any hit nearer than `near` is found here (the BVH2 has no
-                // entry floor) and is then the closest; only without one is
-                // the CWBVH asked, which misses nothing from `near` on.
-                let near = t_max.min(2.0 * CWBVH_MIN_ENTRY);
-                // No hit is nearer than the origin's distance to the mesh's
-                // bounds, so rays from outside skip this pass (it cost ~0.4 µs
-                // per ray). The slack covers rounding of far-out coordinates;
-                // a NaN distance runs the pass.
-                let origin_a: Vec3A = origin.into();
-                let slack = near + 8.0 * f32::EPSILON * origin_a.abs().max_element();
-                let may_be_near = bvh2.nodes.first().is_none_or(|root| {
-                    let gap = (root.aabb.min - origin_a).max(origin_a - root.aabb.max);
-                    !(gap.max(Vec3A::ZERO).length() > near + slack)
-                });
-                if may_be_near {
-                    search.best_t = near;
-                    let ray = bvh2_ray(origin, dir, near);
-                    bvh2.ray_traverse(ray, &mut record, |_, prim| search.test(slot_of(prim, bvh2)));
-                }
-                if search.best.is_none() {
-                    search.best_t = t_max;
-                    let ray = BvhRay {
-                        origin: origin.into(),
-                        direction: dir.into(),
-                        inv_direction: exact_inverse(dir),
-                        tmin: 0.0,
-                        tmax: t_max,
-                    };
-                    let mut record = RayHit::none();
-                    wide.ray_traverse(ray, &mut record, |_, slot| search.test(slot));
-                }
-            }
             Accel::Binary(bvh2) => {
                 let ray = bvh2_ray(origin, dir, t_max);
                 bvh2.ray_traverse(ray, &mut record, |_, prim| search.test(slot_of(prim, bvh2)));
@@ -274,18 +192,6 @@ impl Search<'_> {
             None => f32::INFINITY,
         }
     }
-}
-
-/// `1 / dir` for the CWBVH slab test. obvhs's `Ray::new` (`safe_inverse`)
-/// clamps it to `±1/f32::EPSILON` for components below `f32::EPSILON`, which
-/// shrinks the slab intervals of near-axis-aligned rays (`dir.x = 1e-9`, a
-/// camera looking straight down from far away) and culls boxes the ray does
-/// enter. The CWBVH child test is exact with the true inverse: an infinite
-/// one can only produce NaN slab bounds, and its SSE `max_ps`/`min_ps` (like
-/// the scalar `f32::max`/`min` fallback) then return the other operand, i.e.
-/// that slab stops constraining — conservative.
-fn exact_inverse(dir: Vec3) -> Vec3A {
-    Vec3A::from(dir.recip())
 }
 
 /// A BVH2 traversal ray. Its box test is not NaN-safe (`Vec3A::min` returns

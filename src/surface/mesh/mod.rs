@@ -14,7 +14,7 @@ use bvh::MeshBvh;
 use triangle::is_degenerate;
 use uv_grid::{UvGrid, inside, uv_barycentric};
 
-/// A UV-mapped triangle mesh that can be ray cast (through an obvhs CWBVH) and
+/// A UV-mapped triangle mesh that can be ray cast (through an obvhs BVH2) and
 /// looked up by UV (through a uniform grid over UV space).
 ///
 /// Vertex data is in *mesh space*; an optional model transform
