@@ -14,8 +14,10 @@ use parry3d::shape::FeatureId;
 use crate::alloc_counter;
 
 const RAYS: usize = 10_000;
-const PASSES: usize = 7;
-/// Rays timed for the (very slow) brute force; scaled per ray.
+/// Interleaved timing rounds (each contender once per round).
+const ROUNDS: usize = 15;
+/// Rays timed for the (very slow) brute force, spread over the rounds;
+/// scaled per ray.
 const BRUTE_RAYS: usize = 60;
 
 struct Rng(u64);
@@ -64,16 +66,11 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
-fn time_passes(mut pass: impl FnMut()) -> f64 {
-    median(
-        (0..PASSES)
-            .map(|_| {
-                let t = Instant::now();
-                pass();
-                t.elapsed().as_secs_f64()
-            })
-            .collect(),
-    )
+/// Seconds one call of `f` takes.
+fn time(f: impl FnOnce()) -> f64 {
+    let t = Instant::now();
+    f();
+    t.elapsed().as_secs_f64()
 }
 
 fn brute_force(p: &[Vec3], idx: &[u32], ray: &Ray) -> Option<(f32, u32, f32, f32)> {
@@ -133,33 +130,22 @@ pub fn run() {
         })
         .collect();
 
-    let mut hits = 0usize;
-    let ours = time_passes(|| {
-        hits = 0;
-        for r in &rays {
-            if black_box(surface.cast(black_box(r))).is_some() {
-                hits += 1;
-            }
-        }
-    });
-
+    let hits = rays.iter().filter(|r| surface.cast(r).is_some()).count();
     let before = alloc_counter::allocations();
     for r in &rays {
         black_box(surface.cast(black_box(r)));
     }
     let allocs = alloc_counter::allocations() - before;
 
-    // Brute force on a subset, then per ray; also checks agreement.
-    let t = Instant::now();
-    let mut disagree = 0;
-    for r in rays.iter().take(BRUTE_RAYS) {
-        let b = black_box(brute_force(&positions, &indices, r));
-        let h = surface.cast(r);
-        if b.map(|x| x.1) != h.and_then(|h| h.triangle) {
-            disagree += 1;
-        }
-    }
-    let brute_per_ray = t.elapsed().as_secs_f64() / BRUTE_RAYS as f64;
+    // Brute force agrees on the triangle hit (checked on the rays it is timed on).
+    let disagree = rays
+        .iter()
+        .take(BRUTE_RAYS)
+        .filter(|r| {
+            brute_force(&positions, &indices, r).map(|x| x.1)
+                != surface.cast(r).and_then(|h| h.triangle)
+        })
+        .count();
 
     // parry3d TriMesh + the same UV interpolation (hit_from_triangle_point).
     let pverts: Vec<parry3d::math::Vector> = positions
@@ -176,29 +162,36 @@ pub fn run() {
         return;
     };
     let parry_build_ms = parry_build.elapsed().as_secs_f64() * 1e3;
-    let mut parry_hits = 0usize;
-    let parry = time_passes(|| {
-        parry_hits = 0;
-        for r in &rays {
+    let parry_rays: Vec<parry3d::query::Ray> = rays
+        .iter()
+        .map(|r| {
             let (o, d) = (r.origin(), r.direction());
-            let pr = parry3d::query::Ray::new(
+            parry3d::query::Ray::new(
                 parry3d::math::Vector::new(o.x, o.y, o.z),
                 parry3d::math::Vector::new(d.x, d.y, d.z),
-            );
-            if let Some(hit) = trimesh.cast_local_ray_and_get_normal(&pr, f32::MAX, false) {
-                let tri = match hit.feature {
-                    FeatureId::Face(f) => f % tri_count as u32,
-                    _ => continue,
+            )
+        })
+        .collect();
+    let parry_pass = || {
+        let mut n = 0usize;
+        for (r, pr) in rays.iter().zip(&parry_rays) {
+            if let Some(hit) = trimesh.cast_local_ray_and_get_normal(pr, f32::MAX, false) {
+                let FeatureId::Face(f) = hit.feature else {
+                    continue;
                 };
                 let p = r.at(hit.time_of_impact);
-                if black_box(surface.hit_from_triangle_point(tri, p, r)).is_some() {
-                    parry_hits += 1;
+                if black_box(surface.hit_from_triangle_point(f % tri_count as u32, p, r)).is_some()
+                {
+                    n += 1;
                 }
             }
         }
-    });
+        n
+    };
+    let parry_hits = parry_pass();
 
-    // BVH2 vs CWBVH with obvhs's own traversal (the layout decision).
+    // obvhs's own BVH2 and CWBVH traversals (fast_build trees, obvhs's
+    // triangle test), for the record: why ours traverses by itself.
     let tris: Vec<obvhs::triangle::Triangle> = indices
         .chunks_exact(3)
         .map(|c| obvhs::triangle::Triangle {
@@ -217,31 +210,55 @@ pub fn run() {
         .iter()
         .map(|r| BvhRay::new_inf(r.origin().into(), (r.direction() + Vec3::ZERO).into()))
         .collect();
-    let cw_time = time_passes(|| {
-        for r in &bvh_rays {
-            let mut h = RayHit::none();
-            black_box(cw.ray_traverse(*r, &mut h, |ray, id| {
-                tris[cw.primitive_indices[id] as usize].intersect(ray)
-            }));
-        }
-    });
-    let b2_time = time_passes(|| {
-        for r in &bvh_rays {
-            let mut h = RayHit::none();
-            black_box(b2.ray_traverse(*r, &mut h, |ray, id| {
-                tris[b2.primitive_indices[id] as usize].intersect(ray)
-            }));
-        }
-    });
 
-    let per_ray = ours / RAYS as f64;
+    // Interleaved rounds: every contender runs once per round, so drift on
+    // this shared machine hits all of them alike; ratios are medians of the
+    // per-round ratios. Brute force times BRUTE_RAYS / ROUNDS rays a round.
+    let brute_chunk = BRUTE_RAYS / ROUNDS;
+    let mut per_round: Vec<[f64; 5]> = Vec::with_capacity(ROUNDS);
+    for round in 0..ROUNDS {
+        let ours = time(|| {
+            for r in &rays {
+                black_box(surface.cast(black_box(r)));
+            }
+        }) / RAYS as f64;
+        let parry = time(|| {
+            black_box(parry_pass());
+        }) / RAYS as f64;
+        let cwbvh = time(|| {
+            for r in &bvh_rays {
+                let mut h = RayHit::none();
+                black_box(cw.ray_traverse(*r, &mut h, |ray, id| {
+                    tris[cw.primitive_indices[id] as usize].intersect(ray)
+                }));
+            }
+        }) / RAYS as f64;
+        let bvh2 = time(|| {
+            for r in &bvh_rays {
+                let mut h = RayHit::none();
+                black_box(b2.ray_traverse(*r, &mut h, |ray, id| {
+                    tris[b2.primitive_indices[id] as usize].intersect(ray)
+                }));
+            }
+        }) / RAYS as f64;
+        let chunk = rays.iter().skip(round * brute_chunk).take(brute_chunk);
+        let brute = time(|| {
+            for r in chunk {
+                black_box(brute_force(&positions, &indices, black_box(r)));
+            }
+        }) / brute_chunk as f64;
+        per_round.push([ours, parry, cwbvh, bvh2, brute]);
+    }
+    let col = |k: usize| median(per_round.iter().map(|r| r[k]).collect());
+    let ratio = |k: usize| median(per_round.iter().map(|r| r[k] / r[0]).collect());
+
     println!("raycast_triangles: {tri_count}");
     println!("raycast_rays: {RAYS}");
     println!("raycast_hit_fraction: {:.3}", hits as f64 / RAYS as f64);
-    println!("raycast_ns_per_ray: {:.1}", per_ray * 1e9);
-    println!("raycast_vs_bruteforce: {:.0}", brute_per_ray / per_ray);
+    println!("raycast_ns_per_ray: {:.1}", col(0) * 1e9);
+    println!("raycast_vs_bruteforce: {:.0}", ratio(4));
     println!("raycast_bruteforce_disagreements: {disagree}");
-    println!("raycast_vs_parry3d: {:.2}", parry / ours);
+    println!("raycast_vs_parry3d: {:.2}", ratio(1));
     println!(
         "raycast_parry3d_hit_fraction: {:.3}",
         parry_hits as f64 / RAYS as f64
@@ -249,7 +266,7 @@ pub fn run() {
     println!("parry3d_build_ms: {parry_build_ms:.1}");
     println!("bvh_build_ms: {:.1}", median(builds));
     println!("raycast_allocs_per_ray: {}", allocs as f64 / RAYS as f64);
-    println!("obvhs_cwbvh_only_build_ms: {cw_build_ms:.1}");
-    println!("obvhs_cwbvh_ns_per_ray: {:.1}", cw_time / RAYS as f64 * 1e9);
-    println!("cwbvh_vs_bvh2: {:.2}", b2_time / cw_time);
+    println!("obvhs_cwbvh_build_ms: {cw_build_ms:.1}");
+    println!("raycast_vs_obvhs_cwbvh: {:.2}", ratio(2));
+    println!("raycast_vs_obvhs_bvh2: {:.2}", ratio(3));
 }

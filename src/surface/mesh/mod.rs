@@ -72,7 +72,7 @@ impl MeshSurface {
         indices: &[u32],
     ) -> Result<MeshSurface, MeshError> {
         let triangles = validate::mesh(positions, uvs, indices)?;
-        let bvh = MeshBvh::build(positions, &triangles);
+        let bvh = MeshBvh::build(positions, uvs, &triangles);
         let uv_tris: Vec<Option<[Vec2; 3]>> = triangles
             .iter()
             .map(|t| {
@@ -183,24 +183,33 @@ impl MeshSurface {
     /// `None` for unknown or degenerate triangles.
     fn point_at(&self, triangle: u32, barycentric: Vec3) -> Option<SurfacePoint> {
         let tri = self.triangles.get(triangle as usize)?;
-        let [pa, pb, pc] = tri.map(|i| {
-            self.positions
-                .get(i as usize)
-                .copied()
-                .unwrap_or(Vec3::ZERO)
-        });
+        let [pa, pb, pc] = self.corners(triangle)?;
         if is_degenerate(pa, pb, pc) {
             return None;
         }
-        let [ta, tb, tc] = tri.map(|i| self.uvs.get(i as usize).copied().unwrap_or(Vec2::ZERO));
+        let uvs = tri.map(|i| self.uvs.get(i as usize).copied().unwrap_or(Vec2::ZERO));
+        Some(self.point_from(triangle, [pa, pb, pc], uvs, barycentric))
+    }
+
+    /// The world-space surface point at `barycentric` weights of `triangle`,
+    /// whose mesh-space `corners` and `uvs` the caller already has.
+    fn point_from(
+        &self,
+        triangle: u32,
+        corners: [Vec3; 3],
+        uvs: [Vec2; 3],
+        barycentric: Vec3,
+    ) -> SurfacePoint {
+        let [pa, pb, pc] = corners;
+        let [ta, tb, tc] = uvs;
         let [wa, wb, wc] = barycentric.to_array();
         let local = pa * wa + pb * wb + pc * wc;
         let uv = ta * wa + tb * wb + tc * wc;
         let e1 = pb - pa;
         let e2 = pc - pa;
         let geometric = e1.cross(e2);
-        let normal = match &self.normals {
-            Some(n) => {
+        let normal = match (&self.normals, self.triangles.get(triangle as usize)) {
+            (Some(n), Some(tri)) => {
                 let [na, nb, nc] = tri.map(|i| n.get(i as usize).copied().unwrap_or(Vec3::ZERO));
                 let s = na * wa + nb * wb + nc * wc;
                 if s.length_squared() > 0.0 {
@@ -209,7 +218,7 @@ impl MeshSurface {
                     geometric
                 }
             }
-            None => geometric,
+            _ => geometric,
         };
         // Solve e1 = dpdu·Δu1 + dpdv·Δv1, e2 = dpdu·Δu2 + dpdv·Δv2.
         let d1 = tb - ta;
@@ -221,7 +230,7 @@ impl MeshSurface {
             (Vec3::ZERO, Vec3::ZERO)
         };
         let pl = self.placement.as_ref();
-        Some(SurfacePoint {
+        SurfacePoint {
             position: placement::point_to_world(pl, local),
             normal: placement::normal_to_world(pl, normal),
             uv,
@@ -229,7 +238,7 @@ impl MeshSurface {
             dpdv: placement::vector_to_world(pl, dpdv),
             triangle: Some(triangle),
             barycentric,
-        })
+        }
     }
 
     /// The ray in mesh space with a unit direction, and the factor turning
@@ -277,7 +286,7 @@ impl SurfaceRaycaster for MeshSurface {
         let found = self.bvh.closest(origin, dir, t_max, self.two_sided)?;
         let h = found.hit;
         let bary = Vec3::new(1.0 - h.u - h.v, h.u, h.v);
-        let point = self.point_at(found.triangle, bary)?;
+        let point = self.point_from(found.triangle, found.corners, found.uvs, bary);
         // A hit beyond f32 range (ray origins near f32::MAX under a scaling
         // transform) has no representable distance: report a miss.
         let distance = h.t / scale;

@@ -4,18 +4,26 @@
 //! normal and so is wrong whenever `|e1 × e2| != 1`; barycentrics here come
 //! straight out of Möller–Trumbore, which needs no normal at all.
 
-use glam::{Vec3, Vec3A};
+use glam::{Vec2, Vec3, Vec3A, Vec4};
 
 /// Upper bound of the watertightness slack on barycentrics (dimensionless).
 const MAX_SLACK: f32 = 1e-3;
 
-/// A triangle as the intersection test wants it: one vertex and two edges,
-/// mesh space.
+/// One triangle as a cast needs it, in one 64-byte cache line: a vertex and
+/// two edges for the intersection test (mesh space), plus its UVs and
+/// original index, so reporting a hit touches no other memory. The `w`
+/// lanes of the three geometry vectors carry `uv0.x`, `uv0.y` and `uv1.x`
+/// (Möller–Trumbore only reads `xyz`); the index rides in `rest.w` as `f32`
+/// bits, a lane no arithmetic touches (small indices are subnormal floats,
+/// which some CPUs compute on slowly).
 #[derive(Clone, Copy, Debug)]
+#[repr(C, align(64))]
 pub(crate) struct RtTri {
-    pub(crate) v0: Vec3A,
-    pub(crate) e1: Vec3A,
-    pub(crate) e2: Vec3A,
+    v0: Vec4,
+    e1: Vec4,
+    e2: Vec4,
+    /// `(uv1.y, uv2.x, uv2.y, index bits)`.
+    rest: Vec4,
 }
 
 /// A ray–triangle hit in mesh space.
@@ -32,12 +40,39 @@ pub(crate) struct TriHit {
 }
 
 impl RtTri {
-    pub(crate) fn new(a: Vec3, b: Vec3, c: Vec3) -> RtTri {
+    /// Corners `p` (mesh space) with their UVs `uv`; `id` is the triangle's
+    /// index in the mesh.
+    pub(crate) fn new(p: [Vec3; 3], uv: [Vec2; 3], id: u32) -> RtTri {
+        let [a, b, c] = p;
         RtTri {
-            v0: a.into(),
-            e1: (b - a).into(),
-            e2: (c - a).into(),
+            v0: a.extend(uv[0].x),
+            e1: (b - a).extend(uv[0].y),
+            e2: (c - a).extend(uv[1].x),
+            rest: Vec4::new(uv[1].y, uv[2].x, uv[2].y, f32::from_bits(id)),
         }
+    }
+
+    /// The triangle's index in the mesh.
+    #[inline]
+    pub(crate) fn id(&self) -> u32 {
+        self.rest.w.to_bits()
+    }
+
+    /// Mesh-space corners as stored (`v0`, `v0 + e1`, `v0 + e2`).
+    #[inline]
+    pub(crate) fn corners(&self) -> [Vec3; 3] {
+        let a = self.v0.truncate();
+        [a, a + self.e1.truncate(), a + self.e2.truncate()]
+    }
+
+    /// The corners' UVs.
+    #[inline]
+    pub(crate) fn uvs(&self) -> [Vec2; 3] {
+        [
+            Vec2::new(self.v0.w, self.e1.w),
+            Vec2::new(self.e2.w, self.rest.x),
+            Vec2::new(self.rest.y, self.rest.z),
+        ]
     }
 
     /// Möller–Trumbore. Hits need `0 <= t < t_max` and barycentrics inside the
@@ -50,21 +85,26 @@ impl RtTri {
         t_max: f32,
         two_sided: bool,
     ) -> Option<TriHit> {
-        let pvec = dir.cross(self.e2);
-        let det = self.e1.dot(pvec);
+        let (v0, e1, e2) = (
+            Vec3A::from_vec4(self.v0),
+            Vec3A::from_vec4(self.e1),
+            Vec3A::from_vec4(self.e2),
+        );
+        let pvec = dir.cross(e2);
+        let det = e1.dot(pvec);
         // det = -dir · (e1 × e2): positive when the ray meets the front face.
         let front = det > 0.0;
         if det == 0.0 || (!two_sided && !front) {
             return None;
         }
         let inv_det = 1.0 / det;
-        let tvec = origin - self.v0;
+        let tvec = origin - v0;
         let u = tvec.dot(pvec) * inv_det;
         // Negated comparisons also reject NaN.
         if !(-MAX_SLACK..=1.0 + MAX_SLACK).contains(&u) {
             return None;
         }
-        let qvec = tvec.cross(self.e1);
+        let qvec = tvec.cross(e1);
         let v = dir.dot(qvec) * inv_det;
         if !(u >= 0.0 && v >= 0.0 && u + v <= 1.0) {
             // Near miss: allow the barycentrics' rounding error bound
@@ -79,7 +119,7 @@ impl RtTri {
                 return None;
             }
         }
-        let t = self.e2.dot(qvec) * inv_det;
+        let t = e2.dot(qvec) * inv_det;
         if !(t >= 0.0 && t < t_max) {
             return None;
         }

@@ -160,8 +160,11 @@ fn cell_span(t: &[Vec2; 3], lo: Vec2, scale: Vec2, nx: u32, ny: u32) -> (u32, u3
     let tmin = t[0].min(t[1]).min(t[2]);
     let tmax = t[0].max(t[1]).max(t[2]);
     let slack = (tmax - tmin) * EDGE_SLACK * 4.0;
-    let a = ((tmin - slack - lo) * scale).floor();
-    let b = ((tmax + slack - lo) * scale).floor();
+    let a = (tmin - slack - lo) * scale;
+    let b = (tmax + slack - lo) * scale;
+    // Truncation is floor here: negatives (and NaN) clamp to 0 first, and
+    // `as` saturates large values. (`floor` is a libm call on baseline
+    // x86-64 and was a tenth of the build.)
     let clamp = |v: f32, n: u32| (v.max(0.0) as u32).min(n - 1);
     (
         clamp(a.x, nx),
