@@ -337,6 +337,65 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+
+    /// Hundreds of widgets make a fine grid, so many of them cover more
+    /// cells than the index lists per cell and go to its separate list of
+    /// large widgets; hits must still come front to back from both.
+    #[test]
+    fn crowded_trees_with_large_widgets_hit_like_brute_force(
+        mut base in prop::collection::vec(spec(), 150..320),
+        popups in prop::collection::vec(popup(), 0..3),
+        points in prop::collection::vec((half(-10, 110), half(-10, 110)), 24),
+        radius in half(0, 12),
+    ) {
+        // Parents among the first few nodes keep the tree shallow, so most
+        // widgets stay on the canvas (deep chains of relative offsets leave it).
+        for s in &mut base {
+            s.parent_pick %= 5;
+        }
+        let (ui, flat) = build(&base, &popups, true);
+        let mut buf = Vec::new();
+        for (x, y) in points {
+            let p = Vec2::new(x, y);
+            let want = oracle_hits(&flat, p);
+            ui.hit_test_all_into(p, &mut buf);
+            prop_assert_eq!(&buf, &want, "hit_test_all at {:?}", p);
+            prop_assert_eq!(ui.hit_test(p), want.first().copied());
+            prop_assert_eq!(ui.hit_test_with_radius(p, radius), oracle_radius(&flat, p, radius));
+        }
+    }
+}
+
+#[test]
+fn thousands_of_overlapping_full_canvas_widgets_index_quickly() {
+    // 20,000 stacked full-canvas overlays: listed per cell this was
+    // widgets × cells ≈ 3 · 10⁸ entries (seconds and gigabytes per update).
+    let specs: Vec<Spec> = (0..20_000)
+        .map(|i| Spec {
+            parent_pick: 0,
+            rect: Rect::new(0.0, 0.0, 100.0, 100.0),
+            clip: false,
+            visible: true,
+            enabled: true,
+            accepts: i % 7 == 3,
+            left_half: false,
+            z: 0,
+        })
+        .collect();
+    let (ui, flat) = build(&specs, &[], true);
+    for p in [
+        Vec2::new(1.0, 1.0),
+        Vec2::new(50.0, 50.0),
+        Vec2::new(99.5, 0.5),
+    ] {
+        let want = oracle_hits(&flat, p);
+        assert_eq!(ui.hit_test(p), want.first().copied());
+        assert_eq!(ui.hit_test_all(p), want);
+    }
+}
+
 #[test]
 fn non_finite_points_hit_nothing() {
     let (ui, _) = build(&[], &[], true);

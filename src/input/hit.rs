@@ -2,7 +2,11 @@
 //! every widget whose visible rect (rect ∩ ancestor clips) overlaps the cell.
 //!
 //! The grid is rebuilt after layout from the paint order, so a query only
-//! looks at one cell's short list and allocates nothing. Per-query checks that
+//! looks at one cell's short list and allocates nothing. Widgets covering
+//! many cells (full-canvas overlays, big panels) are kept in one separate
+//! front-to-back list that every query also reads, so thousands of
+//! overlapping large widgets cost O(widgets) to index rather than
+//! O(widgets × cells). Per-query checks that
 //! can change without a relayout (pointer acceptance, hit shape) are made live.
 
 use glam::Vec2;
@@ -21,6 +25,9 @@ pub(crate) struct HitEntry {
     pub layer: u16,
 }
 
+/// Entries covering more grid cells than this go to the `wide` list.
+const WIDE_CELLS: usize = 64;
+
 /// The spatial index; entries are stored front to back (hit order).
 #[derive(Default)]
 pub(crate) struct HitIndex {
@@ -28,6 +35,9 @@ pub(crate) struct HitIndex {
     /// CSR layout: cell `c` holds `cell_items[cell_start[c]..cell_start[c + 1]]`.
     cell_start: Vec<u32>,
     cell_items: Vec<u32>,
+    /// Entries covering more than [`WIDE_CELLS`] cells, ascending (front to
+    /// back); not listed in any cell.
+    wide: Vec<u32>,
     /// Scratch for `build`, kept to avoid reallocating on every rebuild.
     fill: Vec<u32>,
     origin: Vec2,
@@ -65,10 +75,15 @@ impl HitIndex {
         let cells = cols * rows;
         self.cell_start.clear();
         self.cell_start.resize(cells + 1, 0);
+        self.wide.clear();
         for i in 0..n {
             let Some((x0, y0, x1, y1)) = self.cell_range(self.entries[i].bounds) else {
                 continue;
             };
+            if (x1 - x0 + 1) * (y1 - y0 + 1) > WIDE_CELLS {
+                self.wide.push(i as u32);
+                continue;
+            }
             for y in y0..=y1 {
                 for x in x0..=x1 {
                     self.cell_start[y * cols + x + 1] += 1;
@@ -89,6 +104,9 @@ impl HitIndex {
             let Some((x0, y0, x1, y1)) = self.cell_range(self.entries[i].bounds) else {
                 continue;
             };
+            if (x1 - x0 + 1) * (y1 - y0 + 1) > WIDE_CELLS {
+                continue;
+            }
             for y in y0..=y1 {
                 for x in x0..=x1 {
                     let c = y * cols + x;
@@ -138,22 +156,57 @@ impl HitIndex {
         }
     }
 
+    /// Entry indices of the cell under `p` and of the wide list, each
+    /// ascending; both empty outside the canvas.
+    fn candidates_at(&self, p: Vec2) -> (&[u32], &[u32]) {
+        if self.cols == 0 || !p.is_finite() || !self.area.contains(p) {
+            return (&[], &[]);
+        }
+        (self.cell_items_at(p), &self.wide)
+    }
+
+    fn hits(tree: &Tree, e: &HitEntry, p: Vec2) -> bool {
+        e.bounds.contains(p) && Self::accepts(tree, e, p)
+    }
+
     /// The frontmost widget under `p` (see [`crate::Ui::hit_test`]).
     pub fn hit(&self, tree: &Tree, p: Vec2) -> Option<&HitEntry> {
-        for &i in self.cell_items_at(p) {
-            let e = &self.entries[i as usize];
-            if e.bounds.contains(p) && Self::accepts(tree, e, p) {
-                return Some(e);
-            }
-        }
-        None
+        let (cell, wide) = self.candidates_at(p);
+        let in_cell = cell
+            .iter()
+            .copied()
+            .find(|&i| Self::hits(tree, &self.entries[i as usize], p));
+        // Only wide entries in front of the cell's hit can beat it.
+        let in_wide = wide
+            .iter()
+            .copied()
+            .take_while(|&i| in_cell.is_none_or(|c| i < c))
+            .find(|&i| Self::hits(tree, &self.entries[i as usize], p));
+        in_wide.or(in_cell).map(|i| &self.entries[i as usize])
     }
 
     /// Every widget under `p`, front to back.
     pub fn hit_all(&self, tree: &Tree, p: Vec2, out: &mut Vec<WidgetId>) {
-        for &i in self.cell_items_at(p) {
+        let (mut cell, mut wide) = self.candidates_at(p);
+        // Merge the two ascending lists.
+        loop {
+            let i = match (cell.split_first(), wide.split_first()) {
+                (Some((&c, rest)), Some((&w, _))) if c < w => {
+                    cell = rest;
+                    c
+                }
+                (_, Some((&w, rest))) => {
+                    wide = rest;
+                    w
+                }
+                (Some((&c, rest)), None) => {
+                    cell = rest;
+                    c
+                }
+                (None, None) => return,
+            };
             let e = &self.entries[i as usize];
-            if e.bounds.contains(p) && Self::accepts(tree, e, p) {
+            if Self::hits(tree, e, p) {
                 out.push(e.id);
             }
         }
@@ -179,24 +232,25 @@ impl HitIndex {
         let (x0, y0) = self.cell_of(lo);
         let (x1, y1) = self.cell_of(hi);
         let mut best: Option<(f32, u32)> = None;
-        for y in y0..=y1 {
-            for x in x0..=x1 {
-                let c = y * self.cols + x;
+        let cells = (y0..=y1).flat_map(|y| (x0..=x1).map(move |x| y * self.cols + x));
+        let lists = cells
+            .map(|c| {
                 let (a, b) = (self.cell_start[c] as usize, self.cell_start[c + 1] as usize);
-                for &i in &self.cell_items[a..b] {
-                    let e = &self.entries[i as usize];
-                    let d = e.bounds.distance_to(p);
-                    if d > radius {
-                        continue;
-                    }
-                    let better = match best {
-                        None => true,
-                        Some((bd, bi)) => d < bd || (d == bd && i < bi),
-                    };
-                    if better && Self::accepts_near(tree, e) {
-                        best = Some((d, i));
-                    }
-                }
+                &self.cell_items[a..b]
+            })
+            .chain(std::iter::once(self.wide.as_slice()));
+        for &i in lists.flatten() {
+            let e = &self.entries[i as usize];
+            let d = e.bounds.distance_to(p);
+            if d > radius {
+                continue;
+            }
+            let better = match best {
+                None => true,
+                Some((bd, bi)) => d < bd || (d == bd && i < bi),
+            };
+            if better && Self::accepts_near(tree, e) {
+                best = Some((d, i));
             }
         }
         best.map(|(_, i)| &self.entries[i as usize])

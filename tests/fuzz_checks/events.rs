@@ -79,9 +79,10 @@ struct Shared {
 type SharedRef = Rc<RefCell<Shared>>;
 
 /// Most widgets one input may create. Scripts that add a child on every
-/// move grow the tree by hundreds per step; past a few thousand mutually
-/// overlapping widgets the hit index build (O(widgets × covered cells)) makes
-/// one input take seconds, which is the script's doing, not a bug.
+/// move grow the tree by hundreds per step, and every step re-checks all
+/// stored ids and re-lays out the tree; the cap keeps one input well under
+/// the fuzzer's timeout. (Many large overlapping widgets are no longer slow
+/// to index: `tests/input_hit_oracle.rs` covers 20,000 of them.)
 const MAX_WIDGETS: usize = 400;
 
 fn full(shared: &SharedRef) -> bool {
