@@ -6,6 +6,8 @@
 mod common;
 #[path = "fuzz_checks/hit_test.rs"]
 mod hit_test;
+#[path = "support/hit_tree.rs"]
+mod hit_tree;
 
 use proptest::prelude::*;
 

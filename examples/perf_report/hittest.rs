@@ -10,33 +10,13 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use diegetic::glam::Vec2;
-use diegetic::{BoxConstraints, LayoutCtx, Rect, Size, Ui, Widget, WidgetId};
+use diegetic::{Rect, Size, Ui, WidgetId};
 
 use crate::alloc_counter::allocations;
+use crate::hit_tree::Placed;
 
 const CANVAS: f32 = 1024.0;
 const QUERIES: usize = 10_000;
-
-/// Places children at fixed local rects.
-struct Placed {
-    size: Size,
-    child_rects: Vec<Rect>,
-    accepts: bool,
-}
-
-impl Widget for Placed {
-    fn layout(&mut self, cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
-        for (i, c) in cx.children().into_iter().enumerate() {
-            let r = self.child_rects.get(i).copied().unwrap_or(Rect::ZERO);
-            cx.layout_child(c, BoxConstraints::tight(r.size()));
-            cx.place_child(c, r.min);
-        }
-        bc.constrain(self.size)
-    }
-    fn accepts_pointer(&self) -> bool {
-        self.accepts
-    }
-}
 
 /// A tiny deterministic xorshift generator.
 struct Rng(u64);
@@ -79,6 +59,7 @@ fn scene(n: usize, rng: &mut Rng) -> (Ui, Vec<Flat>) {
         size: Size::new(CANVAS, CANVAS),
         child_rects: panel_rects.clone(),
         accepts: false,
+        left_half: false,
     });
     let mut flat = vec![Flat {
         id: root,
@@ -107,6 +88,7 @@ fn scene(n: usize, rng: &mut Rng) -> (Ui, Vec<Flat>) {
                     size: pr.size(),
                     child_rects: groups.clone(),
                     accepts: false,
+                    left_half: false,
                 },
             )
             .unwrap_or(root);
@@ -145,6 +127,7 @@ fn scene(n: usize, rng: &mut Rng) -> (Ui, Vec<Flat>) {
                         size: gr.size(),
                         child_rects: leaves.clone(),
                         accepts: false,
+                        left_half: false,
                     },
                 )
                 .unwrap_or(root);
@@ -167,6 +150,7 @@ fn scene(n: usize, rng: &mut Rng) -> (Ui, Vec<Flat>) {
                             size: lr.size(),
                             child_rects: vec![],
                             accepts: true,
+                            left_half: false,
                         },
                     )
                     .unwrap_or(root);

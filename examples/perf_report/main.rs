@@ -10,6 +10,9 @@ mod a11y;
 mod alloc_counter;
 mod crt;
 mod hittest;
+// The hit tests' `Placed` widget (fixed child rects); the rest is unused here.
+#[path = "../../tests/support/hit_tree.rs"]
+mod hit_tree;
 // The examples' game menu (the `crt` section's hover frame); only part of it is used here.
 #[allow(dead_code)]
 #[path = "../common/menu.rs"]

@@ -215,6 +215,8 @@ pub fn run() {
     // this shared machine hits all of them alike; ratios are medians of the
     // per-round ratios. Brute force times BRUTE_RAYS / ROUNDS rays a round.
     let brute_chunk = BRUTE_RAYS / ROUNDS;
+    // Seconds per ray of one obvhs traversal over every ray.
+    let obvhs_pass = |cast: &dyn Fn(&BvhRay)| time(|| bvh_rays.iter().for_each(cast)) / RAYS as f64;
     let mut per_round: Vec<[f64; 5]> = Vec::with_capacity(ROUNDS);
     for round in 0..ROUNDS {
         let ours = time(|| {
@@ -225,22 +227,18 @@ pub fn run() {
         let parry = time(|| {
             black_box(parry_pass());
         }) / RAYS as f64;
-        let cwbvh = time(|| {
-            for r in &bvh_rays {
-                let mut h = RayHit::none();
-                black_box(cw.ray_traverse(*r, &mut h, |ray, id| {
-                    tris[cw.primitive_indices[id] as usize].intersect(ray)
-                }));
-            }
-        }) / RAYS as f64;
-        let bvh2 = time(|| {
-            for r in &bvh_rays {
-                let mut h = RayHit::none();
-                black_box(b2.ray_traverse(*r, &mut h, |ray, id| {
-                    tris[b2.primitive_indices[id] as usize].intersect(ray)
-                }));
-            }
-        }) / RAYS as f64;
+        let cwbvh = obvhs_pass(&|r| {
+            let mut h = RayHit::none();
+            black_box(cw.ray_traverse(*r, &mut h, |ray, id| {
+                tris[cw.primitive_indices[id] as usize].intersect(ray)
+            }));
+        });
+        let bvh2 = obvhs_pass(&|r| {
+            let mut h = RayHit::none();
+            black_box(b2.ray_traverse(*r, &mut h, |ray, id| {
+                tris[b2.primitive_indices[id] as usize].intersect(ray)
+            }));
+        });
         let chunk = rays.iter().skip(round * brute_chunk).take(brute_chunk);
         let brute = time(|| {
             for r in chunk {

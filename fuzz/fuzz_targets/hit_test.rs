@@ -5,5 +5,7 @@
 mod common;
 #[path = "../../tests/fuzz_checks/hit_test.rs"]
 mod hit_test;
+#[path = "../../tests/support/hit_tree.rs"]
+mod hit_tree;
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| hit_test::check(data));
