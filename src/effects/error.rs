@@ -4,6 +4,7 @@ use std::fmt;
 
 /// Why a CPU render was refused.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum CrtError {
     /// The canvas has zero width or height.
     EmptyCanvas,

@@ -53,6 +53,7 @@ pub enum PointerInput {
 
 /// What a widget is told about a pointer.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum PointerEventKind {
     /// The pointer moved (over the widget, or anywhere while it holds the capture).
     Move,
@@ -117,6 +118,7 @@ impl Modifiers {
 
 /// A logical key.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
 pub enum Key {
     /// Enter / Return.
     Enter,
@@ -233,6 +235,7 @@ impl NavDirection {
 /// [`Widget::on_status`](crate::Widget::on_status). Paint is requested
 /// automatically for hover, press and focus changes.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum StatusChange {
     /// A pointer started (`true`) or stopped (`false`) hovering the widget.
     Hovered {

@@ -5,6 +5,7 @@ use std::fmt;
 /// What can go wrong in the render layer. Painting itself never fails: bad
 /// geometry (NaN, infinite, inverted) is a documented no-op.
 #[derive(Debug)]
+#[non_exhaustive]
 pub enum RenderError {
     /// A canvas or image larger than [`crate::render::MAX_CANVAS_SIDE`] texels per side.
     TooLarge {

@@ -25,6 +25,7 @@ impl fmt::Display for MeshData {
 
 /// Why a [`MeshSurface`](crate::MeshSurface) could not be built or configured.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum MeshError {
     /// The UV buffer does not hold exactly one UV per position.
     UvCountMismatch {
@@ -104,6 +105,7 @@ impl std::error::Error for MeshError {}
 
 /// Why an analytic surface (quad, cylinder, sphere cap) could not be built.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum ShapeError {
     /// A parameter is NaN or infinite.
     NonFinite,

@@ -78,6 +78,7 @@ impl fmt::Display for Mismatch {
 
 /// A failed golden check.
 #[derive(Debug)]
+#[non_exhaustive]
 pub enum GoldenError {
     /// The canvas has no texels, so it has no PNG form.
     EmptyCanvas,

@@ -6,6 +6,7 @@ use super::WidgetId;
 
 /// Why a tree operation was refused. The tree is unchanged when one is returned.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum TreeError {
     /// The id does not name a live widget (it was removed, or never existed).
     StaleId(WidgetId),

@@ -228,6 +228,8 @@ impl Widget for Scripted {
             PointerEventKind::Move => Trigger::Move,
             PointerEventKind::Scroll(_) => Trigger::Scroll,
             PointerEventKind::Cancel => Trigger::Cancel,
+            // Kinds added later are not triggers (the corpus predates them).
+            _ => return,
         };
         self.react(cx, t);
     }
@@ -251,8 +253,8 @@ impl Widget for Scripted {
             StatusChange::Focused(true) => Trigger::FocusOn,
             StatusChange::Focused(false) => Trigger::FocusOff,
             StatusChange::PopupClosed(_) => Trigger::PopupClosed,
-            // Not a trigger of its own: the corpus was built without it.
-            StatusChange::DescendantFocused(_) => return,
+            // Not triggers of their own: the corpus was built without them.
+            _ => return,
         };
         self.react(cx, t);
     }

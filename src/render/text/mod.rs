@@ -42,6 +42,7 @@ impl FontId {
 
 /// Font bytes that could not be loaded.
 #[derive(Clone, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum FontError {
     /// The parser rejected the data.
     Invalid(&'static str),
