@@ -12,14 +12,15 @@ impl Panel {
     /// The surface point (world position, normal, tangent frame) where canvas
     /// texel `texel` (texture space) is *seen*: through the inverse of the
     /// effect warp when the effect is in the input path, then the canvas
-    /// mapping, then [`SurfaceRaycaster::locate`](crate::SurfaceRaycaster::locate).
+    /// mapping, then [`SurfaceRaycaster::locate`](crate::SurfaceRaycaster::locate)
+    /// and the panel's [transform](Panel::set_transform).
     ///
     /// `None` for non-finite input, a zero-sized canvas, a point the effect
     /// shows nowhere, or a UV the surface does not carry.
     pub fn texel_to_world(&self, texel: Vec2) -> Option<SurfacePoint> {
         let displayed = self.displayed_texel_of(texel)?;
         let uv = self.mapping().texel_to_uv(displayed)?;
-        self.surface.locate(uv)
+        self.surface_locate(uv)
     }
 
     /// [`texel_to_world`](Self::texel_to_world) at the centre of a widget's

@@ -50,7 +50,7 @@ mod pointer;
 #[cfg(test)]
 mod tests;
 
-use glam::Vec2;
+use glam::{Mat4, Vec2};
 use smallvec::SmallVec;
 
 pub use dwell::{DwellClick, DwellOptions, DwellStatus};
@@ -60,7 +60,8 @@ pub use pointer::{Contact, PointerOutcome};
 use crate::effects::{Crt, CrtFrame};
 use crate::input::{PointerId, PointerInput, PointerOptions};
 use crate::render::{Canvas, PixelRect};
-use crate::surface::{CanvasMapping, Ray, SurfaceHit, SurfaceRaycaster};
+use crate::surface::placement::{self, Placement};
+use crate::surface::{CanvasMapping, Ray, ShapeError, SurfaceHit, SurfacePoint, SurfaceRaycaster};
 use crate::ui::Ui;
 use pointer::PointerTrack;
 
@@ -90,6 +91,8 @@ pub struct Panel {
     effect: Option<Crt>,
     effect_time: f32,
     effect_in_input: bool,
+    /// Where the surface's own space sits in the world (`None`: identity).
+    placement: Option<Placement>,
     pointers: SmallVec<[PointerTrack; 4]>,
 }
 
@@ -111,6 +114,7 @@ impl Panel {
             effect: None,
             effect_time: 0.0,
             effect_in_input: true,
+            placement: None,
             pointers: SmallVec::new(),
         }
     }
@@ -165,14 +169,59 @@ impl Panel {
         &*self.surface
     }
 
-    /// Replaces the surface (e.g. the host re-meshed or moved the object by
-    /// rebuilding it). Per-pointer surface points are forgotten; captures in
-    /// the Ui are kept.
+    /// Replaces the surface (e.g. the host re-meshed the object; to move it,
+    /// use [`set_transform`](Self::set_transform) instead, which rebuilds
+    /// nothing). Per-pointer surface points are forgotten; captures in the Ui
+    /// are kept; the panel's transform applies to the new surface too.
     pub fn set_surface(&mut self, surface: Box<dyn SurfaceRaycaster>) {
         self.surface = surface;
         for p in &mut self.pointers {
             p.forget_surface();
         }
+    }
+
+    /// Places the surface in the world: `model` maps the surface's own space
+    /// (where its vertices or shape parameters, and any transform given to
+    /// the surface itself, live) to world space. For a moving object — a menu
+    /// on a wrist, a TV the player carries — call it every frame with the
+    /// object's world matrix: it costs one matrix inverse, no rebuild. Rays
+    /// go into the surface's space; hits, [`texel_to_world`](Self::texel_to_world)
+    /// and accessibility bounds come back in world space. Captured drags keep
+    /// going: each pointer's last surface point moves with the panel.
+    ///
+    /// Errors: [`ShapeError::InvalidTransform`] for non-finite or singular
+    /// matrices; the previous transform is kept.
+    pub fn set_transform(&mut self, model: Mat4) -> Result<(), ShapeError> {
+        let new = if model == Mat4::IDENTITY {
+            None
+        } else {
+            Some(Placement::new(model).ok_or(ShapeError::InvalidTransform)?)
+        };
+        let old_inverse = self.placement.map_or(Mat4::IDENTITY, |p| p.inverse());
+        // old world → surface space → new world.
+        if let Some(delta) = Placement::new(model * old_inverse) {
+            for track in &mut self.pointers {
+                track.move_surface(&delta);
+            }
+        }
+        self.placement = new;
+        Ok(())
+    }
+
+    /// The model matrix set with [`set_transform`](Self::set_transform)
+    /// (surface space → world; identity by default).
+    pub fn transform(&self) -> Mat4 {
+        self.placement.map_or(Mat4::IDENTITY, |p| p.model())
+    }
+
+    /// The surface's closest hit of the world-space `ray`, in world space.
+    pub(crate) fn surface_cast(&self, ray: &Ray) -> Option<SurfaceHit> {
+        placement::cast_placed(&*self.surface, self.placement.as_ref(), ray)
+    }
+
+    /// The surface point at `uv`, in world space.
+    pub(crate) fn surface_locate(&self, uv: Vec2) -> Option<SurfacePoint> {
+        placement::locate_placed(&*self.surface, self.placement.as_ref(), uv)
     }
 
     /// The UV ↔ texel mapping in use: the Ui's canvas size (texels, see
@@ -294,7 +343,7 @@ impl Panel {
     /// their own scene (a wall in front of the panel) before calling
     /// [`pointer_hit`](Self::pointer_hit).
     pub fn cast(&self, ray: &Ray) -> Option<SurfaceHit> {
-        self.surface.cast(ray)
+        self.surface_cast(ray)
     }
 
     /// Feeds one pointer sample given as a world-space ray: casts it, maps the
@@ -321,7 +370,7 @@ impl Panel {
         input: PointerInput,
     ) -> PointerOutcome {
         let hit = if is_positional(input) {
-            self.surface.cast(ray)
+            self.surface_cast(ray)
         } else {
             None
         };

@@ -8,6 +8,7 @@ use super::Panel;
 use super::dwell::DwellState;
 use super::landing::Landing;
 use crate::input::{PointerId, PointerInput};
+use crate::surface::placement::Placement;
 use crate::surface::{Ray, SurfaceHit, SurfacePoint};
 use crate::tree::WidgetId;
 
@@ -92,6 +93,14 @@ impl PointerTrack {
             last_uv: None,
             anchor: None,
             dwell: None,
+        }
+    }
+
+    /// Moves the remembered surface point with the panel (`delta`: old world
+    /// → new world).
+    pub fn move_surface(&mut self, delta: &Placement) {
+        if let Some(p) = &mut self.last_point {
+            *p = delta.surface_point_to_world(*p);
         }
     }
 
@@ -216,7 +225,7 @@ impl Panel {
         let track = self.track(pointer)?;
         let point = match track.last_point {
             Some(p) => p,
-            None => self.surface.locate(track.last_uv?)?,
+            None => self.surface_locate(track.last_uv?)?,
         };
         let uv = point.tangent_plane_uv(ray)?;
         self.mapping().uv_to_texel_extrapolated(uv)

@@ -117,7 +117,8 @@ pub enum ShapeError {
     /// The sphere radius is smaller than half the cap's diagonal, so the
     /// rectangular patch does not fit on the sphere.
     RadiusTooSmall,
-    /// The placement transform is not finite or not invertible.
+    /// The placement transform is not finite or not invertible (also
+    /// returned by [`Panel::set_transform`](crate::panel::Panel::set_transform)).
     InvalidTransform,
 }
 

@@ -20,7 +20,7 @@ mod error;
 mod hit;
 mod mapping;
 mod mesh;
-mod placement;
+pub(crate) mod placement;
 mod quad;
 mod ray;
 mod raycaster;

@@ -1,8 +1,8 @@
 //! A model transform with the derived matrices a ray caster needs.
 
-use glam::{Mat3, Mat4, Vec3};
+use glam::{Mat3, Mat4, Vec2, Vec3};
 
-use super::Ray;
+use super::{Ray, SurfaceHit, SurfacePoint, SurfaceRaycaster};
 
 /// Local (mesh / shape) space ↔ world space. Rays go in with their direction
 /// transformed but *not* renormalised, so the ray parameter of a local hit is
@@ -96,4 +96,66 @@ impl Placement {
     pub(crate) fn vector_to_local(&self, v: Vec3) -> Vec3 {
         self.inverse.transform_vector3(v)
     }
+}
+
+impl Placement {
+    /// The inverse model matrix (world → local).
+    pub(crate) fn inverse(&self) -> Mat4 {
+        self.inverse
+    }
+
+    /// A local-space surface point in world space.
+    pub(crate) fn surface_point_to_world(&self, p: SurfacePoint) -> SurfacePoint {
+        SurfacePoint {
+            position: self.point_to_world(p.position),
+            normal: self.normal_to_world(p.normal),
+            dpdu: self.vector_to_world(p.dpdu),
+            dpdv: self.vector_to_world(p.dpdv),
+            ..p
+        }
+    }
+}
+
+/// Casts the world-space `ray` at `surface` placed in the world by
+/// `placement` (`None`: the identity): the ray goes into the surface's space,
+/// the hit comes back in world space, distance in world units along the
+/// world ray. A hit beyond f32 range is a miss.
+pub(crate) fn cast_placed(
+    surface: &dyn SurfaceRaycaster,
+    placement: Option<&Placement>,
+    ray: &Ray,
+) -> Option<SurfaceHit> {
+    let Some(p) = placement else {
+        return surface.cast(ray);
+    };
+    if !ray.is_valid() {
+        return None;
+    }
+    let (o, d) = p.ray_to_local(ray);
+    let len = d.length();
+    if !o.is_finite() || !(len > 0.0) || !len.is_finite() {
+        return None;
+    }
+    let local = surface.cast(&Ray::new(o, d))?;
+    let point = p.surface_point_to_world(local.point());
+    let distance = local.distance / len;
+    if !distance.is_finite() || !point.position.is_finite() {
+        return None;
+    }
+    let mut hit = SurfaceHit::from_point(point, ray, distance);
+    hit.front_face = local.front_face;
+    Some(hit)
+}
+
+/// [`SurfaceRaycaster::locate`] on a placed surface, in world space.
+pub(crate) fn locate_placed(
+    surface: &dyn SurfaceRaycaster,
+    placement: Option<&Placement>,
+    uv: Vec2,
+) -> Option<SurfacePoint> {
+    let point = surface.locate(uv)?;
+    Some(match placement {
+        Some(p) => p.surface_point_to_world(point),
+        None => point,
+    })
 }

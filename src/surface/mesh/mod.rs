@@ -14,7 +14,8 @@ use bvh::MeshBvh;
 use triangle::is_degenerate;
 use uv_grid::{UvGrid, inside, uv_barycentric};
 
-/// A UV-mapped triangle mesh that can be ray cast (through an obvhs BVH2) and
+/// A UV-mapped triangle mesh that can be ray cast (through a 4-wide BVH built
+/// from obvhs's PLOC tree) and
 /// looked up by UV (through a uniform grid over UV space).
 ///
 /// Vertex data is in *mesh space*; an optional model transform
@@ -61,7 +62,8 @@ pub struct MeshSurface {
 impl MeshSurface {
     /// Builds the surface from mesh-space `positions`, one UV per position
     /// (UV space) and three `indices` per triangle. Builds the BVH and the UV
-    /// index (a few milliseconds per 100k triangles).
+    /// index: about 30–40 ms per 100k triangles on one core, so build once
+    /// and move it with [`MeshSurface::with_transform`] rather than per frame.
     ///
     /// Errors: [`MeshError::UvCountMismatch`],
     /// [`MeshError::IndexCountNotMultipleOf3`], [`MeshError::IndexOutOfRange`],
