@@ -1,9 +1,12 @@
 //! Property test of the editing model against a char-vector oracle: random
-//! edit sequences over text with multi-byte chars never panic, keep the text
-//! valid with caret and anchor on char boundaries, and match the oracle.
+//! edit sequences over text with multi-byte chars, combining marks, flags and
+//! ZWJ emoji never panic, keep caret and anchor on grapheme cluster
+//! boundaries, and match the oracle (which steps over clusters by char index;
+//! only the cluster boundaries themselves come from unicode-segmentation).
 
 use diegetic_widgets::TextEditor;
 use proptest::prelude::*;
+use unicode_segmentation::UnicodeSegmentation;
 
 #[derive(Clone, Debug)]
 enum Op {
@@ -31,6 +34,13 @@ fn text() -> impl Strategy<Value = String> {
             Just('\u{301}'),
             Just('_'),
             Just('\n'),
+            // Regional indicators (pairs make flags), ZWJ, skin tone, Hangul jamo.
+            Just('\u{1F1FA}'),
+            Just('\u{1F1F8}'),
+            Just('\u{200D}'),
+            Just('\u{1F3FD}'),
+            Just('\u{1100}'),
+            Just('\u{1161}'),
         ],
         0..6,
     )
@@ -52,6 +62,7 @@ fn op() -> impl Strategy<Value = Op> {
 }
 
 /// The oracle: chars in a vector, caret and anchor as char indices.
+/// Movement goes from cluster boundary to cluster boundary.
 #[derive(Clone, Debug)]
 struct Model {
     chars: Vec<char>,
@@ -78,31 +89,61 @@ fn class(c: char) -> Class {
 }
 
 impl Model {
+    /// Grapheme cluster boundaries as char indices, 0 and the end included.
+    fn bounds(&self) -> Vec<usize> {
+        let s: String = self.chars.iter().collect();
+        let mut b: Vec<usize> = s
+            .grapheme_indices(true)
+            .map(|(i, _)| s[..i].chars().count())
+            .collect();
+        b.push(self.chars.len());
+        b
+    }
+    fn prev(&self, i: usize) -> usize {
+        self.bounds().into_iter().rfind(|&b| b < i).unwrap_or(0)
+    }
+    fn next(&self, i: usize) -> usize {
+        let n = self.chars.len();
+        self.bounds().into_iter().find(|&b| b > i).unwrap_or(n)
+    }
+    fn at_or_before(&self, i: usize) -> usize {
+        self.bounds().into_iter().rfind(|&b| b <= i).unwrap_or(0)
+    }
+    fn at_or_after(&self, i: usize) -> usize {
+        let n = self.chars.len();
+        self.bounds().into_iter().find(|&b| b >= i).unwrap_or(n)
+    }
+    /// Class of the cluster before / after boundary `i` (its first char).
+    fn class_before(&self, i: usize) -> Option<Class> {
+        (i > 0).then(|| class(self.chars[self.prev(i)]))
+    }
+    fn class_after(&self, i: usize) -> Option<Class> {
+        self.chars.get(i).map(|&c| class(c))
+    }
     fn sel(&self) -> (usize, usize) {
         (self.caret.min(self.anchor), self.caret.max(self.anchor))
     }
     fn word_left(&self, mut i: usize) -> usize {
-        while i > 0 && class(self.chars[i - 1]) == Class::Space {
-            i -= 1;
+        while self.class_before(i) == Some(Class::Space) {
+            i = self.prev(i);
         }
-        if i > 0 {
-            let k = class(self.chars[i - 1]);
-            while i > 0 && class(self.chars[i - 1]) == k {
-                i -= 1;
+        if let Some(k) = self.class_before(i) {
+            while self.class_before(i) == Some(k) {
+                i = self.prev(i);
             }
         }
         i
     }
     fn word_right(&self, mut i: usize) -> usize {
-        let n = self.chars.len();
-        if i < n && class(self.chars[i]) != Class::Space {
-            let k = class(self.chars[i]);
-            while i < n && class(self.chars[i]) == k {
-                i += 1;
+        if let Some(k) = self.class_after(i)
+            && k != Class::Space
+        {
+            while self.class_after(i) == Some(k) {
+                i = self.next(i);
             }
         }
-        while i < n && class(self.chars[i]) == Class::Space {
-            i += 1;
+        while self.class_after(i) == Some(Class::Space) {
+            i = self.next(i);
         }
         i
     }
@@ -118,9 +159,13 @@ impl Model {
             return false;
         }
         self.chars.drain(a..b);
-        self.caret = a;
-        self.anchor = a;
+        self.collapse(a);
         true
+    }
+    fn collapse(&mut self, i: usize) {
+        let b = self.at_or_before(i);
+        self.caret = b;
+        self.anchor = b;
     }
     fn apply(&mut self, op: &Op) {
         match op {
@@ -136,7 +181,7 @@ impl Model {
                 }
                 let n = ins.len();
                 self.chars.splice(a..b, ins);
-                self.caret = a + n;
+                self.caret = self.at_or_after(a + n);
                 self.anchor = self.caret;
             }
             Op::Left(w, s) => {
@@ -147,7 +192,7 @@ impl Model {
                     let to = if *w {
                         self.word_left(self.caret)
                     } else {
-                        self.caret.saturating_sub(1)
+                        self.prev(self.caret)
                     };
                     self.go(to, *s);
                 }
@@ -160,7 +205,7 @@ impl Model {
                     let to = if *w {
                         self.word_right(self.caret)
                     } else {
-                        (self.caret + 1).min(self.chars.len())
+                        self.next(self.caret)
                     };
                     self.go(to, *s);
                 }
@@ -174,10 +219,10 @@ impl Model {
                 let from = if *w {
                     self.word_left(self.caret)
                 } else {
-                    self.caret.saturating_sub(1)
+                    self.prev(self.caret)
                 };
                 self.chars.drain(from..self.caret);
-                self.go(from, false);
+                self.collapse(from);
             }
             Op::Delete(w) => {
                 if self.delete_sel() {
@@ -186,9 +231,10 @@ impl Model {
                 let to = if *w {
                     self.word_right(self.caret)
                 } else {
-                    (self.caret + 1).min(self.chars.len())
+                    self.next(self.caret)
                 };
                 self.chars.drain(self.caret..to);
+                self.collapse(self.caret);
             }
             Op::SelectAll => {
                 self.anchor = 0;
@@ -240,6 +286,8 @@ proptest! {
             m.apply(op);
             let t = e.text();
             prop_assert!(t.is_char_boundary(e.caret()) && t.is_char_boundary(e.anchor()));
+            let on_cluster = |b: usize| b == t.len() || t.grapheme_indices(true).any(|(i, _)| i == b);
+            prop_assert!(on_cluster(e.caret()) && on_cluster(e.anchor()), "inside a cluster after {:?}", op);
             prop_assert!(e.caret() <= t.len() && e.anchor() <= t.len());
             prop_assert_eq!(t.chars().collect::<Vec<_>>(), m.chars.clone(), "after {:?}", op);
             prop_assert_eq!(byte_to_char(t, e.caret()), m.caret, "caret after {:?}", op);

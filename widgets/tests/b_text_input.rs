@@ -219,26 +219,43 @@ fn long_text_scrolls_to_keep_the_caret_visible() {
 }
 
 #[test]
-fn multibyte_text_never_splits_a_char() {
+fn multibyte_text_never_splits_a_character() {
     let (mut h, id) = setup(TextInput::new());
-    let s = "añ日🚀e\u{301}z";
+    // `e` + combining acute, a flag (two regional indicators), a ZWJ family.
+    let s = "añ日🚀e\u{301}🇺🇸👩\u{200D}👧z";
     h.type_text(s);
-    for _ in 0..10 {
+    // One Left per visible character: 8 from the end reach the start.
+    for _ in 0..7 {
         h.key(Key::ArrowLeft);
         let e = ti(&h, id).editor();
         assert!(ti(&h, id).text().is_char_boundary(e.caret()));
+        assert_ne!(e.caret(), 0, "fewer steps than characters");
     }
+    h.key(Key::ArrowLeft);
+    assert_eq!(ti(&h, id).editor().caret(), 0);
     h.key(Key::Delete);
-    assert_eq!(ti(&h, id).text(), "ñ日🚀e\u{301}z");
+    assert_eq!(ti(&h, id).text(), "ñ日🚀e\u{301}🇺🇸👩\u{200D}👧z");
     h.key(Key::End);
     h.key(Key::Backspace);
     h.key(Key::Backspace);
-    assert_eq!(ti(&h, id).text(), "ñ日🚀e");
+    assert_eq!(
+        ti(&h, id).text(),
+        "ñ日🚀e\u{301}🇺🇸",
+        "the family goes as one"
+    );
+    h.key(Key::Backspace);
+    assert_eq!(ti(&h, id).text(), "ñ日🚀e\u{301}", "the flag goes as one");
     h.key(Key::ArrowLeft);
     h.key_with(Key::ArrowLeft, SHIFT);
     assert_eq!(ti(&h, id).editor().selected_text(), "🚀");
     h.type_text("€");
-    assert_eq!(ti(&h, id).text(), "ñ日€e");
+    assert_eq!(ti(&h, id).text(), "ñ日€e\u{301}");
+    // A combining mark typed after a letter joins it: one Backspace removes both.
+    h.key(Key::End);
+    h.type_text("o\u{308}");
+    assert_eq!(ti(&h, id).text(), "ñ日€e\u{301}o\u{308}");
+    h.key(Key::Backspace);
+    assert_eq!(ti(&h, id).text(), "ñ日€e\u{301}");
 }
 
 #[test]

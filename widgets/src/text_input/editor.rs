@@ -1,10 +1,16 @@
 //! The single-line editing model: text, caret, selection, max length.
 //!
-//! Positions are **byte offsets** into the UTF-8 text and are always kept on
-//! `char` boundaries (every operation moves by whole chars), so slicing the
-//! text at the caret or selection never panics. Lengths limits count chars.
+//! Positions are **byte offsets** into the UTF-8 text and are kept on
+//! grapheme cluster boundaries (UAX #29 extended clusters: what a reader sees
+//! as one character — `e` + combining accent, a flag, an emoji with skin tone
+//! or ZWJ sequence). Arrows, Backspace and Delete move or delete one cluster,
+//! so the caret never lands inside a character and slicing at the caret or
+//! selection never panics. Length limits count chars (Unicode scalar
+//! values), as most engines' text fields do.
 
 use std::ops::Range;
+
+use unicode_segmentation::UnicodeSegmentation;
 
 /// Characters grouped for Ctrl+arrow word jumps.
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -114,17 +120,37 @@ impl TextEditor {
         changed
     }
 
-    /// Moves the caret to the char boundary at or before `byte` (clamped to
-    /// the text); with `extend` the anchor stays, selecting up to it.
+    /// Moves the caret to the grapheme boundary at or before `byte` (clamped
+    /// to the text); with `extend` the anchor stays, selecting up to it.
     pub fn set_caret(&mut self, byte: usize, extend: bool) {
-        let mut b = byte.min(self.text.len());
-        while !self.text.is_char_boundary(b) {
-            b -= 1;
-        }
+        let b = self.boundary_at_or_before(byte);
         self.caret = b;
         if !extend {
             self.anchor = b;
         }
+    }
+
+    /// The last grapheme boundary `<= byte` (the text's end for anything
+    /// past it).
+    fn boundary_at_or_before(&self, byte: usize) -> usize {
+        if byte >= self.text.len() {
+            return self.text.len();
+        }
+        self.text
+            .grapheme_indices(true)
+            .map(|(i, _)| i)
+            .take_while(|&i| i <= byte)
+            .last()
+            .unwrap_or(0)
+    }
+
+    /// The first grapheme boundary `>= byte`.
+    fn boundary_at_or_after(&self, byte: usize) -> usize {
+        self.text
+            .grapheme_indices(true)
+            .map(|(i, _)| i)
+            .find(|&i| i >= byte)
+            .unwrap_or(self.text.len())
     }
 
     /// Selects everything, caret at the end.
@@ -133,24 +159,30 @@ impl TextEditor {
         self.caret = self.text.len();
     }
 
+    /// The grapheme boundary before `from` (a boundary), or 0.
     fn prev_boundary(&self, from: usize) -> usize {
         self.text
             .get(..from)
-            .and_then(|s| s.char_indices().next_back())
+            .and_then(|s| s.grapheme_indices(true).next_back())
             .map_or(0, |(i, _)| i)
     }
 
+    /// The grapheme boundary after `from` (a boundary), or the end.
     fn next_boundary(&self, from: usize) -> usize {
         self.text
             .get(from..)
-            .and_then(|s| s.chars().next())
-            .map_or(self.text.len(), |c| from + c.len_utf8())
+            .and_then(|s| s.graphemes(true).next())
+            .map_or(self.text.len(), |g| from + g.len())
     }
 
+    /// The first char of the cluster before `at`: what word jumps classify.
     fn char_before(&self, at: usize) -> Option<char> {
-        self.text.get(..at).and_then(|s| s.chars().next_back())
+        self.text
+            .get(self.prev_boundary(at)..at)
+            .and_then(|g| g.chars().next())
     }
 
+    /// The first char of the cluster after `at`.
     fn char_after(&self, at: usize) -> Option<char> {
         self.text.get(at..).and_then(|s| s.chars().next())
     }
@@ -191,7 +223,7 @@ impl TextEditor {
         at
     }
 
-    /// Moves one char (or word) left; without `extend`, a selection collapses
+    /// Moves one character (grapheme cluster) or word left; without `extend`, a selection collapses
     /// to its start instead.
     pub fn move_left(&mut self, word: bool, extend: bool) {
         if !extend && self.has_selection() && !word {
@@ -207,7 +239,7 @@ impl TextEditor {
         self.set_caret(to, extend);
     }
 
-    /// Moves one char (or word) right; without `extend`, a selection collapses
+    /// Moves one character (grapheme cluster) or word right; without `extend`, a selection collapses
     /// to its end instead.
     pub fn move_right(&mut self, word: bool, extend: bool) {
         if !extend && self.has_selection() && !word {
@@ -240,9 +272,17 @@ impl TextEditor {
             return false;
         }
         self.text.replace_range(r.clone(), "");
-        self.caret = r.start;
-        self.anchor = r.start;
+        self.collapse_at(r.start);
         true
+    }
+
+    /// Caret and anchor at `byte` after a deletion there; if the text around
+    /// it now forms one cluster (rare: Hangul jamo, a lone mark meeting its
+    /// base), at that cluster's start.
+    fn collapse_at(&mut self, byte: usize) {
+        let b = self.boundary_at_or_before(byte);
+        self.caret = b;
+        self.anchor = b;
     }
 
     /// Replaces the selection with `text` (sanitised), inserting at the caret;
@@ -265,12 +305,16 @@ impl TextEditor {
             return false;
         }
         self.text.replace_range(sel.clone(), ins);
-        self.caret = sel.start + ins.len();
+        // After what was typed; a combining mark typed at the caret joins
+        // the cluster before it, and text typed before a lone mark takes it
+        // along, so the caret moves to the end of the cluster it is in.
+        self.caret = self.boundary_at_or_after(sel.start + ins.len());
         self.anchor = self.caret;
         true
     }
 
-    /// Backspace: deletes the selection, else the char (or word) before the caret.
+    /// Backspace: deletes the selection, else the character (grapheme
+    /// cluster) or word before the caret.
     pub fn backspace(&mut self, word: bool) -> bool {
         if self.delete_selection() {
             return true;
@@ -284,12 +328,12 @@ impl TextEditor {
             return false;
         }
         self.text.replace_range(from..self.caret, "");
-        self.caret = from;
-        self.anchor = from;
+        self.collapse_at(from);
         true
     }
 
-    /// Delete: deletes the selection, else the char (or word) after the caret.
+    /// Delete: deletes the selection, else the character (grapheme cluster)
+    /// or word after the caret.
     pub fn delete_forward(&mut self, word: bool) -> bool {
         if self.delete_selection() {
             return true;
@@ -303,6 +347,7 @@ impl TextEditor {
             return false;
         }
         self.text.replace_range(self.caret..to, "");
+        self.collapse_at(self.caret);
         true
     }
 }
