@@ -39,6 +39,55 @@ pub(crate) fn blend_solid(dst: &mut [u8], src: [u8; 4], c: u32) {
     }
 }
 
+/// [`mul255`] in 16 bits: every intermediate of the formula fits (`a·b + 128
+/// <= 65153`, plus its high byte `<= 65407`), which lets the compiler put
+/// eight channels in one SIMD register.
+#[inline(always)]
+fn mul255_u16(a: u16, b: u16) -> u16 {
+    let t = a * b + 128;
+    (t + (t >> 8)) >> 8
+}
+
+/// Blends `src` (premultiplied) over a run of pixels with per-pixel coverage
+/// `cov` (one byte per pixel, e.g. a glyph row), bit-identical to
+/// [`blend_solid`] per pixel; pixels past the shorter of the two are left
+/// alone. Works on four pixels at a time without branches (coverage 0 and
+/// 255 fall out of the formula), so the compiler vectorises it; blocks of
+/// four zero-coverage pixels are skipped.
+#[inline]
+pub(crate) fn blend_coverage_row(row: &mut [u8], src: [u8; 4], cov: &[u8]) {
+    let n = (row.len() / 4).min(cov.len());
+    let (row, cov) = (&mut row[..n * 4], &cov[..n]);
+    // Source channels repeated for four pixels, alpha lanes separately.
+    let sv: [u16; 16] = std::array::from_fn(|i| u16::from(src[i & 3]));
+    let mut rows = row.chunks_exact_mut(16);
+    let mut covs = cov.chunks_exact(4);
+    for (px, c4) in (&mut rows).zip(&mut covs) {
+        let (Ok(px), Ok(c4)) = (<&mut [u8; 16]>::try_from(px), <[u8; 4]>::try_from(c4)) else {
+            continue;
+        };
+        if c4 == [0; 4] {
+            continue;
+        }
+        let c: [u16; 16] = std::array::from_fn(|i| u16::from(c4[i >> 2]));
+        let mut sk = [0u16; 16];
+        for i in 0..16 {
+            sk[i] = mul255_u16(sv[i], c[i]);
+        }
+        let inv: [u16; 16] = std::array::from_fn(|i| 255 - sk[(i & !3) | 3]);
+        for i in 0..16 {
+            px[i] = (sk[i] + mul255_u16(u16::from(px[i]), inv[i])) as u8;
+        }
+    }
+    for (px, &c) in rows
+        .into_remainder()
+        .chunks_exact_mut(4)
+        .zip(covs.remainder())
+    {
+        blend_solid(px, src, u32::from(c));
+    }
+}
+
 /// Blends the premultiplied pixel `src` (already scaled by its coverage) over `dst`.
 #[inline(always)]
 pub(crate) fn blend_premul(dst: &mut [u8], src: [u32; 4]) {
@@ -103,6 +152,29 @@ mod tests {
             for b in 0..=255u32 {
                 let exact = (a * b) as f32 / 255.0;
                 assert_eq!(mul255(a, b), exact.round() as u32, "{a}*{b}");
+            }
+        }
+    }
+
+    /// The four-pixel row blend equals `blend_solid` pixel by pixel, for
+    /// every source alpha, coverage (0 and 255 included) and row length.
+    #[test]
+    fn row_blend_equals_per_pixel_blend() {
+        for a in (0..=255u16).step_by(15).chain([254, 255]) {
+            // Premultiplied: channels at most alpha.
+            let src = [a as u8, (a / 2) as u8, (a / 7) as u8, a as u8];
+            for len in [0usize, 1, 3, 4, 5, 9, 16, 19] {
+                let cov: Vec<u8> = (0..len)
+                    .map(|i| [0u8, 255, 1, 128, 254, 37, 0, 0][(i * 5 + a as usize) % 8])
+                    .collect();
+                let dst: Vec<u8> = (0..len * 4).map(|i| (i * 53 + 7) as u8 | 3).collect();
+                let mut want = dst.clone();
+                for (px, &c) in want.chunks_exact_mut(4).zip(&cov) {
+                    blend_solid(px, src, u32::from(c));
+                }
+                let mut got = dst.clone();
+                blend_coverage_row(&mut got, src, &cov);
+                assert_eq!(got, want, "src {src:?} len {len}");
             }
         }
     }

@@ -20,7 +20,9 @@ use smallvec::SmallVec;
 use tiny_skia::{FillRule, Path, Stroke};
 
 use super::Color;
-use super::blend::{blend_premul, blend_solid, coverage_u8, fill_copy, fill_span, mul255};
+use super::blend::{
+    blend_coverage_row, blend_premul, blend_solid, coverage_u8, fill_copy, fill_span, mul255,
+};
 use super::canvas::PixelsMut;
 use super::image::{Image, ImageQuality};
 use super::irect::{IRect, to_i32};
@@ -331,9 +333,7 @@ impl<'a> Painter<'a> {
         path_fill::fill_path(self.masks, path, fill_rule, clip, &mut |x, y, cov| {
             let a = (y - origin.y) as usize * stride + (x - origin.x) as usize * 4;
             if let Some(row) = data.get_mut(a..a + cov.len() * 4) {
-                for (px, &c) in row.chunks_exact_mut(4).zip(cov) {
-                    blend_solid(px, src, u32::from(c));
-                }
+                blend_coverage_row(row, src, cov);
             }
         });
     }
@@ -460,9 +460,7 @@ impl<'a> Painter<'a> {
                     let a = (y - self.origin.y) as usize * stride
                         + (vis.x0 - self.origin.x) as usize * 4;
                     if let Some(row) = self.data.get_mut(a..a + cov.len() * 4) {
-                        for (p, &c) in row.chunks_exact_mut(4).zip(cov) {
-                            blend_solid(p, src, u32::from(c));
-                        }
+                        blend_coverage_row(row, src, cov);
                     }
                 }
             }
