@@ -116,10 +116,46 @@ impl Placement {
     }
 }
 
+/// The world-space `ray` in local space with a unit direction, and the
+/// factor turning local ray parameters into world distances (world =
+/// local / factor). `None` for invalid rays and ones the transform takes out
+/// of f32 range.
+pub(crate) fn unit_local_ray(
+    placement: Option<&Placement>,
+    ray: &Ray,
+) -> Option<(Vec3, Vec3, f32)> {
+    if !ray.is_valid() {
+        return None;
+    }
+    let (o, d) = ray_to_local(placement, ray);
+    let len = d.length();
+    if !o.is_finite() || !(len > 0.0) || !len.is_finite() {
+        return None;
+    }
+    Some((o, d / len, len))
+}
+
+/// The hit of the world-space `ray` at the world-space `point`, `distance`
+/// world units along it. A hit beyond f32 range (origins near `f32::MAX`
+/// under a scaling transform) has no representable distance: a miss.
+pub(crate) fn world_hit(
+    point: SurfacePoint,
+    ray: &Ray,
+    distance: f32,
+    front_face: bool,
+) -> Option<SurfaceHit> {
+    if !distance.is_finite() || !point.position.is_finite() {
+        return None;
+    }
+    let mut hit = SurfaceHit::from_point(point, ray, distance);
+    hit.front_face = front_face;
+    Some(hit)
+}
+
 /// Casts the world-space `ray` at `surface` placed in the world by
 /// `placement` (`None`: the identity): the ray goes into the surface's space,
 /// the hit comes back in world space, distance in world units along the
-/// world ray. A hit beyond f32 range is a miss.
+/// world ray.
 pub(crate) fn cast_placed(
     surface: &dyn SurfaceRaycaster,
     placement: Option<&Placement>,
@@ -128,23 +164,10 @@ pub(crate) fn cast_placed(
     let Some(p) = placement else {
         return surface.cast(ray);
     };
-    if !ray.is_valid() {
-        return None;
-    }
-    let (o, d) = p.ray_to_local(ray);
-    let len = d.length();
-    if !o.is_finite() || !(len > 0.0) || !len.is_finite() {
-        return None;
-    }
+    let (o, d, scale) = unit_local_ray(Some(p), ray)?;
     let local = surface.cast(&Ray::new(o, d))?;
     let point = p.surface_point_to_world(local.point());
-    let distance = local.distance / len;
-    if !distance.is_finite() || !point.position.is_finite() {
-        return None;
-    }
-    let mut hit = SurfaceHit::from_point(point, ray, distance);
-    hit.front_face = local.front_face;
-    Some(hit)
+    world_hit(point, ray, local.distance / scale, local.front_face)
 }
 
 /// [`SurfaceRaycaster::locate`] on a placed surface, in world space.

@@ -246,15 +246,7 @@ impl MeshSurface {
     /// The ray in mesh space with a unit direction, and the factor turning
     /// mesh-space ray parameters into world distances.
     fn local_ray(&self, ray: &Ray) -> Option<(Vec3, Vec3, f32)> {
-        if !ray.is_valid() {
-            return None;
-        }
-        let (o, d) = placement::ray_to_local(self.placement.as_ref(), ray);
-        let len = d.length();
-        if !o.is_finite() || !(len > 0.0) || !len.is_finite() {
-            return None;
-        }
-        Some((o, d / len, len))
+        placement::unit_local_ray(self.placement.as_ref(), ray)
     }
 
     /// The mesh-space corner positions of `triangle`; `None` out of range.
@@ -289,15 +281,7 @@ impl SurfaceRaycaster for MeshSurface {
         let h = found.hit;
         let bary = Vec3::new(1.0 - h.u - h.v, h.u, h.v);
         let point = self.point_from(found.triangle, found.corners, found.uvs, bary);
-        // A hit beyond f32 range (ray origins near f32::MAX under a scaling
-        // transform) has no representable distance: report a miss.
-        let distance = h.t / scale;
-        if !distance.is_finite() || !point.position.is_finite() {
-            return None;
-        }
-        let mut hit = SurfaceHit::from_point(point, ray, distance);
-        hit.front_face = h.front;
-        Some(hit)
+        placement::world_hit(point, ray, h.t / scale, h.front)
     }
 
     /// The point carrying `uv`. Where UVs overlap or mirror, the triangle with
