@@ -166,7 +166,7 @@ pub(super) fn widen(bvh: &Bvh2, tri: impl Fn(u32) -> RtTri) -> Option<Wide> {
             kids.extend(children(bvh, opened));
         }
         let mut node = Node4::UNUSED;
-        for (lane, &k) in kids.iter().enumerate() {
+        for (lane, &k) in kids.iter().enumerate().take(4) {
             let Some(kid) = bvh.nodes.get(k) else {
                 continue;
             };
