@@ -120,6 +120,7 @@ impl Placement {
 /// factor turning local ray parameters into world distances (world =
 /// local / factor). `None` for invalid rays and ones the transform takes out
 /// of f32 range.
+#[inline]
 pub(crate) fn unit_local_ray(
     placement: Option<&Placement>,
     ray: &Ray,
@@ -138,6 +139,7 @@ pub(crate) fn unit_local_ray(
 /// The hit of the world-space `ray` at the world-space `point`, `distance`
 /// world units along it. A hit beyond f32 range (origins near `f32::MAX`
 /// under a scaling transform) has no representable distance: a miss.
+#[inline]
 pub(crate) fn world_hit(
     point: SurfacePoint,
     ray: &Ray,

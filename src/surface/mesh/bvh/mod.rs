@@ -1,6 +1,6 @@
 //! The BVH over a mesh's triangles and closest-hit traversal.
 //!
-//! obvhs builds a binary tree (PLOC, reinsertion); [`wide`] picks leaves by
+//! obvhs builds a binary tree (PLOC); [`wide`] picks leaves by
 //! the surface area heuristic and flattens it into a 4-wide BVH, which we
 //! traverse ourselves. Why not obvhs's own layouts and traversals:
 //!
@@ -31,7 +31,6 @@ mod wide;
 
 use glam::{Vec2, Vec3, Vec3A};
 use obvhs::aabb::Aabb;
-use obvhs::bvh2::reinsertion::ReinsertionOptimizer;
 use obvhs::ploc::{PlocBuilder, PlocSearchDistance, SortPrecision};
 use smallvec::SmallVec;
 
@@ -109,14 +108,20 @@ impl MeshBvh {
             })
             .collect();
 
-        let mut bvh2 = PlocBuilder::with_capacity(aabbs.len()).build(
-            PlocSearchDistance::Low,
+        // PLOC's second-smallest search radius and no reinsertion pass. On
+        // the perf mesh, old and new builds alternated: the build went from
+        // 50–60 ms (radius "Low" + reinsertion) to 39–45 ms with ray casts
+        // unchanged within noise (`raycast_vs_obvhs_cwbvh` 1.18–1.19 vs
+        // 1.16–1.18): the SAH leaf choice and the 4-wide flattening in
+        // [`wide`] make up for the plainer binary tree. The smallest radius
+        // built in ~36 ms but cast ~4 % slower.
+        let bvh2 = PlocBuilder::with_capacity(aabbs.len()).build(
+            PlocSearchDistance::VeryLow,
             &aabbs,
             (0..aabbs.len() as u32).collect(),
             SortPrecision::U64,
             2,
         );
-        ReinsertionOptimizer::default().run(&mut bvh2, 0.02, None);
 
         // A missing entry (impossible for obvhs's output) becomes a
         // degenerate record that never hits.
