@@ -113,7 +113,7 @@ impl Ui {
             return false;
         };
         self.update();
-        if !self.access_usable(id) {
+        if !self.chain_usable(id) {
             return false;
         }
         let handled = match action {
@@ -143,17 +143,5 @@ impl Ui {
             cur = self.tree.parent(c);
         }
         handled
-    }
-
-    /// The widget and every ancestor have their visible and enabled flags set.
-    fn access_usable(&self, id: WidgetId) -> bool {
-        let mut cur = Some(id);
-        while let Some(c) = cur {
-            match self.tree.state(c) {
-                Some(s) if s.visible && s.enabled => cur = self.tree.parent(c),
-                _ => return false,
-            }
-        }
-        true
     }
 }

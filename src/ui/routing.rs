@@ -264,7 +264,7 @@ impl Ui {
     }
 
     /// The widget and every ancestor have their visible and enabled flags set.
-    fn chain_usable(&self, id: WidgetId) -> bool {
+    pub(super) fn chain_usable(&self, id: WidgetId) -> bool {
         let mut cur = Some(id);
         while let Some(c) = cur {
             match self.tree.state(c) {
