@@ -2,10 +2,11 @@
 
 use std::sync::Arc;
 
+use super::press::Press;
 use diegetic::glam::Vec2;
 use diegetic::{
     AccessCtx, Action, BoxConstraints, CachedText, EventCtx, ImageQuality, LayoutCtx, PaintCtx,
-    PointerButton, PointerEvent, PointerEventKind, PointerId, Rect, Size, TextStyle, Widget,
+    PointerEvent, Rect, Size, TextStyle, Widget,
 };
 
 use crate::Theme;
@@ -42,7 +43,7 @@ pub struct Button {
     theme: Theme,
     enabled: bool,
     /// The pointer whose press may turn into a click.
-    press: Option<PointerId>,
+    press: Press,
 }
 
 impl Button {
@@ -56,7 +57,7 @@ impl Button {
             image_quality: ImageQuality::Bilinear,
             theme,
             enabled: true,
-            press: None,
+            press: Press::default(),
         }
     }
 
@@ -113,7 +114,7 @@ impl Button {
     pub fn set_enabled(&mut self, enabled: bool) {
         self.enabled = enabled;
         if !enabled {
-            self.press = None;
+            self.press.clear();
         }
     }
 
@@ -215,27 +216,11 @@ impl Widget for Button {
         if !self.enabled {
             return;
         }
-        match event.kind {
-            PointerEventKind::Down(PointerButton::Primary) => {
-                self.press = Some(event.pointer);
-                cx.set_handled();
-            }
-            PointerEventKind::Up(PointerButton::Primary) if self.press == Some(event.pointer) => {
-                self.press = None;
-                let size = cx.size();
-                let inside = Rect::from_origin_size(Vec2::ZERO, size).contains(event.local)
-                    && self.hit_shape_contains(event.local, size);
-                if inside {
-                    cx.emit(Action::Clicked);
-                }
-                cx.request_paint();
-                cx.set_handled();
-            }
-            PointerEventKind::Cancel if self.press == Some(event.pointer) => {
-                self.press = None;
-                cx.request_paint();
-            }
-            _ => {}
+        let size = cx.size();
+        let inside = Rect::from_origin_size(Vec2::ZERO, size).contains(event.local)
+            && self.hit_shape_contains(event.local, size);
+        if self.press.on_pointer(cx, event, inside) {
+            cx.emit(Action::Clicked);
         }
     }
 

@@ -1,11 +1,12 @@
 //! `Checkbox` and `Toggle` (a switch): two-state controls with a text label.
 //! They share behaviour ([`TwoState`]) and differ in their indicator.
 
+use super::press::Press;
 use diegetic::glam::Vec2;
 use diegetic::render::{LineCap, LineJoin, PathBuilder, Stroke};
 use diegetic::{
     AccessCtx, Action, BoxConstraints, CachedText, EventCtx, LayoutCtx, PaintCtx, Painter,
-    PointerButton, PointerEvent, PointerEventKind, PointerId, Rect, Size, TextStyle, Widget,
+    PointerEvent, Rect, Size, TextStyle, Widget,
 };
 
 use crate::Theme;
@@ -18,7 +19,7 @@ struct TwoState {
     checked: bool,
     theme: Theme,
     enabled: bool,
-    press: Option<PointerId>,
+    press: Press,
 }
 
 impl TwoState {
@@ -29,7 +30,7 @@ impl TwoState {
             checked: false,
             theme,
             enabled: true,
-            press: None,
+            press: Press::default(),
         }
     }
 
@@ -41,7 +42,7 @@ impl TwoState {
     fn set_enabled(&mut self, enabled: bool) {
         self.enabled = enabled;
         if !enabled {
-            self.press = None;
+            self.press.clear();
         }
     }
 
@@ -100,24 +101,9 @@ impl TwoState {
         if !self.enabled {
             return;
         }
-        match event.kind {
-            PointerEventKind::Down(PointerButton::Primary) => {
-                self.press = Some(event.pointer);
-                cx.set_handled();
-            }
-            PointerEventKind::Up(PointerButton::Primary) if self.press == Some(event.pointer) => {
-                self.press = None;
-                if Rect::from_origin_size(Vec2::ZERO, cx.size()).contains(event.local) {
-                    self.toggle(cx);
-                }
-                cx.request_paint();
-                cx.set_handled();
-            }
-            PointerEventKind::Cancel if self.press == Some(event.pointer) => {
-                self.press = None;
-                cx.request_paint();
-            }
-            _ => {}
+        let inside = Rect::from_origin_size(Vec2::ZERO, cx.size()).contains(event.local);
+        if self.press.on_pointer(cx, event, inside) {
+            self.toggle(cx);
         }
     }
 

@@ -10,6 +10,7 @@ mod button;
 mod checkbox;
 mod image;
 mod label;
+mod press;
 mod progress;
 mod slider;
 mod visual;
