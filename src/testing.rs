@@ -4,9 +4,14 @@
 //! Every input runs [`Ui::update`] afterwards, so geometry queries always see
 //! the result of the input. [`Harness::render`] repaints the canvas like a
 //! host frame would; [`Harness::save_png`] snapshots it. [`golden`] compares
-//! a rendered canvas with a committed reference PNG.
+//! a rendered canvas with a committed reference PNG. [`check_raycaster`]
+//! checks a custom [`SurfaceRaycaster`](crate::SurfaceRaycaster) against the
+//! contract the panel relies on.
 
+pub mod conformance;
 pub mod golden;
+
+pub use conformance::{CheckOptions, Failure, Property, Report, check_raycaster};
 
 use glam::Vec2;
 

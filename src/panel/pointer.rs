@@ -8,6 +8,7 @@ use super::Panel;
 use super::dwell::DwellState;
 use super::landing::Landing;
 use crate::input::{PointerId, PointerInput};
+use crate::surface::frame;
 use crate::surface::placement::Placement;
 use crate::surface::{Ray, SurfaceHit, SurfacePoint};
 use crate::tree::WidgetId;
@@ -221,12 +222,20 @@ impl Panel {
 
     /// The displayed texel where `ray` crosses the tangent plane of the
     /// pointer's last surface point (texture space, possibly outside the canvas).
+    ///
+    /// A point without a usable `dpdu` / `dpdv` (a custom raycaster that left
+    /// them zero, a UV-degenerate triangle) gets a frame from finite
+    /// differences of `locate` around its UV instead, so the drag goes on;
+    /// only when `locate` does not answer there either is the move held.
     fn tangent_plane_texel(&self, pointer: PointerId, ray: &Ray) -> Option<Vec2> {
         let track = self.track(pointer)?;
-        let point = match track.last_point {
+        let mut point = match track.last_point {
             Some(p) => p,
             None => self.surface_locate(track.last_uv?)?,
         };
+        if !frame::has_frame(&point) {
+            point = frame::derive_frame(&point, |uv| self.surface_locate(uv))?;
+        }
         let uv = point.tangent_plane_uv(ray)?;
         self.mapping().uv_to_texel_extrapolated(uv)
     }

@@ -17,6 +17,7 @@
 
 mod cylinder;
 mod error;
+pub(crate) mod frame;
 mod hit;
 mod mapping;
 mod mesh;
@@ -27,14 +28,16 @@ mod raycaster;
 mod shape;
 mod sphere_cap;
 mod tessellation;
+mod triangle_hit;
 
 pub use cylinder::{CylinderFacing, CylinderSurface};
 pub use error::{MeshData, MeshError, ShapeError};
 pub use hit::{SurfaceHit, SurfacePoint};
 pub use mapping::CanvasMapping;
-pub use mesh::MeshSurface;
+pub use mesh::{MeshSurface, UvIndex, UvLocation};
 pub use quad::QuadSurface;
 pub use ray::Ray;
 pub use raycaster::SurfaceRaycaster;
 pub use sphere_cap::SphereCapSurface;
 pub use tessellation::TriangleMesh;
+pub use triangle_hit::{triangle_hit, triangle_point};

@@ -4,19 +4,21 @@ mod bvh;
 mod physics;
 mod triangle;
 mod uv_grid;
+mod uv_index;
 mod validate;
 
 use glam::{Mat4, Vec2, Vec3};
 
 use super::placement::{self, Placement};
 use super::{MeshError, Ray, SurfaceHit, SurfacePoint, SurfaceRaycaster};
+use crate::surface::triangle_hit::uv_frame;
 use bvh::MeshBvh;
-use triangle::is_degenerate;
-use uv_grid::{UvGrid, inside, uv_barycentric};
+pub(crate) use triangle::is_degenerate;
+pub use uv_index::{UvIndex, UvLocation};
 
 /// A UV-mapped triangle mesh that can be ray cast (through a 4-wide BVH built
 /// from obvhs's PLOC tree) and
-/// looked up by UV (through a uniform grid over UV space).
+/// looked up by UV (through a [`UvIndex`], a uniform grid over UV space).
 ///
 /// Vertex data is in *mesh space*; an optional model transform
 /// ([`MeshSurface::with_transform`]) places it in world space. Rays, and
@@ -49,11 +51,10 @@ use uv_grid::{UvGrid, inside, uv_barycentric};
 /// ```
 pub struct MeshSurface {
     positions: Vec<Vec3>,
-    uvs: Vec<Vec2>,
     normals: Option<Vec<Vec3>>,
-    triangles: Vec<[u32; 3]>,
     bvh: MeshBvh,
-    uv_grid: UvGrid,
+    /// Owns the UVs and the triangles' vertex indices too.
+    uv_index: UvIndex,
     placement: Option<Placement>,
     two_sided: bool,
     max_distance: f32,
@@ -75,23 +76,21 @@ impl MeshSurface {
     ) -> Result<MeshSurface, MeshError> {
         let triangles = validate::mesh(positions, uvs, indices)?;
         let bvh = MeshBvh::build(positions, uvs, &triangles);
-        let uv_tris: Vec<Option<[Vec2; 3]>> = triangles
+        let flat: Vec<bool> = triangles
             .iter()
             .map(|t| {
                 let p = t.map(|i| positions.get(i as usize).copied().unwrap_or(Vec3::ZERO));
-                let uv = t.map(|i| uvs.get(i as usize).copied().unwrap_or(Vec2::ZERO));
-                let uv_area = (uv[1] - uv[0]).perp_dot(uv[2] - uv[0]);
-                (!is_degenerate(p[0], p[1], p[2]) && uv_area != 0.0).then_some(uv)
+                is_degenerate(p[0], p[1], p[2])
             })
             .collect();
-        let uv_grid = UvGrid::build(&uv_tris);
+        let uv_index = UvIndex::build(uvs.to_vec(), triangles, |i| {
+            !flat.get(i).copied().unwrap_or(true)
+        });
         Ok(MeshSurface {
             positions: positions.to_vec(),
-            uvs: uvs.to_vec(),
             normals: None,
-            triangles,
             bvh,
-            uv_grid,
+            uv_index,
             placement: None,
             two_sided: true,
             max_distance: f32::INFINITY,
@@ -150,7 +149,7 @@ impl MeshSurface {
 
     /// Number of triangles (including degenerate ones).
     pub fn triangle_count(&self) -> usize {
-        self.triangles.len()
+        self.uv_index.triangle_count()
     }
 
     /// Number of vertices.
@@ -162,34 +161,34 @@ impl MeshSurface {
     /// triangle contains it, with a 1e-6 barycentric slack on edges), in
     /// ascending triangle order. Useful where UVs overlap or are mirrored.
     pub fn locate_all(&self, uv: Vec2) -> impl Iterator<Item = SurfacePoint> + '_ {
-        self.uv_grid
-            .candidates(uv)
-            .iter()
-            .filter_map(move |&t| self.locate_in(t, uv))
+        self.uv_index.find_all(uv).filter_map(move |loc| {
+            let mut p = self.point_at(loc.triangle, loc.barycentric)?;
+            // Report the UV that was asked for, not its re-interpolation.
+            p.uv = uv;
+            Some(p)
+        })
     }
 
-    fn locate_in(&self, triangle: u32, uv: Vec2) -> Option<SurfacePoint> {
-        let tri = self.triangles.get(triangle as usize)?;
-        let [a, b, c] = tri.map(|i| self.uvs.get(i as usize).copied().unwrap_or(Vec2::ZERO));
-        let l = uv_barycentric(uv, a, b, c)?;
-        if !inside(l) {
-            return None;
-        }
-        let mut p = self.point_at(triangle, Vec3::from(l))?;
-        // Report the UV that was asked for, not its re-interpolation.
-        p.uv = uv;
-        Some(p)
+    /// The UV index [`locate`](SurfaceRaycaster::locate) uses.
+    pub fn uv_index(&self) -> &UvIndex {
+        &self.uv_index
     }
 
     /// The world-space surface point at `barycentric` weights of `triangle`;
     /// `None` for unknown or degenerate triangles.
     fn point_at(&self, triangle: u32, barycentric: Vec3) -> Option<SurfacePoint> {
-        let tri = self.triangles.get(triangle as usize)?;
+        let tri = self.uv_index.triangles().get(triangle as usize)?;
         let [pa, pb, pc] = self.corners(triangle)?;
         if is_degenerate(pa, pb, pc) {
             return None;
         }
-        let uvs = tri.map(|i| self.uvs.get(i as usize).copied().unwrap_or(Vec2::ZERO));
+        let uvs = tri.map(|i| {
+            self.uv_index
+                .uvs()
+                .get(i as usize)
+                .copied()
+                .unwrap_or(Vec2::ZERO)
+        });
         Some(self.point_from(triangle, [pa, pb, pc], uvs, barycentric))
     }
 
@@ -210,7 +209,10 @@ impl MeshSurface {
         let e1 = pb - pa;
         let e2 = pc - pa;
         let geometric = e1.cross(e2);
-        let normal = match (&self.normals, self.triangles.get(triangle as usize)) {
+        let normal = match (
+            &self.normals,
+            self.uv_index.triangles().get(triangle as usize),
+        ) {
             (Some(n), Some(tri)) => {
                 let [na, nb, nc] = tri.map(|i| n.get(i as usize).copied().unwrap_or(Vec3::ZERO));
                 let s = na * wa + nb * wb + nc * wc;
@@ -222,15 +224,7 @@ impl MeshSurface {
             }
             _ => geometric,
         };
-        // Solve e1 = dpdu·Δu1 + dpdv·Δv1, e2 = dpdu·Δu2 + dpdv·Δv2.
-        let d1 = tb - ta;
-        let d2 = tc - ta;
-        let det = d1.perp_dot(d2);
-        let (dpdu, dpdv) = if det != 0.0 && det.is_finite() {
-            ((e1 * d2.y - e2 * d1.y) / det, (e2 * d1.x - e1 * d2.x) / det)
-        } else {
-            (Vec3::ZERO, Vec3::ZERO)
-        };
+        let (dpdu, dpdv) = uv_frame(e1, e2, tb - ta, tc - ta);
         let pl = self.placement.as_ref();
         SurfacePoint {
             position: placement::point_to_world(pl, local),
@@ -253,7 +247,7 @@ impl MeshSurface {
     /// Indices were validated in [`MeshSurface::new`], so the fallback never
     /// applies.
     pub(crate) fn corners(&self, triangle: u32) -> Option<[Vec3; 3]> {
-        let tri = self.triangles.get(triangle as usize)?;
+        let tri = self.uv_index.triangles().get(triangle as usize)?;
         Some(tri.map(|i| {
             self.positions
                 .get(i as usize)

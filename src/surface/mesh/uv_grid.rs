@@ -8,6 +8,7 @@ const EDGE_SLACK: f32 = 1e-6;
 
 /// Cells hold the triangles whose UV bounding box overlaps them, in ascending
 /// triangle order (CSR layout: `items[starts[c]..starts[c + 1]]`).
+#[derive(Clone, Debug)]
 pub(crate) struct UvGrid {
     min: Vec2,
     /// Cells per UV unit on each axis.

@@ -33,15 +33,26 @@ pub(crate) fn mesh(
             vertex,
         });
     }
+    triangles(positions.len(), indices)
+}
+
+/// Validates an index buffer over `vertex_count` vertices and groups it into
+/// triangles.
+pub(crate) fn triangles(vertex_count: usize, indices: &[u32]) -> Result<Vec<[u32; 3]>, MeshError> {
+    if !indices.len().is_multiple_of(3) {
+        return Err(MeshError::IndexCountNotMultipleOf3 {
+            count: indices.len(),
+        });
+    }
     if let Some((at, &index)) = indices
         .iter()
         .enumerate()
-        .find(|&(_, &i)| i as usize >= positions.len())
+        .find(|&(_, &i)| i as usize >= vertex_count)
     {
         return Err(MeshError::IndexOutOfRange {
             at,
             index,
-            vertex_count: positions.len(),
+            vertex_count,
         });
     }
     Ok(indices

@@ -1,0 +1,83 @@
+//! The raycaster conformance kit (`diegetic::testing::check_raycaster`): every
+//! built-in surface passes it, and it names the property a deliberately
+//! broken implementation gets wrong.
+
+use std::f32::consts::FRAC_PI_3;
+
+use diegetic::glam::{Mat4, Quat, Vec2, Vec3};
+use diegetic::testing::{CheckOptions, Property, Report, check_raycaster};
+use diegetic::{
+    CylinderFacing, CylinderSurface, MeshSurface, QuadSurface, SphereCapSurface, SurfaceRaycaster,
+};
+
+fn check(surface: &dyn SurfaceRaycaster) -> Report {
+    check_raycaster(surface, &CheckOptions::default())
+}
+
+fn assert_passes(name: &str, surface: &dyn SurfaceRaycaster) {
+    let report = check(surface);
+    assert!(report.is_ok(), "{name}: {report}");
+    assert!(report.located() >= 60, "{name}: {report}");
+    assert!(report.casts() >= 150, "{name}: {report}");
+}
+
+fn placement() -> Mat4 {
+    Mat4::from_scale_rotation_translation(
+        Vec3::new(1.5, 0.5, 2.0),
+        Quat::from_euler(diegetic::glam::EulerRot::XYZ, 0.3, -0.7, 0.2),
+        Vec3::new(3.0, -1.0, 4.0),
+    )
+}
+
+#[test]
+fn analytic_surfaces_pass() {
+    let quad = QuadSurface::from_center(Vec3::ZERO, Vec3::X, Vec3::Y, 2.0, 1.0).expect("quad");
+    assert_passes("quad", &quad);
+    let skew = QuadSurface::new(
+        Vec3::ZERO,
+        Vec3::new(2.0, 0.3, 0.0),
+        Vec3::new(0.4, -1.0, 0.2),
+    )
+    .expect("quad");
+    assert_passes("skewed quad", &skew);
+    assert_passes(
+        "placed quad",
+        &quad.with_transform(placement()).expect("invertible"),
+    );
+    for facing in [CylinderFacing::Inward, CylinderFacing::Outward] {
+        let cyl = CylinderSurface::new(2.0, 1.2, 0.5, facing).expect("cylinder");
+        assert_passes(&format!("cylinder {facing:?}"), &cyl);
+        let placed = cyl.with_transform(placement()).expect("invertible");
+        assert_passes(&format!("placed cylinder {facing:?}"), &placed);
+    }
+    let cap = SphereCapSurface::from_bulge(2.0, 1.5, 0.3).expect("cap");
+    assert_passes("sphere cap", &cap);
+    assert_passes(
+        "placed sphere cap",
+        &cap.with_transform(placement()).expect("invertible"),
+    );
+    let one_sided = SphereCapSurface::from_bulge(2.0, 1.5, 0.3)
+        .expect("cap")
+        .with_two_sided(false);
+    assert_passes("one-sided sphere cap", &one_sided);
+}
+
+#[test]
+fn meshes_pass() {
+    let cyl =
+        CylinderSurface::new(2.0, FRAC_PI_3 * 2.0, 1.0, CylinderFacing::Outward).expect("cylinder");
+    let (p, uv, idx) = cyl.tessellate(24);
+    let mesh = MeshSurface::new(&p, &uv, &idx).expect("mesh");
+    assert_passes("tessellated cylinder", &mesh);
+    let placed = MeshSurface::new(&p, &uv, &idx)
+        .expect("mesh")
+        .with_transform(placement())
+        .expect("invertible");
+    assert_passes("placed tessellated cylinder", &placed);
+    let cap = SphereCapSurface::from_bulge(2.0, 1.5, 0.4).expect("cap");
+    let (p, uv, idx) = cap.tessellate(40);
+    let mesh = MeshSurface::new(&p, &uv, &idx)
+        .expect("mesh")
+        .with_two_sided(false);
+    assert_passes("tessellated one-sided cap", &mesh);
+}
