@@ -81,3 +81,58 @@ fn meshes_pass() {
         .with_two_sided(false);
     assert_passes("tessellated one-sided cap", &mesh);
 }
+
+#[test]
+fn a_mesh_with_shading_normals_passes_with_the_option() {
+    let cap = SphereCapSurface::from_bulge(2.0, 1.5, 0.4).expect("cap");
+    let (p, uv, idx) = cap.tessellate(16);
+    // Normals of the sphere itself: smooth, not perpendicular to the facets.
+    let centre = Vec3::new(0.0, 0.0, -cap.radius());
+    let normals: Vec<Vec3> = p.iter().map(|q| *q - centre).collect();
+    let mesh = MeshSurface::new(&p, &uv, &idx)
+        .expect("mesh")
+        .with_normals(&normals)
+        .expect("normals");
+    let strict = check(&mesh);
+    assert!(strict.failed(Property::NormalPerpendicular), "{strict}");
+    let options = CheckOptions {
+        shading_normals: true,
+        ..CheckOptions::default()
+    };
+    let report = check_raycaster(&mesh, &options);
+    assert!(report.is_ok(), "{report}");
+}
+
+#[test]
+fn a_mirroring_transform_fails_orientation_unless_allowed() {
+    let quad = QuadSurface::from_center(Vec3::ZERO, Vec3::X, Vec3::Y, 2.0, 1.0)
+        .expect("quad")
+        .with_transform(Mat4::from_scale(Vec3::new(-1.0, 1.0, 1.0)))
+        .expect("invertible");
+    let report = check(&quad);
+    assert!(report.failed(Property::Orientation), "{report}");
+    assert_eq!(report.failures().len(), 1, "{report}");
+    let options = CheckOptions {
+        unmirrored: false,
+        ..CheckOptions::default()
+    };
+    assert!(check_raycaster(&quad, &options).is_ok());
+}
+
+#[test]
+fn a_mesh_in_an_atlas_region_passes_with_its_uv_region() {
+    let quad = QuadSurface::from_center(Vec3::ZERO, Vec3::X, Vec3::Y, 2.0, 1.0).expect("quad");
+    let (p, uv, idx) = quad.tessellate(4);
+    let (lo, hi) = (Vec2::new(0.5, 0.0), Vec2::new(1.0, 0.25));
+    let atlas: Vec<Vec2> = uv.iter().map(|t| lo + *t * (hi - lo)).collect();
+    let mesh = MeshSurface::new(&p, &atlas, &idx).expect("mesh");
+    // The whole UV square is not on this mesh.
+    assert!(check(&mesh).failed(Property::Edge));
+    let options = CheckOptions {
+        uv_min: lo,
+        uv_max: hi,
+        ..CheckOptions::default()
+    };
+    let report = check_raycaster(&mesh, &options);
+    assert!(report.is_ok(), "{report}");
+}

@@ -420,7 +420,13 @@ impl Kit<'_> {
             }
             return;
         };
-        if !self.consistent(Property::Distance, ray, &h, frame, 1.0) {
+        if !self.consistent(
+            [Property::Distance, Property::RoundTrip],
+            ray,
+            &h,
+            frame,
+            1.0,
+        ) {
             return;
         }
         if h.distance < expected - slack {
@@ -474,13 +480,14 @@ impl Kit<'_> {
         }
     }
 
-    /// Any hit must be finite, `distance >= 0` and `ray.at(distance) ==
-    /// position` (within the tolerance times `conditioning`); failures go to
-    /// `property`, non-finite values to [`Property::NonFinite`]. Returns
-    /// whether it held.
+    /// Any hit must be finite, its position on the ray (else `off_ray`
+    /// fails) and `distance` the world distance to it along the unit
+    /// direction, `>= 0` (else `distance` fails), within the tolerance times
+    /// `conditioning`. Non-finite values fail [`Property::NonFinite`].
+    /// Returns whether it held.
     fn consistent(
         &mut self,
-        property: Property,
+        [distance, off_ray]: [Property; 2],
         ray: &Ray,
         h: &SurfaceHit,
         frame: &Frame,
@@ -493,16 +500,26 @@ impl Kit<'_> {
             return false;
         }
         let slack = self.o.position_tolerance * frame.size.max(h.distance * 1e-3) * conditioning;
-        let off = (ray.at(h.distance) - h.position).length();
-        if !(h.distance >= 0.0 && off <= slack) {
-            self.report.fail(property, || {
+        let along = (h.position - ray.origin()).dot(ray.direction());
+        let lateral = (ray.at(along) - h.position).length();
+        if !(lateral <= slack) {
+            self.report.fail(off_ray, || {
                 format!(
-                    "cast({}): distance {} but position {:?} is {} away along the ray \
-                     (ray.at(distance) misses it by {off})",
+                    "cast({}): the hit position {:?} (uv {:?}) is {lateral} off the ray",
+                    show_ray(ray),
+                    h.position,
+                    h.uv
+                )
+            });
+            return false;
+        }
+        if !(h.distance >= 0.0 && (h.distance - along).abs() <= slack) {
+            self.report.fail(distance, || {
+                format!(
+                    "cast({}): distance {} but the hit position {:?} is {along} away along the ray",
                     show_ray(ray),
                     h.distance,
                     h.position,
-                    (h.position - ray.origin()).dot(ray.direction())
                 )
             });
             return false;
@@ -553,8 +570,16 @@ impl Kit<'_> {
             let camera = p.position - dir * reach;
             let ray = Ray::new(camera, dir);
             let Some(h) = self.cast(&ray) else { continue };
-            let sin = ray.direction().dot(h.normal.normalize_or_zero()).abs();
-            if self.consistent(Property::Grazing, &ray, &h, frame, 1.0 / sin.max(1e-6)) {
+            // The geometric normal (the frame's) where there is one: shading
+            // normals say nothing about the conditioning.
+            let geometric = h.dpdv.cross(h.dpdu).normalize_or_zero();
+            let n = if geometric == Vec3::ZERO {
+                h.normal
+            } else {
+                geometric
+            };
+            let sin = ray.direction().dot(n.normalize_or_zero()).abs();
+            if self.consistent([Property::Grazing; 2], &ray, &h, frame, 1.0 / sin.max(1e-6)) {
                 self.cross_check(Property::Grazing, &ray, &h, frame);
             }
         }
@@ -620,7 +645,7 @@ impl Kit<'_> {
             }),
             None => {}
             Some(h) => {
-                if self.consistent(Property::Edge, &ray, &h, &frame, 1.0) {
+                if self.consistent([Property::Edge; 2], &ray, &h, &frame, 1.0) {
                     let aimed_at = (h.distance - expected).abs() <= slack;
                     let uv_err = (h.uv - uv).abs().max_element();
                     if aimed_at && !(uv_err <= self.o.uv_tolerance) {
@@ -648,7 +673,7 @@ impl Kit<'_> {
         let beyond = p.position + out * 0.05;
         let ray = Ray::new(beyond + normal * reach, -normal);
         if let Some(h) = self.cast(&ray)
-            && self.consistent(Property::Edge, &ray, &h, &frame, 1.0)
+            && self.consistent([Property::Edge; 2], &ray, &h, &frame, 1.0)
         {
             self.cross_check(Property::Edge, &ray, &h, &frame);
         }
