@@ -40,4 +40,4 @@ pub use ray::Ray;
 pub use raycaster::SurfaceRaycaster;
 pub use sphere_cap::SphereCapSurface;
 pub use tessellation::TriangleMesh;
-pub use triangle_hit::{triangle_hit, triangle_point};
+pub use triangle_hit::{triangle_barycentric, triangle_hit, triangle_point};

@@ -125,3 +125,26 @@ pub fn triangle_hit(
     }
     Some(SurfaceHit::from_point(point, ray, distance))
 }
+
+/// The barycentric weights (of `positions` in order, summing to 1) of
+/// `point` projected onto the triangle's plane, for engines that report a hit
+/// point instead of barycentrics; feed them to [`triangle_hit`]. Weights
+/// outside `[0, 1]` (a point beyond the triangle) are kept, so the result
+/// extrapolates. All in one space (world space for a hit).
+///
+/// `None` for a degenerate triangle or non-finite input.
+pub fn triangle_barycentric(positions: [Vec3; 3], point: Vec3) -> Option<Vec3> {
+    let [a, b, c] = positions;
+    // Least squares: the projection onto the plane.
+    let (e1, e2, ep) = (b - a, c - a, point - a);
+    let (d11, d12, d22) = (e1.dot(e1), e1.dot(e2), e2.dot(e2));
+    let (dp1, dp2) = (ep.dot(e1), ep.dot(e2));
+    let det = d11 * d22 - d12 * d12;
+    if det == 0.0 || !det.is_finite() {
+        return None;
+    }
+    let u = (d22 * dp1 - d12 * dp2) / det;
+    let v = (d11 * dp2 - d12 * dp1) / det;
+    let w = Vec3::new(1.0 - u - v, u, v);
+    w.is_finite().then_some(w)
+}

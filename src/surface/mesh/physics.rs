@@ -5,7 +5,7 @@
 use glam::Vec3;
 
 use super::MeshSurface;
-use crate::surface::{Ray, SurfaceHit, SurfacePoint};
+use crate::surface::{Ray, SurfaceHit, SurfacePoint, triangle_barycentric};
 
 impl MeshSurface {
     /// The surface point at `barycentric` weights (of the triangle's vertices
@@ -60,16 +60,7 @@ impl MeshSurface {
             Some(pl) => pl.point_to_local(world_point),
             None => world_point,
         };
-        // Least-squares barycentrics of the projection onto the plane.
-        let (e1, e2, ep) = (b - a, c - a, p - a);
-        let (d11, d12, d22) = (e1.dot(e1), e1.dot(e2), e2.dot(e2));
-        let (dp1, dp2) = (ep.dot(e1), ep.dot(e2));
-        let det = d11 * d22 - d12 * d12;
-        if det == 0.0 || !det.is_finite() {
-            return None;
-        }
-        let u = (d22 * dp1 - d12 * dp2) / det;
-        let v = (d11 * dp2 - d12 * dp1) / det;
-        self.hit_from_triangle(triangle, Vec3::new(1.0 - u - v, u, v), ray)
+        let bary = triangle_barycentric([a, b, c], p)?;
+        self.hit_from_triangle(triangle, bary, ray)
     }
 }
