@@ -357,7 +357,10 @@ impl Panel {
     ///   black border) and the pointer is **captured or pressed**: the texel
     ///   is extrapolated from the tangent plane of the last surface point,
     ///   outside the canvas if need be, and `input` goes there
-    ///   ([`Contact::PastEdge`]), so drags neither freeze nor drop.
+    ///   ([`Contact::PastEdge`]), so drags neither freeze nor drop. A last
+    ///   point without `dpdu` / `dpdv` (a custom raycaster that left them
+    ///   zero) gets its frame from finite differences of the surface's
+    ///   `locate` instead.
     /// - It misses and the pointer is free: only this pointer's hover is left
     ///   ([`PointerInput::Leave`]); a `Down` / `Up` / `Scroll` in the void is
     ///   dropped (focus is untouched). Other pointers are unaffected.

@@ -25,7 +25,9 @@ pub enum Contact {
     PastEdge,
     /// The pointer is captured (or pressed) but no position could be derived
     /// (the ray runs parallel to, or away from, the last tangent plane; the
-    /// canvas is zero-sized). A `Move` was dropped; `Down` / `Up` / `Scroll`
+    /// canvas is zero-sized; the last hit had no usable `dpdu` / `dpdv` and
+    /// the surface's `locate` does not answer around it, so no tangent frame
+    /// can be derived). A `Move` was dropped; `Down` / `Up` / `Scroll`
     /// went to the last known position (a `Cancel` when there is none), so a
     /// press always ends.
     Held,

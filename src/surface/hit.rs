@@ -74,6 +74,21 @@ impl SurfacePoint {
 }
 
 /// Where a [`Ray`] hit a surface. Everything is in world space except `uv`.
+///
+/// What the library reads, for a custom [`SurfaceRaycaster`](crate::SurfaceRaycaster)
+/// (the trait's docs have the whole table, `locate` included):
+///
+/// | field | used for | when missing or wrong |
+/// |---|---|---|
+/// | `uv` | every pointer feature: click, hover, scroll, dwell, drag | input lands on the wrong widget |
+/// | `distance` | the nearest of several panels wins ([`route_pointer_ray`](crate::panel::route_pointer_ray)) | a panel behind takes the pointer |
+/// | `position` | drag past the edge: origin of the tangent plane | the drag jumps when the ray leaves the surface |
+/// | `dpdu`, `dpdv` | drag past the edge: the tangent plane and its UV scale | left zero (or non-finite): derived from `locate` by finite differences around `uv`; without `locate` either, the move is held ([`Contact::Held`](crate::panel::Contact::Held)) |
+/// | `normal`, `front_face` | the host (cursor dots, decals, culling); not read by the library | — |
+/// | `triangle`, `barycentric` | the host; not read by the library | — |
+///
+/// [`triangle_hit`](crate::surface::triangle_hit) fills all of it from a
+/// triangle's corners, UVs and barycentrics.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SurfaceHit {
     /// Distance from the ray origin to the hit, world units along the ray's

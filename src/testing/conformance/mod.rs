@@ -15,7 +15,7 @@
 //!
 //! The check is deterministic (a seeded sampler, no property-test framework)
 //! and fast (a few hundred casts). Every call into the raycaster runs under
-//! [`catch_unwind`](std::panic::catch_unwind), so a panic is reported as
+//! [`catch_unwind`], so a panic is reported as
 //! [`Property::Panic`] rather than propagated (the panic hook still prints
 //! it; builds with `panic = "abort"` cannot catch it).
 //!
@@ -36,6 +36,10 @@
 //! - grazing rays and rays in the tangent plane give a miss or a consistent
 //!   hit; rays just inside the UV border hit, rays on and just past it give a
 //!   miss or a consistent hit.
+
+// `!(x <= tol)` is used on purpose: unlike `x > tol` it also fails NaN,
+// which is what a checker of untrusted answers needs.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 mod report;
 
@@ -644,23 +648,22 @@ impl Kit<'_> {
                 )
             }),
             None => {}
-            Some(h) => {
-                if self.consistent([Property::Edge; 2], &ray, &h, &frame, 1.0) {
-                    let aimed_at = (h.distance - expected).abs() <= slack;
-                    let uv_err = (h.uv - uv).abs().max_element();
-                    if aimed_at && !(uv_err <= self.o.uv_tolerance) {
-                        self.report.fail(Property::Edge, || {
-                            format!(
-                                "{} aimed at border uv {uv:?} came back with uv {:?}",
-                                show_ray(&ray),
-                                h.uv
-                            )
-                        });
-                    } else if !aimed_at {
-                        self.cross_check(Property::Edge, &ray, &h, &frame);
-                    }
+            Some(h) if self.consistent([Property::Edge; 2], &ray, &h, &frame, 1.0) => {
+                let aimed_at = (h.distance - expected).abs() <= slack;
+                let uv_err = (h.uv - uv).abs().max_element();
+                if aimed_at && !(uv_err <= self.o.uv_tolerance) {
+                    self.report.fail(Property::Edge, || {
+                        format!(
+                            "{} aimed at border uv {uv:?} came back with uv {:?}",
+                            show_ray(&ray),
+                            h.uv
+                        )
+                    });
+                } else if !aimed_at {
+                    self.cross_check(Property::Edge, &ray, &h, &frame);
                 }
             }
+            Some(_) => {}
         }
         if must_hit {
             return;
