@@ -21,7 +21,7 @@ use super::{Ray, SurfaceHit, SurfacePoint};
 /// | [`SurfaceHit::dpdu`], [`dpdv`](SurfaceHit::dpdv) | drag past the edge (the tangent plane and its UV scale) | derived from `locate` by finite differences; with neither, a captured move past the edge is held ([`Contact::Held`](crate::panel::Contact::Held)) |
 /// | [`SurfaceHit::normal`], `front_face` | the host only (cursor dots, decals, one-sided culling); the library reads neither | — |
 /// | `triangle`, `barycentric` | the host only | — |
-/// | [`locate`](Self::locate) | anchors ([`Panel::widget_to_world`](crate::panel::Panel::widget_to_world), [`texel_to_world`](crate::panel::Panel::texel_to_world)), accessibility window bounds ([`Panel::accessibility_window_bounds`](crate::panel::Panel::accessibility_window_bounds)), a drag begun with [`pointer_uv`](crate::panel::Panel::pointer_uv) and continued by rays that miss, and the tangent-frame fallback above | those return `None`; such drags are held |
+/// | [`locate`](Self::locate) | anchors ([`Panel::widget_to_world`](crate::panel::Panel::widget_to_world), [`texel_to_world`](crate::panel::Panel::texel_to_world)), accessibility window bounds ([`Panel::accessibility_window_bounds`](crate::panel::Panel::accessibility_window_bounds), [`fit_accessibility_transform`](crate::panel::Panel::fit_accessibility_transform)), a drag begun with [`pointer_uv`](crate::panel::Panel::pointer_uv) and continued by rays that miss, and the tangent-frame fallback above | those return `None`; such drags are held |
 ///
 /// For an engine that reports a triangle and barycentrics,
 /// [`triangle_hit`](crate::surface::triangle_hit) fills a complete hit from
