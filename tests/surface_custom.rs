@@ -366,3 +366,22 @@ fn widget_to_world_and_window_bounds_work_through_the_uv_index() {
     let clicked = panel_support::click(&mut panel, PointerId::MOUSE, &ray);
     assert_eq!(clicked, vec![button]);
 }
+
+#[test]
+fn a_raycaster_that_always_panics_is_reported_and_the_check_stops() {
+    struct Broken;
+    impl SurfaceRaycaster for Broken {
+        fn cast(&self, _ray: &Ray) -> Option<SurfaceHit> {
+            panic!("cast is broken");
+        }
+        fn locate(&self, _uv: Vec2) -> Option<SurfacePoint> {
+            panic!("locate is broken");
+        }
+    }
+    let report = check_raycaster(&Broken, &CheckOptions::default());
+    assert!(report.failed(Property::Panic), "{report}");
+    assert!(report.stopped(), "{report}");
+    assert_eq!(report.failures().len(), 1, "{report}");
+    assert!(report.failure(Property::Panic).expect("panic").count <= 8);
+    assert!(report.to_string().contains("stopped early"), "{report}");
+}

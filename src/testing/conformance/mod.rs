@@ -17,7 +17,9 @@
 //! and fast (a few hundred casts). Every call into the raycaster runs under
 //! [`catch_unwind`], so a panic is reported as
 //! [`Property::Panic`] rather than propagated (the panic hook still prints
-//! it; builds with `panic = "abort"` cannot catch it).
+//! it; builds with `panic = "abort"` cannot catch it). After eight panics the
+//! raycaster is not called again and the report says it
+//! [stopped](Report::stopped) early.
 //!
 //! What is checked, each failure naming an example input:
 //!
@@ -120,6 +122,7 @@ pub fn check_raycaster(surface: &dyn SurfaceRaycaster, options: &CheckOptions) -
         o: *options,
         report: Report::default(),
         rng: Rng(options.seed),
+        panics: 0,
     };
     kit.invalid_inputs();
     let span = options.uv_max - options.uv_min;
@@ -148,6 +151,10 @@ pub fn check_raycaster(surface: &dyn SurfaceRaycaster, options: &CheckOptions) -
     kit.edges();
     kit.report
 }
+
+/// After this many panics the raycaster is not called again (each panic
+/// prints through the panic hook), and the report keeps only what it had.
+const MAX_PANICS: u32 = 8;
 
 /// Finite-difference steps, as fractions of the UV region.
 const FD_STEPS: [f32; 2] = [1e-3, 1e-4];
@@ -180,18 +187,22 @@ struct Kit<'a> {
     o: CheckOptions,
     report: Report,
     rng: Rng,
+    panics: u32,
 }
 
 impl Kit<'_> {
     // ----- guarded calls -------------------------------------------------------
 
     fn cast(&mut self, ray: &Ray) -> Option<SurfaceHit> {
+        if self.panics >= MAX_PANICS {
+            return None;
+        }
         self.report.count_cast();
         let surface = self.surface;
         match catch_unwind(AssertUnwindSafe(|| surface.cast(ray))) {
             Ok(h) => h,
             Err(payload) => {
-                self.report.fail(Property::Panic, || {
+                self.panicked(|| {
                     format!("cast({}) panicked: {}", show_ray(ray), message(&*payload))
                 });
                 None
@@ -200,15 +211,25 @@ impl Kit<'_> {
     }
 
     fn locate(&mut self, uv: Vec2) -> Option<SurfacePoint> {
+        if self.panics >= MAX_PANICS {
+            return None;
+        }
         let surface = self.surface;
         match catch_unwind(AssertUnwindSafe(|| surface.locate(uv))) {
             Ok(p) => p,
             Err(payload) => {
-                self.report.fail(Property::Panic, || {
-                    format!("locate({uv:?}) panicked: {}", message(&*payload))
-                });
+                self.panicked(|| format!("locate({uv:?}) panicked: {}", message(&*payload)));
                 None
             }
+        }
+    }
+
+    fn panicked(&mut self, example: impl FnOnce() -> String) {
+        self.report.fail(Property::Panic, example);
+        self.panics += 1;
+        if self.panics >= MAX_PANICS {
+            // What follows would be misses of a raycaster no longer called.
+            self.report.stop();
         }
     }
 
@@ -233,7 +254,13 @@ impl Kit<'_> {
         ];
         for (what, origin, dir) in rays {
             let ray = Ray::new(origin, dir);
-            if let Some(h) = self.cast(&ray) {
+            let panics = self.panics;
+            let hit = self.cast(&ray);
+            if self.panics > panics {
+                // One example is enough; each panic prints a backtrace.
+                break;
+            }
+            if let Some(h) = hit {
                 self.report.fail(Property::InvalidInput, || {
                     format!(
                         "ray with {what} (origin {origin:?}, direction {dir:?}) hit at uv {:?}",

@@ -134,6 +134,8 @@ pub struct Report {
     casts: u32,
     located: u32,
     occluded: u32,
+    /// The raycaster panicked too often to go on; later failures are ignored.
+    stopped: bool,
 }
 
 impl Report {
@@ -173,7 +175,19 @@ impl Report {
         self.occluded
     }
 
+    /// Whether the check stopped early because the raycaster kept panicking.
+    pub fn stopped(&self) -> bool {
+        self.stopped
+    }
+
+    pub(crate) fn stop(&mut self) {
+        self.stopped = true;
+    }
+
     pub(crate) fn fail(&mut self, property: Property, example: impl FnOnce() -> String) {
+        if self.stopped {
+            return;
+        }
         match self.failures.iter_mut().find(|f| f.property == property) {
             Some(f) => f.count += 1,
             None => self.failures.push(Failure {
@@ -205,6 +219,9 @@ impl fmt::Display for Report {
             "raycaster check {verdict}: {} rays, {} located samples, {} occluded",
             self.casts, self.located, self.occluded
         )?;
+        if self.stopped {
+            writeln!(f, "  (stopped early: the raycaster kept panicking)")?;
+        }
         for fail in &self.failures {
             writeln!(
                 f,
