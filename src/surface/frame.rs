@@ -53,3 +53,62 @@ pub(crate) fn derive_frame(
     }
     None
 }
+
+#[cfg(test)]
+mod tests {
+    use glam::{Vec2, Vec3};
+
+    use super::{derive_frame, has_frame};
+    use crate::surface::{QuadSurface, SurfacePoint, SurfaceRaycaster};
+
+    fn quad() -> QuadSurface {
+        QuadSurface::new(
+            Vec3::ZERO,
+            Vec3::new(4.0, 0.0, 0.0),
+            Vec3::new(0.0, -2.0, 0.5),
+        )
+        .expect("quad")
+    }
+
+    fn without_frame(p: SurfacePoint, fill: Vec3) -> SurfacePoint {
+        SurfacePoint {
+            dpdu: fill,
+            dpdv: fill,
+            ..p
+        }
+    }
+
+    #[test]
+    fn missing_or_non_finite_frames_are_rebuilt_from_locate() {
+        let q = quad();
+        for uv in [
+            Vec2::new(0.3, 0.6),
+            Vec2::new(1.0, 0.5),
+            Vec2::new(0.0, 1.0),
+        ] {
+            let p = q.locate(uv).expect("on the quad");
+            assert!(has_frame(&p));
+            for fill in [Vec3::ZERO, Vec3::NAN, Vec3::INFINITY] {
+                let broken = without_frame(p, fill);
+                assert!(!has_frame(&broken));
+                // At the border only one side locates: one-sided differences.
+                let fixed = derive_frame(&broken, |uv| q.locate(uv)).expect("derived");
+                assert!((fixed.dpdu - p.dpdu).length() < 1e-3, "{uv:?}: {fixed:?}");
+                assert!((fixed.dpdv - p.dpdv).length() < 1e-3, "{uv:?}: {fixed:?}");
+                assert_eq!(fixed.position, p.position);
+            }
+        }
+    }
+
+    #[test]
+    fn without_locate_there_is_no_frame() {
+        let p = quad().locate(Vec2::splat(0.5)).expect("on the quad");
+        let broken = without_frame(p, Vec3::ZERO);
+        assert_eq!(derive_frame(&broken, |_| None), None);
+        let nan_uv = SurfacePoint {
+            uv: Vec2::NAN,
+            ..broken
+        };
+        assert_eq!(derive_frame(&nan_uv, |uv| quad().locate(uv)), None);
+    }
+}
