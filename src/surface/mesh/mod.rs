@@ -76,7 +76,7 @@ impl MeshSurface {
     ) -> Result<MeshSurface, MeshError> {
         let triangles = validate::mesh(positions, uvs, indices)?;
         let bvh = MeshBvh::build(positions, uvs, &triangles);
-        let flat: Vec<bool> = triangles
+        let degenerate: Vec<bool> = triangles
             .iter()
             .map(|t| {
                 let p = t.map(|i| positions.get(i as usize).copied().unwrap_or(Vec3::ZERO));
@@ -84,7 +84,7 @@ impl MeshSurface {
             })
             .collect();
         let uv_index = UvIndex::build(uvs.to_vec(), triangles, |i| {
-            !flat.get(i).copied().unwrap_or(true)
+            !degenerate.get(i).copied().unwrap_or(true)
         });
         Ok(MeshSurface {
             positions: positions.to_vec(),
