@@ -50,6 +50,16 @@ fn analytic_surfaces_pass() {
         let placed = cyl.with_transform(placement()).expect("invertible");
         assert_passes(&format!("placed cylinder {facing:?}"), &placed);
     }
+    for facing in [CylinderFacing::Inward, CylinderFacing::Outward] {
+        let ring = CylinderSurface::new(2.0, std::f32::consts::TAU, 0.5, facing).expect("ring");
+        assert_passes(&format!("full ring {facing:?}"), &ring);
+    }
+    // Tolerances are relative to the surface's size.
+    for size in [1e-3, 1e3] {
+        let q = QuadSurface::from_center(Vec3::splat(size), Vec3::X, Vec3::Y, size, size * 0.5)
+            .expect("quad");
+        assert_passes(&format!("quad of size {size}"), &q);
+    }
     let cap = SphereCapSurface::from_bulge(2.0, 1.5, 0.3).expect("cap");
     assert_passes("sphere cap", &cap);
     assert_passes(
@@ -74,6 +84,14 @@ fn meshes_pass() {
         .with_transform(placement())
         .expect("invertible");
     assert_passes("placed tessellated cylinder", &placed);
+    // A closed ring: a UV seam where u = 0 meets u = 1.
+    let ring = CylinderSurface::new(1.0, std::f32::consts::TAU, 0.5, CylinderFacing::Outward)
+        .expect("ring");
+    let (p, uv, idx) = ring.tessellate(48);
+    assert_passes(
+        "tessellated ring",
+        &MeshSurface::new(&p, &uv, &idx).expect("mesh"),
+    );
     let cap = SphereCapSurface::from_bulge(2.0, 1.5, 0.4).expect("cap");
     let (p, uv, idx) = cap.tessellate(40);
     let mesh = MeshSurface::new(&p, &uv, &idx)

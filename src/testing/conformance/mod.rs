@@ -478,6 +478,10 @@ impl Kit<'_> {
         }
         let uv_err = (h.uv - p.uv).abs().max_element();
         let pos_err = (h.position - p.position).length();
+        if pos_err <= slack && !(uv_err <= self.o.uv_tolerance) && self.on_seam(&h, frame) {
+            self.front_face(ray, &h);
+            return;
+        }
         if !(uv_err <= self.o.uv_tolerance && pos_err <= slack) {
             self.report.fail(Property::RoundTrip, || {
                 format!(
@@ -494,6 +498,15 @@ impl Kit<'_> {
         let what = format!("cast({}) at uv {:?}", show_ray(ray), p.uv);
         self.check_frame(&what, &h.point(), frame);
         self.front_face(ray, &h);
+    }
+
+    /// Whether the hit's UV, other than the one aimed at, still locates to the
+    /// hit's position: a point on a UV seam (a closed ring's u = 0 and u = 1)
+    /// carries both.
+    fn on_seam(&mut self, h: &SurfaceHit, frame: &Frame) -> bool {
+        let slack = self.o.position_tolerance * frame.size;
+        self.locate(h.uv)
+            .is_some_and(|q| (q.position - h.position).length() <= slack)
     }
 
     /// `front_face` is true exactly when the ray travels against `normal`.
@@ -678,7 +691,7 @@ impl Kit<'_> {
             Some(h) if self.consistent([Property::Edge; 2], &ray, &h, &frame, 1.0) => {
                 let aimed_at = (h.distance - expected).abs() <= slack;
                 let uv_err = (h.uv - uv).abs().max_element();
-                if aimed_at && !(uv_err <= self.o.uv_tolerance) {
+                if aimed_at && !(uv_err <= self.o.uv_tolerance) && !self.on_seam(&h, &frame) {
                     self.report.fail(Property::Edge, || {
                         format!(
                             "{} aimed at border uv {uv:?} came back with uv {:?}",
