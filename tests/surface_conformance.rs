@@ -144,11 +144,52 @@ fn a_mesh_in_an_atlas_region_passes_with_its_uv_region() {
     let (lo, hi) = (Vec2::new(0.5, 0.0), Vec2::new(1.0, 0.25));
     let atlas: Vec<Vec2> = uv.iter().map(|t| lo + *t * (hi - lo)).collect();
     let mesh = MeshSurface::new(&p, &atlas, &idx).expect("mesh");
-    // The whole UV square is not on this mesh.
-    assert!(check(&mesh).failed(Property::Edge));
+    // Most of the UV square is not on this mesh: those samples are skipped.
+    let whole = check(&mesh);
+    assert!(whole.is_ok() && whole.located() < 20, "{whole}");
     let options = CheckOptions {
         uv_min: lo,
         uv_max: hi,
+        ..CheckOptions::default()
+    };
+    let report = check_raycaster(&mesh, &options);
+    assert!(report.is_ok(), "{report}");
+    assert_eq!(report.located(), 64);
+}
+
+/// A closed UV sphere (poles, a seam, the far side behind every point):
+/// `(positions, uvs, indices)`, counter-clockwise seen from outside.
+fn uv_sphere(rings: u32, segments: u32) -> (Vec<Vec3>, Vec<Vec2>, Vec<u32>) {
+    let (mut p, mut uv, mut idx) = (vec![], vec![], vec![]);
+    for j in 0..=rings {
+        for i in 0..=segments {
+            let t = Vec2::new(i as f32 / segments as f32, j as f32 / rings as f32);
+            let (theta, phi) = (t.x * std::f32::consts::TAU, t.y * std::f32::consts::PI);
+            // u runs east seen from outside, v runs from the north pole down.
+            p.push(Vec3::new(
+                phi.sin() * theta.sin(),
+                phi.cos(),
+                phi.sin() * theta.cos(),
+            ));
+            uv.push(t);
+        }
+    }
+    let row = segments + 1;
+    for j in 0..rings {
+        for i in 0..segments {
+            let a = j * row + i;
+            idx.extend([a, a + row, a + 1, a + 1, a + row, a + row + 1]);
+        }
+    }
+    (p, uv, idx)
+}
+
+#[test]
+fn a_closed_sphere_mesh_passes() {
+    let (p, uv, idx) = uv_sphere(24, 48);
+    let mesh = MeshSurface::new(&p, &uv, &idx).expect("mesh");
+    let options = CheckOptions {
+        samples: 200,
         ..CheckOptions::default()
     };
     let report = check_raycaster(&mesh, &options);

@@ -38,6 +38,9 @@ enum Bug {
     PanicOnNan,
     /// `locate` not implemented.
     NoLocate,
+    /// A collider a little smaller than the render mesh: rays near the
+    /// border slip past.
+    ShrunkCollider,
 }
 
 /// An indexed triangle mesh, ray cast by brute force.
@@ -107,6 +110,10 @@ impl SurfaceRaycaster for HostMesh {
         };
         let mut hit = triangle_hit(corners, uvs, weights, ray)?;
         hit.triangle = Some(tri as u32);
+        let near_border = hit.uv.min_element() < 0.005 || hit.uv.max_element() > 0.995;
+        if self.bug == Bug::ShrunkCollider && near_border {
+            return None;
+        }
         match self.bug {
             Bug::FlippedV => hit.uv.y = 1.0 - hit.uv.y,
             Bug::ZeroDpdu => {
@@ -194,6 +201,11 @@ fn a_panic_on_a_nan_ray_is_reported_not_propagated() {
     assert!(example.contains("NaN rays"), "{example}");
     // Everything else about the surface is still checked.
     assert_eq!(report.failures().len(), 1, "{report}");
+}
+
+#[test]
+fn a_collider_smaller_than_the_canvas_is_caught_at_the_edges() {
+    assert_caught(Bug::ShrunkCollider, Property::Edge);
 }
 
 #[test]

@@ -293,7 +293,7 @@ impl Kit<'_> {
                 format!("locate({uv:?}) reported uv {:?}", p.uv)
             });
         }
-        let Some(frame) = self.frame(uv, &p) else {
+        let Some(frame) = self.frame(uv, &p, true) else {
             return;
         };
         let what = format!("locate({uv:?})");
@@ -325,9 +325,9 @@ impl Kit<'_> {
         self.grazing(&p, &frame, normal, reach);
     }
 
-    /// The finite-difference frame of `locate` at `uv`; `None` (and a
-    /// failure) when `locate` answers nowhere around it.
-    fn frame(&mut self, uv: Vec2, p: &SurfacePoint) -> Option<Frame> {
+    /// The finite-difference frame of `locate` at `uv`; `None` when `locate`
+    /// answers nowhere around it (a failure if `expected`).
+    fn frame(&mut self, uv: Vec2, p: &SurfacePoint, expected: bool) -> Option<Frame> {
         let span = self.o.uv_max - self.o.uv_min;
         let mut du = [None; 6];
         let mut dv = [None; 6];
@@ -343,6 +343,9 @@ impl Kit<'_> {
             }
         }
         let (Some(a), Some(b)) = (Frame::first(&du), Frame::first(&dv)) else {
+            if !expected {
+                return None;
+            }
             self.report.fail(Property::LocateMissing, || {
                 format!("locate answers at {uv:?} but not around it: no finite differences")
             });
@@ -656,20 +659,17 @@ impl Kit<'_> {
 
     /// A front ray at the located point of `uv`; `must_hit` for points just
     /// inside the border. Also a ray at a point just past the border, on the
-    /// tangent plane, which must miss or hit consistently.
+    /// tangent plane, which must miss or hit consistently. UVs the surface
+    /// does not carry (`locate` says `None`, as at a UV sphere's degenerate
+    /// poles) are skipped, as in the samples.
     fn edge_ray(&mut self, uv: Vec2, must_hit: bool) {
         let Some(p) = self.locate(uv) else {
-            if must_hit && self.report.located() > 0 {
-                self.report.fail(Property::Edge, || {
-                    format!("locate({uv:?}), just inside the UV region's border, answered None")
-                });
-            }
             return;
         };
         if !point_finite(&p) {
             return;
         }
-        let Some(frame) = self.frame(uv, &p) else {
+        let Some(frame) = self.frame(uv, &p, false) else {
             return;
         };
         let Some(normal) = facing_normal(&p, &frame) else {

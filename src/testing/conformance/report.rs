@@ -47,8 +47,8 @@ pub enum Property {
     /// A ray grazing the surface, or running in its tangent plane, gave an
     /// inconsistent hit.
     Grazing,
-    /// A ray at the border of the UV region missed a point just inside it, or
-    /// a ray at or just past the border gave an inconsistent hit.
+    /// A ray at a located point just inside the border of the UV region
+    /// missed it, or a ray at or just past the border gave an inconsistent hit.
     Edge,
 }
 
