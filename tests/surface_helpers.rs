@@ -56,9 +56,14 @@ proptest! {
                 // The ray was aimed at the point: distance is world units to it.
                 prop_assert!((ray.at(o.distance) - o.position).length() <= 1e-4 * (1.0 + o.distance));
                 // A hit point reported instead of weights gives the same hit.
+                // Recovering weights from a point is ill-conditioned on thin
+                // triangles: the f32 error grows with longest edge² / (2 × area).
                 let weights = triangle_barycentric(corners, o.position).expect("non-degenerate");
                 let again = triangle_hit(corners, uvs, weights, &ray).expect("same point");
-                prop_assert!(close(again.position, o.position, 1e-4));
+                let [a, b, c] = corners;
+                let longest = (b - a).length().max((c - b).length()).max((a - c).length());
+                let condition = longest * longest / (b - a).cross(c - a).length();
+                prop_assert!(close(again.position, o.position, 1e-5 * condition.max(10.0)));
             }
             // Degenerate triangles (and eyes on the point) give nothing.
             (None, None) => {}

@@ -135,16 +135,16 @@ pub fn triangle_hit(
 /// `None` for a degenerate triangle or non-finite input.
 pub fn triangle_barycentric(positions: [Vec3; 3], point: Vec3) -> Option<Vec3> {
     let [a, b, c] = positions;
-    // Least squares: the projection onto the plane.
+    // The projection onto the plane, through the normal: the Gram-matrix form
+    // (d11·d22 − d12²) cancels catastrophically in f32 on thin triangles.
     let (e1, e2, ep) = (b - a, c - a, point - a);
-    let (d11, d12, d22) = (e1.dot(e1), e1.dot(e2), e2.dot(e2));
-    let (dp1, dp2) = (ep.dot(e1), ep.dot(e2));
-    let det = d11 * d22 - d12 * d12;
+    let n = e1.cross(e2);
+    let det = n.dot(n);
     if det == 0.0 || !det.is_finite() {
         return None;
     }
-    let u = (d22 * dp1 - d12 * dp2) / det;
-    let v = (d11 * dp2 - d12 * dp1) / det;
+    let u = ep.cross(e2).dot(n) / det;
+    let v = e1.cross(ep).dot(n) / det;
     let w = Vec3::new(1.0 - u - v, u, v);
     w.is_finite().then_some(w)
 }
