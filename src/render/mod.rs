@@ -40,6 +40,10 @@ pub use text::{
     CachedText, FontError, FontId, TextAlign, TextLayout, TextOverflow, TextStyle, TextSystem,
     TextWrap,
 };
+pub use text::{
+    PathGlyph, PathMethod, PathSide, PathSpacing, PathTextLayout, PathTextOptions, StartOffset,
+    TextAnchor, TextPath,
+};
 
 /// tiny-skia path types accepted by [`Painter::fill_path`] / [`Painter::stroke_path`].
 pub use tiny_skia::{FillRule, LineCap, LineJoin, Path, PathBuilder, Stroke};

@@ -17,7 +17,7 @@
 
 use glam::{IVec2, Vec2};
 use smallvec::SmallVec;
-use tiny_skia::{FillRule, Path, Stroke};
+use tiny_skia::{FillRule, Path, Stroke, Transform};
 
 use super::Color;
 use super::blend::{
@@ -28,7 +28,7 @@ use super::image::{Image, ImageQuality};
 use super::irect::{IRect, to_i32};
 use super::path_fill::{self, MaskScratch};
 use super::shape::{CornerRadii, RoundedBox};
-use super::text::{TextLayout, TextSystem};
+use super::text::{PathTextLayout, TextLayout, TextSystem};
 use crate::geom::Rect;
 
 /// Draws into a [`PixelsMut`] target in canvas texel coordinates.
@@ -464,6 +464,68 @@ impl<'a> Painter<'a> {
                     }
                 }
             }
+        }
+    }
+
+    /// Draws text laid along a path ([`TextSystem::layout_on_path`]); the
+    /// layout's coordinates are canvas texels here (lay it out on a path in
+    /// canvas space, or offset the path by the widget's origin).
+    ///
+    /// Each glyph is filled from its outline with its own rotation, so
+    /// rotated glyphs are as crisp as upright ones (no resampled bitmaps).
+    /// Outlines are built once per (font, glyph) and cached in the
+    /// [`TextSystem`]; every fill is translation-exact like [`Painter::fill_path`].
+    pub fn draw_text_on_path(&mut self, layout: &PathTextLayout, color: Color) {
+        if color.a == 0 || self.clip.is_empty() {
+            return;
+        }
+        let Some(upem) = self.text.units_per_em(layout.font()) else {
+            return;
+        };
+        let scale = layout.font_size() / upem;
+        let src = color.premultiplied();
+        let (clip, origin) = (self.clip, self.origin);
+        let stride = self.width as usize * 4;
+        for g in layout.glyphs() {
+            if g.ink.2 <= 0.0 || g.ink.3 <= 0.0 {
+                continue;
+            }
+            let c = g.corners();
+            let lo = c[0].min(c[1]).min(c[2]).min(c[3]);
+            let hi = c[0].max(c[1]).max(c[2]).max(c[3]);
+            let bounds = Rect::from_min_max(lo - Vec2::ONE, hi + Vec2::ONE);
+            if !finite_rect(&bounds) || IRect::round_out(&bounds).intersect(&clip).is_empty() {
+                continue;
+            }
+            let Some(outline) = self.text.outline(layout.font(), g.glyph) else {
+                continue;
+            };
+            // Font units (y up) -> baseline frame (x along the tangent,
+            // y toward the glyph's up), origin at the pen.
+            let (t, k) = (g.tangent, g.scale_x);
+            let pen = g.position - t * (g.advance * 0.5);
+            let ts = Transform::from_row(
+                k * scale * t.x,
+                k * scale * t.y,
+                scale * t.y,
+                -scale * t.x,
+                pen.x,
+                pen.y,
+            );
+            let data = &mut *self.data;
+            path_fill::fill_path_transformed(
+                self.masks,
+                outline,
+                ts,
+                FillRule::Winding,
+                clip,
+                &mut |x, y, cov| {
+                    let a = (y - origin.y) as usize * stride + (x - origin.x) as usize * 4;
+                    if let Some(row) = data.get_mut(a..a + cov.len() * 4) {
+                        blend_coverage_row(row, src, cov);
+                    }
+                },
+            );
         }
     }
 }

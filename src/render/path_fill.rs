@@ -74,7 +74,24 @@ pub(crate) fn fill_path(
     region: IRect,
     blit: &mut dyn FnMut(i32, i32, &[u8]),
 ) {
-    let b = path.bounds();
+    fill_path_transformed(masks, path, Transform::identity(), rule, region, blit);
+}
+
+/// [`fill_path`] of `path` mapped by `transform` into canvas texels (e.g. a
+/// glyph outline in font units placed on a curve). The mask frame is chosen
+/// from the transformed bounds, which depend on the path and the transform
+/// only, so the coverage is as translation-exact as an untransformed fill.
+pub(crate) fn fill_path_transformed(
+    masks: &mut MaskScratch,
+    path: &Path,
+    transform: Transform,
+    rule: FillRule,
+    region: IRect,
+    blit: &mut dyn FnMut(i32, i32, &[u8]),
+) {
+    let Some(b) = path.bounds().transform(transform) else {
+        return;
+    };
     if !(b.left().is_finite()
         && b.top().is_finite()
         && b.right().is_finite()
@@ -113,7 +130,7 @@ pub(crate) fn fill_path(
             path,
             rule,
             true,
-            Transform::from_translate(-(fx as f32), -(fy as f32)),
+            transform.post_translate(-(fx as f32), -(fy as f32)),
         );
         blit_mask(mask, fx, fy, visible, blit);
     } else {
@@ -140,7 +157,7 @@ pub(crate) fn fill_path(
                     path,
                     rule,
                     true,
-                    Transform::from_translate(-(ox as f32), -(oy as f32)),
+                    transform.post_translate(-(ox as f32), -(oy as f32)),
                 );
                 blit_mask(mask, ox, oy, vis, blit);
             }

@@ -7,11 +7,15 @@
 //!
 //! Module seams: [`shape`] turns text into glyphs with advances and kerning
 //! (replaceable by a real shaper), [`layout`] breaks and aligns shaped glyphs,
-//! `glyph_cache` rasterizes lazily at draw time.
+//! `glyph_cache` rasterizes lazily at draw time. [`on_path`] lays the same
+//! shaped glyphs along a curve; those are drawn from outlines (`outline`,
+//! cached per font and glyph in font units) because they are rotated.
 
 mod cached;
 mod glyph_cache;
 pub mod layout;
+pub mod on_path;
+mod outline;
 pub(crate) mod shape;
 mod style;
 
@@ -20,11 +24,16 @@ use std::sync::{Arc, OnceLock};
 
 pub use cached::CachedText;
 pub use layout::{LineLayout, PositionedGlyph, TextLayout};
+pub use on_path::{
+    PathGlyph, PathMethod, PathSide, PathSpacing, PathTextLayout, PathTextOptions, StartOffset,
+    TextAnchor, TextPath,
+};
 pub use style::{TextAlign, TextOverflow, TextStyle, TextWrap};
 
 use crate::geom::Size;
 pub(crate) use glyph_cache::RasterGlyph;
 use glyph_cache::{GlyphCache, GlyphKey};
+use outline::OutlineCache;
 use shape::ShapedText;
 
 /// Largest font size in texels; larger sizes are clamped (a glyph bitmap at
@@ -66,7 +75,11 @@ pub struct TextSystem {
     /// Shared so the embedded fonts are parsed once per process, not per UI
     /// (parsing DejaVu Sans takes tens of milliseconds).
     fonts: Vec<Arc<fontdue::Font>>,
+    /// The bytes of each font (same index as `fonts`): fontdue keeps no
+    /// outlines, and glyphs drawn at an angle are filled from them.
+    font_data: Vec<FontData>,
     cache: GlyphCache,
+    outlines: OutlineCache,
     #[cfg(feature = "default-font")]
     bold: Option<FontId>,
 }
@@ -77,6 +90,7 @@ impl fmt::Debug for TextSystem {
             .field("fonts", &self.fonts.len())
             .field("cached_glyphs", &self.cache.len())
             .field("rasterizations", &self.cache.rasterizations())
+            .field("cached_outlines", &self.outlines.len())
             .finish()
     }
 }
@@ -98,7 +112,7 @@ impl TextSystem {
             static REGULAR: OnceLock<Option<Arc<fontdue::Font>>> = OnceLock::new();
             // The embedded font is known-good; failure would only mean a broken build.
             if let Some(f) = REGULAR.get_or_init(|| parse_font(dejavu::sans::regular()).ok()) {
-                ts.fonts.push(Arc::clone(f));
+                ts.push_font(Arc::clone(f), FontData::Static(dejavu::sans::regular()));
             }
         }
         ts
@@ -108,7 +122,9 @@ impl TextSystem {
     pub fn without_fonts() -> TextSystem {
         TextSystem {
             fonts: Vec::new(),
+            font_data: Vec::new(),
             cache: GlyphCache::default(),
+            outlines: OutlineCache::default(),
             #[cfg(feature = "default-font")]
             bold: None,
         }
@@ -117,12 +133,13 @@ impl TextSystem {
     /// Loads a TrueType / OpenType font from bytes.
     pub fn add_font(&mut self, bytes: &[u8]) -> Result<FontId, FontError> {
         let font = parse_font(bytes)?;
-        Ok(self.push_font(font))
+        Ok(self.push_font(font, FontData::Shared(Arc::from(bytes))))
     }
 
-    fn push_font(&mut self, font: Arc<fontdue::Font>) -> FontId {
+    fn push_font(&mut self, font: Arc<fontdue::Font>, data: FontData) -> FontId {
         let id = FontId(self.fonts.len() as u32);
         self.fonts.push(font);
+        self.font_data.push(data);
         id
     }
 
@@ -136,7 +153,7 @@ impl TextSystem {
         let font = BOLD
             .get_or_init(|| parse_font(dejavu::sans::bold()))
             .clone()?;
-        let id = self.push_font(font);
+        let id = self.push_font(font, FontData::Static(dejavu::sans::bold()));
         self.bold = Some(id);
         Ok(id)
     }
@@ -172,6 +189,40 @@ impl TextSystem {
         }
     }
 
+    /// Lays `text` along `path` (see [`on_path`]): shaped and kerned like
+    /// [`TextSystem::layout`] (one line: `'\n'` does not break), each glyph's
+    /// mid-baseline point on the path. Never panics; a degenerate path or
+    /// non-finite options give an empty layout or are treated as 0.
+    pub fn layout_on_path(
+        &self,
+        text: &str,
+        style: &TextStyle,
+        path: &dyn TextPath,
+        options: &PathTextOptions,
+    ) -> PathTextLayout {
+        let Some(shaped) = self.shape(text, style) else {
+            return PathTextLayout::empty();
+        };
+        on_path::layout(&shaped, self.x_height(style), path, options)
+    }
+
+    /// The x-height of `style`'s font in texels (the height of 'x'; half the
+    /// size when the font has no 'x').
+    pub fn x_height(&self, style: &TextStyle) -> f32 {
+        let px = style.effective_size();
+        match self.resolve(style.font) {
+            Some((_, f)) if f.lookup_glyph_index('x') != 0 => {
+                let h = f.metrics('x', px).bounds.height;
+                if h.is_finite() && h > 0.0 {
+                    h
+                } else {
+                    px * 0.5
+                }
+            }
+            _ => px * 0.5,
+        }
+    }
+
     /// The size `text` needs within `max_width` texels (see [`TextLayout::size`]).
     pub fn measure(&self, text: &str, style: &TextStyle, max_width: f32) -> Size {
         self.layout(text, style, max_width).size()
@@ -198,9 +249,30 @@ impl TextSystem {
         self.cache.len()
     }
 
-    /// Drops all cached glyph bitmaps (e.g. after a UI scale change).
+    /// Drops all cached glyph bitmaps and outlines (e.g. after a UI scale change).
     pub fn clear_glyph_cache(&mut self) {
         self.cache.clear();
+        self.outlines.clear();
+    }
+
+    /// Glyph outlines built since creation (for glyphs drawn along a path).
+    /// Drawing the same glyphs again builds nothing.
+    pub fn outline_builds(&self) -> u64 {
+        self.outlines.builds()
+    }
+
+    /// The outline of a glyph in font units (y up), built on first request;
+    /// `None` for glyphs without one (spaces) or an unknown font.
+    pub(crate) fn outline(&mut self, font: FontId, glyph: u16) -> Option<&tiny_skia::Path> {
+        let data = self.font_data.get(font.0 as usize)?;
+        self.outlines.get_or_build(font, glyph, data.bytes())
+    }
+
+    /// Font units per em of a loaded font (what outlines are measured in).
+    pub(crate) fn units_per_em(&self, font: FontId) -> Option<f32> {
+        let f = self.fonts.get(font.0 as usize)?;
+        let u = f.units_per_em();
+        (u.is_finite() && u > 0.0).then_some(u)
     }
 
     /// The coverage bitmap of a glyph, rasterized on first request.
@@ -215,6 +287,25 @@ impl TextSystem {
             px_bits: px.to_bits(),
         };
         Some(self.cache.get_or_rasterize(key, f))
+    }
+}
+
+/// The bytes a font was loaded from.
+#[derive(Clone)]
+enum FontData {
+    /// Embedded in the binary (the default fonts).
+    #[cfg_attr(not(feature = "default-font"), allow(dead_code))]
+    Static(&'static [u8]),
+    /// Copied from [`TextSystem::add_font`]'s argument.
+    Shared(Arc<[u8]>),
+}
+
+impl FontData {
+    fn bytes(&self) -> &[u8] {
+        match self {
+            FontData::Static(b) => b,
+            FontData::Shared(b) => b,
+        }
     }
 }
 

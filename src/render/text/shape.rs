@@ -34,6 +34,9 @@ pub(crate) struct ShapedGlyph {
     pub top: i32,
     pub width: u32,
     pub height: u32,
+    /// Exact outline box `(left, top, width, height)` relative to the pen
+    /// origin, y down, texels (the bitmap box above is this rounded out).
+    pub outline: (f32, f32, f32, f32),
 }
 
 /// Text shaped with one font at one size, split into paragraphs at `'\n'`.
@@ -72,6 +75,15 @@ fn glyph_for(font: &fontdue::Font, index: u16, px: f32, byte: u32, kind: GlyphKi
         top: -(m.ymin.saturating_add(height as i32)),
         width: m.width as u32,
         height,
+        outline: {
+            let b = m.bounds;
+            let v = (b.xmin, -(b.ymin + b.height), b.width, b.height);
+            if v.0.is_finite() && v.1.is_finite() && v.2.is_finite() && v.3.is_finite() {
+                v
+            } else {
+                (0.0, 0.0, 0.0, 0.0)
+            }
+        },
     }
 }
 
