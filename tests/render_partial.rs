@@ -2,7 +2,7 @@
 //!
 //! Random UI trees (text of several sizes, rounded and overlapping shapes that
 //! overflow their rects, images, clip containers with scrolling, z-indices,
-//! popups) and random sequences of changes (hover via pointer moves, presses,
+//! popups, text on arcs through `CurvedLabel`) and random sequences of changes (hover via pointer moves, presses,
 //! text edits, moves, resizes, insert / remove, visibility, enabled, z-index,
 //! reordering, scroll, popup open / close, canvas resize, background). After
 //! every step, the canvas `Ui::render` updated incrementally must equal a full
@@ -10,12 +10,14 @@
 //! returned damage must cover every texel that changed.
 
 use diegetic::glam::Vec2;
+use diegetic::render::{ArcPath, PathSide, PathTextOptions, StartOffset};
 use diegetic::render::{FillRule, Image, ImageQuality, PathBuilder};
 use diegetic::{
     BoxConstraints, CachedText, Canvas, Color, CornerRadii, EventCtx, LayoutCtx, PaintCtx,
     PixelRect, PointerButton, PointerId, PointerInput, PopupOptions, Rect, Size, StatusChange,
     TextAlign, TextStyle, Ui, Widget, WidgetId,
 };
+use diegetic_widgets::CurvedLabel;
 use proptest::prelude::*;
 
 #[derive(Clone, Debug)]
@@ -217,7 +219,7 @@ enum Op {
 fn insert() -> impl Strategy<Value = Op> {
     (
         any::<u8>(),
-        0u8..4,
+        0u8..5,
         (-10i16..100, -10i16..80, 1u8..60, 1u8..40),
         any::<u8>(),
         any::<u8>(),
@@ -254,6 +256,29 @@ fn op() -> impl Strategy<Value = Op> {
         1 => any::<u8>().prop_map(Op::Background),
         1 => Just(Op::Nothing),
     ]
+}
+
+/// Text on an arc, clickable (so hover and focus repaint it), its glyphs
+/// overflowing the rect (cut by the painter's clip).
+fn curved_label(hue: u8, param: u8) -> CurvedLabel {
+    let arc = ArcPath::new(
+        Vec2::new(20.0, 24.0 + f32::from(param % 8)),
+        14.0 + f32::from(param % 16),
+        -std::f32::consts::PI + f32::from(hue) * 0.01,
+        if param.is_multiple_of(2) { 3.0 } else { -3.0 },
+    );
+    let options = PathTextOptions::default()
+        .with_start_offset(StartOffset::Texels(f32::from(param % 5) * 1.25))
+        .with_side(if param.is_multiple_of(3) {
+            PathSide::Right
+        } else {
+            PathSide::Left
+        });
+    CurvedLabel::new(WORDS[param as usize % WORDS.len()], arc)
+        .with_options(options)
+        .with_font_size([8.0, 11.0, 14.5][param as usize % 3])
+        .with_color(Color::rgba(hue, 220, 255 - hue, 230))
+        .clickable()
 }
 
 const WORDS: &[&str] = &[
@@ -303,7 +328,7 @@ impl World {
         }
     }
 
-    fn add(&mut self, parent: WidgetId, rect: Rect, w: W) -> Option<WidgetId> {
+    fn add(&mut self, parent: WidgetId, rect: Rect, w: impl Widget) -> Option<WidgetId> {
         let index = self.ui.children(parent).len();
         if let Ok(mut h) = self.ui.widget_mut(parent)
             && let Some(pw) = h.downcast_mut::<W>()
@@ -351,6 +376,10 @@ impl World {
                     f32::from(rect.2),
                     f32::from(rect.3) * 0.5 + 1.0,
                 );
+                if kind == 4 {
+                    self.add(parent, r, curved_label(hue, param));
+                    return;
+                }
                 let kind = match kind {
                     0 => Kind::Panel {
                         radius: f32::from(param % 12),
@@ -445,6 +474,17 @@ impl World {
             }
             Op::EditText(i, t) => {
                 if let Some(id) = self.live(i)
+                    && let Ok(mut h) = self.ui.widget_mut(id)
+                    && let Some(c) = h.downcast_mut::<CurvedLabel>()
+                {
+                    let mut s = c.text().to_string();
+                    if t % 3 == 0 {
+                        s.pop();
+                    } else {
+                        s.push(char::from(b'a' + t % 26));
+                    }
+                    c.set_text(&s);
+                } else if let Some(id) = self.live(i)
                     && let Ok(mut h) = self.ui.widget_mut(id)
                     && let Some(w) = h.downcast_mut::<W>()
                     && let Some(text) = &mut w.text

@@ -476,7 +476,7 @@ fn golden_rotated_glyphs_from_outlines() {
     let canvas = render(380, 250, &mut ts, |p| {
         p.draw_text(&upright, Vec2::new(12.0, 4.0), Color::WHITE);
         for l in &layouts {
-            p.draw_text_on_path(l, Color::WHITE);
+            p.draw_text_on_path(l, Vec2::ZERO, Color::WHITE);
         }
     });
     let golden = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -492,10 +492,14 @@ fn drawing_again_builds_no_outlines_and_partial_equals_full() {
         r: 40.0,
     };
     let l = ts.layout_on_path("cached outlines", &style(), &c, &PathTextOptions::default());
-    let full = render(128, 128, &mut ts, |p| p.draw_text_on_path(&l, Color::WHITE));
+    let full = render(128, 128, &mut ts, |p| {
+        p.draw_text_on_path(&l, Vec2::ZERO, Color::WHITE)
+    });
     let builds = ts.outline_builds();
     assert!(builds > 0);
-    let again = render(128, 128, &mut ts, |p| p.draw_text_on_path(&l, Color::WHITE));
+    let again = render(128, 128, &mut ts, |p| {
+        p.draw_text_on_path(&l, Vec2::ZERO, Color::WHITE)
+    });
     assert_eq!(ts.outline_builds(), builds);
     assert_eq!(full.pixels(), again.pixels());
     assert!(full.pixels().chunks(4).any(|p| p[0] > 200), "some ink");
@@ -508,7 +512,7 @@ fn drawing_again_builds_no_outlines_and_partial_equals_full() {
             Color::from_rgb_u32(0x14161c),
             &mut ts,
             &mut scratch,
-            |p| p.draw_text_on_path(&l, Color::WHITE),
+            |p| p.draw_text_on_path(&l, Vec2::ZERO, Color::WHITE),
         );
         assert_eq!(part.pixels(), full.pixels(), "rect {x},{y} {w}x{h}");
     }

@@ -37,12 +37,12 @@ pub use path_fill::MaskScratch;
 pub use repaint::PaintScratch;
 pub use shape::CornerRadii;
 pub use text::{
-    CachedText, FontError, FontId, TextAlign, TextLayout, TextOverflow, TextStyle, TextSystem,
-    TextWrap,
+    ArcPath, PathGlyph, PathMethod, PathSide, PathSpacing, PathTextLayout, PathTextOptions,
+    StartOffset, TextAnchor, TextPath,
 };
 pub use text::{
-    PathGlyph, PathMethod, PathSide, PathSpacing, PathTextLayout, PathTextOptions, StartOffset,
-    TextAnchor, TextPath,
+    CachedText, FontError, FontId, TextAlign, TextLayout, TextOverflow, TextStyle, TextSystem,
+    TextWrap,
 };
 
 /// tiny-skia path types accepted by [`Painter::fill_path`] / [`Painter::stroke_path`].

@@ -467,16 +467,16 @@ impl<'a> Painter<'a> {
         }
     }
 
-    /// Draws text laid along a path ([`TextSystem::layout_on_path`]); the
-    /// layout's coordinates are canvas texels here (lay it out on a path in
-    /// canvas space, or offset the path by the widget's origin).
+    /// Draws text laid along a path ([`TextSystem::layout_on_path`]) with
+    /// the path's origin at `origin` (canvas texels; not rounded: a path in
+    /// widget-local texels is drawn at the widget's rect origin).
     ///
     /// Each glyph is filled from its outline with its own rotation, so
     /// rotated glyphs are as crisp as upright ones (no resampled bitmaps).
     /// Outlines are built once per (font, glyph) and cached in the
     /// [`TextSystem`]; every fill is translation-exact like [`Painter::fill_path`].
-    pub fn draw_text_on_path(&mut self, layout: &PathTextLayout, color: Color) {
-        if color.a == 0 || self.clip.is_empty() {
+    pub fn draw_text_on_path(&mut self, layout: &PathTextLayout, origin: Vec2, color: Color) {
+        if color.a == 0 || self.clip.is_empty() || !origin.is_finite() {
             return;
         }
         let Some(upem) = self.text.units_per_em(layout.font()) else {
@@ -484,13 +484,13 @@ impl<'a> Painter<'a> {
         };
         let scale = layout.font_size() / upem;
         let src = color.premultiplied();
-        let (clip, origin) = (self.clip, self.origin);
+        let (clip, target) = (self.clip, self.origin);
         let stride = self.width as usize * 4;
         for g in layout.glyphs() {
             if g.ink.2 <= 0.0 || g.ink.3 <= 0.0 {
                 continue;
             }
-            let c = g.corners();
+            let c = g.corners().map(|c| c + origin);
             let lo = c[0].min(c[1]).min(c[2]).min(c[3]);
             let hi = c[0].max(c[1]).max(c[2]).max(c[3]);
             let bounds = Rect::from_min_max(lo - Vec2::ONE, hi + Vec2::ONE);
@@ -503,7 +503,7 @@ impl<'a> Painter<'a> {
             // Font units (y up) -> baseline frame (x along the tangent,
             // y toward the glyph's up), origin at the pen.
             let (t, k) = (g.tangent, g.scale_x);
-            let pen = g.position - t * (g.advance * 0.5);
+            let pen = origin + g.position - t * (g.advance * 0.5);
             let ts = Transform::from_row(
                 k * scale * t.x,
                 k * scale * t.y,
@@ -520,7 +520,7 @@ impl<'a> Painter<'a> {
                 FillRule::Winding,
                 clip,
                 &mut |x, y, cov| {
-                    let a = (y - origin.y) as usize * stride + (x - origin.x) as usize * 4;
+                    let a = (y - target.y) as usize * stride + (x - target.x) as usize * 4;
                     if let Some(row) = data.get_mut(a..a + cov.len() * 4) {
                         blend_coverage_row(row, src, cov);
                     }

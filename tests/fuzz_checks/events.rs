@@ -1,5 +1,5 @@
 //! Checker `events`: random event sequences over four pointers and the
-//! keyboard, mixed with tree mutations (insert, remove — also of the hovered,
+//! keyboard over scripted widgets and `CurvedLabel`s, mixed with tree mutations (insert, remove — also of the hovered,
 //! captured, focused widget and of popup roots and owners —, reparent,
 //! reorder, hide, disable, canvas resize, root replacement). Widgets react
 //! from a decoded script: they handle, emit, capture / release, take / resign
@@ -25,6 +25,9 @@ use diegetic::{
     PointerOptions, PopupClose, PopupOptions, Rect, Size, StatusChange, TextStyle, Ui, Widget,
     WidgetId,
 };
+
+use diegetic::render::{ArcPath, PathSide, PathTextOptions, StartOffset};
+use diegetic_widgets::CurvedLabel;
 
 use crate::common::{half, wild_f32};
 
@@ -299,9 +302,38 @@ enum Op {
     SetRoot,
     PointerOptions(u8, u8),
     Update,
+    /// Adds a `CurvedLabel` (text on an arc; clickable for odd parameters).
+    InsertCurved(u8, u8),
+    /// Edits the text of a `CurvedLabel`, if the picked widget is one.
+    EditCurved(u8, u8),
 }
 
 const POINTERS: u32 = 4;
+
+/// Text on an arc that sticks out of the widget's rect (the painter cuts
+/// it); clickable ones take hover, press and focus on their text band.
+fn curved_label(p: u8) -> CurvedLabel {
+    let arc = ArcPath::new(
+        Vec2::new(20.0, 26.0),
+        8.0 + f32::from(p % 24),
+        -3.0,
+        if p & 2 == 0 { 2.5 } else { -7.0 },
+    );
+    let options = PathTextOptions::default()
+        .with_start_offset(StartOffset::Fraction(f32::from(p % 7) / 7.0))
+        .with_side(if p & 4 == 0 {
+            PathSide::Left
+        } else {
+            PathSide::Right
+        });
+    let label = CurvedLabel::new(
+        ["dial", "AVA around", "", "日本"][usize::from(p / 8) % 4],
+        arc,
+    )
+    .with_options(options)
+    .with_font_size([7.0, 10.0, 13.0][usize::from(p) % 3]);
+    if p & 1 == 1 { label.clickable() } else { label }
+}
 
 fn pointer_input(kind: u8, extra: u8) -> PointerInput {
     let button = match extra % 4 {
@@ -558,6 +590,28 @@ impl Run {
                 );
             }
             Op::Update => ui.update(),
+            Op::InsertCurved(k, p) => {
+                if let Some(parent) = self.pick(k)
+                    && !full(&self.shared)
+                    && let Ok(id) = self.ui.add_child(parent, curved_label(p))
+                {
+                    self.shared.borrow_mut().created.push(id);
+                }
+            }
+            Op::EditCurved(k, t) => {
+                if let Some(id) = self.pick(k)
+                    && let Ok(mut h) = self.ui.widget_mut(id)
+                    && let Some(c) = h.downcast_mut::<CurvedLabel>()
+                {
+                    let mut text = c.text().to_string();
+                    if t % 3 == 0 {
+                        text.pop();
+                    } else {
+                        text.push(char::from(b'a' + t % 26));
+                    }
+                    c.set_text(&text);
+                }
+            }
         }
         Ok(())
     }

@@ -12,7 +12,7 @@ pub use containers::{
     Stack,
 };
 pub use controls::{
-    Button, Checkbox, Image, ImageFit, Label, Orientation, ProgressBar, Slider, Toggle,
+    Button, Checkbox, CurvedLabel, Image, ImageFit, Label, Orientation, ProgressBar, Slider, Toggle,
 };
 
 pub mod theme;

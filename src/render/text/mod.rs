@@ -11,6 +11,7 @@
 //! shaped glyphs along a curve; those are drawn from outlines (`outline`,
 //! cached per font and glyph in font units) because they are rotated.
 
+mod arc_path;
 mod cached;
 mod glyph_cache;
 pub mod layout;
@@ -22,6 +23,7 @@ mod style;
 use std::fmt;
 use std::sync::{Arc, OnceLock};
 
+pub use arc_path::ArcPath;
 pub use cached::CachedText;
 pub use layout::{LineLayout, PositionedGlyph, TextLayout};
 pub use on_path::{

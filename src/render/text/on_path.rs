@@ -299,6 +299,24 @@ impl PathTextLayout {
         self.path_length
     }
 
+    /// Whether `point` (texels, the path's space) lies in the band the text
+    /// occupies, widened by `pad` texels: inside some glyph's advance cell
+    /// (its advance along the baseline × the font's descent..ascent), so the
+    /// gaps between words count and the space beside the path does not. For
+    /// hit testing text on a curve.
+    pub fn band_contains(&self, point: Vec2, pad: f32) -> bool {
+        let pad = if pad.is_finite() { pad.max(0.0) } else { 0.0 };
+        if !point.is_finite() {
+            return false;
+        }
+        self.glyphs.iter().any(|g| {
+            let d = point - g.position;
+            let u = d.dot(g.tangent);
+            let v = d.dot(g.up());
+            u.abs() <= g.advance * 0.5 + pad && v <= self.ascent + pad && v >= self.descent - pad
+        })
+    }
+
     /// The box around every visible glyph's ink, texels, one texel of margin
     /// for antialiasing; `Rect::ZERO` when nothing has ink. Use it as paint bounds.
     pub fn ink_bounds(&self) -> Rect {

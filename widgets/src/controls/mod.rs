@@ -1,4 +1,4 @@
-//! Interactive and display controls: [`Label`], [`Button`], [`Checkbox`],
+//! Interactive and display controls: [`Label`], [`CurvedLabel`], [`Button`], [`Checkbox`],
 //! [`Toggle`], [`Slider`], [`Image`] and [`ProgressBar`].
 //!
 //! Every control keeps its own `enabled` flag (set with the `enabled(bool)`
@@ -8,6 +8,7 @@
 
 mod button;
 mod checkbox;
+mod curved_label;
 mod image;
 mod label;
 mod press;
@@ -17,6 +18,7 @@ mod visual;
 
 pub use button::Button;
 pub use checkbox::{Checkbox, Toggle};
+pub use curved_label::CurvedLabel;
 pub use image::{Image, ImageFit};
 pub use label::Label;
 pub use progress::ProgressBar;
