@@ -48,6 +48,7 @@ pub use glam;
 pub mod effects;
 pub mod geom;
 pub mod render;
+pub mod spline;
 pub mod surface;
 
 pub use effects::{Crt, CrtFrame};

@@ -1,0 +1,298 @@
+//! Arc length: adaptive Gauss–Legendre quadrature per segment into a
+//! cumulative table of smooth pieces, and its inverse by Newton's method with
+//! a bisection guard. All in f64.
+
+use glam::DVec3;
+
+use super::bezier::CubicBezier;
+use super::curve::{Loc, Spline};
+use super::point::SplinePoint;
+
+/// 5-point Gauss–Legendre nodes and weights on `[-1, 1]`.
+const GL_X: [f64; 5] = [
+    -0.906_179_845_938_664,
+    -0.538_469_310_105_683,
+    0.0,
+    0.538_469_310_105_683,
+    0.906_179_845_938_664,
+];
+const GL_W: [f64; 5] = [
+    0.236_926_885_056_189,
+    0.478_628_670_499_366,
+    0.568_888_888_888_889,
+    0.478_628_670_499_366,
+    0.236_926_885_056_189,
+];
+
+/// Relative tolerance per piece (against the segment's control-polygon length).
+const REL_TOL: f64 = 1e-12;
+/// Deepest bisection of a segment (pieces no narrower than 2⁻²⁴ of it):
+/// only reached at cusps, where the speed has a kink.
+const MAX_DEPTH: u32 = 24;
+
+/// Arc length of `b` over `[a, c]` by 5-point Gauss–Legendre.
+pub(crate) fn gauss_length(b: &CubicBezier<DVec3>, a: f64, c: f64) -> f64 {
+    let half = 0.5 * (c - a);
+    let mid = 0.5 * (c + a);
+    let mut sum = 0.0;
+    for k in 0..5 {
+        sum += GL_W[k] * b.derivative(mid + half * GL_X[k]).length();
+    }
+    sum * half
+}
+
+/// One smooth piece `[x0, x1]` of segment `seg`, starting at arc length `s0`
+/// from the start of the curve.
+#[derive(Clone, Copy, Debug)]
+struct Piece {
+    seg: u32,
+    x0: f64,
+    x1: f64,
+    s0: f64,
+}
+
+/// Cumulative arc-length table over all segments.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct ArcTable {
+    pieces: Vec<Piece>,
+    /// Index of the first piece of each segment; one extra entry at the end.
+    seg_first: Vec<u32>,
+    total: f64,
+}
+
+impl ArcTable {
+    pub(crate) fn new(segments: &[CubicBezier<DVec3>]) -> Self {
+        let mut table = ArcTable {
+            pieces: Vec::with_capacity(segments.len() * 8),
+            seg_first: Vec::with_capacity(segments.len() + 1),
+            total: 0.0,
+        };
+        for (i, b) in segments.iter().enumerate() {
+            table.seg_first.push(table.pieces.len() as u32);
+            let polygon = (b.p1 - b.p0).length() + (b.p2 - b.p1).length() + (b.p3 - b.p2).length();
+            let tol = REL_TOL * polygon;
+            // Start from quarters so every piece is small enough for a
+            // good Newton start when inverting.
+            for q in 0..4 {
+                let a = q as f64 * 0.25;
+                let c = a + 0.25;
+                let whole = gauss_length(b, a, c);
+                table.refine(b, i as u32, a, c, whole, tol, 2);
+            }
+        }
+        table.seg_first.push(table.pieces.len() as u32);
+        table
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn refine(
+        &mut self,
+        b: &CubicBezier<DVec3>,
+        seg: u32,
+        a: f64,
+        c: f64,
+        whole: f64,
+        tol: f64,
+        depth: u32,
+    ) {
+        let m = 0.5 * (a + c);
+        let left = gauss_length(b, a, m);
+        let right = gauss_length(b, m, c);
+        if depth >= MAX_DEPTH || (left + right - whole).abs() <= tol {
+            self.push(seg, a, m, left);
+            self.push(seg, m, c, right);
+        } else {
+            self.refine(b, seg, a, m, left, tol, depth + 1);
+            self.refine(b, seg, m, c, right, tol, depth + 1);
+        }
+    }
+
+    fn push(&mut self, seg: u32, x0: f64, x1: f64, len: f64) {
+        self.pieces.push(Piece {
+            seg,
+            x0,
+            x1,
+            s0: self.total,
+        });
+        self.total += len;
+    }
+
+    pub(crate) fn total(&self) -> f64 {
+        self.total
+    }
+
+    fn piece_end(&self, k: usize) -> f64 {
+        self.pieces.get(k + 1).map_or(self.total, |p| p.s0)
+    }
+
+    /// Arc length from the curve's start to `l`.
+    pub(crate) fn distance_at(&self, segments: &[CubicBezier<DVec3>], l: Loc) -> f64 {
+        let first = self.seg_first[l.seg] as usize;
+        let last = self.seg_first[l.seg + 1] as usize;
+        let range = &self.pieces[first..last];
+        let k = first + range.partition_point(|p| p.x0 <= l.x).saturating_sub(1);
+        let p = self.pieces[k];
+        (p.s0 + gauss_length(&segments[l.seg], p.x0, l.x)).clamp(p.s0, self.piece_end(k))
+    }
+
+    /// The location at arc length `s` in `[0, total]` from the start.
+    pub(crate) fn locate(&self, segments: &[CubicBezier<DVec3>], s: f64) -> Loc {
+        let k = self.pieces.partition_point(|p| p.s0 <= s).saturating_sub(1);
+        let p = self.pieces[k];
+        let b = &segments[p.seg as usize];
+        let len = self.piece_end(k) - p.s0;
+        let r = s - p.s0;
+        let seg = p.seg as usize;
+        if len.is_nan() || len <= 0.0 || r <= 0.0 {
+            return Loc { seg, x: p.x0 };
+        }
+        if r >= len {
+            return Loc { seg, x: p.x1 };
+        }
+        // Newton on f(x) = length(x0, x) − r, f′ = |B′(x)|, kept inside the
+        // bracket [lo, hi] (f(lo) < 0 < f(hi)); a step leaving it bisects.
+        let (mut lo, mut hi) = (p.x0, p.x1);
+        let mut x = p.x0 + (p.x1 - p.x0) * (r / len);
+        let eps = 1e-13 * len.max(f64::MIN_POSITIVE);
+        for _ in 0..40 {
+            let f = gauss_length(b, p.x0, x) - r;
+            if f.abs() <= eps {
+                break;
+            }
+            if f < 0.0 {
+                lo = x;
+            } else {
+                hi = x;
+            }
+            let speed = b.derivative(x).length();
+            let next = x - f / speed;
+            x = if speed > 0.0 && next > lo && next < hi {
+                next
+            } else {
+                0.5 * (lo + hi)
+            };
+            if hi - lo <= 1e-15 {
+                break;
+            }
+        }
+        Loc { seg, x }
+    }
+}
+
+impl<P: SplinePoint> Spline<P> {
+    /// Total arc length, in the points' units.
+    pub fn length(&self) -> f32 {
+        self.table.total() as f32
+    }
+
+    /// Applies the distance rules of the type docs: clamp on open splines,
+    /// wrap on closed ones, NaN → 0.
+    pub(crate) fn wrap_distance(&self, s: f64) -> f64 {
+        let total = self.table.total();
+        if s.is_nan() {
+            0.0
+        } else if self.is_closed() {
+            if s.is_finite() && total > 0.0 {
+                s.rem_euclid(total)
+            } else {
+                0.0
+            }
+        } else {
+            s.clamp(0.0, total)
+        }
+    }
+
+    pub(crate) fn loc_at_distance(&self, s: f64) -> Loc {
+        self.table.locate(&self.wide, self.wrap_distance(s))
+    }
+
+    /// The global parameter `t` at arc length `s` from the start (inverse of
+    /// [`distance_at_param`](Self::distance_at_param)). Where the curve has
+    /// zero-length stretches the first parameter reaching `s` is returned.
+    pub fn param_at_distance(&self, s: f32) -> f32 {
+        self.param_of(self.loc_at_distance(s as f64)) as f32
+    }
+
+    /// The point at arc length `s`.
+    pub fn position_at_distance(&self, s: f32) -> P {
+        let l = self.loc_at_distance(s as f64);
+        P::from_dvec3(self.wide[l.seg].position(l.x))
+    }
+
+    /// The unit tangent (direction of travel) at arc length `s`; see
+    /// [`tangent`](Self::tangent) for where the curve stops.
+    pub fn tangent_at_distance(&self, s: f32) -> P {
+        P::from_dvec3(self.unit_tangent(self.loc_at_distance(s as f64)))
+    }
+
+    /// Arc length from the start to parameter `t`.
+    pub fn distance_at_param(&self, t: f32) -> f32 {
+        self.table.distance_at(&self.wide, self.locate(t as f64)) as f32
+    }
+
+    /// Evenly spaced points by arc length: `(s, point)` for `s = 0, spacing,
+    /// 2·spacing, …` below the length, then the end (`s = length`) once, so
+    /// the last gap may be shorter; on a closed loop the end is the start
+    /// again. A NaN, infinite or non-positive spacing yields only the start
+    /// and the end; spacing is raised so there are at most 2²⁰ samples.
+    /// Never allocates.
+    pub fn samples_by_distance(&self, spacing: f32) -> DistanceSamples<'_, P> {
+        let total = self.table.total();
+        let spacing = spacing as f64;
+        let spacing = if spacing.is_finite() && spacing > 0.0 {
+            spacing.max(total / MAX_SAMPLES as f64)
+        } else {
+            f64::INFINITY
+        };
+        DistanceSamples {
+            spline: self,
+            spacing,
+            k: 0,
+            done: false,
+        }
+    }
+}
+
+/// Most samples [`Spline::samples_by_distance`] yields (2²⁰).
+pub const MAX_SAMPLES: usize = 1 << 20;
+
+/// Iterator of [`Spline::samples_by_distance`]: `(arc length, point)`.
+#[derive(Clone, Debug)]
+pub struct DistanceSamples<'a, P> {
+    spline: &'a Spline<P>,
+    spacing: f64,
+    k: u64,
+    done: bool,
+}
+
+impl<P: SplinePoint> Iterator for DistanceSamples<'_, P> {
+    type Item = (f32, P);
+
+    fn next(&mut self) -> Option<(f32, P)> {
+        if self.done {
+            return None;
+        }
+        let total = self.spline.table.total();
+        // (k = 0 first: 0 · ∞ would be NaN.)
+        let s = if self.k == 0 {
+            0.0
+        } else {
+            self.k as f64 * self.spacing
+        };
+        let (s, l) = if s < total || self.k == 0 {
+            self.k += 1;
+            (
+                s.min(total),
+                self.spline.table.locate(&self.spline.wide, s.min(total)),
+            )
+        } else {
+            self.done = true;
+            let last = self.spline.wide.len() - 1;
+            (total, Loc { seg: last, x: 1.0 })
+        };
+        Some((
+            s as f32,
+            P::from_dvec3(self.spline.wide[l.seg].position(l.x)),
+        ))
+    }
+}

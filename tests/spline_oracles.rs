@@ -1,0 +1,189 @@
+//! Spline fast paths against brute-force oracles: arc length against a
+//! 10⁶-chord polyline, the inverse by re-measuring, nearest point against
+//! dense sampling.
+
+mod spline_support;
+
+use diegetic::glam::{Vec2, Vec3};
+use diegetic::spline::{Spline, SplinePoint};
+use proptest::prelude::*;
+use spline_support::{
+    KINDS, Kind, brute_nearest, extras2, extras3, points2, points3, reference_distance,
+};
+
+fn check_length<P: SplinePoint>(s: &Spline<P>, kind: Kind) {
+    let n = s.segments().len() as f64;
+    let reference = reference_distance(s, n, 1_000_000);
+    let len = s.length() as f64;
+    assert!(
+        (len - reference).abs() <= 1e-5 * reference,
+        "{kind:?}: length {len} vs polyline {reference}"
+    );
+}
+
+fn check_inverse<P: SplinePoint>(s: &Spline<P>, kind: Kind, fractions: &[f64]) {
+    let len = s.length() as f64;
+    for &f in fractions {
+        let d = (f * len) as f32;
+        let t = s.param_at_distance(d) as f64;
+        let truth = reference_distance(s, t, 200_000);
+        assert!(
+            (truth - d as f64).abs() <= 1e-4 * len,
+            "{kind:?}: param_at_distance({d}) = {t}, which is at {truth}"
+        );
+        let p = s.position_at_distance(d).to_dvec3();
+        let q = s.position(t as f32).to_dvec3();
+        assert!(
+            (p - q).length() <= 1e-4 * len,
+            "{kind:?}: position_at_distance"
+        );
+        // And back again.
+        let back = s.distance_at_param(t as f32) as f64;
+        assert!(
+            (back - d as f64).abs() <= 1e-4 * len,
+            "{kind:?}: distance_at_param"
+        );
+    }
+}
+
+fn check_nearest<P: SplinePoint>(s: &Spline<P>, kind: Kind, queries: &[P]) {
+    let len = s.length() as f64;
+    let per = 4000;
+    for &q in queries {
+        let near = s.nearest(q);
+        let (brute, _) = brute_nearest(s, q, per);
+        let ours = near.distance as f64;
+        // Global: never worse than the dense sampling (up to f32 rounding)...
+        assert!(
+            ours <= brute + 1e-5 * len.max(1.0),
+            "{kind:?}: nearest {ours} but sampling found {brute} for {q:?}"
+        );
+        // ...and not better than the true minimum, which sampling
+        // overestimates by at most half the largest sample gap.
+        let gap = len / (s.segments().len() * per) as f64 * 4.0;
+        assert!(
+            ours >= brute - gap - 1e-5,
+            "{kind:?}: {ours} below the curve's minimum {brute}"
+        );
+        // The answer is self-consistent.
+        let p = near.point.to_dvec3();
+        assert!(((p - q.to_dvec3()).length() - ours).abs() <= 1e-4 * len.max(1.0));
+        assert!((s.position(near.t).to_dvec3() - p).length() <= 1e-4 * len.max(1.0));
+        let along = s.distance_at_param(near.t) as f64;
+        assert!((near.distance_along as f64 - along).abs() <= 1e-4 * len.max(1.0));
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+
+    #[test]
+    fn length_matches_polyline_2d(points in points2(8)) {
+        let extra = extras2(&points);
+        for kind in KINDS {
+            check_length(&kind.build(&points, &extra), kind);
+        }
+    }
+
+    #[test]
+    fn length_matches_polyline_3d(points in points3(6)) {
+        let extra = extras3(&points);
+        for kind in [Kind::Natural, Kind::Closed, Kind::CatmullCentripetal, Kind::PathBroken] {
+            check_length(&kind.build(&points, &extra), kind);
+        }
+    }
+
+    #[test]
+    fn inverse_lands_at_the_distance(
+        points in points2(8),
+        fractions in prop::collection::vec(0.0f64..=1.0, 4),
+    ) {
+        let extra = extras2(&points);
+        for kind in KINDS {
+            check_inverse(&kind.build(&points, &extra), kind, &fractions);
+        }
+    }
+
+    #[test]
+    fn nearest_is_the_global_minimum_2d(
+        points in points2(8),
+        queries in prop::collection::vec((-30.0f32..30.0, -30.0f32..30.0), 6),
+    ) {
+        let extra = extras2(&points);
+        let queries: Vec<Vec2> = queries.into_iter().map(Vec2::from).collect();
+        for kind in KINDS {
+            check_nearest(&kind.build(&points, &extra), kind, &queries);
+        }
+    }
+
+    #[test]
+    fn nearest_is_the_global_minimum_3d(
+        points in points3(6),
+        queries in prop::collection::vec((-30.0f32..30.0, -30.0f32..30.0, -30.0f32..30.0), 4),
+    ) {
+        let extra = extras3(&points);
+        let queries: Vec<Vec3> = queries.into_iter().map(Vec3::from).collect();
+        for kind in [Kind::Natural, Kind::CatmullUniformClosed, Kind::Hermite, Kind::PathMirrored] {
+            check_nearest(&kind.build(&points, &extra), kind, &queries);
+        }
+    }
+}
+
+/// A query at the centre of a closed loop has many near-equal local minima:
+/// the nearest one must still be the global one.
+#[test]
+fn nearest_from_the_centre_of_a_wobbly_loop() {
+    let points: Vec<Vec2> = (0..24)
+        .map(|i| {
+            let a = i as f32 / 24.0 * std::f32::consts::TAU;
+            Vec2::from_angle(a) * (100.0 + 3.0 * (5.0 * a).sin())
+        })
+        .collect();
+    let s = Spline::closed(&points).expect("valid");
+    for q in [
+        Vec2::ZERO,
+        Vec2::new(1.0, 0.5),
+        Vec2::new(-20.0, 7.0),
+        Vec2::new(140.0, 3.0),
+    ] {
+        let (brute, _) = brute_nearest(&s, q, 20_000);
+        let near = s.nearest(q);
+        assert!(
+            (near.distance as f64 - brute).abs() < 1e-3,
+            "{q}: {} vs {brute}",
+            near.distance
+        );
+    }
+}
+
+/// Even samples by distance are evenly spaced along the curve.
+#[test]
+fn samples_by_distance_are_even() {
+    let points = [
+        Vec2::ZERO,
+        Vec2::new(50.0, 80.0),
+        Vec2::new(100.0, 0.0),
+        Vec2::new(300.0, 10.0),
+    ];
+    let s = Spline::catmull_rom(
+        &points,
+        diegetic::spline::CatmullRom::Centripetal,
+        diegetic::spline::Closure::Open,
+    )
+    .expect("valid");
+    let samples: Vec<(f32, Vec2)> = s.samples_by_distance(7.0).collect();
+    let len = s.length();
+    assert_eq!(samples.len(), (len / 7.0).ceil() as usize + 1);
+    assert_eq!(samples[0], (0.0, points[0]));
+    assert_eq!(samples.last().map(|p| p.0), Some(len));
+    assert!((samples.last().map(|p| p.1).unwrap_or_default() - points[3]).length() < 1e-3);
+    for w in samples.windows(2).take(samples.len() - 2) {
+        let truth = reference_distance(&s, s.param_at_distance(w[1].0) as f64, 300_000)
+            - reference_distance(&s, s.param_at_distance(w[0].0) as f64, 300_000);
+        assert!((truth - 7.0).abs() < 1e-2, "gap {truth}");
+    }
+    // Bad spacing: just the ends.
+    assert_eq!(s.samples_by_distance(f32::NAN).count(), 2);
+    assert_eq!(s.samples_by_distance(-1.0).count(), 2);
+    assert!(s.samples_by_distance(1e-30).count() <= diegetic::spline::MAX_SAMPLES + 2);
+}
