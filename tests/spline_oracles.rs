@@ -187,3 +187,151 @@ fn samples_by_distance_are_even() {
     assert_eq!(s.samples_by_distance(-1.0).count(), 2);
     assert!(s.samples_by_distance(1e-30).count() <= diegetic::spline::MAX_SAMPLES + 2);
 }
+
+/// Winding number of a polygon (the oracle), crossing rule.
+fn polygon_winding(poly: &[Vec2], q: Vec2) -> i32 {
+    let (qx, qy) = (q.x as f64, q.y as f64);
+    let mut w = 0;
+    for i in 0..poly.len() {
+        let a = poly[i].as_dvec2();
+        let b = poly[(i + 1) % poly.len()].as_dvec2();
+        let side = (b.x - a.x) * (qy - a.y) - (b.y - a.y) * (qx - a.x);
+        if a.y <= qy && qy < b.y && side > 0.0 {
+            w += 1;
+        } else if b.y <= qy && qy < a.y && side < 0.0 {
+            w -= 1;
+        }
+    }
+    w
+}
+
+/// The dense polygon of a curve: 2000 chords per segment, closed.
+fn dense_polygon(s: &Spline<Vec2>) -> Vec<Vec2> {
+    let mut poly = Vec::new();
+    for b in s.segments() {
+        for k in 0..2000 {
+            poly.push(b.position(k as f32 / 2000.0));
+        }
+    }
+    if !s.is_closed() {
+        poly.push(s.segments()[s.segments().len() - 1].p3);
+    }
+    poly
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+
+    #[test]
+    fn winding_number_matches_dense_polygon(
+        points in points2(8),
+        queries in prop::collection::vec((-25.0f32..25.0, -25.0f32..25.0), 40),
+    ) {
+        let extra = extras2(&points);
+        for kind in KINDS {
+            let s = kind.build(&points, &extra);
+            let poly = dense_polygon(&s);
+            for &(x, y) in &queries {
+                let q = Vec2::new(x, y);
+                // Within a hair of the curve either answer is right.
+                if s.distance_to(q) < 1e-3 {
+                    continue;
+                }
+                let w = s.winding_number(q);
+                prop_assert_eq!(w, polygon_winding(&poly, q), "{:?} at {}", kind, q);
+                prop_assert_eq!(s.contains(q), w != 0);
+            }
+        }
+    }
+
+    #[test]
+    fn flatten_stays_within_tolerance(points in points2(6), fine in any::<bool>()) {
+        let tol = if fine { 0.02f32 } else { 0.5 };
+        let extra = extras2(&points);
+        let mut poly = Vec::new();
+        for kind in KINDS {
+            let s = kind.build(&points, &extra);
+            s.flatten(tol, &mut poly);
+            let mut edges: Vec<(Vec2, Vec2)> = poly.windows(2).map(|w| (w[0], w[1])).collect();
+            if s.is_closed() {
+                edges.push((poly[poly.len() - 1], poly[0]));
+            } else {
+                prop_assert_eq!(poly[poly.len() - 1], s.segments()[s.segments().len() - 1].p3);
+            }
+            prop_assert_eq!(poly[0], s.segments()[0].p0);
+            for &v in &poly {
+                prop_assert!(s.distance_to(v) < 1e-3, "{:?}: vertex {} off the curve", kind, v);
+            }
+            let to_poly = |p: Vec2| {
+                edges.iter().map(|&(a, b)| {
+                    let ab = b - a;
+                    let h = if ab.length_squared() > 0.0 { ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0) } else { 0.0 };
+                    (a + ab * h).distance(p)
+                }).fold(f32::INFINITY, f32::min)
+            };
+            for b in s.segments() {
+                for k in 0..=64 {
+                    let p = b.position(k as f32 / 64.0);
+                    let d = to_poly(p);
+                    prop_assert!(d <= tol * 1.001 + 1e-4, "{:?}: {} is {} from the polyline", kind, p, d);
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn flatten_bad_tolerances_are_bounded() {
+    let s =
+        Spline::natural(&[Vec2::ZERO, Vec2::new(10.0, 5.0), Vec2::new(20.0, 0.0)]).expect("valid");
+    let mut out = vec![Vec2::NAN; 3];
+    s.flatten(f32::INFINITY, &mut out);
+    assert_eq!(out.len(), 3);
+    for tol in [f32::NAN, 0.0, -1.0, 1e-30] {
+        s.flatten(tol, &mut out);
+        assert_eq!(out.len(), 2 * diegetic::spline::MAX_CHORDS_PER_SEGMENT + 1);
+        assert!(out.iter().all(|p| p.is_finite()));
+    }
+}
+
+#[test]
+fn winding_orientation_and_bad_points() {
+    let square = [
+        Vec2::ZERO,
+        Vec2::new(10.0, 0.0),
+        Vec2::new(10.0, 10.0),
+        Vec2::new(0.0, 10.0),
+    ];
+    let ccw = Spline::closed(&square).expect("valid");
+    let rev: Vec<Vec2> = square.iter().rev().copied().collect();
+    let cw = Spline::closed(&rev).expect("valid");
+    let c = Vec2::splat(5.0);
+    assert_eq!(ccw.winding_number(c), 1);
+    assert_eq!(cw.winding_number(c), -1);
+    assert!(ccw.contains(c) && cw.contains(c));
+    assert!(!ccw.contains(Vec2::new(30.0, 5.0)));
+    assert_eq!(ccw.winding_number(Vec2::NAN), 0);
+    assert_eq!(ccw.winding_number(Vec2::INFINITY), 0);
+}
+
+/// Regression: a sharp turn puts a local maximum and the true minimum of
+/// the distance within 1/16 of a segment of each other; a fixed sample grid
+/// missed the minimum (found 0.02 for a point on the curve).
+#[test]
+fn nearest_finds_points_on_a_sharp_turn() {
+    let points = [
+        Vec2::new(0.0, 0.0),
+        Vec2::new(0.0, 5.5),
+        Vec2::new(-0.5, -0.5),
+    ];
+    let extra = extras2(&points);
+    for kind in [Kind::PathBroken, Kind::PathAligned] {
+        let s = kind.build(&points, &extra);
+        for k in 0..=400 {
+            let t = k as f32 / 200.0;
+            let p = s.position(t);
+            let d = s.distance_to(p);
+            assert!(d < 1e-4, "{kind:?}: point at t={t} is {d} from the curve");
+        }
+    }
+}

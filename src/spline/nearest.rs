@@ -1,6 +1,7 @@
 //! The point of a spline nearest to a query point: the global minimum of the
-//! distance, by per-segment bounding-box culling, sign changes of the
-//! distance's derivative on a sample grid, and safeguarded Newton polishing.
+//! distance, by per-segment bounding-box culling, depth-first
+//! subdivision of the segments that may still hold a nearer point (branch
+//! and bound on control-point boxes), and Newton polishing on flat pieces.
 
 use glam::DVec3;
 
@@ -8,11 +9,15 @@ use super::bezier::CubicBezier;
 use super::curve::{Loc, Spline};
 use super::point::SplinePoint;
 
-/// Samples per segment when bracketing minima. The squared distance to a
-/// cubic has at most three local minima per segment; two of them can only
-/// hide in one sample interval if they are both within 1/16 of the
-/// segment's parameter range, where the sampled value bounds the miss.
-const GRID: usize = 16;
+/// Pieces are subdivided until their control polygon is within this
+/// fraction of the segment's size from their chord; the curve then stays
+/// that close to the chord, so no minimum can hide in a piece.
+const FLAT_REL: f64 = 1e-6;
+/// Pieces narrower than this (in segment parameter) stop subdividing.
+const MIN_WIDTH: f64 = 1.0 / (1u64 << 40) as f64;
+/// Explicit stack for the depth-first subdivision: depth ≤ 40 keeps at
+/// most 41 entries.
+const STACK: usize = 48;
 
 /// The answer of [`Spline::nearest`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -34,39 +39,97 @@ fn box_distance2(lo: DVec3, hi: DVec3, q: DVec3) -> f64 {
     d.length_squared()
 }
 
-/// `g(x) = (B(x) − q) · B′(x)`: half the derivative of the squared distance.
-fn slope(b: &CubicBezier<DVec3>, q: DVec3, x: f64) -> f64 {
-    (b.position(x) - q).dot(b.derivative(x))
+/// Distance from `p` to the segment `a–b`.
+fn point_segment_distance(p: DVec3, a: DVec3, b: DVec3) -> f64 {
+    let ab = b - a;
+    let len2 = ab.length_squared();
+    let h = if len2 > 0.0 {
+        ((p - a).dot(ab) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (a + ab * h - p).length()
 }
 
-/// The root of `g` in `[lo, hi]` with `g(lo) ≤ 0 ≤ g(hi)` (a local minimum
-/// of the distance), by Newton with a bisection guard.
-fn polish(b: &CubicBezier<DVec3>, q: DVec3, mut lo: f64, mut hi: f64) -> f64 {
-    let mut x = 0.5 * (lo + hi);
-    for _ in 0..50 {
+/// How far the piece's inner control points are from its chord: a bound on
+/// how far the curve strays from the chord (convex hull property).
+fn flatness(b: &CubicBezier<DVec3>) -> f64 {
+    point_segment_distance(b.p1, b.p0, b.p3).max(point_segment_distance(b.p2, b.p0, b.p3))
+}
+
+/// Local minimum of the squared distance from `q` to `b` on `[lo, hi]`,
+/// started from `x`: Newton on `g = (B − q)·B′`, clamped to the interval.
+fn polish(b: &CubicBezier<DVec3>, q: DVec3, lo: f64, hi: f64, mut x: f64) -> f64 {
+    for _ in 0..8 {
         let p = b.position(x) - q;
         let d1 = b.derivative(x);
         let g = p.dot(d1);
-        if g < 0.0 {
-            lo = x;
-        } else if g > 0.0 {
-            hi = x;
-        } else {
-            return x;
-        }
         let dg = d1.length_squared() + p.dot(b.second_derivative(x));
-        let next = x - g / dg;
-        let step = if dg > 0.0 && next > lo && next < hi {
-            next
-        } else {
-            0.5 * (lo + hi)
-        };
-        if (step - x).abs() <= 1e-15 || hi - lo <= 1e-15 {
-            return step;
+        if dg.is_nan() || dg <= 0.0 {
+            break;
         }
-        x = step;
+        let next = (x - g / dg).clamp(lo, hi);
+        if (next - x).abs() <= 1e-15 {
+            return next;
+        }
+        x = next;
     }
     x
+}
+
+/// Branch and bound over one segment: depth-first subdivision, nearer half
+/// first, skipping pieces whose control box is farther than the best so far;
+/// flat pieces are resolved by projecting on the chord and polishing.
+fn segment_nearest(b: &CubicBezier<DVec3>, q: DVec3, best_d2: &mut f64, best_x: &mut Option<f64>) {
+    let flat_tol = FLAT_REL * super::curve::segment_size(b);
+    let mut stack = [(*b, 0.0f64, 1.0f64); STACK];
+    let mut len = 1;
+    let mut consider = |x: f64, best_d2: &mut f64| {
+        let d2 = (b.position(x) - q).length_squared();
+        if d2 < *best_d2 {
+            *best_d2 = d2;
+            *best_x = Some(x);
+        }
+    };
+    while len > 0 {
+        len -= 1;
+        let (piece, lo, hi) = stack[len];
+        let (bl, bh) = piece.control_bounds();
+        if box_distance2(bl, bh, q) >= *best_d2 {
+            continue;
+        }
+        if flatness(&piece) <= flat_tol || hi - lo <= MIN_WIDTH || len + 2 > STACK {
+            let chord = piece.p3 - piece.p0;
+            let c2 = chord.length_squared();
+            let u = if c2 > 0.0 {
+                ((q - piece.p0).dot(chord) / c2).clamp(0.0, 1.0)
+            } else {
+                0.5
+            };
+            consider(polish(b, q, lo, hi, lo + (hi - lo) * u), best_d2);
+            consider(lo, best_d2);
+            consider(hi, best_d2);
+            continue;
+        }
+        let (l, r) = piece.split(0.5);
+        let mid = 0.5 * (lo + hi);
+        let dl = {
+            let (a, c) = l.control_bounds();
+            box_distance2(a, c, q)
+        };
+        let dr = {
+            let (a, c) = r.control_bounds();
+            box_distance2(a, c, q)
+        };
+        let (near, far) = if dl <= dr {
+            ((l, lo, mid), (r, mid, hi))
+        } else {
+            ((r, mid, hi), (l, lo, mid))
+        };
+        stack[len] = far;
+        stack[len + 1] = near;
+        len += 2;
+    }
 }
 
 impl<P: SplinePoint> Spline<P> {
@@ -124,29 +187,11 @@ impl<P: SplinePoint> Spline<P> {
             if box_distance2(lo, hi, q) >= best_d2 {
                 continue;
             }
-            let mut consider = |x: f64| {
-                let d2 = (b.position(x) - q).length_squared();
-                if d2 < best_d2 {
-                    best_d2 = d2;
-                    best = Loc { seg: i, x };
-                }
-            };
-            let mut prev_x = 0.0;
-            let mut prev_g = slope(b, q, 0.0);
-            for k in 1..=GRID {
-                let x = k as f64 / GRID as f64;
-                let g = slope(b, q, x);
-                if prev_g <= 0.0 && g >= 0.0 && !(prev_g == 0.0 && g == 0.0) {
-                    consider(polish(b, q, prev_x, x));
-                } else if prev_g == 0.0 && g == 0.0 {
-                    consider(prev_x);
-                }
-                prev_x = x;
-                prev_g = g;
+            let mut x = None;
+            segment_nearest(b, q, &mut best_d2, &mut x);
+            if let Some(x) = x {
+                best = Loc { seg: i, x };
             }
-            // Ends of the segment are minima when the slope points outward.
-            consider(0.0);
-            consider(1.0);
         }
         (best, best_d2)
     }
