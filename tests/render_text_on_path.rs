@@ -517,3 +517,46 @@ fn drawing_again_builds_no_outlines_and_partial_equals_full() {
         assert_eq!(part.pixels(), full.pixels(), "rect {x},{y} {w}x{h}");
     }
 }
+
+/// `Spline<Vec2>` is a `TextPath`: on a closed C2 spline through 24 points
+/// of a circle the glyphs sit on the circle at their arc positions, and an
+/// open spline hides what passes its end.
+#[test]
+fn splines_are_text_paths() {
+    use diegetic::spline::Spline;
+    let ts = TextSystem::new();
+    let (center, r) = (Vec2::new(150.0, 150.0), 100.0);
+    let points: Vec<Vec2> = (0..24)
+        .map(|i| center + r * Vec2::from_angle(i as f32 / 24.0 * TAU))
+        .collect();
+    let spline = Spline::closed(&points).expect("spline");
+    assert!(TextPath::is_closed(&spline));
+    assert!((TextPath::length(&spline) - TAU * r).abs() < 0.05);
+    assert!((TextPath::curvature(&spline, 10.0) - 1.0 / r).abs() < 1e-3);
+    let mids = straight_mids(&ts, TEXT);
+    let s0 = 30.0;
+    let opts = PathTextOptions::default()
+        .with_start_offset(StartOffset::Texels(s0))
+        .with_spacing(PathSpacing::Exact);
+    let l = ts.layout_on_path(TEXT, &style(), &spline, &opts);
+    assert_eq!(l.glyphs().len(), mids.len());
+    for (g, m) in l.glyphs().iter().zip(&mids) {
+        assert!((g.position.distance(center) - r).abs() <= 0.5);
+        let arc = (g.position - center).to_angle().rem_euclid(TAU) * r;
+        assert!((arc - (s0 + m)).abs() <= 0.5, "arc {arc} vs {}", s0 + m);
+        assert!(g.up().dot((g.position - center).normalize()) > 0.999);
+    }
+    // Open: a wave shorter than the text.
+    let wave = Spline::natural(&[
+        Vec2::new(10.0, 60.0),
+        Vec2::new(60.0, 30.0),
+        Vec2::new(110.0, 60.0),
+        Vec2::new(160.0, 30.0),
+    ])
+    .expect("spline");
+    let long = "a caption far longer than the wave it rides on";
+    let l = ts.layout_on_path(long, &style(), &wave, &PathTextOptions::default());
+    assert!(l.hidden_glyphs() > 0 && !l.glyphs().is_empty());
+    let len = TextPath::length(&wave);
+    assert!(l.glyphs().iter().all(|g| g.distance <= len));
+}

@@ -661,3 +661,26 @@ fn quads_overlap(a: &[Vec2; 4], b: &[Vec2; 4]) -> bool {
     }
     true
 }
+
+/// A 2D spline in texture space (texels) is a text path: arc length,
+/// point and tangent by distance, and its signed curvature (same sign
+/// convention as [`TextPath::curvature`]). Closed splines wrap.
+impl TextPath for crate::spline::Spline<Vec2> {
+    fn length(&self) -> f32 {
+        crate::spline::Spline::length(self)
+    }
+
+    fn is_closed(&self) -> bool {
+        crate::spline::Spline::is_closed(self)
+    }
+
+    fn point_and_tangent(&self, s: f32) -> (Vec2, Vec2) {
+        // One arc-length inversion, then two cheap evaluations.
+        let t = self.param_at_distance(s);
+        (self.position(t), self.tangent(t))
+    }
+
+    fn curvature(&self, s: f32) -> f32 {
+        self.curvature_at_distance(s)
+    }
+}
