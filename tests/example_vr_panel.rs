@@ -1,8 +1,11 @@
 //! Runs the `vr_panel` example's scripted session (without writing images)
 //! and checks what a VR user would notice: each hand drags its own slider at
 //! the same time (one past the panel's edge), and the gaze's dwell clicks its
-//! button exactly once while it keeps resting there.
+//! button exactly once while it keeps resting there, and a hand ray at a
+//! glyph of the caption curving over the dial clicks that caption.
 
+#[path = "../examples/vr_panel/gauge.rs"]
+mod gauge;
 #[path = "../examples/vr_panel/scene.rs"]
 mod scene;
 #[path = "../examples/vr_panel/script.rs"]
@@ -87,9 +90,10 @@ fn each_hand_drags_its_own_slider_at_the_same_time() {
             Some(PointerId::RIGHT_HAND) => assert_eq!(s.captured, Some(effects), "{}", s.name),
             other => panic!("unexpected pointer {other:?}"),
         }
-        // A drag frame repaints the thumb's slider and the status line only.
+        // A drag frame repaints the thumb's slider, the master-level dial
+        // (their damage rects may merge) and the status line only.
         assert!(
-            s.damage_fraction() < 0.15,
+            s.damage_fraction() < 0.2,
             "{} by the {}: {:.1} %",
             s.name,
             s.pointer.map_or("-", script::pointer_name),
@@ -143,7 +147,7 @@ fn the_gaze_dwell_clicks_its_button_once_while_it_keeps_resting() {
         .iter()
         .enumerate()
         .flat_map(|(i, s)| s.actions.iter().map(move |a| (i, s, a)))
-        .filter(|(_, _, a)| a.action == Action::Clicked)
+        .filter(|(_, _, a)| a.action == Action::Clicked && a.widget != r.vr.caption)
         .map(|(i, s, a)| {
             assert_eq!(a.widget, r.vr.resume, "the gazed button is clicked");
             (i, s.pointer.unwrap_or(PointerId::MOUSE))
@@ -200,4 +204,55 @@ fn the_gaze_dwell_clicks_its_button_once_while_it_keeps_resting() {
             .iter()
             .all(|s| s.actions.iter().all(|a| a.action != Action::Clicked))
     );
+}
+
+#[test]
+fn a_ray_at_a_glyph_of_the_curved_caption_clicks_it() {
+    let r = report();
+    let step = |name: &str| {
+        r.steps
+            .iter()
+            .find(|s| s.name == name)
+            .unwrap_or_else(|| panic!("no step {name:?}"))
+    };
+    // Aimed inside the arc, at the dial: the caption's rect covers it, but
+    // its hit shape is the text band, so the ray does not hit the caption.
+    let centre = step("point at the dial's centre");
+    assert_eq!(centre.contact, Some(Contact::Canvas));
+    assert_ne!(centre.hovered, Some(r.vr.caption));
+    // Aimed at a glyph: the ray hits the curved panel where the glyph is
+    // drawn, and the caption is hovered, pressed and clicked.
+    let on = step("point at the curved caption");
+    assert_eq!(on.contact, Some(Contact::Canvas));
+    assert_eq!(on.hovered, Some(r.vr.caption));
+    let ui = r.panel.ui();
+    let rect = ui.rect(r.vr.caption).expect("caption rect");
+    let layout = ui
+        .widget::<diegetic_widgets::CurvedLabel>(r.vr.caption)
+        .and_then(|c| c.path_layout())
+        .expect("laid out");
+    let texel = on.texel.expect("texel");
+    let near = layout
+        .glyphs()
+        .iter()
+        .map(|g| (rect.min + g.position).distance(texel))
+        .fold(f32::INFINITY, f32::min);
+    assert!(
+        near < 8.0,
+        "the ray landed {near} texels from the nearest glyph"
+    );
+    let release = step("release on the caption");
+    assert!(
+        release
+            .actions
+            .iter()
+            .any(|a| a.widget == r.vr.caption && a.action == Action::Clicked),
+        "{:?}",
+        release.actions
+    );
+    // The app wrote the click into the status line.
+    let status = ui
+        .widget::<diegetic_widgets::Label>(r.vr.status)
+        .expect("status label");
+    assert_eq!(status.text(), "\"MASTER\" pressed");
 }

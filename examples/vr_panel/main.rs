@@ -2,7 +2,8 @@
 //! inward-facing): the left and the right hand laser each drag their own
 //! slider at the same time — the right one past the slider's end and on past
 //! the panel's edge, where the capture keeps the drag alive — then the gaze
-//! rests on "Resume" until its dwell click fires, once.
+//! rests on "Resume" until its dwell click fires, once; last the right hand
+//! clicks the caption curving over the master-level dial.
 //!
 //! `cargo run --release --example vr_panel` prints one line block per pointer
 //! sample (pointer, texel, widget hit, actions, repainted area) and writes PNGs
@@ -13,6 +14,7 @@
 #[path = "../common/view.rs"]
 mod view;
 
+mod gauge;
 mod scene;
 mod script;
 

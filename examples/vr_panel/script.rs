@@ -1,7 +1,9 @@
 //! The scripted session of the `vr_panel` example, shared with its test
 //! (`tests/example_vr_panel.rs`): a curved settings panel around a VR user,
 //! two hand lasers dragging their own sliders at the same time (one past the
-//! panel's edge), then a gaze pointer dwell-clicking a button.
+//! panel's edge), then a gaze pointer dwell-clicking a button, then the
+//! right hand clicking the caption that curves over the master-level dial
+//! (a `CurvedLabel`: hit on its text band, not on the dial inside it).
 
 use std::error::Error;
 use std::path::{Path, PathBuf};
@@ -11,8 +13,11 @@ use diegetic::{
     Action, ActionEvent, Contact, DwellOptions, DwellStatus, Insets, Panel, PixelRect,
     PointerButton, PointerId, PointerInput, Ray, Size, Ui, WidgetId,
 };
-use diegetic_widgets::{Button, Column, CrossAxisAlignment, Label, Row, Slider, Theme};
+use diegetic_widgets::{
+    Button, Column, CrossAxisAlignment, CurvedLabel, Label, Row, Slider, Theme,
+};
 
+use crate::gauge::{self, Gauge};
 use crate::scene;
 use crate::view::{self, Camera, Marker, Material, Object, Texture};
 
@@ -49,6 +54,10 @@ pub struct Vr {
     pub quit: WidgetId,
     /// Status line the app rewrites from the actions.
     pub status: WidgetId,
+    /// The master-level dial (the mean of both sliders).
+    pub gauge: WidgetId,
+    /// "MASTER", curving over the dial; clickable.
+    pub caption: WidgetId,
 }
 
 impl Vr {
@@ -61,6 +70,8 @@ impl Vr {
             (self.resume, "Button \"Resume\""),
             (self.quit, "Button \"Quit\""),
             (self.status, "Label (status)"),
+            (self.gauge, "Gauge (master level)"),
+            (self.caption, "CurvedLabel \"MASTER\""),
         ]
         .iter()
         .find(|(w, _)| *w == id)
@@ -101,7 +112,7 @@ pub fn build_ui() -> Result<(Ui, Vr), Box<dyn Error>> {
             .with_size(theme.title_size)
             .with_color(theme.accent),
     )?;
-    let sliders = ui.add_child(root, Row::new().gap(90.0))?;
+    let sliders = ui.add_child(root, Row::new().gap(60.0))?;
     let slider = |ui: &mut Ui, text: &str, value: f32| -> Result<WidgetId, Box<dyn Error>> {
         let col = ui.add_child(
             sliders,
@@ -120,6 +131,11 @@ pub fn build_ui() -> Result<(Ui, Vr), Box<dyn Error>> {
         )?)
     };
     let music = slider(&mut ui, "Music  (left hand)", MUSIC_START)?;
+    // The dial between the sliders keeps the Effects slider at the right
+    // edge, where the right hand drags it past the panel's end.
+    let level = (MUSIC_START + EFFECTS_START) / 2.0;
+    let gauge = ui.add_child(sliders, Gauge::new(level, theme.clone()))?;
+    let caption = ui.add_child(gauge, gauge::caption(&theme))?;
     let effects = slider(&mut ui, "Effects  (right hand)", EFFECTS_START)?;
     let buttons = ui.add_child(root, Row::new().gap(40.0))?;
     let button = |ui: &mut Ui, text: &str| -> Result<WidgetId, Box<dyn Error>> {
@@ -145,6 +161,8 @@ pub fn build_ui() -> Result<(Ui, Vr), Box<dyn Error>> {
             resume,
             quit,
             status,
+            gauge,
+            caption,
         },
     ))
 }
@@ -275,6 +293,22 @@ impl Session {
         Ok(min.lerp(max, value))
     }
 
+    /// A canvas texel on the caption's middle glyph, 5 texels above its
+    /// baseline (inside the letter's band).
+    fn caption_point(&self) -> Result<Vec2, Box<dyn Error>> {
+        let ui = self.panel.ui();
+        let rect = ui.rect(self.vr.caption).ok_or("caption has no rect")?;
+        let layout = ui
+            .widget::<CurvedLabel>(self.vr.caption)
+            .and_then(CurvedLabel::path_layout)
+            .ok_or("caption not laid out")?;
+        let g = layout
+            .glyphs()
+            .get(layout.glyphs().len() / 2)
+            .ok_or("caption has no glyphs")?;
+        Ok(rect.min + g.position + g.up() * 5.0)
+    }
+
     fn center(&self, id: WidgetId) -> Result<Vec2, Box<dyn Error>> {
         Ok(self
             .panel
@@ -339,13 +373,25 @@ impl Session {
                     self.value(self.vr.music) * 100.0,
                     self.value(self.vr.effects) * 100.0
                 )),
-                Action::Clicked => self
-                    .panel
-                    .ui()
-                    .widget::<Button>(a.widget)
-                    .map(|b| format!("\"{}\" pressed", b.text())),
+                Action::Clicked => {
+                    let ui = self.panel.ui();
+                    ui.widget::<Button>(a.widget)
+                        .map(|b| b.text())
+                        .or_else(|| ui.widget::<CurvedLabel>(a.widget).map(|c| c.text()))
+                        .map(|t| format!("\"{t}\" pressed"))
+                }
                 _ => text,
             };
+        }
+        if actions
+            .iter()
+            .any(|a| matches!(a.action, Action::ValueChanged(_)))
+        {
+            let level = (self.value(self.vr.music) + self.value(self.vr.effects)) / 2.0;
+            let mut g = self.panel.ui_mut().widget_mut(self.vr.gauge)?;
+            if let Some(g) = g.downcast_mut::<Gauge>() {
+                g.set_level(level);
+            }
         }
         if let Some(t) = text {
             let mut status = self.panel.ui_mut().widget_mut(self.vr.status)?;
@@ -541,6 +587,27 @@ pub fn run(out: Option<&Path>) -> Result<Report, Box<dyn Error>> {
         }
     }
     s.snapshot("4_final")?;
+
+    // The right hand clicks the caption over the dial: its ray aims at the
+    // middle glyph, a little above the baseline, on the curved panel.
+    let on_caption = s.caption_point()?;
+    s.send(
+        right,
+        "point at the dial's centre",
+        s.center(s.vr.gauge)? + Vec2::new(0.0, gauge::CENTER.y - gauge::SIZE.height / 2.0),
+        PointerInput::Move,
+        0.0,
+    )?;
+    s.send(
+        right,
+        "point at the curved caption",
+        on_caption,
+        PointerInput::Move,
+        0.0,
+    )?;
+    s.send(right, "press on the caption", on_caption, grab, 0.0)?;
+    s.send(right, "release on the caption", on_caption, release, 0.0)?;
+    s.snapshot("5_caption")?;
 
     Ok(Report {
         vr: s.vr,
