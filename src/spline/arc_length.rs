@@ -29,6 +29,9 @@ const REL_TOL: f64 = 1e-12;
 /// Deepest bisection of a segment (pieces no narrower than 2⁻²⁴ of it):
 /// only reached at cusps, where the speed has a kink.
 const MAX_DEPTH: u32 = 24;
+/// Most pieces per segment: a guard against input on which the tolerance
+/// cannot be met (it is met with a few dozen on anything smooth).
+const MAX_PIECES: usize = 2048;
 
 /// Arc length of `b` over `[a, c]` by 5-point Gauss–Legendre.
 pub(crate) fn gauss_length(b: &CubicBezier<DVec3>, a: f64, c: f64) -> f64 {
@@ -68,7 +71,8 @@ impl ArcTable {
             total: 0.0,
         };
         for (i, b) in segments.iter().enumerate() {
-            table.seg_first.push(table.pieces.len() as u32);
+            let first = table.pieces.len();
+            table.seg_first.push(first as u32);
             let polygon = (b.p1 - b.p0).length() + (b.p2 - b.p1).length() + (b.p3 - b.p2).length();
             let tol = REL_TOL * polygon;
             // Start from quarters so every piece is small enough for a
@@ -77,7 +81,7 @@ impl ArcTable {
                 let a = q as f64 * 0.25;
                 let c = a + 0.25;
                 let whole = gauss_length(b, a, c);
-                table.refine(b, i as u32, a, c, whole, tol, 2);
+                table.refine(b, i as u32, a, c, whole, tol, 2, first);
             }
         }
         table.seg_first.push(table.pieces.len() as u32);
@@ -94,16 +98,20 @@ impl ArcTable {
         whole: f64,
         tol: f64,
         depth: u32,
+        first: usize,
     ) {
         let m = 0.5 * (a + c);
         let left = gauss_length(b, a, m);
         let right = gauss_length(b, m, c);
-        if depth >= MAX_DEPTH || (left + right - whole).abs() <= tol {
+        if depth >= MAX_DEPTH
+            || self.pieces.len() - first >= MAX_PIECES
+            || (left + right - whole).abs() <= tol
+        {
             self.push(seg, a, m, left);
             self.push(seg, m, c, right);
         } else {
-            self.refine(b, seg, a, m, left, tol, depth + 1);
-            self.refine(b, seg, m, c, right, tol, depth + 1);
+            self.refine(b, seg, a, m, left, tol, depth + 1, first);
+            self.refine(b, seg, m, c, right, tol, depth + 1, first);
         }
     }
 

@@ -29,20 +29,22 @@ fn edge_crossing(a: DVec2, b: DVec2, q: DVec2) -> i32 {
     }
 }
 
-fn crossings(b: &CubicBezier<DVec2>, q: DVec2, depth: u32) -> i32 {
+/// Net crossings of the ray from `q` by the piece `b`; pieces no larger
+/// than `tiny` count as their chord.
+fn crossings(b: &CubicBezier<DVec2>, q: DVec2, depth: u32, tiny: f64) -> i32 {
     let lo = b.p0.min(b.p1).min(b.p2.min(b.p3));
     let hi = b.p0.max(b.p1).max(b.p2.max(b.p3));
     if q.y < lo.y || q.y > hi.y || q.x > hi.x {
         // The ray misses the piece's hull; so does the chord (inside it).
         return 0;
     }
-    if q.x < lo.x || depth >= MAX_DEPTH {
+    if q.x < lo.x || depth >= MAX_DEPTH || (hi - lo).max_element() <= tiny {
         // Hull entirely right of q (or as fine as we go): the curve crosses
         // the ray's line as often, net, as its chord does.
         return edge_crossing(b.p0, b.p3, q);
     }
     let (l, r) = b.split(0.5);
-    crossings(&l, q, depth + 1) + crossings(&r, q, depth + 1)
+    crossings(&l, q, depth + 1, tiny) + crossings(&r, q, depth + 1, tiny)
 }
 
 impl Spline<Vec2> {
@@ -51,7 +53,8 @@ impl Spline<Vec2> {
     /// (clockwise on screen in texture space, y down). An open spline is
     /// closed by a straight line from its end back to its start (as a fill
     /// would be). Computed on the curve by adaptive subdivision, exact except
-    /// within about 10⁻⁶ of a segment's size from the curve. A NaN or
+    /// within about 10⁻⁶ of a segment's size from the curve (where the
+    /// point is on the outline to within rounding). A NaN or
     /// infinite point gives 0. Never allocates.
     pub fn winding_number(&self, point: Vec2) -> i32 {
         let q = point.as_dvec2();
@@ -66,7 +69,10 @@ impl Spline<Vec2> {
                 b.p2.truncate(),
                 b.p3.truncate(),
             );
-            w += crossings(&b2, q, 0);
+            // Without the size floor a point-like segment sitting on q
+            // would split into 2²⁰ pieces that all contain q.
+            let tiny = 1e-7 * super::curve::segment_size(b);
+            w += crossings(&b2, q, 0, tiny);
         }
         if !self.is_closed() {
             let start = self.wide[0].p0.truncate();

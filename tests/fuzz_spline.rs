@@ -1,0 +1,34 @@
+//! The `spline` fuzz checker (`tests/fuzz_checks/spline.rs`) on stable: over
+//! the committed corpus `fuzz/corpus/spline/`, fixed-seed random bytes, and
+//! a proptest budget.
+
+#[path = "fuzz_checks/common.rs"]
+mod common;
+#[path = "fuzz_checks/spline.rs"]
+mod spline;
+
+use proptest::prelude::*;
+
+#[test]
+fn corpus() {
+    assert!(common::run_corpus("spline", spline::check) > 0);
+}
+
+#[test]
+fn replay() {
+    // `DIEGETIC_FUZZ_INPUT=path cargo test --test fuzz_spline replay` reruns one input.
+    common::replay_env(spline::check);
+}
+
+#[test]
+fn random_inputs() {
+    common::run_random(0x5eed_0014, 2000, 600, spline::check);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+    #[test]
+    fn proptest_bytes(data in prop::collection::vec(any::<u8>(), 0..600)) {
+        spline::check(&data);
+    }
+}
