@@ -335,3 +335,26 @@ fn nearest_finds_points_on_a_sharp_turn() {
         }
     }
 }
+
+/// Regression: three nearly collinear points make curves that run out and
+/// back along a line (cusps, zero speed). Arc length missed the speed's kink
+/// (4e-3 off in 56) and nearest took a zero-speed end for a minimum.
+#[test]
+fn cusps_from_collinear_points() {
+    let points = [
+        Vec2::new(-19.0, 16.5),
+        Vec2::new(-18.0, 15.5),
+        Vec2::new(-1.0, -1.5),
+    ];
+    let extra = extras2(&points);
+    for kind in KINDS {
+        let s = kind.build(&points, &extra);
+        check_length(&s, kind);
+        check_inverse(&s, kind, &[0.1, 0.33, 0.5, 0.9]);
+        check_nearest(
+            &s,
+            kind,
+            &[Vec2::new(-29.582869, 7.303458), Vec2::new(-20.0, 17.5)],
+        );
+    }
+}

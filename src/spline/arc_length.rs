@@ -44,6 +44,41 @@ pub(crate) fn gauss_length(b: &CubicBezier<DVec3>, a: f64, c: f64) -> f64 {
     sum * half
 }
 
+/// Parameters in `(0, 1)` of up to two local minima of the speed `|B′|`
+/// (roots of `B′·B″`, a cubic, where it turns from negative to positive);
+/// `2.0` marks "none". Found by sign changes on a 32-step grid and
+/// bisection: two minima closer than a grid step are both shallow dips, not
+/// kinks.
+fn speed_minima(b: &CubicBezier<DVec3>) -> [f64; 2] {
+    let h = |x: f64| b.derivative(x).dot(b.second_derivative(x));
+    let mut out = [2.0; 2];
+    let mut found = 0;
+    const STEPS: usize = 32;
+    let mut prev = h(0.0);
+    for k in 1..=STEPS {
+        let (lo0, hi0) = ((k - 1) as f64 / STEPS as f64, k as f64 / STEPS as f64);
+        let cur = h(hi0);
+        if prev < 0.0 && cur >= 0.0 && found < 2 {
+            let (mut lo, mut hi) = (lo0, hi0);
+            for _ in 0..60 {
+                let m = 0.5 * (lo + hi);
+                if h(m) < 0.0 {
+                    lo = m;
+                } else {
+                    hi = m;
+                }
+            }
+            let x = 0.5 * (lo + hi);
+            if x > 0.0 && x < 1.0 {
+                out[found] = x;
+                found += 1;
+            }
+        }
+        prev = cur;
+    }
+    out
+}
+
 /// One smooth piece `[x0, x1]` of segment `seg`, starting at arc length `s0`
 /// from the start of the curve.
 #[derive(Clone, Copy, Debug)]
@@ -75,13 +110,23 @@ impl ArcTable {
             table.seg_first.push(first as u32);
             let polygon = (b.p1 - b.p0).length() + (b.p2 - b.p1).length() + (b.p3 - b.p2).length();
             let tol = REL_TOL * polygon;
-            // Start from quarters so every piece is small enough for a
-            // good Newton start when inverting.
-            for q in 0..4 {
-                let a = q as f64 * 0.25;
-                let c = a + 0.25;
+            // Start from quarters, so every piece is small enough for a
+            // good Newton start when inverting, plus the speed's local
+            // minima: at a cusp the speed has a kink, which quadrature only
+            // resolves when it sits on a piece boundary.
+            let mut cuts = [0.0, 0.25, 0.5, 0.75, 1.0, 2.0, 2.0];
+            let minima = speed_minima(b);
+            cuts[5] = minima[0];
+            cuts[6] = minima[1];
+            cuts.sort_by(f64::total_cmp);
+            let mut a = 0.0;
+            for &c in &cuts[1..] {
+                if c > 1.0 || c - a <= 1e-9 {
+                    continue;
+                }
                 let whole = gauss_length(b, a, c);
                 table.refine(b, i as u32, a, c, whole, tol, 2, first);
+                a = c;
             }
         }
         table.seg_first.push(table.pieces.len() as u32);

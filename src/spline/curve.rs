@@ -6,6 +6,7 @@ use glam::DVec3;
 use super::arc_length::ArcTable;
 use super::bezier::CubicBezier;
 use super::error::SplineError;
+use super::nearest::SegmentTree;
 use super::point::SplinePoint;
 
 /// Whether a curve's end joins its start.
@@ -42,8 +43,8 @@ pub struct Spline<P> {
     segments: Vec<CubicBezier<P>>,
     /// The same segments in f64 (exact copies), for every computation.
     pub(crate) wide: Vec<CubicBezier<DVec3>>,
-    /// Control-point bounds per segment (contain the segment).
-    pub(crate) bounds: Vec<(DVec3, DVec3)>,
+    /// Control-point boxes of segment ranges, for nearest-point culling.
+    pub(crate) tree: SegmentTree,
     pub(crate) table: ArcTable,
     closed: bool,
 }
@@ -111,7 +112,7 @@ impl<P: SplinePoint> Spline<P> {
             return Err(SplineError::OutOfRange);
         }
         let wide: Vec<_> = segments.iter().map(CubicBezier::to_dvec3).collect();
-        let bounds = wide.iter().map(CubicBezier::control_bounds).collect();
+        let tree = SegmentTree::new(&wide);
         let table = ArcTable::new(&wide);
         if !((table.total() as f32).is_finite()) {
             return Err(SplineError::OutOfRange);
@@ -119,7 +120,7 @@ impl<P: SplinePoint> Spline<P> {
         Ok(Spline {
             segments,
             wide,
-            bounds,
+            tree,
             table,
             closed,
         })

@@ -1,7 +1,7 @@
 //! The point of a spline nearest to a query point: the global minimum of the
-//! distance, by per-segment bounding-box culling, depth-first
-//! subdivision of the segments that may still hold a nearer point (branch
-//! and bound on control-point boxes), and Newton polishing on flat pieces.
+//! distance, by a walk over a tree of segment boxes (nearer boxes first),
+//! branch-and-bound subdivision of the segments that may still hold a
+//! nearer point, and Newton polishing on pieces with a single minimum.
 
 use glam::DVec3;
 
@@ -13,11 +13,51 @@ use super::point::SplinePoint;
 /// fraction of the segment's size from their chord; the curve then stays
 /// that close to the chord, so no minimum can hide in a piece.
 const FLAT_REL: f64 = 1e-6;
+/// Flat enough also when within this fraction of the best distance so far
+/// from the chord: a second minimum inside such a piece (possible only when
+/// the query point sits beyond its centre of curvature) is shallower than
+/// that.
+const FLAT_DIST_REL: f64 = 1e-6;
 /// Pieces narrower than this (in segment parameter) stop subdividing.
 const MIN_WIDTH: f64 = 1.0 / (1u64 << 40) as f64;
 /// Explicit stack for the depth-first subdivision: depth ≤ 40 keeps at
 /// most 41 entries.
 const STACK: usize = 48;
+
+/// Stack for the tree walk: two entries per level, at most 64 levels.
+const TREE_STACK: usize = 130;
+
+/// Control-point boxes over ranges of consecutive segments: level 0 holds
+/// one box per segment, level `k + 1` the union of pairs of level `k`, up to
+/// a single root. Consecutive segments are close in space, so this implicit
+/// tree culls like a bounding volume hierarchy at no build cost.
+#[derive(Clone, Debug)]
+pub(crate) struct SegmentTree {
+    pub(crate) levels: Vec<Vec<(DVec3, DVec3)>>,
+}
+
+impl SegmentTree {
+    pub(crate) fn new(segments: &[CubicBezier<DVec3>]) -> Self {
+        let mut levels = vec![
+            segments
+                .iter()
+                .map(CubicBezier::control_bounds)
+                .collect::<Vec<_>>(),
+        ];
+        while levels[levels.len() - 1].len() > 1 {
+            let below = &levels[levels.len() - 1];
+            let up = below
+                .chunks(2)
+                .map(|c| {
+                    c.iter()
+                        .fold((c[0].0, c[0].1), |(lo, hi), b| (lo.min(b.0), hi.max(b.1)))
+                })
+                .collect();
+            levels.push(up);
+        }
+        SegmentTree { levels }
+    }
+}
 
 /// The answer of [`Spline::nearest`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -57,48 +97,111 @@ fn flatness(b: &CubicBezier<DVec3>) -> f64 {
     point_segment_distance(b.p1, b.p0, b.p3).max(point_segment_distance(b.p2, b.p0, b.p3))
 }
 
-/// Local minimum of the squared distance from `q` to `b` on `[lo, hi]`,
-/// started from `x`: Newton on `g = (B − q)·B′`, clamped to the interval.
-fn polish(b: &CubicBezier<DVec3>, q: DVec3, lo: f64, hi: f64, mut x: f64) -> f64 {
-    for _ in 0..8 {
+/// `g(x) = (B(x) − q) · B′(x)`: half the derivative of the squared distance.
+fn slope(b: &CubicBezier<DVec3>, q: DVec3, x: f64) -> f64 {
+    (b.position(x) - q).dot(b.derivative(x))
+}
+
+/// Whether the squared distance from `q` is strictly convex along the
+/// whole piece, so its only local minimum is the global one there:
+/// `d²/dx² |B − q|² = 2(|B′|² + (B − q)·B″) > 0` holds when
+/// `max|B − q| · max|B″| < (min|B′|)²`. The speed is bounded below by the
+/// hodograph's control vectors projected on the chord, `|B − q|` above by
+/// the farthest control point, `|B″|` by its two control vectors.
+fn convex_distance(piece: &CubicBezier<DVec3>, q: DVec3, speed: Option<f64>) -> bool {
+    let Some(m) = speed else {
+        return false;
+    };
+    if m.is_nan() || m <= 0.0 {
+        return false;
+    }
+    let (h0, h1, h2) = (
+        piece.p1 - piece.p0,
+        piece.p2 - piece.p1,
+        piece.p3 - piece.p2,
+    );
+    let m2 = 6.0 * (h1 - h0).length().max((h2 - h1).length());
+    let r = [piece.p0, piece.p1, piece.p2, piece.p3]
+        .iter()
+        .map(|p| (*p - q).length())
+        .fold(0.0, f64::max);
+    r * m2 < 0.9 * m * m
+}
+
+/// The interior minimum of the squared distance from `q` to `b` on
+/// `[lo, hi]` if the slope brackets one (`g(lo) < 0 < g(hi)`): its root by
+/// Newton with a bisection guard, started at `x`. The caller also checks
+/// the ends (where a zero speed can make `g` vanish without a minimum).
+fn polish(b: &CubicBezier<DVec3>, q: DVec3, mut lo: f64, mut hi: f64, mut x: f64) -> Option<f64> {
+    let (g_lo, g_hi) = (slope(b, q, lo), slope(b, q, hi));
+    // g = 0 at an end can be a zero speed (cusp), not a minimum: still search.
+    if !(g_lo <= 0.0 && g_hi >= 0.0 && !(g_lo == 0.0 && g_hi == 0.0)) {
+        return None;
+    }
+    for _ in 0..60 {
         let p = b.position(x) - q;
         let d1 = b.derivative(x);
         let g = p.dot(d1);
-        let dg = d1.length_squared() + p.dot(b.second_derivative(x));
-        if dg.is_nan() || dg <= 0.0 {
-            break;
+        if g < 0.0 {
+            lo = x;
+        } else if g > 0.0 {
+            hi = x;
+        } else {
+            return Some(x);
         }
-        let next = (x - g / dg).clamp(lo, hi);
-        if (next - x).abs() <= 1e-15 {
-            return next;
+        let dg = d1.length_squared() + p.dot(b.second_derivative(x));
+        let next = x - g / dg;
+        let next = if dg > 0.0 && next > lo && next < hi {
+            next
+        } else {
+            0.5 * (lo + hi)
+        };
+        if (next - x).abs() <= 1e-15 || hi - lo <= 1e-15 {
+            return Some(next);
         }
         x = next;
     }
-    x
+    Some(x)
+}
+
+/// Smallest projection of the hodograph's control vectors on the chord
+/// direction, times 3: a lower bound on the speed along the chord, so
+/// `≥ 0` means the piece never moves backward along it. `None` for a
+/// zero chord.
+fn chord_speed(piece: &CubicBezier<DVec3>) -> Option<f64> {
+    let dir = (piece.p3 - piece.p0).try_normalize()?;
+    let (h0, h1, h2) = (
+        piece.p1 - piece.p0,
+        piece.p2 - piece.p1,
+        piece.p3 - piece.p2,
+    );
+    Some(3.0 * h0.dot(dir).min(h1.dot(dir)).min(h2.dot(dir)))
 }
 
 /// Branch and bound over one segment: depth-first subdivision, nearer half
-/// first, skipping pieces whose control box is farther than the best so far;
-/// flat pieces are resolved by projecting on the chord and polishing.
+/// first, skipping pieces that cannot hold a nearer point; a piece is
+/// resolved directly once the distance along it is provably convex (one
+/// minimum), or it is flat to within rounding and never moves backward
+/// along its chord (one minimum up to rounding).
 fn segment_nearest(b: &CubicBezier<DVec3>, q: DVec3, best_d2: &mut f64, best_x: &mut Option<f64>) {
     let flat_tol = FLAT_REL * super::curve::segment_size(b);
     let mut stack = [(*b, 0.0f64, 1.0f64); STACK];
     let mut len = 1;
-    let mut consider = |x: f64, best_d2: &mut f64| {
-        let d2 = (b.position(x) - q).length_squared();
-        if d2 < *best_d2 {
-            *best_d2 = d2;
-            *best_x = Some(x);
-        }
-    };
     while len > 0 {
         len -= 1;
         let (piece, lo, hi) = stack[len];
-        let (bl, bh) = piece.control_bounds();
-        if box_distance2(bl, bh, q) >= *best_d2 {
+        if lower_bound2(&piece, q) >= *best_d2 {
             continue;
         }
-        if flatness(&piece) <= flat_tol || hi - lo <= MIN_WIDTH || len + 2 > STACK {
+        let speed = chord_speed(&piece);
+        let tol = flat_tol.max(FLAT_DIST_REL * best_d2.sqrt());
+        let monotone_flat = speed.is_some_and(|m| m >= 0.0) && flatness(&piece) <= tol;
+        if convex_distance(&piece, q, speed)
+            || monotone_flat
+            || segment_size_of(&piece) <= flat_tol
+            || hi - lo <= MIN_WIDTH
+            || len + 2 > STACK
+        {
             let chord = piece.p3 - piece.p0;
             let c2 = chord.length_squared();
             let u = if c2 > 0.0 {
@@ -106,21 +209,19 @@ fn segment_nearest(b: &CubicBezier<DVec3>, q: DVec3, best_d2: &mut f64, best_x: 
             } else {
                 0.5
             };
-            consider(polish(b, q, lo, hi, lo + (hi - lo) * u), best_d2);
-            consider(lo, best_d2);
-            consider(hi, best_d2);
+            let inner = polish(b, q, lo, hi, lo + (hi - lo) * u);
+            for x in [Some(lo), inner, Some(hi)].into_iter().flatten() {
+                let d2 = (b.position(x) - q).length_squared();
+                if d2 < *best_d2 {
+                    *best_d2 = d2;
+                    *best_x = Some(x);
+                }
+            }
             continue;
         }
         let (l, r) = piece.split(0.5);
         let mid = 0.5 * (lo + hi);
-        let dl = {
-            let (a, c) = l.control_bounds();
-            box_distance2(a, c, q)
-        };
-        let dr = {
-            let (a, c) = r.control_bounds();
-            box_distance2(a, c, q)
-        };
+        let (dl, dr) = (lower_bound2(&l, q), lower_bound2(&r, q));
         let (near, far) = if dl <= dr {
             ((l, lo, mid), (r, mid, hi))
         } else {
@@ -130,6 +231,21 @@ fn segment_nearest(b: &CubicBezier<DVec3>, q: DVec3, best_d2: &mut f64, best_x: 
         stack[len + 1] = near;
         len += 2;
     }
+}
+
+/// Size of a piece's control box (0 for a point).
+fn segment_size_of(piece: &CubicBezier<DVec3>) -> f64 {
+    let (lo, hi) = piece.control_bounds();
+    (hi - lo).max_element()
+}
+
+/// A lower bound on the squared distance from `q` to the piece: the larger
+/// of its control box's distance and its chord's distance less its flatness.
+fn lower_bound2(piece: &CubicBezier<DVec3>, q: DVec3) -> f64 {
+    let (lo, hi) = piece.control_bounds();
+    let boxed = box_distance2(lo, hi, q);
+    let chord = (point_segment_distance(q, piece.p0, piece.p3) - flatness(piece)).max(0.0);
+    boxed.max(chord * chord)
 }
 
 impl<P: SplinePoint> Spline<P> {
@@ -167,30 +283,44 @@ impl<P: SplinePoint> Spline<P> {
     /// Nearest location to a finite `q` and its squared distance.
     pub(crate) fn nearest_loc(&self, q: DVec3) -> (Loc, f64) {
         let mut best = Loc { seg: 0, x: 0.0 };
-        let mut best_d2 = f64::INFINITY;
-        // Seed with the knots so the box test culls well from the start.
-        for (i, b) in self.wide.iter().enumerate() {
-            let d2 = (b.p0 - q).length_squared();
-            if d2 < best_d2 {
-                best_d2 = d2;
-                best = Loc { seg: i, x: 0.0 };
-            }
-        }
-        let last = self.wide.len() - 1;
-        let d2 = (self.wide[last].p3 - q).length_squared();
-        if d2 < best_d2 {
-            best_d2 = d2;
-            best = Loc { seg: last, x: 1.0 };
-        }
-        for (i, b) in self.wide.iter().enumerate() {
-            let (lo, hi) = self.bounds[i];
-            if box_distance2(lo, hi, q) >= best_d2 {
+        let mut best_d2 = (self.wide[0].p0 - q).length_squared();
+        let levels = &self.tree.levels;
+        let top = levels.len() - 1;
+        // Depth-first over the tree, nearer child first; each entry keeps
+        // its box distance so a stale entry is skipped once `best` improves.
+        let mut stack = [(0usize, 0usize, 0.0f64); TREE_STACK];
+        stack[0] = (top, 0, 0.0);
+        let mut len = 1;
+        while len > 0 {
+            len -= 1;
+            let (level, i, lb) = stack[len];
+            if lb >= best_d2 {
                 continue;
             }
-            let mut x = None;
-            segment_nearest(b, q, &mut best_d2, &mut x);
-            if let Some(x) = x {
-                best = Loc { seg: i, x };
+            if level == 0 {
+                let mut x = None;
+                segment_nearest(&self.wide[i], q, &mut best_d2, &mut x);
+                if let Some(x) = x {
+                    best = Loc { seg: i, x };
+                }
+                continue;
+            }
+            let below = &levels[level - 1];
+            let (a, b) = (2 * i, 2 * i + 1);
+            let da = box_distance2(below[a].0, below[a].1, q);
+            if b < below.len() {
+                let db = box_distance2(below[b].0, below[b].1, q);
+                let (near, far) = if da <= db {
+                    ((a, da), (b, db))
+                } else {
+                    ((b, db), (a, da))
+                };
+                stack[len] = (level - 1, far.0, far.1);
+                stack[len + 1] = (level - 1, near.0, near.1);
+                len += 2;
+            } else {
+                stack[len] = (level - 1, a, da);
+                len += 1;
             }
         }
         (best, best_d2)
