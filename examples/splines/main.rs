@@ -1,0 +1,33 @@
+//! Spline pictures drawn with diegetic's own painter, written as PNGs under
+//! `target/splines/`:
+//!
+//! - `figure8.png`: the seed paper's Figure 8 — a cubic C2 spline F through
+//!   points with its first and second derivatives F′ and F″ (see `figure8.rs`).
+//!
+//! `cargo run --release --example splines`
+
+mod figure8;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+fn main() -> ExitCode {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/splines");
+    if let Err(e) = std::fs::create_dir_all(&dir) {
+        eprintln!("splines: {}: {e}", dir.display());
+        return ExitCode::FAILURE;
+    }
+    let pictures: [(&str, fn(&std::path::Path) -> Result<(), String>); 1] =
+        [("figure8.png", figure8::write)];
+    for (name, write) in pictures {
+        let path = dir.join(name);
+        match write(&path) {
+            Ok(()) => println!("wrote {}", path.display()),
+            Err(e) => {
+                eprintln!("splines: {name}: {e}");
+                return ExitCode::FAILURE;
+            }
+        }
+    }
+    ExitCode::SUCCESS
+}
