@@ -20,6 +20,7 @@ mod menu;
 mod raycast;
 mod render;
 mod spline;
+mod text_path;
 
 use std::process::ExitCode;
 

@@ -1,7 +1,8 @@
 //! `spline`: a 1,000-segment natural C2 spline in texture space (a random
 //! walk over a 4096-texel canvas): arc-length table build, inversion by
 //! distance, global nearest point against brute-force sampling, and the
-//! allocations of the query methods (none).
+//! allocations of the query methods (none); then text laid along a spline
+//! (`text_path.rs`).
 //!
 //! Brute force is what a game engine's "closest point" usually does: sample
 //! every segment at `BRUTE_SAMPLES` evenly spaced parameters and keep the
@@ -184,4 +185,5 @@ pub fn run() {
     println!("spline_nearest_worse_than_bruteforce: {worse}");
     println!("spline_nearest_bruteforce_max_excess_texels: {brute_excess:.4}");
     println!("spline_query_allocs: {query_allocs}");
+    crate::text_path::run();
 }

@@ -2,10 +2,13 @@
 //! `target/splines/`:
 //!
 //! - `figure8.png`: the seed paper's Figure 8 — a cubic C2 spline F through
-//!   points with its first and second derivatives F′ and F″ (see `figure8.rs`).
+//!   points with its first and second derivatives F′ and F″ (see `figure8.rs`);
+//! - `curved_text.png`: text along splines — align, stretch, both sides, a
+//!   tight bend, a closed circle (see `curved_text.rs`).
 //!
 //! `cargo run --release --example splines`
 
+mod curved_text;
 mod figure8;
 
 use std::path::PathBuf;
@@ -17,8 +20,10 @@ fn main() -> ExitCode {
         eprintln!("splines: {}: {e}", dir.display());
         return ExitCode::FAILURE;
     }
-    let pictures: [(&str, fn(&std::path::Path) -> Result<(), String>); 1] =
-        [("figure8.png", figure8::write)];
+    let pictures: [(&str, fn(&std::path::Path) -> Result<(), String>); 2] = [
+        ("figure8.png", figure8::write),
+        ("curved_text.png", curved_text::write),
+    ];
     for (name, write) in pictures {
         let path = dir.join(name);
         match write(&path) {
