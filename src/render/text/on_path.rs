@@ -339,9 +339,12 @@ impl PathTextLayout {
     }
 }
 
-/// Sub-step of the spacing integration, texels (midpoint rule: exact on
-/// arcs, error ~step²·|κ'| elsewhere).
-const STEP: f32 = 2.0;
+/// Sub-step of the spacing integration as a fraction of the font size
+/// (midpoint rule: exact on arcs, error ~step²·|κ'| elsewhere), clamped to
+/// `MIN_STEP..=MAX_STEP` texels.
+const STEP_EM: f32 = 0.5;
+const MIN_STEP: f32 = 1.0;
+const MAX_STEP: f32 = 12.0;
 /// Smallest ratio of offset-curve to path length: near a cusp the offset
 /// curve folds (1 + κh ≤ 0); text still advances.
 const MIN_FACTOR: f32 = 0.1;
@@ -443,12 +446,15 @@ impl Oriented<'_> {
                     continue;
                 }
             }
-            let f = self.factor(s + dir * self.step * 0.5);
-            if f * self.step >= d {
+            // Midpoint rule over the next step, or over what is left when
+            // that is shorter (the usual case between neighbouring glyphs).
+            let ds = self.step.min(d);
+            let f = self.factor(s + dir * ds * 0.5);
+            if ds >= d || f * ds >= d {
                 return s + dir * d / f;
             }
-            s += dir * self.step;
-            d -= f * self.step;
+            s += dir * ds;
+            d -= f * ds;
         }
         s
     }
@@ -490,7 +496,9 @@ pub(crate) fn layout(
         closed,
         reversed: options.side == PathSide::Right,
         h,
-        step: STEP.min(len / 16.0),
+        step: (shaped.px * STEP_EM)
+            .clamp(MIN_STEP, MAX_STEP)
+            .min(len / 16.0),
     };
 
     // Pen positions of the straight, kerned text (the same sums as `layout`).
@@ -544,7 +552,7 @@ pub(crate) fn layout(
     // is moved back by the extra length so its anchor stays put.
     let separate = options.spacing == PathSpacing::Auto && options.method == PathMethod::Align;
     let place_at = |s0: f32| place(&view, shaped, &starts, scale, s0, shift, separate);
-    let (mut glyphs, mut hidden, mut extra) = place_at(s_start);
+    let (mut glyphs, mut hidden, extra, mut last) = place_at(s_start);
     let mut s_start = s_start;
     let back = match options.anchor {
         TextAnchor::Start => 0.0,
@@ -553,16 +561,18 @@ pub(crate) fn layout(
     };
     if extra > 0.0 && back > 0.0 {
         s_start -= extra * back;
-        (glyphs, hidden, extra) = place_at(s_start);
+        (glyphs, hidden, _, last) = place_at(s_start);
     }
-    out.span = (s_start, view.walk(s_start, total * scale) + extra);
+    // From the last mid point on to the end of the text (pushes included).
+    out.span = (s_start, view.walk(last.1, total * scale - last.0));
     out.glyphs = glyphs;
     out.hidden = hidden;
     out
 }
 
-/// Places the glyphs from `s_start`: returns them, the number hidden, and
-/// the arc length added to keep ink boxes apart (when `separate`).
+/// Places the glyphs from `s_start`: returns them, the number hidden, the
+/// arc length added to keep ink boxes apart (when `separate`), and the last
+/// glyph's (text position, arc length) of its mid point.
 fn place(
     view: &Oriented<'_>,
     shaped: &ShapedText,
@@ -571,13 +581,14 @@ fn place(
     s_start: f32,
     shift: f32,
     separate: bool,
-) -> (Vec<PathGlyph>, usize, f32) {
+) -> (Vec<PathGlyph>, usize, f32, (f32, f32)) {
     let (len, closed) = (view.len, view.closed);
     let mut glyphs: Vec<PathGlyph> = Vec::with_capacity(shaped.glyphs.len());
     let mut hidden = 0;
     let mut extra = 0.0f32;
-    // Nudge size and limit for separating ink boxes: at most one em.
-    let nudge = (shaped.px / 64.0).max(0.01);
+    // First nudge and limit for separating ink boxes: at most one em.
+    let max_push = shaped.px.max(0.01);
+    let nudge = max_push / 32.0;
     // The previous inked glyph: its placed box and where its ink ends in
     // the straight text.
     let mut prev_ink: Option<([Vec2; 4], f32)> = None;
@@ -611,15 +622,31 @@ fn place(
             && let (Some((prev, prev_end)), Some(_)) = (prev_ink, placed)
             && prev_end <= x + g.outline.0
         {
-            let mut tries = 0;
-            while let Some(cand) = placed
-                && tries < 64
-                && quads_overlap(&prev, &cand.corners())
-            {
-                s += nudge;
-                extra += nudge;
+            let clear = |push: f32| match make(s + push) {
+                Some(c) => !quads_overlap(&prev, &c.corners()),
+                // Pushed off the end: hidden, nothing to overlap.
+                None => true,
+            };
+            let overlapping = placed.is_some_and(|c| quads_overlap(&prev, &c.corners()));
+            if overlapping {
+                // Smallest push (at most one em) that separates the boxes:
+                // double until clear, then bisect to 1/512 em.
+                let (mut lo, mut hi) = (0.0f32, nudge);
+                while !clear(hi) && hi < max_push {
+                    lo = hi;
+                    hi = (hi * 2.0).min(max_push);
+                }
+                for _ in 0..4 {
+                    let m = (lo + hi) * 0.5;
+                    if clear(m) {
+                        hi = m;
+                    } else {
+                        lo = m;
+                    }
+                }
+                s += hi;
+                extra += hi;
                 placed = make(s);
-                tries += 1;
             }
         }
         at = (mid, s);
@@ -632,7 +659,7 @@ fn place(
         }
         glyphs.push(glyph);
     }
-    (glyphs, hidden, extra)
+    (glyphs, hidden, extra, at)
 }
 
 /// Whether two convex quads overlap by more than a hair (separating axes).
