@@ -14,13 +14,16 @@ mod figure8;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+/// Renders one picture to the given path.
+type Writer = fn(&std::path::Path) -> Result<(), String>;
+
 fn main() -> ExitCode {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/splines");
     if let Err(e) = std::fs::create_dir_all(&dir) {
         eprintln!("splines: {}: {e}", dir.display());
         return ExitCode::FAILURE;
     }
-    let pictures: [(&str, fn(&std::path::Path) -> Result<(), String>); 2] = [
+    let pictures: [(&str, Writer); 2] = [
         ("figure8.png", figure8::write),
         ("curved_text.png", curved_text::write),
     ];

@@ -52,8 +52,8 @@ impl LayoutCtx<'_> {
         self.id
     }
 
-    /// The UI's fonts, for measuring text (e.g. [`CachedText::layout`]
-    /// (crate::CachedText::layout) with the width offered by the constraints).
+    /// The UI's fonts, for measuring text (e.g.
+    /// [`CachedText::layout`](crate::CachedText::layout) with the width offered by the constraints).
     pub fn text(&self) -> &TextSystem {
         self.text
     }

@@ -1,7 +1,7 @@
 //! Text along a path, with the semantics of SVG `textPath`.
 //!
 //! The text is shaped exactly like straight text (same glyphs, advances and
-//! kerning from [`shape`](super::shape)), then each glyph is placed so that
+//! kerning from the same `shape` step), then each glyph is placed so that
 //! the centre of its advance on the baseline (its *mid-baseline* point) lies
 //! on the path at that point's arc-length position, rotated so its baseline
 //! follows the tangent there. Glyphs are drawn from their outlines
