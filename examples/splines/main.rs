@@ -8,8 +8,14 @@
 
 mod figure8;
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+
+/// Writes one picture to the given path.
+type Writer = fn(&Path) -> Result<(), String>;
+
+/// Every picture: file name and writer.
+const PICTURES: &[(&str, Writer)] = &[("figure8.png", figure8::write)];
 
 fn main() -> ExitCode {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/splines");
@@ -17,9 +23,7 @@ fn main() -> ExitCode {
         eprintln!("splines: {}: {e}", dir.display());
         return ExitCode::FAILURE;
     }
-    let pictures: [(&str, fn(&std::path::Path) -> Result<(), String>); 1] =
-        [("figure8.png", figure8::write)];
-    for (name, write) in pictures {
+    for &(name, write) in PICTURES {
         let path = dir.join(name);
         match write(&path) {
             Ok(()) => println!("wrote {}", path.display()),

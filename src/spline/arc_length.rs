@@ -260,8 +260,10 @@ impl<P: SplinePoint> Spline<P> {
     }
 
     /// The global parameter `t` at arc length `s` from the start (inverse of
-    /// [`distance_at_param`](Self::distance_at_param)). Where the curve has
-    /// zero-length stretches the first parameter reaching `s` is returned.
+    /// [`distance_at_param`](Self::distance_at_param)), in `[0, n]`. Where
+    /// the curve stands still for a while (coincident control points), every
+    /// parameter of the stretch is at the same distance; the one returned is
+    /// at the stretch's end.
     pub fn param_at_distance(&self, s: f32) -> f32 {
         self.param_of(self.loc_at_distance(s as f64)) as f32
     }

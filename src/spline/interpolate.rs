@@ -175,3 +175,63 @@ pub(crate) fn periodic_derivatives(p: &[DVec3]) -> Vec<DVec3> {
     }
     x
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn points() -> Vec<DVec3> {
+        [
+            (0.0, 0.0),
+            (3.0, 4.5),
+            (4.0, -1.0),
+            (9.0, 2.0),
+            (11.5, 7.0),
+            (13.0, 0.5),
+        ]
+        .iter()
+        .map(|&(x, y)| DVec3::new(x, y, 0.5 * x - y))
+        .collect()
+    }
+
+    /// f64 Hermite segment through knots with derivatives `d`.
+    fn segment(p: &[DVec3], d: &[DVec3], i: usize, j: usize) -> CubicBezier<DVec3> {
+        CubicBezier::new(p[i], p[i] + d[i] / 3.0, p[j] - d[j] / 3.0, p[j])
+    }
+
+    /// In f64 (before rounding control points to f32) the solved knot
+    /// derivatives make the spline C2 to 1e-9, natural ends have P″ = 0,
+    /// and the periodic one is C2 across the seam.
+    #[test]
+    fn solves_are_c2_in_f64() {
+        let p = points();
+        let n = p.len();
+        let check = |segs: &[CubicBezier<DVec3>], closed: bool| {
+            let joints = if closed { segs.len() } else { segs.len() - 1 };
+            for k in 0..joints {
+                let (a, b) = (&segs[k], &segs[(k + 1) % segs.len()]);
+                assert!((a.derivative(1.0) - b.derivative(0.0)).length() < 1e-9);
+                assert!(
+                    (a.second_derivative(1.0) - b.second_derivative(0.0)).length() < 1e-9,
+                    "joint {k}"
+                );
+            }
+        };
+        let d = natural_derivatives(&p);
+        let segs: Vec<_> = (0..n - 1).map(|i| segment(&p, &d, i, i + 1)).collect();
+        check(&segs, false);
+        assert!(segs[0].second_derivative(0.0).length() < 1e-9);
+        assert!(segs[n - 2].second_derivative(1.0).length() < 1e-9);
+
+        let (start, end) = (DVec3::new(1.0, 2.0, 0.0), DVec3::new(0.0, -3.0, 1.0));
+        let d = clamped_derivatives(&p, start, end);
+        let segs: Vec<_> = (0..n - 1).map(|i| segment(&p, &d, i, i + 1)).collect();
+        check(&segs, false);
+        assert!((segs[0].derivative(0.0) - start).length() < 1e-12);
+        assert!((segs[n - 2].derivative(1.0) - end).length() < 1e-12);
+
+        let d = periodic_derivatives(&p);
+        let segs: Vec<_> = (0..n).map(|i| segment(&p, &d, i, (i + 1) % n)).collect();
+        check(&segs, true);
+    }
+}

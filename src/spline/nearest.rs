@@ -251,8 +251,8 @@ fn lower_bound2(piece: &CubicBezier<DVec3>, q: DVec3) -> f64 {
 impl<P: SplinePoint> Spline<P> {
     /// The point of the curve nearest to `point` (the global minimum over the
     /// whole curve, not a local one), with its parameter, arc length and
-    /// distance. Ties go to the smallest parameter found first. Never
-    /// allocates. A NaN or infinite query point gives the start of the curve
+    /// distance. Of equally near points, the one found first is returned.
+    /// Never allocates. A NaN or infinite query point gives the start of the curve
     /// with `distance = f32::INFINITY`.
     pub fn nearest(&self, point: P) -> Nearest<P> {
         let q = point.to_dvec3();
