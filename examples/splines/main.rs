@@ -11,11 +11,17 @@
 mod curved_text;
 mod figure8;
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-/// Renders one picture to the given path.
-type Writer = fn(&std::path::Path) -> Result<(), String>;
+/// Writes one picture to the given path.
+type Writer = fn(&Path) -> Result<(), String>;
+
+/// Every picture: file name and writer.
+const PICTURES: &[(&str, Writer)] = &[
+    ("figure8.png", figure8::write),
+    ("curved_text.png", curved_text::write),
+];
 
 fn main() -> ExitCode {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/splines");
@@ -23,11 +29,7 @@ fn main() -> ExitCode {
         eprintln!("splines: {}: {e}", dir.display());
         return ExitCode::FAILURE;
     }
-    let pictures: [(&str, Writer); 2] = [
-        ("figure8.png", figure8::write),
-        ("curved_text.png", curved_text::write),
-    ];
-    for (name, write) in pictures {
+    for &(name, write) in PICTURES {
         let path = dir.join(name);
         match write(&path) {
             Ok(()) => println!("wrote {}", path.display()),
