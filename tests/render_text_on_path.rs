@@ -417,6 +417,32 @@ fn bad_input_lays_out_nothing_or_is_ignored() {
     let huge = PathTextOptions::default().with_letter_spacing(1e30);
     let l = ts.layout_on_path("abc", &style(), &c, &huge);
     assert!(l.glyphs().iter().all(|g| g.position.is_finite()));
+    // Absurd geometry finishes (bounded integration) and places only finite
+    // glyphs: a circle of radius 1e30, stretch from an offset of -1e30, a
+    // baseline shifted to the edge of f32.
+    let giant = diegetic::render::ArcPath::circle(Vec2::ZERO, 1e30, 0.0);
+    let wild = [
+        PathTextOptions::default().with_method(PathMethod::Stretch),
+        PathTextOptions::default()
+            .with_method(PathMethod::Stretch)
+            .with_start_offset(StartOffset::Texels(-1e30)),
+        PathTextOptions::default().with_baseline_shift(-3e38),
+        PathTextOptions::default()
+            .with_anchor(TextAnchor::End)
+            .with_letter_spacing(-1e30),
+    ];
+    for o in &wild {
+        for path in [&giant as &dyn TextPath, &c, &line] {
+            let l = ts.layout_on_path("wild input", &style(), path, o);
+            assert!(
+                l.glyphs()
+                    .iter()
+                    .all(|g| g.position.is_finite() && g.advance.is_finite())
+            );
+            let ink = l.ink_bounds();
+            assert!(ink.min.is_finite() && ink.max.is_finite());
+        }
+    }
 }
 
 fn render(

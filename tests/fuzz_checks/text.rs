@@ -4,12 +4,17 @@
 //! heights, `max_lines` 0, ellipsis) at arbitrary widths (0, negative, NaN,
 //! infinite). Layout must not panic and must be finite and self-consistent
 //! (byte ranges on char boundaries, glyph ranges inside the glyph list);
-//! the cached path must equal the direct one; drawing must not panic.
+//! the cached path must equal the direct one; drawing must not panic. The
+//! same text laid along an arc with wild geometry and options must place
+//! only finite glyphs, and draw without panicking.
 
 use arbitrary::{Result, Unstructured};
 use diegetic::glam::{IVec2, Vec2};
 use diegetic::render::MaskScratch;
-use diegetic::render::{TextOverflow, TextWrap};
+use diegetic::render::{
+    ArcPath, PathMethod, PathSide, PathSpacing, PathTextOptions, StartOffset, TextAnchor,
+    TextOverflow, TextWrap,
+};
 use diegetic::{CachedText, Canvas, Color, FontId, Painter, TextAlign, TextStyle, TextSystem};
 
 use crate::common::{SPECIAL_F32, any_f32};
@@ -251,4 +256,54 @@ fn check_input(input: &Input, ts: &mut TextSystem) {
     let fresh = ts.layout(&input.text, &input.restyle, w);
     check_layout(&input.text, &fresh, "restyled");
     assert_eq!(cached.layout(ts, w).size(), fresh.size(), "restyled cache");
+    check_on_path(input, ts, &mut canvas, &mut masks);
+}
+
+/// Text along an arc whose centre, radius, angles and options all come from
+/// the decoded (possibly wild) values, so the same bytes decode as before.
+/// The layout must not panic or hang, and what it places must be finite.
+fn check_on_path(input: &Input, ts: &mut TextSystem, canvas: &mut Canvas, masks: &mut MaskScratch) {
+    let w = &input.widths;
+    let pick = input.text.len();
+    let arc = ArcPath::new(
+        input.origin,
+        w[0],
+        input.style.line_height,
+        *w.last().unwrap_or(&1.0) * if pick % 2 == 0 { 1.0 } else { -0.01 },
+    );
+    let options = PathTextOptions {
+        start_offset: if pick % 3 == 0 {
+            StartOffset::Fraction(input.restyle.line_height)
+        } else {
+            StartOffset::Texels(input.origin.y)
+        },
+        anchor: [TextAnchor::Start, TextAnchor::Middle, TextAnchor::End][pick % 3],
+        method: [PathMethod::Align, PathMethod::Stretch][(pick / 3) % 2],
+        side: [PathSide::Left, PathSide::Right][(pick / 2) % 2],
+        spacing: [PathSpacing::Auto, PathSpacing::Exact][(pick / 5) % 2],
+        letter_spacing: input.restyle.size,
+        baseline_shift: input.origin.x,
+    };
+    let l = ts.layout_on_path(&input.text, &input.style, &arc, &options);
+    assert!(l.glyphs().len() + l.hidden_glyphs() <= input.text.chars().count());
+    for g in l.glyphs() {
+        assert!(
+            g.position.is_finite() && g.distance.is_finite() && g.advance.is_finite(),
+            "on path: glyph {g:?}"
+        );
+        assert!(
+            (g.tangent.length() - 1.0).abs() < 1e-3,
+            "on path: tangent {g:?}"
+        );
+        let b = g.byte as usize;
+        assert!(b <= input.text.len() && input.text.is_char_boundary(b));
+    }
+    let ink = l.ink_bounds();
+    assert!(
+        ink.min.is_finite() && ink.max.is_finite(),
+        "on path: ink {ink:?}"
+    );
+    l.band_contains(input.origin, 2.0);
+    let mut painter = Painter::new(canvas.as_pixels_mut(), IVec2::ZERO, ts, masks);
+    painter.draw_text_on_path(&l, input.origin, Color::WHITE);
 }

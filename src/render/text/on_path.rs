@@ -326,9 +326,12 @@ impl PathTextLayout {
             if g.ink.2 <= 0.0 || g.ink.3 <= 0.0 {
                 continue;
             }
-            for c in g.corners() {
-                lo = lo.min(c);
-                hi = hi.max(c);
+            let corners = g.corners();
+            if corners.iter().all(|c| c.is_finite()) {
+                for c in corners {
+                    lo = lo.min(c);
+                    hi = hi.max(c);
+                }
             }
         }
         if lo.is_finite() && hi.is_finite() {
@@ -345,6 +348,9 @@ impl PathTextLayout {
 const STEP_EM: f32 = 0.5;
 const MIN_STEP: f32 = 1.0;
 const MAX_STEP: f32 = 12.0;
+/// Most integration steps over one path length: keeps the work bounded on
+/// absurdly long paths (at the cost of accuracy there only).
+const MAX_STEPS: f32 = 65_536.0;
 /// Smallest ratio of offset-curve to path length: near a cusp the offset
 /// curve folds (1 + κh ≤ 0); text still advances.
 const MIN_FACTOR: f32 = 0.1;
@@ -359,6 +365,8 @@ struct Oriented<'a> {
     /// Height above the path where advances are measured (0: exact).
     h: f32,
     step: f32,
+    /// The measure of one whole loop of a closed path (`len` otherwise).
+    loop_measure: f32,
 }
 
 impl Oriented<'_> {
@@ -397,10 +405,15 @@ impl Oriented<'_> {
         if self.h == 0.0 {
             return b - a;
         }
+        if !(b > a) {
+            return 0.0;
+        }
         let mut m = 0.0;
         let mut s = a;
+        // Bounded work for absurd spans (offsets of 1e30 texels).
+        let step = self.step.max((b - a) / MAX_STEPS);
         while s < b {
-            let ds = self.step.min(b - s);
+            let ds = step.min(b - s);
             m += self.factor(s + ds * 0.5) * ds;
             s += ds;
         }
@@ -417,14 +430,21 @@ impl Oriented<'_> {
         d = d.abs();
         if self.closed {
             // Whole loops in one go: the walk stays bounded for any spacing.
-            let loop_measure = self.measure(0.0, self.len);
+            let loop_measure = self.loop_measure;
             if loop_measure > 0.0 && d > loop_measure {
                 let loops = (d / loop_measure).floor();
                 s += dir * loops * self.len;
-                d -= loops * loop_measure;
+                d = d.rem_euclid(loop_measure);
             }
         }
+        // A path at most MAX_STEPS steps long is crossed in a bounded number
+        // of steps; the budget only guards against float surprises.
+        let mut budget = (4.0 * MAX_STEPS / MIN_FACTOR) as u32;
         while d > 0.0 {
+            budget = budget.saturating_sub(1);
+            if budget == 0 {
+                return s + dir * d;
+            }
             if !self.closed {
                 // Beyond the ends the path is continued straight (factor 1).
                 let outside = if dir > 0.0 {
@@ -490,7 +510,7 @@ pub(crate) fn layout(
         PathSpacing::Exact => 0.0,
         PathSpacing::Auto => shift + finite_or_zero(x_height) * 0.5,
     };
-    let view = Oriented {
+    let mut view = Oriented {
         path,
         len,
         closed,
@@ -498,8 +518,13 @@ pub(crate) fn layout(
         h,
         step: (shaped.px * STEP_EM)
             .clamp(MIN_STEP, MAX_STEP)
-            .min(len / 16.0),
+            .min(len / 16.0)
+            .max(len / MAX_STEPS),
+        loop_measure: len,
     };
+    if closed {
+        view.loop_measure = view.measure(0.0, len);
+    }
 
     // Pen positions of the straight, kerned text (the same sums as `layout`).
     let mut starts = Vec::with_capacity(shaped.glyphs.len());
@@ -602,13 +627,19 @@ fn place(
             let inside = closed || (0.0..=len).contains(&s);
             let (p, t) = if inside { view.point(s)? } else { return None };
             let up = Vec2::new(t.y, -t.x);
+            let position = p + up * shift;
+            let advance = g.advance * scale;
+            // Huge shifts or stretch factors overflow: such a glyph is hidden.
+            if !(position.is_finite() && advance.is_finite()) {
+                return None;
+            }
             Some(PathGlyph {
                 glyph: g.glyph,
                 byte: g.byte,
-                position: p + up * shift,
+                position,
                 tangent: t,
                 distance: if closed { s.rem_euclid(len) } else { s },
-                advance: g.advance * scale,
+                advance,
                 scale_x: scale,
                 ink: g.outline,
             })
