@@ -405,7 +405,7 @@ impl Oriented<'_> {
         if self.h == 0.0 {
             return b - a;
         }
-        if !(b > a) {
+        if a.is_nan() || b.is_nan() || b <= a {
             return 0.0;
         }
         let mut m = 0.0;
