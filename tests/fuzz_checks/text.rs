@@ -269,10 +269,10 @@ fn check_on_path(input: &Input, ts: &mut TextSystem, canvas: &mut Canvas, masks:
         input.origin,
         w[0],
         input.style.line_height,
-        *w.last().unwrap_or(&1.0) * if pick % 2 == 0 { 1.0 } else { -0.01 },
+        *w.last().unwrap_or(&1.0) * if pick.is_multiple_of(2) { 1.0 } else { -0.01 },
     );
     let options = PathTextOptions {
-        start_offset: if pick % 3 == 0 {
+        start_offset: if pick.is_multiple_of(3) {
             StartOffset::Fraction(input.restyle.line_height)
         } else {
             StartOffset::Texels(input.origin.y)
