@@ -586,3 +586,76 @@ fn splines_are_text_paths() {
     let len = TextPath::length(&wave);
     assert!(l.glyphs().iter().all(|g| g.distance <= len));
 }
+
+/// Coverage of texel `(x, y)` on a black canvas (red channel of white ink).
+fn ink(c: &Canvas, x: i32, y: i32) -> i32 {
+    c.pixel(x as u32, y as u32).map_or(0, |p| i32::from(p[0]))
+}
+
+/// As crisp as upright: a glyph filled from its outline at 0° matches
+/// fontdue's upright bitmap, and at 90° matches that bitmap turned a
+/// quarter, texel for texel (both are exact-area coverage; only the
+/// rasterizers' rounding differs). A resampled rotated bitmap would smear
+/// every edge over extra texels and fail the bound.
+#[test]
+fn outline_glyphs_match_the_upright_bitmap_at_0_and_90_degrees() {
+    let mut ts = TextSystem::new();
+    let style = TextStyle::sized(24.0);
+    let black = |ts: &mut TextSystem, f: &dyn Fn(&mut diegetic::Painter<'_>)| {
+        let mut canvas = Canvas::new(96, 96).expect("canvas");
+        let mut scratch = PaintScratch::new();
+        canvas.clear(Color::BLACK);
+        let mut p = canvas.painter(ts, &mut scratch.masks);
+        f(&mut p);
+        drop(p);
+        canvas
+    };
+    for ch in ["R", "g", "8", "W", "@"] {
+        let upright = ts.layout(ch, &style, f32::INFINITY);
+        let baseline = upright.lines()[0].baseline;
+        let origin = Vec2::new(20.0, 10.0);
+        let pen = origin + Vec2::new(0.0, baseline as f32);
+        let a = black(&mut ts, &|p| p.draw_text(&upright, origin, Color::WHITE));
+        // 0°: a line through the pen origin.
+        let flat = Line {
+            a: pen,
+            b: pen + Vec2::new(60.0, 0.0),
+        };
+        let l0 = ts.layout_on_path(ch, &style, &flat, &PathTextOptions::default());
+        let b = black(&mut ts, &|p| {
+            p.draw_text_on_path(&l0, Vec2::ZERO, Color::WHITE)
+        });
+        // 90° (reading downwards): pen at (70, 10).
+        let p90 = Vec2::new(70.0, 10.0);
+        let down = Line {
+            a: p90,
+            b: p90 + Vec2::new(0.0, 80.0),
+        };
+        let l90 = ts.layout_on_path(ch, &style, &down, &PathTextOptions::default());
+        let c = black(&mut ts, &|p| {
+            p.draw_text_on_path(&l90, Vec2::ZERO, Color::WHITE)
+        });
+        let (mut total, mut diff0, mut diff90, mut max0, mut max90) = (0, 0, 0, 0, 0);
+        for v in -40..40 {
+            for u in -10..50 {
+                let (ax, ay) = (pen.x as i32 + u, pen.y as i32 + v);
+                let want = ink(&a, ax, ay);
+                let d0 = (ink(&b, ax, ay) - want).abs();
+                // Upright texel (u, v) lands at (p90.x - v - 1, p90.y + u).
+                let d90 = (ink(&c, p90.x as i32 - v - 1, p90.y as i32 + u) - want).abs();
+                total += want;
+                (diff0, diff90) = (diff0 + d0, diff90 + d90);
+                (max0, max90) = (max0.max(d0), max90.max(d90));
+            }
+        }
+        assert!(total > 255 * 20, "{ch}: some ink");
+        for (deg, diff, max) in [(0, diff0, max0), (90, diff90, max90)] {
+            let rel = diff as f32 / total as f32;
+            assert!(
+                rel < 0.06 && max <= 48,
+                "{ch} at {deg}°: {:.1} % of the ink differs, up to {max}/255 in one texel",
+                rel * 100.0
+            );
+        }
+    }
+}
