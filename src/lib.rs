@@ -38,7 +38,10 @@
 //!   removed from inside its own handler; text with a NaN, zero or negative
 //!   size lays out empty, sizes above `MAX_FONT_PX` (512 texels) are clamped,
 //!   NaN / infinite widths mean unbounded, and any string (control
-//!   characters, combining marks, 100k characters) gives a finite layout.
+//!   characters, combining marks, 100k characters) gives a finite layout;
+//!   text along a path with a NaN, infinite or non-positive length lays out
+//!   nothing, NaN offsets / spacings count as 0, and glyphs whose placement
+//!   would overflow are hidden.
 
 #![forbid(unsafe_code)]
 

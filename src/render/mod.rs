@@ -1,6 +1,7 @@
 //! Rendering: the canvas (premultiplied RGBA8 texture), a painter in canvas
-//! texel coordinates, text over fontdue with a glyph cache, damage tracking
-//! and partial repaint, and host upload helpers.
+//! texel coordinates, text over fontdue with a glyph cache (also laid along
+//! any [`TextPath`] and drawn from glyph outlines), damage tracking and
+//! partial repaint, and host upload helpers.
 //!
 //! This part never decides *what* changed: widgets report paint bounds, the
 //! UI turns them into a [`DirtyRegion`], and each damage rect is repainted
