@@ -659,3 +659,64 @@ fn outline_glyphs_match_the_upright_bitmap_at_0_and_90_degrees() {
         }
     }
 }
+
+mod props {
+    use super::*;
+    use proptest::prelude::*;
+
+    const WORDS: [&str; 5] = ["dial", "AVAWAY To", "curved caption", "ij.,;:!", "Wg 0123"];
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
+
+        /// On any arc, every shown glyph sits on the circle (±0.5 texel),
+        /// in reading order, inside an open arc, and stretch spans exactly
+        /// the length available from the offset.
+        #[test]
+        fn glyphs_stay_on_any_arc(
+            r in 20.0f32..300.0,
+            start in -3.2f32..3.2,
+            sweep in prop_oneof![0.5f32..6.0, -6.0f32..-0.5],
+            closed in any::<bool>(),
+            word in 0usize..5,
+            size in 8.0f32..30.0,
+            offset in 0.0f32..0.6,
+            right in any::<bool>(),
+            auto in any::<bool>(),
+            stretch in any::<bool>(),
+            spacing in 0.0f32..4.0,
+        ) {
+            let ts = TextSystem::new();
+            let center = Vec2::new(400.0, 400.0);
+            let arc = diegetic::render::ArcPath::new(center, r, start, if closed { TAU } else { sweep });
+            let text = WORDS[word];
+            let opts = PathTextOptions::default()
+                .with_start_offset(StartOffset::Fraction(offset))
+                .with_side(if right { PathSide::Right } else { PathSide::Left })
+                .with_spacing(if auto { PathSpacing::Auto } else { PathSpacing::Exact })
+                .with_method(if stretch { PathMethod::Stretch } else { PathMethod::Align })
+                .with_letter_spacing(spacing);
+            let l = ts.layout_on_path(text, &TextStyle::sized(size), &arc, &opts);
+            let len = arc.length();
+            prop_assert_eq!(l.glyphs().len() + l.hidden_glyphs(), text.chars().count());
+            if closed {
+                prop_assert_eq!(l.hidden_glyphs(), 0);
+            }
+            for g in l.glyphs() {
+                prop_assert!((g.position.distance(center) - r).abs() <= 0.5);
+                prop_assert!((g.tangent.length() - 1.0).abs() < 1e-4);
+                if !closed {
+                    prop_assert!(g.distance >= 0.0 && g.distance <= len + 1e-3);
+                }
+            }
+            if !closed {
+                prop_assert!(l.glyphs().windows(2).all(|w| w[1].distance > w[0].distance));
+            }
+            if stretch {
+                let (a, b) = l.span();
+                let want = if closed { len } else { len * (1.0 - offset) };
+                prop_assert!(((b - a) - want).abs() <= 1.0, "span {} of {}", b - a, want);
+            }
+        }
+    }
+}
