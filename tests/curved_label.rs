@@ -152,3 +152,24 @@ fn every_step_repaints_exactly() {
     let r = h.ui().rect(id).expect("rect");
     assert!(r.intersects(&Rect::new(0.0, 0.0, 200.0, 120.0)));
 }
+
+#[test]
+fn a_clickable_caption_is_focusable_and_activates_with_the_keyboard() {
+    let mut h = Harness::new(Size::new(200.0, 120.0), dial_label());
+    let id = h.root().expect("root");
+    h.tab();
+    assert_eq!(h.focused(), Some(id));
+    h.key(diegetic::Key::Enter);
+    assert_eq!(h.pop_action().map(|a| a.action), Some(Action::Clicked));
+    // Disabled: no hits, no focus, no clicks.
+    h.ui_mut()
+        .widget_mut(id)
+        .expect("live")
+        .downcast_mut::<CurvedLabel>()
+        .expect("curved")
+        .set_enabled(false);
+    h.update();
+    assert_eq!(h.ui().hit_test(CENTER - Vec2::new(0.0, R + 6.0)), None);
+    h.click_at(CENTER - Vec2::new(0.0, R + 6.0));
+    assert!(h.pop_action().is_none());
+}

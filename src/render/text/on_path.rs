@@ -101,7 +101,9 @@ pub enum PathSide {
     Right,
 }
 
-/// How advances are measured along a curved path (SVG `spacing`).
+/// How advances are measured along a curved path (SVG `spacing`). The
+/// default here is [`PathSpacing::Auto`] (SVG's is `exact`): on straight
+/// stretches both are the same, on bends auto reads better.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum PathSpacing {
     /// Advances are arc length on the path itself: on the inside of a bend
