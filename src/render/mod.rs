@@ -1,6 +1,7 @@
 //! Rendering: the canvas (premultiplied RGBA8 texture), a painter in canvas
-//! texel coordinates, text over fontdue with a glyph cache, damage tracking
-//! and partial repaint, and host upload helpers.
+//! texel coordinates, text over fontdue with a glyph cache (also laid along
+//! any [`TextPath`] and drawn from glyph outlines), damage tracking and
+//! partial repaint, and host upload helpers.
 //!
 //! This part never decides *what* changed: widgets report paint bounds, the
 //! UI turns them into a [`DirtyRegion`], and each damage rect is repainted
@@ -36,6 +37,10 @@ pub use painter::Painter;
 pub use path_fill::MaskScratch;
 pub use repaint::PaintScratch;
 pub use shape::CornerRadii;
+pub use text::{
+    ArcPath, PathGlyph, PathMethod, PathSide, PathSpacing, PathTextLayout, PathTextOptions,
+    StartOffset, TextAnchor, TextPath,
+};
 pub use text::{
     CachedText, FontError, FontId, TextAlign, TextLayout, TextOverflow, TextStyle, TextSystem,
     TextWrap,
