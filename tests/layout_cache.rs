@@ -5,17 +5,14 @@
 
 mod common;
 
-use std::cell::Cell;
-use std::rc::Rc;
-
-use common::Probe;
+use common::{Counter, Probe};
 use diegetic::{BoxConstraints, InsertCtx, LayoutCtx, Size, Ui, Widget, WidgetId};
 use diegetic_widgets::{Column, Row};
 
 /// Counts `layout` calls of any widget.
 struct Counted<W> {
     inner: W,
-    count: Rc<Cell<usize>>,
+    count: Counter,
 }
 
 impl<W: Widget> Widget for Counted<W> {
@@ -31,7 +28,7 @@ impl<W: Widget> Widget for Counted<W> {
 struct Tree {
     ui: Ui,
     /// Every widget with its layout counter.
-    counters: Vec<(WidgetId, Rc<Cell<usize>>)>,
+    counters: Vec<(WidgetId, Counter)>,
     leaves: Vec<WidgetId>,
     columns: Vec<WidgetId>,
     root: WidgetId,
@@ -40,7 +37,7 @@ struct Tree {
 /// Root Row → 3 Columns → 3 leaf probes each.
 fn build() -> Tree {
     let mut ui = Ui::new(Size::new(300.0, 200.0));
-    let rc = Rc::new(Cell::new(0));
+    let rc = Counter::new(0);
     let root = ui.set_root(Counted {
         inner: Row::new().gap(4.0),
         count: rc.clone(),
@@ -48,7 +45,7 @@ fn build() -> Tree {
     let mut counters = vec![(root, rc)];
     let (mut leaves, mut columns) = (vec![], vec![]);
     for _ in 0..3 {
-        let cc = Rc::new(Cell::new(0));
+        let cc = Counter::new(0);
         let col = ui
             .add_child(
                 root,

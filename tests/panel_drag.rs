@@ -16,7 +16,7 @@ const CANVAS: Size = Size::new(400.0, 100.0);
 const DOWN: PointerInput = PointerInput::Down(PointerButton::Primary);
 const UP: PointerInput = PointerInput::Up(PointerButton::Primary);
 
-fn slider_panel(surface: Box<dyn SurfaceRaycaster>) -> Panel {
+fn slider_panel(surface: Box<dyn SurfaceRaycaster + Send>) -> Panel {
     let mut ui = Ui::new(CANVAS);
     let root = ui.set_root(Board {
         rects: vec![Rect::new(0.0, 30.0, 400.0, 40.0)],

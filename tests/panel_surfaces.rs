@@ -73,7 +73,7 @@ fn bent_mesh() -> MeshSurface {
 }
 
 /// Returns the largest texel error seen at widget centres.
-fn widgets_are_hit_exactly(name: &str, surface: Box<dyn SurfaceRaycaster>) -> f32 {
+fn widgets_are_hit_exactly(name: &str, surface: Box<dyn SurfaceRaycaster + Send>) -> f32 {
     let (ui, ids, rects) = button_grid(CANVAS, 4, 3, None);
     let mut panel = Panel::from_boxed(ui, surface);
     let p = PointerId::RIGHT_HAND;
@@ -159,7 +159,7 @@ fn texel_to_world_returns_the_point_rays_hit() {
     for (name, surface) in [
         (
             "sphere cap",
-            Box::new(sphere_cap()) as Box<dyn SurfaceRaycaster>,
+            Box::new(sphere_cap()) as Box<dyn SurfaceRaycaster + Send>,
         ),
         ("cylinder", Box::new(cylinder())),
         ("bent mesh", Box::new(bent_mesh())),

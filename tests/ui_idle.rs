@@ -4,10 +4,10 @@
 
 #[path = "support/alloc_counter.rs"]
 mod alloc_counter;
+#[path = "support/shared.rs"]
+mod shared;
 use alloc_counter::allocations;
-
-use std::cell::Cell;
-use std::rc::Rc;
+use shared::Counter;
 
 use diegetic::glam::Vec2;
 use diegetic::{
@@ -18,7 +18,7 @@ use diegetic::{
 /// A column of children at fixed rects; paints a panel.
 struct Column {
     kids: Vec<Rect>,
-    paints: Rc<Cell<u32>>,
+    paints: Counter,
 }
 
 impl Widget for Column {
@@ -41,7 +41,7 @@ impl Widget for Column {
 /// A hoverable button with a text label.
 struct Button {
     label: CachedText,
-    paints: Rc<Cell<u32>>,
+    paints: Counter,
 }
 
 impl Widget for Button {
@@ -63,7 +63,7 @@ impl Widget for Button {
     }
 }
 
-fn ui(paints: &Rc<Cell<u32>>) -> Ui {
+fn ui(paints: &Counter) -> Ui {
     let mut ui = Ui::new(Size::new(160.0, 100.0));
     ui.set_background(Color::rgb(8, 10, 14));
     let kids: Vec<Rect> = (0..4)
@@ -92,7 +92,7 @@ fn ui(paints: &Rc<Cell<u32>>) -> Ui {
 
 #[test]
 fn idle_frame_is_free() {
-    let paints = Rc::new(Cell::new(0));
+    let paints = Counter::new(0);
     let mut ui = ui(&paints);
     let a0 = allocations();
     assert!(!ui.render().is_empty(), "first frame paints");
@@ -126,7 +126,7 @@ fn idle_frame_is_free() {
 
 #[test]
 fn steady_hover_repaint_allocates_nothing() {
-    let paints = Rc::new(Cell::new(0));
+    let paints = Counter::new(0);
     let mut ui = ui(&paints);
     ui.render();
     let (on, off) = (Vec2::new(20.0, 15.0), Vec2::new(20.0, 37.0));
@@ -144,7 +144,7 @@ fn steady_hover_repaint_allocates_nothing() {
 
 #[test]
 fn unchanged_text_is_never_rasterized_again() {
-    let paints = Rc::new(Cell::new(0));
+    let paints = Counter::new(0);
     let mut ui = ui(&paints);
     ui.render();
     let glyphs = ui.text().rasterizations();

@@ -68,10 +68,11 @@ use pointer::PointerTrack;
 /// A UI shown on a surface in the world, driven by world-space rays.
 ///
 /// Owns the [`Ui`] (reach it with [`ui`](Self::ui) / [`ui_mut`](Self::ui_mut)
-/// to build widgets and drain actions), a `Box<dyn SurfaceRaycaster>` (a
+/// to build widgets and drain actions), a `Box<dyn SurfaceRaycaster + Send>` (a
 /// [`MeshSurface`](crate::MeshSurface), an analytic surface, or the host's
 /// own), the placement of the canvas in the surface's UV space, and an
-/// optional [`Crt`] effect.
+/// optional [`Crt`] effect. A panel is `Send`: an engine can keep it in a
+/// component or hand it to a worker thread.
 ///
 /// The canvas mapping always has the Ui's canvas size in texels (see
 /// [`mapping`](Self::mapping)); only its UV rectangle and v-flip are set here,
@@ -84,7 +85,7 @@ use pointer::PointerTrack;
 /// surface point (for capture past the edge) and the dwell timer.
 pub struct Panel {
     ui: Ui,
-    surface: Box<dyn SurfaceRaycaster>,
+    surface: Box<dyn SurfaceRaycaster + Send>,
     uv_min: Vec2,
     uv_max: Vec2,
     flip_v: bool,
@@ -99,12 +100,12 @@ pub struct Panel {
 impl Panel {
     /// A panel showing `ui`'s canvas over the whole UV square `[0,1]²` of
     /// `surface`, without effect.
-    pub fn new(ui: Ui, surface: impl SurfaceRaycaster + 'static) -> Panel {
+    pub fn new(ui: Ui, surface: impl SurfaceRaycaster + Send + 'static) -> Panel {
         Panel::from_boxed(ui, Box::new(surface))
     }
 
     /// [`Panel::new`] for an already boxed surface.
-    pub fn from_boxed(ui: Ui, surface: Box<dyn SurfaceRaycaster>) -> Panel {
+    pub fn from_boxed(ui: Ui, surface: Box<dyn SurfaceRaycaster + Send>) -> Panel {
         Panel {
             ui,
             surface,
@@ -173,7 +174,7 @@ impl Panel {
     /// use [`set_transform`](Self::set_transform) instead, which rebuilds
     /// nothing). Per-pointer surface points are forgotten; captures in the Ui
     /// are kept; the panel's transform applies to the new surface too.
-    pub fn set_surface(&mut self, surface: Box<dyn SurfaceRaycaster>) {
+    pub fn set_surface(&mut self, surface: Box<dyn SurfaceRaycaster + Send>) {
         self.surface = surface;
         for p in &mut self.pointers {
             p.forget_surface();

@@ -29,6 +29,15 @@ pub(crate) struct Tree {
     pub geometry_dirty: bool,
     /// Widgets were removed since input state was last pruned of stale ids.
     pub removed_since_prune: bool,
+    /// Messages sent by widgets, delivered by the `Ui` once the sending
+    /// handler returned (see `Widget::on_message`).
+    pub messages: std::collections::VecDeque<Message>,
+}
+
+/// One message between widgets: its target and its payload.
+pub(crate) struct Message {
+    pub target: WidgetId,
+    pub payload: Box<dyn std::any::Any + Send>,
 }
 
 impl Tree {

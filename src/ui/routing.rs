@@ -342,7 +342,7 @@ impl Ui {
         for _ in 0..32 {
             self.prune();
             self.st.pending.capture = None;
-            if self.st.pending.is_empty() {
+            if self.st.pending.is_empty() && self.tree.messages.is_empty() {
                 return;
             }
             if let Some(req) = self.st.pending.focus.take() {
@@ -355,6 +355,14 @@ impl Ui {
             let closes = std::mem::take(&mut self.st.pending.close_popups);
             for root in closes {
                 self.close_popup_now(root);
+            }
+            // Only the messages queued so far: replies wait for the next
+            // round, so the round limit also bounds a ping-pong.
+            for _ in 0..self.tree.messages.len() {
+                let Some(m) = self.tree.messages.pop_front() else {
+                    break;
+                };
+                self.with_event_ctx(m.target, None, |w, cx| w.on_message(cx, &*m.payload));
             }
         }
     }

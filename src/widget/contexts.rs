@@ -2,6 +2,8 @@
 //! (text measuring, painting, accessibility) can add accessors without
 //! breaking widgets.
 
+use std::any::Any;
+
 use glam::Vec2;
 
 use super::Widget;
@@ -10,7 +12,7 @@ use crate::input::{Action, ActionEvent, PointerId, Popup, PopupOptions};
 use crate::layout::BoxConstraints;
 use crate::layout::pass::layout_widget;
 use crate::render::{Painter, TextSystem};
-use crate::tree::{ChildIds, Tree, TreeError, WidgetFlags, WidgetId, WidgetMut};
+use crate::tree::{ChildIds, Message, Tree, TreeError, WidgetFlags, WidgetId, WidgetMut};
 use crate::ui::state::UiState;
 
 /// Given to [`Widget::on_insert`]: add the widget's initial children.
@@ -37,6 +39,16 @@ impl InsertCtx<'_> {
             .insert(widget, Some(self.id), None)
             .unwrap_or(self.id)
     }
+
+    /// Sends `message` to `target`'s [`Widget::on_message`], like
+    /// [`EventCtx::send_message`] (e.g. a list item telling its owner its id).
+    pub fn send_message(&mut self, target: WidgetId, message: impl Any + Send) {
+        queue_message(self.tree, target, Box::new(message));
+    }
+}
+
+fn queue_message(tree: &mut Tree, target: WidgetId, payload: Box<dyn Any + Send>) {
+    tree.messages.push_back(Message { target, payload });
 }
 
 /// Given to [`Widget::layout`]: lay out and place children, in texels.
@@ -279,6 +291,15 @@ impl EventCtx<'_> {
     /// Whether the widget is marked active.
     pub fn is_active(&self) -> bool {
         self.tree.state(self.id).is_some_and(|s| s.active)
+    }
+
+    /// Sends `message` (any `Send` value) to `target`'s
+    /// [`Widget::on_message`]. Delivery happens after this handler returns,
+    /// before the input call that ran it returns, in the order sent;
+    /// messages to removed widgets are dropped. Widgets that cooperate (a
+    /// dropdown and its popup list) talk this way instead of sharing state.
+    pub fn send_message(&mut self, target: WidgetId, message: impl Any + Send) {
+        queue_message(self.tree, target, Box::new(message));
     }
 
     /// Queues an action for the app, tagged with this widget's id.

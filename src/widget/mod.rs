@@ -16,6 +16,10 @@ use crate::layout::BoxConstraints;
 
 /// A retained UI element living in a [`Ui`](crate::Ui)'s tree.
 ///
+/// Widgets are `Send`, so a [`Ui`](crate::Ui) (and a
+/// [`Panel`](crate::Panel)) can move to another thread or live in an engine's
+/// component storage.
+///
 /// The tree owns the widget; parents refer to children by
 /// [`WidgetId`](crate::WidgetId) (see [`LayoutCtx::children`]). Every method
 /// has a default except [`Widget::layout`]. Geometry is in canvas **texels**
@@ -95,7 +99,7 @@ use crate::layout::BoxConstraints;
 /// h.render();
 /// assert_eq!(h.canvas().pixel(20, 10), Some([61, 220, 151, 255]));
 /// ```
-pub trait Widget: Any {
+pub trait Widget: Any + Send {
     /// Called once right after the widget enters the tree: add its initial
     /// children here (builders that collect children before insertion use this).
     fn on_insert(&mut self, cx: &mut InsertCtx<'_>) {
@@ -158,6 +162,13 @@ pub trait Widget: Any {
     /// [`EventCtx::set_handled`] when it did something.
     fn on_activate(&mut self, cx: &mut EventCtx<'_>) {
         let _ = cx;
+    }
+
+    /// A message another widget (or this one) sent with
+    /// [`EventCtx::send_message`] or [`InsertCtx::send_message`]; downcast it
+    /// to the types the widget understands and ignore the rest.
+    fn on_message(&mut self, cx: &mut EventCtx<'_>, message: &dyn Any) {
+        let _ = (cx, message);
     }
 
     /// Hover / focus / popup status changes (see [`StatusChange`]).

@@ -2,8 +2,9 @@
 //! children at fixed local rects.
 #![allow(dead_code)]
 
-use std::cell::{Cell, RefCell};
-use std::rc::Rc;
+#[path = "../support/shared.rs"]
+mod shared;
+pub use shared::{Counter, Shared};
 
 use diegetic::glam::Vec2;
 use diegetic::{
@@ -21,11 +22,11 @@ pub enum Ev {
     Activate,
 }
 
-pub type Log = Rc<RefCell<Vec<(&'static str, Ev)>>>;
-pub type Hook = Box<dyn FnMut(&mut EventCtx<'_>, &Ev)>;
+pub type Log = Shared<Vec<(&'static str, Ev)>>;
+pub type Hook = Box<dyn FnMut(&mut EventCtx<'_>, &Ev) + Send>;
 
 pub fn log() -> Log {
-    Rc::new(RefCell::new(Vec::new()))
+    Shared::new(Vec::new())
 }
 
 pub struct Probe {
@@ -40,7 +41,7 @@ pub struct Probe {
     pub handle_scroll: bool,
     pub handle_keys: bool,
     pub log: Option<Log>,
-    pub layouts: Rc<Cell<usize>>,
+    pub layouts: Counter,
     pub hook: Option<Hook>,
     /// Emit `Action::Clicked` on clicks and activation.
     pub clicks: bool,
@@ -58,7 +59,7 @@ impl Probe {
             handle_scroll: false,
             handle_keys: false,
             log: None,
-            layouts: Rc::new(Cell::new(0)),
+            layouts: Counter::new(0),
             hook: None,
             clicks: false,
         }
@@ -84,7 +85,7 @@ impl Probe {
         self
     }
 
-    pub fn hook(mut self, hook: impl FnMut(&mut EventCtx<'_>, &Ev) + 'static) -> Probe {
+    pub fn hook(mut self, hook: impl FnMut(&mut EventCtx<'_>, &Ev) + Send + 'static) -> Probe {
         self.hook = Some(Box::new(hook));
         self
     }

@@ -13,9 +13,8 @@
 //! were live during the step. After an update, hover / capture / focus sit
 //! only on visible, enabled widgets and popups lie inside the canvas.
 
-use std::cell::RefCell;
 use std::collections::HashSet;
-use std::rc::Rc;
+use std::sync::{Arc, Mutex, MutexGuard, PoisonError};
 
 use arbitrary::{Arbitrary, Result, Unstructured};
 use diegetic::glam::Vec2;
@@ -76,7 +75,21 @@ struct Shared {
     next_tag: usize,
 }
 
-type SharedRef = Rc<RefCell<Shared>>;
+/// `Shared` behind a lock: the scripted widgets hold it, and widgets are `Send`.
+#[derive(Clone, Default)]
+struct SharedRef(Arc<Mutex<Shared>>);
+
+impl SharedRef {
+    /// The state (a panic elsewhere may have poisoned the lock; the state is
+    /// still what was last written).
+    fn borrow(&self) -> MutexGuard<'_, Shared> {
+        self.0.lock().unwrap_or_else(PoisonError::into_inner)
+    }
+
+    fn borrow_mut(&self) -> MutexGuard<'_, Shared> {
+        self.borrow()
+    }
+}
 
 /// Most widgets one input may create. Scripts that add a child on every
 /// move grow the tree by hundreds per step, and every step re-checks all
@@ -670,7 +683,7 @@ pub fn check(data: &[u8]) {
 /// Shared with the `damage` checker.
 pub fn drive(data: &[u8], max_steps: usize, mut after_step: impl FnMut(&mut Ui, bool)) {
     let mut u = Unstructured::new(data);
-    let shared: SharedRef = Rc::default();
+    let shared = SharedRef::default();
     let Ok(nscripts) = u.int_in_range(1..=6) else {
         return;
     };

@@ -1,8 +1,9 @@
 //! Test-local widgets and aiming helpers shared by the `panel_*` tests.
 #![allow(dead_code)]
 
-use std::cell::RefCell;
-use std::rc::Rc;
+#[path = "../support/shared.rs"]
+mod shared;
+use shared::Shared;
 
 use diegetic::glam::{Vec2, Vec3};
 use diegetic::panel::Panel;
@@ -13,10 +14,10 @@ use diegetic::{
 };
 
 /// Hover changes seen by widgets: (widget name, pointer, hovered).
-pub type HoverLog = Rc<RefCell<Vec<(&'static str, PointerId, bool)>>>;
+pub type HoverLog = Shared<Vec<(&'static str, PointerId, bool)>>;
 
 pub fn hover_log() -> HoverLog {
-    Rc::new(RefCell::new(Vec::new()))
+    Shared::new(Vec::new())
 }
 
 /// A pointer-transparent container placing its children at fixed rects.

@@ -1,13 +1,12 @@
 //! The dropdown's popup: a [`DropdownList`] root (frame, ListBox role) over a
 //! [`ScrollView`] of [`DropdownItem`]s, all on a popup layer of the same `Ui`.
 //!
-//! The dropdown and its list share a small state block (highlight, choice,
-//! widget ids). The list never emits actions itself: a choice is recorded,
-//! the popup closes, and the dropdown emits `Selected` from its own id when
-//! it is told the popup closed.
+//! The dropdown and its list talk through messages (see `messages`). The list
+//! never emits actions itself: an item tells the dropdown it was chosen, the
+//! dropdown closes the popup and emits `Selected` from its own id when it is
+//! told the popup closed.
 
-use std::cell::{Cell, RefCell};
-use std::rc::Rc;
+use std::any::Any;
 
 use diegetic::accesskit;
 use diegetic::glam::Vec2;
@@ -21,28 +20,7 @@ use crate::Theme;
 use crate::containers::{Column, CrossAxisAlignment};
 use crate::scroll_view::{SCROLLBAR_GUTTER, ScrollView};
 
-/// State shared by an open dropdown and its list.
-#[derive(Debug, Default)]
-pub(crate) struct ListShared {
-    /// The highlighted item (keyboard or hover).
-    pub highlight: Cell<Option<usize>>,
-    /// The item the user chose; taken by the dropdown when the popup closes.
-    pub chosen: Cell<Option<usize>>,
-    /// The popup root.
-    pub root: Cell<Option<WidgetId>>,
-    /// The scroll view inside the popup.
-    pub scroll: Cell<Option<WidgetId>>,
-    /// Item widget ids by index.
-    pub items: RefCell<Vec<WidgetId>>,
-    /// The dropdown's selection when the list opened.
-    pub selected: Option<usize>,
-}
-
-impl ListShared {
-    pub fn item(&self, index: usize) -> Option<WidgetId> {
-        self.items.borrow().get(index).copied()
-    }
-}
+use super::messages::{ToDropdown, ToItem, ToList};
 
 /// Inset between the popup frame and its items, texels.
 pub(crate) fn frame_inset(theme: &Theme) -> f32 {
@@ -55,30 +33,62 @@ pub(crate) struct DropdownList {
     labels: Vec<String>,
     max_visible: usize,
     max_height: f32,
-    shared: Rc<ListShared>,
-    reveal: Option<usize>,
+    /// The dropdown that opened the list (receives the items' messages).
+    owner: WidgetId,
+    /// The dropdown's selection when the list opened.
+    selected: Option<usize>,
+    /// The item highlighted (and scrolled into view) when the list opens.
+    highlight: usize,
     text_width: Option<f32>,
     scroll: Option<WidgetId>,
 }
 
+/// What the dropdown passes to a new list.
+pub(crate) struct ListSpec {
+    pub theme: Theme,
+    pub labels: Vec<String>,
+    pub max_visible: usize,
+    /// Tallest the list may be, texels.
+    pub max_height: f32,
+    pub owner: WidgetId,
+    pub selected: Option<usize>,
+    pub highlight: usize,
+}
+
 impl DropdownList {
-    pub fn new(
-        theme: Theme,
-        labels: Vec<String>,
-        max_visible: usize,
-        max_height: f32,
-        shared: Rc<ListShared>,
-        reveal: Option<usize>,
-    ) -> DropdownList {
+    pub fn new(spec: ListSpec) -> DropdownList {
         DropdownList {
-            theme,
-            labels,
-            max_visible,
-            max_height,
-            shared,
-            reveal,
+            theme: spec.theme,
+            labels: spec.labels,
+            max_visible: spec.max_visible,
+            max_height: spec.max_height,
+            owner: spec.owner,
+            selected: spec.selected,
+            highlight: spec.highlight,
             text_width: None,
             scroll: None,
+        }
+    }
+
+    /// Scrolls item `index` into view unless its rect already is inside
+    /// the scroll view's: a reveal relayouts (and repaints) the whole list,
+    /// a plain highlight move repaints two items.
+    fn reveal(&self, cx: &mut EventCtx<'_>, index: usize, item: Option<WidgetId>) {
+        let Some(sv) = self.scroll else {
+            return;
+        };
+        let shown = match (item.and_then(|i| cx.widget_rect(i)), cx.widget_rect(sv)) {
+            (Some(item), Some(v)) => item.min.y >= v.min.y - 0.01 && item.max.y <= v.max.y + 0.01,
+            _ => false,
+        };
+        if shown {
+            return;
+        }
+        let h = self.theme.control_height;
+        if let Ok(mut w) = cx.widget_mut(sv)
+            && let Some(sv) = w.downcast_mut::<ScrollView>()
+        {
+            sv.reveal(Rect::new(0.0, index as f32 * h, 1.0, h));
         }
     }
 }
@@ -87,21 +97,27 @@ impl Widget for DropdownList {
     fn on_insert(&mut self, cx: &mut InsertCtx<'_>) {
         let h = self.theme.control_height;
         let mut col = Column::new().cross_alignment(CrossAxisAlignment::Stretch);
+        let count = self.labels.len();
         for (i, label) in self.labels.iter().enumerate() {
-            col = col.with_child(DropdownItem::new(
-                self.theme.clone(),
-                i,
-                label,
-                self.shared.clone(),
-            ));
+            col = col.with_child(DropdownItem {
+                theme: self.theme.clone(),
+                index: i,
+                count,
+                text: CachedText::new(
+                    label,
+                    TextStyle::sized(self.theme.font_size).with_wrap(TextWrap::None),
+                ),
+                list: cx.id(),
+                owner: self.owner,
+                selected: self.selected == Some(i),
+                highlighted: self.highlight == i,
+            });
         }
-        let mut sv = ScrollView::new(col).with_theme(self.theme.clone());
-        if let Some(i) = self.reveal {
-            sv = sv.with_reveal(Rect::new(0.0, i as f32 * h, 1.0, h));
-        }
-        let id = cx.add_child(sv);
-        self.scroll = Some(id);
-        self.shared.scroll.set(Some(id));
+        let i = self.highlight;
+        let sv = ScrollView::new(col)
+            .with_theme(self.theme.clone())
+            .with_reveal(Rect::new(0.0, i as f32 * h, 1.0, h));
+        self.scroll = Some(cx.add_child(sv));
     }
 
     fn layout(&mut self, cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
@@ -148,6 +164,12 @@ impl Widget for DropdownList {
         );
     }
 
+    fn on_message(&mut self, cx: &mut EventCtx<'_>, message: &dyn Any) {
+        if let Some(ToList::Reveal { index, item }) = message.downcast_ref::<ToList>() {
+            self.reveal(cx, *index, *item);
+        }
+    }
+
     fn accepts_pointer(&self) -> bool {
         // Presses on the frame stay inside the popup.
         true
@@ -170,51 +192,41 @@ impl ItemLook {
 pub(crate) struct DropdownItem {
     theme: Theme,
     index: usize,
+    /// Items in the list (the accessible set size).
+    count: usize,
     text: CachedText,
-    shared: Rc<ListShared>,
+    /// The popup root this item belongs to.
+    list: WidgetId,
+    owner: WidgetId,
+    /// It is the dropdown's selection (drawn with a mark).
+    selected: bool,
+    highlighted: bool,
 }
 
 impl DropdownItem {
     fn choose(&mut self, cx: &mut EventCtx<'_>) {
-        self.shared.chosen.set(Some(self.index));
-        if let Some(root) = self.shared.root.get() {
-            cx.close_popup(root);
-        }
+        let (list, index) = (self.list, self.index);
+        cx.send_message(self.owner, ToDropdown::Chosen { list, index });
         cx.set_handled();
     }
 
-    fn new(theme: Theme, index: usize, label: &str, shared: Rc<ListShared>) -> DropdownItem {
-        let style = TextStyle::sized(theme.font_size).with_wrap(TextWrap::None);
-        DropdownItem {
-            theme,
-            index,
-            text: CachedText::new(label, style),
-            shared,
-        }
-    }
-
-    fn highlight(&self, cx: &mut EventCtx<'_>) {
-        let old = self.shared.highlight.replace(Some(self.index));
-        if old != Some(self.index) {
-            if let Some(id) = old.and_then(|o| self.shared.item(o))
-                && let Ok(mut w) = cx.widget_mut(id)
-            {
-                w.request_paint();
-            }
-            cx.request_paint();
+    /// Asks the dropdown to highlight this item (it un-highlights the old one).
+    fn hover(&self, cx: &mut EventCtx<'_>) {
+        if !self.highlighted {
+            let (list, index) = (self.list, self.index);
+            cx.send_message(self.owner, ToDropdown::Hovered { list, index });
         }
     }
 }
 
 impl Widget for DropdownItem {
     fn on_insert(&mut self, cx: &mut InsertCtx<'_>) {
-        let mut items = self.shared.items.borrow_mut();
-        if items.len() <= self.index {
-            items.resize(self.index + 1, cx.id());
-        }
-        if let Some(slot) = items.get_mut(self.index) {
-            *slot = cx.id();
-        }
+        let msg = ToDropdown::ItemInserted {
+            list: self.list,
+            index: self.index,
+            id: cx.id(),
+        };
+        cx.send_message(self.owner, msg);
     }
 
     fn layout(&mut self, cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
@@ -228,8 +240,7 @@ impl Widget for DropdownItem {
     fn paint(&mut self, cx: &mut PaintCtx<'_>) {
         let t = &self.theme;
         let r = cx.rect();
-        let highlighted = self.shared.highlight.get() == Some(self.index);
-        let selected = self.shared.selected == Some(self.index);
+        let (highlighted, selected) = (self.highlighted, self.selected);
         self.text.layout(cx.text(), f32::INFINITY);
         let p = cx.painter();
         if highlighted {
@@ -256,7 +267,7 @@ impl Widget for DropdownItem {
 
     fn on_pointer(&mut self, cx: &mut EventCtx<'_>, event: &PointerEvent) {
         match event.kind {
-            PointerEventKind::Move => self.highlight(cx),
+            PointerEventKind::Move => self.hover(cx),
             PointerEventKind::Click(PointerButton::Primary) => self.choose(cx),
             _ => {}
         }
@@ -272,7 +283,16 @@ impl Widget for DropdownItem {
 
     fn on_status(&mut self, cx: &mut EventCtx<'_>, status: &StatusChange) {
         if let StatusChange::Hovered { hovered: true, .. } = status {
-            self.highlight(cx);
+            self.hover(cx);
+        }
+    }
+
+    fn on_message(&mut self, cx: &mut EventCtx<'_>, message: &dyn Any) {
+        if let Some(ToItem::Highlighted(on)) = message.downcast_ref::<ToItem>()
+            && self.highlighted != *on
+        {
+            self.highlighted = *on;
+            cx.request_paint();
         }
     }
 
@@ -287,8 +307,8 @@ impl Widget for DropdownItem {
     fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut accesskit::Node) {
         node.add_action(accesskit::Action::Click);
         node.set_label(self.text.text());
-        node.set_selected(self.shared.selected == Some(self.index));
+        node.set_selected(self.selected);
         node.set_position_in_set(self.index + 1);
-        node.set_size_of_set(self.shared.items.borrow().len());
+        node.set_size_of_set(self.count);
     }
 }

@@ -8,8 +8,9 @@
 //! active descendant).
 
 mod list;
+mod messages;
 
-use std::rc::Rc;
+use std::any::Any;
 
 use diegetic::accesskit;
 use diegetic::glam::Vec2;
@@ -22,17 +23,29 @@ use diegetic::{
 };
 
 use crate::Theme;
-use crate::scroll_view::ScrollView;
-use list::{DropdownList, ListShared};
+use list::{DropdownList, ListSpec};
+use messages::{ToDropdown, ToItem, ToList};
 
 /// Items shown at once before the list scrolls (unless the canvas is smaller).
 pub const DEFAULT_MAX_VISIBLE: usize = 8;
 /// Room for the chevron at the field's right end, texels.
 const CHEVRON_ROOM: f32 = 28.0;
 
+/// The dropdown's side of an open list.
 struct OpenList {
+    /// The popup root.
     root: WidgetId,
-    shared: Rc<ListShared>,
+    /// Item widget ids by index, as the items report them.
+    items: Vec<WidgetId>,
+    highlight: usize,
+    /// The item chosen; acted on when the popup has closed.
+    chosen: Option<usize>,
+}
+
+impl OpenList {
+    fn item(&self, index: usize) -> Option<WidgetId> {
+        self.items.get(index).copied()
+    }
 }
 
 /// A drop-down selector (see the module docs).
@@ -154,13 +167,13 @@ impl Dropdown {
     pub fn list_items(&self) -> Vec<WidgetId> {
         self.open
             .as_ref()
-            .map(|o| o.shared.items.borrow().clone())
+            .map(|o| o.items.clone())
             .unwrap_or_default()
     }
 
     /// The highlighted item of the open list.
     pub fn highlighted(&self) -> Option<usize> {
-        self.open.as_ref().and_then(|o| o.shared.highlight.get())
+        self.open.as_ref().map(|o| o.highlight)
     }
 
     fn sync_field(&mut self) {
@@ -176,11 +189,6 @@ impl Dropdown {
             return;
         }
         let highlight = self.selected.unwrap_or(0);
-        let shared = Rc::new(ListShared {
-            selected: self.selected,
-            ..ListShared::default()
-        });
-        shared.highlight.set(Some(highlight));
         // Prefer a shorter, scrolling list on one side of the field over one
         // that covers the field; overlap only when neither side fits 3 items.
         let field = cx.rect();
@@ -188,20 +196,25 @@ impl Dropdown {
         let room = (canvas_h - field.max.y).max(field.min.y);
         let min_room = 3.0 * self.theme.control_height + 2.0 * list::frame_inset(&self.theme);
         let max_height = if room >= min_room { room } else { canvas_h };
-        let list = DropdownList::new(
-            self.theme.clone(),
-            self.items.clone(),
-            self.max_visible,
+        let list = DropdownList::new(ListSpec {
+            theme: self.theme.clone(),
+            labels: self.items.clone(),
+            max_visible: self.max_visible,
             max_height,
-            shared.clone(),
-            Some(highlight),
-        );
+            owner: cx.id(),
+            selected: self.selected,
+            highlight,
+        });
         let options = PopupOptions::anchored(field)
             .with_close(PopupClose::OnOutsidePress)
             .matching_anchor_width();
         let root = cx.open_popup(list, options);
-        shared.root.set(Some(root));
-        self.open = Some(OpenList { root, shared });
+        self.open = Some(OpenList {
+            root,
+            items: Vec::with_capacity(self.items.len()),
+            highlight,
+            chosen: None,
+        });
         cx.set_active(true);
         cx.request_accessibility();
     }
@@ -214,46 +227,60 @@ impl Dropdown {
 
     /// Moves the highlight of the open list and scrolls it into view.
     fn move_highlight(&mut self, cx: &mut EventCtx<'_>, to: usize) {
-        let Some(o) = &self.open else {
-            return;
-        };
         let to = to.min(self.items.len().saturating_sub(1));
-        let old = o.shared.highlight.replace(Some(to));
-        for i in [old, Some(to)].into_iter().flatten() {
-            if let Some(id) = o.shared.item(i)
-                && let Ok(mut w) = cx.widget_mut(id)
-            {
-                w.request_paint();
-            }
-        }
-        // Scroll only when needed: a reveal relayouts (and repaints) the
-        // whole list, a plain highlight move repaints two items.
-        let shown = match (
-            o.shared.item(to).and_then(|i| cx.widget_rect(i)),
-            o.shared.scroll.get(),
-        ) {
-            (Some(item), Some(sv)) => cx
-                .widget_rect(sv)
-                .is_some_and(|v| item.min.y >= v.min.y - 0.01 && item.max.y <= v.max.y + 0.01),
-            _ => false,
-        };
-        if shown {
-            return;
-        }
-        let h = self.theme.control_height;
-        if let Some(sv) = o.shared.scroll.get()
-            && let Ok(mut w) = cx.widget_mut(sv)
-            && let Some(sv) = w.downcast_mut::<ScrollView>()
-        {
-            sv.reveal(Rect::new(0.0, to as f32 * h, 1.0, h));
+        self.set_highlight(cx, to);
+        if let Some(o) = &self.open {
+            let item = o.item(to);
+            cx.send_message(o.root, ToList::Reveal { index: to, item });
         }
     }
 
-    fn choose(&mut self, cx: &mut EventCtx<'_>) {
-        if let Some(o) = &self.open {
-            o.shared.chosen.set(o.shared.highlight.get());
+    /// Highlights item `to` of the open list (no scrolling).
+    fn set_highlight(&mut self, cx: &mut EventCtx<'_>, to: usize) {
+        let Some(o) = &mut self.open else {
+            return;
+        };
+        let old = std::mem::replace(&mut o.highlight, to);
+        if old != to
+            && let Some(id) = o.item(old)
+        {
+            cx.send_message(id, ToItem::Highlighted(false));
+        }
+        if let Some(id) = o.item(to) {
+            cx.send_message(id, ToItem::Highlighted(true));
+        }
+    }
+
+    fn choose(&mut self, cx: &mut EventCtx<'_>, index: usize) {
+        if let Some(o) = &mut self.open {
+            o.chosen = Some(index);
         }
         self.close_list(cx);
+    }
+
+    /// A message from the open list; messages of a list that closed are ignored.
+    fn list_message(&mut self, cx: &mut EventCtx<'_>, message: ToDropdown) {
+        let (ToDropdown::ItemInserted { list, .. }
+        | ToDropdown::Hovered { list, .. }
+        | ToDropdown::Chosen { list, .. }) = message;
+        let Some(o) = &mut self.open else {
+            return;
+        };
+        if o.root != list {
+            return;
+        }
+        match message {
+            ToDropdown::ItemInserted { index, id, .. } => {
+                if o.items.len() <= index {
+                    o.items.resize(index + 1, id);
+                }
+                if let Some(slot) = o.items.get_mut(index) {
+                    *slot = id;
+                }
+            }
+            ToDropdown::Hovered { index, .. } => self.set_highlight(cx, index),
+            ToDropdown::Chosen { index, .. } => self.choose(cx, index),
+        }
     }
 
     /// The next item after `from` (wrapping) whose text starts with `c`,
@@ -397,7 +424,7 @@ impl Widget for Dropdown {
             }
             return;
         };
-        let cur = o.shared.highlight.get().unwrap_or(0);
+        let cur = o.highlight;
         let page = self.max_visible.max(1);
         match event.key {
             Key::ArrowDown => self.move_highlight(cx, (cur + 1).min(n.saturating_sub(1))),
@@ -406,7 +433,7 @@ impl Widget for Dropdown {
             Key::End => self.move_highlight(cx, n.saturating_sub(1)),
             Key::PageDown => self.move_highlight(cx, cur + page),
             Key::PageUp => self.move_highlight(cx, cur.saturating_sub(page)),
-            Key::Enter | Key::Space => self.choose(cx),
+            Key::Enter | Key::Space => self.choose(cx, cur),
             Key::Escape => self.close_list(cx),
             Key::Tab => {
                 // Close, and let Tab move focus as usual.
@@ -424,7 +451,7 @@ impl Widget for Dropdown {
         };
         match &self.open {
             Some(o) => {
-                let cur = o.shared.highlight.get();
+                let cur = Some(o.highlight);
                 if let Some(i) = self.next_starting_with(c, cur) {
                     self.move_highlight(cx, i);
                 }
@@ -439,8 +466,9 @@ impl Widget for Dropdown {
     }
 
     fn on_activate(&mut self, cx: &mut EventCtx<'_>) {
-        if self.open.is_some() {
-            self.choose(cx);
+        if let Some(o) = &self.open {
+            let cur = o.highlight;
+            self.choose(cx, cur);
         } else {
             self.open_list(cx);
         }
@@ -456,13 +484,19 @@ impl Widget for Dropdown {
         if let StatusChange::PopupClosed(root) = *status
             && self.open.as_ref().is_some_and(|o| o.root == root)
         {
-            let chosen = self.open.take().and_then(|o| o.shared.chosen.take());
+            let chosen = self.open.take().and_then(|o| o.chosen);
             cx.set_active(false);
             cx.request_accessibility();
             if let Some(i) = chosen {
                 self.finish_choice(cx, i);
                 cx.request_focus();
             }
+        }
+    }
+
+    fn on_message(&mut self, cx: &mut EventCtx<'_>, message: &dyn Any) {
+        if let Some(m) = message.downcast_ref::<ToDropdown>() {
+            self.list_message(cx, *m);
         }
     }
 
