@@ -32,6 +32,10 @@ pub(crate) struct Tree {
     /// Messages sent by widgets, delivered by the `Ui` once the sending
     /// handler returned (see `Widget::on_message`).
     pub messages: std::collections::VecDeque<Message>,
+    /// `(widget, labelling widget)` for every `labelled_by` link, so a link
+    /// to a removed widget is dropped (and its node resent) instead of
+    /// dangling in the accessibility tree.
+    pub label_links: Vec<(WidgetId, WidgetId)>,
 }
 
 /// One message between widgets: its target and its payload.
@@ -241,6 +245,23 @@ impl Tree {
         self.geometry_dirty = true;
         self.removed_since_prune = true;
         Ok(())
+    }
+
+    /// Drops `labelled_by` links whose widget or labelling widget is gone; a
+    /// widget that lost its labelling widget is described again.
+    pub fn prune_label_links(&mut self) {
+        let mut i = 0;
+        while let Some(&(widget, source)) = self.label_links.get(i) {
+            if self.contains(widget) && self.contains(source) {
+                i += 1;
+                continue;
+            }
+            self.label_links.swap_remove(i);
+            if let Some(n) = self.get_mut(widget) {
+                n.st.labelled_by = None;
+                self.mark(widget, WidgetFlags::REQUEST_ACCESSIBILITY);
+            }
+        }
     }
 
     /// Moves `id` under `new_parent` at `index` (end when `None`).

@@ -111,6 +111,52 @@ impl<'a> WidgetMut<'a> {
         );
     }
 
+    /// The name assistive technology announces for this widget (its
+    /// AccessKit label), replacing the one the widget gives itself — e.g. a
+    /// name for a slider or an icon button. `None` goes back to the widget's
+    /// own name. Takes precedence over [`set_labelled_by`](Self::set_labelled_by).
+    pub fn set_accessible_label(&mut self, label: Option<&str>) {
+        let new: Option<Box<str>> = label.map(Into::into);
+        let changed = match self.tree.get_mut(self.id) {
+            Some(n) if n.st.access_label != new => {
+                n.st.access_label = new;
+                true
+            }
+            _ => false,
+        };
+        if changed {
+            self.tree.mark(self.id, WidgetFlags::REQUEST_ACCESSIBILITY);
+        }
+    }
+
+    /// Names this widget after another one (AccessKit `labelled_by`): a
+    /// screen reader announces `label`'s text as this widget's name (e.g. a
+    /// text label placed next to a text field or a slider). The widget's own name is then not sent. `None`
+    /// removes the link; the link also ends when `label` is removed.
+    /// Errors: [`TreeError::StaleId`] when `label` is not a live widget
+    /// (nothing changes).
+    pub fn set_labelled_by(&mut self, label: Option<WidgetId>) -> Result<(), TreeError> {
+        if let Some(l) = label
+            && !self.tree.contains(l)
+        {
+            return Err(TreeError::StaleId(l));
+        }
+        let id = self.id;
+        let old = match self.tree.get_mut(id) {
+            Some(n) => std::mem::replace(&mut n.st.labelled_by, label),
+            None => return Ok(()),
+        };
+        if old == label {
+            return Ok(());
+        }
+        self.tree.label_links.retain(|(w, _)| *w != id);
+        if let Some(l) = label {
+            self.tree.label_links.push((id, l));
+        }
+        self.tree.mark(id, WidgetFlags::REQUEST_ACCESSIBILITY);
+        Ok(())
+    }
+
     /// Asks for this widget to be laid out again.
     pub fn request_layout(&mut self) {
         self.tree.mark(self.id, WidgetFlags::REQUEST_LAYOUT);

@@ -42,6 +42,8 @@ pub struct Button {
     image_quality: ImageQuality,
     theme: Theme,
     enabled: bool,
+    /// Accessible name replacing the text (e.g. for an image-only button).
+    access_label: Option<String>,
     /// The pointer whose press may turn into a click.
     press: Press,
 }
@@ -57,6 +59,7 @@ impl Button {
             image_quality: ImageQuality::Bilinear,
             theme,
             enabled: true,
+            access_label: None,
             press: Press::default(),
         }
     }
@@ -85,6 +88,13 @@ impl Button {
     /// [`ImageQuality::Nearest`] keeps pixel-art icons crisp).
     pub fn with_image_quality(mut self, quality: ImageQuality) -> Button {
         self.image_quality = quality;
+        self
+    }
+
+    /// Builder: the accessible name (what a screen reader announces), when
+    /// the text is not enough (default: the text).
+    pub fn with_label(mut self, label: &str) -> Button {
+        self.access_label = Some(label.to_owned());
         self
     }
 
@@ -248,7 +258,7 @@ impl Widget for Button {
     }
 
     fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut diegetic::accesskit::Node) {
-        node.set_label(self.label.text());
+        node.set_label(self.access_label.as_deref().unwrap_or(self.label.text()));
         if self.enabled {
             node.add_action(diegetic::accesskit::Action::Click);
         } else {

@@ -19,6 +19,8 @@ struct TwoState {
     checked: bool,
     theme: Theme,
     enabled: bool,
+    /// Accessible name replacing the text.
+    access_label: Option<String>,
     press: Press,
 }
 
@@ -30,6 +32,7 @@ impl TwoState {
             checked: false,
             theme,
             enabled: true,
+            access_label: None,
             press: Press::default(),
         }
     }
@@ -115,7 +118,7 @@ impl TwoState {
     }
 
     fn accessibility(&self, node: &mut diegetic::accesskit::Node) {
-        node.set_label(self.label.text());
+        node.set_label(self.access_label.as_deref().unwrap_or(self.label.text()));
         node.set_toggled(if self.checked {
             diegetic::accesskit::Toggled::True
         } else {
@@ -141,6 +144,13 @@ macro_rules! two_state_api {
             /// Builder: the initial state (no action is emitted).
             pub fn checked(mut self, checked: bool) -> $ty {
                 self.0.checked = checked;
+                self
+            }
+
+            /// Builder: the accessible name (what a screen reader
+            /// announces), when the text is not enough (default: the text).
+            pub fn with_label(mut self, label: &str) -> $ty {
+                self.0.access_label = Some(label.to_owned());
                 self
             }
 

@@ -28,6 +28,8 @@ const DEFAULT_WIDTH: f32 = 200.0;
 pub struct ProgressBar {
     progress: f32,
     show_percentage: bool,
+    /// Accessible name (what is progressing).
+    access_label: Option<String>,
     caption: CachedText,
     theme: Theme,
     width: Option<f32>,
@@ -43,6 +45,7 @@ impl ProgressBar {
             caption: CachedText::new("", Self::caption_style(&theme)),
             theme,
             width: None,
+            access_label: None,
         };
         bar.set_progress(progress);
         bar
@@ -62,6 +65,13 @@ impl ProgressBar {
     pub fn with_theme(mut self, theme: Theme) -> ProgressBar {
         self.caption.set_style(Self::caption_style(&theme));
         self.theme = theme;
+        self
+    }
+
+    /// Builder: the accessible name (what a screen reader announces): what is
+    /// progressing ("Download").
+    pub fn with_label(mut self, label: &str) -> ProgressBar {
+        self.access_label = Some(label.to_owned());
         self
     }
 
@@ -157,6 +167,9 @@ impl Widget for ProgressBar {
     }
 
     fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut diegetic::accesskit::Node) {
+        if let Some(l) = &self.access_label {
+            node.set_label(l.as_str());
+        }
         node.set_numeric_value(f64::from(self.progress));
         node.set_min_numeric_value(0.0);
         node.set_max_numeric_value(1.0);

@@ -61,6 +61,8 @@ pub struct Slider {
     length: Option<f32>,
     theme: Theme,
     enabled: bool,
+    /// Accessible name (a slider shows no text of its own).
+    access_label: Option<String>,
     drag: Option<Drag>,
 }
 
@@ -95,6 +97,7 @@ impl Slider {
             length: None,
             theme: Theme::default(),
             enabled: true,
+            access_label: None,
             drag: None,
         }
     }
@@ -134,6 +137,15 @@ impl Slider {
     /// Builder: the theme.
     pub fn with_theme(mut self, theme: Theme) -> Slider {
         self.theme = theme;
+        self
+    }
+
+    /// Builder: the accessible name (what a screen reader announces): a slider
+    /// shows no text, so without a name (this, or
+    /// [`WidgetMut::set_labelled_by`](diegetic::WidgetMut::set_labelled_by)
+    /// pointing at a label next to it) it is announced as an unnamed slider.
+    pub fn with_label(mut self, label: &str) -> Slider {
+        self.access_label = Some(label.to_owned());
         self
     }
 
@@ -481,6 +493,9 @@ impl Widget for Slider {
     }
 
     fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut diegetic::accesskit::Node) {
+        if let Some(l) = &self.access_label {
+            node.set_label(l.as_str());
+        }
         node.set_numeric_value(f64::from(self.value));
         node.set_min_numeric_value(f64::from(self.min));
         node.set_max_numeric_value(f64::from(self.max));
