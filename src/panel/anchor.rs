@@ -24,7 +24,8 @@ impl Panel {
     }
 
     /// [`texel_to_world`](Self::texel_to_world) at the centre of a widget's
-    /// rect (as of the last update); `None` for stale ids too.
+    /// rect (as of the last update); `None` for stale ids and for widgets no
+    /// update has placed yet (never the canvas corner as if it were real).
     pub fn widget_to_world(&self, widget: WidgetId) -> Option<SurfacePoint> {
         self.texel_to_world(self.ui.rect(widget)?.center())
     }

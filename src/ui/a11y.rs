@@ -122,7 +122,7 @@ impl Ui {
                 .with_event_ctx(id, None, |w, cx| w.on_access_action(cx, &action))
                 .unwrap_or(false),
         };
-        self.process_pending();
+        self.finish_input();
         handled
     }
 

@@ -208,14 +208,21 @@ impl Ui {
     }
 
     /// The widget's layout rect in canvas texels, as of the last update.
+    /// `None` for stale ids and for widgets no update has placed yet (added
+    /// since the last update or input call): never a made-up rect at the
+    /// canvas corner.
     pub fn rect(&self, id: WidgetId) -> Option<Rect> {
-        self.tree.state(id).map(|s| s.abs_rect)
+        self.tree.state(id).filter(|s| s.placed).map(|s| s.abs_rect)
     }
 
     /// The widget's effective clip (intersection of its ancestors' clips and
-    /// the canvas), canvas texels, as of the last update.
+    /// the canvas), canvas texels, as of the last update; `None` like
+    /// [`Ui::rect`].
     pub fn clip_rect(&self, id: WidgetId) -> Option<Rect> {
-        self.tree.state(id).map(|s| s.clip_rect)
+        self.tree
+            .state(id)
+            .filter(|s| s.placed)
+            .map(|s| s.clip_rect)
     }
 
     /// Whether the widget and all its ancestors are visible (last update).
@@ -540,7 +547,9 @@ impl Ui {
     // ----- popups ---------------------------------------------------------------
 
     /// Opens a popup with `content` as its root on a new topmost layer, placed
-    /// at the next update (see [`crate::place_popup`]). `owner` (if any) is told
+    /// at the next update (see [`crate::place_popup`]; until then its rects
+    /// are `None`). A popup a widget opens from an input handler
+    /// ([`EventCtx::open_popup`]) is placed before that input call returns. `owner` (if any) is told
     /// when it closes and closing follows it when it is removed.
     pub fn open_popup(
         &mut self,

@@ -49,7 +49,7 @@ impl Ui {
             PointerInput::Leave => self.on_leave(pointer),
             PointerInput::Cancel => self.on_cancel(pointer),
         };
-        self.process_pending();
+        self.finish_input();
         handled
     }
 
@@ -336,6 +336,15 @@ impl Ui {
         self.with_event_ctx(id, None, |w, cx| w.on_status(cx, &status));
     }
 
+    /// The end of every input call: requests made by handlers are applied,
+    /// then layout and geometry are brought up to date, so what the input
+    /// changed (a popup it opened, a widget it added or moved) has its rects
+    /// when the call returns.
+    pub(super) fn finish_input(&mut self) {
+        self.process_pending();
+        self.update();
+    }
+
     /// Applies requests made by handlers until none are left (bounded, so two
     /// widgets stealing focus from each other cannot loop forever).
     pub(super) fn process_pending(&mut self) {
@@ -426,8 +435,8 @@ impl Ui {
                 Key::ArrowRight => self.navigate_inner(NavDirection::Right),
                 _ => false,
             };
-            self.process_pending();
         }
+        self.finish_input();
         handled
     }
 
@@ -439,7 +448,7 @@ impl Ui {
             Some(f) => self.bubble(f, None, |w, cx| w.on_text(cx, text)),
             None => false,
         };
-        self.process_pending();
+        self.finish_input();
         handled
     }
 
@@ -447,7 +456,7 @@ impl Ui {
     pub fn focus_next(&mut self) -> bool {
         self.update();
         let r = self.move_focus(false);
-        self.process_pending();
+        self.finish_input();
         r
     }
 
@@ -455,7 +464,7 @@ impl Ui {
     pub fn focus_previous(&mut self) -> bool {
         self.update();
         let r = self.move_focus(true);
-        self.process_pending();
+        self.finish_input();
         r
     }
 
@@ -476,7 +485,7 @@ impl Ui {
     pub fn navigate(&mut self, direction: NavDirection) -> bool {
         self.update();
         let r = self.navigate_inner(direction);
-        self.process_pending();
+        self.finish_input();
         r
     }
 
@@ -496,7 +505,7 @@ impl Ui {
     pub fn activate_focused(&mut self) -> bool {
         self.update();
         let r = self.activate_inner();
-        self.process_pending();
+        self.finish_input();
         r
     }
 

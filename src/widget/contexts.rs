@@ -313,7 +313,8 @@ impl EventCtx<'_> {
     /// Opens a popup owned by this widget with `content` as its root, on a new
     /// layer above everything open. The content is inserted now (its id is
     /// returned and identifies the popup); it is laid out and placed inside the
-    /// canvas at the next update (see [`crate::place_popup`]).
+    /// canvas (see [`crate::place_popup`]) before the input call that ran this
+    /// handler returns.
     pub fn open_popup(&mut self, content: impl Widget, options: PopupOptions) -> WidgetId {
         open_popup(
             self.tree,
@@ -394,9 +395,10 @@ impl EventCtx<'_> {
         WidgetMut::new(self.tree, id)
     }
 
-    /// Another widget's rect in canvas texels, from the last update.
+    /// Another widget's rect in canvas texels, from the last update; `None`
+    /// for stale ids and widgets not placed yet.
     pub fn widget_rect(&self, id: WidgetId) -> Option<Rect> {
-        self.tree.state(id).map(|s| s.abs_rect)
+        self.tree.state(id).filter(|s| s.placed).map(|s| s.abs_rect)
     }
 
     /// The scroll offset of this widget's content, texels.
