@@ -461,3 +461,47 @@ fn disabled_and_hidden_widgets_get_no_pointer_input() {
     h.mouse_up(v(20.0, 20.0));
     assert_eq!(clicks_of(&lg, "a"), 0);
 }
+
+/// A third-party widget that implements `layout` and `on_pointer` and
+/// declares nothing else.
+struct Tally {
+    clicks: u32,
+}
+
+impl diegetic::Widget for Tally {
+    fn layout(&mut self, _cx: &mut diegetic::LayoutCtx<'_>, bc: diegetic::BoxConstraints) -> Size {
+        bc.constrain(Size::new(40.0, 20.0))
+    }
+
+    fn on_pointer(&mut self, cx: &mut diegetic::EventCtx<'_>, event: &diegetic::PointerEvent) {
+        if let PointerEventKind::Click(PointerButton::Primary) = event.kind {
+            self.clicks += 1;
+            cx.emit(Action::Clicked);
+            cx.set_handled();
+        }
+    }
+}
+
+#[test]
+fn a_widget_that_only_implements_on_pointer_receives_pointer_events() {
+    let root = Probe::new("root", 200.0, 100.0).children(&[r(50.0, 40.0, 40.0, 20.0)]);
+    let mut h = Harness::new(Size::new(200.0, 100.0), root);
+    let root = h.root().unwrap();
+    let tally = h.ui_mut().add_child(root, Tally { clicks: 0 }).unwrap();
+    h.update();
+    assert_eq!(h.ui().hit_test(v(60.0, 50.0)), Some(tally));
+    h.mouse_move(v(60.0, 50.0));
+    assert_eq!(h.ui().hovered(M), Some(tally));
+    h.click_widget(tally).unwrap();
+    h.click_widget(tally).unwrap();
+    assert_eq!(h.ui().widget::<Tally>(tally).unwrap().clicks, 2);
+    let actions = h.take_actions();
+    assert_eq!(actions.len(), 2);
+    assert!(
+        actions
+            .iter()
+            .all(|a| a.widget == tally && a.action == Action::Clicked)
+    );
+    // Outside it, the pointer-transparent root is not a target.
+    assert_eq!(h.ui().hit_test(v(10.0, 10.0)), None);
+}

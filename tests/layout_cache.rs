@@ -23,6 +23,10 @@ impl<W: Widget> Widget for Counted<W> {
         self.count.set(self.count.get() + 1);
         self.inner.layout(cx, bc)
     }
+
+    fn accepts_pointer(&self) -> bool {
+        false
+    }
 }
 
 struct Tree {

@@ -47,6 +47,10 @@ impl Widget for Panel {
         p.fill_rounded_rect(r, 8.0, Color::from_rgb_u32(PANEL));
         p.stroke_rounded_rect(r, 8.0, 1.0, Color::from_rgb_u32(EDGE));
     }
+
+    fn accepts_pointer(&self) -> bool {
+        false
+    }
 }
 
 struct Label {
@@ -73,6 +77,10 @@ impl Widget for Label {
         let layout = self.text.layout(cx.text(), r.width());
         cx.painter()
             .draw_text(layout, r.min, Color::from_rgb_u32(self.color));
+    }
+
+    fn accepts_pointer(&self) -> bool {
+        false
     }
 }
 
@@ -218,6 +226,10 @@ impl Widget for Gauge {
         );
         p.fill_circle(Vec2::new(x, r.center().y), 7.0, Color::from_rgb_u32(TEXT));
     }
+
+    fn accepts_pointer(&self) -> bool {
+        false
+    }
 }
 
 /// A checked checkbox.
@@ -242,6 +254,10 @@ impl Widget for Check {
             };
             p.stroke_path(&path, &stroke, Color::from_rgb_u32(PANEL));
         }
+    }
+
+    fn accepts_pointer(&self) -> bool {
+        false
     }
 }
 

@@ -36,6 +36,10 @@ impl Widget for Column {
         cx.painter()
             .fill_rounded_rect(r, 6.0, Color::from_rgb_u32(0x1f2430));
     }
+
+    fn accepts_pointer(&self) -> bool {
+        false
+    }
 }
 
 /// A hoverable button with a text label.

@@ -26,6 +26,10 @@ impl Widget for Panel {
         let r = cx.rect();
         cx.painter().fill_rect(r, Color::rgb(10, 20, 30));
     }
+
+    fn accepts_pointer(&self) -> bool {
+        false
+    }
 }
 
 /// A button: fill changes on hover; draws a ring 2 texels outside its rect.

@@ -31,6 +31,10 @@ impl Widget for FixedGrid {
         }
         bc.constrain(bc.max)
     }
+
+    fn accepts_pointer(&self) -> bool {
+        false
+    }
 }
 
 fn median(mut v: Vec<f64>) -> f64 {

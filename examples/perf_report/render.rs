@@ -40,6 +40,10 @@ impl Widget for Panel {
             p.stroke_rounded_rect(r, 8.0, 1.0, Color::from_rgb_u32(0x3a4256));
         }
     }
+
+    fn accepts_pointer(&self) -> bool {
+        false
+    }
 }
 
 /// A hoverable button with a centred label.
@@ -84,6 +88,10 @@ impl Widget for Label {
         let layout = self.text.layout(cx.text(), r.width());
         cx.painter()
             .draw_text(layout, r.min, Color::from_rgb_u32(0xa0a8b8));
+    }
+
+    fn accepts_pointer(&self) -> bool {
+        false
     }
 }
 

@@ -124,7 +124,7 @@ impl Session {
     /// Ends a step: renders, records what happened, advances effect time.
     fn finish(&mut self, name: &str, aimed: Option<Vec2>) {
         self.panel.update();
-        let damage = self.panel.render().to_vec();
+        let damage = self.panel.render().rects().to_vec();
         let actions: Vec<ActionEvent> = self.panel.ui_mut().drain_actions().collect();
         let hit = self
             .panel

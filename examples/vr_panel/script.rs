@@ -312,7 +312,7 @@ impl Session {
         actions.extend(self.panel.ui_mut().drain_actions());
         self.react(&actions)?;
         self.panel.update();
-        let damage = self.panel.render().to_vec();
+        let damage = self.panel.render().rects().to_vec();
         let ui = self.panel.ui();
         self.steps.push(Step {
             pointer: Some(pointer),
@@ -461,7 +461,7 @@ pub fn run(out: Option<&Path>) -> Result<Report, Box<dyn Error>> {
         beams: [None; 3],
     };
     s.panel.update();
-    let damage = s.panel.render().to_vec();
+    let damage = s.panel.render().rects().to_vec();
     s.steps.push(Step {
         pointer: None,
         name: "first frame".into(),

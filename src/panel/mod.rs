@@ -59,7 +59,7 @@ pub use pointer::{Contact, PointerOutcome};
 
 use crate::effects::{Crt, CrtFrame};
 use crate::input::{PointerId, PointerInput, PointerOptions};
-use crate::render::{Canvas, PixelRect};
+use crate::render::{Canvas, Damage};
 use crate::surface::placement::{self, Placement};
 use crate::surface::{CanvasMapping, Ray, ShapeError, SurfaceHit, SurfacePoint, SurfaceRaycaster};
 use crate::ui::Ui;
@@ -243,11 +243,12 @@ impl Panel {
     }
 
     /// Repaints what changed since the last call and returns the canvas
-    /// texel rects that changed, for a partial upload (`queue.write_texture`
-    /// / `glTexSubImage2D` per rect; see [`crate::render::upload`]). Empty
-    /// when nothing changed. Same as [`Ui::render`].
-    pub fn render(&mut self) -> &[PixelRect] {
-        self.ui.render()
+    /// texel rects that changed together with the canvas, for a partial
+    /// upload ([`Damage::packed_rects`] for `queue.write_texture` /
+    /// `glTexSubImage2D` per rect, [`Damage::strided_rects`] zero-copy).
+    /// Empty when nothing changed. Same as [`Ui::render_damage`].
+    pub fn render(&mut self) -> Damage<'_> {
+        self.ui.render_damage()
     }
 
     /// The canvas the host uploads: premultiplied, sRGB-encoded RGBA8,

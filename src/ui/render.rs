@@ -21,7 +21,8 @@ use super::geometry::{PaintItem, paint_bounds_of};
 use super::state::UiState;
 use crate::geom::Size;
 use crate::render::{
-    Canvas, Color, DirtyRegion, MAX_CANVAS_SIDE, PaintScratch, Painter, PixelRect, TextSystem,
+    Canvas, Color, Damage, DirtyRegion, MAX_CANVAS_SIDE, PaintScratch, Painter, PixelRect,
+    TextSystem,
 };
 use crate::tree::{Tree, WidgetFlags};
 use crate::widget::{PaintCtx, Widget};
@@ -177,6 +178,13 @@ impl Ui {
             self.tree.clear_flags(WidgetFlags::PAINT);
         }
         self.gfx.dirty.rects()
+    }
+
+    /// [`Ui::render`], returning the repainted rects together with the
+    /// canvas, for a host that uploads them (see [`Damage`]).
+    pub fn render_damage(&mut self) -> Damage<'_> {
+        self.render();
+        Damage::new(&self.gfx.canvas, self.gfx.dirty.rects())
     }
 
     /// Paints the current state from scratch into `target` (resized to the

@@ -74,10 +74,6 @@ use crate::layout::BoxConstraints;
 ///         cx.set_handled();
 ///     }
 ///
-///     fn accepts_pointer(&self) -> bool {
-///         true
-///     }
-///
 ///     fn accepts_focus(&self) -> bool {
 ///         true
 ///     }
@@ -176,10 +172,14 @@ pub trait Widget: Any + Send {
         let _ = (cx, status);
     }
 
-    /// Whether the widget can be the target of pointer input. Pointer-transparent
-    /// widgets (the default, e.g. layout containers) let hits fall through.
+    /// Whether the widget can be the target of pointer input (hit testing,
+    /// hover, press, [`Widget::on_pointer`]). Default `true`, so a widget
+    /// that implements `on_pointer` gets pointer events with nothing else to
+    /// declare; unhandled events bubble to its ancestors. Return `false` for
+    /// pointer-transparent widgets (layout containers, labels, decorations)
+    /// so hits fall through to what lies below them.
     fn accepts_pointer(&self) -> bool {
-        false
+        true
     }
 
     /// Whether the widget takes keyboard focus (Tab order, navigation).

@@ -23,6 +23,10 @@ impl Widget for Column {
         }
         bc.constrain(Size::new(w, y))
     }
+
+    fn accepts_pointer(&self) -> bool {
+        false
+    }
 }
 
 /// A text label.
@@ -37,6 +41,10 @@ impl Widget for Text {
     }
     fn accessibility(&mut self, _: &mut AccessCtx<'_>, node: &mut Node) {
         node.set_value(self.0.as_str());
+    }
+
+    fn accepts_pointer(&self) -> bool {
+        false
     }
 }
 
@@ -182,6 +190,10 @@ impl Widget for Num {
         node.set_numeric_value(f64::from(self.0));
         node.add_action(AkAction::SetValue);
     }
+
+    fn accepts_pointer(&self) -> bool {
+        false
+    }
 }
 
 /// A clipping viewport that scrolls vertically to reveal `ScrollIntoView` rects.
@@ -220,5 +232,9 @@ impl Widget for Scroller {
     }
     fn accessibility_role(&self) -> Role {
         Role::ScrollView
+    }
+
+    fn accepts_pointer(&self) -> bool {
+        false
     }
 }

@@ -34,6 +34,10 @@ impl Widget for Board {
         }
         bc.max
     }
+
+    fn accepts_pointer(&self) -> bool {
+        false
+    }
 }
 
 /// A clickable box: emits `Action::Clicked` on clicks, logs hover changes.

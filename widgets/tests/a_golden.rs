@@ -64,6 +64,10 @@ impl Widget for Backdrop {
         let r = cx.rect();
         cx.painter().fill_rect(r, self.color);
     }
+
+    fn accepts_pointer(&self) -> bool {
+        false
+    }
 }
 
 fn themes() -> [Theme; 2] {

@@ -283,6 +283,11 @@ macro_rules! line_container {
             fn layout(&mut self, cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
                 self.flex.layout(cx, bc)
             }
+
+            // Pointer-transparent (layout only): a press on it reaches what lies below.
+            fn accepts_pointer(&self) -> bool {
+                false
+            }
         }
     };
 }

@@ -96,4 +96,9 @@ impl Widget for Grid {
             + self.padding.total().y;
         bc.constrain(Size::new(width, height))
     }
+
+    // Pointer-transparent (layout only): a press on it reaches what lies below.
+    fn accepts_pointer(&self) -> bool {
+        false
+    }
 }

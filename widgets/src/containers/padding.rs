@@ -67,6 +67,11 @@ impl Widget for Padding {
     fn layout(&mut self, cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
         layout_inset(cx, bc, self.insets).0
     }
+
+    // Pointer-transparent (layout only): a press on it reaches what lies below.
+    fn accepts_pointer(&self) -> bool {
+        false
+    }
 }
 
 /// A padded box with a minimum size that can clip its content; the render pass

@@ -78,4 +78,9 @@ impl Widget for SizedBox {
             h.unwrap_or(child.height),
         ))
     }
+
+    // Pointer-transparent (layout only): a press on it reaches what lies below.
+    fn accepts_pointer(&self) -> bool {
+        false
+    }
 }

@@ -115,4 +115,9 @@ impl Widget for Stack {
         }
         size
     }
+
+    // Pointer-transparent (layout only): a press on it reaches what lies below.
+    fn accepts_pointer(&self) -> bool {
+        false
+    }
 }

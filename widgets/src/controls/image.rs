@@ -180,4 +180,9 @@ impl Widget for Image {
             node.set_label(self.alt.as_str());
         }
     }
+
+    // Pointer-transparent (display only): a press on it reaches what lies below.
+    fn accepts_pointer(&self) -> bool {
+        false
+    }
 }

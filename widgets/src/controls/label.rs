@@ -206,4 +206,9 @@ impl Widget for Label {
             node.set_disabled();
         }
     }
+
+    // Pointer-transparent (display only): a press on it reaches what lies below.
+    fn accepts_pointer(&self) -> bool {
+        false
+    }
 }

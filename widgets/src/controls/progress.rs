@@ -175,4 +175,9 @@ impl Widget for ProgressBar {
         node.set_max_numeric_value(1.0);
         node.set_value(self.caption.text());
     }
+
+    // Pointer-transparent (display only): a press on it reaches what lies below.
+    fn accepts_pointer(&self) -> bool {
+        false
+    }
 }

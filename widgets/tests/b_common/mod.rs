@@ -58,6 +58,10 @@ impl Widget for Place {
         let r = cx.rect();
         cx.painter().fill_rect(r, self.background);
     }
+
+    fn accepts_pointer(&self) -> bool {
+        false
+    }
 }
 
 /// A button that emits `Clicked` on a click (stand-in for the real Button,

@@ -1,0 +1,55 @@
+//! [`Damage`]: what one render changed, together with the canvas it changed,
+//! ready for a partial texture upload.
+
+use super::canvas::Canvas;
+use super::damage::PixelRect;
+use super::upload::{self, StridedRect};
+
+/// The result of a render ([`Panel::render`](crate::Panel::render),
+/// [`Ui::render_damage`](crate::Ui::render_damage)): the canvas texel rects
+/// repainted since the previous render (texture space, disjoint, inside the
+/// canvas, a few at most; none when nothing changed) and the canvas itself,
+/// borrowed together so the host uploads straight from it.
+///
+/// Pixels are premultiplied, sRGB-encoded RGBA8 (see [`upload`]).
+#[derive(Clone, Copy, Debug)]
+pub struct Damage<'a> {
+    canvas: &'a Canvas,
+    rects: &'a [PixelRect],
+}
+
+impl<'a> Damage<'a> {
+    pub(crate) fn new(canvas: &'a Canvas, rects: &'a [PixelRect]) -> Damage<'a> {
+        Damage { canvas, rects }
+    }
+
+    /// The repainted rects, texels.
+    pub fn rects(&self) -> &'a [PixelRect] {
+        self.rects
+    }
+
+    /// True when nothing was repainted (an idle frame: upload nothing).
+    pub fn is_empty(&self) -> bool {
+        self.rects.is_empty()
+    }
+
+    /// The whole canvas, after the render.
+    pub fn canvas(&self) -> &'a Canvas {
+        self.canvas
+    }
+
+    /// Calls `upload(rect, rows)` per rect with its rows tightly packed
+    /// (`rect.width * 4` bytes per row), reusing `buf` (wgpu
+    /// `queue.write_texture`, `glTexSubImage2D`). See
+    /// [`upload::packed_rects`].
+    pub fn packed_rects(&self, buf: &mut Vec<u8>, upload: impl FnMut(PixelRect, &[u8])) {
+        upload::packed_rects(self.canvas, self.rects, buf, upload);
+    }
+
+    /// Zero-copy views of each rect with the canvas stride
+    /// (`GL_UNPACK_ROW_LENGTH`, wgpu `bytes_per_row = stride`). See
+    /// [`upload::strided_rects`].
+    pub fn strided_rects(&self) -> impl Iterator<Item = StridedRect<'a>> + 'a {
+        upload::strided_rects(self.canvas, self.rects)
+    }
+}
