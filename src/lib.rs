@@ -52,13 +52,16 @@ pub mod surface;
 
 pub use effects::{Crt, CrtFrame};
 pub use geom::{Rect, Size};
+// The root re-exports what ordinary code names; plumbing (paint scratch
+// buffers, dirty regions, paint items, flags, error details) stays public in
+// its module.
 pub use render::{
-    CachedText, Canvas, Color, CornerRadii, DirtyRegion, FontId, Image, ImageQuality, PaintScratch,
-    Painter, PixelRect, RenderError, TextAlign, TextLayout, TextStyle, TextSystem,
+    CachedText, Canvas, Color, CornerRadii, Damage, FontId, ImageData, ImageQuality, Painter,
+    PixelRect, RenderError, TextAlign, TextLayout, TextStyle, TextSystem,
 };
 pub use surface::{
-    CanvasMapping, CylinderFacing, CylinderSurface, MeshData, MeshError, MeshSurface, QuadSurface,
-    Ray, ShapeError, SphereCapSurface, SurfaceHit, SurfacePoint, SurfaceRaycaster, TriangleMesh,
+    CanvasMapping, CylinderFacing, CylinderSurface, MeshError, MeshSurface, QuadSurface, Ray,
+    ShapeError, SphereCapSurface, SurfaceHit, SurfacePoint, SurfaceRaycaster, UvOrigin,
 };
 
 pub mod a11y;
@@ -73,11 +76,11 @@ pub use a11y::AccessAction;
 pub use input::{
     Action, ActionEvent, CustomAction, Key, KeyEvent, KeyState, Modifiers, NavDirection,
     PointerButton, PointerEvent, PointerEventKind, PointerId, PointerInput, PointerOptions,
-    PopupClose, PopupInfo, PopupOptions, StatusChange, place_popup,
+    PopupClose, PopupInfo, PopupOptions, StatusChange,
 };
 pub use layout::{BoxConstraints, Insets};
-pub use tree::{ChildIds, TreeError, WidgetFlags, WidgetId, WidgetMut};
-pub use ui::{PaintItem, Ui};
+pub use tree::{TreeError, WidgetId, WidgetMut};
+pub use ui::Ui;
 pub use widget::{AccessCtx, EventCtx, InsertCtx, LayoutCtx, PaintCtx, Widget};
 
 pub mod panel;

@@ -84,7 +84,7 @@ fn every_widget() -> (Harness, Ids) {
         .unwrap();
     ui.add_child(col, ProgressBar::new(0.5).with_label("Download"))
         .unwrap();
-    let pixels = diegetic::Image::from_straight_rgba(2, 2, &[255; 16]).unwrap();
+    let pixels = diegetic::ImageData::from_straight_rgba(2, 2, &[255; 16]).unwrap();
     ui.add_child(col, Image::new(pixels)).unwrap();
     let mut list = Column::new();
     for i in 0..10 {

@@ -6,8 +6,9 @@
 mod common;
 
 use common::{Ev, Probe, clicks_of, log, r, v};
+use diegetic::input::place_popup;
 use diegetic::testing::Harness;
-use diegetic::{PointerEventKind, PopupClose, PopupOptions, Rect, Size, StatusChange, place_popup};
+use diegetic::{PointerEventKind, PopupClose, PopupOptions, Rect, Size, StatusChange};
 
 const CANVAS: Size = Size::new(200.0, 100.0);
 

@@ -109,7 +109,7 @@ fn atlas_rect_and_flipped_v_place_the_canvas() {
     // The canvas sits in UV [0.5, 1] × [0.25, 0.75] with OpenGL-style v.
     let mut panel = Panel::new(ui, quad)
         .with_uv_rect(Vec2::new(0.5, 0.25), Vec2::new(1.0, 0.75))
-        .with_flip_v(true);
+        .with_uv_origin(diegetic::UvOrigin::BottomLeft);
     assert_eq!(panel.mapping().size(), Vec2::new(200.0, 100.0));
     // World (0.75, 0.25): uv (0.875, 0.375) → local (0.75, 0.25) → flipped y 0.75.
     let out = panel.pointer_ray(

@@ -8,11 +8,11 @@ use alloc_counter::allocations;
 use diegetic::Rect;
 use diegetic::glam::Vec2;
 use diegetic::render::{
-    Canvas, Color, DirtyRegion, Image, ImageQuality, PaintScratch, Painter, PixelRect, TextLayout,
-    TextStyle, TextSystem,
+    Canvas, Color, DirtyRegion, ImageData, ImageQuality, PaintScratch, Painter, PixelRect,
+    TextLayout, TextStyle, TextSystem,
 };
 
-fn scene(p: &mut Painter<'_>, label: &TextLayout, image: &Image) {
+fn scene(p: &mut Painter<'_>, label: &TextLayout, image: &ImageData) {
     p.fill_rect(
         Rect::new(0.0, 0.0, 200.0, 100.0),
         Color::from_rgb_u32(0x202430),
@@ -42,7 +42,7 @@ fn scene(p: &mut Painter<'_>, label: &TextLayout, image: &Image) {
 fn idle_and_cached_repaints_allocate_nothing() {
     let mut text = TextSystem::new();
     let label = text.layout("Start game", &TextStyle::sized(14.0), f32::INFINITY);
-    let image = Image::from_straight_rgba(2, 2, &[255; 16]).expect("image");
+    let image = ImageData::from_straight_rgba(2, 2, &[255; 16]).expect("image");
     let mut canvas = Canvas::new(200, 100).expect("canvas");
     let mut scratch = PaintScratch::new();
     let damage = PixelRect::new(5, 5, 150, 60);

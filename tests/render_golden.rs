@@ -13,7 +13,7 @@
 use diegetic::Rect;
 use diegetic::glam::Vec2;
 use diegetic::render::{
-    Canvas, Color, CornerRadii, FillRule, Image, ImageQuality, LineCap, LineJoin, PaintScratch,
+    Canvas, Color, CornerRadii, FillRule, ImageData, ImageQuality, LineCap, LineJoin, PaintScratch,
     Painter, PathBuilder, Stroke, TextAlign, TextOverflow, TextStyle, TextSystem, TextWrap,
 };
 
@@ -34,7 +34,7 @@ fn render(w: u32, h: u32, text: &mut TextSystem, f: impl FnOnce(&mut Painter<'_>
     canvas
 }
 
-fn checker() -> Image {
+fn checker() -> ImageData {
     let mut px = Vec::new();
     for y in 0..8u32 {
         for x in 0..8u32 {
@@ -47,7 +47,7 @@ fn checker() -> Image {
             px.extend_from_slice(&c);
         }
     }
-    Image::from_straight_rgba(8, 8, &px).expect("image")
+    ImageData::from_straight_rgba(8, 8, &px).expect("image")
 }
 
 #[test]

@@ -10,7 +10,7 @@
 //! returned damage must cover every texel that changed.
 
 use diegetic::glam::Vec2;
-use diegetic::render::{FillRule, Image, ImageQuality, PathBuilder};
+use diegetic::render::{FillRule, ImageData, ImageQuality, PathBuilder};
 use diegetic::{
     BoxConstraints, CachedText, Canvas, Color, CornerRadii, EventCtx, LayoutCtx, PaintCtx,
     PixelRect, PointerButton, PointerId, PointerInput, PopupOptions, Rect, Size, StatusChange,
@@ -39,19 +39,19 @@ struct W {
     /// Children's rects relative to this widget, by child index.
     kids: Vec<Rect>,
     text: Option<CachedText>,
-    image: Image,
+    image: ImageData,
     /// Toggled by clicks; changes the look (and requests paint).
     on: bool,
 }
 
-fn image() -> Image {
+fn image() -> ImageData {
     let mut rgba = Vec::new();
     for y in 0..4u8 {
         for x in 0..4u8 {
             rgba.extend_from_slice(&[x * 60, y * 60, 200, 128 + x * 30]);
         }
     }
-    Image::from_straight_rgba(4, 4, &rgba).expect("4x4 image")
+    ImageData::from_straight_rgba(4, 4, &rgba).expect("4x4 image")
 }
 
 impl W {

@@ -6,7 +6,7 @@
 use diegetic::Rect;
 use diegetic::glam::{IVec2, Vec2};
 use diegetic::render::{
-    Canvas, Color, CornerRadii, DirtyRegion, FillRule, Image, ImageQuality, MaskScratch,
+    Canvas, Color, CornerRadii, DirtyRegion, FillRule, ImageData, ImageQuality, MaskScratch,
     PaintScratch, Painter, PathBuilder, PixelRect, PixelsMut, Stroke, TextLayout, TextStyle,
     TextSystem,
 };
@@ -92,7 +92,7 @@ fn op() -> impl Strategy<Value = Op> {
 
 struct Fixtures {
     layouts: Vec<TextLayout>,
-    image: Image,
+    image: ImageData,
 }
 
 fn text_system() -> TextSystem {
@@ -117,7 +117,7 @@ fn fixtures(ts: &TextSystem) -> Fixtures {
     }
     Fixtures {
         layouts,
-        image: Image::from_straight_rgba(7, 5, &px).expect("image"),
+        image: ImageData::from_straight_rgba(7, 5, &px).expect("image"),
     }
 }
 

@@ -3,9 +3,10 @@
 //! canvas mapping.
 
 use diegetic::glam::{Mat4, Vec2, Vec3};
+use diegetic::surface::MeshData;
 use diegetic::{
-    CanvasMapping, CylinderFacing, CylinderSurface, MeshData, MeshError, MeshSurface, QuadSurface,
-    Ray, ShapeError, SphereCapSurface, SurfaceRaycaster,
+    CanvasMapping, CylinderFacing, CylinderSurface, MeshError, MeshSurface, QuadSurface, Ray,
+    ShapeError, SphereCapSurface, SurfaceRaycaster,
 };
 
 fn quad_mesh() -> MeshSurface {
@@ -331,7 +332,7 @@ fn canvas_mapping_round_trips_and_rejects_outside() {
     // Atlas sub-rect with OpenGL-style v.
     let a = CanvasMapping::new(64, 32)
         .with_uv_rect(Vec2::new(0.5, 0.0), Vec2::new(1.0, 0.5))
-        .with_flip_v(true);
+        .with_uv_origin(diegetic::UvOrigin::BottomLeft);
     assert_eq!(
         a.uv_to_texel(Vec2::new(0.5, 0.5)),
         Some(Vec2::new(0.0, 0.0)),

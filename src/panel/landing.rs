@@ -3,7 +3,7 @@
 //!
 //! Two texel positions are involved. The **displayed texel** is the point of
 //! the tube face (the surface UV run through the canvas mapping, so the UV
-//! sub-rectangle and v-flip are honoured); the **canvas texel** is the point
+//! sub-rectangle and UV origin are honoured); the **canvas texel** is the point
 //! of the UI canvas the eye sees there. Without effect they are equal. The
 //! warp works in canvas-local UV (`displayed texel / canvas size`), which is
 //! the surface UV itself for the default full-square mapping.

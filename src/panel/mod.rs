@@ -61,7 +61,9 @@ use crate::effects::{Crt, CrtFrame};
 use crate::input::{PointerId, PointerInput, PointerOptions};
 use crate::render::{Canvas, Damage};
 use crate::surface::placement::{self, Placement};
-use crate::surface::{CanvasMapping, Ray, ShapeError, SurfaceHit, SurfacePoint, SurfaceRaycaster};
+use crate::surface::{
+    CanvasMapping, Ray, ShapeError, SurfaceHit, SurfacePoint, SurfaceRaycaster, UvOrigin,
+};
 use crate::ui::Ui;
 use pointer::PointerTrack;
 
@@ -75,7 +77,7 @@ use pointer::PointerTrack;
 /// component or hand it to a worker thread.
 ///
 /// The canvas mapping always has the Ui's canvas size in texels (see
-/// [`mapping`](Self::mapping)); only its UV rectangle and v-flip are set here,
+/// [`mapping`](Self::mapping)); only its UV rectangle and UV origin are set here,
 /// so resizing the Ui can never desynchronise input from the texture.
 /// Canvas sizes are meant to be whole texels; a fractional size is rounded up
 /// for the texture.
@@ -88,7 +90,7 @@ pub struct Panel {
     surface: Box<dyn SurfaceRaycaster + Send>,
     uv_min: Vec2,
     uv_max: Vec2,
-    flip_v: bool,
+    uv_origin: UvOrigin,
     effect: Option<Crt>,
     effect_time: f32,
     effect_in_input: bool,
@@ -111,7 +113,7 @@ impl Panel {
             surface,
             uv_min: Vec2::ZERO,
             uv_max: Vec2::ONE,
-            flip_v: false,
+            uv_origin: UvOrigin::TopLeft,
             effect: None,
             effect_time: 0.0,
             effect_in_input: true,
@@ -129,17 +131,19 @@ impl Panel {
         self
     }
 
-    /// `true` when the surface's UVs have v growing upwards (OpenGL style).
-    pub fn with_flip_v(mut self, flip_v: bool) -> Panel {
-        self.flip_v = flip_v;
+    /// Which way the surface's UVs run: [`UvOrigin::BottomLeft`] for OpenGL-style
+    /// UVs whose v grows upwards (default [`UvOrigin::TopLeft`]).
+    pub fn with_uv_origin(mut self, origin: UvOrigin) -> Panel {
+        self.uv_origin = origin;
         self
     }
 
-    /// Adopts the UV rectangle and v-flip of `mapping`. Its texel size is
+    /// Adopts the UV rectangle and UV origin of `mapping`. Its texel size is
     /// ignored: the panel's mapping always has the Ui's canvas size.
     pub fn with_mapping(self, mapping: CanvasMapping) -> Panel {
         let (min, max) = mapping.uv_rect();
-        self.with_uv_rect(min, max).with_flip_v(mapping.flip_v())
+        self.with_uv_rect(min, max)
+            .with_uv_origin(mapping.uv_origin())
     }
 
     /// Shows the canvas through `effect`, and maps input through its warp.
@@ -231,7 +235,7 @@ impl Panel {
         let (w, h) = self.texture_size();
         CanvasMapping::new(w, h)
             .with_uv_rect(self.uv_min, self.uv_max)
-            .with_flip_v(self.flip_v)
+            .with_uv_origin(self.uv_origin)
     }
 
     /// Width and height of the texture the canvas is rendered into, texels:
@@ -488,7 +492,7 @@ impl std::fmt::Debug for Panel {
         f.debug_struct("Panel")
             .field("ui", &self.ui)
             .field("uv_rect", &(self.uv_min, self.uv_max))
-            .field("flip_v", &self.flip_v)
+            .field("uv_origin", &self.uv_origin)
             .field("effect", &self.effect.is_some())
             .field("effect_time", &self.effect_time)
             .field("effect_in_input", &self.effect_in_input)

@@ -16,7 +16,7 @@ pub enum ImageQuality {
 /// An immutable image: `width × height` pixels of premultiplied sRGB-encoded
 /// RGBA8, row-major, stride `width * 4`. Zero-sized images are valid and draw nothing.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Image {
+pub struct ImageData {
     width: u32,
     height: u32,
     data: Vec<u8>,
@@ -36,13 +36,13 @@ fn check(width: u32, height: u32, len: usize) -> Result<(), RenderError> {
     Ok(())
 }
 
-impl Image {
+impl ImageData {
     /// From premultiplied RGBA8 bytes (channels above alpha are clamped to it).
     pub fn from_premultiplied(
         width: u32,
         height: u32,
         mut data: Vec<u8>,
-    ) -> Result<Image, RenderError> {
+    ) -> Result<ImageData, RenderError> {
         check(width, height, data.len())?;
         for px in data.chunks_exact_mut(4) {
             let a = px[3];
@@ -50,7 +50,7 @@ impl Image {
                 *c = (*c).min(a);
             }
         }
-        Ok(Image {
+        Ok(ImageData {
             width,
             height,
             data,
@@ -58,14 +58,18 @@ impl Image {
     }
 
     /// From straight-alpha sRGB RGBA8 bytes (what PNG decoders produce).
-    pub fn from_straight_rgba(width: u32, height: u32, rgba: &[u8]) -> Result<Image, RenderError> {
+    pub fn from_straight_rgba(
+        width: u32,
+        height: u32,
+        rgba: &[u8],
+    ) -> Result<ImageData, RenderError> {
         check(width, height, rgba.len())?;
         let mut data = Vec::with_capacity(rgba.len());
         for px in rgba.chunks_exact(4) {
             let p = tiny_skia::ColorU8::from_rgba(px[0], px[1], px[2], px[3]).premultiply();
             data.extend_from_slice(&[p.red(), p.green(), p.blue(), p.alpha()]);
         }
-        Ok(Image {
+        Ok(ImageData {
             width,
             height,
             data,
@@ -73,16 +77,16 @@ impl Image {
     }
 
     /// From a tiny-skia pixmap (already premultiplied).
-    pub fn from_pixmap(pixmap: tiny_skia::Pixmap) -> Result<Image, RenderError> {
+    pub fn from_pixmap(pixmap: tiny_skia::Pixmap) -> Result<ImageData, RenderError> {
         let (w, h) = (pixmap.width(), pixmap.height());
-        Image::from_premultiplied(w, h, pixmap.take())
+        ImageData::from_premultiplied(w, h, pixmap.take())
     }
 
     /// Decodes a PNG file's bytes.
-    pub fn decode_png(bytes: &[u8]) -> Result<Image, RenderError> {
+    pub fn decode_png(bytes: &[u8]) -> Result<ImageData, RenderError> {
         let p =
             tiny_skia::Pixmap::decode_png(bytes).map_err(|e| RenderError::Png(e.to_string()))?;
-        Image::from_pixmap(p)
+        ImageData::from_pixmap(p)
     }
 
     /// Width in pixels.

@@ -33,7 +33,7 @@ pub use color::{Color, ParseColorError};
 pub use damage::{DirtyRegion, PixelRect};
 pub use damage_frame::Damage;
 pub use error::RenderError;
-pub use image::{Image, ImageQuality};
+pub use image::{ImageData, ImageQuality};
 pub use painter::Painter;
 pub use path_fill::MaskScratch;
 pub use repaint::PaintScratch;

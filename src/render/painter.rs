@@ -24,7 +24,7 @@ use super::blend::{
     blend_coverage_row, blend_premul, blend_solid, coverage_u8, fill_copy, fill_span, mul255,
 };
 use super::canvas::PixelsMut;
-use super::image::{Image, ImageQuality};
+use super::image::{ImageData, ImageQuality};
 use super::irect::{IRect, to_i32};
 use super::path_fill::{self, MaskScratch};
 use super::shape::{CornerRadii, RoundedBox};
@@ -346,14 +346,14 @@ impl<'a> Painter<'a> {
     }
 
     /// Draws `image` scaled into `dest` (canvas texels).
-    pub fn draw_image(&mut self, image: &Image, dest: Rect, quality: ImageQuality) {
+    pub fn draw_image(&mut self, image: &ImageData, dest: Rect, quality: ImageQuality) {
         self.draw_image_with_opacity(image, dest, quality, 1.0);
     }
 
     /// Draws `image` scaled into `dest` with `opacity` in `0.0..=1.0`.
     pub fn draw_image_with_opacity(
         &mut self,
-        image: &Image,
+        image: &ImageData,
         dest: Rect,
         quality: ImageQuality,
         opacity: f32,

@@ -2,6 +2,17 @@
 
 use glam::Vec2;
 
+/// Where UV `(0, 0)` sits on the texture, i.e. which way `v` grows.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum UvOrigin {
+    /// `(0, 0)` is the top-left texel and `v` grows downwards like texture
+    /// rows: glTF, Direct3D, Vulkan, Metal, most DCC exports.
+    #[default]
+    TopLeft,
+    /// `(0, 0)` is the bottom-left and `v` grows upwards: OpenGL-style UVs.
+    BottomLeft,
+}
+
 /// Where a `width × height`-texel canvas sits in a surface's UV space.
 ///
 /// The canvas fills the UV rectangle `[uv_min, uv_max]` (default `[0,1]²`; an
@@ -9,10 +20,11 @@ use glam::Vec2;
 /// x right, y down, in texels; texel `(i, j)` covers `[i, i+1) × [j, j+1)`, so
 /// its centre is at `(i + 0.5, j + 0.5)`.
 ///
-/// By default UV `v` grows downwards like texture rows (glTF / Direct3D /
-/// Vulkan convention): `uv_min` maps to texel `(0, 0)`. With
-/// [`with_flip_v`](Self::with_flip_v) (OpenGL-style bottom-left UVs) `v` grows
-/// upwards: the row at `uv_max.y` is the canvas's top row.
+/// By default ([`UvOrigin::TopLeft`]) UV `v` grows downwards like texture
+/// rows: `uv_min` maps to texel `(0, 0)`. With
+/// [`with_uv_origin`](Self::with_uv_origin)`(`[`UvOrigin::BottomLeft`]`)`
+/// (OpenGL-style UVs) `v` grows upwards: the row at `uv_max.y` is the
+/// canvas's top row.
 ///
 /// A zero-sized canvas or an empty UV rectangle maps nothing: every
 /// conversion returns `None`.
@@ -21,7 +33,7 @@ pub struct CanvasMapping {
     size: Vec2,
     uv_min: Vec2,
     uv_max: Vec2,
-    flip_v: bool,
+    origin: UvOrigin,
 }
 
 impl CanvasMapping {
@@ -31,7 +43,7 @@ impl CanvasMapping {
             size: Vec2::new(width as f32, height as f32),
             uv_min: Vec2::ZERO,
             uv_max: Vec2::ONE,
-            flip_v: false,
+            origin: UvOrigin::TopLeft,
         }
     }
 
@@ -43,9 +55,9 @@ impl CanvasMapping {
         self
     }
 
-    /// `true` for UVs whose `v` grows upwards (OpenGL convention).
-    pub fn with_flip_v(mut self, flip_v: bool) -> CanvasMapping {
-        self.flip_v = flip_v;
+    /// Which way the surface's UVs run (default [`UvOrigin::TopLeft`]).
+    pub fn with_uv_origin(mut self, origin: UvOrigin) -> CanvasMapping {
+        self.origin = origin;
         self
     }
 
@@ -59,9 +71,9 @@ impl CanvasMapping {
         (self.uv_min, self.uv_max)
     }
 
-    /// Whether v is flipped (OpenGL-style UVs).
-    pub fn flip_v(&self) -> bool {
-        self.flip_v
+    /// Which way the UVs run.
+    pub fn uv_origin(&self) -> UvOrigin {
+        self.origin
     }
 
     fn usable(&self) -> bool {
@@ -86,7 +98,7 @@ impl CanvasMapping {
             return None;
         }
         let mut local = (uv - self.uv_min) / (self.uv_max - self.uv_min);
-        if self.flip_v {
+        if self.origin == UvOrigin::BottomLeft {
             local.y = 1.0 - local.y;
         }
         let texel = local * self.size;
@@ -101,7 +113,7 @@ impl CanvasMapping {
             return None;
         }
         let mut local = texel / self.size;
-        if self.flip_v {
+        if self.origin == UvOrigin::BottomLeft {
             local.y = 1.0 - local.y;
         }
         let uv = self.uv_min + local * (self.uv_max - self.uv_min);

@@ -31,7 +31,7 @@ mod tessellation;
 pub use cylinder::{CylinderFacing, CylinderSurface};
 pub use error::{MeshData, MeshError, ShapeError};
 pub use hit::{SurfaceHit, SurfacePoint};
-pub use mapping::CanvasMapping;
+pub use mapping::{CanvasMapping, UvOrigin};
 pub use mesh::MeshSurface;
 pub use quad::QuadSurface;
 pub use ray::Ray;

@@ -64,8 +64,9 @@ impl LayoutCtx<'_> {
         self.id
     }
 
-    /// The UI's fonts, for measuring text (e.g. [`CachedText::layout`]
-    /// (crate::CachedText::layout) with the width offered by the constraints).
+    /// The UI's fonts, for measuring text (e.g.
+    /// [`CachedText::layout`](crate::CachedText::layout) with the width
+    /// offered by the constraints).
     pub fn text(&self) -> &TextSystem {
         self.text
     }
@@ -313,7 +314,7 @@ impl EventCtx<'_> {
     /// Opens a popup owned by this widget with `content` as its root, on a new
     /// layer above everything open. The content is inserted now (its id is
     /// returned and identifies the popup); it is laid out and placed inside the
-    /// canvas (see [`crate::place_popup`]) before the input call that ran this
+    /// canvas (see [`place_popup`](crate::input::place_popup)) before the input call that ran this
     /// handler returns.
     pub fn open_popup(&mut self, content: impl Widget, options: PopupOptions) -> WidgetId {
         open_popup(

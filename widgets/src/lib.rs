@@ -24,5 +24,5 @@ pub mod scroll_view;
 pub mod text_input;
 
 pub use dropdown::Dropdown;
-pub use scroll_view::ScrollView;
+pub use scroll_view::{ScrollAxes, ScrollView};
 pub use text_input::{Clipboard, MemoryClipboard, TextEditor, TextInput};

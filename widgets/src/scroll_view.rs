@@ -49,6 +49,32 @@ enum Drag {
     },
 }
 
+/// The directions a [`ScrollView`] scrolls in.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum ScrollAxes {
+    /// Up and down only (the default): content as wide as the view.
+    #[default]
+    Vertical,
+    /// Left and right only.
+    Horizontal,
+    /// Both directions.
+    Both,
+    /// Neither: the view only clips its content.
+    Neither,
+}
+
+impl ScrollAxes {
+    /// `[horizontal, vertical]`.
+    fn flags(self) -> [bool; 2] {
+        match self {
+            ScrollAxes::Vertical => [false, true],
+            ScrollAxes::Horizontal => [true, false],
+            ScrollAxes::Both => [true, true],
+            ScrollAxes::Neither => [false, false],
+        }
+    }
+}
+
 /// The children the view adds next to the content.
 #[derive(Clone, Copy, Debug, Default)]
 struct Bars {
@@ -56,8 +82,8 @@ struct Bars {
     thumb: [Option<WidgetId>; 2],
 }
 
-/// A scrolling viewport (see the module docs). Vertical by default; enable
-/// horizontal scrolling with [`ScrollView::horizontal`].
+/// A scrolling viewport (see the module docs). Vertical by default; choose
+/// the directions with [`ScrollView::with_axes`].
 ///
 /// Units: offsets and sizes are texels; the offset is how far the content is
 /// moved up / left (0 = content top-left at the view's top-left).
@@ -80,7 +106,7 @@ impl ScrollView {
     pub fn new(content: impl Widget) -> ScrollView {
         ScrollView {
             theme: Theme::default(),
-            axes: [false, true],
+            axes: ScrollAxes::Vertical.flags(),
             pending: Some(Box::new(content)),
             content: None,
             bars: Bars::default(),
@@ -99,16 +125,11 @@ impl ScrollView {
         self
     }
 
-    /// Builder: also scroll horizontally (content may be wider than the view).
-    pub fn horizontal(mut self, on: bool) -> ScrollView {
-        self.axes[0] = on;
-        self
-    }
-
-    /// Builder: scroll vertically (the default). A view with neither axis
-    /// just clips.
-    pub fn vertical(mut self, on: bool) -> ScrollView {
-        self.axes[1] = on;
+    /// Builder: the directions it scrolls in (default
+    /// [`ScrollAxes::Vertical`]); content may be wider than the view along a
+    /// horizontal axis, taller along a vertical one.
+    pub fn with_axes(mut self, axes: ScrollAxes) -> ScrollView {
+        self.axes = axes.flags();
         self
     }
 

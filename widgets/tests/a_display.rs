@@ -71,7 +71,7 @@ fn label_size_and_text_changes_relayout() {
 
 #[test]
 fn label_and_image_let_the_pointer_through() {
-    let img = diegetic::Image::from_straight_rgba(4, 4, &[200u8; 64]).unwrap();
+    let img = diegetic::ImageData::from_straight_rgba(4, 4, &[200u8; 64]).unwrap();
     let mut h = Harness::new(
         Size::new(200.0, 100.0),
         Stack::new()
@@ -92,7 +92,8 @@ fn label_and_image_let_the_pointer_through() {
 
 #[test]
 fn image_takes_its_pixel_size_or_the_given_size() {
-    let img = Arc::new(diegetic::Image::from_straight_rgba(30, 20, &[255u8; 30 * 20 * 4]).unwrap());
+    let img =
+        Arc::new(diegetic::ImageData::from_straight_rgba(30, 20, &[255u8; 30 * 20 * 4]).unwrap());
     let (h, id) = in_column(400.0, Image::new(img.clone()));
     assert_eq!(h.ui().rect(id).unwrap().size(), Size::new(30.0, 20.0));
     let (h, id) = in_column(400.0, Image::new(img).with_size(Size::new(64.0, 64.0)));
@@ -101,20 +102,20 @@ fn image_takes_its_pixel_size_or_the_given_size() {
 
 #[test]
 fn image_fit_modes_place_the_pixels() {
-    let img = diegetic::Image::from_straight_rgba(200, 100, &[255u8; 200 * 100 * 4]).unwrap();
+    let img = diegetic::ImageData::from_straight_rgba(200, 100, &[255u8; 200 * 100 * 4]).unwrap();
     let area = Rect::new(10.0, 10.0, 100.0, 100.0);
     let fit = |f| Image::new(img.clone()).with_fit(f).image_rect(area);
     assert_eq!(fit(ImageFit::Fill), area);
     assert_eq!(fit(ImageFit::Contain), Rect::new(10.0, 35.0, 100.0, 50.0));
     assert_eq!(fit(ImageFit::Cover), Rect::new(-40.0, 10.0, 200.0, 100.0));
     assert_eq!(fit(ImageFit::None), Rect::new(-40.0, 10.0, 200.0, 100.0));
-    let small = diegetic::Image::from_straight_rgba(10, 10, &[255u8; 400]).unwrap();
+    let small = diegetic::ImageData::from_straight_rgba(10, 10, &[255u8; 400]).unwrap();
     assert_eq!(
         Image::new(small).with_fit(ImageFit::None).image_rect(area),
         Rect::new(55.0, 55.0, 10.0, 10.0)
     );
     // Zero-sized images place nothing.
-    let empty = diegetic::Image::from_straight_rgba(0, 0, &[]).unwrap();
+    let empty = diegetic::ImageData::from_straight_rgba(0, 0, &[]).unwrap();
     assert!(Image::new(empty).image_rect(area).is_empty());
 }
 
@@ -145,7 +146,7 @@ fn progress_bar_clamps_and_reports() {
 
 #[test]
 fn accessibility_roles() {
-    let img = diegetic::Image::from_straight_rgba(1, 1, &[0u8; 4]).unwrap();
+    let img = diegetic::ImageData::from_straight_rgba(1, 1, &[0u8; 4]).unwrap();
     assert_eq!(
         Label::new("a").accessibility_role(),
         diegetic::accesskit::Role::Label

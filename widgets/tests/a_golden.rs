@@ -116,7 +116,7 @@ fn states(h: &mut Harness, hovered: usize, pressed: usize, focused: Option<usize
 
 #[test]
 fn golden_buttons() {
-    let icon = diegetic::Image::from_straight_rgba(8, 8, &rocket()).unwrap();
+    let icon = diegetic::ImageData::from_straight_rgba(8, 8, &rocket()).unwrap();
     let mut h = panels(Size::new(440.0, 330.0), |t| {
         Column::new()
             .with_child(Button::new("Normal").with_theme(t.clone()))
@@ -200,7 +200,7 @@ fn golden_sliders() {
 
 #[test]
 fn golden_labels_images_progress() {
-    let picture = diegetic::Image::from_straight_rgba(32, 16, &sunset(32, 16)).unwrap();
+    let picture = diegetic::ImageData::from_straight_rgba(32, 16, &sunset(32, 16)).unwrap();
     let mut h = panels(Size::new(600.0, 400.0), |t| {
         let fit = |f| {
             Backdrop::new(

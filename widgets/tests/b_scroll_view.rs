@@ -188,7 +188,7 @@ fn horizontal_scrolling() {
         Place::new().at(
             VIEW,
             ScrollView::new(diegetic_widgets::SizedBox::new(900.0, 400.0).with_child(ClickTarget))
-                .horizontal(true),
+                .with_axes(diegetic_widgets::ScrollAxes::Both),
         ),
     );
     let sv = h.ui().children(h.root().unwrap())[0];

@@ -1,4 +1,4 @@
-//! Line breaking, truncation and alignment of [`ShapedText`] into a
+//! Line breaking, truncation and alignment of shaped text into a
 //! [`TextLayout`]: glyphs at whole-texel origins, ready to draw.
 
 use std::ops::Range;

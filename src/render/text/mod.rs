@@ -5,7 +5,7 @@
 //! whole texels, which keeps text crisp and lets one cached rasterization per
 //! (font, glyph, size) serve every occurrence.
 //!
-//! Module seams: [`shape`] turns text into glyphs with advances and kerning
+//! Module seams: `shape` turns text into glyphs with advances and kerning
 //! (replaceable by a real shaper), [`layout`] breaks and aligns shaped glyphs,
 //! `glyph_cache` rasterizes lazily at draw time.
 

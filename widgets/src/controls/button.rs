@@ -37,7 +37,7 @@ use super::visual::{self, Look};
 /// ```
 pub struct Button {
     label: CachedText,
-    image: Option<Arc<diegetic::Image>>,
+    image: Option<Arc<diegetic::ImageData>>,
     image_size: Option<f32>,
     image_quality: ImageQuality,
     theme: Theme,
@@ -73,7 +73,7 @@ impl Button {
 
     /// Builder: an image (icon) shown left of the text, scaled to fit a square
     /// of [`Button::with_image_size`] texels (default: 1.3 × the font size).
-    pub fn with_image(mut self, image: impl Into<Arc<diegetic::Image>>) -> Button {
+    pub fn with_image(mut self, image: impl Into<Arc<diegetic::ImageData>>) -> Button {
         self.image = Some(image.into());
         self
     }
@@ -115,7 +115,7 @@ impl Button {
     }
 
     /// Replaces or removes the image.
-    pub fn set_image(&mut self, image: Option<Arc<diegetic::Image>>) {
+    pub fn set_image(&mut self, image: Option<Arc<diegetic::ImageData>>) {
         self.image = image;
     }
 

@@ -1,4 +1,4 @@
-//! `Image`: shows a [`diegetic::Image`] (premultiplied RGBA) in its rect.
+//! `Image`: shows a [`diegetic::ImageData`] (premultiplied RGBA) in its rect.
 
 use std::sync::Arc;
 
@@ -45,7 +45,7 @@ pub(crate) fn fit_rect(width: u32, height: u32, area: Rect, fit: ImageFit) -> Re
     Rect::from_min_max(min.round(), (min + size).round())
 }
 
-/// A picture: an RGBA [`diegetic::Image`] drawn with a fit mode
+/// A picture: an RGBA [`diegetic::ImageData`] drawn with a fit mode
 /// ([`ImageFit::Contain`] by default) and a sampling quality. The image is
 /// shared (`Arc`), so many widgets can show one texture without copies.
 ///
@@ -56,12 +56,12 @@ pub(crate) fn fit_rect(width: u32, height: u32, area: Rect, fit: ImageFit) -> Re
 /// use diegetic_widgets::{Image, ImageFit};
 ///
 /// let px = [255u8, 0, 0, 255].repeat(4);
-/// let pixels = diegetic::Image::from_straight_rgba(2, 2, &px).expect("2×2 RGBA");
+/// let pixels = diegetic::ImageData::from_straight_rgba(2, 2, &px).expect("2×2 RGBA");
 /// let logo = Image::new(pixels).with_fit(ImageFit::Cover).with_alt("Company logo");
 /// assert_eq!(logo.fit(), ImageFit::Cover);
 /// ```
 pub struct Image {
-    image: Arc<diegetic::Image>,
+    image: Arc<diegetic::ImageData>,
     fit: ImageFit,
     quality: ImageQuality,
     size: Option<Size>,
@@ -71,7 +71,7 @@ pub struct Image {
 
 impl Image {
     /// A widget showing `image`.
-    pub fn new(image: impl Into<Arc<diegetic::Image>>) -> Image {
+    pub fn new(image: impl Into<Arc<diegetic::ImageData>>) -> Image {
         Image {
             image: image.into(),
             fit: ImageFit::default(),
@@ -113,12 +113,12 @@ impl Image {
     }
 
     /// The image shown.
-    pub fn image(&self) -> &Arc<diegetic::Image> {
+    pub fn image(&self) -> &Arc<diegetic::ImageData> {
         &self.image
     }
 
     /// Replaces the image (through `downcast_mut`, which relays out and repaints).
-    pub fn set_image(&mut self, image: impl Into<Arc<diegetic::Image>>) {
+    pub fn set_image(&mut self, image: impl Into<Arc<diegetic::ImageData>>) {
         self.image = image.into();
     }
 
