@@ -13,8 +13,8 @@
 //!
 //! # Errors and no-ops
 //!
-//! Bad input never panics (DESIGN §4.5; the `fuzz/` targets check it). It is
-//! either a typed error or a documented no-op:
+//! Bad input never panics (the `fuzz/` targets check it). It is either a
+//! typed error or a documented no-op:
 //!
 //! - **Errors** (`Result`): building surfaces — [`MeshSurface::new`] and
 //!   its `with_*` builders ([`MeshError`]: buffer length mismatch, index count

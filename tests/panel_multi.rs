@@ -1,6 +1,6 @@
 //! Several panels (nearest hit wins, leave/enter between them, capture stays
 //! with its panel) and several pointers on one panel (independent hover,
-//! press and capture — invariant 6).
+//! press and capture).
 
 mod panel_support;
 

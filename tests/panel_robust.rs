@@ -1,4 +1,4 @@
-//! Bad input is harmless (invariant 5): NaN / infinite / zero-length rays,
+//! Bad input is harmless: NaN / infinite / zero-length rays,
 //! rays that miss, zero-sized canvases, NaN hits and UVs, the captured widget
 //! removed mid-drag, and random sequences of all of it.
 

@@ -1,4 +1,4 @@
-//! Invariant 1: partial repaint is exact.
+//! Partial repaint is exact.
 //!
 //! Random UI trees (text of several sizes, rounded and overlapping shapes that
 //! overflow their rects, images, clip containers with scrolling, z-indices,

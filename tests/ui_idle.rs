@@ -1,4 +1,4 @@
-//! Invariant 4 through a real `Ui`: a frame in which nothing changed returns
+//! Idle is free, through a real `Ui`: a frame in which nothing changed returns
 //! no damage, paints nothing, leaves every texel alone and makes no heap
 //! allocation; re-rendering unchanged text rasterizes no glyph.
 

@@ -2,7 +2,7 @@
 //! surface it is shown on, where the canvas sits in the surface's UVs, and an
 //! optional CRT effect that input is mapped through.
 //!
-//! The data flow of one pointer sample (DESIGN §2):
+//! The data flow of one pointer sample:
 //!
 //! ```text
 //! world ray ─► SurfaceRaycaster::cast ─► SurfaceHit.uv        (surface UV = displayed UV)
@@ -82,9 +82,10 @@ use pointer::PointerTrack;
 /// Canvas sizes are meant to be whole texels; a fractional size is rounded up
 /// for the texture.
 ///
-/// Every pointer keeps its own state (invariant 6): hover, press and capture
-/// live in the Ui per [`PointerId`]; the panel adds, per pointer, the last
-/// surface point (for capture past the edge) and the dwell timer.
+/// Every pointer keeps its own state, so two hands can drag two sliders at
+/// once: hover, press and capture live in the Ui per [`PointerId`]; the
+/// panel adds, per pointer, the last surface point (for capture past the
+/// edge) and the dwell timer.
 pub struct Panel {
     ui: Ui,
     surface: Box<dyn SurfaceRaycaster + Send>,

@@ -290,9 +290,9 @@ impl Ui {
         // Handlers run by the last validation (status changes) may have edited
         // the tree again. Bring geometry up to date once more without running
         // handlers, so painting and hit testing never see a stale paint order
-        // (found by the `damage` fuzz target: a render then differed from a
-        // full repaint, whose own update changed the tree); hover / focus
-        // validation catches up at the next update.
+        // (a render would otherwise differ from a full repaint, whose own
+        // update brings the tree up to date first); hover / focus validation
+        // catches up at the next update.
         if self.tree.geometry_dirty {
             self.prune();
             self.layout_roots();

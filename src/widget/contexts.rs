@@ -282,8 +282,7 @@ impl EventCtx<'_> {
         {
             n.st.active = active;
             // Paint items snapshot `active` at the geometry rebuild; without
-            // one the repaint would still see the old value (found by the
-            // `damage` fuzz target).
+            // one the repaint would still see the old value.
             self.tree.geometry_dirty = true;
             self.tree.mark(self.id, WidgetFlags::REQUEST_PAINT);
         }

@@ -1,4 +1,4 @@
-//! Checker `damage` (invariant 1, partial repaint is exact): the `events`
+//! Checker `damage` (partial repaint is exact): the `events`
 //! checker's random steps (input, handler reactions, tree mutations, canvas
 //! resizes) over painting widgets; after every step the incrementally
 //! rendered canvas must equal a full repaint byte for byte, and every texel

@@ -4,9 +4,9 @@
 
 #![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
 
-mod b_common;
+mod common;
 
-use b_common::{ClickTarget, Place, Row, check_golden, inside};
+use common::{ClickTarget, Place, Row, check_golden, inside};
 use diegetic::glam::Vec2;
 use diegetic::testing::Harness;
 use diegetic::{Action, PointerId, Rect, Size, WidgetId, accesskit};
@@ -219,5 +219,5 @@ fn golden_scrolled_list_with_scrollbar() {
     assert_eq!(offset(&h, sv).y, 215.0);
     let c = h.center_of(rows[10]).unwrap();
     h.mouse_move(c);
-    check_golden("b_scroll_view", &mut h);
+    check_golden("scroll_view", &mut h);
 }

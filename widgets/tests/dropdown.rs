@@ -4,9 +4,9 @@
 
 #![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
 
-mod b_common;
+mod common;
 
-use b_common::{ClickTarget, Place, canvas_rect, check_golden, inside};
+use common::{ClickTarget, Place, canvas_rect, check_golden, inside};
 use diegetic::glam::Vec2;
 use diegetic::testing::Harness;
 use diegetic::{Action, Key, PopupInfo, Rect, Size, WidgetId, accesskit};
@@ -453,12 +453,12 @@ fn golden_dropdown_closed_and_open_with_hover() {
     // Focused closed field, a disabled one, and an open list with hover.
     h.ui_mut().widget_mut(kids[3]).unwrap().set_enabled(false);
     h.ui_mut().set_focus(Some(kids[0])).unwrap();
-    check_golden("b_dropdown_closed", &mut h);
+    check_golden("dropdown_closed", &mut h);
     h.click_widget(kids[1]).unwrap();
     let items = dd(&h, kids[1]).list_items();
     h.hover_widget(diegetic::PointerId::MOUSE, items[3])
         .unwrap();
-    check_golden("b_dropdown_open", &mut h);
+    check_golden("dropdown_open", &mut h);
 }
 
 #[test]

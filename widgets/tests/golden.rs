@@ -3,7 +3,7 @@
 //! dark and the light theme. Hover and press come from real pointer input,
 //! each state from its own pointer so all show at once.
 //!
-//! Bless with `DIEGETIC_BLESS=1 cargo test -p diegetic-widgets --test a_golden`;
+//! Bless with `DIEGETIC_BLESS=1 cargo test -p diegetic-widgets --test golden`;
 //! a mismatch writes actual and diff PNGs under `target/golden/` (see
 //! `diegetic::testing::golden`).
 
@@ -133,7 +133,7 @@ fn golden_buttons() {
             )
     });
     states(&mut h, 1, 2, Some(3));
-    assert_golden(h.canvas(), golden("a_buttons"));
+    assert_golden(h.canvas(), golden("buttons"));
 }
 
 #[test]
@@ -159,7 +159,7 @@ fn golden_checkboxes_and_toggles() {
         h.pointer_move(PointerId(20 + i as u32), c);
     }
     states(&mut h, 8, 3, Some(4));
-    assert_golden(h.canvas(), golden("a_toggles"));
+    assert_golden(h.canvas(), golden("toggles"));
 }
 
 #[test]
@@ -195,7 +195,7 @@ fn golden_sliders() {
     let id = item(&h, 0, 3);
     h.ui_mut().set_focus(Some(id)).unwrap();
     h.render();
-    assert_golden(h.canvas(), golden("a_sliders"));
+    assert_golden(h.canvas(), golden("sliders"));
 }
 
 #[test]
@@ -243,7 +243,7 @@ fn golden_labels_images_progress() {
             .with_child(ProgressBar::new(0.62).with_theme(t.clone()).show_percentage(true))
     });
     h.render();
-    assert_golden(h.canvas(), golden("a_display"));
+    assert_golden(h.canvas(), golden("display"));
 }
 
 /// An 8×8 pixel-art rocket icon (straight RGBA).

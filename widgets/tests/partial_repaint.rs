@@ -5,9 +5,9 @@
 
 #![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
 
-mod b_common;
+mod common;
 
-use b_common::{ClickTarget, Place, Row};
+use common::{ClickTarget, Place, Row};
 use diegetic::glam::Vec2;
 use diegetic::render::Canvas;
 use diegetic::testing::Harness;

@@ -1,4 +1,4 @@
-//! Shared helpers for the `b_*` widget tests: a backdrop that places children
+//! Shared helpers for the widget tests: a backdrop that places children
 //! at fixed rects, a click-counting button, and golden PNG comparison.
 //!
 //! Bless goldens with `DIEGETIC_BLESS=1 cargo test -p diegetic-widgets`; a

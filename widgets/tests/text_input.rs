@@ -4,9 +4,9 @@
 
 #![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
 
-mod b_common;
+mod common;
 
-use b_common::{Place, check_golden, inside};
+use common::{Place, check_golden, inside};
 use diegetic::glam::Vec2;
 use diegetic::testing::Harness;
 use diegetic::{Action, Key, Modifiers, PointerId, Rect, Size, WidgetId, accesskit};
@@ -315,8 +315,8 @@ fn golden_text_input_states() {
     h.key_with(Key::ArrowLeft, CTRL_SHIFT);
     h.click_widget(kids[1]).unwrap();
     h.key(Key::End);
-    check_golden("b_text_input", &mut h);
+    check_golden("text_input", &mut h);
     // Focused empty field with the placeholder and caret.
     h.click_widget(kids[0]).unwrap();
-    check_golden("b_text_input_focused_empty", &mut h);
+    check_golden("text_input_focused_empty", &mut h);
 }
