@@ -505,3 +505,85 @@ fn a_widget_that_only_implements_on_pointer_receives_pointer_events() {
     // Outside it, the pointer-transparent root is not a target.
     assert_eq!(h.ui().hit_test(v(10.0, 10.0)), None);
 }
+
+/// Sends messages on click; records every message it receives.
+struct Talker {
+    peer: Option<WidgetId>,
+    stale: Option<WidgetId>,
+    got: Vec<String>,
+}
+
+#[derive(Debug)]
+struct Ping(u32);
+
+impl diegetic::Widget for Talker {
+    fn layout(&mut self, _cx: &mut diegetic::LayoutCtx<'_>, bc: diegetic::BoxConstraints) -> Size {
+        bc.constrain(Size::new(40.0, 20.0))
+    }
+
+    fn on_pointer(&mut self, cx: &mut diegetic::EventCtx<'_>, event: &diegetic::PointerEvent) {
+        if let (PointerEventKind::Click(_), Some(peer)) = (event.kind, self.peer) {
+            cx.send_message(peer, Ping(1));
+            cx.send_message(peer, "not a Ping");
+            if let Some(stale) = self.stale {
+                cx.send_message(stale, Ping(99));
+            }
+            cx.send_message(peer, Ping(2));
+            cx.set_handled();
+        }
+    }
+
+    fn on_message(&mut self, cx: &mut diegetic::EventCtx<'_>, message: &dyn std::any::Any) {
+        let Some(Ping(n)) = message.downcast_ref::<Ping>() else {
+            return;
+        };
+        self.got.push(format!("ping {n}"));
+        // Answer the first ping; the answer arrives within the same input call.
+        if *n == 1
+            && let Some(from) = self.peer
+        {
+            cx.send_message(from, Ping(10));
+        }
+    }
+}
+
+#[test]
+fn messages_arrive_in_order_before_the_input_call_returns_and_never_at_removed_widgets() {
+    let root = Probe::new("root", 200.0, 100.0)
+        .children(&[r(10.0, 10.0, 40.0, 20.0), r(100.0, 10.0, 40.0, 20.0)]);
+    let mut h = Harness::new(Size::new(200.0, 100.0), root);
+    let root = h.root().unwrap();
+    let talker = |peer| Talker {
+        peer,
+        stale: None,
+        got: Vec::new(),
+    };
+    let a = h.ui_mut().add_child(root, talker(None)).unwrap();
+    let b = h.ui_mut().add_child(root, talker(Some(a))).unwrap();
+    let gone = h.ui_mut().add_child(root, talker(None)).unwrap();
+    h.ui_mut().remove(gone).unwrap();
+    {
+        let mut w = h.ui_mut().widget_mut(a).unwrap();
+        let t = w.downcast_mut::<Talker>().unwrap();
+        t.peer = Some(b);
+        t.stale = Some(gone);
+    }
+    h.update();
+    let at = h.center_of(a).unwrap();
+    // Straight through the Ui (no harness update afterwards).
+    let ui = h.ui_mut();
+    ui.pointer_event(M, PointerInput::Down(PointerButton::Primary), at);
+    ui.pointer_event(M, PointerInput::Up(PointerButton::Primary), at);
+    let got = |id| ui_got(h.ui(), id);
+    assert_eq!(
+        got(b),
+        vec!["ping 1", "ping 2"],
+        "in order, unknown types ignored"
+    );
+    assert_eq!(got(a), vec!["ping 10"], "the reply arrived too");
+    assert!(!h.ui().contains(gone));
+}
+
+fn ui_got(ui: &diegetic::Ui, id: WidgetId) -> Vec<String> {
+    ui.widget::<Talker>(id).unwrap().got.clone()
+}

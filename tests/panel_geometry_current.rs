@@ -5,7 +5,7 @@
 
 #![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
 
-use diegetic::glam::{Vec2, Vec3};
+use diegetic::glam::{Mat4, Vec2, Vec3, Vec4};
 use diegetic::panel::Panel;
 use diegetic::{
     Key, KeyEvent, PointerButton, PointerId, PointerInput, QuadSurface, Ray, Rect, Size, Ui,
@@ -93,12 +93,30 @@ fn a_widget_not_placed_yet_has_no_rect_and_no_world_point() {
         panel.widget_to_world(late).is_none(),
         "not the canvas corner"
     );
+    // 90° square perspective looking down -z from z = 2.
+    let proj = Mat4::from_cols(
+        Vec4::new(1.0, 0.0, 0.0, 0.0),
+        Vec4::new(0.0, 1.0, 0.0, 0.0),
+        Vec4::new(0.0, 0.0, -1.0, -1.0),
+        Vec4::new(0.0, 0.0, -0.2, 0.0),
+    );
+    let view_proj = proj * Mat4::from_translation(Vec3::new(0.0, 0.0, -2.0));
+    let viewport = Vec2::new(800.0, 800.0);
+    assert_eq!(
+        panel.accessibility_window_bounds(late, view_proj, viewport),
+        None,
+        "no screen-reader highlight for an unplaced widget"
+    );
     // The canvas corner itself still maps to the surface.
     assert!(panel.texel_to_world(Vec2::ZERO).is_some());
     panel.update();
     let r = panel.ui().rect(late).unwrap();
     assert!(r.min.y > 0.0, "placed below the others: {r:?}");
     let world = panel.widget_to_world(late).unwrap();
+    let bounds = panel
+        .accessibility_window_bounds(late, view_proj, viewport)
+        .unwrap();
+    assert!(!bounds.is_empty());
     let corner = panel.texel_to_world(Vec2::ZERO).unwrap();
     assert!(world.position.distance(corner.position) > 1e-3);
     // A popup opened by the app (not by an input handler) is placed at the
