@@ -15,7 +15,7 @@
 //! Every painter is clipped to its widget's paint bounds, so nothing a widget
 //! draws can land outside the damage its changes produce: the incremental
 //! canvas equals a full repaint byte for byte (property-tested in
-//! `tests/render_partial.rs`, fuzzed by the `damage` target).
+//! `tests/render/partial.rs`, fuzzed by the `damage` target).
 
 use super::Ui;
 use super::geometry::{PaintItem, paint_bounds_of};

@@ -95,7 +95,7 @@ impl SharedRef {
 /// move grow the tree by hundreds per step, and every step re-checks all
 /// stored ids and re-lays out the tree; the cap keeps one input well under
 /// the fuzzer's timeout. (Many large overlapping widgets are no longer slow
-/// to index: `tests/input_hit_oracle.rs` covers 20,000 of them.)
+/// to index: `tests/input/hit_oracle.rs` covers 20,000 of them.)
 const MAX_WIDGETS: usize = 400;
 
 fn full(shared: &SharedRef) -> bool {

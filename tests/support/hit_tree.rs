@@ -3,7 +3,7 @@
 //! clips, hidden / disabled / pointer-transparent widgets and a
 //! non-rectangular hit shape.
 //!
-//! One copy, included with `#[path]` by `tests/input_hit_oracle.rs`
+//! One copy, included with `#[path]` by `tests/input/hit_oracle.rs`
 //! (proptest strategies), by the `hit_test` fuzz checker (decoded bytes) and,
 //! for its [`Placed`] widget, by `perf_report`'s `hittest` section.
 

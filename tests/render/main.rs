@@ -1,0 +1,13 @@
+//! Rendering: partial repaint, painter properties, text, golden images, allocations.
+//!
+//! One test binary per area (each module below used to be a binary of its
+//! own): fewer binaries to link when the library changes.
+
+#[path = "../support/alloc_counter.rs"]
+mod alloc_counter;
+
+mod alloc;
+mod golden;
+mod partial;
+mod props;
+mod text;
