@@ -182,11 +182,16 @@ fn widget_node(tree: &mut Tree, st: &UiState, id: WidgetId, focused: bool) -> Op
     // Names set from outside win over the widget's own: an explicit label
     // first, else the labelling widget (whose own label, or value for a
     // `Label` role, AccessKit reads as this node's name).
-    if let Some(l) = &s.access_label {
-        node.set_label(&**l);
-    } else if let Some(by) = s.labelled_by.filter(|b| tree.contains(*b)) {
-        node.clear_label();
-        node.set_labelled_by(vec![node_id(by)]);
+    // (Most UIs name nothing from outside: skip the lookup then.)
+    if !tree.access_names.is_empty()
+        && let Some(name) = tree.access_names.get(&id)
+    {
+        if let Some(l) = &name.label {
+            node.set_label(&**l);
+        } else if let Some(by) = name.labelled_by.filter(|b| tree.contains(*b)) {
+            node.clear_label();
+            node.set_labelled_by(vec![node_id(by)]);
+        }
     }
     node.set_bounds(rect_to_accesskit(s.abs_rect));
     let owned = st

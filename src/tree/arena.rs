@@ -32,10 +32,25 @@ pub(crate) struct Tree {
     /// Messages sent by widgets, delivered by the `Ui` once the sending
     /// handler returned (see `Widget::on_message`).
     pub messages: std::collections::VecDeque<Message>,
-    /// `(widget, labelling widget)` for every `labelled_by` link, so a link
-    /// to a removed widget is dropped (and its node resent) instead of
-    /// dangling in the accessibility tree.
-    pub label_links: Vec<(WidgetId, WidgetId)>,
+    /// Accessible names set from outside, by widget. A side table rather
+    /// than a `NodeState` field: few widgets have one, and the passes that
+    /// walk every node stay as compact as before.
+    pub access_names: std::collections::HashMap<WidgetId, AccessName>,
+}
+
+/// An accessible name given to a widget from outside (`WidgetMut`).
+#[derive(Debug, Default)]
+pub(crate) struct AccessName {
+    /// Replaces the widget's own label.
+    pub label: Option<Box<str>>,
+    /// The widget whose text names this one (AccessKit `labelled_by`).
+    pub labelled_by: Option<WidgetId>,
+}
+
+impl AccessName {
+    fn is_empty(&self) -> bool {
+        self.label.is_none() && self.labelled_by.is_none()
+    }
 }
 
 /// One message between widgets: its target and its payload.
@@ -247,20 +262,41 @@ impl Tree {
         Ok(())
     }
 
-    /// Drops `labelled_by` links whose widget or labelling widget is gone; a
-    /// widget that lost its labelling widget is described again.
-    pub fn prune_label_links(&mut self) {
-        let mut i = 0;
-        while let Some(&(widget, source)) = self.label_links.get(i) {
-            if self.contains(widget) && self.contains(source) {
-                i += 1;
-                continue;
+    /// Drops the names of removed widgets and `labelled_by` links to
+    /// removed widgets (so none dangles in the accessibility tree); a widget
+    /// that lost its labelling widget is described again.
+    pub fn prune_access_names(&mut self) {
+        if self.access_names.is_empty() {
+            return;
+        }
+        let mut names = std::mem::take(&mut self.access_names);
+        let mut relabel = ChildIds::new();
+        names.retain(|id, name| {
+            if !self.contains(*id) {
+                return false;
             }
-            self.label_links.swap_remove(i);
-            if let Some(n) = self.get_mut(widget) {
-                n.st.labelled_by = None;
-                self.mark(widget, WidgetFlags::REQUEST_ACCESSIBILITY);
+            if name.labelled_by.is_some_and(|by| !self.contains(by)) {
+                name.labelled_by = None;
+                relabel.push(*id);
             }
+            !name.is_empty()
+        });
+        self.access_names = names;
+        for id in relabel {
+            self.mark(id, WidgetFlags::REQUEST_ACCESSIBILITY);
+        }
+    }
+
+    /// Edits `id`'s accessible name with `f` (which says whether it changed);
+    /// a change asks for the node to be described again.
+    pub fn edit_access_name(&mut self, id: WidgetId, f: impl FnOnce(&mut AccessName) -> bool) {
+        let name = self.access_names.entry(id).or_default();
+        let changed = f(name);
+        if name.is_empty() {
+            self.access_names.remove(&id);
+        }
+        if changed {
+            self.mark(id, WidgetFlags::REQUEST_ACCESSIBILITY);
         }
     }
 

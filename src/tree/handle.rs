@@ -116,17 +116,13 @@ impl<'a> WidgetMut<'a> {
     /// name for a slider or an icon button. `None` goes back to the widget's
     /// own name. Takes precedence over [`set_labelled_by`](Self::set_labelled_by).
     pub fn set_accessible_label(&mut self, label: Option<&str>) {
-        let new: Option<Box<str>> = label.map(Into::into);
-        let changed = match self.tree.get_mut(self.id) {
-            Some(n) if n.st.access_label != new => {
-                n.st.access_label = new;
-                true
+        self.tree.edit_access_name(self.id, |name| {
+            if name.label.as_deref() == label {
+                return false;
             }
-            _ => false,
-        };
-        if changed {
-            self.tree.mark(self.id, WidgetFlags::REQUEST_ACCESSIBILITY);
-        }
+            name.label = label.map(Into::into);
+            true
+        });
     }
 
     /// Names this widget after another one (AccessKit `labelled_by`): a
@@ -141,19 +137,9 @@ impl<'a> WidgetMut<'a> {
         {
             return Err(TreeError::StaleId(l));
         }
-        let id = self.id;
-        let old = match self.tree.get_mut(id) {
-            Some(n) => std::mem::replace(&mut n.st.labelled_by, label),
-            None => return Ok(()),
-        };
-        if old == label {
-            return Ok(());
-        }
-        self.tree.label_links.retain(|(w, _)| *w != id);
-        if let Some(l) = label {
-            self.tree.label_links.push((id, l));
-        }
-        self.tree.mark(id, WidgetFlags::REQUEST_ACCESSIBILITY);
+        self.tree.edit_access_name(self.id, |name| {
+            std::mem::replace(&mut name.labelled_by, label) != label
+        });
         Ok(())
     }
 

@@ -44,10 +44,6 @@ pub(crate) struct NodeState {
     pub scroll_offset: Vec2,
     /// Constraints of the last layout run; a hit lets layout skip this subtree.
     pub layout_cache: Option<BoxConstraints>,
-    /// The accessible name set from outside, replacing the widget's own.
-    pub access_label: Option<Box<str>>,
-    /// The widget whose text names this one (AccessKit `labelled_by`).
-    pub labelled_by: Option<WidgetId>,
 
     // Results of the geometry pass (absolute texture space).
     pub abs_rect: Rect,
@@ -78,8 +74,6 @@ impl Default for NodeState {
             size: Size::ZERO,
             scroll_offset: Vec2::ZERO,
             layout_cache: None,
-            access_label: None,
-            labelled_by: None,
             abs_rect: Rect::ZERO,
             clip_rect: Rect::ZERO,
             eff_visible: false,

@@ -353,7 +353,7 @@ impl Ui {
                 }
             }
             self.st.focus = alive(self.st.focus);
-            self.tree.prune_label_links();
+            self.tree.prune_access_names();
             let tree = &self.tree;
             let mut orphaned = smallvec::SmallVec::<[WidgetId; 2]>::new();
             let mut gone = smallvec::SmallVec::<[crate::geom::Rect; 2]>::new();
