@@ -2,7 +2,7 @@
 //! surface it is shown on, where the canvas sits in the surface's UVs, and an
 //! optional CRT effect that input is mapped through.
 //!
-//! The data flow of one pointer sample (DESIGN §2):
+//! The data flow of one pointer sample:
 //!
 //! ```text
 //! world ray ─► SurfaceRaycaster::cast ─► SurfaceHit.uv        (surface UV = displayed UV)
@@ -59,35 +59,39 @@ pub use pointer::{Contact, PointerOutcome};
 
 use crate::effects::{Crt, CrtFrame};
 use crate::input::{PointerId, PointerInput, PointerOptions};
-use crate::render::{Canvas, PixelRect};
+use crate::render::{Canvas, Damage};
 use crate::surface::placement::{self, Placement};
-use crate::surface::{CanvasMapping, Ray, ShapeError, SurfaceHit, SurfacePoint, SurfaceRaycaster};
+use crate::surface::{
+    CanvasMapping, Ray, ShapeError, SurfaceHit, SurfacePoint, SurfaceRaycaster, UvOrigin,
+};
 use crate::ui::Ui;
 use pointer::PointerTrack;
 
 /// A UI shown on a surface in the world, driven by world-space rays.
 ///
 /// Owns the [`Ui`] (reach it with [`ui`](Self::ui) / [`ui_mut`](Self::ui_mut)
-/// to build widgets and drain actions), a `Box<dyn SurfaceRaycaster>` (a
+/// to build widgets and drain actions), a `Box<dyn SurfaceRaycaster + Send>` (a
 /// [`MeshSurface`](crate::MeshSurface), an analytic surface, or the host's
 /// own), the placement of the canvas in the surface's UV space, and an
-/// optional [`Crt`] effect.
+/// optional [`Crt`] effect. A panel is `Send`: an engine can keep it in a
+/// component or hand it to a worker thread.
 ///
 /// The canvas mapping always has the Ui's canvas size in texels (see
-/// [`mapping`](Self::mapping)); only its UV rectangle and v-flip are set here,
+/// [`mapping`](Self::mapping)); only its UV rectangle and UV origin are set here,
 /// so resizing the Ui can never desynchronise input from the texture.
 /// Canvas sizes are meant to be whole texels; a fractional size is rounded up
 /// for the texture.
 ///
-/// Every pointer keeps its own state (invariant 6): hover, press and capture
-/// live in the Ui per [`PointerId`]; the panel adds, per pointer, the last
-/// surface point (for capture past the edge) and the dwell timer.
+/// Every pointer keeps its own state, so two hands can drag two sliders at
+/// once: hover, press and capture live in the Ui per [`PointerId`]; the
+/// panel adds, per pointer, the last surface point (for capture past the
+/// edge) and the dwell timer.
 pub struct Panel {
     ui: Ui,
-    surface: Box<dyn SurfaceRaycaster>,
+    surface: Box<dyn SurfaceRaycaster + Send>,
     uv_min: Vec2,
     uv_max: Vec2,
-    flip_v: bool,
+    uv_origin: UvOrigin,
     effect: Option<Crt>,
     effect_time: f32,
     effect_in_input: bool,
@@ -99,18 +103,18 @@ pub struct Panel {
 impl Panel {
     /// A panel showing `ui`'s canvas over the whole UV square `[0,1]²` of
     /// `surface`, without effect.
-    pub fn new(ui: Ui, surface: impl SurfaceRaycaster + 'static) -> Panel {
+    pub fn new(ui: Ui, surface: impl SurfaceRaycaster + Send + 'static) -> Panel {
         Panel::from_boxed(ui, Box::new(surface))
     }
 
     /// [`Panel::new`] for an already boxed surface.
-    pub fn from_boxed(ui: Ui, surface: Box<dyn SurfaceRaycaster>) -> Panel {
+    pub fn from_boxed(ui: Ui, surface: Box<dyn SurfaceRaycaster + Send>) -> Panel {
         Panel {
             ui,
             surface,
             uv_min: Vec2::ZERO,
             uv_max: Vec2::ONE,
-            flip_v: false,
+            uv_origin: UvOrigin::TopLeft,
             effect: None,
             effect_time: 0.0,
             effect_in_input: true,
@@ -128,17 +132,19 @@ impl Panel {
         self
     }
 
-    /// `true` when the surface's UVs have v growing upwards (OpenGL style).
-    pub fn with_flip_v(mut self, flip_v: bool) -> Panel {
-        self.flip_v = flip_v;
+    /// Which way the surface's UVs run: [`UvOrigin::BottomLeft`] for OpenGL-style
+    /// UVs whose v grows upwards (default [`UvOrigin::TopLeft`]).
+    pub fn with_uv_origin(mut self, origin: UvOrigin) -> Panel {
+        self.uv_origin = origin;
         self
     }
 
-    /// Adopts the UV rectangle and v-flip of `mapping`. Its texel size is
+    /// Adopts the UV rectangle and UV origin of `mapping`. Its texel size is
     /// ignored: the panel's mapping always has the Ui's canvas size.
     pub fn with_mapping(self, mapping: CanvasMapping) -> Panel {
         let (min, max) = mapping.uv_rect();
-        self.with_uv_rect(min, max).with_flip_v(mapping.flip_v())
+        self.with_uv_rect(min, max)
+            .with_uv_origin(mapping.uv_origin())
     }
 
     /// Shows the canvas through `effect`, and maps input through its warp.
@@ -173,7 +179,7 @@ impl Panel {
     /// use [`set_transform`](Self::set_transform) instead, which rebuilds
     /// nothing). Per-pointer surface points are forgotten; captures in the Ui
     /// are kept; the panel's transform applies to the new surface too.
-    pub fn set_surface(&mut self, surface: Box<dyn SurfaceRaycaster>) {
+    pub fn set_surface(&mut self, surface: Box<dyn SurfaceRaycaster + Send>) {
         self.surface = surface;
         for p in &mut self.pointers {
             p.forget_surface();
@@ -230,7 +236,7 @@ impl Panel {
         let (w, h) = self.texture_size();
         CanvasMapping::new(w, h)
             .with_uv_rect(self.uv_min, self.uv_max)
-            .with_flip_v(self.flip_v)
+            .with_uv_origin(self.uv_origin)
     }
 
     /// Width and height of the texture the canvas is rendered into, texels:
@@ -242,11 +248,12 @@ impl Panel {
     }
 
     /// Repaints what changed since the last call and returns the canvas
-    /// texel rects that changed, for a partial upload (`queue.write_texture`
-    /// / `glTexSubImage2D` per rect; see [`crate::render::upload`]). Empty
-    /// when nothing changed. Same as [`Ui::render`].
-    pub fn render(&mut self) -> &[PixelRect] {
-        self.ui.render()
+    /// texel rects that changed together with the canvas, for a partial
+    /// upload ([`Damage::packed_rects`] for `queue.write_texture` /
+    /// `glTexSubImage2D` per rect, [`Damage::strided_rects`] zero-copy).
+    /// Empty when nothing changed. Same as [`Ui::render_damage`].
+    pub fn render(&mut self) -> Damage<'_> {
+        self.ui.render_damage()
     }
 
     /// The canvas the host uploads: premultiplied, sRGB-encoded RGBA8,
@@ -489,7 +496,7 @@ impl std::fmt::Debug for Panel {
         f.debug_struct("Panel")
             .field("ui", &self.ui)
             .field("uv_rect", &(self.uv_min, self.uv_max))
-            .field("flip_v", &self.flip_v)
+            .field("uv_origin", &self.uv_origin)
             .field("effect", &self.effect.is_some())
             .field("effect_time", &self.effect_time)
             .field("effect_in_input", &self.effect_in_input)

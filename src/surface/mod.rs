@@ -33,7 +33,7 @@ mod triangle_hit;
 pub use cylinder::{CylinderFacing, CylinderSurface};
 pub use error::{MeshData, MeshError, ShapeError};
 pub use hit::{SurfaceHit, SurfacePoint};
-pub use mapping::CanvasMapping;
+pub use mapping::{CanvasMapping, UvOrigin};
 pub use mesh::{MeshSurface, UvIndex, UvLocation};
 pub use quad::QuadSurface;
 pub use ray::Ray;

@@ -29,6 +29,34 @@ pub(crate) struct Tree {
     pub geometry_dirty: bool,
     /// Widgets were removed since input state was last pruned of stale ids.
     pub removed_since_prune: bool,
+    /// Messages sent by widgets, delivered by the `Ui` once the sending
+    /// handler returned (see `Widget::on_message`).
+    pub messages: std::collections::VecDeque<Message>,
+    /// Accessible names set from outside, by widget. A side table rather
+    /// than a `NodeState` field: few widgets have one, and the passes that
+    /// walk every node stay as compact as before.
+    pub access_names: std::collections::HashMap<WidgetId, AccessName>,
+}
+
+/// An accessible name given to a widget from outside (`WidgetMut`).
+#[derive(Debug, Default)]
+pub(crate) struct AccessName {
+    /// Replaces the widget's own label.
+    pub label: Option<Box<str>>,
+    /// The widget whose text names this one (AccessKit `labelled_by`).
+    pub labelled_by: Option<WidgetId>,
+}
+
+impl AccessName {
+    fn is_empty(&self) -> bool {
+        self.label.is_none() && self.labelled_by.is_none()
+    }
+}
+
+/// One message between widgets: its target and its payload.
+pub(crate) struct Message {
+    pub target: WidgetId,
+    pub payload: Box<dyn std::any::Any + Send>,
 }
 
 impl Tree {
@@ -232,6 +260,44 @@ impl Tree {
         self.geometry_dirty = true;
         self.removed_since_prune = true;
         Ok(())
+    }
+
+    /// Drops the names of removed widgets and `labelled_by` links to
+    /// removed widgets (so none dangles in the accessibility tree); a widget
+    /// that lost its labelling widget is described again.
+    pub fn prune_access_names(&mut self) {
+        if self.access_names.is_empty() {
+            return;
+        }
+        let mut names = std::mem::take(&mut self.access_names);
+        let mut relabel = ChildIds::new();
+        names.retain(|id, name| {
+            if !self.contains(*id) {
+                return false;
+            }
+            if name.labelled_by.is_some_and(|by| !self.contains(by)) {
+                name.labelled_by = None;
+                relabel.push(*id);
+            }
+            !name.is_empty()
+        });
+        self.access_names = names;
+        for id in relabel {
+            self.mark(id, WidgetFlags::REQUEST_ACCESSIBILITY);
+        }
+    }
+
+    /// Edits `id`'s accessible name with `f` (which says whether it changed);
+    /// a change asks for the node to be described again.
+    pub fn edit_access_name(&mut self, id: WidgetId, f: impl FnOnce(&mut AccessName) -> bool) {
+        let name = self.access_names.entry(id).or_default();
+        let changed = f(name);
+        if name.is_empty() {
+            self.access_names.remove(&id);
+        }
+        if changed {
+            self.mark(id, WidgetFlags::REQUEST_ACCESSIBILITY);
+        }
     }
 
     /// Moves `id` under `new_parent` at `index` (end when `None`).

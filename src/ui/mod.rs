@@ -208,14 +208,21 @@ impl Ui {
     }
 
     /// The widget's layout rect in canvas texels, as of the last update.
+    /// `None` for stale ids and for widgets no update has placed yet (added
+    /// since the last update or input call): never a made-up rect at the
+    /// canvas corner.
     pub fn rect(&self, id: WidgetId) -> Option<Rect> {
-        self.tree.state(id).map(|s| s.abs_rect)
+        self.tree.state(id).filter(|s| s.placed).map(|s| s.abs_rect)
     }
 
     /// The widget's effective clip (intersection of its ancestors' clips and
-    /// the canvas), canvas texels, as of the last update.
+    /// the canvas), canvas texels, as of the last update; `None` like
+    /// [`Ui::rect`].
     pub fn clip_rect(&self, id: WidgetId) -> Option<Rect> {
-        self.tree.state(id).map(|s| s.clip_rect)
+        self.tree
+            .state(id)
+            .filter(|s| s.placed)
+            .map(|s| s.clip_rect)
     }
 
     /// Whether the widget and all its ancestors are visible (last update).
@@ -283,9 +290,9 @@ impl Ui {
         // Handlers run by the last validation (status changes) may have edited
         // the tree again. Bring geometry up to date once more without running
         // handlers, so painting and hit testing never see a stale paint order
-        // (found by the `damage` fuzz target: a render then differed from a
-        // full repaint, whose own update changed the tree); hover / focus
-        // validation catches up at the next update.
+        // (a render would otherwise differ from a full repaint, whose own
+        // update brings the tree up to date first); hover / focus validation
+        // catches up at the next update.
         if self.tree.geometry_dirty {
             self.prune();
             self.layout_roots();
@@ -346,6 +353,8 @@ impl Ui {
                 }
             }
             self.st.focus = alive(self.st.focus);
+            self.tree.prune_access_names();
+            let tree = &self.tree;
             let mut orphaned = smallvec::SmallVec::<[WidgetId; 2]>::new();
             let mut gone = smallvec::SmallVec::<[crate::geom::Rect; 2]>::new();
             self.st.popups.retain(|p| {
@@ -538,7 +547,9 @@ impl Ui {
     // ----- popups ---------------------------------------------------------------
 
     /// Opens a popup with `content` as its root on a new topmost layer, placed
-    /// at the next update (see [`crate::place_popup`]). `owner` (if any) is told
+    /// at the next update (see [`place_popup`](crate::input::place_popup); until then its rects
+    /// are `None`). A popup a widget opens from an input handler
+    /// ([`EventCtx::open_popup`]) is placed before that input call returns. `owner` (if any) is told
     /// when it closes and closing follows it when it is removed.
     pub fn open_popup(
         &mut self,

@@ -14,14 +14,16 @@
 //!
 //! Every painter is clipped to its widget's paint bounds, so nothing a widget
 //! draws can land outside the damage its changes produce: the incremental
-//! canvas equals a full repaint byte for byte (invariant 1).
+//! canvas equals a full repaint byte for byte (property-tested in
+//! `tests/render/partial.rs`, fuzzed by the `damage` target).
 
 use super::Ui;
 use super::geometry::{PaintItem, paint_bounds_of};
 use super::state::UiState;
 use crate::geom::Size;
 use crate::render::{
-    Canvas, Color, DirtyRegion, MAX_CANVAS_SIDE, PaintScratch, Painter, PixelRect, TextSystem,
+    Canvas, Color, Damage, DirtyRegion, MAX_CANVAS_SIDE, PaintScratch, Painter, PixelRect,
+    TextSystem,
 };
 use crate::tree::{Tree, WidgetFlags};
 use crate::widget::{PaintCtx, Widget};
@@ -177,6 +179,13 @@ impl Ui {
             self.tree.clear_flags(WidgetFlags::PAINT);
         }
         self.gfx.dirty.rects()
+    }
+
+    /// [`Ui::render`], returning the repainted rects together with the
+    /// canvas, for a host that uploads them (see [`Damage`]).
+    pub fn render_damage(&mut self) -> Damage<'_> {
+        self.render();
+        Damage::new(&self.gfx.canvas, self.gfx.dirty.rects())
     }
 
     /// Paints the current state from scratch into `target` (resized to the

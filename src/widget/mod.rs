@@ -16,6 +16,10 @@ use crate::layout::BoxConstraints;
 
 /// A retained UI element living in a [`Ui`](crate::Ui)'s tree.
 ///
+/// Widgets are `Send`, so a [`Ui`](crate::Ui) (and a
+/// [`Panel`](crate::Panel)) can move to another thread or live in an engine's
+/// component storage.
+///
 /// The tree owns the widget; parents refer to children by
 /// [`WidgetId`](crate::WidgetId) (see [`LayoutCtx::children`]). Every method
 /// has a default except [`Widget::layout`]. Geometry is in canvas **texels**
@@ -70,10 +74,6 @@ use crate::layout::BoxConstraints;
 ///         cx.set_handled();
 ///     }
 ///
-///     fn accepts_pointer(&self) -> bool {
-///         true
-///     }
-///
 ///     fn accepts_focus(&self) -> bool {
 ///         true
 ///     }
@@ -95,7 +95,7 @@ use crate::layout::BoxConstraints;
 /// h.render();
 /// assert_eq!(h.canvas().pixel(20, 10), Some([61, 220, 151, 255]));
 /// ```
-pub trait Widget: Any {
+pub trait Widget: Any + Send {
     /// Called once right after the widget enters the tree: add its initial
     /// children here (builders that collect children before insertion use this).
     fn on_insert(&mut self, cx: &mut InsertCtx<'_>) {
@@ -160,15 +160,26 @@ pub trait Widget: Any {
         let _ = cx;
     }
 
+    /// A message another widget (or this one) sent with
+    /// [`EventCtx::send_message`] or [`InsertCtx::send_message`]; downcast it
+    /// to the types the widget understands and ignore the rest.
+    fn on_message(&mut self, cx: &mut EventCtx<'_>, message: &dyn Any) {
+        let _ = (cx, message);
+    }
+
     /// Hover / focus / popup status changes (see [`StatusChange`]).
     fn on_status(&mut self, cx: &mut EventCtx<'_>, status: &StatusChange) {
         let _ = (cx, status);
     }
 
-    /// Whether the widget can be the target of pointer input. Pointer-transparent
-    /// widgets (the default, e.g. layout containers) let hits fall through.
+    /// Whether the widget can be the target of pointer input (hit testing,
+    /// hover, press, [`Widget::on_pointer`]). Default `true`, so a widget
+    /// that implements `on_pointer` gets pointer events with nothing else to
+    /// declare; unhandled events bubble to its ancestors. Return `false` for
+    /// pointer-transparent widgets (layout containers, labels, decorations)
+    /// so hits fall through to what lies below them.
     fn accepts_pointer(&self) -> bool {
-        false
+        true
     }
 
     /// Whether the widget takes keyboard focus (Tab order, navigation).

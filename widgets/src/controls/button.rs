@@ -37,11 +37,13 @@ use super::visual::{self, Look};
 /// ```
 pub struct Button {
     label: CachedText,
-    image: Option<Arc<diegetic::Image>>,
+    image: Option<Arc<diegetic::ImageData>>,
     image_size: Option<f32>,
     image_quality: ImageQuality,
     theme: Theme,
     enabled: bool,
+    /// Accessible name replacing the text (e.g. for an image-only button).
+    access_label: Option<String>,
     /// The pointer whose press may turn into a click.
     press: Press,
 }
@@ -57,6 +59,7 @@ impl Button {
             image_quality: ImageQuality::Bilinear,
             theme,
             enabled: true,
+            access_label: None,
             press: Press::default(),
         }
     }
@@ -70,7 +73,7 @@ impl Button {
 
     /// Builder: an image (icon) shown left of the text, scaled to fit a square
     /// of [`Button::with_image_size`] texels (default: 1.3 × the font size).
-    pub fn with_image(mut self, image: impl Into<Arc<diegetic::Image>>) -> Button {
+    pub fn with_image(mut self, image: impl Into<Arc<diegetic::ImageData>>) -> Button {
         self.image = Some(image.into());
         self
     }
@@ -85,6 +88,13 @@ impl Button {
     /// [`ImageQuality::Nearest`] keeps pixel-art icons crisp).
     pub fn with_image_quality(mut self, quality: ImageQuality) -> Button {
         self.image_quality = quality;
+        self
+    }
+
+    /// Builder: the accessible name (what a screen reader announces), when
+    /// the text is not enough (default: the text).
+    pub fn with_label(mut self, label: &str) -> Button {
+        self.access_label = Some(label.to_owned());
         self
     }
 
@@ -105,7 +115,7 @@ impl Button {
     }
 
     /// Replaces or removes the image.
-    pub fn set_image(&mut self, image: Option<Arc<diegetic::Image>>) {
+    pub fn set_image(&mut self, image: Option<Arc<diegetic::ImageData>>) {
         self.image = image;
     }
 
@@ -248,7 +258,7 @@ impl Widget for Button {
     }
 
     fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut diegetic::accesskit::Node) {
-        node.set_label(self.label.text());
+        node.set_label(self.access_label.as_deref().unwrap_or(self.label.text()));
         if self.enabled {
             node.add_action(diegetic::accesskit::Action::Click);
         } else {
