@@ -29,6 +29,12 @@ fn random_inputs() {
     common::run_random(0x5eed_0004, 300, 800, damage::check);
 }
 
+#[test]
+fn random_widened_inputs() {
+    // Inputs that also insert and edit `CurvedLabel`s (see `events::WIDENED`).
+    common::run_random_prefixed(0x5eed_0014, 150, 800, &[events::WIDENED], damage::check);
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
     #[test]

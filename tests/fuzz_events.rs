@@ -25,6 +25,12 @@ fn random_inputs() {
     common::run_random(0x5eed_0002, 1500, 800, events::check);
 }
 
+#[test]
+fn random_widened_inputs() {
+    // Inputs that also insert and edit `CurvedLabel`s (see `events::WIDENED`).
+    common::run_random_prefixed(0x5eed_0012, 600, 800, &[events::WIDENED], events::check);
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 128, ..ProptestConfig::default() })]
     #[test]

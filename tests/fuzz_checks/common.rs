@@ -87,10 +87,23 @@ pub fn run_corpus(target: &str, check: impl Fn(&[u8])) -> usize {
 /// failing input is saved as `target/fuzz-failure.bin` (to replay it or to
 /// commit it under `fuzz/corpus/<target>/`) before the panic propagates.
 pub fn run_random(seed: u64, count: usize, max_len: usize, check: impl Fn(&[u8])) {
+    run_random_prefixed(seed, count, max_len, &[], check);
+}
+
+/// [`run_random`] with every input starting with `prefix` (a format marker);
+/// a failing input is saved whole, prefix included, so it replays as is.
+pub fn run_random_prefixed(
+    seed: u64,
+    count: usize,
+    max_len: usize,
+    prefix: &[u8],
+    check: impl Fn(&[u8]),
+) {
     let mut rng = Rng(seed | 1);
     for _ in 0..count {
         let len = (rng.next_u64() as usize) % (max_len + 1);
-        let data = rng.bytes(len);
+        let mut data = prefix.to_vec();
+        data.extend(rng.bytes(len));
         let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| check(&data)));
         if let Err(panic) = r {
             let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))

@@ -315,11 +315,24 @@ enum Op {
     SetRoot,
     PointerOptions(u8, u8),
     Update,
+}
+
+/// The steps of a widened input (one that starts with [`WIDENED`]): every
+/// [`Op`], plus steps on `CurvedLabel`s. Kept apart from `Op` so an input
+/// without the marker decodes exactly as it did before these steps existed
+/// and the committed regression inputs replay the steps they were recorded
+/// with.
+#[derive(Clone, Copy, Debug, Arbitrary)]
+enum Step {
+    Op(Op),
     /// Adds a `CurvedLabel` (text on an arc; clickable for odd parameters).
     InsertCurved(u8, u8),
     /// Edits the text of a `CurvedLabel`, if the picked widget is one.
     EditCurved(u8, u8),
 }
+
+/// First byte of an input whose steps are [`Step`]s rather than [`Op`]s.
+pub const WIDENED: u8 = 0xC2;
 
 const POINTERS: u32 = 4;
 
@@ -402,6 +415,35 @@ impl Run {
         if let Ok(id) = r {
             self.shared.borrow_mut().created.push(id);
         }
+    }
+
+    fn apply_step(&mut self, step: Step, u: &mut Unstructured<'_>) -> Result<()> {
+        match step {
+            Step::Op(op) => return self.apply(op, u),
+            Step::InsertCurved(k, p) => {
+                if let Some(parent) = self.pick(k)
+                    && !full(&self.shared)
+                    && let Ok(id) = self.ui.add_child(parent, curved_label(p))
+                {
+                    self.shared.borrow_mut().created.push(id);
+                }
+            }
+            Step::EditCurved(k, t) => {
+                if let Some(id) = self.pick(k)
+                    && let Ok(mut h) = self.ui.widget_mut(id)
+                    && let Some(c) = h.downcast_mut::<CurvedLabel>()
+                {
+                    let mut text = c.text().to_string();
+                    if t % 3 == 0 {
+                        text.pop();
+                    } else {
+                        text.push(char::from(b'a' + t % 26));
+                    }
+                    c.set_text(&text);
+                }
+            }
+        }
+        Ok(())
     }
 
     fn apply(&mut self, op: Op, u: &mut Unstructured<'_>) -> Result<()> {
@@ -603,28 +645,6 @@ impl Run {
                 );
             }
             Op::Update => ui.update(),
-            Op::InsertCurved(k, p) => {
-                if let Some(parent) = self.pick(k)
-                    && !full(&self.shared)
-                    && let Ok(id) = self.ui.add_child(parent, curved_label(p))
-                {
-                    self.shared.borrow_mut().created.push(id);
-                }
-            }
-            Op::EditCurved(k, t) => {
-                if let Some(id) = self.pick(k)
-                    && let Ok(mut h) = self.ui.widget_mut(id)
-                    && let Some(c) = h.downcast_mut::<CurvedLabel>()
-                {
-                    let mut text = c.text().to_string();
-                    if t % 3 == 0 {
-                        text.pop();
-                    } else {
-                        text.push(char::from(b'a' + t % 26));
-                    }
-                    c.set_text(&text);
-                }
-            }
         }
         Ok(())
     }
@@ -736,6 +756,10 @@ pub fn check(data: &[u8]) {
 /// At most `max_steps` steps.
 /// Shared with the `damage` checker.
 pub fn drive(data: &[u8], max_steps: usize, mut after_step: impl FnMut(&mut Ui, bool)) {
+    let (widened, data) = match data.split_first() {
+        Some((&WIDENED, rest)) => (true, rest),
+        _ => (false, data),
+    };
     let mut u = Unstructured::new(data);
     let shared = SharedRef::default();
     let Ok(nscripts) = u.int_in_range(1..=6) else {
@@ -757,13 +781,18 @@ pub fn drive(data: &[u8], max_steps: usize, mut after_step: impl FnMut(&mut Ui, 
     let root = run.ui.set_root(Scripted::new(&shared));
     shared.borrow_mut().created.push(root);
     for _ in 0..max_steps {
-        let Ok(op) = Op::arbitrary(&mut u) else {
+        let step = if widened {
+            Step::arbitrary(&mut u)
+        } else {
+            Op::arbitrary(&mut u).map(Step::Op)
+        };
+        let Ok(op) = step else {
             break;
         };
         crate::common::debug_input(&(op, run.ui.len()));
         let before = reachable(&run.ui);
         let created_before = shared.borrow().created.len();
-        if run.apply(op, &mut u).is_err() {
+        if run.apply_step(op, &mut u).is_err() {
             break;
         }
         let allowed: HashSet<WidgetId> = before
@@ -777,7 +806,7 @@ pub fn drive(data: &[u8], max_steps: usize, mut after_step: impl FnMut(&mut Ui, 
                 a.widget
             );
         }
-        let update = matches!(op, Op::Update) || u.ratio(1, 4).unwrap_or(false);
+        let update = matches!(op, Step::Op(Op::Update)) || u.ratio(1, 4).unwrap_or(false);
         after_step(&mut run.ui, update);
     }
 }
