@@ -358,3 +358,84 @@ fn cusps_from_collinear_points() {
         );
     }
 }
+
+/// Brute-force closest approach of a ray (origin, unit dir) to the curve.
+fn brute_ray(s: &Spline<Vec3>, o: Vec3, d: Vec3, per: usize) -> f64 {
+    let (o, d) = (o.as_dvec3(), d.as_dvec3().normalize());
+    let mut best = f64::INFINITY;
+    for b in s.segments() {
+        let b = b.to_dvec3();
+        for k in 0..=per {
+            let w = b.position(k as f64 / per as f64) - o;
+            let t = w.dot(d).max(0.0);
+            best = best.min((w - d * t).length());
+        }
+    }
+    best
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 32, ..ProptestConfig::default() })]
+
+    #[test]
+    fn closest_to_ray_is_the_global_minimum(
+        points in points3(6),
+        rays in prop::collection::vec(
+            ((-40.0f32..40.0, -40.0f32..40.0, -40.0f32..40.0), (-1.0f32..1.0, -1.0f32..1.0, -1.0f32..1.0)),
+            4,
+        ),
+    ) {
+        let extra = extras3(&points);
+        for kind in [Kind::Natural, Kind::CatmullCentripetalClosed, Kind::PathBroken] {
+            let s = kind.build(&points, &extra);
+            let len = s.length() as f64;
+            for &(o, d) in &rays {
+                let (o, d) = (Vec3::from(o), Vec3::from(d));
+                let Some(a) = s.closest_to_ray(o, d) else {
+                    prop_assert!(d.length() == 0.0);
+                    continue;
+                };
+                let brute = brute_ray(&s, o, d, 4000);
+                let ours = a.distance as f64;
+                prop_assert!(ours <= brute + 1e-5 * len, "{:?}: {} vs brute {}", kind, ours, brute);
+                prop_assert!(ours >= brute - len / (s.segments().len() as f64 * 1000.0) - 1e-5);
+                // Self-consistent: the point is on the curve and at that distance from the ray.
+                prop_assert!((s.position(a.t) - a.point).length() < 1e-3 * len as f32);
+                let foot = o + d.normalize() * a.ray_distance;
+                prop_assert!(((foot - a.point).length() - a.distance).abs() < 1e-3 * (len as f32).max(1.0));
+                prop_assert_eq!(s.ray_tube(o, d, a.distance + 1e-3).is_some(), true);
+                prop_assert!(s.ray_tube(o, d, a.distance * 0.9 - 1e-3).is_none());
+            }
+        }
+    }
+}
+
+#[test]
+fn ray_queries_reject_bad_rays() {
+    let s = Spline::natural(&[
+        Vec3::ZERO,
+        Vec3::new(5.0, 1.0, 0.0),
+        Vec3::new(9.0, 0.0, 3.0),
+    ])
+    .expect("valid");
+    assert!(s.closest_to_ray(Vec3::NAN, Vec3::X).is_none());
+    assert!(s.closest_to_ray(Vec3::ZERO, Vec3::ZERO).is_none());
+    assert!(s.closest_to_ray(Vec3::ZERO, Vec3::INFINITY).is_none());
+    assert!(
+        s.ray_tube(Vec3::new(0.0, 5.0, 0.0), Vec3::NEG_Y, f32::NAN)
+            .is_none()
+    );
+    // Straight down through the start: hit at distance 5 along the ray.
+    let hit = s
+        .ray_tube(Vec3::new(0.0, 5.0, 0.0), Vec3::NEG_Y * 3.0, 0.1)
+        .expect("hits");
+    assert!(
+        hit.distance < 1e-4 && (hit.ray_distance - 5.0).abs() < 1e-4,
+        "{hit:?}"
+    );
+    // Pointing away: the nearest ray point is its origin.
+    let away = s
+        .closest_to_ray(Vec3::new(0.0, 5.0, 0.0), Vec3::Y)
+        .expect("valid ray");
+    assert_eq!(away.ray_distance, 0.0);
+}

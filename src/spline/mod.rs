@@ -1,6 +1,7 @@
 //! Cubic splines: Bezier segments, interpolating and editing constructions,
-//! evaluation by parameter and by arc length, nearest point, curvature,
-//! rotation-minimising frames, flattening and closed-outline containment.
+//! evaluation by parameter and by arc length, nearest point, closest
+//! approach to a ray, curvature, rotation-minimising frames, flattening and
+//! closed-outline containment.
 //!
 //! # What this module owns, and what it never does
 //!
@@ -60,6 +61,7 @@ mod input;
 mod interpolate;
 mod nearest;
 mod point;
+mod ray;
 mod winding;
 
 pub use arc_length::{DistanceSamples, MAX_SAMPLES};
@@ -72,3 +74,4 @@ pub use flatten::MAX_CHORDS_PER_SEGMENT;
 pub use frames::Frame;
 pub use nearest::Nearest;
 pub use point::{BezierPoint, SplinePoint};
+pub use ray::RayApproach;

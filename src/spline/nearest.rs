@@ -20,6 +20,10 @@ const FLAT_REL: f64 = 1e-6;
 const FLAT_DIST_REL: f64 = 1e-6;
 /// Pieces narrower than this (in segment parameter) stop subdividing.
 const MIN_WIDTH: f64 = 1.0 / (1u64 << 40) as f64;
+/// Most pieces examined per segment. Only a curve at an almost constant
+/// distance from the query over a long stretch (an arc around it) gets near
+/// this; there every candidate is about as close as the best.
+const BUDGET: usize = 4096;
 /// Explicit stack for the depth-first subdivision: depth ≤ 40 keeps at
 /// most 41 entries.
 const STACK: usize = 48;
@@ -187,8 +191,10 @@ fn segment_nearest(b: &CubicBezier<DVec3>, q: DVec3, best_d2: &mut f64, best_x: 
     let flat_tol = FLAT_REL * super::curve::segment_size(b);
     let mut stack = [(*b, 0.0f64, 1.0f64); STACK];
     let mut len = 1;
-    while len > 0 {
+    let mut budget = BUDGET;
+    while len > 0 && budget > 0 {
         len -= 1;
+        budget -= 1;
         let (piece, lo, hi) = stack[len];
         if lower_bound2(&piece, q) >= *best_d2 {
             continue;

@@ -9,7 +9,7 @@
 //!    positions, derivatives, unit tangents and normals, curvature,
 //!    parameters and distances (inside their ranges), nearest point (not
 //!    farther than the start point), flattening, winding number, samples,
-//!    rotation-minimising frames (orthonormal).
+//!    rotation-minimising frames (orthonormal), closest approach to a ray.
 
 use arbitrary::{Result, Unstructured};
 use diegetic::glam::{Vec2, Vec3};
@@ -241,6 +241,22 @@ fn check_3d(s: &Spline<Vec3>, queries: &[f32]) {
     } else {
         spacing
     };
+    for w in queries.chunks(6) {
+        if let [a, b, c, d, e, f] = *w {
+            let (o, dir) = (Vec3::new(a, b, c), Vec3::new(d, e, f));
+            let valid = o.is_finite() && dir.as_dvec3().try_normalize().is_some();
+            match s.closest_to_ray(o, dir) {
+                Some(r) => {
+                    assert!(valid, "closest_to_ray accepted an invalid ray");
+                    assert!(r.point.is_finite() && r.t.is_finite(), "{r:?}");
+                    assert!(!r.distance.is_nan() && !r.ray_distance.is_nan(), "{r:?}");
+                    assert!(r.distance >= 0.0 && r.ray_distance >= 0.0, "{r:?}");
+                }
+                None => assert!(!valid, "closest_to_ray rejected a valid ray"),
+            }
+            let _ = s.ray_tube(o, dir, a);
+        }
+    }
     let roll: Vec<f32> = queries.iter().skip(1).copied().collect();
     let up = if queries.len() >= 4 {
         Vec3::new(queries[1], queries[2], queries[3])
