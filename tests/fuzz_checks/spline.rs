@@ -109,6 +109,7 @@ fn build<P: SplinePoint>(
                 .enumerate()
                 .map(|(i, w)| CubicBezier::new(w[0], extra[i], extra[i + 1], w[1]))
                 .collect();
+            finite = segs.iter().all(CubicBezier::is_finite);
             Spline::closed_from_segments(segs)
         }
     };
