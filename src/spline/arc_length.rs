@@ -206,7 +206,8 @@ impl ArcTable {
         // bracket [lo, hi] (f(lo) < 0 < f(hi)); a step leaving it bisects.
         let (mut lo, mut hi) = (p.x0, p.x1);
         let mut x = p.x0 + (p.x1 - p.x0) * (r / len);
-        let eps = 1e-13 * len.max(f64::MIN_POSITIVE);
+        // Far below f32 resolution of any distance along the curve.
+        let eps = 1e-11 * len.max(f64::MIN_POSITIVE);
         for _ in 0..40 {
             let f = gauss_length(b, p.x0, x) - r;
             if f.abs() <= eps {
