@@ -108,10 +108,11 @@ fn slope(b: &CubicBezier<DVec3>, q: DVec3, x: f64) -> f64 {
 
 /// Whether the squared distance from `q` is strictly convex along the
 /// whole piece, so its only local minimum is the global one there:
-/// `d²/dx² |B − q|² = 2(|B′|² + (B − q)·B″) > 0` holds when
-/// `max|B − q| · max|B″| < (min|B′|)²`. The speed is bounded below by the
-/// hodograph's control vectors projected on the chord, `|B − q|` above by
-/// the farthest control point, `|B″|` by its two control vectors.
+/// `½ d²/dx² |B − q|² = |B′|² + (B − q)·B″ > 0`. The speed is bounded below
+/// by `speed` (the hodograph's control vectors projected on the chord);
+/// `(B − q)·B″`, a quartic, by the smallest of its Bernstein coefficients
+/// (products of the cubic `B − q` and the linear `B″`), which knows the
+/// sign: a point on the outside of a bend passes at any distance.
 fn convex_distance(piece: &CubicBezier<DVec3>, q: DVec3, speed: Option<f64>) -> bool {
     let Some(m) = speed else {
         return false;
@@ -124,12 +125,17 @@ fn convex_distance(piece: &CubicBezier<DVec3>, q: DVec3, speed: Option<f64>) -> 
         piece.p2 - piece.p1,
         piece.p3 - piece.p2,
     );
-    let m2 = 6.0 * (h1 - h0).length().max((h2 - h1).length());
-    let r = [piece.p0, piece.p1, piece.p2, piece.p3]
-        .iter()
-        .map(|p| (*p - q).length())
-        .fold(0.0, f64::max);
-    r * m2 < 0.9 * m * m
+    let (b0, b1) = ((h1 - h0) * 6.0, (h2 - h1) * 6.0);
+    let a = [piece.p0 - q, piece.p1 - q, piece.p2 - q, piece.p3 - q];
+    let coefficients = [
+        a[0].dot(b0),
+        (3.0 * a[1].dot(b0) + a[0].dot(b1)) * 0.25,
+        (a[2].dot(b0) + a[1].dot(b1)) * 0.5,
+        (a[3].dot(b0) + 3.0 * a[2].dot(b1)) * 0.25,
+        a[3].dot(b1),
+    ];
+    let lowest = coefficients.into_iter().fold(f64::INFINITY, f64::min);
+    lowest > -0.9 * m * m
 }
 
 /// The interior minimum of the squared distance from `q` to `b` on
