@@ -49,6 +49,7 @@ pub mod effects;
 pub mod geom;
 pub mod render;
 pub mod surface;
+pub mod terrain;
 
 pub use effects::{Crt, CrtFrame};
 pub use geom::{Rect, Size};
