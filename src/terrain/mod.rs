@@ -9,6 +9,9 @@
 //!   `&[f32]` or a grayscale PNG, ray cast exactly
 //!   ([`SurfaceRaycaster`](crate::SurfaceRaycaster)) so a map UI can be drawn on
 //!   the terrain itself.
+//! - The road blend of eq. 12, `Lerp(base, detail, alpha)`: [`edge_alpha`]
+//!   and [`blend_cpu`] on the CPU, [`ROAD_BLEND_WGSL`] with the same math on
+//!   the GPU.
 //!
 //! What it never does: know about widgets, canvases or input routing. It
 //! uses the `surface` part's rays and hits, and the `spline` part's curves.
@@ -19,11 +22,13 @@
 // `!(x >= 0.0)` is used on purpose: unlike `x < 0.0` it also rejects NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+mod blend;
 mod error;
 mod height_field;
 mod png16;
 mod raycast;
 
+pub use blend::{ROAD_BLEND_WGSL, Rgba8, RoadBlendUniforms, blend_cpu, edge_alpha, lerp_rgba8};
 pub use error::TerrainError;
 pub use height_field::HeightField;
 

@@ -1,15 +1,12 @@
 //! The wgpu objects and the three operations: upload, render, read back.
 
-use std::sync::mpsc;
-
 use diegetic::effects::{CRT_WGSL, CrtFrame, CrtUniforms};
 
 use crate::block_on::block_on;
 use diegetic::PixelRect;
 
 use crate::HostError;
-
-const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+use crate::offscreen::{FORMAT, draw_and_read, extent, open_device};
 
 /// The CRT effect on a wgpu device: the canvas texture, the pipeline and the
 /// uniform buffer. Output targets are created per call of [`render`](Self::render).
@@ -31,21 +28,7 @@ impl GpuCrt {
     /// Opens the first Vulkan adapter (a CPU one such as lavapipe is fine) and
     /// creates a `width × height` texel canvas texture, initially transparent.
     pub fn new(width: u32, height: u32) -> Result<GpuCrt, HostError> {
-        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
-            backends: wgpu::Backends::VULKAN,
-            ..wgpu::InstanceDescriptor::new_without_display_handle()
-        });
-        let adapter = block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
-            power_preference: wgpu::PowerPreference::None,
-            ..wgpu::RequestAdapterOptions::default()
-        }))
-        .map_err(|e| HostError::NoAdapter(e.to_string()))?;
-        let (device, queue) = block_on(adapter.request_device(&wgpu::DeviceDescriptor {
-            label: Some("diegetic-crt"),
-            required_limits: wgpu::Limits::downlevel_defaults(),
-            ..wgpu::DeviceDescriptor::default()
-        }))
-        .map_err(|e| HostError::Device(e.to_string()))?;
+        let (adapter_info, device, queue) = open_device("diegetic-crt")?;
         let max_size = device.limits().max_texture_dimension_2d;
         if width == 0 || height == 0 || width > max_size || height > max_size {
             return Err(HostError::BadSize { width, height });
@@ -147,7 +130,7 @@ impl GpuCrt {
             return Err(HostError::Gpu(e.to_string()));
         }
         Ok(GpuCrt {
-            adapter_info: adapter.get_info(),
+            adapter_info,
             device,
             queue,
             pipeline,
@@ -252,105 +235,17 @@ impl GpuCrt {
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let u = CrtUniforms::new(frame, out_width, out_height);
         self.queue.write_buffer(&self.uniforms, 0, &u.to_bytes());
-        let target = self.device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("crt output"),
-            size: extent(out_width, out_height),
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: FORMAT,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-            view_formats: &[],
-            texture_binding_view_dimension: None,
-        });
-        let view = target.create_view(&wgpu::TextureViewDescriptor::default());
-        // Buffer rows must be multiples of COPY_BYTES_PER_ROW_ALIGNMENT (256).
-        let row = out_width * 4;
-        let padded =
-            row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-        let readback = self.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("crt readback"),
-            size: u64::from(padded) * u64::from(out_height),
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
-        let mut encoder = self
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("crt") });
-        {
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("crt"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: None,
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
-            pass.set_pipeline(&self.pipeline);
-            pass.set_bind_group(0, &self.bind_group, &[]);
-            pass.draw(0..3, 0..1);
-        }
-        encoder.copy_texture_to_buffer(
-            wgpu::TexelCopyTextureInfo {
-                texture: &target,
-                mip_level: 0,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
-            wgpu::TexelCopyBufferInfo {
-                buffer: &readback,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(padded),
-                    rows_per_image: Some(out_height),
-                },
-            },
-            extent(out_width, out_height),
-        );
-        self.queue.submit([encoder.finish()]);
-
-        let (tx, rx) = mpsc::channel();
-        readback.map_async(wgpu::MapMode::Read, .., move |r| {
-            // The receiver outlives the poll below; a failed send only means
-            // nobody waits any more.
-            let _ = tx.send(r);
-        });
-        self.device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| HostError::Gpu(e.to_string()))?;
+        let out = draw_and_read(
+            &self.device,
+            &self.queue,
+            &self.pipeline,
+            &self.bind_group,
+            out_width,
+            out_height,
+        )?;
         if let Some(e) = block_on(scope.pop()) {
             return Err(HostError::Gpu(e.to_string()));
         }
-        match rx.recv() {
-            Ok(Ok(())) => {}
-            Ok(Err(e)) => return Err(HostError::Gpu(e.to_string())),
-            Err(e) => return Err(HostError::Gpu(e.to_string())),
-        }
-        let mapped = readback
-            .get_mapped_range(..)
-            .map_err(|e| HostError::Gpu(e.to_string()))?;
-        let mut out = Vec::with_capacity(row as usize * out_height as usize);
-        for line in mapped.chunks_exact(padded as usize) {
-            out.extend_from_slice(&line[..row as usize]);
-        }
-        drop(mapped);
-        readback.unmap();
         Ok(out)
-    }
-}
-
-fn extent(width: u32, height: u32) -> wgpu::Extent3d {
-    wgpu::Extent3d {
-        width,
-        height,
-        depth_or_array_layers: 1,
     }
 }

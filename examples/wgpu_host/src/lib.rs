@@ -1,4 +1,5 @@
-//! A headless wgpu host for diegetic's CRT effect.
+//! A headless wgpu host for diegetic's CRT effect (and the road blend of
+//! `diegetic::terrain`, [`GpuRoadBlend`]).
 //!
 //! It keeps the UI canvas in an `Rgba8Unorm` texture (premultiplied, no sRGB
 //! conversion), uploads **only the damage rectangles** of the canvas (the
@@ -25,6 +26,9 @@
 mod block_on;
 mod error;
 mod gpu;
+mod offscreen;
+mod road;
 
 pub use error::HostError;
 pub use gpu::GpuCrt;
+pub use road::GpuRoadBlend;

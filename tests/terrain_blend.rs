@@ -1,0 +1,182 @@
+//! The road blend (eq. 12): the CPU reference's math, and the shipped WGSL,
+//! which parses, validates, translates to GLSL and SPIR-V and has the uniform
+//! layout of `RoadBlendUniforms`. (The GPU runs it against the CPU in
+//! `examples/wgpu_host/tests/gpu_matches_cpu.rs`.)
+
+use diegetic::terrain::{
+    ROAD_BLEND_WGSL, Rgba8, RoadBlendUniforms, TerrainError, blend_cpu, edge_alpha, lerp_rgba8,
+};
+use naga::back::{glsl, spv};
+use naga::valid::{Capabilities, ValidationFlags, Validator};
+
+#[test]
+fn alpha_is_one_on_the_core_zero_at_the_edge_and_smooth_between() {
+    let falloff = 0.8;
+    assert_eq!(edge_alpha(-5.0, falloff), 1.0);
+    assert_eq!(edge_alpha(-0.8, falloff), 1.0);
+    assert_eq!(edge_alpha(0.0, falloff), 0.0);
+    assert_eq!(edge_alpha(3.0, falloff), 0.0);
+    assert!((edge_alpha(-0.4, falloff) - 0.5).abs() < 1e-6);
+    let mut prev = 1.0;
+    for k in 0..=100 {
+        let a = edge_alpha(-0.8 + 0.008 * k as f32, falloff);
+        assert!(a <= prev + 1e-7, "monotone");
+        prev = a;
+    }
+    // Smoothstep: flat at both ends of the falloff.
+    let slope = |e: f32| (edge_alpha(e + 1e-3, falloff) - edge_alpha(e - 1e-3, falloff)) / 2e-3;
+    assert!(slope(-0.799).abs() < 0.01 && slope(-0.001).abs() < 0.01);
+    // Hard edge and bad input.
+    for bad in [0.0, -1.0, f32::NAN] {
+        assert_eq!(edge_alpha(-1e-3, bad), 1.0);
+        assert_eq!(edge_alpha(1e-3, bad), 0.0);
+    }
+    assert_eq!(edge_alpha(f32::NAN, falloff), 0.0);
+}
+
+#[test]
+fn lerp_is_eq_12() {
+    let (b, d) = ([200, 100, 0, 255], [0, 100, 250, 255]);
+    assert_eq!(lerp_rgba8(b, d, 0.0), b);
+    assert_eq!(lerp_rgba8(b, d, 1.0), d);
+    assert_eq!(lerp_rgba8(b, d, 0.5), [100, 100, 125, 255]);
+    assert_eq!(lerp_rgba8(b, d, f32::NAN), b);
+}
+
+fn img(data: &[u8], width: u32, height: u32) -> Rgba8<'_> {
+    Rgba8 {
+        data,
+        width,
+        height,
+    }
+}
+
+#[test]
+fn blend_cpu_tiles_detail_and_checks_sizes() {
+    let base = vec![10u8; 4 * 4 * 4];
+    let detail: Vec<u8> = (0..2 * 2 * 4).map(|k| (k * 15) as u8).collect();
+    let edge: Vec<f32> = (0..16)
+        .map(|k| if k % 2 == 0 { -10.0 } else { 10.0 })
+        .collect();
+    let u = RoadBlendUniforms::new(1.0);
+    let mut out = vec![0u8; 64];
+    blend_cpu(img(&base, 4, 4), img(&detail, 2, 2), &edge, &u, &mut out).expect("blend");
+    for k in 0..16usize {
+        let (x, y) = (k % 4, k / 4);
+        let want = if k % 2 == 0 {
+            let d = ((y % 2) * 2 + x % 2) * 4;
+            [detail[d], detail[d + 1], detail[d + 2], detail[d + 3]]
+        } else {
+            [10; 4]
+        };
+        assert_eq!(&out[k * 4..k * 4 + 4], &want, "texel {k}");
+    }
+    assert!(matches!(
+        blend_cpu(
+            img(&base, 4, 4),
+            img(&detail, 2, 2),
+            &edge[..3],
+            &u,
+            &mut out
+        ),
+        Err(TerrainError::LengthMismatch { .. })
+    ));
+    assert!(matches!(
+        blend_cpu(img(&base, 4, 4), img(&[], 0, 0), &edge, &u, &mut out),
+        Err(TerrainError::TooSmall { .. })
+    ));
+}
+
+fn module() -> (naga::Module, naga::valid::ModuleInfo) {
+    let module = match naga::front::wgsl::parse_str(ROAD_BLEND_WGSL) {
+        Ok(m) => m,
+        Err(e) => panic!(
+            "road_blend.wgsl does not parse:\n{}",
+            e.emit_to_string(ROAD_BLEND_WGSL)
+        ),
+    };
+    let info = match Validator::new(ValidationFlags::all(), Capabilities::empty()).validate(&module)
+    {
+        Ok(i) => i,
+        Err(e) => panic!(
+            "road_blend.wgsl does not validate:\n{}",
+            e.emit_to_string(ROAD_BLEND_WGSL)
+        ),
+    };
+    (module, info)
+}
+
+#[test]
+fn wgsl_validates_and_translates() {
+    let (module, info) = module();
+    for (stage, entry) in [
+        (naga::ShaderStage::Vertex, "vs_main"),
+        (naga::ShaderStage::Fragment, "fs_main"),
+    ] {
+        assert!(
+            module
+                .entry_points
+                .iter()
+                .any(|e| e.name == entry && e.stage == stage)
+        );
+        let options = glsl::Options {
+            version: glsl::Version::Desktop(450),
+            ..glsl::Options::default()
+        };
+        let pipeline = glsl::PipelineOptions {
+            shader_stage: stage,
+            entry_point: entry.to_string(),
+            multiview: None,
+        };
+        let mut out = String::new();
+        let mut writer = glsl::Writer::new(
+            &mut out,
+            &module,
+            &info,
+            &options,
+            &pipeline,
+            naga::proc::BoundsCheckPolicies::default(),
+        )
+        .unwrap_or_else(|e| panic!("glsl writer for {entry}: {e}"));
+        writer
+            .write()
+            .unwrap_or_else(|e| panic!("glsl output for {entry}: {e}"));
+        assert!(out.contains("void main()"));
+    }
+    let words = spv::write_vec(&module, &info, &spv::Options::default(), None)
+        .unwrap_or_else(|e| panic!("spir-v output: {e}"));
+    assert_eq!(words.first(), Some(&0x0723_0203));
+    // The reusable functions are there for hosts' own shaders.
+    for f in ["road_alpha", "road_blend"] {
+        assert!(
+            module
+                .functions
+                .iter()
+                .any(|(_, g)| g.name.as_deref() == Some(f)),
+            "{f}"
+        );
+    }
+}
+
+#[test]
+fn uniform_block_layout_matches_the_rust_struct() {
+    let (module, _) = module();
+    let ty = module
+        .types
+        .iter()
+        .find(|(_, t)| t.name.as_deref() == Some("RoadBlendUniforms"))
+        .map(|(_, t)| t.inner.clone());
+    let Some(naga::TypeInner::Struct { members, span }) = ty else {
+        panic!("no struct RoadBlendUniforms in road_blend.wgsl");
+    };
+    assert_eq!(span as usize, RoadBlendUniforms::SIZE);
+    assert_eq!(
+        std::mem::size_of::<RoadBlendUniforms>(),
+        RoadBlendUniforms::SIZE
+    );
+    assert_eq!(members.len(), 1);
+    let u = RoadBlendUniforms::new(2.0);
+    let b = u.to_bytes();
+    assert_eq!(&b[0..4], &2.0f32.to_le_bytes());
+    assert_eq!(&b[4..8], &0.5f32.to_le_bytes());
+}
