@@ -263,4 +263,9 @@ impl Terrain for HeightField {
     fn detail_spacing(&self) -> Option<f32> {
         Some(self.spacing)
     }
+
+    /// Inside the field's extent (see [`HeightField::contains`]).
+    fn contains(&self, x: f32, z: f32) -> bool {
+        HeightField::contains(self, x, z)
+    }
 }

@@ -27,10 +27,14 @@ mod error;
 mod height_field;
 mod png16;
 mod raycast;
+mod road;
 
 pub use blend::{ROAD_BLEND_WGSL, Rgba8, RoadBlendUniforms, blend_cpu, edge_alpha, lerp_rgba8};
 pub use error::TerrainError;
 pub use height_field::HeightField;
+pub use road::{
+    Banking, MAX_ROAD_VERTICES, Road, RoadError, RoadHit, RoadMesh, RoadStyle, RoadSurface, Width,
+};
 
 use glam::Vec3;
 
@@ -54,6 +58,13 @@ pub trait Terrain {
     fn detail_spacing(&self) -> Option<f32> {
         None
     }
+
+    /// Whether world `(x, z)` is on the terrain. Roads refuse to leave it
+    /// ([`RoadError::OutsideTerrain`]). The default says everywhere.
+    fn contains(&self, x: f32, z: f32) -> bool {
+        let _ = (x, z);
+        true
+    }
 }
 
 impl<T: Terrain + ?Sized> Terrain for &T {
@@ -65,5 +76,8 @@ impl<T: Terrain + ?Sized> Terrain for &T {
     }
     fn detail_spacing(&self) -> Option<f32> {
         (**self).detail_spacing()
+    }
+    fn contains(&self, x: f32, z: f32) -> bool {
+        (**self).contains(x, z)
     }
 }

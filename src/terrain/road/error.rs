@@ -1,0 +1,48 @@
+//! Why a road could not be laid.
+
+use std::fmt;
+
+use crate::surface::MeshError;
+
+/// Why a road, its mesh or its terrain edit could not be built.
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum RoadError {
+    /// A width key is zero, negative or non-finite, keys are missing or their
+    /// distances are not ascending.
+    BadWidth,
+    /// A style field (named) is NaN, infinite or out of its range.
+    BadStyle(&'static str),
+    /// Part of the road (at this distance along it, world units) lies outside
+    /// the terrain ([`Terrain::contains`](crate::terrain::Terrain::contains)).
+    OutsideTerrain {
+        /// Arc length of the first offending cross-section.
+        distance: f32,
+    },
+    /// The terrain returned a NaN or infinite height under the road.
+    NonFiniteTerrain,
+    /// The road mesh would exceed [`MAX_ROAD_VERTICES`](super::MAX_ROAD_VERTICES).
+    TooLarge,
+    /// The mesh could not be turned into a ray-castable surface.
+    Mesh(MeshError),
+}
+
+impl fmt::Display for RoadError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            RoadError::BadWidth => write!(
+                f,
+                "road width must be positive and finite, keyed at ascending distances"
+            ),
+            RoadError::BadStyle(field) => write!(f, "road style field `{field}` is out of range"),
+            RoadError::OutsideTerrain { distance } => {
+                write!(f, "road leaves the terrain {distance} units along")
+            }
+            RoadError::NonFiniteTerrain => write!(f, "terrain height under the road is not finite"),
+            RoadError::TooLarge => write!(f, "road mesh exceeds the vertex limit"),
+            RoadError::Mesh(e) => write!(f, "road surface: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for RoadError {}
