@@ -33,7 +33,8 @@ pub use blend::{ROAD_BLEND_WGSL, Rgba8, RoadBlendUniforms, blend_cpu, edge_alpha
 pub use error::TerrainError;
 pub use height_field::HeightField;
 pub use road::{
-    Banking, MAX_ROAD_VERTICES, Road, RoadError, RoadHit, RoadMesh, RoadStyle, RoadSurface, Width,
+    Banking, EditMode, HeightEdit, MAX_ROAD_VERTICES, Road, RoadError, RoadHit, RoadMesh,
+    RoadStyle, RoadSurface, SplatMask, TerrainEdit, Width,
 };
 
 use glam::Vec3;

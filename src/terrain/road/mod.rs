@@ -4,7 +4,12 @@
 //! points are world `(x, z)`) plus a [`RoadStyle`]. It samples the terrain
 //! once for its smoothed height profile; [`Road::mesh`] then builds a
 //! [`RoadMesh`] against any terrain (the original or an edited one), and
-//! [`Road::flatten`] beds the road into a [`HeightField`](super::HeightField).
+//! [`Road::flatten`] beds the road into a [`HeightField`](super::HeightField)
+//! (flatten, raise or lower under it, [`TerrainEdit`]), non-destructively: a
+//! new field, or an edit layer ([`HeightEdit`]) to apply later.
+//! [`Road::splat_mask`] gives the per-texel edge distances for blending the
+//! road into a terrain texture, [`RoadMesh::surface`] a ray-castable road
+//! that reports where along and across it a ray lands ([`RoadHit`]).
 //!
 //! Across the road, the signed offset is measured along the spline's
 //! [`normal_at_distance`](crate::spline::Spline::normal_at_distance) read as
@@ -12,14 +17,19 @@
 //! along the road. Distances along the road are the spline's arc length in
 //! the ground plane.
 
+mod edit;
 mod error;
 mod mesh;
+mod nearest_grid;
 mod profile;
+mod splat;
 mod style;
 mod surface;
 
+pub use edit::{EditMode, HeightEdit, TerrainEdit};
 pub use error::RoadError;
 pub use mesh::{MAX_ROAD_VERTICES, RoadMesh};
+pub use splat::SplatMask;
 pub use style::{Banking, RoadStyle, Width};
 pub use surface::{RoadHit, RoadSurface};
 

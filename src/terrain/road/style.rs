@@ -59,6 +59,11 @@ impl Width {
         self.keys.last().map_or(w0, |k| k.1)
     }
 
+    /// The narrowest point, world units.
+    pub fn min(&self) -> f32 {
+        self.keys.iter().fold(f32::INFINITY, |m, k| m.min(k.1))
+    }
+
     /// The widest point, world units.
     pub fn max(&self) -> f32 {
         self.keys.iter().fold(0.0, |m, k| m.max(k.1))
