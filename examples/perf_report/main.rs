@@ -19,6 +19,7 @@ mod hit_tree;
 mod menu;
 mod raycast;
 mod render;
+mod road;
 
 use std::process::ExitCode;
 
@@ -48,6 +49,10 @@ const SECTIONS: &[Section] = &[
     Section {
         name: "a11y",
         run: a11y::run,
+    },
+    Section {
+        name: "road",
+        run: road::run,
     },
 ];
 

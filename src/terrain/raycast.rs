@@ -16,7 +16,10 @@ use crate::surface::{Ray, SurfaceHit, SurfacePoint, SurfaceRaycaster};
 impl HeightField {
     /// The ray parameter (world distance along the unit direction) of the
     /// first crossing of the bilinear surface, `None` on a miss.
-    pub(crate) fn cast_distance(&self, ray: &Ray) -> Option<f64> {
+    /// Also returns the hit's cell-local position (cell `(i, j)`, `s`, `u` in
+    /// `[0, 1]`), which stays exact where the world position would round
+    /// off the field (tiny cells, far origins).
+    pub(crate) fn cast_distance(&self, ray: &Ray) -> Option<(f64, u32, u32, f64, f64)> {
         if !ray.is_valid() {
             return None;
         }
@@ -75,7 +78,9 @@ impl HeightField {
         for _ in 0..budget {
             let t1 = t_next_x.min(t_next_z).min(t_out);
             if let Some(t) = self.cell_root(i, j, go, gd, t0, t1) {
-                return Some(t);
+                let s = (go.x + gd.x * t - f64::from(i)).clamp(0.0, 1.0);
+                let u = (go.z + gd.z * t - f64::from(j)).clamp(0.0, 1.0);
+                return Some((t, i, j, s, u));
             }
             if t1 >= t_out {
                 return None;
@@ -206,16 +211,20 @@ impl SurfaceRaycaster for HeightField {
     /// derivatives. A ray that only meets the clamped continuation outside
     /// the field misses.
     fn cast(&self, ray: &Ray) -> Option<SurfaceHit> {
-        let t = self.cast_distance(ray)?;
-        let p = ray.origin().as_dvec3() + ray.direction().as_dvec3() * t;
-        let p = p.as_vec3();
+        let (t, i, j, s, u) = self.cast_distance(ray)?;
+        let sp = f64::from(self.spacing());
+        let x = (f64::from(self.origin().x) + (f64::from(i) + s) * sp) as f32;
+        let z = (f64::from(self.origin().y) + (f64::from(j) + u) * sp) as f32;
         let distance = t as f32;
-        if !p.is_finite() || !distance.is_finite() {
+        if !x.is_finite() || !z.is_finite() || !distance.is_finite() {
             return None;
         }
-        let mut point = self.point_at(p.x, p.z);
-        // The point on the ray, which lies on the surface up to rounding.
-        point.position = p;
+        // The point on the surface (the ray passes through it up to
+        // rounding), placed from the cell so it never rounds off the field.
+        let point = self.point_at(x, z);
+        if !point.position.is_finite() {
+            return None;
+        }
         let mut hit = SurfaceHit::from_point(point, ray, distance);
         // Facing follows the exact surface, not the smoothed normal (as a
         // mesh's facing follows its winding): from above is the front.
