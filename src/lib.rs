@@ -23,7 +23,10 @@
 //!   ([`ShapeError`]); pixel buffers — [`Canvas::new`] / `resize` beyond the
 //!   size limit, images with wrong data lengths, PNG decoding
 //!   ([`RenderError`]); font bytes ([`render::FontError`]); hex colours;
-//!   CRT input buffers ([`effects::CrtError`]); tree edits and focus
+//!   CRT input buffers ([`effects::CrtError`]); height fields, PNG height
+//!   maps and the road blend's buffers ([`terrain::TerrainError`]); roads:
+//!   bad widths or style values, a road leaving the terrain
+//!   ([`terrain::RoadError`]); tree edits and focus
 //!   ([`TreeError`]: stale id, cycle, index out of range, the widget is busy
 //!   running a handler, not focusable, reparenting a root).
 //! - **No-ops**: an invalid [`Ray`] (NaN / infinite origin, zero or
