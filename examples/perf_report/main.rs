@@ -19,6 +19,8 @@ mod hit_tree;
 mod menu;
 mod raycast;
 mod render;
+mod spline;
+mod text_path;
 mod road;
 
 use std::process::ExitCode;
@@ -49,6 +51,10 @@ const SECTIONS: &[Section] = &[
     Section {
         name: "a11y",
         run: a11y::run,
+    },
+    Section {
+        name: "spline",
+        run: spline::run,
     },
     Section {
         name: "road",

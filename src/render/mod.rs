@@ -37,6 +37,10 @@ pub use path_fill::MaskScratch;
 pub use repaint::PaintScratch;
 pub use shape::CornerRadii;
 pub use text::{
+    ArcPath, PathGlyph, PathMethod, PathSide, PathSpacing, PathTextLayout, PathTextOptions,
+    StartOffset, TextAnchor, TextPath,
+};
+pub use text::{
     CachedText, FontError, FontId, TextAlign, TextLayout, TextOverflow, TextStyle, TextSystem,
     TextWrap,
 };
