@@ -19,9 +19,9 @@ mod hit_tree;
 mod menu;
 mod raycast;
 mod render;
+mod road;
 mod spline;
 mod text_path;
-mod road;
 
 use std::process::ExitCode;
 

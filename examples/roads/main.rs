@@ -1,6 +1,7 @@
 //! Roads on terrain (the paper's Figs. 6–7): a procedural height field, a
 //! winding road laid along a spline, the terrain flattened under it, and the
-//! road blended into the ground with `Lerp(base, detail, alpha)` (eq. 12).
+//! road blended into the ground with `Lerp(base, detail, alpha)` (eq. 12),
+//! and its name written beside it with the curved-text layout.
 //!
 //! `cargo run --release --example roads` writes `target/roads/top.png` (the
 //! Fig. 7 view from above) and `target/roads/low.png` (a low camera along
@@ -16,11 +17,12 @@
 mod view;
 
 use diegetic::glam::{Vec2, Vec3};
+use diegetic::render::{PathTextOptions, StartOffset, TextAnchor};
 use diegetic::spline::Spline;
 use diegetic::terrain::{
     HeightField, Road, RoadHit, RoadMesh, RoadStyle, RoadSurface, Terrain, TerrainEdit, lerp_rgba8,
 };
-use diegetic::{Ray, SurfaceRaycaster};
+use diegetic::{Canvas, Color, PaintScratch, Ray, SurfaceRaycaster, TextStyle, TextSystem};
 use view::Camera;
 
 /// Terrain size in samples and metres per sample.
@@ -44,17 +46,23 @@ fn hills() -> HeightField {
     .unwrap_or_else(|e| panic!("terrain: {e}"))
 }
 
-fn centreline() -> Spline<Vec2> {
-    let pts = [
-        Vec2::new(18.0, 40.0),
-        Vec2::new(70.0, 60.0),
-        Vec2::new(110.0, 120.0),
-        Vec2::new(90.0, 175.0),
-        Vec2::new(140.0, 215.0),
-        Vec2::new(200.0, 190.0),
-        Vec2::new(225.0, 120.0),
-        Vec2::new(236.0, 30.0),
-    ];
+/// The centreline's points, world (x, z) metres.
+const POINTS: [Vec2; 8] = [
+    Vec2::new(18.0, 40.0),
+    Vec2::new(70.0, 60.0),
+    Vec2::new(110.0, 120.0),
+    Vec2::new(90.0, 175.0),
+    Vec2::new(140.0, 215.0),
+    Vec2::new(200.0, 190.0),
+    Vec2::new(225.0, 120.0),
+    Vec2::new(236.0, 30.0),
+];
+
+/// The centreline through [`POINTS`] scaled by `scale` (1: world metres;
+/// texels per metre: the base texture's texture space, where x = world x and
+/// y = world z).
+fn centreline(scale: f32) -> Spline<Vec2> {
+    let pts = POINTS.map(|p| p * scale);
     Spline::catmull_rom(
         &pts,
         diegetic::spline::CatmullRom::Centripetal,
@@ -122,10 +130,16 @@ fn hash(x: u32, y: u32) -> f32 {
     (h & 0xffff) as f32 / 65535.0
 }
 
-/// The terrain's base texture over the whole field: meadow with patches.
-fn base_texture() -> Tex {
-    Tex::new(512, 512, |x, y| {
-        let (fx, fy) = (x as f32, y as f32);
+/// Texels per metre of the base texture (1024² over the 256 m field).
+const BASE_TEXELS_PER_M: f32 = 4.0;
+
+/// The terrain's base texture over the whole field: meadow with patches,
+/// and the road's name written beside it along its centreline (the
+/// curved-text layout on the same spline, in the texture's texel space).
+fn base_texture(name: &str, half_width: f32) -> Tex {
+    let size = (SIZE as f32 * SPACING * BASE_TEXELS_PER_M) as u32;
+    let mut tex = Tex::new(size, size, |x, y| {
+        let (fx, fy) = (x as f32 * 0.5, y as f32 * 0.5);
         let patch = ((fx * 0.045).sin() * (fy * 0.037).cos() * 0.5 + 0.5) * 0.6;
         let grain = hash(x, y) * 0.25;
         let g = 0.35 + 0.3 * patch + grain * 0.4;
@@ -134,7 +148,37 @@ fn base_texture() -> Tex {
             (110.0 + 80.0 * g) as u8,
             (40.0 + 30.0 * grain) as u8,
         ]
-    })
+    });
+    let mut ts = TextSystem::new();
+    let mut scratch = PaintScratch::new();
+    let Ok(mut canvas) = Canvas::new(size, size) else {
+        return tex;
+    };
+    let path = centreline(BASE_TEXELS_PER_M);
+    let style = TextStyle::sized(9.0 * BASE_TEXELS_PER_M);
+    // On the grass to the road's left, clear of its edge blend.
+    let options = PathTextOptions::default()
+        .with_start_offset(StartOffset::Fraction(0.6))
+        .with_anchor(TextAnchor::Middle)
+        .with_baseline_shift((half_width + 1.5) * BASE_TEXELS_PER_M);
+    let layout = ts.layout_on_path(name, &style, &path, &options);
+    canvas
+        .painter(&mut ts, &mut scratch.masks)
+        .draw_text_on_path(&layout, Vec2::ZERO, Color::rgba(250, 245, 225, 235));
+    // Premultiplied "over" onto the meadow.
+    for (dst, src) in tex
+        .px
+        .chunks_exact_mut(4)
+        .zip(canvas.pixels().chunks_exact(4))
+    {
+        let a = f32::from(src[3]) / 255.0;
+        for k in 0..3 {
+            dst[k] = (f32::from(src[k]) + f32::from(dst[k]) * (1.0 - a))
+                .round()
+                .min(255.0) as u8;
+        }
+    }
+    tex
 }
 
 /// The road's detail texture in road UVs: asphalt with kerb lines and a
@@ -239,7 +283,7 @@ fn main() {
     style.texture_scale = 7.0;
     style.tolerance = 0.02;
     style.height_smoothing = 30.0;
-    let road = Road::new(centreline(), style, &original).unwrap_or_else(|e| panic!("road: {e}"));
+    let road = Road::new(centreline(1.0), style, &original).unwrap_or_else(|e| panic!("road: {e}"));
     // Bed the road in: a flat band at road height, easing back over 8 m.
     let field = road.flatten(&original, &TerrainEdit::flatten(&original, 8.0));
     let mesh = road.mesh(&field).unwrap_or_else(|e| panic!("mesh: {e}"));
@@ -255,7 +299,7 @@ fn main() {
         field: &field,
         road: &surface,
         mesh: &mesh,
-        base: base_texture(),
+        base: base_texture("Meadow Road", 3.5),
         detail: detail_texture(),
     };
 
