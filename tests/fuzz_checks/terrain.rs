@@ -174,7 +174,10 @@ fn check_road(u: &mut Unstructured<'_>, field: &HeightField) -> Result<()> {
     let road = match Road::new(centre, style.clone(), field) {
         Ok(r) => r,
         Err(
-            RoadError::BadStyle(_) | RoadError::OutsideTerrain { .. } | RoadError::NonFiniteTerrain,
+            RoadError::BadStyle(_)
+            | RoadError::BadWidth
+            | RoadError::OutsideTerrain { .. }
+            | RoadError::NonFiniteTerrain,
         ) => {
             return Ok(());
         }

@@ -9,7 +9,8 @@ use crate::surface::MeshError;
 #[non_exhaustive]
 pub enum RoadError {
     /// A width key is zero, negative or non-finite, keys are missing or their
-    /// distances are not ascending.
+    /// distances are not ascending; or ([`Road::new`](super::Road::new)) the
+    /// width is below 1e-5 of the coordinates' size, too narrow for f32.
     BadWidth,
     /// A style field (named) is NaN, infinite or out of its range.
     BadStyle(&'static str),
@@ -21,7 +22,9 @@ pub enum RoadError {
     },
     /// The terrain returned a NaN or infinite height under the road.
     NonFiniteTerrain,
-    /// The road mesh would exceed [`MAX_ROAD_VERTICES`](super::MAX_ROAD_VERTICES).
+    /// The road mesh would exceed [`MAX_ROAD_VERTICES`](super::MAX_ROAD_VERTICES),
+    /// or its texture coordinate v would overflow f32 (terrain heights near
+    /// the f32 limit).
     TooLarge,
     /// The mesh could not be turned into a ray-castable surface.
     Mesh(MeshError),

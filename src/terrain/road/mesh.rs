@@ -113,7 +113,8 @@ impl Road {
     /// profile within half the tolerance; and every triangle must face up
     /// with a non-vanishing area. If halving until no vertex moves more than
     /// a millimetre cannot make a strip conform, the number of quads across
-    /// doubles (up to 256) and the mesh is rebuilt.
+    /// doubles (up to 256, and to columns a sixteenth of a terrain cell
+    /// wide) and the mesh is rebuilt.
     ///
     /// Tight bends: on the inside of a bend of radius `r` below the half
     /// width, the inner half of the section narrows to `0.8 r`, so the inner
@@ -137,9 +138,17 @@ impl Road {
             .max(1)
             .max(if wanted.is_finite() { wanted as u32 } else { 1 })
             .min(MAX_COLUMNS);
+        // Finer columns stop helping once they are far below the terrain's
+        // detail: then the tolerance is what cannot be met.
+        let finest = (self.style.width.max() / (detail / 16.0)).ceil();
+        let finest = if finest.is_finite() {
+            (finest as u32).max(1)
+        } else {
+            1
+        };
         loop {
             let (sections, conformed) = self.sections(terrain, columns, detail)?;
-            if conformed || columns >= MAX_COLUMNS {
+            if conformed || columns >= MAX_COLUMNS || columns >= finest {
                 return self.assemble(terrain, &sections, columns);
             }
             columns = (columns * 2).min(MAX_COLUMNS);
@@ -281,8 +290,11 @@ impl Road {
     /// Checks the strip of triangles between sections `a` and `b`.
     fn strip_ok(&self, terrain: &impl Terrain, a: &Section, b: &Section) -> StripCheck {
         let columns = a.positions.len() - 1;
-        let tol = 0.5 * self.style.tolerance;
         let lift = self.style.lift;
+        // A tolerance below what f32 resolves at these heights cannot be
+        // met; it is raised to that (and at least 0.1 mm).
+        let scale = a.centre_y.abs().max(b.centre_y.abs());
+        let tol = 0.5 * self.style.tolerance.max(1e-4).max(scale * 1e-6);
         let mut height_bad = false;
         for k in 0..columns {
             let (p00, p01) = (a.positions[k], a.positions[k + 1]);
@@ -346,10 +358,13 @@ impl Road {
             let row = &sec.row;
             let centre = Vec3::new(row.centre.x, sec.centre_y, row.centre.y);
             if let Some(c) = last_centre {
-                travelled += f64::from(c.distance(centre));
+                travelled += c.as_dvec3().distance(centre.as_dvec3());
             }
             last_centre = Some(centre);
             let v = (travelled / f64::from(scale)) as f32;
+            if !v.is_finite() {
+                return Err(RoadError::TooLarge);
+            }
             let level_normal = self.level_normal(row);
             let falloff = self.edge_falloff(row.half);
             for (k, &p) in sec.positions.iter().enumerate() {

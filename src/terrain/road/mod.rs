@@ -51,7 +51,9 @@ impl Road {
     /// A road along `centreline` (world `(x, z)` points, world units) in
     /// `style`, on `terrain` (sampled now for the height profile).
     ///
-    /// Errors: [`RoadError::BadStyle`], [`RoadError::OutsideTerrain`] when the
+    /// Errors: [`RoadError::BadStyle`] (also for a texture scale so small that
+    /// v overflows), [`RoadError::BadWidth`] for a width
+    /// too narrow for f32 at these coordinates, [`RoadError::OutsideTerrain`] when the
     /// centreline or either edge leaves the terrain anywhere,
     /// [`RoadError::NonFiniteTerrain`].
     pub fn new(
@@ -60,6 +62,11 @@ impl Road {
         terrain: &impl Terrain,
     ) -> Result<Road, RoadError> {
         style.validate()?;
+        // v = length / texture scale must stay finite, with some headroom for
+        // the draped (3D) length.
+        if !(centreline.length() / style.texture_scale * 4.0).is_finite() {
+            return Err(RoadError::BadStyle("texture_scale"));
+        }
         let profile = Profile::sample(&centreline, &style, terrain)?;
         Ok(Road {
             centreline,

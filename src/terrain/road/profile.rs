@@ -35,6 +35,11 @@ impl Profile {
             let c = centreline.position_at_distance(s);
             let normal = centreline.normal_at_distance(s);
             let half = 0.5 * style.width.at(s);
+            // A width that f32 cannot resolve next to the coordinates would
+            // collapse every cross-section to a point.
+            if !(half > 1e-5 * (1.0 + c.abs().max_element())) {
+                return Err(RoadError::BadWidth);
+            }
             for p in [c, c + normal * half, c - normal * half] {
                 if !terrain.contains(p.x, p.y) || !p.is_finite() {
                     return Err(RoadError::OutsideTerrain { distance: s });

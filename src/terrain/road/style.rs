@@ -102,7 +102,8 @@ pub struct RoadStyle {
     /// Cross-section mode.
     pub banking: Banking,
     /// Largest allowed distance between the road surface and `terrain + lift`
-    /// (above or below).
+    /// (above or below). Values below 0.1 mm (or below what f32 resolves at
+    /// the road's heights, 1e-6 of them) are raised to that.
     pub tolerance: f32,
     /// Longest distance between cross-sections along the road; they are
     /// added adaptively below it until the road conforms.
