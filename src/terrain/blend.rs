@@ -72,9 +72,13 @@ impl RoadBlendUniforms {
     }
 }
 
-/// `alpha` for a signed edge distance (see the module docs): 1 on the road's
-/// core, 0 at and beyond the edge, smoothstep in between over `falloff`
-/// world units. The same function as [`RoadBlendUniforms::alpha`].
+/// The blend alpha of eq. 12 for a signed edge distance `edge`: with
+/// `edge = |offset from the centreline| − half width` (world units, negative
+/// on the road), `alpha = 1 − smoothstep(−falloff, 0, edge)`. It is 1 on the
+/// road's core (`edge ≤ −falloff`), falls smoothly over the last `falloff`
+/// world units and is 0 at and beyond the edge. Road meshes carry it per
+/// vertex; a [`SplatMask`](super::SplatMask) carries `edge` per texel. The
+/// same function as [`RoadBlendUniforms::alpha`] and the shader's `road_alpha`.
 pub fn edge_alpha(edge: f32, falloff: f32) -> f32 {
     RoadBlendUniforms::new(falloff).alpha(edge)
 }

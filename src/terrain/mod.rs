@@ -9,6 +9,10 @@
 //!   `&[f32]` or a grayscale PNG, ray cast exactly
 //!   ([`SurfaceRaycaster`](crate::SurfaceRaycaster)) so a map UI can be drawn on
 //!   the terrain itself.
+//! - [`Road`]: a road along a ground-plane spline, meshed to conform to any
+//!   [`Terrain`] ([`RoadMesh`]), bedded into a [`HeightField`]
+//!   ([`Road::flatten`], [`TerrainEdit`]), hit-tested ([`RoadSurface`],
+//!   [`RoadHit`]), with a [`SplatMask`] for blending it into a terrain texture.
 //! - The road blend of eq. 12, `Lerp(base, detail, alpha)`: [`edge_alpha`]
 //!   and [`blend_cpu`] on the CPU, [`ROAD_BLEND_WGSL`] with the same math on
 //!   the GPU.

@@ -45,7 +45,7 @@ pub struct RoadMesh {
     /// Arc length of the vertex's cross-section along the centreline, world units.
     pub distances: Vec<f32>,
     /// Signed offset from the centreline in the ground plane, world units
-    /// (positive to the right facing along the road, see the module docs).
+    /// (positive to the right facing along the road, see [`Road`]).
     /// On the inside of tight bends it is smaller than the nominal offset.
     pub offsets: Vec<f32>,
     /// Three indices per triangle.

@@ -1,21 +1,5 @@
-//! Roads: a ribbon along a ground-plane spline, draped on a [`Terrain`].
-//!
-//! A [`Road`] is a centreline ([`Spline<Vec2>`](crate::spline::Spline) whose
-//! points are world `(x, z)`) plus a [`RoadStyle`]. It samples the terrain
-//! once for its smoothed height profile; [`Road::mesh`] then builds a
-//! [`RoadMesh`] against any terrain (the original or an edited one), and
-//! [`Road::flatten`] beds the road into a [`HeightField`](super::HeightField)
-//! (flatten, raise or lower under it, [`TerrainEdit`]), non-destructively: a
-//! new field, or an edit layer ([`HeightEdit`]) to apply later.
-//! [`Road::splat_mask`] gives the per-texel edge distances for blending the
-//! road into a terrain texture, [`RoadMesh::surface`] a ray-castable road
-//! that reports where along and across it a ray lands ([`RoadHit`]).
-//!
-//! Across the road, the signed offset is measured along the spline's
-//! [`normal_at_distance`](crate::spline::Spline::normal_at_distance) read as
-//! world `(x, z)`; with y up that is the right-hand side for someone facing
-//! along the road. Distances along the road are the spline's arc length in
-//! the ground plane.
+//! Roads: a ribbon along a ground-plane spline, draped on a [`Terrain`]
+//! (see [`Road`]).
 
 mod edit;
 mod error;
@@ -39,7 +23,24 @@ use super::Terrain;
 use crate::spline::Spline;
 use profile::Profile;
 
-/// A road laid along a ground-plane spline; see the [module docs](self).
+/// A road laid along a ground-plane spline, draped on a [`Terrain`].
+///
+/// A [`Road`] is a centreline ([`Spline<Vec2>`](crate::spline::Spline) whose
+/// points are world `(x, z)`) plus a [`RoadStyle`]. It samples the terrain
+/// once for its smoothed height profile; [`Road::mesh`] then builds a
+/// [`RoadMesh`] against any terrain (the original or an edited one), and
+/// [`Road::flatten`] beds the road into a [`HeightField`](super::HeightField)
+/// (flatten, raise or lower under it, [`TerrainEdit`]), non-destructively: a
+/// new field, or an edit layer ([`HeightEdit`]) to apply later.
+/// [`Road::splat_mask`] gives the per-texel edge distances for blending the
+/// road into a terrain texture, [`RoadMesh::surface`] a ray-castable road
+/// that reports where along and across it a ray lands ([`RoadHit`]).
+///
+/// Across the road, the signed offset is measured along the spline's
+/// [`normal_at_distance`](crate::spline::Spline::normal_at_distance) read as
+/// world `(x, z)`; with y up that is the right-hand side for someone facing
+/// along the road. Distances along the road are the spline's arc length in
+/// the ground plane.
 #[derive(Clone, Debug)]
 pub struct Road {
     centreline: Spline<Vec2>,
