@@ -428,11 +428,14 @@ enum StripCheck {
 }
 
 /// Whether triangle `a, b, c` is counter-clockwise seen from above (its face
-/// normal points up) and not degenerate: the sine of its angle at `a`, seen
-/// from above, exceeds 1e-6.
+/// normal points up) and not degenerate there: the sine of its angle at `a`,
+/// seen from above, exceeds 1e-6. (Heights play no part: a cliff's
+/// triangle is as good as a flat one.)
 fn faces_up(a: Vec3, b: Vec3, c: Vec3) -> bool {
-    let (e1, e2) = (b - a, c - a);
-    e1.cross(e2).y > 1e-6 * e1.length() * e2.length()
+    let e1 = Vec2::new(b.x - a.x, b.z - a.z);
+    let e2 = Vec2::new(c.x - a.x, c.z - a.z);
+    // (b − a) × (c − a) has y = e1.z·e2.x − e1.x·e2.z, i.e. −perp_dot.
+    -e1.perp_dot(e2) > 1e-6 * e1.length() * e2.length()
 }
 
 /// Barycentric weights (of the 2nd and 3rd vertex) of the interior points
