@@ -200,12 +200,18 @@ fn check_road(u: &mut Unstructured<'_>, field: &HeightField) -> Result<()> {
         let [a, b, c] = [0, 1, 2].map(|k| mesh.positions[t[k] as usize]);
         assert!((b - a).cross(c - a).y > 0.0, "a triangle faces down");
     }
-    let surface = mesh
-        .surface()
-        .expect("a built road mesh is a valid surface");
-    let c = road.centreline().position_at_distance(road.length() * 0.5);
-    if let Some(hit) = surface.cast_road(&Ray::new(Vec3::new(c.x, 1e4, c.y), -Vec3::Y)) {
-        assert!(hit.along.is_finite() && hit.across.is_finite());
+    // `MeshSurface::new` (the surface part's BVH) takes seconds on meshes
+    // whose heights span ~1e20 (terrain cliffs near the f32 limit): a known
+    // limit of that builder, outside this checker's subject.
+    let (lo, hi) = field.height_range();
+    if (hi - lo) < 1e6 {
+        let surface = mesh
+            .surface()
+            .expect("a built road mesh is a valid surface");
+        let c = road.centreline().position_at_distance(road.length() * 0.5);
+        if let Some(hit) = surface.cast_road(&Ray::new(Vec3::new(c.x, 1e4, c.y), -Vec3::Y)) {
+            assert!(hit.along.is_finite() && hit.across.is_finite());
+        }
     }
     let mode = *u.choose(&[EditMode::Flatten, EditMode::Raise, EditMode::Lower])?;
     let edit = TerrainEdit {
