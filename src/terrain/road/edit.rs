@@ -168,7 +168,7 @@ impl Dilation<'_> {
                         along[n]
                     };
                     along[k] = s;
-                    target[k] = road.height_at(s);
+                    target[k] = road.profile.at_extended(s);
                     covered[k] = true;
                     changed = true;
                 }
@@ -229,7 +229,7 @@ impl Road {
             } else {
                 0.0
             };
-            target[k] = self.height_at(s);
+            target[k] = self.profile.at_extended(s);
         }
         let mut along = near.along.clone();
         let mut covered =
@@ -237,7 +237,9 @@ impl Road {
         // The margin continues the ribbon's own heights outwards (the nearest
         // centreline point can belong to another part of a bend), so every
         // cell the road touches has its four corners on the road surface.
-        let steps = (margin / sp).ceil() as usize + 1;
+        // (No ring count beyond the grid's size matters; huge margins saturate.)
+        let rings = (grid.columns + grid.rows) as f32;
+        let steps = (margin / sp).ceil().min(rings) as usize + 1;
         let grow = Dilation {
             grid: &grid,
             nearest_along: &near.along,

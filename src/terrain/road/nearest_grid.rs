@@ -17,7 +17,10 @@ pub(crate) struct Grid {
 }
 
 /// Per grid point: distance to the centreline (`INFINITY` where nothing is
-/// within reach), arc length of the nearest point, signed offset.
+/// within reach), arc length of the nearest point, signed offset. Beyond the
+/// ends of an open road, `along` continues past them (negative before the
+/// start, above the length after the end: the projection onto the end
+/// tangent), while `distance` is to the end point.
 #[derive(Clone, Debug)]
 pub(crate) struct NearestGrid {
     pub distance: Vec<f32>,
@@ -37,10 +40,13 @@ impl Road {
             offset: vec![0.0; n],
         };
         let c = self.centreline();
+        let open = !c.is_closed();
+        let length = c.length();
         let mut prev: Option<(f32, Vec2)> = None;
         for (s, p) in c.samples_by_distance(chord) {
             if let Some((s0, p0)) = prev {
-                stamp(&mut out, grid, reach, (s0, p0), (s, p));
+                let ends = (open && s0 <= 0.0, open && s >= length);
+                stamp(&mut out, grid, reach, (s0, p0), (s, p), ends);
             }
             prev = Some((s, p));
         }
@@ -48,7 +54,16 @@ impl Road {
     }
 }
 
-fn stamp(out: &mut NearestGrid, grid: &Grid, reach: f32, a: (f32, Vec2), b: (f32, Vec2)) {
+/// `ends`: whether this chord starts / ends the open road, where `along`
+/// continues past the end.
+fn stamp(
+    out: &mut NearestGrid,
+    grid: &Grid,
+    reach: f32,
+    a: (f32, Vec2),
+    b: (f32, Vec2),
+    ends: (bool, bool),
+) {
     let (s0, p0) = a;
     let (s1, p1) = b;
     let lo = (p0.min(p1) - Vec2::splat(reach) - grid.origin) / grid.step;
@@ -67,10 +82,16 @@ fn stamp(out: &mut NearestGrid, grid: &Grid, reach: f32, a: (f32, Vec2), b: (f32
     for j in j0..=j1 {
         for i in i0..=i1 {
             let q = grid.origin + Vec2::new(i as f32, j as f32) * grid.step;
-            let lambda = if len2 > 0.0 {
-                ((q - p0).dot(d) / len2).clamp(0.0, 1.0)
+            let free = if len2 > 0.0 {
+                (q - p0).dot(d) / len2
             } else {
                 0.0
+            };
+            let lambda = free.clamp(0.0, 1.0);
+            let along = if (ends.0 && free < 0.0) || (ends.1 && free > 1.0) {
+                free
+            } else {
+                lambda
             };
             let foot = p0 + d * lambda;
             let dist = q.distance(foot);
@@ -82,7 +103,7 @@ fn stamp(out: &mut NearestGrid, grid: &Grid, reach: f32, a: (f32, Vec2), b: (f32
                     1.0
                 };
                 out.distance[k] = dist;
-                out.along[k] = s0 + (s1 - s0) * lambda;
+                out.along[k] = s0 + (s1 - s0) * along;
                 out.offset[k] = side * dist;
             }
         }

@@ -64,6 +64,28 @@ impl Profile {
         })
     }
 
+    /// The smoothed height at arc length `s`, continued past the ends of
+    /// an open road along its end slopes (beds the road's ends in without a
+    /// kink); closed roads wrap.
+    pub(crate) fn at_extended(&self, s: f32) -> f32 {
+        let n = self.heights.len().saturating_sub(1);
+        if self.closed || n == 0 || !(self.step > 0.0) || s.is_nan() {
+            return self.at(s);
+        }
+        let total = n as f32 * self.step;
+        let end = |k0: usize, k1: usize, h: f32, ds: f32| {
+            let slope = (self.heights[k1] - self.heights[k0]) / self.step;
+            h + slope * ds
+        };
+        if s < 0.0 {
+            end(0, 1, self.heights[0], s)
+        } else if s > total {
+            end(n - 1, n, self.heights[n], s - total)
+        } else {
+            self.at(s)
+        }
+    }
+
     /// The smoothed height at arc length `s` (linear between samples;
     /// clamped on open roads, wrapped on closed ones).
     pub(crate) fn at(&self, s: f32) -> f32 {
