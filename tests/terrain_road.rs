@@ -54,7 +54,8 @@ fn check_uvs_and_alpha(
         for k in row.clone() {
             prop_assert_eq!(mesh.uvs[k].y, v);
         }
-        prop_assert!(v > prev_v);
+        // Non-decreasing: fan sections at a cusp share the centre.
+        prop_assert!(v >= prev_v);
         prev_v = v;
         let s = mesh.distances[row.start];
         // Sparse check of v ∝ draped arc length (every 7th row and the last).

@@ -82,18 +82,24 @@ impl HeightEdit {
                 let Some(h) = heights.get_mut(k) else {
                     continue;
                 };
+                // In f64: heights near the f32 limit must not overflow.
+                let (hd, td) = (f64::from(*h), f64::from(t));
                 let delta = match self.mode {
-                    EditMode::Flatten => t - *h,
-                    EditMode::Raise => (t - *h).max(0.0),
-                    EditMode::Lower => (t - *h).min(0.0),
+                    EditMode::Flatten => td - hd,
+                    EditMode::Raise => (td - hd).max(0.0),
+                    EditMode::Lower => (td - hd).min(0.0),
                 };
                 // Full strength lands exactly on the road height, with no
                 // rounding residue, so a road on the band needs no lift.
-                *h = if w >= 1.0 && delta != 0.0 {
+                let new = if w >= 1.0 && delta != 0.0 {
                     t
                 } else {
-                    *h + delta * w
+                    (hd + delta * f64::from(w)) as f32
                 };
+                // A target that overflowed (far past a steep end) is skipped.
+                if new.is_finite() && t.is_finite() {
+                    *h = new;
+                }
             }
         }
         HeightField::from_vec_unchecked(

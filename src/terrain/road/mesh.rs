@@ -192,9 +192,17 @@ impl Road {
     }
 
     fn section(&self, terrain: &impl Terrain, s: f32, columns: u32) -> Result<Section, RoadError> {
-        let row = self.row(s);
+        self.section_at(terrain, self.row(s), columns)
+    }
+
+    fn section_at(
+        &self,
+        terrain: &impl Terrain,
+        row: Row,
+        columns: u32,
+    ) -> Result<Section, RoadError> {
         let lift = self.style.lift;
-        let level = self.height_at(s);
+        let level = self.height_at(row.s);
         let mut positions = Vec::with_capacity(columns as usize + 1);
         for k in 0..=columns {
             let o = Self::effective(&row, Self::nominal(&row, k, columns));
@@ -270,6 +278,20 @@ impl Road {
                     stack.push(b);
                     stack.push(m);
                     continue;
+                }
+                // A cusp: the section turns fast where f32 arc lengths no
+                // longer split. Fan around the centre instead, turning the
+                // normal in small steps (the inner side, already narrowed to
+                // almost nothing there, only loses empty triangles).
+                let turn = prev.row.normal.angle_to(b.row.normal).abs();
+                if !matches!(check, StripCheck::Ok) && turn > FAN_STEP && turn.is_finite() {
+                    let steps = ((turn / FAN_STEP).ceil() as usize).min(64);
+                    for k in 1..steps {
+                        let f = k as f32 / steps as f32;
+                        let row = fan_row(&prev.row, &b.row, f);
+                        let sec = self.section_at(terrain, row, columns)?;
+                        out.push(std::mem::replace(&mut prev, sec));
+                    }
                 }
                 // Orientation failures at the smallest step are kept (the
                 // property tests show none occur); height failures ask for
@@ -408,6 +430,27 @@ impl Road {
         let along = Vec3::new(t.x, slope, t.y);
         let across = Vec3::new(row.normal.x, 0.0, row.normal.y);
         across.cross(along).normalize_or(Vec3::Y)
+    }
+}
+
+/// Largest turn of the section's normal (radians) between two fan sections
+/// at a cusp.
+const FAN_STEP: f32 = 0.05;
+
+/// The section a fraction `f` of the way from `a` to `b` at a cusp: centre,
+/// distance and width interpolated, the normal turned by `f` of the angle,
+/// each side as narrow as the narrower end.
+fn fan_row(a: &Row, b: &Row, f: f32) -> Row {
+    let angle = a.normal.angle_to(b.normal) * f;
+    let (sin, cos) = angle.sin_cos();
+    let n = a.normal;
+    Row {
+        s: a.s + (b.s - a.s) * f,
+        centre: a.centre.lerp(b.centre, f),
+        normal: Vec2::new(n.x * cos - n.y * sin, n.x * sin + n.y * cos).normalize_or(n),
+        half: a.half + (b.half - a.half) * f,
+        scale_pos: a.scale_pos.min(b.scale_pos),
+        scale_neg: a.scale_neg.min(b.scale_neg),
     }
 }
 
