@@ -108,6 +108,14 @@ impl HeightField {
     /// The first root of `y(t) − h(t)` in `[t0, t1]` inside cell `(i, j)`.
     fn cell_root(&self, i: u32, j: u32, go: DVec3, gd: DVec3, t0: f64, t1: f64) -> Option<f64> {
         let [h00, h10, h01, h11] = self.corners(i, j).map(f64::from);
+        // The bilinear patch lies within its corners' height range: a ray
+        // wholly above or below it over the cell cannot cross it.
+        let (ya, yb) = (go.y + gd.y * t0, go.y + gd.y * t1);
+        let (lo, hi) = (h00.min(h10).min(h01).min(h11), h00.max(h10).max(h01).max(h11));
+        let slack = 1e-9 * (1.0 + lo.abs().max(hi.abs()));
+        if ya.min(yb) > hi + slack || ya.max(yb) < lo - slack {
+            return None;
+        }
         let (a, b, c) = (h10 - h00, h01 - h00, h00 - h10 - h01 + h11);
         // Cell-local s(t) = s0 + sd·t, u(t) = u0 + ud·t (z direction).
         let (s0, sd) = (go.x - f64::from(i), gd.x);
