@@ -111,7 +111,10 @@ impl HeightField {
         // The bilinear patch lies within its corners' height range: a ray
         // wholly above or below it over the cell cannot cross it.
         let (ya, yb) = (go.y + gd.y * t0, go.y + gd.y * t1);
-        let (lo, hi) = (h00.min(h10).min(h01).min(h11), h00.max(h10).max(h01).max(h11));
+        let (lo, hi) = (
+            h00.min(h10).min(h01).min(h11),
+            h00.max(h10).max(h01).max(h11),
+        );
         let slack = 1e-9 * (1.0 + lo.abs().max(hi.abs()));
         if ya.min(yb) > hi + slack || ya.max(yb) < lo - slack {
             return None;
