@@ -417,6 +417,32 @@ fn bad_input_lays_out_nothing_or_is_ignored() {
     let huge = PathTextOptions::default().with_letter_spacing(1e30);
     let l = ts.layout_on_path("abc", &style(), &c, &huge);
     assert!(l.glyphs().iter().all(|g| g.position.is_finite()));
+    // Absurd geometry finishes (bounded integration) and places only finite
+    // glyphs: a circle of radius 1e30, stretch from an offset of -1e30, a
+    // baseline shifted to the edge of f32.
+    let giant = diegetic::render::ArcPath::circle(Vec2::ZERO, 1e30, 0.0);
+    let wild = [
+        PathTextOptions::default().with_method(PathMethod::Stretch),
+        PathTextOptions::default()
+            .with_method(PathMethod::Stretch)
+            .with_start_offset(StartOffset::Texels(-1e30)),
+        PathTextOptions::default().with_baseline_shift(-3e38),
+        PathTextOptions::default()
+            .with_anchor(TextAnchor::End)
+            .with_letter_spacing(-1e30),
+    ];
+    for o in &wild {
+        for path in [&giant as &dyn TextPath, &c, &line] {
+            let l = ts.layout_on_path("wild input", &style(), path, o);
+            assert!(
+                l.glyphs()
+                    .iter()
+                    .all(|g| g.position.is_finite() && g.advance.is_finite())
+            );
+            let ink = l.ink_bounds();
+            assert!(ink.min.is_finite() && ink.max.is_finite());
+        }
+    }
 }
 
 fn render(
@@ -559,4 +585,138 @@ fn splines_are_text_paths() {
     assert!(l.hidden_glyphs() > 0 && !l.glyphs().is_empty());
     let len = TextPath::length(&wave);
     assert!(l.glyphs().iter().all(|g| g.distance <= len));
+}
+
+/// Coverage of texel `(x, y)` on a black canvas (red channel of white ink).
+fn ink(c: &Canvas, x: i32, y: i32) -> i32 {
+    c.pixel(x as u32, y as u32).map_or(0, |p| i32::from(p[0]))
+}
+
+/// As crisp as upright: a glyph filled from its outline at 0° matches
+/// fontdue's upright bitmap, and at 90° matches that bitmap turned a
+/// quarter, texel for texel (both are exact-area coverage; only the
+/// rasterizers' rounding differs). A resampled rotated bitmap would smear
+/// every edge over extra texels and fail the bound.
+#[test]
+fn outline_glyphs_match_the_upright_bitmap_at_0_and_90_degrees() {
+    let mut ts = TextSystem::new();
+    let style = TextStyle::sized(24.0);
+    let black = |ts: &mut TextSystem, f: &dyn Fn(&mut diegetic::Painter<'_>)| {
+        let mut canvas = Canvas::new(96, 96).expect("canvas");
+        let mut scratch = PaintScratch::new();
+        canvas.clear(Color::BLACK);
+        let mut p = canvas.painter(ts, &mut scratch.masks);
+        f(&mut p);
+        drop(p);
+        canvas
+    };
+    for ch in ["R", "g", "8", "W", "@"] {
+        let upright = ts.layout(ch, &style, f32::INFINITY);
+        let baseline = upright.lines()[0].baseline;
+        let origin = Vec2::new(20.0, 10.0);
+        let pen = origin + Vec2::new(0.0, baseline as f32);
+        let a = black(&mut ts, &|p| p.draw_text(&upright, origin, Color::WHITE));
+        // 0°: a line through the pen origin.
+        let flat = Line {
+            a: pen,
+            b: pen + Vec2::new(60.0, 0.0),
+        };
+        let l0 = ts.layout_on_path(ch, &style, &flat, &PathTextOptions::default());
+        let b = black(&mut ts, &|p| {
+            p.draw_text_on_path(&l0, Vec2::ZERO, Color::WHITE)
+        });
+        // 90° (reading downwards): pen at (70, 10).
+        let p90 = Vec2::new(70.0, 10.0);
+        let down = Line {
+            a: p90,
+            b: p90 + Vec2::new(0.0, 80.0),
+        };
+        let l90 = ts.layout_on_path(ch, &style, &down, &PathTextOptions::default());
+        let c = black(&mut ts, &|p| {
+            p.draw_text_on_path(&l90, Vec2::ZERO, Color::WHITE)
+        });
+        let (mut total, mut diff0, mut diff90, mut max0, mut max90) = (0, 0, 0, 0, 0);
+        for v in -40..40 {
+            for u in -10..50 {
+                let (ax, ay) = (pen.x as i32 + u, pen.y as i32 + v);
+                let want = ink(&a, ax, ay);
+                let d0 = (ink(&b, ax, ay) - want).abs();
+                // Upright texel (u, v) lands at (p90.x - v - 1, p90.y + u).
+                let d90 = (ink(&c, p90.x as i32 - v - 1, p90.y as i32 + u) - want).abs();
+                total += want;
+                (diff0, diff90) = (diff0 + d0, diff90 + d90);
+                (max0, max90) = (max0.max(d0), max90.max(d90));
+            }
+        }
+        assert!(total > 255 * 20, "{ch}: some ink");
+        for (deg, diff, max) in [(0, diff0, max0), (90, diff90, max90)] {
+            let rel = diff as f32 / total as f32;
+            assert!(
+                rel < 0.06 && max <= 48,
+                "{ch} at {deg}°: {:.1} % of the ink differs, up to {max}/255 in one texel",
+                rel * 100.0
+            );
+        }
+    }
+}
+
+mod props {
+    use super::*;
+    use proptest::prelude::*;
+
+    const WORDS: [&str; 5] = ["dial", "AVAWAY To", "curved caption", "ij.,;:!", "Wg 0123"];
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
+
+        /// On any arc, every shown glyph sits on the circle (±0.5 texel),
+        /// in reading order, inside an open arc, and stretch spans exactly
+        /// the length available from the offset.
+        #[test]
+        fn glyphs_stay_on_any_arc(
+            r in 20.0f32..300.0,
+            start in -3.2f32..3.2,
+            sweep in prop_oneof![0.5f32..6.0, -6.0f32..-0.5],
+            closed in any::<bool>(),
+            word in 0usize..5,
+            size in 8.0f32..30.0,
+            offset in 0.0f32..0.6,
+            right in any::<bool>(),
+            auto in any::<bool>(),
+            stretch in any::<bool>(),
+            spacing in 0.0f32..4.0,
+        ) {
+            let ts = TextSystem::new();
+            let center = Vec2::new(400.0, 400.0);
+            let arc = diegetic::render::ArcPath::new(center, r, start, if closed { TAU } else { sweep });
+            let text = WORDS[word];
+            let opts = PathTextOptions::default()
+                .with_start_offset(StartOffset::Fraction(offset))
+                .with_side(if right { PathSide::Right } else { PathSide::Left })
+                .with_spacing(if auto { PathSpacing::Auto } else { PathSpacing::Exact })
+                .with_method(if stretch { PathMethod::Stretch } else { PathMethod::Align })
+                .with_letter_spacing(spacing);
+            let l = ts.layout_on_path(text, &TextStyle::sized(size), &arc, &opts);
+            let len = arc.length();
+            prop_assert_eq!(l.glyphs().len() + l.hidden_glyphs(), text.chars().count());
+            if closed {
+                prop_assert_eq!(l.hidden_glyphs(), 0);
+            }
+            for g in l.glyphs() {
+                prop_assert!((g.position.distance(center) - r).abs() <= 0.5);
+                prop_assert!((g.tangent.length() - 1.0).abs() < 1e-4);
+                if !closed {
+                    prop_assert!(g.distance >= 0.0 && g.distance <= len + 1e-3);
+                }
+            }
+            if !closed {
+                prop_assert!(l.glyphs().windows(2).all(|w| w[1].distance > w[0].distance));
+            }
+            if stretch {
+                let (a, b) = l.span();
+                let want = if closed { len } else { len * (1.0 - offset) };
+                prop_assert!(((b - a) - want).abs() <= 1.0, "span {} of {}", b - a, want);
+            }
+        }
+    }
 }
