@@ -237,10 +237,12 @@ impl Terrain for HeightField {
             return f32::NAN;
         }
         let (i, j, fx, fz) = self.cell_at(x, z);
-        let [h00, h10, h01, h11] = self.corners(i, j);
+        // In f64: differences of heights near the f32 limit would overflow.
+        let [h00, h10, h01, h11] = self.corners(i, j).map(f64::from);
+        let (fx, fz) = (f64::from(fx), f64::from(fz));
         let top = h00 + (h10 - h00) * fx;
         let bottom = h01 + (h11 - h01) * fx;
-        top + (bottom - top) * fz
+        (top + (bottom - top) * fz) as f32
     }
 
     /// Central differences of [`height`](Terrain::height) one `spacing` to
