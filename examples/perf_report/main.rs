@@ -19,6 +19,7 @@ mod hit_tree;
 mod menu;
 mod raycast;
 mod render;
+mod road;
 mod spline;
 mod text_path;
 
@@ -54,6 +55,10 @@ const SECTIONS: &[Section] = &[
     Section {
         name: "spline",
         run: spline::run,
+    },
+    Section {
+        name: "road",
+        run: road::run,
     },
 ];
 
