@@ -17,12 +17,13 @@
 mod view;
 
 use diegetic::glam::{Vec2, Vec3};
+use diegetic::render::PaintScratch;
 use diegetic::render::{PathTextOptions, StartOffset, TextAnchor};
 use diegetic::spline::Spline;
 use diegetic::terrain::{
     HeightField, Road, RoadHit, RoadMesh, RoadStyle, RoadSurface, Terrain, TerrainEdit, lerp_rgba8,
 };
-use diegetic::{Canvas, Color, PaintScratch, Ray, SurfaceRaycaster, TextStyle, TextSystem};
+use diegetic::{Canvas, Color, Ray, SurfaceRaycaster, TextStyle, TextSystem};
 use view::Camera;
 
 /// Terrain size in samples and metres per sample.
