@@ -85,7 +85,7 @@ pub use input::{
 pub use layout::{BoxConstraints, Insets};
 pub use tree::{TreeError, WidgetId, WidgetMut};
 pub use ui::Ui;
-pub use widget::{AccessCtx, EventCtx, InsertCtx, LayoutCtx, PaintCtx, Widget};
+pub use widget::{AccessCtx, AnimCtx, EventCtx, InsertCtx, LayoutCtx, Motion, PaintCtx, Widget};
 
 pub mod panel;
 pub use panel::{

@@ -127,7 +127,9 @@ impl Panel {
     }
 
     /// Advances the panel's timers by `dt` seconds (the frame time; negative or
-    /// non-finite values count as 0) and performs due dwell clicks: a `Down`
+    /// non-finite values count as 0): first the UI's animations
+    /// ([`Ui::advance`](crate::Ui::advance), which caps one step at
+    /// [`Ui::MAX_FRAME_TIME`](crate::Ui::MAX_FRAME_TIME)), then due dwell clicks: a `Down`
     /// then `Up` of the dwell button at the pointer's last position, on the
     /// widget it rests on. A pointer that is pressed or captured (a real
     /// button is held) does not dwell, and a real press on the widget counts
@@ -135,6 +137,7 @@ impl Panel {
     /// the clicks performed.
     pub fn advance(&mut self, dt: f32) -> SmallVec<[DwellClick; 2]> {
         let dt = if dt.is_finite() && dt > 0.0 { dt } else { 0.0 };
+        self.ui.advance(dt);
         let mut due = SmallVec::<[(PointerId, WidgetId, PointerButton); 2]>::new();
         for i in 0..self.pointers.len() {
             let id = self.pointers[i].id;

@@ -264,7 +264,7 @@ impl Panel {
 
     /// Whether the canvas texture must be redrawn: some widget asked for
     /// paint or layout, or a geometric change left damage behind (as of the
-    /// last [`update`](Self::update) or input). The CRT effect animating on
+    /// last [`update`](Self::update), input or [`advance`](Self::advance)). The CRT effect animating on
     /// its own does not count: that is the shader's job each frame, over an
     /// unchanged texture.
     pub fn wants_redraw(&self) -> bool {
@@ -279,6 +279,14 @@ impl Panel {
         roots
             .filter_map(|r| self.ui.flags(r))
             .any(|f| f.needs_layout() || f.needs_paint())
+    }
+
+    /// Whether a widget animates ([`Ui::is_animating`]): while true, call
+    /// [`Panel::advance`] every frame. Independent of
+    /// [`Panel::wants_redraw`]: a blinking caret animates on every frame but
+    /// needs a redraw only when it toggles, and an idle panel needs neither.
+    pub fn is_animating(&self) -> bool {
+        self.ui.is_animating()
     }
 
     /// Runs [`Ui::update`] (layout of what changed). Input methods do this

@@ -36,6 +36,9 @@ pub(crate) struct Tree {
     /// than a `NodeState` field: few widgets have one, and the passes that
     /// walk every node stay as compact as before.
     pub access_names: std::collections::HashMap<WidgetId, AccessName>,
+    /// Whether widgets animate (`Ui::set_motion`); here so every context
+    /// (layout included) can read it.
+    pub motion: crate::widget::Motion,
 }
 
 /// An accessible name given to a widget from outside (`WidgetMut`).
@@ -141,6 +144,61 @@ impl Tree {
         }
     }
 
+    /// Asks for a repaint of `local` (texels relative to `id`'s rect's
+    /// top-left) only: the rect joins the widget's pending partial repaint
+    /// and `needs_paint` is merged up, without `request_paint` (which would
+    /// damage the whole widget). Empty or non-finite rects are ignored.
+    pub fn mark_paint_rect(&mut self, id: WidgetId, local: Rect) {
+        if local.is_empty() || !local.min.is_finite() || !local.max.is_finite() {
+            return;
+        }
+        let Some(n) = self.get_mut(id) else { return };
+        n.st.paint_rect = n.st.paint_rect.union(&local);
+        let parent = n.parent;
+        n.st.flags.insert(WidgetFlags::NEEDS_PAINT);
+        let mut cur = parent;
+        while let Some(p) = cur {
+            let Some(pn) = self.get_mut(p) else { break };
+            pn.st.flags.insert(WidgetFlags::NEEDS_PAINT);
+            cur = pn.parent;
+        }
+    }
+
+    /// Withdraws `id`'s animation-frame request and clears `needs_anim` on it
+    /// and its ancestors where nothing below them still animates, so
+    /// [`Ui::is_animating`](crate::Ui::is_animating) is exact right away.
+    pub fn cancel_anim(&mut self, id: WidgetId) {
+        let Some(n) = self.get_mut(id) else { return };
+        n.st.flags.remove(WidgetFlags::REQUEST_ANIM);
+        self.refresh_needs_anim(Some(id));
+    }
+
+    /// Recomputes `needs_anim` from `from` up to the root, stopping at the
+    /// first widget whose value does not change (everything above it is
+    /// then right too).
+    fn refresh_needs_anim(&mut self, from: Option<WidgetId>) {
+        let mut cur = from;
+        while let Some(c) = cur {
+            let Some(n) = self.get(c) else { break };
+            let needs = n.st.flags.request_anim_frame()
+                || n.children
+                    .iter()
+                    .any(|k| self.state(*k).is_some_and(|s| s.flags.needs_anim()));
+            let parent = n.parent;
+            if needs == n.st.flags.needs_anim() {
+                break;
+            }
+            if let Some(n) = self.get_mut(c) {
+                if needs {
+                    n.st.flags.insert(WidgetFlags::NEEDS_ANIM);
+                } else {
+                    n.st.flags.remove(WidgetFlags::NEEDS_ANIM);
+                }
+            }
+            cur = parent;
+        }
+    }
+
     /// [`Tree::mark`] for `id` and every descendant: for changes that alter how
     /// a whole subtree paints (its paint order among siblings, its enabled
     /// state) without moving it.
@@ -223,7 +281,8 @@ impl Tree {
     /// Removes `id` and its whole subtree. Their last paint bounds go to the
     /// damage list; their ids become stale.
     pub fn remove(&mut self, id: WidgetId) -> Result<(), TreeError> {
-        let parent = self.get(id).ok_or(TreeError::StaleId(id))?.parent;
+        let node = self.get(id).ok_or(TreeError::StaleId(id))?;
+        let (parent, animating) = (node.parent, node.st.flags.needs_anim());
         if let Some(p) = parent
             && let Some(pn) = self.get_mut(p)
         {
@@ -256,6 +315,10 @@ impl Tree {
                 self.damage.push(node.st.paint_bounds);
             }
             stack.extend(node.children.iter().copied());
+        }
+        if animating {
+            // Whatever animated went with the subtree.
+            self.refresh_needs_anim(parent);
         }
         self.geometry_dirty = true;
         self.removed_since_prune = true;
@@ -374,6 +437,17 @@ impl Tree {
         );
         self.geometry_dirty = true;
         Ok(())
+    }
+
+    /// Clears the paint flags and pending partial repaints of every live
+    /// widget (the render pass consumed them).
+    pub fn clear_paint_requests(&mut self) {
+        for slot in &mut self.slots {
+            if let Some(n) = slot.node.as_mut() {
+                n.st.flags.remove(WidgetFlags::PAINT);
+                n.st.paint_rect = Rect::ZERO;
+            }
+        }
     }
 
     /// Clears the given flag bits on every live widget.

@@ -16,10 +16,13 @@ impl WidgetFlags {
     pub(crate) const NEEDS_PAINT: u8 = 1 << 3;
     pub(crate) const REQUEST_ACCESSIBILITY: u8 = 1 << 4;
     pub(crate) const NEEDS_ACCESSIBILITY: u8 = 1 << 5;
+    pub(crate) const REQUEST_ANIM: u8 = 1 << 6;
+    pub(crate) const NEEDS_ANIM: u8 = 1 << 7;
 
     pub(crate) const LAYOUT: u8 = Self::REQUEST_LAYOUT | Self::NEEDS_LAYOUT;
     pub(crate) const PAINT: u8 = Self::REQUEST_PAINT | Self::NEEDS_PAINT;
     pub(crate) const ACCESSIBILITY: u8 = Self::REQUEST_ACCESSIBILITY | Self::NEEDS_ACCESSIBILITY;
+    pub(crate) const ANIM: u8 = Self::REQUEST_ANIM | Self::NEEDS_ANIM;
 
     pub(crate) fn has(self, bits: u8) -> bool {
         self.0 & bits != 0
@@ -44,6 +47,9 @@ impl WidgetFlags {
         }
         if request & Self::REQUEST_ACCESSIBILITY != 0 {
             n |= Self::NEEDS_ACCESSIBILITY;
+        }
+        if request & Self::REQUEST_ANIM != 0 {
+            n |= Self::NEEDS_ANIM;
         }
         n
     }
@@ -72,6 +78,16 @@ impl WidgetFlags {
     pub fn needs_accessibility(self) -> bool {
         self.has(Self::NEEDS_ACCESSIBILITY)
     }
+    /// This widget asked for an animation frame (its
+    /// [`Widget::on_anim_frame`](crate::Widget::on_anim_frame) runs at the
+    /// next [`Ui::advance`](crate::Ui::advance)).
+    pub fn request_anim_frame(self) -> bool {
+        self.has(Self::REQUEST_ANIM)
+    }
+    /// This widget or a descendant asked for an animation frame.
+    pub fn needs_anim(self) -> bool {
+        self.has(Self::NEEDS_ANIM)
+    }
 }
 
 impl std::fmt::Debug for WidgetFlags {
@@ -83,6 +99,8 @@ impl std::fmt::Debug for WidgetFlags {
             .field("needs_paint", &self.needs_paint())
             .field("request_accessibility", &self.request_accessibility())
             .field("needs_accessibility", &self.needs_accessibility())
+            .field("request_anim_frame", &self.request_anim_frame())
+            .field("needs_anim", &self.needs_anim())
             .finish()
     }
 }

@@ -158,6 +158,12 @@ impl<'a> WidgetMut<'a> {
         self.tree.mark(self.id, WidgetFlags::REQUEST_ACCESSIBILITY);
     }
 
+    /// Asks for one [`Widget::on_anim_frame`] of this widget at the next
+    /// [`Ui::advance`](crate::Ui::advance).
+    pub fn request_anim_frame(&mut self) {
+        self.tree.mark(self.id, WidgetFlags::REQUEST_ANIM);
+    }
+
     /// The concrete widget, if it is a `W`. Because the caller may change
     /// anything, this conservatively requests layout, paint and accessibility
     /// for this widget (its untouched siblings stay cached). `None` when the

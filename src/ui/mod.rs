@@ -1,6 +1,7 @@
 //! [`Ui`]: one widget tree with its layout, hit testing and input routing.
 
 mod a11y;
+mod anim;
 mod geometry;
 mod render;
 mod routing;
@@ -26,7 +27,8 @@ use crate::widget::{EventCtx, Widget};
 /// queue.
 ///
 /// Typical frame: feed input ([`Ui::pointer_event`], [`Ui::key_event`],
-/// [`Ui::text_event`]) → [`Ui::update`] (layout of what changed) → render →
+/// [`Ui::text_event`]) → [`Ui::advance`] (animations, when
+/// [`Ui::is_animating`]) → [`Ui::update`] (layout of what changed) → render →
 /// drain actions ([`Ui::pop_action`]). Input methods call `update` first, so
 /// events are always routed against current geometry.
 pub struct Ui {
@@ -35,6 +37,7 @@ pub struct Ui {
     geo: Geometry,
     a11y: crate::a11y::AccessState,
     gfx: render::Gfx,
+    anim: anim::AnimPass,
 }
 
 fn sanitize_canvas(size: Size) -> Size {
@@ -63,6 +66,7 @@ impl Ui {
             geo: Geometry::default(),
             a11y: crate::a11y::AccessState::default(),
             gfx: render::Gfx::new(),
+            anim: anim::AnimPass::default(),
         }
     }
 
@@ -277,6 +281,21 @@ impl Ui {
     /// date. Only widgets that asked for layout (and their ancestors) run
     /// [`Widget::layout`]. Does nothing (and allocates nothing) when nothing
     /// changed.
+    ///
+    /// # Frame order
+    ///
+    /// 1. **Input** ([`Ui::pointer_event`], [`Ui::key_event`], …): handlers
+    ///    run as events arrive, against current geometry.
+    /// 2. **Animation** ([`Ui::advance`]`(dt)`, time from the host): the
+    ///    widgets that requested a frame run
+    ///    [`Widget::on_anim_frame`](crate::Widget::on_anim_frame); nothing is
+    ///    walked when nothing animates.
+    /// 3. **Update** (this method): layout of what asked, then compose
+    ///    (absolute rects, clips, paint order, hit index, geometric damage).
+    /// 4. **Paint** ([`Ui::render`], which runs this update first): only the
+    ///    damaged rects.
+    /// 5. **Accessibility** ([`Ui::accessibility_update`]): the nodes that
+    ///    changed.
     pub fn update(&mut self) {
         for _ in 0..4 {
             self.prune();

@@ -9,6 +9,8 @@
 //! - paint requests: a widget that requested paint damages its remembered
 //!   bounds and its freshly computed ones (they differ when
 //!   [`Widget::paint_bounds`] depends on state, e.g. a focus ring);
+//! - partial paint requests (`request_paint_rect`, e.g. a blinking caret):
+//!   that part of the widget, within its paint bounds;
 //! - the first frame, a canvas resize, a background change or
 //!   [`Ui::request_full_repaint`]: the whole canvas.
 //!
@@ -25,7 +27,7 @@ use crate::render::{
     Canvas, Color, Damage, DirtyRegion, MAX_CANVAS_SIDE, PaintScratch, Painter, PixelRect,
     TextSystem,
 };
-use crate::tree::{Tree, WidgetFlags};
+use crate::tree::Tree;
 use crate::widget::{PaintCtx, Widget};
 
 /// Pixels and paint resources owned by a [`Ui`].
@@ -176,7 +178,7 @@ impl Ui {
             }
         }
         if needs_paint {
-            self.tree.clear_flags(WidgetFlags::PAINT);
+            self.tree.clear_paint_requests();
         }
         self.gfx.dirty.rects()
     }
@@ -209,13 +211,23 @@ impl Ui {
     }
 
     /// Refreshes the remembered paint bounds of every visible widget that
-    /// requested paint and damages both the old and the new bounds.
+    /// requested paint and damages both the old and the new bounds; a widget
+    /// that asked for part of itself only (`request_paint_rect`) damages
+    /// that part within its paint bounds.
     fn collect_paint_requests(&mut self) {
         for item in &mut self.geo.items {
             let Some(node) = self.tree.get_mut(item.id()) else {
                 continue;
             };
             if !node.st.flags.request_paint() {
+                let part = node.st.paint_rect;
+                if !part.is_empty() {
+                    // Its paint bounds did not change (a state change that
+                    // moves them requests a whole repaint), so the
+                    // remembered ones are current.
+                    let abs = part.translate(item.rect().min);
+                    self.gfx.dirty.add(abs.intersect(&item.paint_bounds()));
+                }
                 continue;
             }
             let new = paint_bounds_of(node.widget.as_deref(), item.rect(), item.clip());

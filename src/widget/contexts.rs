@@ -6,7 +6,7 @@ use std::any::Any;
 
 use glam::Vec2;
 
-use super::Widget;
+use super::{Motion, Widget};
 use crate::geom::{Rect, Size};
 use crate::input::{Action, ActionEvent, PointerId, Popup, PopupOptions};
 use crate::layout::BoxConstraints;
@@ -138,6 +138,18 @@ impl LayoutCtx<'_> {
     pub fn request_paint(&mut self) {
         self.tree.mark(self.id, WidgetFlags::REQUEST_PAINT);
     }
+
+    /// Asks for one [`Widget::on_anim_frame`] at the next
+    /// [`Ui::advance`](crate::Ui::advance) (e.g. to start an animation a
+    /// property change set up).
+    pub fn request_anim_frame(&mut self) {
+        self.tree.mark(self.id, WidgetFlags::REQUEST_ANIM);
+    }
+
+    /// Whether widgets animate (see [`Motion`]).
+    pub fn motion(&self) -> Motion {
+        self.tree.motion
+    }
 }
 
 /// Given to event handlers ([`Widget::on_pointer`], [`Widget::on_key`], …):
@@ -199,6 +211,16 @@ impl EventCtx<'_> {
         self.tree.mark(self.id, WidgetFlags::REQUEST_PAINT);
     }
 
+    /// Asks for a repaint of `local` only (texels relative to the widget's
+    /// top-left, cut to its paint bounds), e.g. a caret: the damage is that
+    /// rect, not the whole widget. Only what changed inside `local` may
+    /// differ from the last paint, and the widget's paint bounds must not
+    /// change (request a whole repaint then). Empty or non-finite rects are
+    /// ignored.
+    pub fn request_paint_rect(&mut self, local: Rect) {
+        self.tree.mark_paint_rect(self.id, local);
+    }
+
     /// Asks for this widget to be laid out (and repainted) again.
     pub fn request_layout(&mut self) {
         self.tree.mark(
@@ -210,6 +232,25 @@ impl EventCtx<'_> {
     /// Asks for this widget's accessibility node to be rebuilt.
     pub fn request_accessibility(&mut self) {
         self.tree.mark(self.id, WidgetFlags::REQUEST_ACCESSIBILITY);
+    }
+
+    /// Asks for one [`Widget::on_anim_frame`] at the next
+    /// [`Ui::advance`](crate::Ui::advance).
+    pub fn request_anim_frame(&mut self) {
+        self.tree.mark(self.id, WidgetFlags::REQUEST_ANIM);
+    }
+
+    /// Withdraws this widget's pending animation-frame request (e.g. a caret
+    /// that stops blinking on focus loss), so
+    /// [`Ui::is_animating`](crate::Ui::is_animating) turns false at once when
+    /// nothing else animates.
+    pub fn cancel_anim_frame(&mut self) {
+        self.tree.cancel_anim(self.id);
+    }
+
+    /// Whether widgets animate (see [`Motion`]).
+    pub fn motion(&self) -> Motion {
+        self.tree.motion
     }
 
     /// Routes the current pointer to this widget until it is released or
@@ -508,6 +549,71 @@ impl<'a> PaintCtx<'a> {
     /// It marked itself active ([`EventCtx::set_active`]).
     pub fn is_active(&self) -> bool {
         self.item.active()
+    }
+}
+
+/// Given to [`Widget::on_anim_frame`]: the widget's own state and requests
+/// only (no input steering, tree edits or actions).
+pub struct AnimCtx<'a> {
+    pub(crate) tree: &'a mut Tree,
+    pub(crate) state: &'a UiState,
+    pub(crate) id: WidgetId,
+}
+
+impl AnimCtx<'_> {
+    /// The widget being animated.
+    pub fn id(&self) -> WidgetId {
+        self.id
+    }
+    /// Its rect in canvas texels, from the last update.
+    pub fn rect(&self) -> Rect {
+        self.tree.state(self.id).map_or(Rect::ZERO, |s| s.abs_rect)
+    }
+    /// Its size, texels.
+    pub fn size(&self) -> Size {
+        self.rect().size()
+    }
+    /// Whether widgets animate (see [`Motion`]).
+    pub fn motion(&self) -> Motion {
+        self.tree.motion
+    }
+    /// It has keyboard focus.
+    pub fn is_focused(&self) -> bool {
+        self.state.focus == Some(self.id)
+    }
+    /// Any pointer hovers it.
+    pub fn is_hovered(&self) -> bool {
+        self.state.is_hovered(self.id)
+    }
+    /// Any pointer presses it.
+    pub fn is_pressed(&self) -> bool {
+        self.state.is_pressed(self.id)
+    }
+    /// Asks for the next animation frame (each request gives one).
+    pub fn request_anim_frame(&mut self) {
+        self.tree.mark(self.id, WidgetFlags::REQUEST_ANIM);
+    }
+    /// Asks for a repaint of the whole widget.
+    pub fn request_paint(&mut self) {
+        self.tree.mark(self.id, WidgetFlags::REQUEST_PAINT);
+    }
+    /// Asks for a repaint of `local` only, like
+    /// [`EventCtx::request_paint_rect`] (texels relative to the widget's
+    /// top-left).
+    pub fn request_paint_rect(&mut self, local: Rect) {
+        self.tree.mark_paint_rect(self.id, local);
+    }
+    /// Asks for this widget to be laid out (and repainted) again, e.g. a
+    /// scroll view moving its content.
+    pub fn request_layout(&mut self) {
+        self.tree.mark(
+            self.id,
+            WidgetFlags::REQUEST_LAYOUT | WidgetFlags::REQUEST_PAINT,
+        );
+    }
+    /// Asks for this widget's accessibility node to be rebuilt.
+    pub fn request_accessibility(&mut self) {
+        self.tree.mark(self.id, WidgetFlags::REQUEST_ACCESSIBILITY);
     }
 }
 

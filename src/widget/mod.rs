@@ -1,13 +1,15 @@
 //! The [`Widget`] trait and the contexts its methods receive.
 
 mod contexts;
+mod motion;
 
 use std::any::Any;
 
 use glam::Vec2;
 
 pub(crate) use contexts::open_popup;
-pub use contexts::{AccessCtx, EventCtx, InsertCtx, LayoutCtx, PaintCtx};
+pub use contexts::{AccessCtx, AnimCtx, EventCtx, InsertCtx, LayoutCtx, PaintCtx};
+pub use motion::Motion;
 
 use crate::a11y::AccessAction;
 use crate::geom::{Rect, Size};
@@ -25,9 +27,10 @@ use crate::layout::BoxConstraints;
 /// has a default except [`Widget::layout`]. Geometry is in canvas **texels**
 /// (origin top-left, y down).
 ///
-/// Passes run in this order: input events (as they arrive) → `update()`
-/// (layout of the widgets that asked, then positions, clips, paint order and
-/// the hit index) → paint → accessibility.
+/// Passes run in this order: input events (as they arrive) → animation
+/// ([`Ui::advance`](crate::Ui::advance): [`Widget::on_anim_frame`] of the
+/// widgets that asked) → `update()` (layout of the widgets that asked, then
+/// positions, clips, paint order and the hit index) → paint → accessibility.
 ///
 /// # Example: a small toggle
 ///
@@ -165,6 +168,20 @@ pub trait Widget: Any + Send {
     /// to the types the widget understands and ignore the rest.
     fn on_message(&mut self, cx: &mut EventCtx<'_>, message: &dyn Any) {
         let _ = (cx, message);
+    }
+
+    /// An animation frame: `dt` seconds passed (finite, `0.0..=`
+    /// [`Ui::MAX_FRAME_TIME`](crate::Ui::MAX_FRAME_TIME)), given by the
+    /// host's [`Ui::advance`](crate::Ui::advance). Called only for widgets
+    /// that asked with `request_anim_frame` (on [`EventCtx`],
+    /// [`LayoutCtx`], [`AnimCtx`] or a `WidgetMut`), once per request: call
+    /// [`AnimCtx::request_anim_frame`] again to get the next frame, and
+    /// request paint (or [`AnimCtx::request_paint_rect`] for a part) for
+    /// what moved. Runs before layout and paint of the same frame, also for
+    /// hidden widgets. Change only the widget's own state here; paint from
+    /// that state so a full repaint draws the same frame.
+    fn on_anim_frame(&mut self, cx: &mut AnimCtx<'_>, dt: f32) {
+        let _ = (cx, dt);
     }
 
     /// Hover / focus / popup status changes (see [`StatusChange`]).
