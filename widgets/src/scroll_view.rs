@@ -11,7 +11,7 @@ mod bar;
 use diegetic::accesskit;
 use diegetic::glam::Vec2;
 use diegetic::{
-    AccessCtx, BoxConstraints, EventCtx, InsertCtx, LayoutCtx, PointerEvent, PointerEventKind,
+    AccessCtx, AnimCtx, BoxConstraints, EventCtx, InsertCtx, LayoutCtx, PointerEvent, PointerEventKind,
     PointerId, Rect, Size, StatusChange, Widget, WidgetId,
 };
 
@@ -30,6 +30,23 @@ const MIN_THUMB: f32 = 18.0;
 /// At least the core's default click threshold, so a click on a child still
 /// clicks.
 pub const DRAG_SCROLL_THRESHOLD: f32 = 6.0;
+/// How long [`ScrollView::scroll_to`] glides with
+/// [`Motion::Animated`](diegetic::Motion::Animated), seconds.
+pub const GLIDE_SECONDS: f32 = 0.2;
+
+/// A scroll on its way from one offset to another (texels).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Glide {
+    from: Vec2,
+    to: Vec2,
+    elapsed: f32,
+}
+
+/// Ease-out cubic: fast start, soft landing.
+fn ease_out(t: f32) -> f32 {
+    let u = 1.0 - t.clamp(0.0, 1.0);
+    1.0 - u * u * u
+}
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Drag {
@@ -99,6 +116,9 @@ pub struct ScrollView {
     overflow: [bool; 2],
     reveal: Option<Rect>,
     drag: Drag,
+    /// Offset asked for by `scroll_to`, taken up at the next layout.
+    target: Option<Vec2>,
+    glide: Option<Glide>,
 }
 
 impl ScrollView {
@@ -116,6 +136,8 @@ impl ScrollView {
             overflow: [false, false],
             reveal: None,
             drag: Drag::None,
+            target: None,
+            glide: None,
         }
     }
 
@@ -177,12 +199,30 @@ impl ScrollView {
         self.bars.thumb[0]
     }
 
-    /// Scrolls to `offset` texels (clamped at the next layout). Use through
-    /// `WidgetMut::downcast_mut`, which schedules that layout.
+    /// Scrolls to `offset` texels (clamped) from the next layout on: with
+    /// [`Motion::Animated`](diegetic::Motion::Animated) it glides there
+    /// (eased, [`GLIDE_SECONDS`]), otherwise it jumps. Use through
+    /// `WidgetMut::downcast_mut`, which schedules that layout. Wheel, drag
+    /// and focus scrolling stay immediate and stop a glide.
     pub fn scroll_to(&mut self, offset: Vec2) {
         if offset.is_finite() {
-            self.offset = offset;
+            self.target = Some(offset);
         }
+    }
+
+    /// Scrolls to `offset` texels (clamped at the next layout) at once,
+    /// whatever the motion setting. Use through `WidgetMut::downcast_mut`.
+    pub fn jump_to(&mut self, offset: Vec2) {
+        if offset.is_finite() {
+            self.offset = offset;
+            self.target = None;
+            self.glide = None;
+        }
+    }
+
+    /// Whether a [`ScrollView::scroll_to`] glide is under way.
+    pub fn is_gliding(&self) -> bool {
+        self.glide.is_some()
     }
 
     /// Scrolls the least needed to show `rect` (content texels) at the next
@@ -220,6 +260,7 @@ impl ScrollView {
 
     /// Scrolls now (from an event handler): offset, then bars re-placed.
     fn apply_offset(&mut self, cx: &mut EventCtx<'_>, offset: Vec2) -> bool {
+        self.glide = None;
         let o = self.clamp(offset);
         if o == self.offset {
             return false;
@@ -363,6 +404,24 @@ impl Widget for ScrollView {
         self.viewport = viewport;
         self.content_size = content;
         let mut offset = self.offset;
+        if let Some(t) = self.target.take() {
+            if cx.motion().is_animated() {
+                let to = self.clamp(t);
+                if to != self.offset {
+                    if self.glide.is_none() {
+                        cx.request_anim_frame();
+                    }
+                    self.glide = Some(Glide {
+                        from: self.offset,
+                        to,
+                        elapsed: 0.0,
+                    });
+                }
+            } else {
+                self.glide = None;
+                offset = t;
+            }
+        }
         if let Some(r) = self.reveal.take() {
             offset = self.revealed(offset, r);
         }
@@ -479,6 +538,24 @@ impl Widget for ScrollView {
                 }
             }
             _ => {}
+        }
+    }
+
+    fn on_anim_frame(&mut self, cx: &mut AnimCtx<'_>, dt: f32) {
+        let Some(mut g) = self.glide else { return };
+        g.elapsed += dt;
+        let done = !cx.motion().is_animated() || g.elapsed >= GLIDE_SECONDS;
+        self.offset = if done {
+            g.to
+        } else {
+            g.from.lerp(g.to, ease_out(g.elapsed / GLIDE_SECONDS))
+        };
+        self.glide = if done { None } else { Some(g) };
+        // Layout clamps the offset, applies it and moves the bars.
+        cx.request_layout();
+        cx.request_accessibility();
+        if !done {
+            cx.request_anim_frame();
         }
     }
 

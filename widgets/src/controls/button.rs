@@ -5,14 +5,14 @@ use std::sync::Arc;
 use super::press::Press;
 use diegetic::glam::Vec2;
 use diegetic::{
-    AccessCtx, Action, BoxConstraints, CachedText, EventCtx, ImageQuality, LayoutCtx, PaintCtx,
-    PointerEvent, Rect, Size, TextStyle, Widget,
+    AccessCtx, Action, AnimCtx, BoxConstraints, CachedText, EventCtx, ImageQuality, LayoutCtx,
+    PaintCtx, PointerEvent, PointerEventKind, Rect, Size, StatusChange, TextStyle, Widget,
 };
 
 use crate::Theme;
 
 use super::image::{ImageFit, fit_rect};
-use super::visual::{self, Look};
+use super::visual::{self, Fade, Look};
 
 /// A push button showing text and, optionally, an image left of it.
 ///
@@ -46,6 +46,8 @@ pub struct Button {
     access_label: Option<String>,
     /// The pointer whose press may turn into a click.
     press: Press,
+    /// Hover / press colour transition.
+    fade: Fade,
 }
 
 impl Button {
@@ -61,6 +63,7 @@ impl Button {
             enabled: true,
             access_label: None,
             press: Press::default(),
+            fade: Fade::default(),
         }
     }
 
@@ -126,6 +129,8 @@ impl Button {
         if !enabled {
             self.press.clear();
         }
+        // Enabling or disabling changes the look at once.
+        self.fade = Fade::default();
     }
 
     /// Whether the button is enabled (its own flag; an ancestor may still be
@@ -155,6 +160,28 @@ impl Button {
     fn radius(&self) -> f32 {
         self.theme.radius
     }
+
+    /// Points the colour fade at the look the button now has; `pressed`
+    /// says whether a press continues after this event.
+    fn retarget(&mut self, cx: &mut EventCtx<'_>, pressed: bool) {
+        let hovered = self.enabled && cx.is_hovered();
+        let next = Look {
+            hovered,
+            pressed: hovered && pressed,
+            focused: false,
+            disabled: !self.enabled,
+        };
+        if self.fade.retarget(next, &self.theme, cx.motion()) {
+            cx.request_anim_frame();
+        }
+    }
+
+    /// Whether the hover / press colour fade is still running (it runs only
+    /// with [`Motion::Animated`](diegetic::Motion::Animated), for
+    /// [`FADE_SECONDS`](crate::controls::FADE_SECONDS)).
+    pub fn is_fading(&self) -> bool {
+        self.fade.is_running()
+    }
 }
 
 impl Widget for Button {
@@ -183,8 +210,9 @@ impl Widget for Button {
         let side = self.image_side();
         let gap = self.gap();
         let theme = &self.theme;
+        let colors = self.fade.colors(look, theme);
         let p = cx.painter();
-        visual::body(p, body, look, theme);
+        visual::body(p, body, colors, theme);
         // Centre image + text as one row inside the body; a pressed button
         // sinks by one texel.
         let sink = if look.pressed { 1.0 } else { 0.0 };
@@ -229,9 +257,32 @@ impl Widget for Button {
         let size = cx.size();
         let inside = Rect::from_origin_size(Vec2::ZERO, size).contains(event.local)
             && self.hit_shape_contains(event.local, size);
-        if self.press.on_pointer(cx, event, inside) {
+        let clicked = self.press.on_pointer(cx, event, inside);
+        match event.kind {
+            PointerEventKind::Down(_) => self.retarget(cx, cx.is_pressed()),
+            // The core ends the press after this handler.
+            PointerEventKind::Up(_) | PointerEventKind::Cancel => self.retarget(cx, false),
+            _ => {}
+        }
+        if clicked {
             cx.emit(Action::Clicked);
         }
+    }
+
+    fn on_status(&mut self, cx: &mut EventCtx<'_>, status: &StatusChange) {
+        if let StatusChange::Hovered { .. } = status {
+            self.retarget(cx, cx.is_pressed());
+        }
+    }
+
+    fn on_anim_frame(&mut self, cx: &mut AnimCtx<'_>, dt: f32) {
+        if !self.fade.is_running() {
+            return;
+        }
+        if self.fade.advance(dt, cx.motion()) {
+            cx.request_anim_frame();
+        }
+        cx.request_paint();
     }
 
     fn on_activate(&mut self, cx: &mut EventCtx<'_>) {

@@ -23,3 +23,4 @@ pub use image::{Image, ImageFit};
 pub use label::Label;
 pub use progress::ProgressBar;
 pub use slider::{Orientation, Slider};
+pub use visual::FADE_SECONDS;

@@ -2,7 +2,7 @@
 
 use diegetic::render::TextAlign;
 use diegetic::{
-    AccessCtx, BoxConstraints, CachedText, LayoutCtx, PaintCtx, Rect, Size, TextStyle, Widget,
+    AccessCtx, AnimCtx, BoxConstraints, CachedText, LayoutCtx, PaintCtx, Rect, Size, TextStyle, Widget,
 };
 
 use crate::Theme;
@@ -11,9 +11,20 @@ use super::visual;
 
 /// Default width when the constraints leave it unbounded, texels.
 const DEFAULT_WIDTH: f32 = 200.0;
+/// One sweep of the indeterminate segment across the bar, seconds.
+pub const INDETERMINATE_PERIOD: f32 = 1.6;
+/// The indeterminate segment's length as a fraction of the bar.
+const SEGMENT: f32 = 0.3;
+/// Where a still (not animating) indeterminate segment sits: mid-sweep, so
+/// it reads as "busy" rather than "empty".
+const STILL_PHASE: f32 = 0.5;
 
 /// A horizontal bar filled to a fraction in `0.0..=1.0`, optionally with the
-/// percentage written on it. Not interactive.
+/// percentage written on it; or, while the amount is unknown
+/// ([`ProgressBar::indeterminate`]), a segment sweeping across it (moving
+/// with [`Motion::Animated`](diegetic::Motion::Animated), one sweep per
+/// [`INDETERMINATE_PERIOD`] seconds; still mid-bar otherwise). Not
+/// interactive.
 ///
 /// Size: the available width (200 texels when unbounded) × a thin bar, or
 /// `control_height` tall with the percentage shown; clamped to the constraints.
@@ -33,6 +44,10 @@ pub struct ProgressBar {
     caption: CachedText,
     theme: Theme,
     width: Option<f32>,
+    /// Sweep phase in `0.0..1.0` while indeterminate; `None`: determinate.
+    sweep: Option<f32>,
+    /// An animation frame is pending (the sweep is moving).
+    sweeping: bool,
 }
 
 impl ProgressBar {
@@ -46,9 +61,39 @@ impl ProgressBar {
             theme,
             width: None,
             access_label: None,
+            sweep: None,
+            sweeping: false,
         };
         bar.set_progress(progress);
         bar
+    }
+
+    /// A bar for a task of unknown length: a segment sweeps across it.
+    pub fn indeterminate() -> ProgressBar {
+        let mut bar = ProgressBar::new(0.0);
+        bar.set_indeterminate();
+        bar
+    }
+
+    /// Switches to the indeterminate look (until the next
+    /// [`ProgressBar::set_progress`]). Through `downcast_mut` this relays
+    /// out, which starts the sweep.
+    pub fn set_indeterminate(&mut self) {
+        if self.sweep.is_none() {
+            self.sweep = Some(STILL_PHASE);
+        }
+    }
+
+    /// Whether the amount is unknown (see [`ProgressBar::indeterminate`]).
+    pub fn is_indeterminate(&self) -> bool {
+        self.sweep.is_some()
+    }
+
+    /// The moving segment for a bar at `bar` (canvas texels), cut to it.
+    fn segment(&self, bar: Rect, phase: f32) -> Rect {
+        let len = (bar.width() * SEGMENT).round();
+        let x = (bar.min.x - len + (bar.width() + len) * phase).round();
+        Rect::new(x, bar.min.y, len, bar.height()).intersect(&bar)
     }
 
     fn caption_style(theme: &Theme) -> TextStyle {
@@ -86,8 +131,10 @@ impl ProgressBar {
         self.progress
     }
 
-    /// Sets the fraction done (clamped; NaN is 0). Through `downcast_mut` this repaints.
+    /// Sets the fraction done (clamped; NaN is 0), leaving the indeterminate
+    /// look. Through `downcast_mut` this repaints.
     pub fn set_progress(&mut self, progress: f32) {
+        self.sweep = None;
         self.progress = if progress.is_nan() {
             0.0
         } else {
@@ -108,7 +155,12 @@ impl ProgressBar {
 }
 
 impl Widget for ProgressBar {
-    fn layout(&mut self, _cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
+    fn layout(&mut self, cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
+        // Layout runs after insertion and after every edit: start sweeping.
+        if self.sweep.is_some() && !self.sweeping && cx.motion().is_animated() {
+            self.sweeping = true;
+            cx.request_anim_frame();
+        }
         let w = self.width.unwrap_or(if bc.max.width.is_finite() {
             bc.max.width
         } else {
@@ -133,7 +185,12 @@ impl Widget for ProgressBar {
         let accent = if disabled { t.disabled } else { t.accent };
         let p = cx.painter();
         p.fill_rounded_rect(bar, r, t.surface);
-        if fill_w > 0.0 {
+        if let Some(phase) = self.sweep {
+            let seg = self.segment(bar, phase);
+            if !seg.is_empty() {
+                p.with_clip(seg, |p| p.fill_rounded_rect(bar, r, accent));
+            }
+        } else if fill_w > 0.0 {
             let fill = Rect::new(bar.min.x, bar.min.y, fill_w, bar.height());
             p.with_clip(fill, |p| p.fill_rounded_rect(bar, r, accent));
         }
@@ -143,7 +200,7 @@ impl Widget for ProgressBar {
             t.border_width,
             if disabled { t.disabled } else { t.border },
         );
-        if self.show_percentage {
+        if self.show_percentage && self.sweep.is_none() {
             let text_color = if disabled { t.disabled } else { t.text };
             // The caption reads in the text colour over the track and in the
             // on-accent colour over the filled part.
@@ -162,6 +219,23 @@ impl Widget for ProgressBar {
         }
     }
 
+    fn on_anim_frame(&mut self, cx: &mut AnimCtx<'_>, dt: f32) {
+        self.sweeping = false;
+        let Some(phase) = self.sweep else { return };
+        if !cx.motion().is_animated() {
+            if phase != STILL_PHASE {
+                self.sweep = Some(STILL_PHASE);
+                cx.request_paint();
+            }
+            return;
+        }
+        let next = (phase + dt / INDETERMINATE_PERIOD).fract();
+        self.sweep = Some(if next.is_finite() { next } else { 0.0 });
+        cx.request_paint();
+        self.sweeping = true;
+        cx.request_anim_frame();
+    }
+
     fn accessibility_role(&self) -> diegetic::accesskit::Role {
         diegetic::accesskit::Role::ProgressIndicator
     }
@@ -170,10 +244,14 @@ impl Widget for ProgressBar {
         if let Some(l) = &self.access_label {
             node.set_label(l.as_str());
         }
-        node.set_numeric_value(f64::from(self.progress));
-        node.set_min_numeric_value(0.0);
-        node.set_max_numeric_value(1.0);
-        node.set_value(self.caption.text());
+        // No value while indeterminate: assistive technology then announces
+        // a busy indicator rather than "0%".
+        if self.sweep.is_none() {
+            node.set_numeric_value(f64::from(self.progress));
+            node.set_min_numeric_value(0.0);
+            node.set_max_numeric_value(1.0);
+            node.set_value(self.caption.text());
+        }
     }
 
     // Pointer-transparent (display only): a press on it reaches what lies below.

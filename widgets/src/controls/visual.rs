@@ -112,11 +112,12 @@ pub(crate) fn focus_ring(p: &mut Painter<'_>, rect: Rect, radius: f32, theme: &T
     );
 }
 
-/// A raised control body: fill plus outline, snapped to texels.
-pub(crate) fn body(p: &mut Painter<'_>, rect: Rect, look: Look, theme: &Theme) {
+/// A raised control body: fill plus outline (e.g. from [`Fade::colors`]),
+/// snapped to texels.
+pub(crate) fn body(p: &mut Painter<'_>, rect: Rect, (fill, border): (Color, Color), theme: &Theme) {
     let r = snap(rect);
-    p.fill_rounded_rect(r, theme.radius, look.fill(theme));
-    p.stroke_rounded_rect(r, theme.radius, theme.border_width, look.border(theme));
+    p.fill_rounded_rect(r, theme.radius, fill);
+    p.stroke_rounded_rect(r, theme.radius, theme.border_width, border);
 }
 
 /// Measured size of `text` laid out within `max_width` texels (`INFINITY`:
@@ -155,4 +156,86 @@ pub(crate) fn text_left(
     p.push_clip(rect);
     p.draw_text(layout, origin, color);
     p.pop_clip();
+}
+
+/// How long a control's colours take to follow a hover / press change,
+/// seconds (with [`Motion::Animated`](diegetic::Motion::Animated)).
+pub const FADE_SECONDS: f32 = 0.12;
+
+/// A raised control's body colours easing from one look to the next.
+///
+/// Events say where the look goes ([`Fade::retarget`]); the animation pass
+/// moves time on ([`Fade::advance`]); paint mixes from the colours at the
+/// start towards the colours of the look it sees *now*, so a settled fade
+/// paints exactly the instant look, and a full repaint at any moment equals
+/// the incremental one (both read the same state).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct Fade {
+    /// The look the last change went towards.
+    target: Look,
+    /// Fill and border when the running fade started.
+    from: (Color, Color),
+    /// Seconds into the running fade; `None`: settled.
+    elapsed: Option<f32>,
+}
+
+/// Smoothstep: gentle start and end.
+fn ease(t: f32) -> f32 {
+    let t = t.clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
+}
+
+impl Fade {
+    fn progress(&self) -> Option<f32> {
+        self.elapsed.map(|e| ease(e / FADE_SECONDS))
+    }
+
+    /// Fill and border for the look `now` (what paint sees).
+    pub fn colors(&self, now: Look, theme: &Theme) -> (Color, Color) {
+        let to = (now.fill(theme), now.border(theme));
+        match self.progress() {
+            None => to,
+            Some(t) => (mix(self.from.0, to.0, t), mix(self.from.1, to.1, t)),
+        }
+    }
+
+    /// The look changes to `next` (from an event handler). Returns whether
+    /// an animation frame must be requested (a fade started from rest).
+    pub fn retarget(&mut self, next: Look, theme: &Theme, motion: diegetic::Motion) -> bool {
+        let same = |a: Look, b: Look| a.fill(theme) == b.fill(theme) && a.border(theme) == b.border(theme);
+        if same(next, self.target) {
+            self.target = next;
+            return false;
+        }
+        let current = self.colors(self.target, theme);
+        let was_running = self.elapsed.is_some();
+        self.target = next;
+        if motion.is_animated() {
+            self.from = current;
+            self.elapsed = Some(0.0);
+            !was_running
+        } else {
+            self.elapsed = None;
+            false
+        }
+    }
+
+    /// Moves the fade on by `dt` seconds. Returns whether it is still
+    /// running (then the caller asks for the next frame); either way the
+    /// caller repaints.
+    pub fn advance(&mut self, dt: f32, motion: diegetic::Motion) -> bool {
+        let Some(e) = self.elapsed else { return false };
+        let e = e + dt;
+        if !motion.is_animated() || e >= FADE_SECONDS || e.is_nan() {
+            self.elapsed = None;
+            return false;
+        }
+        self.elapsed = Some(e);
+        true
+    }
+
+    /// Whether a fade is running.
+    pub fn is_running(&self) -> bool {
+        self.elapsed.is_some()
+    }
 }

@@ -17,7 +17,7 @@ use diegetic::accesskit;
 use diegetic::glam::Vec2;
 use diegetic::render::TextWrap;
 use diegetic::{
-    AccessCtx, Action, BoxConstraints, CachedText, EventCtx, Key, KeyEvent, LayoutCtx, PaintCtx,
+    AccessCtx, Action, AnimCtx, BoxConstraints, CachedText, EventCtx, Key, KeyEvent, LayoutCtx, PaintCtx,
     PointerButton, PointerEvent, PointerEventKind, PointerId, Rect, Size, StatusChange, TextStyle,
     Widget,
 };
@@ -26,6 +26,8 @@ use crate::Theme;
 
 /// Width of the caret bar, texels.
 const CARET_WIDTH: f32 = 2.0;
+/// How long the blinking caret stays shown, then hidden, seconds.
+pub const CARET_BLINK: f32 = 0.53;
 /// Width the field asks for when its parent leaves it unbounded, texels.
 const DEFAULT_WIDTH: f32 = 240.0;
 
@@ -50,6 +52,9 @@ pub struct TextInput {
     /// How far the text is scrolled left, texels.
     scroll_x: f32,
     drag: Option<PointerId>,
+    /// Seconds into the current blink cycle (`0..2 * CARET_BLINK`), while
+    /// the caret blinks (focused, [`Motion::Animated`]); `None`: steady.
+    blink: Option<f32>,
 }
 
 impl TextInput {
@@ -74,6 +79,7 @@ impl TextInput {
             width: DEFAULT_WIDTH,
             scroll_x: 0.0,
             drag: None,
+            blink: None,
         }
     }
 
@@ -156,6 +162,48 @@ impl TextInput {
         Rect::new(x, field.center().y - h / 2.0, CARET_WIDTH, h)
     }
 
+    /// Where the caret's pixels are for a field at `field`, canvas texels:
+    /// [`TextInput::caret_rect`] snapped to whole columns and cut to the
+    /// text area. A blink repaints exactly this.
+    pub fn caret_paint_rect(&self, field: Rect) -> Rect {
+        let c = self.caret_rect(field);
+        Rect::new(c.min.x.round(), c.min.y, CARET_WIDTH, c.height()).intersect(&self.inner(field))
+    }
+
+    /// Whether the caret is drawn when focused: always, unless it blinks and
+    /// is in the hidden half of its cycle.
+    pub fn caret_shown(&self) -> bool {
+        self.blink.is_none_or(|t| t < CARET_BLINK)
+    }
+
+    /// The text area (text, selection and caret are clipped to it).
+    fn inner(&self, r: Rect) -> Rect {
+        let t = &self.theme;
+        Rect::from_min_max(
+            Vec2::new(r.min.x + t.padding * 0.5, r.min.y + t.border_width),
+            Vec2::new(r.max.x - t.padding * 0.5, r.max.y - t.border_width),
+        )
+    }
+
+    /// Starts the blink cycle over, caret shown (focus gained, typing, caret
+    /// moved); steady unless motion is on.
+    fn restart_blink(&mut self, cx: &mut EventCtx<'_>) {
+        if cx.motion().is_animated() && cx.is_focused() {
+            if self.blink.is_none() {
+                cx.request_anim_frame();
+            }
+            self.blink = Some(0.0);
+        } else {
+            self.stop_blink(cx);
+        }
+    }
+
+    fn stop_blink(&mut self, cx: &mut EventCtx<'_>) {
+        if self.blink.take().is_some() {
+            cx.cancel_anim_frame();
+        }
+    }
+
     fn caret_offset(&self) -> f32 {
         self.text
             .current_layout()
@@ -186,6 +234,8 @@ impl TextInput {
             cx.emit(Action::TextChanged(self.editor.text().to_owned()));
             cx.request_accessibility();
         }
+        // The whole field repaints (layout), so a hidden caret shows again.
+        self.restart_blink(cx);
         cx.request_layout();
     }
 
@@ -258,10 +308,7 @@ impl Widget for TextInput {
         let p = cx.painter();
         p.fill_rounded_rect(r, t.radius, t.popup);
         p.stroke_rounded_rect(r.inflate(-half), t.radius, t.border_width, border);
-        let inner = Rect::from_min_max(
-            Vec2::new(r.min.x + t.padding * 0.5, r.min.y + t.border_width),
-            Vec2::new(r.max.x - t.padding * 0.5, r.max.y - t.border_width),
-        );
+        let inner = self.inner(r);
         let origin = self.text_origin(r);
         p.push_clip(inner);
         if self.editor.text().is_empty() {
@@ -285,7 +332,7 @@ impl Widget for TextInput {
             let color = if disabled { t.disabled } else { t.text };
             p.draw_text(l, origin, color);
         }
-        if focused && !disabled {
+        if focused && !disabled && self.caret_shown() {
             let caret = self.caret_rect(r);
             p.fill_rect(
                 Rect::new(
@@ -402,9 +449,43 @@ impl Widget for TextInput {
     }
 
     fn on_status(&mut self, cx: &mut EventCtx<'_>, status: &StatusChange) {
-        if let StatusChange::Focused(_) = status {
+        if let StatusChange::Focused(focused) = *status {
+            if focused {
+                self.restart_blink(cx);
+            } else {
+                self.stop_blink(cx);
+            }
             cx.request_paint();
         }
+    }
+
+    fn on_anim_frame(&mut self, cx: &mut AnimCtx<'_>, dt: f32) {
+        let animate = cx.is_focused() && cx.motion().is_animated();
+        let Some(t) = self.blink else {
+            // Motion was just turned on while focused (`Ui::set_motion`).
+            if animate {
+                self.blink = Some(0.0);
+                cx.request_anim_frame();
+            }
+            return;
+        };
+        if !animate {
+            // Focus went without a status change reaching us, or motion was
+            // turned off: settle on the steady caret.
+            self.blink = None;
+            if t >= CARET_BLINK {
+                cx.request_paint();
+            }
+            return;
+        }
+        let shown = self.caret_shown();
+        let next = (t + dt) % (2.0 * CARET_BLINK);
+        self.blink = Some(if next.is_finite() { next } else { 0.0 });
+        if self.caret_shown() != shown {
+            let field = cx.rect();
+            cx.request_paint_rect(self.caret_paint_rect(field).translate(-field.min));
+        }
+        cx.request_anim_frame();
     }
 
     fn accepts_pointer(&self) -> bool {
