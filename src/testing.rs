@@ -66,6 +66,12 @@ impl Harness {
         self.ui.update();
     }
 
+    /// Moves animations on by `dt` seconds ([`Ui::advance`]): a scripted
+    /// clock, so a test decides exactly how much time passes.
+    pub fn advance(&mut self, dt: f32) {
+        self.ui.advance(dt);
+    }
+
     /// The base root. `None` when the tree has no root.
     pub fn root(&self) -> Option<WidgetId> {
         self.ui.root()

@@ -4,9 +4,12 @@
 //! One test binary for the crate (each module below used to be a binary of
 //! its own): fewer binaries to link when the library changes.
 
+#[path = "../../../tests/support/alloc_counter.rs"]
+mod alloc_counter;
 #[path = "../common/mod.rs"]
 mod common;
 
+mod animation;
 mod button;
 mod containers;
 mod display;
