@@ -10,6 +10,7 @@ mod alloc_counter;
 mod common;
 
 mod animation;
+mod animation_props;
 mod button;
 mod containers;
 mod display;
