@@ -8,6 +8,7 @@ mod alloc_counter;
 #[path = "../common/mod.rs"]
 mod common;
 
+mod anim;
 mod golden;
 mod idle;
 mod layout_cache;
