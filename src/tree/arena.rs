@@ -449,14 +449,4 @@ impl Tree {
             }
         }
     }
-
-    /// Clears the given flag bits on every live widget.
-    #[cfg_attr(not(test), allow(dead_code))]
-    pub fn clear_flags(&mut self, bits: u8) {
-        for slot in &mut self.slots {
-            if let Some(n) = slot.node.as_mut() {
-                n.st.flags.remove(bits);
-            }
-        }
-    }
 }

@@ -50,9 +50,7 @@ impl Ui {
             return;
         }
         let dt = clamp_dt(dt);
-        let Ui {
-            tree, st, anim, ..
-        } = self;
+        let Ui { tree, st, anim, .. } = self;
         anim.stack.clear();
         let roots = st.root.into_iter().chain(st.popups.iter().map(|p| p.root));
         for r in roots {

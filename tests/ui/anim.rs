@@ -4,15 +4,17 @@
 //! `is_animating` at once; `request_paint_rect` damages just that part and
 //! stays exact; `Panel::advance` drives it too.
 
+#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+
 use crate::alloc_counter::allocations;
 use crate::common::Shared;
 
 use diegetic::glam::Vec3;
 use diegetic::render::Canvas;
 use diegetic::{
-    AnimCtx, BoxConstraints, Color, EventCtx, LayoutCtx, PaintCtx, Panel, PixelRect,
-    PointerButton, PointerEvent, PointerEventKind, PointerId, PointerInput, PopupOptions,
-    QuadSurface, Rect, Size, Ui, Widget, WidgetId,
+    AnimCtx, BoxConstraints, Color, EventCtx, LayoutCtx, PaintCtx, Panel, PixelRect, PointerButton,
+    PointerEvent, PointerEventKind, PointerId, PointerInput, PopupOptions, QuadSurface, Rect, Size,
+    Ui, Widget, WidgetId,
 };
 
 /// Counts frames and records `dt`; a click asks for `frames` more frames,
@@ -120,7 +122,10 @@ fn setup(frames: u32) -> Setup {
     let holder_frames = Shared::new(Vec::new());
     let mut ui = Ui::new(Size::new(120.0, 40.0));
     let root = ui.set_root(Holder {
-        kids: vec![Rect::new(10.0, 10.0, 40.0, 10.0), Rect::new(60.0, 10.0, 40.0, 10.0)],
+        kids: vec![
+            Rect::new(10.0, 10.0, 40.0, 10.0),
+            Rect::new(60.0, 10.0, 40.0, 10.0),
+        ],
         frames: holder_frames.clone(),
     });
     let tickers = (0..2)
@@ -137,8 +142,16 @@ fn setup(frames: u32) -> Setup {
 
 fn click(ui: &mut Ui, id: WidgetId) {
     let c = ui.rect(id).unwrap().center();
-    ui.pointer_event(PointerId::MOUSE, PointerInput::Down(PointerButton::Primary), c);
-    ui.pointer_event(PointerId::MOUSE, PointerInput::Up(PointerButton::Primary), c);
+    ui.pointer_event(
+        PointerId::MOUSE,
+        PointerInput::Down(PointerButton::Primary),
+        c,
+    );
+    ui.pointer_event(
+        PointerId::MOUSE,
+        PointerInput::Up(PointerButton::Primary),
+        c,
+    );
 }
 
 fn exact(ui: &mut Ui) -> Vec<PixelRect> {
@@ -175,7 +188,15 @@ fn only_requesters_get_frames_once_per_request_with_clamped_dt() {
     // 1 frame for the click's request + 6 re-requests, then it stops.
     assert_eq!(
         *s.seen.borrow(),
-        vec![0.25, 0.0, 0.0, Ui::MAX_FRAME_TIME, Ui::MAX_FRAME_TIME, 0.0, 0.5]
+        vec![
+            0.25,
+            0.0,
+            0.0,
+            Ui::MAX_FRAME_TIME,
+            Ui::MAX_FRAME_TIME,
+            0.0,
+            0.5
+        ]
     );
     assert!(!s.ui.is_animating());
     assert!(
@@ -229,7 +250,11 @@ fn cancelling_or_removing_the_animator_stops_animating_at_once() {
     assert!(!s.ui.is_animating(), "nothing left animating");
     let before = s.seen.borrow().len();
     s.ui.advance(0.1);
-    assert_eq!(s.seen.borrow().len(), before, "no frame after cancel / removal");
+    assert_eq!(
+        s.seen.borrow().len(),
+        before,
+        "no frame after cancel / removal"
+    );
     exact(&mut s.ui);
 }
 

@@ -11,8 +11,8 @@ mod bar;
 use diegetic::accesskit;
 use diegetic::glam::Vec2;
 use diegetic::{
-    AccessCtx, AnimCtx, BoxConstraints, EventCtx, InsertCtx, LayoutCtx, PointerEvent, PointerEventKind,
-    PointerId, Rect, Size, StatusChange, Widget, WidgetId,
+    AccessCtx, AnimCtx, BoxConstraints, EventCtx, InsertCtx, LayoutCtx, PointerEvent,
+    PointerEventKind, PointerId, Rect, Size, StatusChange, Widget, WidgetId,
 };
 
 use crate::Theme;

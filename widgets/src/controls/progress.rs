@@ -2,7 +2,8 @@
 
 use diegetic::render::TextAlign;
 use diegetic::{
-    AccessCtx, AnimCtx, BoxConstraints, CachedText, LayoutCtx, PaintCtx, Rect, Size, TextStyle, Widget,
+    AccessCtx, AnimCtx, BoxConstraints, CachedText, LayoutCtx, PaintCtx, Rect, Size, TextStyle,
+    Widget,
 };
 
 use crate::Theme;

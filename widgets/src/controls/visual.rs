@@ -202,7 +202,8 @@ impl Fade {
     /// The look changes to `next` (from an event handler). Returns whether
     /// an animation frame must be requested (a fade started from rest).
     pub fn retarget(&mut self, next: Look, theme: &Theme, motion: diegetic::Motion) -> bool {
-        let same = |a: Look, b: Look| a.fill(theme) == b.fill(theme) && a.border(theme) == b.border(theme);
+        let same =
+            |a: Look, b: Look| a.fill(theme) == b.fill(theme) && a.border(theme) == b.border(theme);
         if same(next, self.target) {
             self.target = next;
             return false;

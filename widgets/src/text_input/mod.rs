@@ -17,9 +17,9 @@ use diegetic::accesskit;
 use diegetic::glam::Vec2;
 use diegetic::render::TextWrap;
 use diegetic::{
-    AccessCtx, Action, AnimCtx, BoxConstraints, CachedText, EventCtx, Key, KeyEvent, LayoutCtx, PaintCtx,
-    PointerButton, PointerEvent, PointerEventKind, PointerId, Rect, Size, StatusChange, TextStyle,
-    Widget,
+    AccessCtx, Action, AnimCtx, BoxConstraints, CachedText, EventCtx, Key, KeyEvent, LayoutCtx,
+    PaintCtx, PointerButton, PointerEvent, PointerEventKind, PointerId, Rect, Size, StatusChange,
+    TextStyle, Widget,
 };
 
 use crate::Theme;

@@ -12,8 +12,8 @@ use diegetic::glam::Vec2;
 use diegetic::render::{Canvas, PixelRect};
 use diegetic::testing::Harness;
 use diegetic::{Motion, PointerId, Rect, Size, WidgetId};
-use diegetic_widgets::text_input::CARET_BLINK;
 use diegetic_widgets::controls::FADE_SECONDS;
+use diegetic_widgets::text_input::CARET_BLINK;
 use diegetic_widgets::{Button, Column, Label, ProgressBar, ScrollView, TextInput};
 
 const FIELD: Rect = Rect {
@@ -79,7 +79,10 @@ fn caret_blink_repaints_only_the_caret_frame_after_frame() {
         h.advance(CARET_BLINK);
         assert_ne!(caret_shown(&h, id), shown, "blink {i} toggles");
         let damage = render_exact(&mut h, "a blink");
-        assert_eq!(damage, expected, "blink {i}: the caret's rect, not the field's");
+        assert_eq!(
+            damage, expected,
+            "blink {i}: the caret's rect, not the field's"
+        );
         assert!(h.ui().is_animating());
     }
     // At 60 Hz most frames change nothing; the toggle frame damages the caret.
@@ -123,7 +126,10 @@ fn unfocused_field_stops_animating_and_its_idle_frames_are_free() {
     h.ui_mut().set_focus(None).unwrap();
     assert!(!h.ui().is_animating(), "no focus, no blink: at once");
     render_exact(&mut h, "unfocus");
-    assert!(caret_shown(&h, id), "the steady caret is back for next time");
+    assert!(
+        caret_shown(&h, id),
+        "the steady caret is back for next time"
+    );
     // Warm frame, then measured frames: nothing walks, paints or allocates.
     h.ui_mut().advance(0.016);
     assert!(h.ui_mut().render().is_empty());
@@ -131,7 +137,10 @@ fn unfocused_field_stops_animating_and_its_idle_frames_are_free() {
     let a0 = allocations();
     for _ in 0..100 {
         h.ui_mut().advance(0.016);
-        assert!(h.ui_mut().render().is_empty(), "an idle frame has no damage");
+        assert!(
+            h.ui_mut().render().is_empty(),
+            "an idle frame has no damage"
+        );
     }
     assert_eq!(allocations() - a0, 0, "idle animated frames allocated");
     assert!(h.canvas().pixels() == &before[..]);
@@ -198,11 +207,17 @@ fn hover_and_press_fades_settle_on_exactly_the_instant_look_then_stop() {
     h.advance(FADE_SECONDS / 2.0);
     render_exact(&mut h, "mid fade");
     let mid = probe(&h);
-    assert!(mid != rest_px && mid != hover_px, "half-way is in between: {mid:?}");
+    assert!(
+        mid != rest_px && mid != hover_px,
+        "half-way is in between: {mid:?}"
+    );
     h.advance(FADE_SECONDS / 2.0);
     assert!(!fading(&h, b), "done after FADE_SECONDS");
     render_exact(&mut h, "settled");
-    assert!(h.canvas().pixels() == instant.canvas().pixels(), "settled = instant");
+    assert!(
+        h.canvas().pixels() == instant.canvas().pixels(),
+        "settled = instant"
+    );
     assert!(!h.ui().is_animating(), "a settled fade stops animating");
     h.advance(0.1);
     assert!(h.render().is_empty());
@@ -233,7 +248,10 @@ fn hover_and_press_fades_settle_on_exactly_the_instant_look_then_stop() {
 fn indeterminate_progress_sweeps_with_exact_partial_repaint() {
     let mut h = Harness::new(
         Size::new(240.0, 40.0),
-        Place::new().at(Rect::new(10.0, 10.0, 200.0, 20.0), ProgressBar::indeterminate()),
+        Place::new().at(
+            Rect::new(10.0, 10.0, 200.0, 20.0),
+            ProgressBar::indeterminate(),
+        ),
     );
     let id = child(&h, 0);
     let still = render_exact(&mut h, "still");
@@ -317,7 +335,10 @@ fn scroll_to_glides_with_motion_and_jumps_without() {
     render_exact(&mut h, "landed");
     assert_eq!(offset(&h, id), 100.0);
     assert!(!h.ui().is_animating());
-    assert!(h.canvas().pixels() == jump.canvas().pixels(), "lands where a jump lands");
+    assert!(
+        h.canvas().pixels() == jump.canvas().pixels(),
+        "lands where a jump lands"
+    );
 }
 
 /// Every animated standard widget in one UI.
@@ -331,7 +352,10 @@ fn busy_ui() -> Harness {
         Place::new()
             .at(FIELD, TextInput::with_text("script"))
             .at(Rect::new(10.0, 60.0, 120.0, 36.0), Button::new("Go"))
-            .at(Rect::new(10.0, 110.0, 200.0, 16.0), ProgressBar::indeterminate())
+            .at(
+                Rect::new(10.0, 110.0, 200.0, 16.0),
+                ProgressBar::indeterminate(),
+            )
             .at(Rect::new(220.0, 60.0, 70.0, 130.0), ScrollView::new(col)),
     );
     h.ui_mut().set_motion(Motion::Animated);
@@ -369,8 +393,10 @@ fn the_same_dt_script_gives_the_same_pixels_and_odd_steps_are_harmless() {
         let da = render_exact(&mut a, "script");
         let db = b.render();
         assert_eq!(da, db, "step {i} (dt {dt})");
-        assert!(a.canvas().pixels() == b.canvas().pixels(), "step {i} (dt {dt})");
+        assert!(
+            a.canvas().pixels() == b.canvas().pixels(),
+            "step {i} (dt {dt})"
+        );
     }
     assert!(a.ui().is_animating(), "the caret and the bar go on");
 }
-

@@ -67,11 +67,17 @@ fn ui() -> Harness {
     let mut h = Harness::new(
         Size::new(300.0, 170.0),
         Place::new()
-            .at(Rect::new(8.0, 8.0, 200.0, 34.0), TextInput::with_text("edit me"))
+            .at(
+                Rect::new(8.0, 8.0, 200.0, 34.0),
+                TextInput::with_text("edit me"),
+            )
             .at(Rect::new(8.0, 50.0, 90.0, 34.0), Button::new("One"))
             // Overlaps the first button: a fade under a neighbour.
             .at(Rect::new(80.0, 60.0, 90.0, 34.0), Button::new("Two"))
-            .at(Rect::new(8.0, 100.0, 190.0, 14.0), ProgressBar::indeterminate())
+            .at(
+                Rect::new(8.0, 100.0, 190.0, 14.0),
+                ProgressBar::indeterminate(),
+            )
             .at(Rect::new(210.0, 8.0, 80.0, 150.0), ScrollView::new(col)),
     );
     h.ui_mut().set_motion(Motion::Animated);
