@@ -288,7 +288,7 @@ impl Ui {
     ///    run as events arrive, against current geometry.
     /// 2. **Animation** ([`Ui::advance`]`(dt)`, time from the host): the
     ///    widgets that requested a frame run
-    ///    [`Widget::on_anim_frame`](crate::Widget::on_anim_frame); nothing is
+    ///    [`Widget::on_anim_frame`]; nothing is
     ///    walked when nothing animates.
     /// 3. **Update** (this method): layout of what asked, then compose
     ///    (absolute rects, clips, paint order, hit index, geometric damage).
