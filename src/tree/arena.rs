@@ -39,6 +39,11 @@ pub(crate) struct Tree {
     /// Whether widgets animate (`Ui::set_motion`); here so every context
     /// (layout included) can read it.
     pub motion: crate::widget::Motion,
+    /// Partial repaints asked for since the last render (`request_paint_rect`):
+    /// per widget, the union of its rects, texels relative to its rect's
+    /// top-left. A side list rather than a `NodeState` field: few widgets
+    /// (a blinking caret) ask, so nodes stay compact and clearing is O(1).
+    pub paint_parts: smallvec::SmallVec<[(WidgetId, Rect); 2]>,
 }
 
 /// An accessible name given to a widget from outside (`WidgetMut`).
@@ -152,8 +157,11 @@ impl Tree {
         if local.is_empty() || !local.min.is_finite() || !local.max.is_finite() {
             return;
         }
+        match self.paint_parts.iter_mut().find(|(w, _)| *w == id) {
+            Some((_, r)) => *r = r.union(&local),
+            None => self.paint_parts.push((id, local)),
+        }
         let Some(n) = self.get_mut(id) else { return };
-        n.st.paint_rect = n.st.paint_rect.union(&local);
         let parent = n.parent;
         n.st.flags.insert(WidgetFlags::NEEDS_PAINT);
         let mut cur = parent;
@@ -445,8 +453,8 @@ impl Tree {
         for slot in &mut self.slots {
             if let Some(n) = slot.node.as_mut() {
                 n.st.flags.remove(WidgetFlags::PAINT);
-                n.st.paint_rect = Rect::ZERO;
             }
         }
+        self.paint_parts.clear();
     }
 }

@@ -59,10 +59,6 @@ pub(crate) struct NodeState {
     /// renderer damages it when it changes, when the widget requests paint and
     /// when the widget is removed.
     pub paint_bounds: Rect,
-    /// A repaint of part of the widget, texels relative to its rect's
-    /// top-left ([`Rect::ZERO`]: none): the union of its
-    /// `request_paint_rect` calls since the last render.
-    pub paint_rect: Rect,
 }
 
 impl Default for NodeState {
@@ -85,7 +81,6 @@ impl Default for NodeState {
             layer: 0,
             placed: false,
             paint_bounds: Rect::ZERO,
-            paint_rect: Rect::ZERO,
         }
     }
 }

@@ -220,14 +220,6 @@ impl Ui {
                 continue;
             };
             if !node.st.flags.request_paint() {
-                let part = node.st.paint_rect;
-                if !part.is_empty() {
-                    // Its paint bounds did not change (a state change that
-                    // moves them requests a whole repaint), so the
-                    // remembered ones are current.
-                    let abs = part.translate(item.rect().min);
-                    self.gfx.dirty.add(abs.intersect(&item.paint_bounds()));
-                }
                 continue;
             }
             let new = paint_bounds_of(node.widget.as_deref(), item.rect(), item.clip());
@@ -235,6 +227,21 @@ impl Ui {
             item.set_paint_bounds(new);
             self.gfx.dirty.add(old);
             self.gfx.dirty.add(new);
+        }
+        for &(id, part) in &self.tree.paint_parts {
+            // A whole repaint already covers it; hidden or stale widgets
+            // have nothing on the canvas to repaint.
+            let Some(st) = self.tree.state(id) else {
+                continue;
+            };
+            if st.flags.request_paint() || !st.eff_visible {
+                continue;
+            }
+            // Its paint bounds did not change (a state change that moves
+            // them requests a whole repaint), so the remembered ones are
+            // current.
+            let abs = part.translate(st.abs_rect.min);
+            self.gfx.dirty.add(abs.intersect(&st.paint_bounds));
         }
     }
 }
