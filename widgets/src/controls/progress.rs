@@ -25,7 +25,9 @@ const STILL_PHASE: f32 = 0.5;
 /// ([`ProgressBar::indeterminate`]), a segment sweeping across it (moving
 /// with [`Motion::Animated`](diegetic::Motion::Animated), one sweep per
 /// [`INDETERMINATE_PERIOD`] seconds; still mid-bar otherwise). Not
-/// interactive.
+/// interactive. A hidden indeterminate bar keeps sweeping (and keeps
+/// [`Ui::is_animating`](diegetic::Ui::is_animating) true) without painting;
+/// give it a value or remove it to stop.
 ///
 /// Size: the available width (200 texels when unbounded) × a thin bar, or
 /// `control_height` tall with the percentage shown; clamped to the constraints.
