@@ -195,3 +195,26 @@ fn a_closed_sphere_mesh_passes() {
     let report = check_raycaster(&mesh, &options);
     assert!(report.is_ok(), "{report}");
 }
+
+#[test]
+fn height_field_passes() {
+    use diegetic::terrain::HeightField;
+    // Rolling hills over 64 × 48 samples, 0.5 world units apart, off the origin.
+    let field = HeightField::from_fn(64, 48, 0.5, Vec2::new(-10.0, 4.0), |x, z| {
+        1.5 * (0.21 * x).sin() * (0.17 * z).cos() + 0.05 * x
+    })
+    .expect("field");
+    // Its normals are central differences of the samples (smooth shading), not
+    // the exact bilinear patch's: the kit checks them as shading normals.
+    let options = CheckOptions {
+        shading_normals: true,
+        ..CheckOptions::default()
+    };
+    let report = check_raycaster(&field, &options);
+    assert!(report.is_ok(), "height field: {report}");
+    assert!(report.located() >= 60, "height field: {report}");
+    assert!(report.casts() >= 150, "height field: {report}");
+    // A flat field's normals are exact, so it passes the strict check too.
+    let flat = HeightField::from_fn(8, 8, 2.0, Vec2::ZERO, |_, _| 3.0).expect("flat");
+    assert_passes("flat height field", &flat);
+}

@@ -14,6 +14,7 @@ use diegetic::{BoxConstraints, LayoutCtx, Size, Ui, Widget, WidgetId};
 use diegetic_widgets::{Button, Label};
 
 use crate::alloc_counter::allocations;
+use crate::measure::median;
 
 const WIDGETS: usize = 5_000;
 const COLUMNS: usize = 50;
@@ -35,11 +36,6 @@ impl Widget for FixedGrid {
     fn accepts_pointer(&self) -> bool {
         false
     }
-}
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
 }
 
 pub fn run() {

@@ -14,6 +14,7 @@ mod hittest;
 #[path = "../../tests/support/hit_tree.rs"]
 mod hit_tree;
 // The examples' game menu (the `crt` section's hover frame); only part of it is used here.
+mod measure;
 #[allow(dead_code)]
 #[path = "../common/menu.rs"]
 mod menu;

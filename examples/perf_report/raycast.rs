@@ -12,6 +12,7 @@ use parry3d::query::RayCast;
 use parry3d::shape::FeatureId;
 
 use crate::alloc_counter;
+use crate::measure::{Rng, median, time};
 
 const RAYS: usize = 10_000;
 /// Interleaved timing rounds (each contender once per round).
@@ -20,14 +21,7 @@ const ROUNDS: usize = 15;
 /// scaled per ray.
 const BRUTE_RAYS: usize = 60;
 
-struct Rng(u64);
 impl Rng {
-    fn f(&mut self) -> f32 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 40) as f32 / (1u64 << 24) as f32
-    }
     fn unit(&mut self) -> Vec3 {
         loop {
             let v = Vec3::new(self.f() * 2. - 1., self.f() * 2. - 1., self.f() * 2. - 1.);
@@ -59,18 +53,6 @@ fn displaced_sphere(n: u32) -> (Vec<Vec3>, Vec<Vec2>, Vec<u32>) {
         }
     }
     (p, uv, idx)
-}
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
-}
-
-/// Seconds one call of `f` takes.
-fn time(f: impl FnOnce()) -> f64 {
-    let t = Instant::now();
-    f();
-    t.elapsed().as_secs_f64()
 }
 
 fn brute_force(p: &[Vec3], idx: &[u32], ray: &Ray) -> Option<(f32, u32, f32, f32)> {

@@ -3,8 +3,8 @@
 //! casts against a dense marcher with bisection.
 
 use std::hint::black_box;
-use std::time::Instant;
 
+use crate::measure::{median, time};
 use diegetic::glam::{Vec2, Vec3};
 use diegetic::spline::Spline;
 use diegetic::terrain::{HeightField, Road, RoadStyle, Terrain, TerrainEdit};
@@ -14,17 +14,6 @@ const ROUNDS: usize = 7;
 const RAYS: usize = 4000;
 /// Rays marched per round (the marcher is slow).
 const MARCH_RAYS: usize = 40;
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
-}
-
-fn time(f: impl FnOnce()) -> f64 {
-    let t = Instant::now();
-    f();
-    t.elapsed().as_secs_f64()
-}
 
 fn field() -> HeightField {
     HeightField::from_fn(1024, 1024, 1.0, Vec2::ZERO, |x, z| {

@@ -9,12 +9,12 @@
 //! closest sample (it is also less exact: within about half a sample gap).
 
 use std::hint::black_box;
-use std::time::Instant;
 
 use diegetic::glam::Vec2;
 use diegetic::spline::{CubicBezier, Spline};
 
 use crate::alloc_counter::allocations;
+use crate::measure::{Rng, median, time};
 
 const SEGMENTS: usize = 1_000;
 const QUERIES: usize = 2_000;
@@ -24,27 +24,6 @@ const ROUNDS: usize = 11;
 const BRUTE_SAMPLES: usize = 100;
 /// Queries timed for brute force per round.
 const BRUTE_QUERIES: usize = 4;
-
-struct Rng(u64);
-impl Rng {
-    fn f(&mut self) -> f32 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 40) as f32 / (1u64 << 24) as f32
-    }
-}
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
-}
-
-fn time(f: impl FnOnce()) -> f64 {
-    let t = Instant::now();
-    f();
-    t.elapsed().as_secs_f64()
-}
 
 /// Closest of `BRUTE_SAMPLES` samples per segment: (distance, parameter).
 fn brute_nearest(s: &Spline<Vec2>, q: Vec2) -> (f32, f32) {

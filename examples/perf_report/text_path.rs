@@ -6,8 +6,8 @@
 //! ratio is against.
 
 use std::hint::black_box;
-use std::time::Instant;
 
+use crate::measure::{median, time};
 use diegetic::glam::Vec2;
 use diegetic::render::{
     Canvas, Color, PaintScratch, PathSpacing, PathTextOptions, TextStyle, TextSystem,
@@ -19,17 +19,6 @@ const GLYPHS: usize = 200;
 const ROUNDS: usize = 11;
 /// Layouts per round and contender.
 const REPEATS: usize = 20;
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
-}
-
-fn time(f: impl FnOnce()) -> f64 {
-    let t = Instant::now();
-    f();
-    t.elapsed().as_secs_f64()
-}
 
 pub fn run() {
     // A wave 2,400 texels long: room for 200 glyphs at 14 texels.
