@@ -83,16 +83,16 @@ fn not_clickable_by_default() {
 }
 
 #[test]
-fn describes_itself_as_a_label_named_by_its_text() {
+fn a_clickable_one_is_a_button_named_by_its_text() {
     let mut ui = Ui::new(Size::new(240.0, 300.0));
     let col = ui.set_root(Column::new());
     let id = ui.add_child(col, dial_label()).expect("live");
     let mut screen = Screen::new(&mut ui);
     {
         let n = screen.node(id).expect("node");
-        assert_eq!(n.role(), Role::Label);
+        assert_eq!(n.role(), Role::Button);
         assert_eq!(n.label().as_deref(), Some("ENGINE POWER"));
-        assert_eq!(n.value().as_deref(), Some("ENGINE POWER"));
+        assert_eq!(n.value(), None, "the name is read once, not twice");
         let b = n.data().bounds().expect("bounds");
         let r = ui.rect(id).expect("rect");
         assert_eq!(
@@ -172,4 +172,31 @@ fn a_clickable_caption_is_focusable_and_activates_with_the_keyboard() {
     assert_eq!(h.ui().hit_test(CENTER - Vec2::new(0.0, R + 6.0)), None);
     h.click_at(CENTER - Vec2::new(0.0, R + 6.0));
     assert!(h.pop_action().is_none());
+}
+
+#[test]
+fn a_plain_one_is_a_label_whose_text_is_its_value() {
+    let mut ui = Ui::new(Size::new(240.0, 300.0));
+    let col = ui.set_root(Column::new());
+    let plain = CurvedLabel::new("ENGINE POWER", ArcPath::new(CENTER, R, -PI, PI))
+        .with_size(Size::new(200.0, 120.0));
+    let id = ui.add_child(col, plain).expect("live");
+    let screen = Screen::new(&mut ui);
+    let n = screen.node(id).expect("node");
+    // The same convention as a straight `Label`: AccessKit reads a label's
+    // text from its value.
+    assert_eq!(n.role(), Role::Label);
+    assert_eq!(n.value().as_deref(), Some("ENGINE POWER"));
+    assert!(!n.data().supports_action(accesskit::Action::Focus));
+}
+
+#[test]
+fn a_clickable_one_without_text_takes_no_focus() {
+    let empty = CurvedLabel::new("", ArcPath::new(CENTER, R, -PI, PI))
+        .with_size(Size::new(200.0, 120.0))
+        .clickable();
+    let mut h = Harness::new(Size::new(200.0, 120.0), empty);
+    assert!(!h.ui_mut().focus_next(), "nothing to focus");
+    assert!(!h.ui_mut().activate_focused());
+    assert_eq!(h.pop_action(), None);
 }

@@ -35,7 +35,7 @@ impl TextPath for Circle {
             Vec2::new(-a.sin(), a.cos()),
         )
     }
-    fn curvature(&self, _s: f32) -> f32 {
+    fn curvature_at_distance(&self, _s: f32) -> f32 {
         1.0 / self.r
     }
 }
@@ -57,7 +57,7 @@ impl TextPath for Arc {
     fn point_and_tangent(&self, s: f32) -> (Vec2, Vec2) {
         self.circle.point_and_tangent(s + self.from * self.circle.r)
     }
-    fn curvature(&self, _s: f32) -> f32 {
+    fn curvature_at_distance(&self, _s: f32) -> f32 {
         1.0 / self.circle.r
     }
 }
@@ -78,7 +78,7 @@ impl TextPath for Line {
         let t = (self.b - self.a).normalize_or_zero();
         (self.a + t * s, t)
     }
-    fn curvature(&self, _s: f32) -> f32 {
+    fn curvature_at_distance(&self, _s: f32) -> f32 {
         0.0
     }
 }
@@ -384,7 +384,7 @@ fn bad_input_lays_out_nothing_or_is_ignored() {
         fn point_and_tangent(&self, _s: f32) -> (Vec2, Vec2) {
             (Vec2::NAN, Vec2::ZERO)
         }
-        fn curvature(&self, _s: f32) -> f32 {
+        fn curvature_at_distance(&self, _s: f32) -> f32 {
             f32::NAN
         }
     }
@@ -558,7 +558,7 @@ fn splines_are_text_paths() {
     let spline = Spline::closed(&points).expect("spline");
     assert!(TextPath::is_closed(&spline));
     assert!((TextPath::length(&spline) - TAU * r).abs() < 0.05);
-    assert!((TextPath::curvature(&spline, 10.0) - 1.0 / r).abs() < 1e-3);
+    assert!((TextPath::curvature_at_distance(&spline, 10.0) - 1.0 / r).abs() < 1e-3);
     let mids = straight_mids(&ts, TEXT);
     let s0 = 30.0;
     let opts = PathTextOptions::default()

@@ -329,3 +329,17 @@ fn vertical_rays_hit_the_sampled_height_and_report_the_frame() {
     assert!(f.locate(Vec2::new(1.5, 0.5)).is_none());
     assert!(f.locate(Vec2::NAN).is_none());
 }
+
+#[test]
+fn huge_sizes_are_an_error_before_any_allocation() {
+    let huge = HeightField::from_fn(u32::MAX, u32::MAX, 1.0, Vec2::ZERO, |_, _| 0.0);
+    assert_eq!(
+        huge.map(|_| ()),
+        Err(TerrainError::TooLarge {
+            columns: u32::MAX,
+            rows: u32::MAX
+        })
+    );
+    let wide = HeightField::from_fn(1 << 20, 1 << 10, 1.0, Vec2::ZERO, |_, _| 0.0);
+    assert!(matches!(wide, Err(TerrainError::TooLarge { .. })));
+}

@@ -21,6 +21,14 @@ pub enum TerrainError {
         /// Values given.
         actual: usize,
     },
+    /// More than [`HeightField::MAX_SAMPLES`](super::HeightField::MAX_SAMPLES)
+    /// samples: refused before any allocation.
+    TooLarge {
+        /// Samples along world x.
+        columns: u32,
+        /// Samples along world z.
+        rows: u32,
+    },
     /// A height is NaN or infinite (index into the row-major slice).
     NonFiniteHeight {
         /// Row-major index of the first bad sample.
@@ -43,6 +51,11 @@ impl fmt::Display for TerrainError {
             TerrainError::LengthMismatch { expected, actual } => {
                 write!(f, "{actual} heights given, {expected} expected")
             }
+            TerrainError::TooLarge { columns, rows } => write!(
+                f,
+                "height field of {columns}x{rows} samples: at most {} are allowed",
+                super::HeightField::MAX_SAMPLES
+            ),
             TerrainError::NonFiniteHeight { index } => {
                 write!(f, "height {index} is NaN or infinite")
             }

@@ -28,12 +28,17 @@ pub struct HeightField {
 }
 
 impl HeightField {
+    /// The most samples a field may have (8192², 256 MiB of heights): larger
+    /// sizes are [`TerrainError::TooLarge`], checked before allocating.
+    pub const MAX_SAMPLES: u64 = 8192 * 8192;
+
     /// A field of `columns × rows` samples (x-major rows: `heights[j·columns + i]`),
     /// `spacing` world units apart, sample `(0, 0)` at world `(origin.x, origin.y)`
     /// in (x, z).
     ///
     /// Errors: [`TerrainError::TooSmall`] below 2×2 samples (this includes
-    /// zero-sized fields), [`TerrainError::LengthMismatch`],
+    /// zero-sized fields), [`TerrainError::TooLarge`] above
+    /// [`HeightField::MAX_SAMPLES`], [`TerrainError::LengthMismatch`],
     /// [`TerrainError::NonFiniteHeight`], [`TerrainError::BadGeometry`] for a
     /// non-finite or non-positive spacing, a non-finite origin, or an extent
     /// that overflows f32.
@@ -222,6 +227,9 @@ impl HeightField {
 }
 
 fn check_geometry(columns: u32, rows: u32, spacing: f32, origin: Vec2) -> Result<(), TerrainError> {
+    if u64::from(columns) * u64::from(rows) > HeightField::MAX_SAMPLES {
+        return Err(TerrainError::TooLarge { columns, rows });
+    }
     let far = origin + Vec2::new(columns as f32, rows as f32) * spacing;
     if !(spacing > 0.0) || !spacing.is_finite() || !origin.is_finite() || !far.is_finite() {
         return Err(TerrainError::BadGeometry);

@@ -4,11 +4,6 @@ use glam::Vec2;
 
 use super::{HeightField, TerrainError};
 
-/// Height maps above this many samples are refused before decoding
-/// (8192² samples, 128 MiB of 16-bit data), so a hostile header cannot
-/// make the decoder allocate without bound.
-const MAX_SAMPLES: u64 = 8192 * 8192;
-
 impl HeightField {
     /// Decodes a grayscale PNG height map: pixel `(x, y)` (image space, origin
     /// top-left) becomes sample `(i = x, j = y)`, so image rows run along +z.
@@ -39,10 +34,10 @@ impl HeightField {
         decoder.set_transformations(png18::Transformations::EXPAND);
         let header = decoder.read_header_info().map_err(png_err)?;
         let (columns, rows) = (header.width, header.height);
-        if u64::from(columns) * u64::from(rows) > MAX_SAMPLES {
-            return Err(TerrainError::Png(format!(
-                "{columns}x{rows} exceeds the {MAX_SAMPLES}-sample limit"
-            )));
+        // Before decoding, so a hostile header cannot make the decoder
+        // allocate without bound.
+        if u64::from(columns) * u64::from(rows) > HeightField::MAX_SAMPLES {
+            return Err(TerrainError::TooLarge { columns, rows });
         }
         let mut reader = decoder.read_info().map_err(png_err)?;
         let size = reader

@@ -218,8 +218,12 @@ impl SurfaceRaycaster for HeightField {
     /// downwards, i.e. from above). UV `(0, 0)` is sample
     /// `(0, 0)`, u runs along +x and v along +z to `(1, 1)` at the far
     /// corner, so the map reads unmirrored seen from above. The normal is
-    /// [`Terrain::normal`] at the hit; `dpdu`/`dpdv` are the exact surface
-    /// derivatives. A ray that only meets the clamped continuation outside
+    /// [`Terrain::normal`] at the hit — a smooth shading normal (central
+    /// differences of the samples), up to a few degrees off the bilinear
+    /// patch's own perpendicular, so check a field with
+    /// [`check_raycaster`](crate::testing::check_raycaster) using
+    /// `CheckOptions { shading_normals: true, .. }`; `dpdu`/`dpdv` are the
+    /// exact surface derivatives. A ray that only meets the clamped continuation outside
     /// the field misses.
     fn cast(&self, ray: &Ray) -> Option<SurfaceHit> {
         let (t, i, j, s, u) = self.cast_distance(ray)?;

@@ -14,8 +14,8 @@ use accesskit_consumer::NodeRef;
 use diegetic::testing::Harness;
 use diegetic::{Size, TreeError, Ui, WidgetId};
 use diegetic_widgets::{
-    Button, Checkbox, Column, Dropdown, Image, Label, ProgressBar, Row, ScrollView, Slider,
-    TextInput, Toggle,
+    Button, Checkbox, Column, CurvedLabel, Dropdown, Image, Label, ProgressBar, Row, ScrollView,
+    Slider, TextInput, Toggle,
 };
 
 /// Every node of the consumer tree that offers the Focus action, with its
@@ -86,6 +86,12 @@ fn every_widget() -> (Harness, Ids) {
         .unwrap();
     let pixels = diegetic::ImageData::from_straight_rgba(2, 2, &[255; 16]).unwrap();
     ui.add_child(col, Image::new(pixels)).unwrap();
+    // Text around a dial, clickable (so focusable), and a plain one.
+    let arc =
+        || diegetic::render::ArcPath::new(diegetic::glam::Vec2::new(40.0, 40.0), 30.0, -3.0, 3.0);
+    ui.add_child(col, CurvedLabel::new("MASTER", arc()).clickable())
+        .unwrap();
+    ui.add_child(col, CurvedLabel::new("RPM", arc())).unwrap();
     let mut list = Column::new();
     for i in 0..10 {
         list = list.with_child(Label::new(format!("Line {i}")));

@@ -91,7 +91,7 @@ impl TextPath for ArcPath {
         )
     }
 
-    fn curvature(&self, _s: f32) -> f32 {
+    fn curvature_at_distance(&self, _s: f32) -> f32 {
         self.sign() / self.radius
     }
 }

@@ -44,7 +44,7 @@ pub trait TextPath {
     /// in texture coordinates, positive when the path bends toward its normal
     /// (clockwise on a y-down screen). A circle traversed clockwise on screen
     /// has curvature `1/r`.
-    fn curvature(&self, s: f32) -> f32;
+    fn curvature_at_distance(&self, s: f32) -> f32;
 }
 
 /// Where the text starts along the path (SVG `startOffset`).
@@ -111,7 +111,7 @@ pub enum PathSpacing {
     Exact,
     /// Advances are measured along the curve offset to the middle of the
     /// x-height (`ds_offset = (1 + κ·h)·ds` with `h` the height above the
-    /// path, κ as in [`TextPath::curvature`]), so letters keep their straight
+    /// path, κ as in [`TextPath::curvature_at_distance`]), so letters keep their straight
     /// spacing where the eye reads it. With [`PathMethod::Align`], a glyph
     /// whose ink box would still overlap its predecessor's (the outside of a
     /// bend fans the glyph bottoms together, the inside the tops) is moved on
@@ -393,7 +393,7 @@ impl Oriented<'_> {
         if self.h == 0.0 || (!self.closed && !(0.0..=self.len).contains(&s)) {
             return 1.0;
         }
-        let k = self.path.curvature(self.local(s));
+        let k = self.path.curvature_at_distance(self.local(s));
         let k = if self.reversed { -k } else { k };
         if k.is_finite() {
             (1.0 + k * self.h).max(MIN_FACTOR)
@@ -724,7 +724,7 @@ fn quads_overlap(a: &[Vec2; 4], b: &[Vec2; 4]) -> bool {
 
 /// A 2D spline in texture space (texels) is a text path: arc length,
 /// point and tangent by distance, and its signed curvature (same sign
-/// convention as [`TextPath::curvature`]). Closed splines wrap.
+/// convention as [`TextPath::curvature_at_distance`]). Closed splines wrap.
 impl TextPath for crate::spline::Spline<Vec2> {
     fn length(&self) -> f32 {
         crate::spline::Spline::length(self)
@@ -740,7 +740,7 @@ impl TextPath for crate::spline::Spline<Vec2> {
         (self.position(t), self.tangent(t))
     }
 
-    fn curvature(&self, s: f32) -> f32 {
-        self.curvature_at_distance(s)
+    fn curvature_at_distance(&self, s: f32) -> f32 {
+        crate::spline::Spline::curvature_at_distance(self, s)
     }
 }

@@ -34,7 +34,11 @@ const HIT_PAD: f32 = 2.0;
 /// A press released inside the band emits [`Action::Clicked`], as does
 /// activation when focused.
 ///
-/// Accessibility: role `Label`, with the text as its name and value.
+/// Accessibility: like [`Label`](crate::Label), a plain curved label is role
+/// `Label` with its text as the value (AccessKit reads a label's text from its
+/// value). A clickable one is role `Button`, named by its text, with the click
+/// action. A clickable label with no text takes no focus and no pointer: a
+/// keyboard or screen-reader user never lands on an invisible, nameless stop.
 ///
 /// Size: [`CurvedLabel::with_size`], or else the extent of the text's ink
 /// from the widget's origin, clamped to the constraints.
@@ -202,7 +206,7 @@ impl CurvedLabel {
     }
 
     fn usable(&self) -> bool {
-        self.clickable && self.enabled
+        self.clickable && self.enabled && !self.text.is_empty()
     }
 }
 
@@ -267,12 +271,19 @@ impl Widget for CurvedLabel {
     }
 
     fn accessibility_role(&self) -> diegetic::accesskit::Role {
-        diegetic::accesskit::Role::Label
+        if self.clickable {
+            diegetic::accesskit::Role::Button
+        } else {
+            diegetic::accesskit::Role::Label
+        }
     }
 
     fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut diegetic::accesskit::Node) {
-        node.set_label(self.text.as_str());
-        node.set_value(self.text.as_str());
+        if self.clickable {
+            node.set_label(self.text.as_str());
+        } else {
+            node.set_value(self.text.as_str());
+        }
         if self.usable() {
             node.add_action(diegetic::accesskit::Action::Click);
         }
