@@ -195,3 +195,29 @@ fn bad_input_is_a_typed_error() {
         Err(RoadError::OutsideTerrain { .. })
     ));
 }
+
+#[test]
+fn the_road_is_hit_from_above_and_from_below() {
+    let field = terrain(3, 32, 1.0, 0.0);
+    let centre = spline(&[(0.1, 0.5), (0.5, 0.55), (0.9, 0.5)], 31.0, 2.0);
+    let road = Road::new(centre, RoadStyle::new(4.0).expect("style"), &field).expect("road");
+    let surface = road.mesh(&field).expect("mesh").surface().expect("surface");
+    let mid = road.centreline().position_at_distance(road.length() * 0.5);
+    let y = field.height(mid.x, mid.y);
+    let from_above = diegetic::Ray::new(
+        diegetic::glam::Vec3::new(mid.x, y + 10.0, mid.y),
+        -diegetic::glam::Vec3::Y,
+    );
+    let from_below = diegetic::Ray::new(
+        diegetic::glam::Vec3::new(mid.x, y - 10.0, mid.y),
+        diegetic::glam::Vec3::Y,
+    );
+    let above = surface.cast_road(&from_above).expect("hit from above");
+    let below = surface
+        .cast_road(&from_below)
+        .expect("two-sided: hit from below");
+    assert!(above.hit.front_face);
+    assert!(!below.hit.front_face);
+    assert!((above.along - below.along).abs() < 1e-3);
+    assert!((above.along - road.length() * 0.5).abs() < 0.05);
+}

@@ -48,7 +48,8 @@ impl RoadSurface {
 
     /// The closest hit of `ray` on the road with its position along and
     /// across, interpolated from the hit triangle's vertices; `None` on a
-    /// miss or an invalid ray.
+    /// miss or an invalid ray. The road is two-sided: a ray from below hits
+    /// it too, with `front_face == false` (test it to ignore such hits).
     pub fn cast_road(&self, ray: &Ray) -> Option<RoadHit> {
         let hit = self.mesh.cast(ray)?;
         let t = hit.triangle? as usize;
@@ -67,6 +68,8 @@ impl RoadSurface {
 }
 
 impl SurfaceRaycaster for RoadSurface {
+    /// Two-sided, like [`RoadSurface::cast_road`]: a hit from below has
+    /// `front_face == false`.
     fn cast(&self, ray: &Ray) -> Option<SurfaceHit> {
         self.mesh.cast(ray)
     }
