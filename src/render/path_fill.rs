@@ -103,9 +103,11 @@ pub(crate) fn fill_path_transformed(
     let fy = to_i32(b.top().floor());
     // One texel of margin: the translated bounds must stay inside the mask even
     // if the subtraction rounds up.
-    let w = to_i32(b.right().ceil()) - fx + 1;
-    let h = to_i32(b.bottom().ceil()) - fy + 1;
-    let bounds = IRect::new(fx, fy, fx + w, fy + h);
+    // Saturating: `to_i32` clamps to ±2³⁰, so a glyph scaled or placed
+    // absurdly far spans up to 2³¹ texels, one past i32.
+    let w = to_i32(b.right().ceil()).saturating_sub(fx).saturating_add(1);
+    let h = to_i32(b.bottom().ceil()).saturating_sub(fy).saturating_add(1);
+    let bounds = IRect::new(fx, fy, fx.saturating_add(w), fy.saturating_add(h));
     let visible = bounds.intersect(&region);
     if visible.is_empty() {
         return;
