@@ -105,8 +105,12 @@ pub(crate) fn fill_path_transformed(
     // if the subtraction rounds up.
     // Saturating: `to_i32` clamps to ±2³⁰, so a glyph scaled or placed
     // absurdly far spans up to 2³¹ texels, one past i32.
-    let w = to_i32(b.right().ceil()).saturating_sub(fx).saturating_add(1);
-    let h = to_i32(b.bottom().ceil()).saturating_sub(fy).saturating_add(1);
+    let w = to_i32(b.right().ceil())
+        .saturating_sub(fx)
+        .saturating_add(1);
+    let h = to_i32(b.bottom().ceil())
+        .saturating_sub(fy)
+        .saturating_add(1);
     let bounds = IRect::new(fx, fy, fx.saturating_add(w), fy.saturating_add(h));
     let visible = bounds.intersect(&region);
     if visible.is_empty() {
