@@ -31,13 +31,11 @@ fn overlaps_itself(road: &Road, field: &impl Terrain) -> bool {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 16, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: std::env::var("TERRAIN_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(16), ..ProptestConfig::default() })]
 
     /// After flattening, a coarse road (2 quads across, sections up to 20
-    /// units apart) with no lift lies on the edited terrain (draped: within its
-    /// 3 cm tolerance; level roads are meshed without bad triangles but not
-    /// held to a bound),
-    /// raise never lowers, lower never raises; the
+    /// units apart) with no lift lies on the edited terrain within its 3 cm
+    /// tolerance, draped or level; raise never lowers, lower never raises; the
     /// original field is untouched and far samples keep their height.
     #[test]
     fn flattened_terrain_carries_the_road_without_lift(
@@ -81,14 +79,7 @@ proptest! {
             prop_assert_eq!(bad_triangles(&mesh).0, 0);
             let (worst, n) = conformity(&mesh, &flat, 0.0, 0.125);
             prop_assert!(n > 100);
-            // Draped: the road's own 3 cm tolerance. A level road is not held
-            // to it: the band is the rasterised level surface, exact at the
-            // samples, but between them a bilinear 1 m cell cannot follow a
-            // height profile that curves (seen: 16.5 cm, the second input in
-            // terrain_edit.proptest-regressions). Known shortfall of the edit.
-            if banking == Banking::FollowTerrain {
-                prop_assert!(worst <= 0.03, "{banking:?}: off the flattened terrain by {worst}");
-            }
+            prop_assert!(worst <= 0.03, "{banking:?}: off the flattened terrain by {worst}");
         }
         // Far from the road (beyond indent + falloff) nothing changed.
         let reach = 0.5 * width + edit.margin + edit.falloff + 0.01;

@@ -1,6 +1,8 @@
 //! Bedding a road into a height field: flatten, raise or lower the terrain
 //! under it, with an eased falloff back to the original terrain.
 
+use glam::Vec2;
+
 use super::Road;
 use super::nearest_grid::Grid;
 use crate::terrain::HeightField;
@@ -113,15 +115,21 @@ impl HeightEdit {
 }
 
 /// Grows the covered samples (under the road) into the indent, one
-/// 8-neighbourhood ring per step. A new sample's road height is
-/// [`Road::height_at`] of its own nearest centreline point when that lies
-/// within a half width of its covered neighbour's (the usual case), else of
-/// the neighbour's (inside a tight bend, where the nearest point belongs to
-/// another part of the road).
+/// 8-neighbourhood ring per step. A new sample continues the ribbon of its
+/// covered neighbour (the one whose road is highest): its road height is
+/// [`Road::height_at`] of the nearest centreline point within
+/// [`Dilation::window`] of the neighbour's along — on an ordinary bend that
+/// is the sample's own nearest point; inside a tight bend, where the nearest
+/// point belongs to another part of the road, it stays on the neighbour's.
 struct Dilation<'a> {
     grid: &'a Grid,
-    nearest_along: &'a [f32],
-    half_width: f32,
+    /// The centreline as a fine polyline `(arc length, point)`.
+    polyline: &'a [(f32, Vec2)],
+    /// Arc length searched either side of the neighbour's along, world units.
+    window: f32,
+    /// Total length and whether the road is a loop (where along wraps).
+    length: f32,
+    closed: bool,
 }
 
 impl Dilation<'_> {
@@ -167,12 +175,8 @@ impl Dilation<'_> {
                         }
                     }
                     let Some(n) = best else { continue };
-                    let own = self.nearest_along[k];
-                    let s = if (own - along[n]).abs() <= self.half_width {
-                        own
-                    } else {
-                        along[n]
-                    };
+                    let q = self.grid.origin + Vec2::new(i as f32, j as f32) * self.grid.step;
+                    let s = self.nearest_along_near(q, along[n]).unwrap_or(along[n]);
                     along[k] = s;
                     target[k] = road.profile.at_extended(s);
                     covered[k] = true;
@@ -184,6 +188,47 @@ impl Dilation<'_> {
             }
         }
     }
+
+    /// The arc length of the point of the polyline nearest to `q` among
+    /// those within the window around `seed`. Beyond the ends of an open
+    /// road it continues along the end chord (as [`Road::nearest_on_grid`]
+    /// does). `None` when the window holds no chord.
+    fn nearest_along_near(&self, q: Vec2, seed: f32) -> Option<f32> {
+        let mut best: Option<(f32, f32)> = None;
+        let mut search = |lo: f32, hi: f32, shift: f32| {
+            let pl = self.polyline;
+            let first = pl.partition_point(|&(s, _)| s < lo).saturating_sub(1);
+            let last = pl
+                .partition_point(|&(s, _)| s <= hi)
+                .min(pl.len().saturating_sub(1));
+            for c in first..last {
+                let ((s0, p0), (s1, p1)) = (pl[c], pl[c + 1]);
+                let d = p1 - p0;
+                let len2 = d.length_squared();
+                let free = if len2 > 0.0 {
+                    (q - p0).dot(d) / len2
+                } else {
+                    0.0
+                };
+                let lambda = free.clamp(0.0, 1.0);
+                let dist = q.distance_squared(p0 + d * lambda);
+                let open_start = !self.closed && c == 0 && free < 0.0;
+                let open_end = !self.closed && c + 2 == pl.len() && free > 1.0;
+                let t = if open_start || open_end { free } else { lambda };
+                if best.is_none_or(|(bd, _)| dist < bd) {
+                    best = Some((dist, s0 + (s1 - s0) * t + shift));
+                }
+            }
+        };
+        let (lo, hi) = (seed - self.window, seed + self.window);
+        search(lo, hi, 0.0);
+        if self.closed && self.length > 0.0 {
+            // The window may wrap past the loop's seam.
+            search(lo + self.length, hi + self.length, -self.length);
+            search(lo - self.length, hi - self.length, self.length);
+        }
+        best.map(|(_, s)| s)
+    }
 }
 
 impl Road {
@@ -193,11 +238,16 @@ impl Road {
     /// there (the [`Banking::Level`](super::Banking::Level) mesh without lift,
     /// rasterised onto the grid, so the band follows the ribbon exactly, also
     /// on the inside of bends where another part of the centreline is
-    /// nearer; where the ribbon overlaps itself, its highest part); samples within the margin of the edges get
-    /// [`Road::height_at`] of their nearest centreline point; the falloff
-    /// eases back from there. Where two parts of the road come closer than
+    /// nearer; where the ribbon overlaps itself, its highest part). Samples
+    /// within the margin of the edges continue the ribbon outwards: the
+    /// [`Road::height_at`] of their nearest centreline point on the same part
+    /// of the road as their neighbour under it. The falloff eases back from
+    /// there. A level or draped road meshed on the result conforms within its
+    /// tolerance with no lift (the profile's vertical curvature is bounded for
+    /// that, see [`RoadStyle::height_smoothing`](super::RoadStyle::height_smoothing)),
+    /// except where two parts of the road come closer than
     /// their bands (a bend tighter than half the width plus the margin and
-    /// a cell), the terrain between them cannot be at both heights; each
+    /// a cell): the terrain between them cannot be at both heights; each
     /// sample takes the higher or nearer part, and the road may not conform
     /// there. NaN or negative margin and falloff count as 0.
     /// Parts of the road off the field are skipped.
@@ -246,10 +296,16 @@ impl Road {
         // (No ring count beyond the grid's size matters; huge margins saturate.)
         let rings = (grid.columns + grid.rows) as f32;
         let steps = (margin / sp).ceil().min(rings) as usize + 1;
+        let chord = (0.25 * sp).min(0.5);
+        let polyline: Vec<(f32, Vec2)> = self.centreline().samples_by_distance(chord).collect();
         let grow = Dilation {
             grid: &grid,
-            nearest_along: &near.along,
-            half_width: half_max,
+            polyline: &polyline,
+            // Round an ordinary bend a sample's nearest point is within a
+            // few cells of arc length of its neighbour's.
+            window: 2.0 * half_max + 4.0 * sp,
+            length: self.length(),
+            closed: self.centreline().is_closed(),
         };
         grow.run(self, steps, &mut covered, &mut target, &weight, &mut along);
         // The block of samples the edit touches.

@@ -98,7 +98,9 @@ impl Road {
 
     /// The road's height (world y, without lift) at arc length `s`: the
     /// terrain under the centreline, smoothed over
-    /// [`RoadStyle::height_smoothing`]. The `Level` cross-section and the
+    /// [`RoadStyle::height_smoothing`] (or more, to bound its vertical
+    /// curvature: see there). At the ends of an open road it meets the
+    /// terrain under the end points. The `Level` cross-section and the
     /// terrain edit use it.
     pub fn height_at(&self, s: f32) -> f32 {
         self.profile.at(s)

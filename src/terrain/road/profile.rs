@@ -57,8 +57,9 @@ impl Profile {
         } else {
             0
         };
+        let limit = curvature_limit(style, terrain);
         Ok(Profile {
-            heights: smooth(&raw, half_window, closed),
+            heights: smooth_to_limit(&raw, half_window, closed, step, limit),
             step,
             closed,
         })
@@ -108,8 +109,71 @@ impl Profile {
     }
 }
 
-/// A moving average over `2·half + 1` samples (truncated at open ends,
-/// wrapped on closed loops, where the last sample repeats the first).
+/// The most vertical curvature (1/m, i.e. 1 / the radius of the vertical
+/// curve) a profile may have so that a bilinear grid of the terrain's
+/// spacing `h` can carry the level road within its tolerance after
+/// [`Road::flatten`](super::Road::flatten): a bilinear cell misses a surface
+/// of curvature `c` by up to `c·h²/8`, and the mesh may itself leave the
+/// profile by half the tolerance, so `c ≤ 3·tolerance / h²` leaves a margin.
+/// `None` when the terrain does not say its spacing.
+fn curvature_limit(style: &RoadStyle, terrain: &impl Terrain) -> Option<f64> {
+    let h = f64::from(terrain.detail_spacing()?);
+    let tol = f64::from(style.tolerance.max(1e-4));
+    let c = 3.0 * tol / (h * h);
+    (c.is_finite() && c > 0.0).then_some(c)
+}
+
+/// How many times the smoothing window may grow (by half each time) to
+/// bring the profile under its curvature limit; the window also stops
+/// growing at the profile's length.
+const MAX_WIDENINGS: usize = 32;
+
+/// The moving average of [`smooth`], its window widened until the largest
+/// second difference of the result is within `limit` (1/m) — a road's
+/// vertical curves, like real road design's minimum crest and sag radius.
+fn smooth_to_limit(
+    raw: &[f64],
+    half: usize,
+    closed: bool,
+    step: f32,
+    limit: Option<f64>,
+) -> Vec<f32> {
+    let mut half = half;
+    let mut out = smooth(raw, half, closed);
+    let Some(limit) = limit else {
+        return out;
+    };
+    let step = f64::from(step);
+    let widest = raw.len();
+    for _ in 0..MAX_WIDENINGS {
+        if max_curvature(&out, step) <= limit || half >= widest {
+            break;
+        }
+        half = (half + half / 2 + 1).min(widest);
+        out = smooth(raw, half, closed);
+    }
+    out
+}
+
+/// The largest |second difference| / step² of `heights`, 1/m.
+fn max_curvature(heights: &[f32], step: f64) -> f64 {
+    if !(step > 0.0) {
+        return 0.0;
+    }
+    heights
+        .windows(3)
+        .map(|w| {
+            let (a, b, c) = (f64::from(w[0]), f64::from(w[1]), f64::from(w[2]));
+            ((a - 2.0 * b + c) / (step * step)).abs()
+        })
+        .fold(0.0, f64::max)
+}
+
+/// A moving average over `2·half + 1` samples: wrapped on closed loops
+/// (where the last sample repeats the first); on open roads the samples are
+/// continued past each end by point reflection through the end sample, so
+/// the average keeps the end height and a straight grade unchanged and adds
+/// no bend at the ends.
 fn smooth(raw: &[f64], half: usize, closed: bool) -> Vec<f32> {
     let n = raw.len();
     if half == 0 || n < 3 {
@@ -127,17 +191,28 @@ fn smooth(raw: &[f64], half: usize, closed: bool) -> Vec<f32> {
         out.push(out[0]);
         return out;
     }
-    let mut prefix = Vec::with_capacity(n + 1);
+    // Reflection beyond the ends reaches at most n − 1 samples out.
+    let half = half.min(n - 1);
+    let (first, last) = (raw[0], raw[n - 1]);
+    let extended = |i: isize| -> f64 {
+        let n = n as isize;
+        if i < 0 {
+            2.0 * first - raw[(-i) as usize]
+        } else if i >= n {
+            2.0 * last - raw[(2 * (n - 1) - i) as usize]
+        } else {
+            raw[i as usize]
+        }
+    };
+    let h = half as isize;
+    let mut prefix = Vec::with_capacity(n + 2 * half + 1);
     prefix.push(0.0f64);
-    for &h in raw {
+    for i in -h..(n as isize + h) {
         let last = prefix.last().copied().unwrap_or(0.0);
-        prefix.push(last + h);
+        prefix.push(last + extended(i));
     }
+    // prefix[j] sums extended(-h .. -h + j).
     (0..n)
-        .map(|k| {
-            let lo = k.saturating_sub(half);
-            let hi = (k + half).min(n - 1);
-            ((prefix[hi + 1] - prefix[lo]) / (hi - lo + 1) as f64) as f32
-        })
+        .map(|k| ((prefix[k + 2 * half + 1] - prefix[k]) / (2 * half + 1) as f64) as f32)
         .collect()
 }

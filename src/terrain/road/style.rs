@@ -109,7 +109,14 @@ pub struct RoadStyle {
     /// added adaptively below it until the road conforms.
     pub max_segment: f32,
     /// Length of the moving average that smooths the centreline's height
-    /// profile (the `Level` height and the terrain edit's road height).
+    /// profile (the `Level` height and the terrain edit's road height). It
+    /// is the shortest window: on a terrain that states its spacing `h`
+    /// ([`Terrain::detail_spacing`](crate::terrain::Terrain::detail_spacing)),
+    /// the window widens until the profile's vertical curvature is at most
+    /// `3 · tolerance / h²` (a vertical curve radius of at least
+    /// `h² / (3 · tolerance)`: 33 m for 1 m cells and a 1 cm tolerance), so
+    /// that the terrain [`Road::flatten`](super::Road::flatten) leaves can
+    /// carry a level road within the tolerance.
     pub height_smoothing: f32,
 }
 
