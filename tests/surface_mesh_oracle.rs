@@ -444,3 +444,130 @@ fn transformed_mesh_matches_pre_transformed_mesh() {
     }
     assert!(compared > 1000);
 }
+
+/// Distance from `p` to triangle `a, b, c` the long way: the projection onto
+/// the plane when it falls inside (barycentrics from a 2 × 2 solve), else
+/// the nearest of the three edges.
+fn brute_triangle_distance(p: Vec3, a: Vec3, b: Vec3, c: Vec3) -> f32 {
+    let seg = |x: Vec3, y: Vec3| {
+        let d = y - x;
+        let t = if d.length_squared() > 0.0 {
+            ((p - x).dot(d) / d.length_squared()).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        (x + d * t).distance(p)
+    };
+    let edges = seg(a, b).min(seg(b, c)).min(seg(c, a));
+    let (e1, e2, r) = ((b - a).as_dvec3(), (c - a).as_dvec3(), (p - a).as_dvec3());
+    let (g11, g12, g22) = (e1.dot(e1), e1.dot(e2), e2.dot(e2));
+    let det = g11 * g22 - g12 * g12;
+    if det > 1e-300 {
+        let (r1, r2) = (r.dot(e1), r.dot(e2));
+        let u = (g22 * r1 - g12 * r2) / det;
+        let v = (g11 * r2 - g12 * r1) / det;
+        if u >= 0.0 && v >= 0.0 && u + v <= 1.0 {
+            let foot = e1 * u + e2 * v;
+            return (foot.distance(r) as f32).min(edges);
+        }
+    }
+    edges
+}
+
+/// `MeshSurface::project` against the nearest of all (world-space)
+/// triangles, on the same meshes and transforms as the ray oracle: 0
+/// disagreements over 10,000+ points near, on and far from the surface.
+#[test]
+fn mesh_project_matches_brute_force_nearest_triangle() {
+    let mut rng = Rng(0x5eed_1234_abcd_0001);
+    let mut checked = 0;
+    let mut disagreements = Vec::new();
+    for m in meshes(&mut rng) {
+        let surface = MeshSurface::new(&m.positions, &m.uvs, &m.indices)
+            .expect("mesh")
+            .with_transform(m.model)
+            .expect("transform");
+        let world: Vec<Vec3> = m
+            .positions
+            .iter()
+            .map(|&p| m.model.transform_point3(p))
+            .collect();
+        let tris: Vec<[Vec3; 3]> = m
+            .indices
+            .chunks_exact(3)
+            .map(|t| [0, 1, 2].map(|k| world[t[k] as usize]))
+            // Degenerate triangles are no candidates (rays never hit them):
+            // repeated or collinear corners, an edge sine below 1e-6.
+            .filter(|[a, b, c]| {
+                let (e1, e2) = (*b - *a, *c - *a);
+                e1.cross(e2).length() > 1e-6 * e1.length() * e2.length()
+            })
+            .collect();
+        let (mut lo, mut hi) = (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY));
+        for p in &world {
+            lo = lo.min(*p);
+            hi = hi.max(*p);
+        }
+        let (center, radius) = (0.5 * (lo + hi), 0.5 * (hi - lo).length());
+        for k in 0..2600 {
+            // Near the surface (a vertex nudged), inside the bounds, far out.
+            let q = match k % 3 {
+                0 => {
+                    world[(rng.next() % world.len() as u64) as usize]
+                        + rng.unit() * rng.range(0.0, 0.05) * radius
+                }
+                1 => center + rng.unit() * rng.range(0.0, 1.0) * radius,
+                _ => center + rng.unit() * rng.range(1.0, 4.0) * radius,
+            };
+            let brute = tris
+                .iter()
+                .map(|[a, b, c]| brute_triangle_distance(q, *a, *b, *c))
+                .fold(f32::INFINITY, f32::min);
+            let Some(hit) = surface.project(q, f32::INFINITY) else {
+                disagreements.push(format!("{}: no answer at {q}", m.name));
+                continue;
+            };
+            let tol = 1e-5 * (1.0 + radius + q.distance(center));
+            let consistent = (hit.position.distance(q) - hit.distance).abs() <= tol;
+            if (hit.distance - brute).abs() > tol || !consistent {
+                disagreements.push(format!(
+                    "{}: at {q} project {} vs brute {brute}",
+                    m.name, hit.distance
+                ));
+            }
+            // A limit below the distance finds nothing; one above finds it.
+            if surface.project(q, brute * 0.99 - tol).is_some()
+                || surface.project(q, brute * 1.01 + tol).is_none()
+            {
+                disagreements.push(format!("{}: max_distance not honoured at {q}", m.name));
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked >= 10_000, "{checked}");
+    assert!(
+        disagreements.is_empty(),
+        "{} of {checked}: {:?}",
+        disagreements.len(),
+        &disagreements[..disagreements.len().min(5)]
+    );
+}
+
+/// What project reports besides the distance: the UV and frame of the
+/// nearest point (as `locate` gives them), the side the point is on, and
+/// `None` for bad input.
+#[test]
+fn mesh_project_reports_the_point_like_locate_and_its_side() {
+    let (p, uv, i) = terrain(8, 4.0);
+    let surface = MeshSurface::new(&p, &uv, &i).expect("mesh");
+    let above = Vec3::new(0.3, 5.0, -0.2);
+    let hit = surface.project(above, f32::INFINITY).expect("nearest");
+    let at = surface.locate(hit.uv).expect("locate");
+    assert!(at.position.distance(hit.position) < 1e-4);
+    let below = hit.position - hit.normal * 0.5;
+    let under = surface.project(below, f32::INFINITY).expect("nearest");
+    assert_ne!(hit.front_face, under.front_face, "the two sides differ");
+    assert!(surface.project(Vec3::NAN, 1.0).is_none());
+    assert!(surface.project(above, f32::NAN).is_none());
+    assert!(surface.project(above, -1.0).is_none());
+}

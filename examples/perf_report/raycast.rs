@@ -1,5 +1,6 @@
 //! `raycast`: MeshSurface ray casts on a ~100k-triangle displaced sphere,
-//! against brute-force Möller–Trumbore and parry3d's TriMesh.
+//! against brute-force Möller–Trumbore and parry3d's TriMesh; and the
+//! nearest-point query (`project`) against the nearest of all triangles.
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};
@@ -249,4 +250,94 @@ pub fn run() {
     println!("obvhs_cwbvh_build_ms: {cw_build_ms:.1}");
     println!("raycast_vs_obvhs_cwbvh: {:.2}", ratio(2));
     println!("raycast_vs_obvhs_bvh2: {:.2}", ratio(3));
+    project(&surface, &positions, &indices);
+}
+
+/// Points projected per round.
+const PROJECT_POINTS: usize = 2_000;
+/// Points timed for the brute force, spread over the rounds.
+const BRUTE_POINTS: usize = 60;
+
+/// `SurfaceRaycaster::project` (nearest surface point, no distance limit)
+/// at points near and around the mesh, against the nearest of all
+/// triangles, in interleaved rounds like the casts.
+fn project(surface: &MeshSurface, positions: &[Vec3], indices: &[u32]) {
+    let mut rng = Rng(0xC0FF_EE00_1234_5678);
+    // Fingertip-like queries: within 5 cm of the radius-1 surface, and a
+    // quarter of them anywhere within twice the radius.
+    let points: Vec<Vec3> = (0..PROJECT_POINTS)
+        .map(|k| {
+            if k % 4 == 0 {
+                rng.unit() * (rng.f() * 2.0)
+            } else {
+                let v = positions[(rng.f() * positions.len() as f32) as usize % positions.len()];
+                v + rng.unit() * (rng.f() * 0.05)
+            }
+        })
+        .collect();
+    let brute = |q: Vec3| -> f32 {
+        indices
+            .chunks_exact(3)
+            .map(|t| {
+                let [a, b, c] = [0, 1, 2].map(|k| positions[t[k] as usize]);
+                triangle_distance(q, a, b, c)
+            })
+            .fold(f32::INFINITY, f32::min)
+    };
+    let mut disagree = 0;
+    for &q in points.iter().take(BRUTE_POINTS) {
+        let ours = surface
+            .project(q, f32::INFINITY)
+            .map_or(f32::INFINITY, |h| h.distance);
+        if (ours - brute(q)).abs() > 1e-5 {
+            disagree += 1;
+        }
+    }
+    let chunk = BRUTE_POINTS / ROUNDS;
+    let mut per_round = Vec::with_capacity(ROUNDS);
+    for round in 0..ROUNDS {
+        let ours = time(|| {
+            for &q in &points {
+                black_box(surface.project(black_box(q), f32::INFINITY));
+            }
+        }) / PROJECT_POINTS as f64;
+        let slow = time(|| {
+            for &q in points.iter().skip(round * chunk).take(chunk) {
+                black_box(brute(black_box(q)));
+            }
+        }) / chunk as f64;
+        per_round.push((ours, slow));
+    }
+    let ns = median(per_round.iter().map(|r| r.0).collect()) * 1e9;
+    let ratio = median(per_round.iter().map(|r| r.1 / r.0).collect());
+    println!("project_ns_per_point: {ns:.0}");
+    println!("project_vs_bruteforce: {ratio:.0}");
+    println!("project_bruteforce_disagreements: {disagree}");
+}
+
+/// Distance from `p` to triangle `a, b, c`: the plane's foot point when it
+/// lies inside, else the nearest edge.
+fn triangle_distance(p: Vec3, a: Vec3, b: Vec3, c: Vec3) -> f32 {
+    let seg = |x: Vec3, y: Vec3| {
+        let d = y - x;
+        let l = d.length_squared();
+        let t = if l > 0.0 {
+            ((p - x).dot(d) / l).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        (x + d * t).distance(p)
+    };
+    let (e1, e2, r) = (b - a, c - a, p - a);
+    let (g11, g12, g22) = (e1.dot(e1), e1.dot(e2), e2.dot(e2));
+    let det = g11 * g22 - g12 * g12;
+    if det > 0.0 {
+        let (r1, r2) = (r.dot(e1), r.dot(e2));
+        let u = (g22 * r1 - g12 * r2) / det;
+        let v = (g11 * r2 - g12 * r1) / det;
+        if u >= 0.0 && v >= 0.0 && u + v <= 1.0 {
+            return (e1 * u + e2 * v).distance(r);
+        }
+    }
+    seg(a, b).min(seg(b, c)).min(seg(c, a))
 }

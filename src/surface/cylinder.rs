@@ -152,4 +152,23 @@ impl SurfaceRaycaster for CylinderSurface {
     fn locate(&self, uv: Vec2) -> Option<SurfacePoint> {
         in_unit_square(uv).then(|| self.common.place(self.local(uv)))
     }
+
+    /// Exact under rigid or uniformly scaled placements: the squared
+    /// distance separates into an angular part (nearest angle of the arc to
+    /// the point's own angle) and a height part (clamped height). Under a
+    /// non-uniform scale the answer is refined numerically (Newton steps over
+    /// the UV square from the local answer and a grid of starts).
+    fn project(&self, point: Vec3, max_distance: f32) -> Option<SurfaceHit> {
+        let s = self.sign();
+        let half = 0.5 * self.arc_angle;
+        let nearest = |q: Vec3| {
+            // On the axis every angle is as near: atan2(0, 0) = 0 takes the middle.
+            let phi = q.x.atan2(s * q.z).clamp(-half, half);
+            let v = (0.5 - q.y / self.height).clamp(0.0, 1.0);
+            let u = (phi / self.arc_angle + 0.5).clamp(0.0, 1.0);
+            Vec2::new(u, if v.is_finite() { v } else { 0.5 })
+        };
+        self.common
+            .project_shape(point, max_distance, nearest, |uv| self.local(uv))
+    }
 }

@@ -130,6 +130,26 @@ impl SurfaceHit {
         }
     }
 
+    /// The answer of [`SurfaceRaycaster::project`](crate::SurfaceRaycaster::project)
+    /// for the world-space `query` whose nearest surface point is `point`:
+    /// `distance` is `|query − position|` (world units) and `front_face`
+    /// whether `query` lies on the front side of `point`'s normal (or on
+    /// the surface).
+    pub fn projected(point: SurfacePoint, query: Vec3) -> SurfaceHit {
+        let offset = query - point.position;
+        SurfaceHit {
+            distance: offset.length(),
+            position: point.position,
+            normal: point.normal,
+            uv: point.uv,
+            dpdu: point.dpdu,
+            dpdv: point.dpdv,
+            front_face: offset.dot(point.normal) >= 0.0,
+            triangle: point.triangle,
+            barycentric: point.barycentric,
+        }
+    }
+
     /// Builds a hit from a surface point reached along `ray` at `distance`.
     pub(crate) fn from_point(point: SurfacePoint, ray: &Ray, distance: f32) -> SurfaceHit {
         let front_face = ray.direction().dot(point.normal) < 0.0;

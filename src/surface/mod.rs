@@ -15,6 +15,7 @@
 // rejects NaN, which is exactly what bad-input handling needs.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub(crate) mod closest_point;
 mod cylinder;
 mod error;
 pub(crate) mod frame;

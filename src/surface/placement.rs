@@ -99,6 +99,39 @@ impl Placement {
 }
 
 impl Placement {
+    /// The linear part of the model matrix (local → world vectors).
+    pub(crate) fn linear(&self) -> Mat3 {
+        self.linear
+    }
+
+    /// A lower bound on how much the placement stretches any vector
+    /// (`|linear · v| >= min_stretch · |v|`): the common scale of a rotation
+    /// with uniform scale (orthogonal columns of equal length, to 1e-5),
+    /// else `1 / |linear⁻¹|_F` (the Frobenius norm bounds the spectral one).
+    pub(crate) fn min_stretch(&self) -> f32 {
+        let c = [self.linear.x_axis, self.linear.y_axis, self.linear.z_axis];
+        let l = c.map(|v| v.length());
+        let scale = l[0];
+        let similar = l.iter().all(|&x| (x - scale).abs() <= 1e-5 * scale)
+            && [(0, 1), (0, 2), (1, 2)]
+                .iter()
+                .all(|&(i, j)| c[i].dot(c[j]).abs() <= 1e-5 * scale * scale);
+        if similar {
+            // Rounding in the columns: shave the bound so it stays below.
+            return scale * (1.0 - 1e-5);
+        }
+        let inv = self.linear.inverse();
+        let f = (inv.x_axis.length_squared()
+            + inv.y_axis.length_squared()
+            + inv.z_axis.length_squared())
+        .sqrt();
+        if f > 0.0 && f.is_finite() {
+            1.0 / f
+        } else {
+            0.0
+        }
+    }
+
     /// The inverse model matrix (world → local).
     pub(crate) fn inverse(&self) -> Mat4 {
         self.inverse

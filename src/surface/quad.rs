@@ -154,4 +154,54 @@ impl SurfaceRaycaster for QuadSurface {
     fn locate(&self, uv: Vec2) -> Option<SurfacePoint> {
         in_unit_square(uv).then(|| self.common.place(self.local(uv)))
     }
+
+    /// Exact under any placement: a placed parallelogram is a parallelogram.
+    fn project(&self, point: Vec3, max_distance: f32) -> Option<SurfaceHit> {
+        if !point.is_finite() || !(max_distance >= 0.0) {
+            return None;
+        }
+        let corner = |uv: Vec2| self.common.place(self.local(uv)).position;
+        let o = corner(Vec2::ZERO);
+        let (ue, ve) = (corner(Vec2::X) - o, corner(Vec2::Y) - o);
+        let uv = nearest_on_parallelogram(point - o, ue, ve);
+        let hit = SurfaceHit::projected(self.common.place(self.local(uv)), point);
+        (hit.distance <= max_distance && hit.position.is_finite()).then_some(hit)
+    }
+}
+
+/// The `(u, v)` in `[0,1]²` minimising `|u·ue + v·ve − r|`: the projection
+/// onto the plane when it falls inside, else the nearest point of the four
+/// edges (a convex region's nearest point to an outside point is on its
+/// boundary).
+fn nearest_on_parallelogram(r: Vec3, ue: Vec3, ve: Vec3) -> Vec2 {
+    let (a, b, c) = (ue.dot(ue), ue.dot(ve), ve.dot(ve));
+    let det = a * c - b * b;
+    let (pu, pv) = (r.dot(ue), r.dot(ve));
+    if det > 0.0 && det.is_finite() {
+        let uv = Vec2::new((c * pu - b * pv) / det, (a * pv - b * pu) / det);
+        if in_unit_square(uv) {
+            return uv;
+        }
+    }
+    let clamp01 = |x: f32| {
+        if x.is_finite() {
+            x.clamp(0.0, 1.0)
+        } else {
+            0.0
+        }
+    };
+    let candidates = [
+        Vec2::new(clamp01(pu / a), 0.0),
+        Vec2::new(clamp01((r - ve).dot(ue) / a), 1.0),
+        Vec2::new(0.0, clamp01(pv / c)),
+        Vec2::new(1.0, clamp01((r - ue).dot(ve) / c)),
+    ];
+    let dist = |uv: Vec2| (ue * uv.x + ve * uv.y - r).length_squared();
+    let mut best = candidates[0];
+    for &cand in &candidates[1..] {
+        if dist(cand) < dist(best) {
+            best = cand;
+        }
+    }
+    best
 }

@@ -1,6 +1,6 @@
 //! The interface every hit-testable surface implements.
 
-use glam::Vec2;
+use glam::{Vec2, Vec3};
 
 use super::{Ray, SurfaceHit, SurfacePoint};
 
@@ -21,6 +21,7 @@ use super::{Ray, SurfaceHit, SurfacePoint};
 /// | [`SurfaceHit::dpdu`], [`dpdv`](SurfaceHit::dpdv) | drag past the edge (the tangent plane and its UV scale) | derived from `locate` by finite differences; with neither, a captured move past the edge is held ([`Contact::Held`](crate::panel::Contact::Held)) |
 /// | [`SurfaceHit::normal`], `front_face` | the host only (cursor dots, decals, one-sided culling); the library reads neither | — |
 /// | `triangle`, `barycentric` | the host only | — |
+/// | [`project`](Self::project) | touch input that needs the surface point nearest to a fingertip (poke) | no point is found: such input is unavailable |
 /// | [`locate`](Self::locate) | anchors ([`Panel::widget_to_world`](crate::panel::Panel::widget_to_world), [`texel_to_world`](crate::panel::Panel::texel_to_world)), accessibility window bounds ([`Panel::accessibility_window_bounds`](crate::panel::Panel::accessibility_window_bounds), [`fit_accessibility_transform`](crate::panel::Panel::fit_accessibility_transform)), a drag begun with [`pointer_uv`](crate::panel::Panel::pointer_uv) and continued by rays that miss, and the tangent-frame fallback above | those return `None`; such drags are held |
 ///
 /// For an engine that reports a triangle and barycentrics,
@@ -48,6 +49,25 @@ pub trait SurfaceRaycaster {
         let _ = uv;
         None
     }
+
+    /// The point of the surface nearest to the world-space `point`, when one
+    /// lies within `max_distance` world units of it (`f32::INFINITY`: no
+    /// limit); `None` otherwise, and for non-finite input. Never panics.
+    ///
+    /// The answer is a [`SurfaceHit`] whose `position`, `normal`, `uv`,
+    /// `dpdu`, `dpdv`, `triangle` and `barycentric` describe the nearest
+    /// surface point; `distance` is the world distance from `point` to it,
+    /// and `front_face` says whether `point` lies on the front side
+    /// (`(point − position) · normal >= 0`). Sidedness and the surface's
+    /// maximum ray distance do not apply: a point behind a one-sided surface
+    /// still has a nearest point. Where several points are equally near, the
+    /// implementation picks one.
+    ///
+    /// The default answers `None` everywhere (see the table above).
+    fn project(&self, point: Vec3, max_distance: f32) -> Option<SurfaceHit> {
+        let _ = (point, max_distance);
+        None
+    }
 }
 
 impl<T: SurfaceRaycaster + ?Sized> SurfaceRaycaster for &T {
@@ -57,6 +77,9 @@ impl<T: SurfaceRaycaster + ?Sized> SurfaceRaycaster for &T {
     fn locate(&self, uv: Vec2) -> Option<SurfacePoint> {
         (**self).locate(uv)
     }
+    fn project(&self, point: Vec3, max_distance: f32) -> Option<SurfaceHit> {
+        (**self).project(point, max_distance)
+    }
 }
 
 impl<T: SurfaceRaycaster + ?Sized> SurfaceRaycaster for Box<T> {
@@ -65,5 +88,8 @@ impl<T: SurfaceRaycaster + ?Sized> SurfaceRaycaster for Box<T> {
     }
     fn locate(&self, uv: Vec2) -> Option<SurfacePoint> {
         (**self).locate(uv)
+    }
+    fn project(&self, point: Vec3, max_distance: f32) -> Option<SurfaceHit> {
+        (**self).project(point, max_distance)
     }
 }

@@ -163,4 +163,60 @@ impl SurfaceRaycaster for SphereCapSurface {
     fn locate(&self, uv: Vec2) -> Option<SurfacePoint> {
         in_unit_square(uv).then(|| self.common.place(self.local(uv)))
     }
+
+    /// Exact under rigid or uniformly scaled placements: the radial
+    /// projection when it lands on the cap, else the nearest point of the
+    /// four boundary arcs (a linear function on a sphere has no other
+    /// extremum, so an outside projection puts the nearest point on the
+    /// boundary). Under a non-uniform scale the answer is refined
+    /// numerically.
+    fn project(&self, point: Vec3, max_distance: f32) -> Option<SurfaceHit> {
+        let (w, h, r) = (self.width, self.height, self.radius);
+        let nearest = |q: Vec3| {
+            let uv_of =
+                |p: Vec3| Vec2::new(p.x / w + 0.5, 0.5 - p.y / h).clamp(Vec2::ZERO, Vec2::ONE);
+            let c = Vec3::new(0.0, 0.0, -r);
+            let d = q - c;
+            let len = d.length();
+            if !(len > 0.0) {
+                return Vec2::splat(0.5);
+            }
+            let radial = c + d * (r / len);
+            if d.z > 0.0 && radial.x.abs() <= 0.5 * w && radial.y.abs() <= 0.5 * h {
+                return uv_of(radial);
+            }
+            // Boundary arcs: the circles where the sphere meets x = ±w/2 and
+            // y = ±h/2, limited to the cap.
+            let mut best = (f32::INFINITY, Vec2::splat(0.5));
+            for (axis, edge, other_half) in [
+                (0usize, 0.5 * w, 0.5 * h),
+                (0, -0.5 * w, 0.5 * h),
+                (1, 0.5 * h, 0.5 * w),
+                (1, -0.5 * h, 0.5 * w),
+            ] {
+                let rho = (r * r - edge * edge).max(0.0).sqrt();
+                let limit = if rho > 0.0 {
+                    (other_half / rho).min(1.0).asin()
+                } else {
+                    0.0
+                };
+                // Angle of q around the circle's centre (0 = towards +z).
+                let across = if axis == 0 { q.y } else { q.x };
+                let beta = across.atan2(q.z + r).clamp(-limit, limit);
+                let (sin, cos) = beta.sin_cos();
+                let p = if axis == 0 {
+                    Vec3::new(edge, rho * sin, rho * cos - r)
+                } else {
+                    Vec3::new(rho * sin, edge, rho * cos - r)
+                };
+                let dist = p.distance_squared(q);
+                if dist < best.0 {
+                    best = (dist, uv_of(p));
+                }
+            }
+            best.1
+        };
+        self.common
+            .project_shape(point, max_distance, nearest, |uv| self.local(uv))
+    }
 }

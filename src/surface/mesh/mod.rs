@@ -283,4 +283,29 @@ impl SurfaceRaycaster for MeshSurface {
     fn locate(&self, uv: Vec2) -> Option<SurfacePoint> {
         self.locate_all(uv).next()
     }
+
+    /// Exact for any placement (a best-first walk of the BVH by box
+    /// distance, measuring every triangle it cannot rule out in world
+    /// units). Degenerate triangles, which rays never hit, are not
+    /// candidates either.
+    fn project(&self, point: Vec3, max_distance: f32) -> Option<SurfaceHit> {
+        if !point.is_finite() || !(max_distance >= 0.0) {
+            return None;
+        }
+        let (q, sigma, linear) = match &self.placement {
+            Some(p) => (p.point_to_local(point), p.min_stretch(), Some(p.linear())),
+            None => (point, 1.0, None),
+        };
+        if !q.is_finite() || !(sigma > 0.0) {
+            return None;
+        }
+        let metric = |v: Vec3| linear.map_or(v, |l| l * v);
+        let found = self.bvh.nearest(q, max_distance, sigma, &metric)?;
+        let surface_point =
+            self.point_from(found.triangle, found.corners, found.uvs, found.barycentric);
+        surface_point
+            .position
+            .is_finite()
+            .then(|| SurfaceHit::projected(surface_point, point))
+    }
 }

@@ -79,6 +79,11 @@ impl SurfaceRaycaster for RoadSurface {
     fn locate(&self, uv: Vec2) -> Option<SurfacePoint> {
         self.mesh.locate(uv)
     }
+
+    /// As [`MeshSurface::project`](crate::SurfaceRaycaster::project): exact.
+    fn project(&self, point: glam::Vec3, max_distance: f32) -> Option<SurfaceHit> {
+        self.mesh.project(point, max_distance)
+    }
 }
 
 impl std::fmt::Debug for RoadSurface {

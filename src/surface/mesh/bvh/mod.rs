@@ -29,12 +29,13 @@
 
 mod wide;
 
-use glam::{Vec2, Vec3, Vec3A};
+use glam::{Vec2, Vec3, Vec3A, Vec4};
 use obvhs::aabb::Aabb;
 use obvhs::ploc::{PlocBuilder, PlocSearchDistance, SortPrecision};
 use smallvec::SmallVec;
 
 use super::triangle::{RtTri, TriHit, is_degenerate};
+use crate::surface::closest_point;
 use wide::{Box3, Child, EMPTY, INNER, Lanes, Node4, Wide, widen};
 
 /// Traversal stack entries kept on the call stack. The stack grows by at
@@ -229,6 +230,110 @@ impl MeshBvh {
                 }
             }
         }
+    }
+}
+
+/// The triangle nearest to a point: its index, mesh-space corners and UVs,
+/// and the barycentric weights of the nearest point (see [`MeshBvh::nearest`]).
+pub(crate) struct NearestTri {
+    pub(crate) triangle: u32,
+    pub(crate) corners: [Vec3; 3],
+    pub(crate) uvs: [Vec2; 3],
+    pub(crate) barycentric: Vec3,
+}
+
+impl MeshBvh {
+    /// The triangle nearest to the point `q` (mesh space), measuring in a
+    /// metric `metric` (the placement's linear part: distances are
+    /// `|metric(x − q)|`, world units) of which `sigma` is a lower bound on
+    /// the stretch (`|metric(v)| >= sigma·|v|`), so a box `d` mesh units away
+    /// is at least `sigma·d` away. Only triangles nearer than `limit` count.
+    /// Exact: every triangle the bound cannot rule out is measured.
+    pub(crate) fn nearest(
+        &self,
+        q: Vec3,
+        limit: f32,
+        sigma: f32,
+        metric: &dyn Fn(Vec3) -> Vec3,
+    ) -> Option<NearestTri> {
+        let root_box = self.root_box?;
+        let qa = Vec3A::from(q);
+        let mut best: Option<(usize, Vec3)> = None;
+        let mut best_d = limit;
+        // Box distances are compared squared, in mesh units.
+        let bound2 = |d: f32| {
+            let m = d / sigma;
+            if m.is_finite() { m * m } else { f32::INFINITY }
+        };
+        if !(root_box.distance2(qa) <= bound2(best_d)) {
+            return None;
+        }
+        let visit_leaf = |leaf: Child, best: &mut Option<(usize, Vec3)>, best_d: &mut f32| {
+            let first = leaf.first as usize;
+            let end = first + leaf.count as usize;
+            for (k, tri) in self.tris.get(first..end).unwrap_or(&[]).iter().enumerate() {
+                let [a, b, c] = tri.corners();
+                let (wa, wb, wc) = (metric(a - q), metric(b - q), metric(c - q));
+                // Nearest to the origin of the measured (placed) triangle.
+                let w = closest_point::closest_on_triangle(Vec3::ZERO, wa, wb, wc);
+                let d = (wa * w.x + wb * w.y + wc * w.z).length();
+                if d < *best_d || (best.is_none() && d <= *best_d) {
+                    *best_d = d;
+                    *best = Some((first + k, w));
+                }
+            }
+        };
+        match self.root.count {
+            EMPTY => {}
+            INNER => {
+                let lanes = [qa.x, qa.y, qa.z].map(Vec4::splat);
+                let mut stack: SmallVec<[(u32, f32); INLINE_STACK]> = SmallVec::new();
+                stack.push((self.root.first, 0.0));
+                while let Some((index, d2)) = stack.pop() {
+                    if !(d2 <= bound2(best_d)) {
+                        continue;
+                    }
+                    let Some(node) = self.nodes.get(index as usize) else {
+                        continue;
+                    };
+                    let ds = node.distances2(&lanes);
+                    // Nearest first (insertion sort of ≤ 4).
+                    let mut order = [(f32::INFINITY, Child::NONE); 4];
+                    let mut n = 0;
+                    for (&d, &child) in ds.iter().zip(&node.child) {
+                        if child.count == EMPTY || !(d <= bound2(best_d)) {
+                            continue;
+                        }
+                        let mut i = n;
+                        while i > 0 && order[i - 1].0 > d {
+                            order[i] = order[i - 1];
+                            i -= 1;
+                        }
+                        order[i] = (d, child);
+                        n += 1;
+                    }
+                    for &(d, child) in &order[..n] {
+                        if child.count != INNER && d <= bound2(best_d) {
+                            visit_leaf(child, &mut best, &mut best_d);
+                        }
+                    }
+                    for &(d, child) in order[..n].iter().rev() {
+                        if child.count == INNER && d <= bound2(best_d) {
+                            stack.push((child.first, d));
+                        }
+                    }
+                }
+            }
+            _ => visit_leaf(self.root, &mut best, &mut best_d),
+        }
+        let (slot, barycentric) = best?;
+        let tri = self.tris.get(slot)?;
+        Some(NearestTri {
+            triangle: tri.id(),
+            corners: tri.corners(),
+            uvs: tri.uvs(),
+            barycentric,
+        })
     }
 }
 

@@ -100,6 +100,27 @@ impl Node4 {
     }
 }
 
+impl Node4 {
+    /// Squared distances from `p` to the four child boxes (0 inside).
+    #[inline(always)]
+    pub(super) fn distances2(&self, p: &[Vec4; 3]) -> [f32; 4] {
+        let mut d2 = Vec4::ZERO;
+        for ((lo, hi), q) in self.min.iter().zip(&self.max).zip(p) {
+            let d = (*lo - *q).max(Vec4::ZERO) + (*q - *hi).max(Vec4::ZERO);
+            d2 += d * d;
+        }
+        d2.to_array()
+    }
+}
+
+impl Box3 {
+    /// Squared distance from `p` to the box (0 inside).
+    pub(super) fn distance2(&self, p: Vec3A) -> f32 {
+        let d = (self.min - p).max(Vec3A::ZERO) + (p - self.max).max(Vec3A::ZERO);
+        d.length_squared()
+    }
+}
+
 /// The 4-wide tree and its triangles in leaf order.
 pub(super) struct Wide {
     /// Bounds of everything.

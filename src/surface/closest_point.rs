@@ -1,0 +1,136 @@
+//! The point of a triangle nearest to a point (Ericson, *Real-Time Collision
+//! Detection* §5.1.5: Voronoi regions of the vertices, edges and face).
+
+use glam::Vec3;
+
+/// Barycentric weights `(wa, wb, wc)` of the point of triangle `a, b, c`
+/// nearest to `p` (any space; weights sum to 1 and are ≥ 0). A degenerate
+/// triangle answers for its nearest edge or vertex.
+pub(crate) fn closest_on_triangle(p: Vec3, a: Vec3, b: Vec3, c: Vec3) -> Vec3 {
+    let ab = b - a;
+    let ac = c - a;
+    let ap = p - a;
+    let d1 = ab.dot(ap);
+    let d2 = ac.dot(ap);
+    if d1 <= 0.0 && d2 <= 0.0 {
+        return Vec3::X;
+    }
+    let bp = p - b;
+    let d3 = ab.dot(bp);
+    let d4 = ac.dot(bp);
+    if d3 >= 0.0 && d4 <= d3 {
+        return Vec3::Y;
+    }
+    let vc = d1 * d4 - d3 * d2;
+    if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
+        let v = ratio(d1, d1 - d3);
+        return Vec3::new(1.0 - v, v, 0.0);
+    }
+    let cp = p - c;
+    let d5 = ab.dot(cp);
+    let d6 = ac.dot(cp);
+    if d6 >= 0.0 && d5 <= d6 {
+        return Vec3::Z;
+    }
+    let vb = d5 * d2 - d1 * d6;
+    if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
+        let w = ratio(d2, d2 - d6);
+        return Vec3::new(1.0 - w, 0.0, w);
+    }
+    let va = d3 * d6 - d5 * d4;
+    if va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0 {
+        let w = ratio(d4 - d3, (d4 - d3) + (d5 - d6));
+        return Vec3::new(0.0, 1.0 - w, w);
+    }
+    let sum = va + vb + vc;
+    if !(sum > 0.0) || !sum.is_finite() {
+        // Degenerate (collinear) corners: the nearest of the three edges.
+        return nearest_edge(p, a, b, c);
+    }
+    let v = vb / sum;
+    let w = vc / sum;
+    Vec3::new(1.0 - v - w, v, w)
+}
+
+/// `n / d` clamped to `0..=1` (0 for a zero or non-finite quotient).
+fn ratio(n: f32, d: f32) -> f32 {
+    let r = n / d;
+    if r.is_finite() {
+        r.clamp(0.0, 1.0)
+    } else {
+        0.0
+    }
+}
+
+fn nearest_edge(p: Vec3, a: Vec3, b: Vec3, c: Vec3) -> Vec3 {
+    let on = |x: Vec3, y: Vec3| {
+        let d = y - x;
+        ratio((p - x).dot(d), d.length_squared())
+    };
+    let t_ab = on(a, b);
+    let t_bc = on(b, c);
+    let t_ca = on(c, a);
+    let candidates = [
+        (a.lerp(b, t_ab), Vec3::new(1.0 - t_ab, t_ab, 0.0)),
+        (b.lerp(c, t_bc), Vec3::new(0.0, 1.0 - t_bc, t_bc)),
+        (c.lerp(a, t_ca), Vec3::new(t_ca, 0.0, 1.0 - t_ca)),
+    ];
+    let mut best = candidates[0];
+    for cand in &candidates[1..] {
+        if cand.0.distance_squared(p) < best.0.distance_squared(p) {
+            best = *cand;
+        }
+    }
+    best.1
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Against dense sampling of the triangle.
+    #[test]
+    fn agrees_with_sampling() {
+        let (a, b, c) = (
+            Vec3::new(0.0, 0.0, 0.0),
+            Vec3::new(2.0, 0.1, 0.0),
+            Vec3::new(0.3, 1.5, 0.4),
+        );
+        let mut s = 12345u32;
+        let mut next = move || {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            (s as f32 / u32::MAX as f32) * 6.0 - 3.0
+        };
+        for _ in 0..200 {
+            let p = Vec3::new(next(), next(), next());
+            let w = closest_on_triangle(p, a, b, c);
+            assert!((w.x + w.y + w.z - 1.0).abs() < 1e-5 && w.min_element() >= 0.0);
+            let got = (a * w.x + b * w.y + c * w.z).distance(p);
+            let n = 200;
+            let mut best = f32::INFINITY;
+            for i in 0..=n {
+                for j in 0..=(n - i) {
+                    let (u, v) = (i as f32 / n as f32, j as f32 / n as f32);
+                    let q = a * (1.0 - u - v) + b * u + c * v;
+                    best = best.min(q.distance(p));
+                }
+            }
+            assert!(got <= best + 1e-5, "{got} vs sampled {best}");
+            assert!(got >= best - 0.02, "{got} vs sampled {best}");
+        }
+    }
+
+    #[test]
+    fn degenerate_triangles_answer_for_an_edge() {
+        let w = closest_on_triangle(
+            Vec3::new(0.5, 1.0, 0.0),
+            Vec3::ZERO,
+            Vec3::X,
+            Vec3::new(2.0, 0.0, 0.0),
+        );
+        let q = Vec3::X * w.y + Vec3::new(2.0, 0.0, 0.0) * w.z;
+        assert!((q - Vec3::new(0.5, 0.0, 0.0)).length() < 1e-6, "{q}");
+    }
+}
