@@ -343,3 +343,69 @@ fn huge_sizes_are_an_error_before_any_allocation() {
     let wide = HeightField::from_fn(1 << 20, 1 << 10, 1.0, Vec2::ZERO, |_, _| 0.0);
     assert!(matches!(wide, Err(TerrainError::TooLarge { .. })));
 }
+
+/// `project` on a height field: no densely sampled surface point is
+/// nearer, an interior answer is a foot point (offset along the exact
+/// normal), the side and the limit are honoured.
+#[test]
+fn heightfield_project_finds_the_nearest_surface_point() {
+    let field = HeightField::from_fn(12, 10, 0.5, Vec2::new(-2.0, 1.0), |x, z| {
+        0.8 * (x * 1.3).sin() * (z * 0.9).cos() + 0.1 * x
+    })
+    .expect("field");
+    let n = 600;
+    let samples: Vec<Vec3> = (0..=n)
+        .flat_map(|j| (0..=n).map(move |i| Vec2::new(i as f32 / n as f32, j as f32 / n as f32)))
+        .filter_map(|uv| field.locate(uv).map(|p| p.position))
+        .collect();
+    let mut s = 0x1234_5678_9abc_def1u64;
+    let mut next = move || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        (s >> 40) as f32 / (1u64 << 24) as f32
+    };
+    let (lo, hi) = (field.origin(), field.origin() + field.extent());
+    for k in 0..300 {
+        let q = Vec3::new(
+            lo.x - 1.0 + next() * (hi.x - lo.x + 2.0),
+            -2.0 + next() * 4.0,
+            lo.y - 1.0 + next() * (hi.y - lo.y + 2.0),
+        );
+        let hit = field.project(q, f32::INFINITY).expect("an answer");
+        let sampled = samples
+            .iter()
+            .map(|p| p.distance(q))
+            .fold(f32::INFINITY, f32::min);
+        assert!(
+            hit.distance <= sampled + 1e-5,
+            "{k}: at {q} {} vs sampled {sampled}",
+            hit.distance
+        );
+        // Sampling at 1/600 of the field misses by at most its spacing.
+        assert!(
+            hit.distance >= sampled - 0.02,
+            "{k}: at {q} {} vs sampled {sampled}",
+            hit.distance
+        );
+        let n_exact = hit.dpdv.cross(hit.dpdu).normalize();
+        let interior = hit.uv.min_element() > 1e-3 && hit.uv.max_element() < 1.0 - 1e-3;
+        if interior && hit.distance > 1e-2 {
+            let off = (q - hit.position).normalize();
+            // Cell edges are creases of the surface: there the offset only
+            // lies between the neighbouring cells' normals.
+            let g = (Vec2::new(hit.position.x, hit.position.z) - lo) / field.spacing();
+            let on_crease = (g.x - g.x.round()).abs() < 1e-3 || (g.y - g.y.round()).abs() < 1e-3;
+            if !on_crease {
+                assert!(
+                    off.cross(n_exact).length() < 1e-3,
+                    "{k}: at {q} not a foot point"
+                );
+            }
+        }
+        assert_eq!(hit.front_face, (q - hit.position).dot(n_exact) >= 0.0);
+        assert!(field.project(q, hit.distance * 0.98 - 1e-4).is_none());
+    }
+    assert!(field.project(Vec3::NAN, 1.0).is_none());
+    assert!(field.project(Vec3::ZERO, -1.0).is_none());
+}

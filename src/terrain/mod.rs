@@ -30,6 +30,7 @@ mod blend;
 mod error;
 mod height_field;
 mod png16;
+mod project;
 mod raycast;
 mod road;
 

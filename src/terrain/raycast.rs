@@ -258,4 +258,13 @@ impl SurfaceRaycaster for HeightField {
         point.uv = uv;
         Some(point)
     }
+
+    /// The nearest point of the bilinear surface (every cell that could be
+    /// nearer is solved: its edges exactly as segments, its interior by
+    /// Newton descent in f64). `front_face`: `point` is above the exact
+    /// surface. Only the field itself counts, not the clamped continuation
+    /// past its edges.
+    fn project(&self, point: Vec3, max_distance: f32) -> Option<SurfaceHit> {
+        self.project_point(point, max_distance)
+    }
 }

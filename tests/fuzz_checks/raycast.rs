@@ -219,7 +219,70 @@ pub fn check(data: &[u8]) {
             mirror_check(&tris, input.two_sided, ray, ours.as_ref());
         }
         exact_check(&tris, &input, ray, ours.as_ref());
+        project_check(&mesh, &tris, &input, ray.origin());
     }
+}
+
+/// `project` never panics, answers within its limit, and (for moderate
+/// coordinates) agrees with the nearest of all non-degenerate triangles.
+fn project_check(mesh: &MeshSurface, tris: &[[Vec3; 3]], input: &Input, q: Vec3) {
+    let Some(hit) = mesh.project(q, f32::INFINITY) else {
+        return;
+    };
+    assert!(hit.distance >= 0.0, "negative distance {hit:?}");
+    let model = input.model.unwrap_or(diegetic::glam::Mat4::IDENTITY);
+    let moderate = |p: Vec3| p.is_finite() && p.abs().max_element() < 1e4;
+    if !moderate(q)
+        || tris.iter().flatten().any(|p| !moderate(*p))
+        || input
+            .model
+            .is_some_and(|m| !m.is_finite() || m.abs_diff_eq(diegetic::glam::Mat4::ZERO, 1e-3))
+    {
+        return;
+    }
+    let brute = tris
+        .iter()
+        .filter(|t| !is_degenerate(t[0], t[1], t[2]))
+        .map(|t| {
+            let [a, b, c] = t.map(|p| model.transform_point3(p).as_dvec3());
+            point_triangle_distance(q.as_dvec3(), a, b, c)
+        })
+        .fold(f64::INFINITY, f64::min);
+    if brute.is_finite() && brute < 1e4 {
+        let tol = 1e-3 * (1.0 + brute);
+        assert!(
+            (f64::from(hit.distance) - brute).abs() <= tol,
+            "project {} vs nearest triangle {brute} at {q}",
+            hit.distance
+        );
+    }
+}
+
+/// Distance from `p` to a triangle in f64: the plane's foot point when
+/// inside, else the nearest edge.
+fn point_triangle_distance(p: DVec3, a: DVec3, b: DVec3, c: DVec3) -> f64 {
+    let seg = |x: DVec3, y: DVec3| {
+        let d = y - x;
+        let l = d.length_squared();
+        let t = if l > 0.0 {
+            ((p - x).dot(d) / l).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        (x + d * t).distance(p)
+    };
+    let (e1, e2, r) = (b - a, c - a, p - a);
+    let (g11, g12, g22) = (e1.dot(e1), e1.dot(e2), e2.dot(e2));
+    let det = g11 * g22 - g12 * g12;
+    if det > 0.0 {
+        let (r1, r2) = (r.dot(e1), r.dot(e2));
+        let u = (g22 * r1 - g12 * r2) / det;
+        let v = (g11 * r2 - g12 * r1) / det;
+        if u >= 0.0 && v >= 0.0 && u + v <= 1.0 {
+            return (e1 * u + e2 * v).distance(r);
+        }
+    }
+    seg(a, b).min(seg(b, c)).min(seg(c, a))
 }
 
 // ----- mirror oracle: the library's f32 arithmetic, no BVH -------------------

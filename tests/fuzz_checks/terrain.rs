@@ -124,6 +124,17 @@ fn check_casts(u: &mut Unstructured<'_>, field: &HeightField) -> Result<()> {
             "hit {gap} off the surface (slack {slack}, slope {slope}): {hit:?}"
         );
     }
+    // Nearest points: within the limit, on the field, never a panic.
+    for _ in 0..u.int_in_range(0..=4)? {
+        let a = Vec2::new(half(u, -2, 6)? / 4.0, half(u, -2, 6)? / 4.0);
+        let p = field.origin() + a * e;
+        let q = Vec3::new(wild!(u, p.x), wild!(u, hi + half(u, -4, 8)?), wild!(u, p.y));
+        let limit = wild!(u, f32::INFINITY);
+        if let Some(hit) = field.project(q, limit) {
+            assert!(hit.distance >= 0.0 && hit.distance <= limit, "{hit:?}");
+            assert!(hit.position.is_finite() && hit.uv.is_finite(), "{hit:?}");
+        }
+    }
     for _ in 0..u.int_in_range(0..=4)? {
         let (x, z) = (wild!(u, 1.0), wild!(u, 2.0));
         let h = field.height(x, z);
