@@ -47,6 +47,7 @@ mod dwell;
 mod landing;
 mod multi;
 mod pointer;
+mod poke;
 #[cfg(test)]
 mod tests;
 
@@ -56,6 +57,7 @@ use smallvec::SmallVec;
 pub use dwell::{DwellClick, DwellOptions, DwellStatus};
 pub use multi::{RoutedPointer, route_pointer_ray};
 pub use pointer::{Contact, PointerOutcome};
+pub use poke::{PokeOptions, PokeOutcome, PokePhase};
 
 use crate::effects::{Crt, CrtFrame};
 use crate::input::{PointerId, PointerInput, PointerOptions};

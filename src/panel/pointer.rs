@@ -86,6 +86,9 @@ pub(crate) struct PointerTrack {
     /// real position even through the effect's warp.
     anchor: Option<(Vec2, Vec2)>,
     pub dwell: Option<DwellState>,
+    /// Touch input ([`Panel::pointer_poke`]).
+    pub poke: super::poke::PokeState,
+    pub poke_options: Option<super::poke::PokeOptions>,
 }
 
 impl PointerTrack {
@@ -96,6 +99,8 @@ impl PointerTrack {
             last_uv: None,
             anchor: None,
             dwell: None,
+            poke: super::poke::PokeState::default(),
+            poke_options: None,
         }
     }
 
@@ -105,6 +110,11 @@ impl PointerTrack {
         if let Some(p) = &mut self.last_point {
             *p = delta.surface_point_to_world(*p);
         }
+    }
+
+    /// The UV of the last surface point or UV sample.
+    pub fn last_surface_uv(&self) -> Option<Vec2> {
+        self.last_point.map(|p| p.uv).or(self.last_uv)
     }
 
     /// Drops everything that refers to the surface's geometry.

@@ -217,3 +217,28 @@ pub(crate) fn locate_placed(
         None => point,
     })
 }
+
+/// [`SurfaceRaycaster::project`] on a placed surface, in world space: the
+/// query goes into the surface's space (with its limit widened by the
+/// placement's least stretch), the answer comes back with its world
+/// distance. Exact for rigid and uniformly scaled placements; under a
+/// non-uniform scale the surface's own nearest point (in its space) is
+/// returned, which may not be the world's nearest.
+pub(crate) fn project_placed(
+    surface: &dyn SurfaceRaycaster,
+    placement: Option<&Placement>,
+    point: Vec3,
+    max_distance: f32,
+) -> Option<SurfaceHit> {
+    let Some(p) = placement else {
+        return surface.project(point, max_distance);
+    };
+    let sigma = p.min_stretch();
+    if !(sigma > 0.0) || !(max_distance >= 0.0) {
+        return None;
+    }
+    let local = surface.project(p.point_to_local(point), max_distance / sigma)?;
+    let world = p.surface_point_to_world(local.point());
+    let hit = SurfaceHit::projected(world, point);
+    (hit.distance <= max_distance && hit.position.is_finite()).then_some(hit)
+}

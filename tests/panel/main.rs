@@ -12,6 +12,7 @@ mod effect;
 mod geometry_current;
 mod host;
 mod multi;
+mod poke;
 mod robust;
 mod surfaces;
 mod transform;
