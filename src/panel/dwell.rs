@@ -127,7 +127,8 @@ impl Panel {
     }
 
     /// Advances the panel's timers by `dt` seconds (the frame time; negative or
-    /// non-finite values count as 0): first the UI's animations
+    /// non-finite values count as 0): first held scroll sticks scroll
+    /// ([`set_scroll_stick`](Self::set_scroll_stick)), then the UI's animations
     /// ([`Ui::advance`](crate::Ui::advance), which caps one step at
     /// [`Ui::MAX_FRAME_TIME`](crate::Ui::MAX_FRAME_TIME)), then due dwell clicks: a `Down`
     /// then `Up` of the dwell button at the pointer's last position, on the
@@ -137,6 +138,7 @@ impl Panel {
     /// the clicks performed.
     pub fn advance(&mut self, dt: f32) -> SmallVec<[DwellClick; 2]> {
         let dt = if dt.is_finite() && dt > 0.0 { dt } else { 0.0 };
+        self.advance_scroll_sticks(dt.min(crate::ui::Ui::MAX_FRAME_TIME));
         self.ui.advance(dt);
         let mut due = SmallVec::<[(PointerId, WidgetId, PointerButton); 2]>::new();
         for i in 0..self.pointers.len() {

@@ -48,6 +48,7 @@ mod landing;
 mod multi;
 mod pointer;
 mod poke;
+mod scroll_stick;
 #[cfg(test)]
 mod tests;
 
@@ -58,6 +59,7 @@ pub use dwell::{DwellClick, DwellOptions, DwellStatus};
 pub use multi::{RoutedPointer, route_pointer_ray};
 pub use pointer::{Contact, PointerOutcome};
 pub use poke::{PokeOptions, PokeOutcome, PokePhase};
+pub use scroll_stick::ScrollStickOptions;
 
 use crate::effects::{Crt, CrtFrame};
 use crate::input::{PointerId, PointerInput, PointerOptions};

@@ -89,6 +89,8 @@ pub(crate) struct PointerTrack {
     /// Touch input ([`Panel::pointer_poke`]).
     pub poke: super::poke::PokeState,
     pub poke_options: Option<super::poke::PokeOptions>,
+    /// Thumbstick scrolling ([`Panel::set_scroll_stick`]).
+    pub scroll_stick: super::scroll_stick::ScrollStick,
 }
 
 impl PointerTrack {
@@ -101,6 +103,7 @@ impl PointerTrack {
             dwell: None,
             poke: super::poke::PokeState::default(),
             poke_options: None,
+            scroll_stick: super::scroll_stick::ScrollStick::default(),
         }
     }
 

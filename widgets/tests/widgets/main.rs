@@ -18,6 +18,7 @@ mod dropdown;
 mod golden;
 mod partial_repaint;
 mod repaint;
+mod scroll_stick;
 mod scroll_view;
 mod send;
 mod slider;
