@@ -55,7 +55,9 @@ impl ScrollStick {
         let o = self.options();
         let amount = self.deflection.length().min(1.0);
         let dead = o.dead_zone.clamp(0.0, 0.99);
-        if !(amount > dead) {
+        // NaN deflections were cleaned on the way in; `<=` also stops on NaN
+        // through `is_nan`.
+        if amount <= dead || amount.is_nan() {
             self.held = 0.0;
             return None;
         }
