@@ -45,6 +45,34 @@
 //!   text along a path with a NaN, infinite or non-positive length lays out
 //!   nothing, NaN offsets / spacings count as 0, and glyphs whose placement
 //!   would overflow are hidden.
+//!
+//! # Memory bounds
+//!
+//! A UI runs for hours on player content (chat in every script, text whose
+//! size animates, widgets coming and going), so nothing it keeps between
+//! frames grows without a bound. The host sets the bounds with
+//! [`Ui::set_cache_limits`] (a [`render::CacheLimits`]; defaults on each
+//! field) and reads what is held with [`Ui::cache_usage`]; evicting never
+//! changes a texel (evicted glyphs are rasterized again identically, and
+//! partial repaint stays equal to a full repaint).
+//!
+//! | what | bound | when over it |
+//! |---|---|---|
+//! | glyph bitmaps (per font, glyph, size) | `glyph_bytes`, default 4 MiB, plus the glyph being drawn | least recently used evicted (clock) |
+//! | glyph outlines (text along a path) | `outline_bytes`, default 1 MiB, and 4096 outlines | least recently used evicted (clock) |
+//! | partial-repaint scratch target | `paint_scratch_bytes`, default 4 MiB, or one canvas row if wider | the damage rect is repainted in bands of rows |
+//! | path coverage masks | 256 KiB + one 16 KiB tile (fixed) | a path's mask is sized for that path |
+//! | pending geometric damage (until [`Ui::render`] / [`Ui::drain_damage`]) | `damage_rects`, default 256 | folded into their bounding rect |
+//! | pending partial repaints (`request_paint_rect`) | `paint_parts` widgets, default 64 | those widgets repaint whole |
+//! | the dirty region of one render | [`render::DirtyRegion::DEFAULT_MAX_RECTS`] rects | least-growth pairs merged |
+//! | text layouts ([`CachedText`], in each text widget) | one shaping and one layout per text block, proportional to its text | rebuilt when the text, style or width changes |
+//! | widget arena (slots), paint order, hit index, accessibility traversal buffers | proportional to the widgets alive at the busiest moment; the hit index releases what is far above its current need at each rebuild | — |
+//! | per-pointer state (hover, press, capture, options) | one entry per [`PointerId`] the host uses: reuse ids for devices | — |
+//! | queued actions | until the host takes them ([`Ui::drain_actions`] each frame) | — |
+//! | the canvas | [`Ui::canvas_size`] × 4 bytes, sides at most [`render::MAX_CANVAS_SIDE`] | — |
+//!
+//! Widget ids are never reused: see [`WidgetId`] (after 2³² reuses a slot
+//! is retired) and [`TreeError::ArenaFull`] (all `u32::MAX` slots taken).
 
 #![forbid(unsafe_code)]
 
@@ -64,8 +92,8 @@ pub use geom::{Rect, Size};
 // buffers, dirty regions, paint items, flags, error details) stays public in
 // its module.
 pub use render::{
-    CachedText, Canvas, Color, CornerRadii, Damage, FontId, ImageData, ImageQuality, Painter,
-    PixelRect, RenderError, TextAlign, TextLayout, TextStyle, TextSystem,
+    CacheLimits, CachedText, Canvas, Color, CornerRadii, Damage, FontId, ImageData, ImageQuality,
+    Painter, PixelRect, RenderError, TextAlign, TextLayout, TextStyle, TextSystem,
 };
 pub use surface::{
     CanvasMapping, CylinderFacing, CylinderSurface, MeshError, MeshSurface, QuadSurface, Ray,

@@ -25,6 +25,15 @@ pub(crate) struct HitEntry {
     pub layer: u16,
 }
 
+/// Shrinks `v` to its length when it reserves more than twice that and more
+/// than 1024 spare elements, so the index's memory follows the live tree
+/// (no allocation in the steady state, where capacity already fits).
+fn trim<T>(v: &mut Vec<T>) {
+    if v.capacity() > 2 * v.len() + 1024 {
+        v.shrink_to(v.len());
+    }
+}
+
 /// Entries covering more grid cells than this go to the `wide` list.
 const WIDE_CELLS: usize = 64;
 
@@ -116,6 +125,13 @@ impl HitIndex {
             }
         }
         self.fill = fill;
+        // After a crowded frame the buffers would keep their peak size for
+        // the UI's lifetime; release what is far above this build's need.
+        trim(&mut self.entries);
+        trim(&mut self.cell_start);
+        trim(&mut self.cell_items);
+        trim(&mut self.wide);
+        trim(&mut self.fill);
     }
 
     /// The inclusive cell range overlapping `r` (clamped to the grid); `None`

@@ -25,9 +25,13 @@ pub(crate) const LOCAL_MAX_AREA: i64 = 256 * 256;
 /// Largest side of the local mask; tiny-skia tiles bigger masks internally,
 /// which would clip.
 const LOCAL_MAX_SIDE: i32 = 4096;
+/// Most bytes the local mask keeps: a path of at most [`LOCAL_MAX_AREA`]
+/// texels² and [`LOCAL_MAX_SIDE`] per side, with a 64-texel floor per side.
+pub(crate) const LOCAL_MASK_MAX_BYTES: usize = LOCAL_MAX_SIDE as usize * 64;
 
 /// Reusable coverage masks for path painting. Create one per UI and pass it to
-/// every [`Painter`](super::Painter); it grows to the largest path seen.
+/// every [`Painter`](super::Painter); it grows to the largest path seen, at
+/// most 256 KiB for the local mask plus one 128 × 128 tile (16 KiB).
 #[derive(Default)]
 pub struct MaskScratch {
     local: Option<Mask>,
@@ -50,6 +54,12 @@ impl MaskScratch {
     /// Empty scratch; masks are allocated on first use.
     pub fn new() -> MaskScratch {
         MaskScratch::default()
+    }
+
+    /// Bytes held by the masks (at most 256 KiB + 16 KiB).
+    pub fn bytes(&self) -> usize {
+        let size = |m: &Option<Mask>| m.as_ref().map_or(0, |m| m.data().len());
+        size(&self.local) + size(&self.tile)
     }
 }
 
@@ -126,7 +136,14 @@ pub(crate) fn fill_path_transformed(
                 .local
                 .as_ref()
                 .map_or((0, 0), |m| (m.width() as i32, m.height() as i32));
-            masks.local = Mask::new(cw.max(w).max(64) as u32, ch.max(h).max(64) as u32);
+            let (mut nw, mut nh) = (cw.max(w).max(64), ch.max(h).max(64));
+            // A wide path then a tall one would grow the mask to the
+            // product of both extents (up to 4096² bytes); start from this
+            // path's own size instead, which keeps it within LOCAL_MASK_MAX_BYTES.
+            if i64::from(nw) * i64::from(nh) > LOCAL_MASK_MAX_BYTES as i64 {
+                (nw, nh) = (w.max(64), h.max(64));
+            }
+            masks.local = Mask::new(nw as u32, nh as u32);
         }
         let Some(mask) = masks.local.as_mut() else {
             return;

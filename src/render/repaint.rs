@@ -13,21 +13,37 @@ use glam::IVec2;
 
 use super::canvas::{Canvas, PixelsMut};
 use super::damage::PixelRect;
+use super::limits::CacheLimits;
 use super::path_fill::MaskScratch;
 use super::text::TextSystem;
 use super::{Color, Painter};
 
 /// Reusable buffers for repainting: the scratch target and the path masks.
 /// Keep one per UI; after warm-up, repaints allocate nothing here.
-#[derive(Debug, Default)]
+///
+/// The scratch target holds at most [`CacheLimits::paint_scratch_bytes`]
+/// (or one canvas row, if wider): a larger damage rect is repainted in
+/// bands of whole rows that fit.
+#[derive(Debug)]
 pub struct PaintScratch {
     target: Vec<u8>,
+    limit: usize,
     /// Path coverage masks, shared with full-canvas painters.
     pub masks: MaskScratch,
 }
 
+impl Default for PaintScratch {
+    fn default() -> Self {
+        PaintScratch {
+            target: Vec::new(),
+            limit: CacheLimits::DEFAULT.paint_scratch_bytes,
+            masks: MaskScratch::default(),
+        }
+    }
+}
+
 impl PaintScratch {
-    /// Empty scratch.
+    /// Empty scratch with the default limit.
     pub fn new() -> PaintScratch {
         PaintScratch::default()
     }
@@ -35,6 +51,21 @@ impl PaintScratch {
     /// Bytes currently reserved for the scratch target.
     pub fn target_capacity(&self) -> usize {
         self.target.capacity()
+    }
+
+    /// The most bytes the scratch target grows to (see
+    /// [`CacheLimits::paint_scratch_bytes`]).
+    pub fn limit(&self) -> usize {
+        self.limit
+    }
+
+    /// Sets the scratch target's limit in bytes, releasing what it holds
+    /// beyond it now.
+    pub fn set_limit(&mut self, bytes: usize) {
+        self.limit = bytes;
+        if self.target.capacity() > bytes {
+            self.target = Vec::new();
+        }
     }
 }
 
@@ -52,40 +83,67 @@ impl Canvas {
     /// it to `background`, runs `paint` with a painter whose target covers only
     /// `rect` (canvas coordinates as usual), then copies the rows back.
     /// Returns the clamped rect actually repainted.
+    ///
+    /// When `rect` needs more than [`PaintScratch::limit`] bytes, it is
+    /// repainted in horizontal bands that fit (at least one row), calling
+    /// `paint` once per band; the texels are the same either way.
     pub fn repaint_rect(
         &mut self,
         rect: PixelRect,
         background: Color,
         text: &mut TextSystem,
         scratch: &mut PaintScratch,
-        paint: impl FnOnce(&mut Painter<'_>),
+        mut paint: impl FnMut(&mut Painter<'_>),
     ) -> PixelRect {
         let r = rect.intersect(&PixelRect::new(0, 0, self.width(), self.height()));
         if r.is_empty() {
             return PixelRect::default();
         }
-        let len = r.width as usize * r.height as usize * 4;
+        let row_bytes = r.width as usize * 4;
+        let band_rows = (scratch.limit / row_bytes).clamp(1, r.height as usize) as u32;
+        let mut y = r.y;
+        while y < r.bottom() {
+            let rows = band_rows.min(r.bottom() - y);
+            let band = PixelRect::new(r.x, y, r.width, rows);
+            self.repaint_band(band, background, text, scratch, &mut paint);
+            y += rows;
+        }
+        r
+    }
+
+    /// One band of [`Canvas::repaint_rect`]: `band` is inside the canvas and
+    /// fits the scratch limit (or is one row).
+    fn repaint_band(
+        &mut self,
+        band: PixelRect,
+        background: Color,
+        text: &mut TextSystem,
+        scratch: &mut PaintScratch,
+        paint: &mut impl FnMut(&mut Painter<'_>),
+    ) {
+        let len = band.width as usize * band.height as usize * 4;
         scratch.target.clear();
+        // Exact: amortized growth could double past the limit.
+        scratch.target.reserve_exact(len);
         scratch.target.resize(len, 0);
-        let Some(target) = PixelsMut::new(&mut scratch.target, r.width, r.height) else {
-            return PixelRect::default();
+        let Some(target) = PixelsMut::new(&mut scratch.target, band.width, band.height) else {
+            return;
         };
         {
-            let origin = IVec2::new(r.x as i32, r.y as i32);
+            let origin = IVec2::new(band.x as i32, band.y as i32);
             let mut p = Painter::new(target, origin, text, &mut scratch.masks);
             p.clear(background);
             paint(&mut p);
         }
         let stride = self.stride();
-        let row_bytes = r.width as usize * 4;
+        let row_bytes = band.width as usize * 4;
         let dst = self.pixels_mut();
         for (i, src) in scratch.target.chunks_exact(row_bytes).enumerate() {
-            let a = (r.y as usize + i) * stride + r.x as usize * 4;
+            let a = (band.y as usize + i) * stride + band.x as usize * 4;
             if let Some(d) = dst.get_mut(a..a + row_bytes) {
                 d.copy_from_slice(src);
             }
         }
-        r
     }
 
     /// Repaints `rect` (clamped) directly in the canvas with `rect` as the clip:

@@ -3,6 +3,7 @@
 use super::node::{ChildIds, Node, NodeState};
 use super::{TreeError, WidgetFlags, WidgetId};
 use crate::geom::Rect;
+use crate::render::CacheLimits;
 use crate::widget::{InsertCtx, Widget};
 
 #[derive(Default)]
@@ -13,18 +14,25 @@ struct Slot {
 
 /// The widget arena: slots with generations, a free list, parent/child links.
 ///
+/// Ids are never reused. Removing a widget bumps its slot's generation; a
+/// slot whose generation reaches `u32::MAX` is retired when that widget is
+/// removed (it never returns to the free list), so after 2³² insert/remove
+/// cycles of one slot a stale id still names nothing. New slots are created
+/// only when the free list is empty, up to [`MAX_SLOTS`]; past that, insert
+/// fails with [`TreeError::ArenaFull`] and the tree is unchanged. Memory is
+/// one slot per widget alive at the busiest moment (slots are not freed).
+///
 /// Structural edits keep three things right: the flags (a parent is asked to
 /// lay out again when its children change), the damage list (the last visible
 /// rect of removed widgets), and `geometry_dirty` (the paint order and hit index
 /// must be rebuilt).
-#[derive(Default)]
 pub(crate) struct Tree {
     slots: Vec<Slot>,
     free: Vec<u32>,
     len: usize,
     /// Texel rects whose pixels changed for reasons the renderer cannot see in
     /// the flags (moved, resized, hidden or removed widgets, closed popups).
-    pub damage: Vec<Rect>,
+    pub damage: DamageList,
     /// The paint order / hit index no longer match the tree.
     pub geometry_dirty: bool,
     /// Widgets were removed since input state was last pruned of stale ids.
@@ -43,7 +51,101 @@ pub(crate) struct Tree {
     /// per widget, the union of its rects, texels relative to its rect's
     /// top-left. A side list rather than a `NodeState` field: few widgets
     /// (a blinking caret) ask, so nodes stay compact and clearing is O(1).
+    /// At most `paint_parts_limit` entries (see `mark_paint_rect`).
     pub paint_parts: smallvec::SmallVec<[(WidgetId, Rect); 2]>,
+    /// [`CacheLimits::paint_parts`](crate::render::CacheLimits::paint_parts).
+    pub paint_parts_limit: usize,
+    /// Slots the arena may create: [`MAX_SLOTS`]; lowered by tests only.
+    slot_limit: u32,
+}
+
+/// Most slots an arena creates: slot indices are `0..u32::MAX`. Index
+/// `u32::MAX` is never issued, so `WidgetId(u32::MAX, u32::MAX)` (raw id
+/// `u64::MAX`, the accessibility root's node id) never names a widget.
+pub(crate) const MAX_SLOTS: u32 = u32::MAX;
+
+impl Default for Tree {
+    fn default() -> Self {
+        Tree {
+            slots: Vec::new(),
+            free: Vec::new(),
+            len: 0,
+            damage: DamageList::default(),
+            geometry_dirty: false,
+            removed_since_prune: false,
+            messages: std::collections::VecDeque::new(),
+            access_names: std::collections::HashMap::new(),
+            motion: crate::widget::Motion::default(),
+            paint_parts: smallvec::SmallVec::new(),
+            paint_parts_limit: CacheLimits::DEFAULT.paint_parts,
+            slot_limit: MAX_SLOTS,
+        }
+    }
+}
+
+/// Pending geometric damage, at most `limit` rects: one more folds them all
+/// into their bounding rect, so a UI that is never rendered keeps a bounded
+/// list and the eventual repaint still covers every changed texel.
+pub(crate) struct DamageList {
+    rects: Vec<Rect>,
+    limit: usize,
+}
+
+impl Default for DamageList {
+    fn default() -> Self {
+        DamageList {
+            rects: Vec::new(),
+            limit: CacheLimits::DEFAULT.damage_rects,
+        }
+    }
+}
+
+impl DamageList {
+    pub fn push(&mut self, rect: Rect) {
+        if self.rects.len() >= self.limit {
+            let all = self
+                .rects
+                .drain(..)
+                .fold(Rect::ZERO, |a, r| a.union(&r))
+                .union(&rect);
+            self.rects.push(all);
+        } else {
+            self.rects.push(rect);
+        }
+    }
+
+    pub fn extend(&mut self, rects: impl IntoIterator<Item = Rect>) {
+        for r in rects {
+            self.push(r);
+        }
+    }
+
+    pub fn drain(&mut self, range: std::ops::RangeFull) -> std::vec::Drain<'_, Rect> {
+        self.rects.drain(range)
+    }
+
+    pub fn clear(&mut self) {
+        self.rects.clear();
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.rects.is_empty()
+    }
+
+    pub fn len(&self) -> usize {
+        self.rects.len()
+    }
+
+    /// Sets the rect limit (at least 1), folding what is over it now; the
+    /// storage shrinks to the new limit.
+    pub fn set_limit(&mut self, limit: usize) {
+        self.limit = limit.max(1);
+        if self.rects.len() > self.limit {
+            let all = self.rects.drain(..).fold(Rect::ZERO, |a, r| a.union(&r));
+            self.rects.push(all);
+        }
+        self.rects.shrink_to(self.limit);
+    }
 }
 
 /// An accessible name given to a widget from outside (`WidgetMut`).
@@ -159,7 +261,16 @@ impl Tree {
         }
         match self.paint_parts.iter_mut().find(|(w, _)| *w == id) {
             Some((_, r)) => *r = r.union(&local),
-            None => self.paint_parts.push((id, local)),
+            None => {
+                if self.paint_parts.len() >= self.paint_parts_limit {
+                    // A whole repaint of each covers its part.
+                    let parts = std::mem::take(&mut self.paint_parts);
+                    for (w, _) in parts {
+                        self.mark(w, WidgetFlags::REQUEST_PAINT);
+                    }
+                }
+                self.paint_parts.push((id, local));
+            }
         }
         let Some(n) = self.get_mut(id) else { return };
         let parent = n.parent;
@@ -250,7 +361,10 @@ impl Tree {
             slot.node = Some(node);
             WidgetId::new(index, slot.generation)
         } else {
-            let index = u32::try_from(self.slots.len()).unwrap_or(u32::MAX);
+            let index = u32::try_from(self.slots.len())
+                .ok()
+                .filter(|i| *i < self.slot_limit)
+                .ok_or(TreeError::ArenaFull)?;
             self.slots.push(Slot {
                 generation: 0,
                 node: Some(node),
@@ -456,5 +570,94 @@ impl Tree {
             }
         }
         self.paint_parts.clear();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::Size;
+    use crate::layout::BoxConstraints;
+    use crate::widget::LayoutCtx;
+
+    struct Leaf;
+
+    impl Widget for Leaf {
+        fn layout(&mut self, _cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
+            bc.constrain(Size::ZERO)
+        }
+    }
+
+    fn leaf() -> Box<dyn Widget> {
+        Box::new(Leaf)
+    }
+
+    /// Sets a free slot's generation to what `generation` insert / remove
+    /// cycles would leave (billions of cycles, without running them).
+    fn force_generation(tree: &mut Tree, slot: u32, generation: u32) {
+        tree.slots[slot as usize].generation = generation;
+    }
+
+    #[test]
+    fn a_slot_at_the_last_generation_is_retired_not_wrapped() {
+        let mut tree = Tree::default();
+        let root = tree.insert(leaf(), None, None).expect("root");
+        let first = tree.insert(leaf(), Some(root), None).expect("child");
+        tree.remove(first).expect("remove");
+        // The slot is free; pretend it went through 2³² − 3 more cycles.
+        force_generation(&mut tree, first.index(), u32::MAX - 2);
+        let mut stale = vec![first];
+        for expected in [u32::MAX - 2, u32::MAX - 1, u32::MAX] {
+            let id = tree.insert(leaf(), Some(root), None).expect("insert");
+            assert_eq!((id.index(), id.generation()), (first.index(), expected));
+            for old in &stale {
+                assert!(!tree.contains(*old), "{old:?} aliases {id:?}");
+                assert_eq!(tree.remove(*old), Err(TreeError::StaleId(*old)));
+            }
+            tree.remove(id).expect("remove");
+            stale.push(id);
+        }
+        // Generation u32::MAX was the slot's last: it is retired, so the
+        // next widget gets a fresh slot and no old id (generation 0 of this
+        // slot included) matches it.
+        let next = tree.insert(leaf(), Some(root), None).expect("insert");
+        assert_ne!(next.index(), first.index());
+        for old in &stale {
+            assert!(!tree.contains(*old));
+            assert_ne!(old.to_raw(), next.to_raw());
+        }
+        assert!(!tree.free.contains(&first.index()));
+        assert_eq!(tree.len(), 2);
+    }
+
+    #[test]
+    fn a_full_arena_refuses_inserts_and_stays_intact() {
+        let mut tree = Tree::default();
+        tree.slot_limit = 3;
+        let root = tree.insert(leaf(), None, None).expect("root");
+        let a = tree.insert(leaf(), Some(root), None).expect("a");
+        let b = tree.insert(leaf(), Some(root), None).expect("b");
+        assert_eq!(
+            tree.insert(leaf(), Some(root), None),
+            Err(TreeError::ArenaFull)
+        );
+        assert_eq!(tree.insert(leaf(), None, None), Err(TreeError::ArenaFull));
+        assert_eq!(tree.len(), 3);
+        assert_eq!(tree.children(root), &[a, b]);
+        // A removal frees a slot (generation bumped), which the next insert
+        // reuses.
+        tree.remove(a).expect("remove");
+        let c = tree.insert(leaf(), Some(root), None).expect("c");
+        assert_eq!(c.index(), a.index());
+        assert!(!tree.contains(a) && tree.contains(c));
+        // A retired slot does not come back: the arena is full for good
+        // once every slot is live or retired.
+        tree.remove(c).expect("remove");
+        force_generation(&mut tree, c.index(), u32::MAX);
+        tree.free.clear();
+        assert_eq!(
+            tree.insert(leaf(), Some(root), None),
+            Err(TreeError::ArenaFull)
+        );
     }
 }

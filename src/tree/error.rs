@@ -34,6 +34,11 @@ pub enum TreeError {
     /// Root widgets (the base root and popup roots) cannot be moved under a parent
     /// this way; remove and re-insert them instead.
     IsRoot(WidgetId),
+    /// The arena has no slot left: all `u32::MAX` slots hold a widget or are
+    /// retired (a slot whose generation counter ran out is never reused, so
+    /// no id is issued twice). Practically unreachable; removing widgets
+    /// frees slots.
+    ArenaFull,
 }
 
 impl fmt::Display for TreeError {
@@ -50,6 +55,7 @@ impl fmt::Display for TreeError {
             TreeError::Busy(id) => write!(f, "widget {id} is running its own handler"),
             TreeError::NotFocusable(id) => write!(f, "widget {id} cannot take keyboard focus"),
             TreeError::IsRoot(id) => write!(f, "widget {id} is a root"),
+            TreeError::ArenaFull => f.write_str("the widget arena has no slot left"),
         }
     }
 }

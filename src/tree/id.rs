@@ -8,6 +8,11 @@ use std::fmt;
 /// Removing a widget bumps its slot's generation, so an old id never aliases a
 /// widget inserted later into the same slot: every lookup with a stale id fails
 /// (returns `None` or [`TreeError::StaleId`](crate::TreeError::StaleId)).
+/// Generations do not wrap: a slot whose generation reached `u32::MAX` is
+/// retired when that widget is removed, so no id is ever issued twice. At most
+/// `u32::MAX` slots exist (index `u32::MAX` is never issued); when every one
+/// holds a widget or is retired, inserting fails with
+/// [`TreeError::ArenaFull`](crate::TreeError::ArenaFull).
 #[derive(Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct WidgetId {
     index: u32,

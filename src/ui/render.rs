@@ -24,8 +24,8 @@ use super::geometry::{PaintItem, paint_bounds_of};
 use super::state::UiState;
 use crate::geom::Size;
 use crate::render::{
-    Canvas, Color, Damage, DirtyRegion, MAX_CANVAS_SIDE, PaintScratch, Painter, PixelRect,
-    TextSystem,
+    CacheLimits, CacheUsage, Canvas, Color, Damage, DirtyRegion, MAX_CANVAS_SIDE, PaintScratch,
+    Painter, PixelRect, TextSystem,
 };
 use crate::tree::Tree;
 use crate::widget::{PaintCtx, Widget};
@@ -39,6 +39,7 @@ pub(super) struct Gfx {
     pub background: Color,
     /// The next render repaints the whole canvas.
     pub full: bool,
+    pub limits: CacheLimits,
 }
 
 impl Gfx {
@@ -52,6 +53,7 @@ impl Gfx {
             dirty: DirtyRegion::new(0, 0),
             background: Ui::DEFAULT_BACKGROUND,
             full: true,
+            limits: CacheLimits::DEFAULT,
         }
     }
 }
@@ -91,6 +93,40 @@ impl Ui {
     /// The UI's fonts and glyph cache, mutably (to add fonts from bytes).
     pub fn text_mut(&mut self) -> &mut TextSystem {
         &mut self.gfx.text
+    }
+
+    /// The memory bounds of this UI's caches (see [`CacheLimits`]).
+    pub fn cache_limits(&self) -> CacheLimits {
+        self.gfx.limits
+    }
+
+    /// Sets the memory bounds of this UI's caches (glyphs, outlines, paint
+    /// scratch, pending damage; see [`CacheLimits`] and the crate docs),
+    /// evicting down to them now. What is drawn does not change.
+    pub fn set_cache_limits(&mut self, limits: CacheLimits) {
+        self.gfx.limits = limits;
+        self.gfx.text.set_cache_limits(&limits);
+        self.gfx.scratch.set_limit(limits.paint_scratch_bytes);
+        self.tree.damage.set_limit(limits.damage_rects);
+        self.tree.paint_parts_limit = limits.paint_parts.max(1);
+    }
+
+    /// What the bounded caches hold right now, to compare with
+    /// [`Ui::cache_limits`].
+    pub fn cache_usage(&self) -> CacheUsage {
+        let text = &self.gfx.text;
+        let (outlines, outline_bytes) = text.cached_outlines();
+        CacheUsage {
+            glyphs: text.cached_glyphs(),
+            glyph_bytes: text.cached_glyph_bytes(),
+            glyph_evictions: text.glyph_evictions(),
+            outlines,
+            outline_bytes,
+            paint_scratch_bytes: self.gfx.scratch.target_capacity(),
+            mask_bytes: self.gfx.scratch.masks.bytes(),
+            damage_rects: self.tree.damage.len(),
+            paint_parts: self.tree.paint_parts.len(),
+        }
     }
 
     /// The colour each repaint clears to (straight-alpha sRGB).

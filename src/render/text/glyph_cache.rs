@@ -1,10 +1,11 @@
 //! Rasterized glyph coverage, cached per (font, glyph, size) so unchanged text
 //! is never rasterized twice.
 
-use std::collections::HashMap;
-use std::hash::{BuildHasherDefault, Hasher};
+use std::hash::Hasher;
 
 use super::FontId;
+use super::clock::ClockCache;
+use crate::render::CacheLimits;
 
 /// A tiny multiplicative hasher (FxHash): the keys are small integers we
 /// create ourselves, so DoS-resistant SipHash buys nothing here.
@@ -51,27 +52,43 @@ pub(crate) struct RasterGlyph {
     pub coverage: Vec<u8>,
 }
 
-#[derive(Default)]
+/// Glyph bitmaps within a byte budget (see [`CacheLimits::glyph_bytes`]),
+/// evicted by clock. Rasterization is deterministic, so an evicted glyph
+/// drawn again comes back with the same coverage.
+///
+/// [`CacheLimits::glyph_bytes`]: crate::render::CacheLimits::glyph_bytes
 pub(crate) struct GlyphCache {
-    map: HashMap<GlyphKey, RasterGlyph, BuildHasherDefault<FxHasher>>,
+    cache: ClockCache<GlyphKey, RasterGlyph>,
     rasterizations: u64,
+}
+
+impl Default for GlyphCache {
+    fn default() -> Self {
+        let limits = CacheLimits::default();
+        GlyphCache {
+            cache: ClockCache::new(limits.glyph_bytes, usize::MAX),
+            rasterizations: 0,
+        }
+    }
 }
 
 impl GlyphCache {
     pub fn get_or_rasterize(&mut self, key: GlyphKey, font: &fontdue::Font) -> &RasterGlyph {
         let rasterizations = &mut self.rasterizations;
-        self.map.entry(key).or_insert_with(|| {
+        self.cache.get_or_insert_with(key, || {
             *rasterizations += 1;
             let (m, coverage) = font.rasterize_indexed(key.glyph, f32::from_bits(key.px_bits));
             let (width, height) = (m.width as u32, m.height as u32);
             let ok = coverage.len() == width as usize * height as usize;
-            RasterGlyph {
+            let glyph = RasterGlyph {
                 left: m.xmin,
                 top: -(m.ymin.saturating_add(height as i32)),
                 width: if ok { width } else { 0 },
                 height: if ok { height } else { 0 },
                 coverage: if ok { coverage } else { Vec::new() },
-            }
+            };
+            let payload = glyph.coverage.capacity();
+            (glyph, payload)
         })
     }
 
@@ -80,10 +97,22 @@ impl GlyphCache {
     }
 
     pub fn len(&self) -> usize {
-        self.map.len()
+        self.cache.len()
+    }
+
+    pub fn bytes(&self) -> usize {
+        self.cache.bytes()
+    }
+
+    pub fn evictions(&self) -> u64 {
+        self.cache.evictions()
+    }
+
+    pub fn set_budget(&mut self, bytes: usize) {
+        self.cache.set_limits(bytes, usize::MAX);
     }
 
     pub fn clear(&mut self) {
-        self.map.clear();
+        self.cache.clear();
     }
 }

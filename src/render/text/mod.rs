@@ -7,12 +7,14 @@
 //!
 //! Module seams: `shape` turns text into glyphs with advances and kerning
 //! (replaceable by a real shaper), [`layout`] breaks and aligns shaped glyphs,
-//! `glyph_cache` rasterizes lazily at draw time. [`on_path`] lays the same
+//! `glyph_cache` rasterizes lazily at draw time, within a byte budget
+//! ([`CacheLimits`]). [`on_path`] lays the same
 //! shaped glyphs along a curve; those are drawn from outlines (`outline`,
 //! cached per font and glyph in font units) because they are rotated.
 
 mod arc_path;
 mod cached;
+mod clock;
 mod glyph_cache;
 pub mod layout;
 pub mod on_path;
@@ -33,6 +35,7 @@ pub use on_path::{
 pub use style::{TextAlign, TextOverflow, TextStyle, TextWrap};
 
 use crate::geom::Size;
+use crate::render::CacheLimits;
 pub(crate) use glyph_cache::RasterGlyph;
 use glyph_cache::{GlyphCache, GlyphKey};
 use outline::OutlineCache;
@@ -249,6 +252,32 @@ impl TextSystem {
     /// Number of cached glyph bitmaps.
     pub fn cached_glyphs(&self) -> usize {
         self.cache.len()
+    }
+
+    /// Bytes held by cached glyph bitmaps (bitmaps plus per-entry
+    /// overhead), at most [`CacheLimits::glyph_bytes`] plus the last glyph.
+    pub fn cached_glyph_bytes(&self) -> usize {
+        self.cache.bytes()
+    }
+
+    /// Glyph bitmaps evicted since creation to stay within the budget.
+    pub fn glyph_evictions(&self) -> u64 {
+        self.cache.evictions()
+    }
+
+    /// Number of cached glyph outlines, and the bytes accounted to them (at
+    /// most [`CacheLimits::outline_bytes`] plus the last outline).
+    pub fn cached_outlines(&self) -> (usize, usize) {
+        (self.outlines.len(), self.outlines.bytes())
+    }
+
+    /// Applies the glyph and outline budgets of `limits`
+    /// ([`CacheLimits::glyph_bytes`], [`CacheLimits::outline_bytes`]),
+    /// evicting down to them now. Drawing is unchanged: evicted glyphs are
+    /// rasterized again, identically.
+    pub fn set_cache_limits(&mut self, limits: &CacheLimits) {
+        self.cache.set_budget(limits.glyph_bytes);
+        self.outlines.set_budget(limits.outline_bytes);
     }
 
     /// Drops all cached glyph bitmaps and outlines (e.g. after a UI scale change).

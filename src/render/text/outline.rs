@@ -11,17 +11,15 @@
 //! Outlines are cached in **font units** (y up, as the font stores them), so
 //! one entry serves every size, angle and position.
 
-use std::collections::HashMap;
-use std::hash::BuildHasherDefault;
-
 use tiny_skia::{Path, PathBuilder};
 
 use super::FontId;
-use super::glyph_cache::FxHasher;
+use super::clock::ClockCache;
+use crate::render::CacheLimits;
 
-/// Most outlines kept; on overflow the cache starts over (outlines are cheap
-/// to rebuild, and a bound keeps text with every glyph of a CJK font from
-/// growing memory without limit).
+/// Most outlines kept whatever their size (outlines are cheap to rebuild,
+/// and a bound keeps text with every glyph of a CJK font from growing
+/// memory without limit); the least recently used go first.
 pub(crate) const MAX_OUTLINES: usize = 4096;
 
 /// Collects ttf-parser's outline callbacks into a tiny-skia path.
@@ -54,26 +52,40 @@ pub(crate) fn build_outline(font_data: &[u8], glyph: u16) -> Option<Path> {
     collect.0.finish()
 }
 
-/// Outlines per (font, glyph), bounded by [`MAX_OUTLINES`].
-#[derive(Default)]
+/// Outlines per (font, glyph), within a byte budget
+/// ([`CacheLimits::outline_bytes`](crate::render::CacheLimits::outline_bytes))
+/// and at most [`MAX_OUTLINES`] entries, evicted by clock.
 pub(crate) struct OutlineCache {
-    map: HashMap<(FontId, u16), Option<Path>, BuildHasherDefault<FxHasher>>,
+    cache: ClockCache<(FontId, u16), Option<Path>>,
     builds: u64,
+}
+
+impl Default for OutlineCache {
+    fn default() -> Self {
+        OutlineCache {
+            cache: ClockCache::new(CacheLimits::default().outline_bytes, MAX_OUTLINES),
+            builds: 0,
+        }
+    }
+}
+
+/// Heap bytes of a path's point and verb storage.
+fn path_bytes(path: &Option<Path>) -> usize {
+    path.as_ref().map_or(0, |p| {
+        std::mem::size_of_val(p.points()) + std::mem::size_of_val(p.verbs())
+    })
 }
 
 impl OutlineCache {
     /// The cached outline, built from `font_data` on first request.
     pub fn get_or_build(&mut self, font: FontId, glyph: u16, font_data: &[u8]) -> Option<&Path> {
-        let key = (font, glyph);
-        if !self.map.contains_key(&key) && self.map.len() >= MAX_OUTLINES {
-            self.map.clear();
-        }
         let builds = &mut self.builds;
-        self.map
-            .entry(key)
-            .or_insert_with(|| {
+        self.cache
+            .get_or_insert_with((font, glyph), || {
                 *builds += 1;
-                build_outline(font_data, glyph)
+                let path = build_outline(font_data, glyph);
+                let bytes = path_bytes(&path);
+                (path, bytes)
             })
             .as_ref()
     }
@@ -84,11 +96,19 @@ impl OutlineCache {
     }
 
     pub fn len(&self) -> usize {
-        self.map.len()
+        self.cache.len()
+    }
+
+    pub fn bytes(&self) -> usize {
+        self.cache.bytes()
+    }
+
+    pub fn set_budget(&mut self, bytes: usize) {
+        self.cache.set_limits(bytes, MAX_OUTLINES);
     }
 
     pub fn clear(&mut self) {
-        self.map.clear();
+        self.cache.clear();
     }
 }
 

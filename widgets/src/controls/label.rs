@@ -124,6 +124,13 @@ impl Label {
         self.text.set_text(text);
     }
 
+    /// Replaces the font size in texels (em height); like
+    /// [`Label::set_text`], change it through `Ui::widget_mut`.
+    pub fn set_size(&mut self, size: f32) {
+        self.size = Some(size);
+        self.sync_style();
+    }
+
     /// Replaces the text colour.
     pub fn set_color(&mut self, color: Color) {
         self.color = Some(color);
