@@ -71,11 +71,15 @@ impl CrtFrame {
         let s = 1.0 + k * (qx * qx + qy * qy);
         let cx = qx * s * 0.5 + 0.5;
         let cy = qy * s * 0.5 + 0.5;
-        if edge_distance(cx, cy) <= 0.0 {
+        // Written as "inside" tests so a NaN (a huge `d` overflows `s`, and
+        // `0 * inf` is NaN when the curvature is 0) counts as the border.
+        let on_picture = edge_distance(cx, cy) > 0.0;
+        if !on_picture {
             return None;
         }
         let px = cx + self.band_shift(d.y);
-        if edge_distance(px, cy) <= 0.0 {
+        let on_picture = edge_distance(px, cy) > 0.0;
+        if !on_picture {
             return None;
         }
         let (sx, sy) = if self.block > 0.0 {

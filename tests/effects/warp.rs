@@ -1,7 +1,7 @@
 //! Properties of the CRT UV warp, the mapping input and picture share.
 
 use diegetic::Size;
-use diegetic::effects::{Crt, Displacement, Freeze};
+use diegetic::effects::{Crt, CrtFrame, Displacement, Freeze};
 use diegetic::glam::Vec2;
 use proptest::prelude::*;
 
@@ -208,6 +208,24 @@ fn garbage_parameters_do_not_panic() {
             let f = crt.frame(t, size);
             let _ = f.warp(Vec2::splat(0.5));
             let _ = f.unwarp(Vec2::splat(0.5));
+        }
+    }
+}
+
+#[test]
+fn a_huge_displayed_uv_is_on_the_border_not_nan() {
+    // |q|² overflows to infinity; with no curvature 0 · ∞ is NaN, which
+    // must count as off the picture rather than come out as a UV.
+    for crt in [Crt::off(), Crt::subtle(), Crt::broken_tv()] {
+        let frame = CrtFrame::new(&crt, 1.0, Size::new(64.0, 48.0));
+        for uv in [
+            Vec2::new(1.1e27, 0.16),
+            Vec2::new(-3.2e37, 0.62),
+            Vec2::new(0.5, 3e38),
+            Vec2::new(f32::MAX, f32::MAX),
+        ] {
+            assert_eq!(frame.warp(uv), None, "{crt:?} at {uv:?}");
+            assert!(frame.unwarp(uv).is_none_or(|d| d.is_finite()));
         }
     }
 }

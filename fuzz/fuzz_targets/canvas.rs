@@ -1,0 +1,9 @@
+//! Fuzz target `canvas`: see `tests/fuzz_checks/canvas.rs` (shared with `cargo test`).
+#![no_main]
+
+#[path = "../../tests/fuzz_checks/common.rs"]
+mod common;
+#[path = "../../tests/fuzz_checks/canvas.rs"]
+mod canvas;
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| canvas::check(data));

@@ -1,0 +1,9 @@
+//! Fuzz target `font`: see `tests/fuzz_checks/font.rs` (shared with `cargo test`).
+#![no_main]
+
+#[path = "../../tests/fuzz_checks/common.rs"]
+mod common;
+#[path = "../../tests/fuzz_checks/font.rs"]
+mod font;
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| font::check(data));

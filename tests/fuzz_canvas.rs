@@ -1,0 +1,34 @@
+//! The `canvas` fuzz checker (`tests/fuzz_checks/canvas.rs`: huge, tiny and invalid canvas sizes in resize sequences) on
+//! stable: over the committed corpus `fuzz/corpus/canvas/`, fixed-seed random
+//! bytes, and a proptest budget.
+
+#[path = "fuzz_checks/canvas.rs"]
+mod canvas;
+#[path = "fuzz_checks/common.rs"]
+mod common;
+
+use proptest::prelude::*;
+
+#[test]
+fn corpus() {
+    assert!(common::run_corpus("canvas", canvas::check) > 0);
+}
+
+#[test]
+fn replay() {
+    // `DIEGETIC_FUZZ_INPUT=path cargo test --test fuzz_canvas replay` reruns one input.
+    common::replay_env(canvas::check);
+}
+
+#[test]
+fn random_inputs() {
+    common::run_random(0x5eed_0024, 120, 200, canvas::check);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+    #[test]
+    fn proptest_bytes(data in prop::collection::vec(any::<u8>(), 0..200)) {
+        canvas::check(&data);
+    }
+}
