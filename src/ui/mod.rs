@@ -103,7 +103,9 @@ impl Ui {
         if let Some(old) = self.st.root.take() {
             let _ = self.tree.remove(old);
         }
-        // A detached insert cannot fail.
+        // A detached insert fails only when the arena is full (every slot
+        // live or retired); slot `u32::MAX` is never issued, so the fallback
+        // reads as a stale id everywhere.
         let id = self
             .tree
             .insert(widget, None, None)
