@@ -102,8 +102,10 @@ fn glyph_cache_stays_within_its_budget_and_draws_the_same() {
 #[test]
 fn text_system_budget_applies_to_direct_drawing() {
     let mut ts = TextSystem::new();
-    let mut limits = CacheLimits::default();
-    limits.glyph_bytes = 8 * 1024;
+    let limits = CacheLimits {
+        glyph_bytes: 8 * 1024,
+        ..CacheLimits::default()
+    };
     ts.set_cache_limits(&limits);
     let mut reference = TextSystem::new();
     let mut a = Canvas::new(300, 120).unwrap();
@@ -192,8 +194,10 @@ impl Widget for Stripes {
 
 #[test]
 fn paint_scratch_stays_within_its_limit_and_paints_the_same() {
-    let mut limits = CacheLimits::default();
-    limits.paint_scratch_bytes = 32 * 1024;
+    let limits = CacheLimits {
+        paint_scratch_bytes: 32 * 1024,
+        ..CacheLimits::default()
+    };
     let build = |limits: Option<CacheLimits>| {
         let mut ui = Ui::new(Size::new(700.0, 600.0));
         if let Some(l) = limits {

@@ -19,7 +19,6 @@
 //! limits and prints the heap samples and the per-event time of the first
 //! and last 10 % (reported, not asserted: timing is never asserted in tests).
 
-#[allow(dead_code)]
 #[path = "a11y_support/mod.rs"]
 mod a11y_support;
 #[allow(dead_code)]

@@ -632,8 +632,10 @@ mod tests {
 
     #[test]
     fn a_full_arena_refuses_inserts_and_stays_intact() {
-        let mut tree = Tree::default();
-        tree.slot_limit = 3;
+        let mut tree = Tree {
+            slot_limit: 3,
+            ..Tree::default()
+        };
         let root = tree.insert(leaf(), None, None).expect("root");
         let a = tree.insert(leaf(), Some(root), None).expect("a");
         let b = tree.insert(leaf(), Some(root), None).expect("b");
