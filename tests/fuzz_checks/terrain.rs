@@ -86,6 +86,25 @@ fn run(data: &[u8]) -> Result<()> {
     check_casts(&mut u, &field)?;
     check_road(&mut u, &field)?;
     check_blend(&mut u)?;
+    // Read last, so inputs recorded before it decode as they did.
+    check_project(&mut u, &field)?;
+    Ok(())
+}
+
+/// Nearest points: within the limit, on the field, never a panic.
+fn check_project(u: &mut Unstructured<'_>, field: &HeightField) -> Result<()> {
+    let e = field.extent();
+    let (_, hi) = field.height_range();
+    for _ in 0..u.int_in_range(0..=4)? {
+        let a = Vec2::new(half(u, -2, 6)? / 4.0, half(u, -2, 6)? / 4.0);
+        let p = field.origin() + a * e;
+        let q = Vec3::new(wild!(u, p.x), wild!(u, hi + half(u, -4, 8)?), wild!(u, p.y));
+        let limit = wild!(u, f32::INFINITY);
+        if let Some(hit) = field.project(q, limit) {
+            assert!(hit.distance >= 0.0 && hit.distance <= limit, "{hit:?}");
+            assert!(hit.position.is_finite() && hit.uv.is_finite(), "{hit:?}");
+        }
+    }
     Ok(())
 }
 
@@ -123,17 +142,6 @@ fn check_casts(u: &mut Unstructured<'_>, field: &HeightField) -> Result<()> {
             gap <= slack * (1.0 + slope) || !gap.is_finite() && !slope.is_finite(),
             "hit {gap} off the surface (slack {slack}, slope {slope}): {hit:?}"
         );
-    }
-    // Nearest points: within the limit, on the field, never a panic.
-    for _ in 0..u.int_in_range(0..=4)? {
-        let a = Vec2::new(half(u, -2, 6)? / 4.0, half(u, -2, 6)? / 4.0);
-        let p = field.origin() + a * e;
-        let q = Vec3::new(wild!(u, p.x), wild!(u, hi + half(u, -4, 8)?), wild!(u, p.y));
-        let limit = wild!(u, f32::INFINITY);
-        if let Some(hit) = field.project(q, limit) {
-            assert!(hit.distance >= 0.0 && hit.distance <= limit, "{hit:?}");
-            assert!(hit.position.is_finite() && hit.uv.is_finite(), "{hit:?}");
-        }
     }
     for _ in 0..u.int_in_range(0..=4)? {
         let (x, z) = (wild!(u, 1.0), wild!(u, 2.0));

@@ -112,7 +112,8 @@ impl Road {
     /// every triangle; with [`Banking::Level`] the mesh must follow the height
     /// profile within half the tolerance; and every triangle must face up
     /// with a non-vanishing area. If halving until no vertex moves more than
-    /// a millimetre cannot make a strip conform, the number of quads across
+    /// a millimetre (or 1/256 of a terrain cell, if larger) cannot make a
+    /// strip conform, the number of quads across
     /// doubles (up to 256, and to columns a sixteenth of a terrain cell
     /// wide) and the mesh is rebuilt.
     ///
@@ -244,8 +245,11 @@ impl Road {
             return Err(RoadError::TooLarge);
         }
         // Conforming stops halving when no vertex moves more than a
-        // millimetre; both stop where f32 arc lengths stop resolving.
-        let min_step = 1e-3;
+        // millimetre, or 1/256 of a terrain cell on coarse terrains: a cost
+        // bound for cliffs the tolerance cannot follow (a 3 m cell would
+        // otherwise be cut into thousands of sections, each column count
+        // again); both stop where f32 arc lengths stop resolving.
+        let min_step = (detail / 256.0).max(1e-3);
         let min_turn_step = (length * 1e-7).max(1e-5);
         let mut out: Vec<Section> = Vec::with_capacity(n + 1);
         let mut conformed = true;
