@@ -75,6 +75,7 @@ pub use surface::{
 pub mod a11y;
 pub mod input;
 pub mod layout;
+mod passes;
 pub mod testing;
 pub mod tree;
 pub mod ui;

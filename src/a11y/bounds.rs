@@ -1,16 +1,29 @@
 //! Node bounds: canvas texels in the tree, plus the conversions a host needs
 //! to put them in window pixels — an affine for flat, screen-aligned UIs, or
-//! the panel helpers that project a widget's rect through the surface (any
-//! curved mesh) and the host's camera.
+//! the projection of a widget's rect through the surface (any curved mesh)
+//! and the host's camera ([`panel_window_rect`], which the
+//! [`Panel`](crate::Panel) helpers
+//! [`accessibility_window_bounds`](crate::Panel::accessibility_window_bounds)
+//! and [`fit_accessibility_transform`](crate::Panel::fit_accessibility_transform)
+//! use).
 
 use glam::{Affine2, Mat4, Vec2, Vec4};
 
 use crate::geom::Rect;
-use crate::panel::Panel;
-use crate::tree::WidgetId;
+use crate::surface::SurfacePoint;
 
-/// Sample points per rect edge used by [`Panel::accessibility_window_bounds`].
+/// Sample points per rect edge used by
+/// [`Panel::accessibility_window_bounds`](crate::Panel::accessibility_window_bounds).
 pub const EDGE_SAMPLES: u32 = 8;
+
+/// Where canvas texels are seen in the world: implemented by
+/// [`Panel`](crate::Panel) (through its effect warp, canvas mapping, surface
+/// and transform), and by anything else a host shows a canvas on.
+pub trait TexelToWorld {
+    /// The surface point where canvas texel `texel` (texture space) is seen;
+    /// `None` where the surface shows no such texel.
+    fn texel_to_world(&self, texel: Vec2) -> Option<SurfacePoint>;
+}
 
 /// A texel rect as an AccessKit rect (same space, `f64`).
 pub fn rect_to_accesskit(r: Rect) -> accesskit::Rect {
@@ -58,13 +71,13 @@ pub fn project_to_window(world: glam::Vec3, view_proj: Mat4, viewport: Vec2) -> 
 
 /// Where a texel rect of a panel's canvas appears in the window, pixels: the
 /// bounding box of `samples_per_edge` points along each edge of `rect` (and
-/// its corners), each mapped texel → surface (through the panel's effect warp,
-/// UV mapping and [`SurfaceRaycaster::locate`](crate::SurfaceRaycaster::locate))
-/// → window. Sampling the border rather than the corners keeps a bulging
+/// its corners), each mapped texel → surface ([`TexelToWorld`]; for a
+/// [`Panel`](crate::Panel) through its effect warp, UV mapping and
+/// [`SurfaceRaycaster::locate`](crate::SurfaceRaycaster::locate)) → window. Sampling the border rather than the corners keeps a bulging
 /// curved surface inside the box. Points the surface does not show or the
 /// camera cannot see are skipped; `None` when none is left.
 pub fn panel_window_rect(
-    panel: &Panel,
+    panel: &(impl TexelToWorld + ?Sized),
     rect: Rect,
     view_proj: Mat4,
     viewport: Vec2,
@@ -102,54 +115,8 @@ pub fn panel_window_rect(
     (lo.x <= hi.x && lo.y <= hi.y).then(|| Rect::from_min_max(lo, hi))
 }
 
-impl Panel {
-    /// A widget's window-space bounds in pixels, as a screen reader should
-    /// highlight it: [`panel_window_rect`] of its layout rect with
-    /// [`EDGE_SAMPLES`] samples per edge. `None` for stale ids and widgets the
-    /// camera cannot see.
-    pub fn accessibility_window_bounds(
-        &self,
-        widget: WidgetId,
-        view_proj: Mat4,
-        viewport: Vec2,
-    ) -> Option<Rect> {
-        let rect = self.ui().rect(widget)?;
-        panel_window_rect(self, rect, view_proj, viewport, EDGE_SAMPLES)
-    }
-
-    /// The affine texel → window-pixel transform that best fits (least
-    /// squares over a 5×5 grid of canvas points) how the camera sees this
-    /// panel; pass it to
-    /// [`Ui::set_accessibility_transform`](crate::Ui::set_accessibility_transform)
-    /// each time the camera or the panel moves. Exact for a flat panel under
-    /// an affine (orthographic or distant) view; an approximation for curved
-    /// surfaces and strong perspective, where
-    /// [`Panel::accessibility_window_bounds`] gives the exact box of a single
-    /// widget. `None` when fewer than 3 grid points are visible or they are
-    /// collinear.
-    pub fn fit_accessibility_transform(&self, view_proj: Mat4, viewport: Vec2) -> Option<Affine2> {
-        let size = self.ui().canvas_size().to_vec2();
-        let mut pairs = [(Vec2::ZERO, Vec2::ZERO); 25];
-        let mut count = 0;
-        for j in 0..5 {
-            for i in 0..5 {
-                let t = Vec2::new(i as f32, j as f32) / 4.0;
-                let texel = (size * t).min(size - Vec2::splat(1e-3)).max(Vec2::ZERO);
-                let Some(sp) = self.texel_to_world(texel) else {
-                    continue;
-                };
-                if let Some(w) = project_to_window(sp.position, view_proj, viewport) {
-                    pairs[count] = (texel, w);
-                    count += 1;
-                }
-            }
-        }
-        fit_affine(&pairs[..count])
-    }
-}
-
 /// Least-squares affine `dst ≈ A·src + t` over point pairs, in `f64`.
-fn fit_affine(pairs: &[(Vec2, Vec2)]) -> Option<Affine2> {
+pub(crate) fn fit_affine(pairs: &[(Vec2, Vec2)]) -> Option<Affine2> {
     if pairs.len() < 3 {
         return None;
     }

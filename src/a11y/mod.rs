@@ -37,7 +37,6 @@ pub(crate) mod actions;
 pub mod bounds;
 pub mod ids;
 pub(crate) mod state;
-pub(crate) mod update;
 
 pub use actions::AccessAction;
 pub use ids::{ROOT_NODE_ID, graft_node, node_id, subtree_id, widget_id};

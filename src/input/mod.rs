@@ -3,10 +3,10 @@
 
 mod action;
 mod event;
-pub(crate) mod focus;
 pub(crate) mod hit;
 pub(crate) mod pointer;
-mod popup;
+pub(crate) mod popup;
+pub(crate) mod state;
 
 pub use action::{Action, ActionEvent, CustomAction};
 pub use event::{

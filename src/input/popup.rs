@@ -1,8 +1,15 @@
 //! Popups: widget subtrees on layers above the base layer, placed inside the
 //! canvas next to an anchor rect.
+//!
+//! This file holds what a popup is (its options, its record in the open
+//! list, its placement rule) and the list operations any context may use;
+//! the passes that close, place, prune and describe popups live in
+//! `passes::popup`.
 
 use crate::WidgetId;
 use crate::geom::{Rect, Size};
+use crate::tree::Tree;
+use crate::widget::Widget;
 
 /// What a press outside the topmost popup does.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -76,6 +83,45 @@ pub(crate) struct Popup {
     pub rect: Rect,
     /// Must be laid out / placed again (new, or canvas changed).
     pub dirty: bool,
+}
+
+/// The layer of the popup at `index` in the open list (bottom to top): the
+/// base tree is layer 0, so popup `i` is on layer `i + 1`.
+pub(crate) fn layer_of(index: usize) -> u16 {
+    (index + 1).min(u16::MAX as usize) as u16
+}
+
+/// Opens a popup: inserts `content` as a detached root and registers it on a
+/// new topmost layer, to be placed by the next layout pass.
+pub(crate) fn open_popup(
+    tree: &mut Tree,
+    popups: &mut Vec<Popup>,
+    owner: Option<WidgetId>,
+    content: Box<dyn Widget>,
+    options: PopupOptions,
+) -> WidgetId {
+    // Inserting a detached root cannot fail.
+    let root = match tree.insert(content, None, None) {
+        Ok(id) => id,
+        Err(_) => return WidgetId::new(u32::MAX, u32::MAX),
+    };
+    popups.push(Popup {
+        root,
+        owner,
+        options,
+        rect: Rect::ZERO,
+        dirty: true,
+    });
+    tree.geometry_dirty = true;
+    root
+}
+
+/// Root ids of the open popups `owner` opened, bottom to top.
+pub(crate) fn owned_by(popups: &[Popup], owner: WidgetId) -> impl Iterator<Item = WidgetId> + '_ {
+    popups
+        .iter()
+        .filter(move |p| p.owner == Some(owner))
+        .map(|p| p.root)
 }
 
 /// Places a popup of natural size `content` next to `anchor` inside a canvas of

@@ -3,6 +3,5 @@
 //! re-runs widgets that asked (and their ancestors).
 
 mod constraints;
-pub(crate) mod pass;
 
 pub use constraints::{BoxConstraints, Insets};

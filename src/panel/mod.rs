@@ -42,6 +42,7 @@
 //! assert_eq!(out.texel, Some(diegetic::glam::Vec2::new(192.0, 32.0)));
 //! ```
 
+mod a11y;
 mod anchor;
 mod dwell;
 mod landing;

@@ -1,11 +1,10 @@
-//! The `Ui`'s accessibility entry points; the work is done in [`crate::a11y`].
+//! The `Ui`'s accessibility entry points; the work is the accessibility pass
+//! (`passes::accessibility`) and, for action requests, the event pass.
 
 use accesskit::{ActionRequest, TreeId, TreeUpdate};
 use glam::Affine2;
 
 use super::Ui;
-use crate::WidgetId;
-use crate::a11y::{AccessAction, widget_id};
 
 impl Ui {
     /// The accessibility changes since the last call, for a screen reader
@@ -22,21 +21,21 @@ impl Ui {
     /// first, so bounds are current. See [`crate::a11y`] for the tree's shape.
     pub fn accessibility_update(&mut self) -> Option<TreeUpdate> {
         self.update();
-        crate::a11y::update::build_update(&mut self.tree, &self.st, &mut self.a11y)
+        self.core.accessibility_update()
     }
 
     /// A complete tree (tree info and every node), e.g. for an AccessKit
     /// `ActivationHandler` when an adapter starts. Later
     /// [`Ui::accessibility_update`]s are incremental against it.
     pub fn accessibility_full_update(&mut self) -> TreeUpdate {
-        self.a11y.full = true;
+        self.core.a11y.full = true;
         self.update();
-        let update = crate::a11y::update::build_update(&mut self.tree, &self.st, &mut self.a11y);
+        let update = self.core.accessibility_update();
         // A full pass always produces an update; the fallback is never taken.
         update.unwrap_or_else(|| TreeUpdate {
             nodes: Vec::new(),
             tree: None,
-            tree_id: self.a11y.tree_id,
+            tree_id: self.core.a11y.tree_id,
             focus: crate::a11y::ROOT_NODE_ID,
         })
     }
@@ -47,7 +46,7 @@ impl Ui {
     /// tree against, or for debugging. Runs [`Ui::update`] first.
     pub fn accessibility_snapshot(&mut self) -> TreeUpdate {
         self.update();
-        crate::a11y::update::snapshot(&mut self.tree, &self.st, &self.a11y)
+        self.core.accessibility_snapshot()
     }
 
     /// The AccessKit tree this UI speaks for: [`TreeId::ROOT`] by default (the
@@ -55,15 +54,15 @@ impl Ui {
     /// grafts several (see [`crate::a11y`]). Changing it makes the next update
     /// a full one.
     pub fn set_accessibility_tree_id(&mut self, tree_id: TreeId) {
-        if self.a11y.tree_id != tree_id {
-            self.a11y.tree_id = tree_id;
-            self.a11y.full = true;
+        if self.core.a11y.tree_id != tree_id {
+            self.core.a11y.tree_id = tree_id;
+            self.core.a11y.full = true;
         }
     }
 
     /// See [`Ui::set_accessibility_tree_id`].
     pub fn accessibility_tree_id(&self) -> TreeId {
-        self.a11y.tree_id
+        self.core.a11y.tree_id
     }
 
     /// The host's transform from canvas texels to window pixels (origin
@@ -73,28 +72,29 @@ impl Ui {
     /// Only the root node is sent again when it changes. A non-finite
     /// transform is ignored (documented no-op).
     pub fn set_accessibility_transform(&mut self, transform: Option<Affine2>) {
-        if transform.is_some_and(|t| !t.is_finite()) || transform == self.a11y.transform {
+        if transform.is_some_and(|t| !t.is_finite()) || transform == self.core.a11y.transform {
             return;
         }
-        self.a11y.transform = transform;
-        self.a11y.root_dirty = true;
+        self.core.a11y.transform = transform;
+        self.core.a11y.root_dirty = true;
     }
 
     /// See [`Ui::set_accessibility_transform`].
     pub fn accessibility_transform(&self) -> Option<Affine2> {
-        self.a11y.transform
+        self.core.a11y.transform
     }
 
     /// The accessible name of the UI's root node (e.g. "Ship console").
     pub fn set_accessibility_name(&mut self, name: Option<&str>) {
-        if self.a11y.name.as_deref() != name {
-            self.a11y.name = name.map(str::to_owned);
-            self.a11y.root_dirty = true;
+        if self.core.a11y.name.as_deref() != name {
+            self.core.a11y.name = name.map(str::to_owned);
+            self.core.a11y.root_dirty = true;
         }
     }
 
     /// Routes an AccessKit action request to its widget as an
-    /// [`AccessAction`] through [`Widget::on_access_action`](crate::Widget::on_access_action),
+    /// [`AccessAction`](crate::AccessAction) through
+    /// [`Widget::on_access_action`](crate::Widget::on_access_action),
     /// then applies focus / popup requests like any input. Returns whether a
     /// widget handled it.
     ///
@@ -103,45 +103,6 @@ impl Ui {
     /// or disabled ancestor), actions diegetic does not route and requests
     /// missing the data their action needs.
     pub fn accessibility_action(&mut self, request: ActionRequest) -> bool {
-        if request.target_tree != self.a11y.tree_id {
-            return false;
-        }
-        let Some(id) = widget_id(request.target_node).filter(|i| self.tree.contains(*i)) else {
-            return false;
-        };
-        let Some(action) = AccessAction::from_request(&request) else {
-            return false;
-        };
-        self.update();
-        if !self.chain_usable(id) {
-            return false;
-        }
-        let handled = match action {
-            AccessAction::ScrollIntoView { .. } => self.scroll_into_view(id),
-            action => self
-                .with_event_ctx(id, None, |w, cx| w.on_access_action(cx, &action))
-                .unwrap_or(false),
-        };
-        self.finish_input();
-        handled
-    }
-
-    /// Offers `ScrollIntoView` with the target's current rect to the target,
-    /// then to every ancestor, re-running the geometry between steps so each
-    /// sees where the previous scroll left the target.
-    fn scroll_into_view(&mut self, target: WidgetId) -> bool {
-        let mut handled = false;
-        let mut cur = Some(target);
-        while let Some(c) = cur {
-            self.update();
-            let Some(rect) = self.rect(target) else { break };
-            let action = AccessAction::ScrollIntoView { rect };
-            handled |= self
-                .with_event_ctx(c, None, |w, cx| w.on_access_action(cx, &action))
-                .unwrap_or(false);
-            self.process_pending();
-            cur = self.tree.parent(c);
-        }
-        handled
+        self.core.accessibility_action(request)
     }
 }

@@ -2,25 +2,21 @@
 
 mod a11y;
 mod anim;
-mod geometry;
+mod input;
 mod render;
-mod routing;
-pub(crate) mod state;
 #[cfg(test)]
 mod tests;
 
 use glam::Vec2;
 
-use geometry::Geometry;
-pub use geometry::PaintItem;
-use state::UiState;
+pub use crate::passes::LimitHits;
+use crate::passes::UiCore;
+pub use crate::passes::compose::{PaintItem, PaintIter, PaintOrder};
 
 use crate::geom::{Rect, Size};
 use crate::input::{ActionEvent, PointerId, PointerOptions, PopupInfo, PopupOptions};
-use crate::layout::BoxConstraints;
-use crate::layout::pass::layout_widget;
-use crate::tree::{Tree, TreeError, WidgetFlags, WidgetId, WidgetMut};
-use crate::widget::{EventCtx, Widget};
+use crate::tree::{TreeError, WidgetFlags, WidgetId, WidgetMut};
+use crate::widget::Widget;
 
 /// A retained UI: the widget tree of one canvas, its layout in texels, hit
 /// testing, per-pointer input routing, keyboard focus, popups and the action
@@ -32,12 +28,9 @@ use crate::widget::{EventCtx, Widget};
 /// drain actions ([`Ui::pop_action`]). Input methods call `update` first, so
 /// events are always routed against current geometry.
 pub struct Ui {
-    tree: Tree,
-    st: UiState,
-    geo: Geometry,
-    a11y: crate::a11y::AccessState,
-    gfx: render::Gfx,
-    anim: anim::AnimPass,
+    /// The state every pass works on; `Ui` adds the public API (see
+    /// `passes` for the passes themselves).
+    core: UiCore,
 }
 
 fn sanitize_canvas(size: Size) -> Size {
@@ -61,18 +54,13 @@ impl Ui {
     /// `canvas` rounded up to whole texels, allocated at the first render.
     pub fn new(canvas: Size) -> Ui {
         Ui {
-            tree: Tree::default(),
-            st: UiState::new(sanitize_canvas(canvas)),
-            geo: Geometry::default(),
-            a11y: crate::a11y::AccessState::default(),
-            gfx: render::Gfx::new(),
-            anim: anim::AnimPass::default(),
+            core: UiCore::new(sanitize_canvas(canvas)),
         }
     }
 
     /// The canvas size, texels.
     pub fn canvas_size(&self) -> Size {
-        self.st.canvas
+        self.core.st.canvas
     }
 
     /// Resizes the canvas (sanitised like [`Ui::new`]); the root is laid out
@@ -80,13 +68,11 @@ impl Ui {
     /// resizes the pixel canvas and repaints it whole.
     pub fn set_canvas_size(&mut self, size: Size) {
         let size = sanitize_canvas(size);
-        if size != self.st.canvas {
-            self.st.canvas = size;
-            self.st.canvas_changed = true;
-            for p in &mut self.st.popups {
-                p.dirty = true;
-            }
-            self.tree.geometry_dirty = true;
+        if size != self.core.st.canvas {
+            self.core.st.canvas = size;
+            self.core.st.canvas_changed = true;
+            self.core.replace_popups();
+            self.core.tree.geometry_dirty = true;
         }
     }
 
@@ -100,37 +86,38 @@ impl Ui {
 
     /// [`Ui::set_root`] for a boxed widget.
     pub fn set_root_boxed(&mut self, widget: Box<dyn Widget>) -> WidgetId {
-        if let Some(old) = self.st.root.take() {
-            let _ = self.tree.remove(old);
+        if let Some(old) = self.core.st.root.take() {
+            let _ = self.core.tree.remove(old);
         }
         // A detached insert cannot fail.
         let id = self
+            .core
             .tree
             .insert(widget, None, None)
             .unwrap_or(WidgetId::new(u32::MAX, u32::MAX));
-        self.st.root = Some(id);
-        self.prune();
+        self.core.st.root = Some(id);
+        self.core.prune();
         id
     }
 
     /// The base layer's root, if any.
     pub fn root(&self) -> Option<WidgetId> {
-        self.st.root.filter(|r| self.tree.contains(*r))
+        self.core.root()
     }
 
     /// Whether `id` names a live widget.
     pub fn contains(&self, id: WidgetId) -> bool {
-        self.tree.contains(id)
+        self.core.tree.contains(id)
     }
 
     /// Number of live widgets (all layers).
     pub fn len(&self) -> usize {
-        self.tree.len()
+        self.core.tree.len()
     }
 
     /// True when the tree holds no widget.
     pub fn is_empty(&self) -> bool {
-        self.tree.len() == 0
+        self.core.tree.len() == 0
     }
 
     /// Appends a child to `parent`.
@@ -139,7 +126,7 @@ impl Ui {
         parent: WidgetId,
         widget: impl Widget,
     ) -> Result<WidgetId, TreeError> {
-        self.tree.insert(Box::new(widget), Some(parent), None)
+        self.core.tree.insert(Box::new(widget), Some(parent), None)
     }
 
     /// Inserts a child of `parent` at `index` (0 = first).
@@ -149,7 +136,8 @@ impl Ui {
         index: usize,
         widget: impl Widget,
     ) -> Result<WidgetId, TreeError> {
-        self.tree
+        self.core
+            .tree
             .insert(Box::new(widget), Some(parent), Some(index))
     }
 
@@ -157,11 +145,11 @@ impl Ui {
     /// which closes the popup). Hover, press, capture and focus on removed
     /// widgets are dropped; popups they opened are closed.
     pub fn remove(&mut self, id: WidgetId) -> Result<(), TreeError> {
-        self.tree.remove(id)?;
-        if self.st.root == Some(id) {
-            self.st.root = None;
+        self.core.tree.remove(id)?;
+        if self.core.st.root == Some(id) {
+            self.core.st.root = None;
         }
-        self.prune();
+        self.core.prune();
         Ok(())
     }
 
@@ -172,7 +160,7 @@ impl Ui {
         new_parent: WidgetId,
         index: Option<usize>,
     ) -> Result<(), TreeError> {
-        self.tree.reparent(id, new_parent, index)
+        self.core.tree.reparent(id, new_parent, index)
     }
 
     /// Moves `parent`'s child at index `from` to index `to`.
@@ -182,33 +170,33 @@ impl Ui {
         from: usize,
         to: usize,
     ) -> Result<(), TreeError> {
-        self.tree.move_child(parent, from, to)
+        self.core.tree.move_child(parent, from, to)
     }
 
     /// A handle to change a widget (properties, children, the widget itself).
     pub fn widget_mut(&mut self, id: WidgetId) -> Result<WidgetMut<'_>, TreeError> {
-        WidgetMut::new(&mut self.tree, id)
+        WidgetMut::new(&mut self.core.tree, id)
     }
 
     /// Read access to a widget of concrete type `W`.
     pub fn widget<W: Widget>(&self, id: WidgetId) -> Option<&W> {
-        let w = self.tree.widget(id)?;
+        let w = self.core.tree.widget(id)?;
         (w as &dyn std::any::Any).downcast_ref::<W>()
     }
 
     /// Read access to any widget.
     pub fn widget_dyn(&self, id: WidgetId) -> Option<&dyn Widget> {
-        self.tree.widget(id)
+        self.core.tree.widget(id)
     }
 
     /// The parent of `id` (`None` for roots and stale ids).
     pub fn parent(&self, id: WidgetId) -> Option<WidgetId> {
-        self.tree.parent(id)
+        self.core.tree.parent(id)
     }
 
     /// The children of `id` in tree order (empty for stale ids).
     pub fn children(&self, id: WidgetId) -> &[WidgetId] {
-        self.tree.children(id)
+        self.core.tree.children(id)
     }
 
     /// The widget's layout rect in canvas texels, as of the last update.
@@ -216,14 +204,15 @@ impl Ui {
     /// since the last update or input call): never a made-up rect at the
     /// canvas corner.
     pub fn rect(&self, id: WidgetId) -> Option<Rect> {
-        self.tree.state(id).filter(|s| s.placed).map(|s| s.abs_rect)
+        self.core.rect(id)
     }
 
     /// The widget's effective clip (intersection of its ancestors' clips and
     /// the canvas), canvas texels, as of the last update; `None` like
     /// [`Ui::rect`].
     pub fn clip_rect(&self, id: WidgetId) -> Option<Rect> {
-        self.tree
+        self.core
+            .tree
             .state(id)
             .filter(|s| s.placed)
             .map(|s| s.clip_rect)
@@ -231,32 +220,27 @@ impl Ui {
 
     /// Whether the widget and all its ancestors are visible (last update).
     pub fn is_visible(&self, id: WidgetId) -> bool {
-        self.tree.state(id).is_some_and(|s| s.eff_visible)
+        self.core.tree.state(id).is_some_and(|s| s.eff_visible)
     }
 
     /// Whether the widget and all its ancestors are enabled (last update).
     pub fn is_enabled(&self, id: WidgetId) -> bool {
-        self.tree.state(id).is_some_and(|s| s.eff_enabled)
+        self.core.tree.state(id).is_some_and(|s| s.eff_enabled)
     }
 
     /// The widget's layer: 0 for the base tree, `i + 1` for the `i`-th open popup.
     pub fn layer(&self, id: WidgetId) -> Option<u16> {
-        self.tree.state(id).map(|s| s.layer)
+        self.core.tree.state(id).map(|s| s.layer)
     }
 
     /// The widget's invalidation flags.
     pub fn flags(&self, id: WidgetId) -> Option<WidgetFlags> {
-        self.tree.state(id).map(|s| s.flags)
+        self.core.tree.state(id).map(|s| s.flags)
     }
 
     /// Whether anything needs repainting.
     pub fn needs_paint(&self) -> bool {
-        self.st
-            .root
-            .into_iter()
-            .chain(self.st.popups.iter().map(|p| p.root))
-            .any(|r| self.tree.state(r).is_some_and(|s| s.flags.needs_paint()))
-            || !self.tree.damage.is_empty()
+        self.core.needs_paint()
     }
 
     /// Takes the texel rects whose pixels changed for geometric reasons since
@@ -266,13 +250,13 @@ impl Ui {
     /// flags. [`Ui::render`] consumes this itself; call it only when driving
     /// your own renderer.
     pub fn drain_damage(&mut self) -> std::vec::Drain<'_, Rect> {
-        self.tree.damage.drain(..)
+        self.core.tree.damage.drain(..)
     }
 
     /// Visible widgets in paint order (back to front: layer, then z-index among
     /// siblings, then tree order) — the exact reverse of hit-test order.
-    pub fn paint_order(&self) -> &[PaintItem] {
-        &self.geo.items
+    pub fn paint_order(&self) -> PaintOrder<'_> {
+        PaintOrder::new(&self.core.tree, &self.core.geo.items)
     }
 
     // ----- passes ------------------------------------------------------------
@@ -284,174 +268,35 @@ impl Ui {
     ///
     /// # Frame order
     ///
-    /// 1. **Input** ([`Ui::pointer_event`], [`Ui::key_event`], …): handlers
-    ///    run as events arrive, against current geometry.
+    /// 1. **Input** ([`Ui::pointer_event`], [`Ui::key_event`], …): the event
+    ///    pass runs handlers as events arrive, against current geometry; the
+    ///    mutate pass then applies what they asked of other widgets (focus,
+    ///    popups, messages) and an update follows, before the call returns.
     /// 2. **Animation** ([`Ui::advance`]`(dt)`, time from the host): the
     ///    widgets that requested a frame run
     ///    [`Widget::on_anim_frame`]; nothing is
     ///    walked when nothing animates.
-    /// 3. **Update** (this method): layout of what asked, then compose
-    ///    (absolute rects, clips, paint order, hit index, geometric damage).
+    /// 3. **Update** (this method): prune removed ids, layout of what asked
+    ///    (popups placed), compose (absolute rects, clips, paint order, hit
+    ///    index, geometric damage), then update-status (focus, hover and
+    ///    capture leave hidden or disabled widgets). Status handlers may
+    ///    change the tree again, so these rounds repeat while it keeps
+    ///    changing, at most four times (see [`Ui::limit_hits`]); a last
+    ///    layout and compose without handlers follows if it still changed.
     /// 4. **Paint** ([`Ui::render`], which runs this update first): only the
     ///    damaged rects.
     /// 5. **Accessibility** ([`Ui::accessibility_update`]): the nodes that
     ///    changed.
     pub fn update(&mut self) {
-        for _ in 0..4 {
-            self.prune();
-            self.layout_roots();
-            if !self.tree.geometry_dirty {
-                break;
-            }
-            self.geo.rebuild(&mut self.tree, &self.st);
-            self.validate_interaction();
-        }
-        // Handlers run by the last validation (status changes) may have edited
-        // the tree again. Bring geometry up to date once more without running
-        // handlers, so painting and hit testing never see a stale paint order
-        // (a render would otherwise differ from a full repaint, whose own
-        // update brings the tree up to date first); hover / focus validation
-        // catches up at the next update.
-        if self.tree.geometry_dirty {
-            self.prune();
-            self.layout_roots();
-            self.geo.rebuild(&mut self.tree, &self.st);
-        }
+        self.core.update();
     }
 
-    fn layout_roots(&mut self) {
-        let canvas = self.st.canvas;
-        if let Some(root) = self.root() {
-            layout_widget(
-                &mut self.tree,
-                &self.gfx.text,
-                root,
-                BoxConstraints::tight(canvas),
-            );
-        }
-        for i in 0..self.st.popups.len() {
-            let p = &self.st.popups[i];
-            let (root, opts) = (p.root, p.options);
-            let min_w = if opts.match_anchor_width && opts.anchor.width().is_finite() {
-                opts.anchor.width().max(0.0).min(canvas.width)
-            } else {
-                0.0
-            };
-            let bc = BoxConstraints::new(Size::new(min_w, 0.0), canvas);
-            let size = layout_widget(&mut self.tree, &self.gfx.text, root, bc);
-            let rect = crate::input::place_popup(opts.anchor, size, canvas);
-            let p = &mut self.st.popups[i];
-            if p.dirty || p.rect != rect {
-                p.dirty = false;
-                p.rect = rect;
-                if let Some(n) = self.tree.get_mut(root) {
-                    n.st.origin = rect.min;
-                    n.st.size = rect.size();
-                }
-                self.tree.geometry_dirty = true;
-            }
-        }
-        self.st.canvas_changed = false;
-    }
-
-    /// Drops stale ids from input state and closes popups whose root or owner
-    /// is gone.
-    fn prune(&mut self) {
-        while self.tree.removed_since_prune {
-            self.tree.removed_since_prune = false;
-            let tree = &self.tree;
-            if self.st.root.is_some_and(|r| !tree.contains(r)) {
-                self.st.root = None;
-            }
-            let alive = |id: Option<WidgetId>| id.filter(|i| tree.contains(*i));
-            for p in &mut self.st.pointers {
-                p.hovered = alive(p.hovered);
-                p.capture = alive(p.capture);
-                if p.press.is_some_and(|pr| !tree.contains(pr.widget)) {
-                    p.press = None;
-                }
-            }
-            self.st.focus = alive(self.st.focus);
-            self.tree.prune_access_names();
-            let tree = &self.tree;
-            let mut orphaned = smallvec::SmallVec::<[WidgetId; 2]>::new();
-            let mut gone = smallvec::SmallVec::<[crate::geom::Rect; 2]>::new();
-            self.st.popups.retain(|p| {
-                if !tree.contains(p.root) {
-                    if !p.rect.is_empty() {
-                        gone.push(p.rect);
-                    }
-                    return false;
-                }
-                if p.owner.is_some_and(|o| !tree.contains(o)) {
-                    orphaned.push(p.root);
-                }
-                true
-            });
-            self.tree.damage.extend(gone);
-            for root in orphaned {
-                // Removing sets `removed_since_prune` again, so the loop runs
-                // until nothing refers to a dead widget.
-                let _ = self.tree.remove(root);
-            }
-        }
-    }
-
-    /// Focus, hover and capture may not stay on hidden or disabled widgets.
-    fn validate_interaction(&mut self) {
-        if let Some(f) = self.st.focus
-            && !self.can_focus(f)
-        {
-            self.set_focus_internal(None);
-        }
-        let tree = &self.tree;
-        let usable = |id: WidgetId| {
-            tree.state(id)
-                .is_some_and(|s| s.eff_visible && s.eff_enabled)
-        };
-        let mut lost_hover = smallvec::SmallVec::<[(PointerId, WidgetId); 2]>::new();
-        for p in &mut self.st.pointers {
-            if let Some(h) = p.hovered
-                && !usable(h)
-            {
-                lost_hover.push((p.id, h));
-            }
-            if p.capture.is_some_and(|c| !usable(c)) {
-                p.capture = None;
-                p.press = None;
-            }
-        }
-        // A popup belongs to its owner's interaction: a dropdown disabled or
-        // hidden while its list is open must not keep accepting choices.
-        let orphaned: smallvec::SmallVec<[WidgetId; 2]> = self
-            .st
-            .popups
-            .iter()
-            .filter(|p| p.owner.is_some_and(|o| !usable(o)))
-            .map(|p| p.root)
-            .collect();
-        for (p, _) in lost_hover {
-            self.set_hover(p, None);
-        }
-        for root in orphaned {
-            self.close_popup_now(root);
-        }
-        self.process_pending();
-    }
-
-    /// True when `id` accepts focus and it and its ancestors are visible and enabled.
-    fn can_focus(&self, id: WidgetId) -> bool {
-        if !self.tree.widget(id).is_some_and(|w| w.accepts_focus()) {
-            return false;
-        }
-        let mut cur = Some(id);
-        while let Some(c) = cur {
-            match self.tree.state(c) {
-                Some(s) if s.visible && s.enabled => cur = self.tree.parent(c),
-                _ => return false,
-            }
-        }
-        true
+    /// How often the bounded loops of the passes ran out of rounds since
+    /// this `Ui` was made: updates whose status handlers kept changing the
+    /// tree, and mutate passes whose widgets kept messaging each other. Zero
+    /// in a well-behaved UI; debug builds also print a line the first time.
+    pub fn limit_hits(&self) -> LimitHits {
+        self.core.limits
     }
 
     // ----- hit testing -------------------------------------------------------
@@ -462,30 +307,31 @@ impl Ui {
     /// tree order (later is in front). Uses the geometry of the last update;
     /// non-finite points hit nothing. Allocation-free.
     pub fn hit_test(&self, point: Vec2) -> Option<WidgetId> {
-        self.geo.hit.hit(&self.tree, point).map(|e| e.id)
+        self.core.geo.hit.hit(&self.core.tree, point).map(|e| e.id)
     }
 
     /// Like [`Ui::hit_test`]; when nothing is directly under `point`, the
     /// pointer-accepting widget whose visible rect is nearest within `radius`
     /// texels (ties go to the one in front).
     pub fn hit_test_with_radius(&self, point: Vec2, radius: f32) -> Option<WidgetId> {
-        self.geo
+        self.core
+            .geo
             .hit
-            .hit_radius(&self.tree, point, radius)
+            .hit_radius(&self.core.tree, point, radius)
             .map(|e| e.id)
     }
 
     /// Every widget [`Ui::hit_test`] would accept at `point`, front to back.
     pub fn hit_test_all(&self, point: Vec2) -> Vec<WidgetId> {
         let mut out = Vec::new();
-        self.geo.hit.hit_all(&self.tree, point, &mut out);
+        self.core.geo.hit.hit_all(&self.core.tree, point, &mut out);
         out
     }
 
     /// [`Ui::hit_test_all`] into a reused buffer (cleared first).
     pub fn hit_test_all_into(&self, point: Vec2, out: &mut Vec<WidgetId>) {
         out.clear();
-        self.geo.hit.hit_all(&self.tree, point, out);
+        self.core.geo.hit.hit_all(&self.core.tree, point, out);
     }
 
     // ----- pointers ------------------------------------------------------------
@@ -494,7 +340,7 @@ impl Ui {
     /// negative values are treated as 0.
     pub fn set_pointer_options(&mut self, pointer: PointerId, options: PointerOptions) {
         let f = |v: f32| if v.is_finite() && v > 0.0 { v } else { 0.0 };
-        self.st.pointer_mut(pointer).options = PointerOptions {
+        self.core.st.pointer_mut(pointer).options = PointerOptions {
             drag_threshold: f(options.drag_threshold),
             search_radius: f(options.search_radius),
         };
@@ -502,10 +348,7 @@ impl Ui {
 
     /// The options of a pointer (defaults for one never seen).
     pub fn pointer_options(&self, pointer: PointerId) -> PointerOptions {
-        self.st
-            .pointer(pointer)
-            .map(|p| p.options)
-            .unwrap_or_default()
+        self.core.pointer_options(pointer)
     }
 
     // The queries below filter by liveness: a widget removed through a
@@ -514,53 +357,44 @@ impl Ui {
 
     /// The widget a pointer hovers.
     pub fn hovered(&self, pointer: PointerId) -> Option<WidgetId> {
-        self.live(self.st.pointer(pointer).and_then(|p| p.hovered))
+        self.live(self.core.st.pointer(pointer).and_then(|p| p.hovered))
     }
 
     /// The widget holding a pointer's capture.
     pub fn captured(&self, pointer: PointerId) -> Option<WidgetId> {
-        self.live(self.st.pointer(pointer).and_then(|p| p.capture))
+        self.live(self.core.st.pointer(pointer).and_then(|p| p.capture))
     }
 
     /// The widget a pointer is pressing (it gets the click on release).
     pub fn pressed(&self, pointer: PointerId) -> Option<WidgetId> {
         self.live(
-            self.st
+            self.core
+                .st
                 .pointer(pointer)
                 .and_then(|p| p.press.map(|pr| pr.widget)),
         )
     }
 
     fn live(&self, id: Option<WidgetId>) -> Option<WidgetId> {
-        id.filter(|i| self.tree.contains(*i))
+        id.filter(|i| self.core.tree.contains(*i))
     }
 
     /// The last position of a pointer, canvas texels (`None` after `Leave`).
     pub fn pointer_position(&self, pointer: PointerId) -> Option<Vec2> {
-        self.st.pointer(pointer).and_then(|p| p.position)
+        self.core.pointer_position(pointer)
     }
 
     // ----- focus ------------------------------------------------------------------
 
     /// The widget with keyboard focus.
     pub fn focused(&self) -> Option<WidgetId> {
-        self.st.focus.filter(|f| self.tree.contains(*f))
+        self.core.focused()
     }
 
     /// Focuses a widget (`None` clears focus). Errors for stale ids and for
     /// widgets that are hidden, disabled or do not accept focus.
     pub fn set_focus(&mut self, id: Option<WidgetId>) -> Result<(), TreeError> {
-        if let Some(id) = id {
-            if !self.tree.contains(id) {
-                return Err(TreeError::StaleId(id));
-            }
-            if !self.can_focus(id) {
-                return Err(TreeError::NotFocusable(id));
-            }
-        }
-        self.set_focus_internal(id);
-        self.process_pending();
-        Ok(())
+        self.core.set_focus(id)
     }
 
     // ----- popups ---------------------------------------------------------------
@@ -576,101 +410,47 @@ impl Ui {
         content: impl Widget,
         options: PopupOptions,
     ) -> Result<WidgetId, TreeError> {
-        if let Some(o) = owner
-            && !self.tree.contains(o)
-        {
-            return Err(TreeError::StaleId(o));
-        }
-        Ok(crate::widget::open_popup(
-            &mut self.tree,
-            &mut self.st,
-            owner,
-            Box::new(content),
-            options,
-        ))
+        self.core.open_popup(owner, Box::new(content), options)
     }
 
     /// Closes a popup by its root id; false when no such popup is open.
     pub fn close_popup(&mut self, root: WidgetId) -> bool {
-        let closed = self.close_popup_now(root);
-        self.process_pending();
-        closed
+        self.core.close_popup(root)
     }
 
     /// Closes the topmost popup; false when none is open.
     pub fn close_topmost_popup(&mut self) -> bool {
-        let closed = self.close_topmost_inner();
-        self.process_pending();
-        closed
+        self.core.close_topmost_popup()
     }
 
     /// The open popups, bottom to top. A popup whose root or owner was just
     /// removed through a `WidgetMut` handle is closing (at the next update)
     /// and is not listed.
     pub fn popups(&self) -> impl Iterator<Item = PopupInfo> + '_ {
-        let tree = &self.tree;
-        self.st
-            .popups
-            .iter()
-            .enumerate()
-            .filter(move |(_, p)| tree.contains(p.root) && p.owner.is_none_or(|o| tree.contains(o)))
-            .map(|(i, p)| PopupInfo {
-                root: p.root,
-                owner: p.owner,
-                layer: (i + 1).min(u16::MAX as usize) as u16,
-                rect: p.rect,
-                close: p.options.close,
-            })
+        self.core.popups()
     }
 
     // ----- actions -----------------------------------------------------------------
 
     /// The oldest queued action, if any.
     pub fn pop_action(&mut self) -> Option<ActionEvent> {
-        self.st.actions.pop_front()
+        self.core.st.actions.pop_front()
     }
 
     /// Every queued action, oldest first.
     pub fn drain_actions(&mut self) -> impl Iterator<Item = ActionEvent> + '_ {
-        self.st.actions.drain(..)
-    }
-
-    // ----- painting (driven by the render pass) -------------------------------------
-
-    /// Runs a handler on one widget with an event context; returns whether it
-    /// set `handled`, or `None` if the widget is gone or busy.
-    fn with_event_ctx(
-        &mut self,
-        id: WidgetId,
-        pointer: Option<PointerId>,
-        f: impl FnOnce(&mut dyn Widget, &mut EventCtx<'_>),
-    ) -> Option<bool> {
-        let mut w = self.tree.take_widget(id)?;
-        let handled = {
-            let mut cx = EventCtx {
-                tree: &mut self.tree,
-                state: &mut self.st,
-                text: &self.gfx.text,
-                id,
-                pointer,
-                handled: false,
-            };
-            f(&mut *w, &mut cx);
-            cx.handled
-        };
-        self.tree.put_widget(id, w);
-        Some(handled)
+        self.core.st.actions.drain(..)
     }
 }
 
 impl std::fmt::Debug for Ui {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("Ui")
-            .field("canvas", &self.st.canvas)
-            .field("widgets", &self.tree.len())
-            .field("root", &self.st.root)
-            .field("focus", &self.st.focus)
-            .field("popups", &self.st.popups.len())
+            .field("canvas", &self.core.st.canvas)
+            .field("widgets", &self.core.tree.len())
+            .field("root", &self.core.st.root)
+            .field("focus", &self.core.st.focus)
+            .field("popups", &self.core.st.popups.len())
             .finish()
     }
 }

@@ -6,14 +6,16 @@ use std::any::Any;
 
 use glam::Vec2;
 
+use super::layout::layout_widget;
 use super::{Motion, Widget};
 use crate::geom::{Rect, Size};
-use crate::input::{Action, ActionEvent, PointerId, Popup, PopupOptions};
+use crate::input::popup::{open_popup, owned_by};
+use crate::input::state::UiState;
+use crate::input::{Action, ActionEvent, PointerId, PopupOptions};
 use crate::layout::BoxConstraints;
-use crate::layout::pass::layout_widget;
 use crate::render::{Painter, TextSystem};
+use crate::tree::node::NodeState;
 use crate::tree::{ChildIds, Message, Tree, TreeError, WidgetFlags, WidgetId, WidgetMut};
-use crate::ui::state::UiState;
 
 /// Given to [`Widget::on_insert`]: add the widget's initial children.
 pub struct InsertCtx<'a> {
@@ -164,25 +166,10 @@ pub struct EventCtx<'a> {
 }
 
 impl EventCtx<'_> {
-    /// The widget receiving the event.
-    pub fn id(&self) -> WidgetId {
-        self.id
-    }
-
     /// The UI's fonts, e.g. to map a pointer x to a caret position with the
     /// widget's [`TextLayout`](crate::TextLayout).
     pub fn text(&self) -> &TextSystem {
         self.text
-    }
-
-    /// The widget's rect in canvas texels, from the last update.
-    pub fn rect(&self) -> Rect {
-        self.tree.state(self.id).map_or(Rect::ZERO, |s| s.abs_rect)
-    }
-
-    /// The widget's size, texels.
-    pub fn size(&self) -> Size {
-        self.rect().size()
     }
 
     /// The canvas size, texels.
@@ -300,21 +287,6 @@ impl EventCtx<'_> {
         }
     }
 
-    /// Whether this widget has keyboard focus.
-    pub fn is_focused(&self) -> bool {
-        self.state.focus == Some(self.id)
-    }
-
-    /// Whether any pointer hovers this widget.
-    pub fn is_hovered(&self) -> bool {
-        self.state.is_hovered(self.id)
-    }
-
-    /// Whether any pointer is pressing this widget.
-    pub fn is_pressed(&self) -> bool {
-        self.state.is_pressed(self.id)
-    }
-
     /// Marks the widget "active" (e.g. a dropdown while its list is open);
     /// visible to painting as [`PaintCtx::is_active`].
     pub fn set_active(&mut self, active: bool) {
@@ -322,16 +294,10 @@ impl EventCtx<'_> {
             && n.st.active != active
         {
             n.st.active = active;
-            // Paint items snapshot `active` at the geometry rebuild; without
-            // one the repaint would still see the old value.
-            self.tree.geometry_dirty = true;
+            // Painting reads `active` from the widget's state: a repaint is
+            // all it takes, no compose.
             self.tree.mark(self.id, WidgetFlags::REQUEST_PAINT);
         }
-    }
-
-    /// Whether the widget is marked active.
-    pub fn is_active(&self) -> bool {
-        self.tree.state(self.id).is_some_and(|s| s.active)
     }
 
     /// Sends `message` (any `Send` value) to `target`'s
@@ -359,7 +325,7 @@ impl EventCtx<'_> {
     pub fn open_popup(&mut self, content: impl Widget, options: PopupOptions) -> WidgetId {
         open_popup(
             self.tree,
-            self.state,
+            &mut self.state.popups,
             Some(self.id),
             Box::new(content),
             options,
@@ -374,25 +340,13 @@ impl EventCtx<'_> {
 
     /// Closes every popup this widget opened.
     pub fn close_own_popups(&mut self) {
-        let me = self.id;
-        let roots: ChildIds = self
-            .state
-            .popups
-            .iter()
-            .filter(|p| p.owner == Some(me))
-            .map(|p| p.root)
-            .collect();
+        let roots: ChildIds = owned_by(&self.state.popups, self.id).collect();
         self.state.pending.close_popups.extend(roots);
     }
 
     /// Root ids of the popups this widget opened that are still open.
     pub fn own_popups(&self) -> ChildIds {
-        self.state
-            .popups
-            .iter()
-            .filter(|p| p.owner == Some(self.id))
-            .map(|p| p.root)
-            .collect()
+        owned_by(&self.state.popups, self.id).collect()
     }
 
     /// The widget's children in tree order.
@@ -458,37 +412,15 @@ impl EventCtx<'_> {
     }
 }
 
-pub(crate) fn open_popup(
-    tree: &mut Tree,
-    state: &mut UiState,
-    owner: Option<WidgetId>,
-    content: Box<dyn Widget>,
-    options: PopupOptions,
-) -> WidgetId {
-    // Inserting a detached root cannot fail.
-    let root = match tree.insert(content, None, None) {
-        Ok(id) => id,
-        Err(_) => return WidgetId::new(u32::MAX, u32::MAX),
-    };
-    state.popups.push(Popup {
-        root,
-        owner,
-        options,
-        rect: Rect::ZERO,
-        dirty: true,
-    });
-    tree.geometry_dirty = true;
-    root
-}
-
 /// Given to [`Widget::paint`]: the painter, positioned and clipped for this
 /// widget, and what the widget needs to decide how it looks.
 pub struct PaintCtx<'a> {
-    pub(crate) item: &'a crate::ui::PaintItem,
+    pub(crate) tree: &'a Tree,
+    pub(crate) state: &'a UiState,
+    pub(crate) id: WidgetId,
+    /// Computed by the paint pass for this paint (see [`PaintCtx::paint_bounds`]).
+    pub(crate) bounds: Rect,
     pub(crate) painter: &'a mut Painter<'a>,
-    pub(crate) hovered: bool,
-    pub(crate) pressed: bool,
-    pub(crate) focused: bool,
 }
 
 impl<'a> PaintCtx<'a> {
@@ -508,47 +440,15 @@ impl<'a> PaintCtx<'a> {
     /// Where the widget may paint, canvas texels: [`Widget::paint_bounds`] of
     /// its rect ∩ its effective clip.
     pub fn paint_bounds(&self) -> Rect {
-        self.item.paint_bounds()
-    }
-    /// The widget being painted.
-    pub fn id(&self) -> WidgetId {
-        self.item.id()
-    }
-    /// Its rect in canvas texels.
-    pub fn rect(&self) -> Rect {
-        self.item.rect()
-    }
-    /// Its size in texels.
-    pub fn size(&self) -> Size {
-        self.item.rect().size()
+        self.bounds
     }
     /// The effective clip (intersection of ancestor clips and the canvas), texels.
     pub fn clip_rect(&self) -> Rect {
-        self.item.clip()
+        self.node().map_or(Rect::ZERO, |s| s.clip_rect)
     }
     /// Its layer (0 = base, popups above).
     pub fn layer(&self) -> u16 {
-        self.item.layer()
-    }
-    /// Any pointer hovers it.
-    pub fn is_hovered(&self) -> bool {
-        self.hovered
-    }
-    /// Any pointer presses it.
-    pub fn is_pressed(&self) -> bool {
-        self.pressed
-    }
-    /// It has keyboard focus.
-    pub fn is_focused(&self) -> bool {
-        self.focused
-    }
-    /// It or an ancestor is disabled.
-    pub fn is_disabled(&self) -> bool {
-        !self.item.enabled()
-    }
-    /// It marked itself active ([`EventCtx::set_active`]).
-    pub fn is_active(&self) -> bool {
-        self.item.active()
+        self.node().map_or(0, |s| s.layer)
     }
 }
 
@@ -561,33 +461,9 @@ pub struct AnimCtx<'a> {
 }
 
 impl AnimCtx<'_> {
-    /// The widget being animated.
-    pub fn id(&self) -> WidgetId {
-        self.id
-    }
-    /// Its rect in canvas texels, from the last update.
-    pub fn rect(&self) -> Rect {
-        self.tree.state(self.id).map_or(Rect::ZERO, |s| s.abs_rect)
-    }
-    /// Its size, texels.
-    pub fn size(&self) -> Size {
-        self.rect().size()
-    }
     /// Whether widgets animate (see [`Motion`]).
     pub fn motion(&self) -> Motion {
         self.tree.motion
-    }
-    /// It has keyboard focus.
-    pub fn is_focused(&self) -> bool {
-        self.state.focus == Some(self.id)
-    }
-    /// Any pointer hovers it.
-    pub fn is_hovered(&self) -> bool {
-        self.state.is_hovered(self.id)
-    }
-    /// Any pointer presses it.
-    pub fn is_pressed(&self) -> bool {
-        self.state.is_pressed(self.id)
     }
     /// Asks for the next animation frame (each request gives one).
     pub fn request_anim_frame(&mut self) {
@@ -620,33 +496,66 @@ impl AnimCtx<'_> {
 /// Given to [`Widget::accessibility`]; the accessibility pass fills it out.
 pub struct AccessCtx<'a> {
     pub(crate) tree: &'a Tree,
+    pub(crate) state: &'a UiState,
     pub(crate) id: WidgetId,
-    pub(crate) focused: bool,
 }
 
 impl AccessCtx<'_> {
-    /// The widget being described.
-    pub fn id(&self) -> WidgetId {
-        self.id
-    }
-    /// Its rect in canvas texels.
-    pub fn rect(&self) -> Rect {
-        self.tree.state(self.id).map_or(Rect::ZERO, |s| s.abs_rect)
-    }
     /// Its children in tree order.
     pub fn children(&self) -> &[WidgetId] {
         self.tree.children(self.id)
     }
-    /// It has keyboard focus.
-    pub fn is_focused(&self) -> bool {
-        self.focused
-    }
-    /// It or an ancestor is disabled.
-    pub fn is_disabled(&self) -> bool {
-        self.tree.state(self.id).is_some_and(|s| !s.eff_enabled)
-    }
-    /// It or an ancestor is hidden.
-    pub fn is_hidden(&self) -> bool {
-        self.tree.state(self.id).is_some_and(|s| !s.eff_visible)
-    }
 }
+
+/// The getters every context that knows its widget shares, written once:
+/// identity, geometry from the last compose pass, and interaction state, all
+/// read from the one place it lives (the tree's per-widget state and the
+/// `Ui`'s input state), so no context can see a stale copy.
+macro_rules! widget_state_getters {
+    ($($ctx:ident),+) => {$(
+        impl $ctx<'_> {
+            /// The widget this context is for.
+            pub fn id(&self) -> WidgetId {
+                self.id
+            }
+            fn node(&self) -> Option<&NodeState> {
+                self.tree.state(self.id)
+            }
+            /// Its layout rect in canvas texels, as of the last update
+            /// ([`Rect::ZERO`] before the first).
+            pub fn rect(&self) -> Rect {
+                self.node().map_or(Rect::ZERO, |s| s.abs_rect)
+            }
+            /// Its size, texels.
+            pub fn size(&self) -> Size {
+                self.rect().size()
+            }
+            /// Whether any pointer hovers it.
+            pub fn is_hovered(&self) -> bool {
+                self.state.is_hovered(self.id)
+            }
+            /// Whether any pointer is pressing it.
+            pub fn is_pressed(&self) -> bool {
+                self.state.is_pressed(self.id)
+            }
+            /// Whether it has keyboard focus.
+            pub fn is_focused(&self) -> bool {
+                self.state.focus == Some(self.id)
+            }
+            /// Whether it marked itself active ([`EventCtx::set_active`]).
+            pub fn is_active(&self) -> bool {
+                self.node().is_some_and(|s| s.active)
+            }
+            /// Whether it or an ancestor is disabled (as of the last update).
+            pub fn is_disabled(&self) -> bool {
+                self.node().is_some_and(|s| !s.eff_enabled)
+            }
+            /// Whether it or an ancestor is hidden (as of the last update).
+            pub fn is_hidden(&self) -> bool {
+                self.node().is_some_and(|s| !s.eff_visible)
+            }
+        }
+    )+};
+}
+
+widget_state_getters!(EventCtx, PaintCtx, AnimCtx, AccessCtx);

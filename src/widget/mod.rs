@@ -1,14 +1,15 @@
 //! The [`Widget`] trait and the contexts its methods receive.
 
 mod contexts;
+mod layout;
 mod motion;
 
 use std::any::Any;
 
 use glam::Vec2;
 
-pub(crate) use contexts::open_popup;
 pub use contexts::{AccessCtx, AnimCtx, EventCtx, InsertCtx, LayoutCtx, PaintCtx};
+pub(crate) use layout::layout_widget;
 pub use motion::Motion;
 
 use crate::a11y::AccessAction;

@@ -5,41 +5,46 @@
 
 use smallvec::SmallVec;
 
-use super::NavDirection;
+use super::compose::PaintSlot;
 use crate::WidgetId;
+use crate::input::NavDirection;
 use crate::tree::Tree;
-use crate::ui::PaintItem;
 
 /// Whether `item` can take focus now: visible (it is in the paint order),
 /// enabled, and its widget accepts focus.
-fn focusable(tree: &Tree, item: &PaintItem) -> bool {
-    item.enabled() && tree.widget(item.id()).is_some_and(|w| w.accepts_focus())
+fn focusable(tree: &Tree, item: &PaintSlot) -> bool {
+    tree.state(item.id).is_some_and(|s| s.eff_enabled)
+        && tree.widget(item.id).is_some_and(|w| w.accepts_focus())
+}
+
+fn rect_of(tree: &Tree, id: WidgetId) -> crate::Rect {
+    tree.state(id).map_or(crate::Rect::ZERO, |s| s.abs_rect)
 }
 
 /// The focusable widgets of the focus scope, in order.
 pub(crate) fn focus_order(
     tree: &Tree,
-    items: &[PaintItem],
+    items: &[PaintSlot],
 ) -> SmallVec<[(WidgetId, crate::Rect); 32]> {
     let top = items
         .iter()
         .filter(|i| focusable(tree, i))
-        .map(|i| i.layer())
+        .map(|i| i.layer)
         .max();
     let Some(layer) = top else {
         return SmallVec::new();
     };
     items
         .iter()
-        .filter(|i| i.layer() == layer && focusable(tree, i))
-        .map(|i| (i.id(), i.rect()))
+        .filter(|i| i.layer == layer && focusable(tree, i))
+        .map(|i| (i.id, rect_of(tree, i.id)))
         .collect()
 }
 
 /// The next (or previous) widget in focus order after `current`, wrapping.
 pub(crate) fn next_in_order(
     tree: &Tree,
-    items: &[PaintItem],
+    items: &[PaintSlot],
     current: Option<WidgetId>,
     backwards: bool,
 ) -> Option<WidgetId> {
@@ -64,7 +69,7 @@ pub(crate) fn next_in_order(
 /// earlier one in focus order. Without a current focus, the first in order.
 pub(crate) fn navigate(
     tree: &Tree,
-    items: &[PaintItem],
+    items: &[PaintSlot],
     current: Option<WidgetId>,
     dir: NavDirection,
 ) -> Option<WidgetId> {

@@ -1,13 +1,15 @@
-//! The part of a `Ui` that event contexts can reach besides the tree.
+//! The input state of a `Ui` that event contexts can reach besides the tree:
+//! pointers, focus, open popups, queued actions and the requests handlers
+//! made (applied by the mutate pass, `passes::mutate`).
 
 use std::collections::VecDeque;
 
 use smallvec::SmallVec;
 
+use super::pointer::PointerState;
+use super::{ActionEvent, PointerId, Popup};
 use crate::WidgetId;
 use crate::geom::Size;
-use crate::input::pointer::PointerState;
-use crate::input::{ActionEvent, PointerId, Popup};
 
 /// Requests made from inside handlers, applied by the `Ui` once the handler
 /// returned (so a handler never observes a half-applied change).

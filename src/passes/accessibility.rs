@@ -1,26 +1,39 @@
 //! The accessibility pass: builds a [`TreeUpdate`] holding only the nodes whose
 //! widgets asked (`request_accessibility`), found by following
 //! `needs_accessibility` down from the roots, plus the synthetic root when its
-//! children or properties changed.
+//! children or properties changed. The shape of the tree is described in
+//! [`crate::a11y`]; where popups go in it is `passes::popup`.
 
 use accesskit::{Action, Node, NodeId, Role, TreeInfo, TreeUpdate};
 
-use super::bounds::{affine_to_accesskit, rect_to_accesskit};
-use super::ids::{ROOT_NODE_ID, node_id};
-use super::state::AccessState;
+use super::UiCore;
+use super::popup::{owned_nodes, ownerless, ownerless_nodes};
 use crate::WidgetId;
+use crate::a11y::AccessState;
+use crate::a11y::bounds::{affine_to_accesskit, rect_to_accesskit};
+use crate::a11y::{ROOT_NODE_ID, node_id};
 use crate::geom::Rect;
+use crate::input::state::UiState;
 use crate::tree::{Tree, WidgetFlags};
-use crate::ui::state::UiState;
 use crate::widget::AccessCtx;
+
+impl UiCore {
+    /// The work of [`Ui::accessibility_update`](crate::Ui::accessibility_update)
+    /// once the update ran.
+    pub(crate) fn accessibility_update(&mut self) -> Option<TreeUpdate> {
+        build_update(&mut self.tree, &self.st, &mut self.a11y)
+    }
+
+    /// The work of [`Ui::accessibility_snapshot`](crate::Ui::accessibility_snapshot)
+    /// once the update ran.
+    pub(crate) fn accessibility_snapshot(&mut self) -> TreeUpdate {
+        snapshot(&mut self.tree, &self.st, &self.a11y)
+    }
+}
 
 /// Runs the pass; `None` when nothing changed since the last update (then it
 /// touches only the roots' flags and allocates nothing).
-pub(crate) fn build_update(
-    tree: &mut Tree,
-    st: &UiState,
-    a: &mut AccessState,
-) -> Option<TreeUpdate> {
+fn build_update(tree: &mut Tree, st: &UiState, a: &mut AccessState) -> Option<TreeUpdate> {
     let live = |id: Option<WidgetId>| id.filter(|i| tree.contains(*i));
     let root = live(st.root);
     let focus = live(st.focus).map_or(ROOT_NODE_ID, node_id);
@@ -72,7 +85,7 @@ pub(crate) fn build_update(
         let flags = n.st.flags;
         n.st.flags.remove(WidgetFlags::ACCESSIBILITY);
         if full || flags.request_accessibility() {
-            if let Some(node) = widget_node(tree, st, id, focus == node_id(id)) {
+            if let Some(node) = widget_node(tree, st, id) {
                 nodes.push((node_id(id), node));
             }
         }
@@ -106,7 +119,7 @@ pub(crate) fn build_update(
 
 /// Every node as a full update would send it, without touching flags or the
 /// incremental state (a reference for checking incremental updates).
-pub(crate) fn snapshot(tree: &mut Tree, st: &UiState, a: &AccessState) -> TreeUpdate {
+fn snapshot(tree: &mut Tree, st: &UiState, a: &AccessState) -> TreeUpdate {
     let live = |id: Option<WidgetId>| id.filter(|i| tree.contains(*i));
     let root = live(st.root);
     let focus = live(st.focus).map_or(ROOT_NODE_ID, node_id);
@@ -114,7 +127,7 @@ pub(crate) fn snapshot(tree: &mut Tree, st: &UiState, a: &AccessState) -> TreeUp
     let mut stack: Vec<WidgetId> = root.into_iter().collect();
     stack.extend(st.popups.iter().map(|p| p.root));
     while let Some(id) = stack.pop() {
-        if let Some(node) = widget_node(tree, st, id, focus == node_id(id)) {
+        if let Some(node) = widget_node(tree, st, id) {
             nodes.push((node_id(id), node));
         }
         stack.extend_from_slice(tree.children(id));
@@ -139,12 +152,7 @@ fn tree_info() -> TreeInfo {
 /// root) differs from the last update.
 fn ownerless_changed(a: &AccessState, st: &UiState) -> bool {
     let old = a.sent_popups.iter().filter(|p| p.1.is_none()).map(|p| p.0);
-    let new = st
-        .popups
-        .iter()
-        .filter(|p| p.owner.is_none())
-        .map(|p| p.root);
-    !old.eq(new)
+    !old.eq(ownerless(&st.popups))
 }
 
 fn root_node(st: &UiState, a: &AccessState, root: Option<WidgetId>) -> Node {
@@ -157,23 +165,26 @@ fn root_node(st: &UiState, a: &AccessState, root: Option<WidgetId>) -> Node {
     if let Some(t) = a.transform {
         node.set_transform(affine_to_accesskit(t));
     }
-    let ownerless = st
-        .popups
-        .iter()
-        .filter(|p| p.owner.is_none())
-        .map(|p| node_id(p.root));
-    let children: Vec<NodeId> = root.map(node_id).into_iter().chain(ownerless).collect();
+    let children: Vec<NodeId> = root
+        .map(node_id)
+        .into_iter()
+        .chain(ownerless_nodes(&st.popups))
+        .collect();
     node.set_children(children);
     node
 }
 
 /// Builds one widget's node: the widget's own description, then the
 /// properties the pass owns.
-fn widget_node(tree: &mut Tree, st: &UiState, id: WidgetId, focused: bool) -> Option<Node> {
+fn widget_node(tree: &mut Tree, st: &UiState, id: WidgetId) -> Option<Node> {
     let mut w = tree.take_widget(id)?;
     let mut node = Node::new(w.accessibility_role());
     {
-        let mut cx = AccessCtx { tree, id, focused };
+        let mut cx = AccessCtx {
+            tree,
+            state: st,
+            id,
+        };
         w.accessibility(&mut cx, &mut node);
     }
     let accepts_focus = w.accepts_focus();
@@ -194,17 +205,12 @@ fn widget_node(tree: &mut Tree, st: &UiState, id: WidgetId, focused: bool) -> Op
         }
     }
     node.set_bounds(rect_to_accesskit(s.abs_rect));
-    let owned = st
-        .popups
-        .iter()
-        .filter(|p| p.owner == Some(id))
-        .map(|p| node_id(p.root));
     let children: Vec<NodeId> = tree
         .children(id)
         .iter()
         .copied()
         .map(node_id)
-        .chain(owned)
+        .chain(owned_nodes(&st.popups, id))
         .collect();
     node.set_children(children);
     if s.visible {

@@ -1,11 +1,12 @@
-//! The layout pass: runs a widget's `layout` unless its cached result for the
-//! same constraints is still valid.
+//! Laying out one widget: runs its `layout` unless its cached result for the
+//! same constraints is still valid. The layout pass (`passes::layout`) calls
+//! this for each root; [`LayoutCtx::layout_child`] recurses through it.
 
-use super::BoxConstraints;
+use super::LayoutCtx;
 use crate::geom::Size;
+use crate::layout::BoxConstraints;
 use crate::render::TextSystem;
 use crate::tree::{Tree, WidgetFlags, WidgetId};
-use crate::widget::LayoutCtx;
 
 /// Lays out `id` under `bc` and returns its size in texels.
 ///

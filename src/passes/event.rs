@@ -1,34 +1,28 @@
-//! Input routing: pointer targeting, hover / press / capture per pointer, click
-//! synthesis, bubbling, keyboard focus and defaults, popup closing.
+//! The event pass: input reaches widgets. Pointer targeting, hover / press /
+//! capture per pointer, click synthesis, bubbling, keyboard focus and its
+//! defaults (Tab, arrows, Enter / Space, Escape), accessibility actions.
+//!
+//! Handlers run here with an [`EventCtx`]; what they ask of other widgets
+//! (focus, popups, messages) waits in the input state's queue for the mutate
+//! pass (`passes::mutate`), which every entry point runs before it returns,
+//! followed by an update.
 
 use glam::Vec2;
 
-use super::Ui;
+use super::{UiCore, focus};
 use crate::WidgetId;
+use crate::a11y::AccessAction;
 use crate::input::pointer::Press;
 use crate::input::{
     Key, KeyEvent, NavDirection, PointerButton, PointerEvent, PointerEventKind, PointerId,
-    PointerInput, PopupClose, StatusChange, focus,
+    PointerInput, PopupClose, StatusChange,
 };
-use crate::tree::WidgetFlags;
+use crate::tree::{TreeError, WidgetFlags};
 use crate::widget::{EventCtx, Widget};
 
-impl Ui {
-    /// Feeds one pointer event, `position` in canvas texels (may be outside the
-    /// canvas, e.g. negative, for a captured drag; ignored for `Leave` and
-    /// `Cancel`). Returns whether a widget handled it (or a popup consumed it).
-    ///
-    /// Routing: a captured pointer goes to its capturer; otherwise to the hit
-    /// target (see [`Ui::hit_test_with_radius`], with the pointer's search
-    /// radius), bubbling to ancestors until handled. `Down` presses and
-    /// implicitly captures the target and focuses its nearest focusable
-    /// ancestor-or-self (a popup's owner counts as the parent of the popup's
-    /// root; focus is cleared when there is none); `Up` over the
-    /// pressed widget, within the drag threshold, also sends it a `Click`. A
-    /// `Down` outside the topmost popup is consumed when that popup is
-    /// [`PopupClose::OnOutsidePress`] (which also closes it) or
-    /// [`PopupClose::Modal`]. A non-finite position is a no-op returning false.
-    pub fn pointer_event(
+impl UiCore {
+    /// The work of [`Ui::pointer_event`](crate::Ui::pointer_event).
+    pub(crate) fn pointer_event(
         &mut self,
         pointer: PointerId,
         input: PointerInput,
@@ -58,13 +52,7 @@ impl Ui {
     fn target_at(&self, pointer: PointerId, pos: Vec2) -> Option<WidgetId> {
         let radius = self.pointer_options(pointer).search_radius;
         let e = self.geo.hit.hit_radius(&self.tree, pos, radius)?;
-        let modal = self
-            .st
-            .popups
-            .iter()
-            .rposition(|p| p.options.close == PopupClose::Modal)
-            .map(|i| (i + 1) as u16);
-        match modal {
+        match self.modal_layer() {
             Some(layer) if e.layer < layer => None,
             _ => Some(e.id),
         }
@@ -263,19 +251,7 @@ impl Ui {
         false
     }
 
-    /// The widget and every ancestor have their visible and enabled flags set.
-    pub(super) fn chain_usable(&self, id: WidgetId) -> bool {
-        let mut cur = Some(id);
-        while let Some(c) = cur {
-            match self.tree.state(c) {
-                Some(s) if s.visible && s.enabled => cur = self.tree.parent(c),
-                _ => return false,
-            }
-        }
-        true
-    }
-
-    pub(super) fn set_hover(&mut self, pointer: PointerId, new: Option<WidgetId>) {
+    pub(crate) fn set_hover(&mut self, pointer: PointerId, new: Option<WidgetId>) {
         let ps = self.st.pointer_mut(pointer);
         let old = ps.hovered;
         if old == new {
@@ -306,7 +282,7 @@ impl Ui {
         }
     }
 
-    pub(super) fn set_focus_internal(&mut self, new: Option<WidgetId>) {
+    pub(crate) fn set_focus_internal(&mut self, new: Option<WidgetId>) {
         let old = self.st.focus;
         if old == new {
             return;
@@ -332,91 +308,12 @@ impl Ui {
         self.with_event_ctx(id, Some(pointer), |w, cx| w.on_status(cx, &status));
     }
 
-    fn deliver_status_no_pointer(&mut self, id: WidgetId, status: StatusChange) {
+    pub(crate) fn deliver_status_no_pointer(&mut self, id: WidgetId, status: StatusChange) {
         self.with_event_ctx(id, None, |w, cx| w.on_status(cx, &status));
     }
 
-    /// The end of every input call: requests made by handlers are applied,
-    /// then layout and geometry are brought up to date, so what the input
-    /// changed (a popup it opened, a widget it added or moved) has its rects
-    /// when the call returns.
-    pub(super) fn finish_input(&mut self) {
-        self.process_pending();
-        self.update();
-    }
-
-    /// Applies requests made by handlers until none are left (bounded, so two
-    /// widgets stealing focus from each other cannot loop forever).
-    pub(super) fn process_pending(&mut self) {
-        for _ in 0..32 {
-            self.prune();
-            self.st.pending.capture = None;
-            if self.st.pending.is_empty() && self.tree.messages.is_empty() {
-                return;
-            }
-            if let Some(req) = self.st.pending.focus.take() {
-                match req {
-                    Some(id) if self.can_focus(id) => self.set_focus_internal(Some(id)),
-                    Some(_) => {}
-                    None => self.set_focus_internal(None),
-                }
-            }
-            let closes = std::mem::take(&mut self.st.pending.close_popups);
-            for root in closes {
-                self.close_popup_now(root);
-            }
-            // Only the messages queued so far: replies wait for the next
-            // round, so the round limit also bounds a ping-pong.
-            for _ in 0..self.tree.messages.len() {
-                let Some(m) = self.tree.messages.pop_front() else {
-                    break;
-                };
-                self.with_event_ctx(m.target, None, |w, cx| w.on_message(cx, &*m.payload));
-            }
-        }
-    }
-
-    /// Closes a popup now: removes its subtree, damages its rect, returns focus
-    /// to the owner if it was inside, and tells the owner.
-    pub(super) fn close_popup_now(&mut self, root: WidgetId) -> bool {
-        let Some(i) = self.st.popup_index(root) else {
-            return false;
-        };
-        let popup = self.st.popups.remove(i);
-        let focus_inside = self
-            .st
-            .focus
-            .is_some_and(|f| self.tree.is_ancestor_or_self(root, f));
-        if !popup.rect.is_empty() {
-            self.tree.damage.push(popup.rect);
-        }
-        let _ = self.tree.remove(root);
-        self.tree.geometry_dirty = true;
-        self.prune();
-        if let Some(owner) = popup.owner.filter(|o| self.tree.contains(*o)) {
-            if focus_inside && self.can_focus(owner) {
-                self.set_focus_internal(Some(owner));
-            }
-            self.deliver_status_no_pointer(owner, StatusChange::PopupClosed(root));
-        }
-        true
-    }
-
-    pub(super) fn close_topmost_inner(&mut self) -> bool {
-        match self.st.popups.last() {
-            Some(p) => {
-                let root = p.root;
-                self.close_popup_now(root)
-            }
-            None => false,
-        }
-    }
-
-    /// Feeds a key event: to the focused widget, bubbling; if unhandled, the
-    /// defaults run on presses: Tab / Shift+Tab move focus, Enter / Space
-    /// activate the focused widget, Escape closes the topmost popup, arrows
-    /// navigate focus. Returns whether anything handled it.
-    pub fn key_event(&mut self, event: KeyEvent) -> bool {
+    /// The work of [`Ui::key_event`](crate::Ui::key_event).
+    pub(crate) fn key_event(&mut self, event: KeyEvent) -> bool {
         self.update();
         let mut handled = match self.focused() {
             Some(f) => self.bubble(f, None, |w, cx| w.on_key(cx, &event)),
@@ -440,9 +337,8 @@ impl Ui {
         handled
     }
 
-    /// Feeds typed text to the focused widget, bubbling. Returns whether a
-    /// widget handled it (false when nothing is focused).
-    pub fn text_event(&mut self, text: &str) -> bool {
+    /// The work of [`Ui::text_event`](crate::Ui::text_event).
+    pub(crate) fn text_event(&mut self, text: &str) -> bool {
         self.update();
         let handled = match self.focused() {
             Some(f) => self.bubble(f, None, |w, cx| w.on_text(cx, text)),
@@ -452,16 +348,16 @@ impl Ui {
         handled
     }
 
-    /// Moves focus to the next focusable widget in order (Tab); wraps around.
-    pub fn focus_next(&mut self) -> bool {
+    /// The work of [`Ui::focus_next`](crate::Ui::focus_next).
+    pub(crate) fn focus_next(&mut self) -> bool {
         self.update();
         let r = self.move_focus(false);
         self.finish_input();
         r
     }
 
-    /// Moves focus to the previous focusable widget in order (Shift+Tab).
-    pub fn focus_previous(&mut self) -> bool {
+    /// The work of [`Ui::focus_previous`](crate::Ui::focus_previous).
+    pub(crate) fn focus_previous(&mut self) -> bool {
         self.update();
         let r = self.move_focus(true);
         self.finish_input();
@@ -479,10 +375,8 @@ impl Ui {
         }
     }
 
-    /// Moves focus to the nearest focusable widget in `direction` (gamepad
-    /// d-pad, arrow keys); see the `input::focus` rules. With no focus, focuses
-    /// the first focusable. Returns whether focus moved.
-    pub fn navigate(&mut self, direction: NavDirection) -> bool {
+    /// The work of [`Ui::navigate`](crate::Ui::navigate).
+    pub(crate) fn navigate(&mut self, direction: NavDirection) -> bool {
         self.update();
         let r = self.navigate_inner(direction);
         self.finish_input();
@@ -500,9 +394,8 @@ impl Ui {
         }
     }
 
-    /// Runs the focused widget's [`Widget::on_activate`] (Enter / Space /
-    /// gamepad confirm). Returns whether it handled it.
-    pub fn activate_focused(&mut self) -> bool {
+    /// The work of [`Ui::activate_focused`](crate::Ui::activate_focused).
+    pub(crate) fn activate_focused(&mut self) -> bool {
         self.update();
         let r = self.activate_inner();
         self.finish_input();
@@ -520,9 +413,95 @@ impl Ui {
             .unwrap_or(false)
     }
 
-    /// Gamepad "back" / Escape without a keyboard: closes the topmost popup.
-    pub fn cancel(&mut self) -> bool {
+    /// The work of [`Ui::cancel`](crate::Ui::cancel).
+    pub(crate) fn cancel(&mut self) -> bool {
         self.close_topmost_popup()
+    }
+
+    /// Runs a handler on one widget with an event context; returns whether it
+    /// set `handled`, or `None` if the widget is gone or busy.
+    pub(crate) fn with_event_ctx(
+        &mut self,
+        id: WidgetId,
+        pointer: Option<PointerId>,
+        f: impl FnOnce(&mut dyn Widget, &mut EventCtx<'_>),
+    ) -> Option<bool> {
+        let mut w = self.tree.take_widget(id)?;
+        let handled = {
+            let mut cx = EventCtx {
+                tree: &mut self.tree,
+                state: &mut self.st,
+                text: &self.text,
+                id,
+                pointer,
+                handled: false,
+            };
+            f(&mut *w, &mut cx);
+            cx.handled
+        };
+        self.tree.put_widget(id, w);
+        Some(handled)
+    }
+
+    /// The work of [`Ui::set_focus`](crate::Ui::set_focus).
+    pub(crate) fn set_focus(&mut self, id: Option<WidgetId>) -> Result<(), TreeError> {
+        if let Some(id) = id {
+            if !self.tree.contains(id) {
+                return Err(TreeError::StaleId(id));
+            }
+            if !self.can_focus(id) {
+                return Err(TreeError::NotFocusable(id));
+            }
+        }
+        self.set_focus_internal(id);
+        self.process_pending();
+        Ok(())
+    }
+
+    /// The work of [`Ui::accessibility_action`](crate::Ui::accessibility_action).
+    pub(crate) fn accessibility_action(&mut self, request: accesskit::ActionRequest) -> bool {
+        if request.target_tree != self.a11y.tree_id {
+            return false;
+        }
+        let Some(id) =
+            crate::a11y::widget_id(request.target_node).filter(|i| self.tree.contains(*i))
+        else {
+            return false;
+        };
+        let Some(action) = AccessAction::from_request(&request) else {
+            return false;
+        };
+        self.update();
+        if !self.chain_usable(id) {
+            return false;
+        }
+        let handled = match action {
+            AccessAction::ScrollIntoView { .. } => self.scroll_into_view(id),
+            action => self
+                .with_event_ctx(id, None, |w, cx| w.on_access_action(cx, &action))
+                .unwrap_or(false),
+        };
+        self.finish_input();
+        handled
+    }
+
+    /// Offers `ScrollIntoView` with the target's current rect to the target,
+    /// then to every ancestor, re-running the geometry between steps so each
+    /// sees where the previous scroll left the target.
+    fn scroll_into_view(&mut self, target: WidgetId) -> bool {
+        let mut handled = false;
+        let mut cur = Some(target);
+        while let Some(c) = cur {
+            self.update();
+            let Some(rect) = self.rect(target) else { break };
+            let action = AccessAction::ScrollIntoView { rect };
+            handled |= self
+                .with_event_ctx(c, None, |w, cx| w.on_access_action(cx, &action))
+                .unwrap_or(false);
+            self.process_pending();
+            cur = self.tree.parent(c);
+        }
+        handled
     }
 }
 

@@ -1,27 +1,174 @@
-//! The geometry pass: absolute rects, effective clips / visibility / enabled
-//! state, layers, the paint order, damage for moved widgets, and the hit index.
+//! The compose pass: absolute rects, effective clips / visibility / enabled
+//! state, layers, the paint order, damage for moved widgets, and the hit index,
+//! rebuilt together from the tree whenever its geometry changed.
 
 use glam::Vec2;
 
 use crate::WidgetId;
 use crate::geom::Rect;
 use crate::input::hit::{HitEntry, HitIndex};
+use crate::input::popup::layer_of;
 use crate::tree::Tree;
+use crate::tree::node::NodeState;
 use crate::widget::Widget;
 
-use super::state::UiState;
+use crate::input::state::UiState;
 
-/// One visible widget in paint order (back to front), as the renderer needs it.
+/// One entry of the paint order: which widget, on which layer. Everything
+/// else about the widget (rect, clip, paint bounds, enabled, active) is read
+/// from its state in the tree, its only home, so no entry can go stale.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PaintItem {
+pub(crate) struct PaintSlot {
+    pub id: WidgetId,
+    pub layer: u16,
+}
+
+/// The visible widgets in paint order (back to front), as of the last
+/// update: see [`Ui::paint_order`](crate::Ui::paint_order).
+#[derive(Clone, Copy)]
+pub struct PaintOrder<'a> {
+    tree: &'a Tree,
+    slots: &'a [PaintSlot],
+}
+
+impl<'a> PaintOrder<'a> {
+    pub(crate) fn new(tree: &'a Tree, slots: &'a [PaintSlot]) -> PaintOrder<'a> {
+        PaintOrder { tree, slots }
+    }
+    /// The number of visible widgets.
+    pub fn len(&self) -> usize {
+        self.slots.len()
+    }
+    /// True when no widget is visible.
+    pub fn is_empty(&self) -> bool {
+        self.slots.is_empty()
+    }
+    /// The `index`-th widget from the back.
+    pub fn get(&self, index: usize) -> Option<PaintItem<'a>> {
+        let slot = self.slots.get(index)?;
+        PaintItem::of(self.tree, *slot)
+    }
+    /// The widgets, back to front.
+    pub fn iter(&self) -> PaintIter<'a> {
+        PaintIter {
+            tree: self.tree,
+            slots: self.slots.iter(),
+        }
+    }
+}
+
+impl<'a> IntoIterator for PaintOrder<'a> {
+    type Item = PaintItem<'a>;
+    type IntoIter = PaintIter<'a>;
+    fn into_iter(self) -> PaintIter<'a> {
+        self.iter()
+    }
+}
+
+/// Iterator over a [`PaintOrder`], back to front (reversible: front to back
+/// is hit-test order).
+#[derive(Clone)]
+pub struct PaintIter<'a> {
+    tree: &'a Tree,
+    slots: std::slice::Iter<'a, PaintSlot>,
+}
+
+impl<'a> Iterator for PaintIter<'a> {
+    type Item = PaintItem<'a>;
+    fn next(&mut self) -> Option<PaintItem<'a>> {
+        let tree = self.tree;
+        self.slots.find_map(|s| PaintItem::of(tree, *s))
+    }
+}
+
+impl std::fmt::Debug for PaintIter<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("PaintIter")
+            .field("remaining", &self.slots.len())
+            .finish()
+    }
+}
+
+impl DoubleEndedIterator for PaintIter<'_> {
+    fn next_back(&mut self) -> Option<Self::Item> {
+        let tree = self.tree;
+        self.slots
+            .rfind(|s| tree.contains(s.id))
+            .and_then(|s| PaintItem::of(tree, *s))
+    }
+}
+
+impl std::fmt::Debug for PaintOrder<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_list().entries(self.iter()).finish()
+    }
+}
+
+/// One visible widget in paint order, read from the widget's state as of the
+/// last update.
+#[derive(Clone, Copy)]
+pub struct PaintItem<'a> {
     id: WidgetId,
-    rect: Rect,
-    clip: Rect,
     layer: u16,
-    z_index: i32,
-    enabled: bool,
-    active: bool,
-    bounds: Rect,
+    st: &'a NodeState,
+}
+
+impl<'a> PaintItem<'a> {
+    fn of(tree: &'a Tree, slot: PaintSlot) -> Option<PaintItem<'a>> {
+        Some(PaintItem {
+            id: slot.id,
+            layer: slot.layer,
+            st: tree.state(slot.id)?,
+        })
+    }
+    /// The widget.
+    pub fn id(&self) -> WidgetId {
+        self.id
+    }
+    /// Its layout rect, canvas texels.
+    pub fn rect(&self) -> Rect {
+        self.st.abs_rect
+    }
+    /// Its effective clip: intersection of its ancestors' clips and the canvas.
+    pub fn clip(&self) -> Rect {
+        self.st.clip_rect
+    }
+    /// Its layer (0 = base, popups above).
+    pub fn layer(&self) -> u16 {
+        self.layer
+    }
+    /// Its z-index among its siblings.
+    pub fn z_index(&self) -> i32 {
+        self.st.z_index
+    }
+    /// Effective enabled state (false when it or an ancestor is disabled).
+    pub fn enabled(&self) -> bool {
+        self.st.eff_enabled
+    }
+    /// It marked itself active.
+    pub fn active(&self) -> bool {
+        self.st.active
+    }
+    /// Where it paints: [`Widget::paint_bounds`] of its rect ∩ its clip,
+    /// canvas texels ([`Rect::ZERO`] when it cannot paint anything).
+    pub fn paint_bounds(&self) -> Rect {
+        self.st.paint_bounds
+    }
+}
+
+impl std::fmt::Debug for PaintItem<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("PaintItem")
+            .field("id", &self.id)
+            .field("rect", &self.rect())
+            .field("clip", &self.clip())
+            .field("layer", &self.layer)
+            .field("z_index", &self.z_index())
+            .field("enabled", &self.enabled())
+            .field("active", &self.active())
+            .field("paint_bounds", &self.paint_bounds())
+            .finish()
+    }
 }
 
 /// Where a widget with layout rect `rect` and effective clip `clip` (canvas
@@ -38,45 +185,6 @@ pub(crate) fn paint_bounds_of(widget: Option<&dyn Widget>, rect: Rect, clip: Rec
     }
 }
 
-impl PaintItem {
-    /// The widget.
-    pub fn id(&self) -> WidgetId {
-        self.id
-    }
-    /// Its layout rect, canvas texels.
-    pub fn rect(&self) -> Rect {
-        self.rect
-    }
-    /// Its effective clip: intersection of its ancestors' clips and the canvas.
-    pub fn clip(&self) -> Rect {
-        self.clip
-    }
-    /// Its layer (0 = base, popups above).
-    pub fn layer(&self) -> u16 {
-        self.layer
-    }
-    /// Its z-index among its siblings.
-    pub fn z_index(&self) -> i32 {
-        self.z_index
-    }
-    /// Effective enabled state (false when it or an ancestor is disabled).
-    pub fn enabled(&self) -> bool {
-        self.enabled
-    }
-    /// It marked itself active.
-    pub fn active(&self) -> bool {
-        self.active
-    }
-    /// Where it paints: [`Widget::paint_bounds`] of its rect ∩ its clip,
-    /// canvas texels ([`Rect::ZERO`] when it cannot paint anything).
-    pub fn paint_bounds(&self) -> Rect {
-        self.bounds
-    }
-    pub(crate) fn set_paint_bounds(&mut self, bounds: Rect) {
-        self.bounds = bounds;
-    }
-}
-
 struct Visit {
     id: WidgetId,
     content_origin: Vec2,
@@ -90,7 +198,7 @@ struct Visit {
 /// Paint order + hit index, rebuilt together whenever the tree's geometry changed.
 #[derive(Default)]
 pub(crate) struct Geometry {
-    pub items: Vec<PaintItem>,
+    pub items: Vec<PaintSlot>,
     pub hit: HitIndex,
     stack: Vec<Visit>,
     kids: Vec<(i32, usize, WidgetId)>,
@@ -107,7 +215,7 @@ impl Geometry {
                 .popups
                 .iter()
                 .enumerate()
-                .map(|(i, p)| (p.root, (i + 1).min(u16::MAX as usize) as u16, true)),
+                .map(|(i, p)| (p.root, layer_of(i), true)),
         );
         for (root, layer, force_clip) in roots {
             self.stack.push(Visit {
@@ -125,11 +233,14 @@ impl Geometry {
         }
         self.hit.clear();
         for item in self.items.iter().rev() {
-            let bounds = item.rect.intersect(&item.clip);
-            if item.enabled && !bounds.is_empty() {
+            let Some(st) = tree.state(item.id) else {
+                continue;
+            };
+            let bounds = st.abs_rect.intersect(&st.clip_rect);
+            if st.eff_enabled && !bounds.is_empty() {
                 self.hit.push(HitEntry {
                     id: item.id,
-                    rect: item.rect,
+                    rect: st.abs_rect,
                     bounds,
                     layer: item.layer,
                 });
@@ -174,15 +285,9 @@ impl Geometry {
         };
         let child_origin = rect.min - st.scroll_offset;
         if visible {
-            self.items.push(PaintItem {
+            self.items.push(PaintSlot {
                 id: v.id,
-                rect,
-                clip: v.clip,
-                bounds: new_bounds,
                 layer: v.layer,
-                z_index: st.z_index,
-                enabled,
-                active: st.active,
             });
         }
         self.kids.clear();

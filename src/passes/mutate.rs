@@ -1,0 +1,94 @@
+//! The mutate pass: what handlers asked for beyond their own widget is
+//! applied once they returned, so no handler observes a half-applied change.
+//!
+//! Requests wait in the input state's queue (`input::state::Pending`: focus
+//! changes, popup closes; the pointer capture of the running pointer event is
+//! settled by the event pass itself) and in the tree's message queue
+//! (`EventCtx::send_message`). A round applies the focus request, then the
+//! popup closes, then the messages queued so far, in send order; replies
+//! wait for the next round. At most [`MAX_MESSAGE_ROUNDS`] rounds run, so
+//! two widgets that keep answering each other cannot loop forever.
+//!
+//! Pruning belongs here too: after any removal, ids of removed widgets are
+//! dropped from hover, press, capture, focus and the accessible-name table,
+//! and popups whose root or owner is gone close (`passes::popup`).
+
+use super::{Limit, MAX_MESSAGE_ROUNDS, UiCore};
+use crate::WidgetId;
+
+impl UiCore {
+    /// The end of every input call: requests made by handlers are applied,
+    /// then layout and geometry are brought up to date, so what the input
+    /// changed (a popup it opened, a widget it added or moved) has its rects
+    /// when the call returns.
+    pub(crate) fn finish_input(&mut self) {
+        self.process_pending();
+        self.update();
+    }
+
+    /// Applies requests made by handlers until none are left, in at most
+    /// [`MAX_MESSAGE_ROUNDS`] rounds.
+    pub(crate) fn process_pending(&mut self) {
+        for _ in 0..MAX_MESSAGE_ROUNDS {
+            self.prune();
+            self.st.pending.capture = None;
+            if self.st.pending.is_empty() && self.tree.messages.is_empty() {
+                return;
+            }
+            if let Some(req) = self.st.pending.focus.take() {
+                match req {
+                    Some(id) if self.can_focus(id) => self.set_focus_internal(Some(id)),
+                    Some(_) => {}
+                    None => self.set_focus_internal(None),
+                }
+            }
+            let closes = std::mem::take(&mut self.st.pending.close_popups);
+            for root in closes {
+                self.close_popup_now(root);
+            }
+            // Only the messages queued so far: replies wait for the next
+            // round, so the round limit also bounds a ping-pong.
+            for _ in 0..self.tree.messages.len() {
+                let Some(m) = self.tree.messages.pop_front() else {
+                    break;
+                };
+                self.with_event_ctx(m.target, None, |w, cx| w.on_message(cx, &*m.payload));
+            }
+        }
+        if !self.st.pending.is_empty() || !self.tree.messages.is_empty() {
+            // What is left waits for the next input call or update.
+            self.note_limit(Limit::Messages);
+        }
+    }
+
+    /// Drops stale ids from input state and closes popups whose root or owner
+    /// is gone. Each round either ends or removes the subtree of a popup
+    /// whose owner went (which may orphan popups opened from inside it), so
+    /// it runs at most once per open popup, plus one.
+    pub(crate) fn prune(&mut self) {
+        while self.tree.removed_since_prune {
+            self.tree.removed_since_prune = false;
+            self.drop_stale_ids();
+            self.prune_popups();
+        }
+    }
+
+    /// Hover, press, capture, focus, the root and the accessible-name table
+    /// forget removed widgets.
+    fn drop_stale_ids(&mut self) {
+        let tree = &self.tree;
+        if self.st.root.is_some_and(|r| !tree.contains(r)) {
+            self.st.root = None;
+        }
+        let alive = |id: Option<WidgetId>| id.filter(|i| tree.contains(*i));
+        for p in &mut self.st.pointers {
+            p.hovered = alive(p.hovered);
+            p.capture = alive(p.capture);
+            if p.press.is_some_and(|pr| !tree.contains(pr.widget)) {
+                p.press = None;
+            }
+        }
+        self.st.focus = alive(self.st.focus);
+        self.tree.prune_access_names();
+    }
+}
