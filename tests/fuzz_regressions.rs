@@ -97,9 +97,8 @@ mod ui {
         }
         fn on_status(&mut self, cx: &mut EventCtx<'_>, status: &StatusChange) {
             if let (StatusChange::Hovered { hovered: false, .. }, Some(next)) = (status, self.next)
-                && let Ok(mut h) = cx.widget_mut(next)
             {
-                h.set_visible(false);
+                cx.mutate_later(next, |mut h| h.set_visible(false));
             }
         }
     }

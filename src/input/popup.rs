@@ -9,7 +9,6 @@
 use crate::WidgetId;
 use crate::geom::{Rect, Size};
 use crate::tree::Tree;
-use crate::widget::Widget;
 
 /// What a press outside the topmost popup does.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -91,20 +90,15 @@ pub(crate) fn layer_of(index: usize) -> u16 {
     (index + 1).min(u16::MAX as usize) as u16
 }
 
-/// Opens a popup: inserts `content` as a detached root and registers it on a
+/// Opens a popup: registers `root` (just inserted as a detached root) on a
 /// new topmost layer, to be placed by the next layout pass.
 pub(crate) fn open_popup(
     tree: &mut Tree,
     popups: &mut Vec<Popup>,
     owner: Option<WidgetId>,
-    content: Box<dyn Widget>,
+    root: WidgetId,
     options: PopupOptions,
 ) -> WidgetId {
-    // Inserting a detached root cannot fail.
-    let root = match tree.insert(content, None, None) {
-        Ok(id) => id,
-        Err(_) => return WidgetId::new(u32::MAX, u32::MAX),
-    };
     popups.push(Popup {
         root,
         owner,

@@ -243,7 +243,7 @@ impl UiCore {
                     None => return false,
                 }
             }
-            if !self.tree.contains(id) {
+            if !self.tree.contains(id) || self.tree.removal_queued(id) {
                 return true;
             }
             cur = self.tree.parent(id);
@@ -426,6 +426,9 @@ impl UiCore {
         pointer: Option<PointerId>,
         f: impl FnOnce(&mut dyn Widget, &mut EventCtx<'_>),
     ) -> Option<bool> {
+        if self.tree.removal_queued(id) {
+            return None;
+        }
         let mut w = self.tree.take_widget(id)?;
         let handled = {
             let mut cx = EventCtx {

@@ -3,10 +3,11 @@
 //!
 //! Requests wait in the input state's queue (`input::state::Pending`: focus
 //! changes, popup closes; the pointer capture of the running pointer event is
-//! settled by the event pass itself) and in the tree's message queue
-//! (`EventCtx::send_message`). A round applies the focus request, then the
-//! popup closes, then the messages queued so far, in send order; replies
-//! wait for the next round. At most [`MAX_MESSAGE_ROUNDS`] rounds run, so
+//! settled by the event pass itself) and in the tree's deferred queue
+//! (`EventCtx::send_message`, `EventCtx::mutate_later`, removals beyond the
+//! handler's own subtree). A round applies the focus request, then the popup
+//! closes, then the deferred entries queued so far, in the order asked;
+//! replies wait for the next round. At most [`MAX_MESSAGE_ROUNDS`] rounds run, so
 //! two widgets that keep answering each other cannot loop forever.
 //!
 //! Pruning belongs here too: after any removal, ids of removed widgets are
@@ -15,6 +16,7 @@
 
 use super::{Limit, MAX_MESSAGE_ROUNDS, UiCore};
 use crate::WidgetId;
+use crate::tree::{Deferred, WidgetMut};
 
 impl UiCore {
     /// The end of every input call: requests made by handlers are applied,
@@ -32,7 +34,7 @@ impl UiCore {
         for _ in 0..MAX_MESSAGE_ROUNDS {
             self.prune();
             self.st.pending.capture = None;
-            if self.st.pending.is_empty() && self.tree.messages.is_empty() {
+            if self.st.pending.is_empty() && self.tree.deferred.is_empty() {
                 return;
             }
             if let Some(req) = self.st.pending.focus.take() {
@@ -46,18 +48,38 @@ impl UiCore {
             for root in closes {
                 self.close_popup_now(root);
             }
-            // Only the messages queued so far: replies wait for the next
-            // round, so the round limit also bounds a ping-pong.
-            for _ in 0..self.tree.messages.len() {
-                let Some(m) = self.tree.messages.pop_front() else {
+            // Only what was queued so far: replies wait for the next round,
+            // so the round limit also bounds a ping-pong.
+            for _ in 0..self.tree.deferred.len() {
+                let Some(d) = self.tree.deferred.pop_front() else {
                     break;
                 };
-                self.with_event_ctx(m.target, None, |w, cx| w.on_message(cx, &*m.payload));
+                self.apply(d);
             }
         }
-        if !self.st.pending.is_empty() || !self.tree.messages.is_empty() {
+        if !self.st.pending.is_empty() || !self.tree.deferred.is_empty() {
             // What is left waits for the next input call or update.
             self.note_limit(Limit::Messages);
+        }
+    }
+
+    /// Applies one deferred entry; targets removed meanwhile are skipped.
+    fn apply(&mut self, d: Deferred) {
+        match d {
+            Deferred::Message { target, payload } => {
+                self.with_event_ctx(target, None, |w, cx| w.on_message(cx, &*payload));
+            }
+            Deferred::Edit { target, edit } => {
+                if let Ok(handle) = WidgetMut::new(&mut self.tree, target) {
+                    edit(handle);
+                }
+            }
+            Deferred::Remove(target) => {
+                if self.st.root == Some(target) {
+                    self.st.root = None;
+                }
+                let _ = self.tree.remove(target);
+            }
         }
     }
 

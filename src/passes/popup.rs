@@ -36,11 +36,13 @@ impl UiCore {
         {
             return Err(TreeError::StaleId(o));
         }
+        // Inserting a detached root cannot fail.
+        let root = self.tree.insert(content, None, None)?;
         Ok(open_popup(
             &mut self.tree,
             &mut self.st.popups,
             owner,
-            content,
+            root,
             options,
         ))
     }

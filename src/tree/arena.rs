@@ -29,9 +29,9 @@ pub(crate) struct Tree {
     pub geometry_dirty: bool,
     /// Widgets were removed since input state was last pruned of stale ids.
     pub removed_since_prune: bool,
-    /// Messages sent by widgets, delivered by the `Ui` once the sending
-    /// handler returned (see `Widget::on_message`).
-    pub messages: std::collections::VecDeque<Message>,
+    /// What handlers deferred to the mutate pass (messages, edits of widgets
+    /// they do not own, removals), in the order asked.
+    pub deferred: std::collections::VecDeque<Deferred>,
     /// Accessible names set from outside, by widget. A side table rather
     /// than a `NodeState` field: few widgets have one, and the passes that
     /// walk every node stay as compact as before.
@@ -61,10 +61,34 @@ impl AccessName {
     }
 }
 
-/// One message between widgets: its target and its payload.
-pub(crate) struct Message {
-    pub target: WidgetId,
-    pub payload: Box<dyn std::any::Any + Send>,
+/// An edit deferred through `EventCtx::mutate_later`.
+pub(crate) type DeferredEdit = Box<dyn FnOnce(super::WidgetMut<'_>) + Send>;
+
+/// One entry of the deferred queue, applied by the mutate pass.
+pub(crate) enum Deferred {
+    /// A message for `target`'s `Widget::on_message`.
+    Message {
+        target: WidgetId,
+        payload: Box<dyn std::any::Any + Send>,
+    },
+    /// An edit of `target` through a `WidgetMut`.
+    Edit {
+        target: WidgetId,
+        edit: DeferredEdit,
+    },
+    /// The removal of `target` and its subtree.
+    Remove(WidgetId),
+}
+
+impl Tree {
+    /// Whether a queued removal will take `id` (it or an ancestor): such a
+    /// widget hears no more events, as if it were gone already.
+    pub fn removal_queued(&self, id: WidgetId) -> bool {
+        self.deferred.iter().any(|d| match d {
+            Deferred::Remove(t) => self.is_ancestor_or_self(*t, id),
+            _ => false,
+        })
+    }
 }
 
 impl Tree {

@@ -34,6 +34,10 @@ pub enum TreeError {
     /// Root widgets (the base root and popup roots) cannot be moved under a parent
     /// this way; remove and re-insert them instead.
     IsRoot(WidgetId),
+    /// An event handler may edit directly only its own subtree and the
+    /// popups it opened (with their subtrees); edits of any other widget go
+    /// through [`EventCtx::mutate_later`](crate::EventCtx::mutate_later).
+    NotOwned(WidgetId),
 }
 
 impl fmt::Display for TreeError {
@@ -50,6 +54,12 @@ impl fmt::Display for TreeError {
             TreeError::Busy(id) => write!(f, "widget {id} is running its own handler"),
             TreeError::NotFocusable(id) => write!(f, "widget {id} cannot take keyboard focus"),
             TreeError::IsRoot(id) => write!(f, "widget {id} is a root"),
+            TreeError::NotOwned(id) => {
+                write!(
+                    f,
+                    "widget {id} is outside the handler's own subtree and popups"
+                )
+            }
         }
     }
 }

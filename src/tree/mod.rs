@@ -8,7 +8,7 @@ mod handle;
 mod id;
 pub(crate) mod node;
 
-pub(crate) use arena::{Message, Tree};
+pub(crate) use arena::{Deferred, Tree};
 pub use error::TreeError;
 pub use flags::WidgetFlags;
 pub use handle::WidgetMut;

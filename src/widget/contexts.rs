@@ -15,7 +15,7 @@ use crate::input::{Action, ActionEvent, PointerId, PopupOptions};
 use crate::layout::BoxConstraints;
 use crate::render::{Painter, TextSystem};
 use crate::tree::node::NodeState;
-use crate::tree::{ChildIds, Message, Tree, TreeError, WidgetFlags, WidgetId, WidgetMut};
+use crate::tree::{ChildIds, Deferred, Tree, TreeError, WidgetFlags, WidgetId, WidgetMut};
 
 /// Given to [`Widget::on_insert`]: add the widget's initial children.
 pub struct InsertCtx<'a> {
@@ -50,7 +50,8 @@ impl InsertCtx<'_> {
 }
 
 fn queue_message(tree: &mut Tree, target: WidgetId, payload: Box<dyn Any + Send>) {
-    tree.messages.push_back(Message { target, payload });
+    tree.deferred
+        .push_back(Deferred::Message { target, payload });
 }
 
 /// Given to [`Widget::layout`]: lay out and place children, in texels.
@@ -155,7 +156,17 @@ impl LayoutCtx<'_> {
 }
 
 /// Given to event handlers ([`Widget::on_pointer`], [`Widget::on_key`], …):
-/// change own state, request passes, steer input, emit actions, edit the tree.
+/// change own state, request passes, steer input, emit actions.
+///
+/// A handler changes its own widget and what it owns — its subtree and the
+/// popups it opened — directly ([`EventCtx::add_child`],
+/// [`EventCtx::widget_mut`], removing a descendant). Everything that reaches
+/// further waits in one queue for the mutate pass, which applies it in the
+/// order asked once the handlers of the event returned, before the input call
+/// returns: messages ([`EventCtx::send_message`]), edits of other widgets
+/// ([`EventCtx::mutate_later`]), removals of this widget, an ancestor or any
+/// other widget ([`EventCtx::remove`]), focus and popup-close requests. So no
+/// handler sees the tree change under it mid-event.
 pub struct EventCtx<'a> {
     pub(crate) tree: &'a mut Tree,
     pub(crate) state: &'a mut UiState,
@@ -323,11 +334,15 @@ impl EventCtx<'_> {
     /// canvas (see [`place_popup`](crate::input::place_popup)) before the input call that ran this
     /// handler returns.
     pub fn open_popup(&mut self, content: impl Widget, options: PopupOptions) -> WidgetId {
+        // Inserting a detached root cannot fail.
+        let Ok(root) = self.tree.insert(Box::new(content), None, None) else {
+            return WidgetId::new(u32::MAX, u32::MAX);
+        };
         open_popup(
             self.tree,
             &mut self.state.popups,
             Some(self.id),
-            Box::new(content),
+            root,
             options,
         )
     }
@@ -372,22 +387,81 @@ impl EventCtx<'_> {
             .insert(Box::new(widget), Some(self.id), Some(index))
     }
 
-    /// Removes any widget and its subtree — also this widget itself or one of
-    /// its ancestors. The removal is immediate; this handler may finish, its
-    /// widget is dropped afterwards, and the event stops bubbling.
+    /// Removes a widget and its subtree — any widget, also this one or an
+    /// ancestor. A descendant of this widget goes at once; any other removal
+    /// is queued for the mutate pass (see [`EventCtx`]). A widget whose
+    /// removal is queued hears no further events (the current one stops
+    /// bubbling at it) and is gone when the input call returns.
+    /// Errors: [`TreeError::StaleId`] for an id that is not live.
     pub fn remove(&mut self, id: WidgetId) -> Result<(), TreeError> {
-        if self.state.root == Some(id) {
-            self.state.root = None;
+        if !self.tree.contains(id) {
+            return Err(TreeError::StaleId(id));
         }
-        self.tree.remove(id)
+        if id != self.id && self.owns(id) && self.tree.is_ancestor_or_self(self.id, id) {
+            return self.tree.remove(id);
+        }
+        self.tree.deferred.push_back(Deferred::Remove(id));
+        Ok(())
     }
 
-    /// A handle on another widget (this widget's own box is busy: use `self`).
+    /// A handle on a widget this one owns: a descendant, or a widget in a
+    /// popup it opened (this widget's own box is busy: use `self`).
+    /// Errors: [`TreeError::StaleId`], [`TreeError::Busy`] for this widget,
+    /// [`TreeError::NotOwned`] for any other widget — edit those with
+    /// [`EventCtx::mutate_later`].
     pub fn widget_mut(&mut self, id: WidgetId) -> Result<WidgetMut<'_>, TreeError> {
         if id == self.id {
             return Err(TreeError::Busy(id));
         }
+        if !self.tree.contains(id) {
+            return Err(TreeError::StaleId(id));
+        }
+        if !self.owns(id) {
+            return Err(TreeError::NotOwned(id));
+        }
         WidgetMut::new(self.tree, id)
+    }
+
+    /// Edits any widget (`id`) once the handlers of this event returned:
+    /// `edit` runs in the mutate pass with a [`WidgetMut`] on it, in the order
+    /// asked among messages and removals, before the input call returns.
+    /// Nothing happens if `id` is gone by then. E.g. hiding a sibling:
+    /// `cx.mutate_later(other, |mut w| w.set_visible(false))`.
+    pub fn mutate_later(
+        &mut self,
+        id: WidgetId,
+        edit: impl FnOnce(WidgetMut<'_>) + Send + 'static,
+    ) {
+        self.tree.deferred.push_back(Deferred::Edit {
+            target: id,
+            edit: Box::new(edit),
+        });
+    }
+
+    /// Whether `id` is below this widget in the logical tree: its parent
+    /// chain, where a popup's root counts as a child of the popup's owner,
+    /// reaches this widget.
+    fn owns(&self, id: WidgetId) -> bool {
+        let up = |c: WidgetId| {
+            self.tree.parent(c).or_else(|| {
+                self.state
+                    .popups
+                    .iter()
+                    .find(|p| p.root == c)
+                    .and_then(|p| p.owner)
+            })
+        };
+        let mut cur = up(id);
+        // Bounded by the number of widgets: popup owner links could in
+        // principle form a loop through an app-opened popup.
+        for _ in 0..self.tree.len() {
+            match cur {
+                Some(c) if c == self.id => return true,
+                Some(c) => cur = up(c),
+                None => return false,
+            }
+        }
+        false
     }
 
     /// Another widget's rect in canvas texels, from the last update; `None`

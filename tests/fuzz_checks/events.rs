@@ -177,17 +177,13 @@ impl Scripted {
                     self.shared.borrow_mut().created.push(id);
                 }
                 Reaction::HideOther(k) => {
-                    if let Some(id) = pick(k)
-                        && let Ok(mut h) = cx.widget_mut(id)
-                    {
-                        h.set_visible(false);
+                    if let Some(id) = pick(k).filter(|id| *id != cx.id()) {
+                        cx.mutate_later(id, |mut h| h.set_visible(false));
                     }
                 }
                 Reaction::DisableOther(k) => {
-                    if let Some(id) = pick(k)
-                        && let Ok(mut h) = cx.widget_mut(id)
-                    {
-                        h.set_enabled(false);
+                    if let Some(id) = pick(k).filter(|id| *id != cx.id()) {
+                        cx.mutate_later(id, |mut h| h.set_enabled(false));
                     }
                 }
                 Reaction::RequestLayout => cx.request_layout(),

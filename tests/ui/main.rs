@@ -12,5 +12,6 @@ mod anim;
 mod golden;
 mod idle;
 mod layout_cache;
+mod passes;
 mod render;
 mod tree_arena;
