@@ -68,8 +68,8 @@ pub use render::{
     PixelRect, RenderError, TextAlign, TextLayout, TextStyle, TextSystem,
 };
 pub use surface::{
-    CanvasMapping, CylinderFacing, CylinderSurface, MeshError, MeshSurface, QuadSurface, Ray,
-    ShapeError, SphereCapSurface, SurfaceHit, SurfacePoint, SurfaceRaycaster, UvOrigin,
+    CanvasMapping, CylinderFacing, CylinderSurface, HitFaces, MeshError, MeshSurface, QuadSurface,
+    Ray, ShapeError, SphereCapSurface, SurfaceHit, SurfacePoint, SurfaceRaycaster, UvOrigin,
 };
 
 pub mod a11y;
@@ -94,8 +94,8 @@ pub use widget::{AccessCtx, AnimCtx, EventCtx, InsertCtx, LayoutCtx, Motion, Pai
 
 pub mod panel;
 pub use panel::{
-    Contact, DwellClick, DwellOptions, DwellStatus, Panel, PointerOutcome, RoutedPointer,
-    route_pointer_ray,
+    Contact, DwellClick, DwellOptions, DwellStatus, InputWarp, Panel, PointerOutcome,
+    RoutedPointer, route_pointer_ray,
 };
 
 /// The README's quick-start, compiled and run as a doctest.

@@ -259,12 +259,14 @@ fn facing_and_max_distance_options() {
     assert!(!h.front_face);
     assert!((h.distance - 2.0).abs() < 1e-5);
     assert!(
-        c.with_two_sided(false).cast(&ray).is_none(),
+        c.with_hit_faces(diegetic::HitFaces::FrontOnly)
+            .cast(&ray)
+            .is_none(),
         "arc spans < π: no front part on the ray"
     );
     let ray_in = Ray::new(Vec3::ZERO, -Vec3::Z);
     assert!(
-        c.with_two_sided(false)
+        c.with_hit_faces(diegetic::HitFaces::FrontOnly)
             .cast(&ray_in)
             .expect("front")
             .front_face
@@ -277,7 +279,7 @@ fn facing_and_max_distance_options() {
     );
     let s = SphereCapSurface::new(1.0, 1.0, 2.0)
         .expect("cap")
-        .with_two_sided(false);
+        .with_hit_faces(diegetic::HitFaces::FrontOnly);
     assert!(
         s.cast(&Ray::new(Vec3::new(0.0, 0.0, -5.0), Vec3::Z))
             .is_none()
@@ -288,7 +290,7 @@ fn facing_and_max_distance_options() {
     );
     let q = QuadSurface::from_center(Vec3::ZERO, Vec3::X, Vec3::Y, 1.0, 1.0)
         .expect("q")
-        .with_two_sided(false);
+        .with_hit_faces(diegetic::HitFaces::FrontOnly);
     assert!(
         q.cast(&Ray::new(Vec3::new(0.0, 0.0, -1.0), Vec3::Z))
             .is_none()

@@ -68,7 +68,7 @@ fn analytic_surfaces_pass() {
     );
     let one_sided = SphereCapSurface::from_bulge(2.0, 1.5, 0.3)
         .expect("cap")
-        .with_two_sided(false);
+        .with_hit_faces(diegetic::HitFaces::FrontOnly);
     assert_passes("one-sided sphere cap", &one_sided);
 }
 
@@ -96,7 +96,7 @@ fn meshes_pass() {
     let (p, uv, idx) = cap.tessellate(40);
     let mesh = MeshSurface::new(&p, &uv, &idx)
         .expect("mesh")
-        .with_two_sided(false);
+        .with_hit_faces(diegetic::HitFaces::FrontOnly);
     assert_passes("tessellated one-sided cap", &mesh);
 }
 

@@ -258,7 +258,7 @@ fn physics_hit_path_matches_cast() {
 
 #[test]
 fn front_face_only_max_distance_and_normals() {
-    let m = quad_mesh().with_two_sided(false);
+    let m = quad_mesh().with_hit_faces(diegetic::HitFaces::FrontOnly);
     assert!(
         m.cast(&Ray::new(Vec3::new(0.0, 0.0, 2.0), -Vec3::Z))
             .is_some()

@@ -46,7 +46,7 @@ fn placement() -> Mat4 {
 /// never sees its back).
 pub fn panel_surface() -> Result<CylinderSurface, ShapeError> {
     CylinderSurface::new(RADIUS, ARC_DEG.to_radians(), HEIGHT, CylinderFacing::Inward)?
-        .with_two_sided(false)
+        .with_hit_faces(diegetic::HitFaces::FrontOnly)
         .with_transform(placement())
 }
 

@@ -2,7 +2,7 @@
 
 use accesskit::{Node, NodeId, Role, TreeId, Uuid};
 
-use crate::WidgetId;
+use crate::tree::WidgetId;
 
 /// The node id of the synthetic root node every `Ui` tree has.
 ///

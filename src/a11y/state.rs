@@ -4,8 +4,8 @@ use accesskit::{NodeId, TreeId};
 use glam::Affine2;
 
 use super::ROOT_NODE_ID;
-use crate::WidgetId;
 use crate::geom::Size;
+use crate::tree::WidgetId;
 
 /// Per-`Ui` accessibility state: configuration plus the parts of the last
 /// update that are not kept in per-widget flags.

@@ -4,7 +4,7 @@ use std::any::Any;
 use std::fmt;
 use std::sync::Arc;
 
-use crate::WidgetId;
+use crate::tree::WidgetId;
 
 /// Something a widget did that the app may care about.
 #[derive(Clone, Debug, PartialEq)]

@@ -3,7 +3,6 @@
 
 mod action;
 mod event;
-pub(crate) mod hit;
 pub(crate) mod pointer;
 pub(crate) mod popup;
 pub(crate) mod state;

@@ -3,7 +3,7 @@
 use glam::Vec2;
 
 use super::{PointerButton, PointerId};
-use crate::WidgetId;
+use crate::tree::WidgetId;
 
 /// Per-pointer tuning, set with [`Ui::set_pointer_options`](crate::Ui::set_pointer_options).
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -6,9 +6,8 @@
 //! the passes that close, place, prune and describe popups live in
 //! `passes::popup`.
 
-use crate::WidgetId;
 use crate::geom::{Rect, Size};
-use crate::tree::Tree;
+use crate::tree::WidgetId;
 
 /// What a press outside the topmost popup does.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -91,9 +90,9 @@ pub(crate) fn layer_of(index: usize) -> u16 {
 }
 
 /// Opens a popup: registers `root` (just inserted as a detached root) on a
-/// new topmost layer, to be placed by the next layout pass.
+/// new topmost layer, to be placed by the next layout pass (the caller marks
+/// the geometry dirty).
 pub(crate) fn open_popup(
-    tree: &mut Tree,
     popups: &mut Vec<Popup>,
     owner: Option<WidgetId>,
     root: WidgetId,
@@ -106,7 +105,6 @@ pub(crate) fn open_popup(
         rect: Rect::ZERO,
         dirty: true,
     });
-    tree.geometry_dirty = true;
     root
 }
 

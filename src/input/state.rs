@@ -8,8 +8,8 @@ use smallvec::SmallVec;
 
 use super::pointer::PointerState;
 use super::{ActionEvent, PointerId, Popup};
-use crate::WidgetId;
 use crate::geom::Size;
+use crate::tree::WidgetId;
 
 /// Requests made from inside handlers, applied by the `Ui` once the handler
 /// returned (so a handler never observes a half-applied change).

@@ -68,6 +68,16 @@ use crate::surface::{
 use crate::ui::Ui;
 use pointer::PointerTrack;
 
+/// Whether a [`Panel`]'s pointer input follows its effect's warp.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum InputWarp {
+    /// Hits land where the user sees the (warped) canvas.
+    #[default]
+    ThroughEffect,
+    /// Hits land where the undistorted canvas would be (diagnostics).
+    Undistorted,
+}
+
 /// A UI shown on a surface in the world, driven by world-space rays.
 ///
 /// Owns the [`Ui`] (reach it with [`ui`](Self::ui) / [`ui_mut`](Self::ui_mut)
@@ -330,20 +340,25 @@ impl Panel {
             .map(|crt| crt.frame(self.effect_time, self.ui.canvas_size()))
     }
 
-    /// Whether input goes through the effect's warp (default `true`). Turning
-    /// it off makes hits land where the *undistorted* canvas would be: wrong
-    /// for users, useful to diagnose or to compare (the interaction tests do).
-    pub fn set_effect_in_input(&mut self, enabled: bool) {
-        self.effect_in_input = enabled;
+    /// Whether input goes through the effect's warp (default
+    /// [`InputWarp::ThroughEffect`]). [`InputWarp::Undistorted`] makes hits
+    /// land where the *undistorted* canvas would be: wrong for users, useful
+    /// to diagnose or to compare (the interaction tests do).
+    pub fn set_input_warp(&mut self, warp: InputWarp) {
+        self.effect_in_input = warp == InputWarp::ThroughEffect;
     }
 
-    /// See [`set_effect_in_input`](Self::set_effect_in_input).
-    pub fn effect_in_input(&self) -> bool {
-        self.effect_in_input
+    /// See [`set_input_warp`](Self::set_input_warp).
+    pub fn input_warp(&self) -> InputWarp {
+        if self.effect_in_input {
+            InputWarp::ThroughEffect
+        } else {
+            InputWarp::Undistorted
+        }
     }
 
     /// The frame input is mapped through: `None` without effect or with
-    /// [`set_effect_in_input(false)`](Self::set_effect_in_input).
+    /// [`set_input_warp(InputWarp::Undistorted)`](Self::set_input_warp).
     fn input_frame(&self) -> Option<CrtFrame> {
         if self.effect_in_input {
             self.effect_frame()

@@ -8,12 +8,12 @@ use accesskit::{Action, Node, NodeId, Role, TreeInfo, TreeUpdate};
 
 use super::UiCore;
 use super::popup::{owned_nodes, ownerless, ownerless_nodes};
-use crate::WidgetId;
 use crate::a11y::AccessState;
 use crate::a11y::bounds::{affine_to_accesskit, rect_to_accesskit};
 use crate::a11y::{ROOT_NODE_ID, node_id};
 use crate::geom::Rect;
 use crate::input::state::UiState;
+use crate::tree::WidgetId;
 use crate::tree::{Tree, WidgetFlags};
 use crate::widget::AccessCtx;
 

@@ -8,8 +8,8 @@
 //! costs two flag reads per frame and no walk.
 
 use super::UiCore;
-use crate::WidgetId;
 use crate::tree::WidgetFlags;
+use crate::tree::WidgetId;
 use crate::widget::{AnimCtx, Motion};
 
 /// The longest time step one `Ui::advance` hands to widgets, seconds (see

@@ -4,11 +4,11 @@
 
 use glam::Vec2;
 
-use crate::WidgetId;
+use super::hit::{HitEntry, HitIndex};
 use crate::geom::Rect;
-use crate::input::hit::{HitEntry, HitIndex};
 use crate::input::popup::layer_of;
 use crate::tree::Tree;
+use crate::tree::WidgetId;
 use crate::tree::node::NodeState;
 use crate::widget::Widget;
 

@@ -10,13 +10,13 @@
 use glam::Vec2;
 
 use super::{UiCore, focus};
-use crate::WidgetId;
 use crate::a11y::AccessAction;
 use crate::input::pointer::Press;
 use crate::input::{
     Key, KeyEvent, NavDirection, PointerButton, PointerEvent, PointerEventKind, PointerId,
     PointerInput, PopupClose, StatusChange,
 };
+use crate::tree::WidgetId;
 use crate::tree::{TreeError, WidgetFlags};
 use crate::widget::{EventCtx, Widget};
 

@@ -6,9 +6,9 @@
 use smallvec::SmallVec;
 
 use super::compose::PaintSlot;
-use crate::WidgetId;
 use crate::input::NavDirection;
 use crate::tree::Tree;
+use crate::tree::WidgetId;
 
 /// Whether `item` can take focus now: visible (it is in the paint order),
 /// enabled, and its widget accepts focus.
@@ -17,15 +17,16 @@ fn focusable(tree: &Tree, item: &PaintSlot) -> bool {
         && tree.widget(item.id).is_some_and(|w| w.accepts_focus())
 }
 
-fn rect_of(tree: &Tree, id: WidgetId) -> crate::Rect {
-    tree.state(id).map_or(crate::Rect::ZERO, |s| s.abs_rect)
+fn rect_of(tree: &Tree, id: WidgetId) -> crate::geom::Rect {
+    tree.state(id)
+        .map_or(crate::geom::Rect::ZERO, |s| s.abs_rect)
 }
 
 /// The focusable widgets of the focus scope, in order.
 pub(crate) fn focus_order(
     tree: &Tree,
     items: &[PaintSlot],
-) -> SmallVec<[(WidgetId, crate::Rect); 32]> {
+) -> SmallVec<[(WidgetId, crate::geom::Rect); 32]> {
     let top = items
         .iter()
         .filter(|i| focusable(tree, i))

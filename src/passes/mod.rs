@@ -8,7 +8,7 @@
 //! | event | `event` (+ `focus`) | per input call | routing, hover / press / capture / focus, bubbling |
 //! | mutate | `mutate` | after every handler batch | deferred requests, messages, pruning of removed ids |
 //! | layout | `layout` | update | `Widget::layout` of what asked; popup placement |
-//! | compose | `compose` | update, when geometry changed | absolute rects, clips, effective flags, layers, paint order, hit index, geometric damage |
+//! | compose | `compose` (+ `hit`) | update, when geometry changed | absolute rects, clips, effective flags, layers, paint order, hit index, geometric damage |
 //! | update-status | `status` | update, after compose | focus / hover / capture off hidden or disabled widgets |
 //! | animation | `anim` | `Ui::advance` | `Widget::on_anim_frame` of what asked |
 //! | paint | `paint` | `Ui::render` | damage collection, partial repaint |
@@ -21,6 +21,7 @@ pub(crate) mod anim;
 pub(crate) mod compose;
 pub(crate) mod event;
 pub(crate) mod focus;
+pub(crate) mod hit;
 pub(crate) mod layout;
 pub(crate) mod mutate;
 pub(crate) mod paint;
@@ -29,7 +30,6 @@ pub(crate) mod status;
 
 use glam::Vec2;
 
-use crate::WidgetId;
 use crate::a11y::AccessState;
 use crate::geom::Size;
 use crate::input::PointerId;
@@ -37,6 +37,7 @@ use crate::input::pointer::PointerOptions;
 use crate::input::state::UiState;
 use crate::render::TextSystem;
 use crate::tree::Tree;
+use crate::tree::WidgetId;
 
 /// How many layout → compose → update-status rounds one update runs while
 /// status handlers keep changing the tree, before a last layout and compose

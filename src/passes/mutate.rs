@@ -15,7 +15,7 @@
 //! and popups whose root or owner is gone close (`passes::popup`).
 
 use super::{Limit, MAX_MESSAGE_ROUNDS, UiCore};
-use crate::WidgetId;
+use crate::tree::WidgetId;
 use crate::tree::{Deferred, WidgetMut};
 
 impl UiCore {

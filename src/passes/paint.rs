@@ -21,13 +21,13 @@
 
 use super::UiCore;
 use super::compose::{PaintSlot, paint_bounds_of};
-use crate::WidgetId;
 use crate::geom::Size;
 use crate::input::state::UiState;
 use crate::render::{
     Canvas, Color, DirtyRegion, MAX_CANVAS_SIDE, PaintScratch, Painter, PixelRect,
 };
 use crate::tree::Tree;
+use crate::tree::WidgetId;
 use crate::widget::{PaintCtx, Widget};
 
 /// The background every repaint starts from until the host sets one:

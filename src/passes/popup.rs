@@ -14,13 +14,13 @@ use accesskit::NodeId;
 use smallvec::SmallVec;
 
 use super::UiCore;
-use crate::WidgetId;
 use crate::a11y::node_id;
 use crate::geom::{Rect, Size};
 use crate::input::popup::{Popup, layer_of, open_popup, owned_by, place_popup};
 use crate::input::{PopupInfo, PopupOptions, StatusChange};
 use crate::layout::BoxConstraints;
 use crate::tree::TreeError;
+use crate::tree::WidgetId;
 use crate::widget::{Widget, layout_widget};
 
 impl UiCore {
@@ -38,13 +38,8 @@ impl UiCore {
         }
         // Inserting a detached root cannot fail.
         let root = self.tree.insert(content, None, None)?;
-        Ok(open_popup(
-            &mut self.tree,
-            &mut self.st.popups,
-            owner,
-            root,
-            options,
-        ))
+        self.tree.geometry_dirty = true;
+        Ok(open_popup(&mut self.st.popups, owner, root, options))
     }
 
     /// Lays out every open popup under the canvas (at least as wide as its

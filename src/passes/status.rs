@@ -5,8 +5,8 @@
 //! by the mutate pass before it returns.
 
 use super::UiCore;
-use crate::WidgetId;
 use crate::input::PointerId;
+use crate::tree::WidgetId;
 
 impl UiCore {
     /// Focus, hover and capture may not stay on hidden or disabled widgets.

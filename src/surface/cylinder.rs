@@ -6,7 +6,7 @@ use glam::{Mat4, Vec2, Vec3};
 
 use super::shape::{LocalPoint, ShapeCommon, all_finite, in_unit_square, quadratic};
 use super::tessellation::{TriangleMesh, grid};
-use super::{Ray, ShapeError, SurfaceHit, SurfacePoint, SurfaceRaycaster};
+use super::{HitFaces, Ray, ShapeError, SurfaceHit, SurfacePoint, SurfaceRaycaster};
 
 /// Which side of the cylinder wall shows the UI.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -75,9 +75,10 @@ impl CylinderSurface {
         Ok(self)
     }
 
-    /// `true` (default): hit from both sides; `false`: front side only.
-    pub fn with_two_sided(mut self, two_sided: bool) -> CylinderSurface {
-        self.common.two_sided = two_sided;
+    /// Which sides rays hit: [`HitFaces::Both`] (the default) or the front
+    /// side only.
+    pub fn with_hit_faces(mut self, faces: HitFaces) -> CylinderSurface {
+        self.common.two_sided = faces.two_sided();
         self
     }
 

@@ -17,6 +17,7 @@
 
 mod cylinder;
 mod error;
+mod faces;
 pub(crate) mod frame;
 mod hit;
 mod mapping;
@@ -32,6 +33,7 @@ mod triangle_hit;
 
 pub use cylinder::{CylinderFacing, CylinderSurface};
 pub use error::{MeshData, MeshError, ShapeError};
+pub use faces::HitFaces;
 pub use hit::{SurfaceHit, SurfacePoint};
 pub use mapping::{CanvasMapping, UvOrigin};
 pub use mesh::{MeshSurface, UvIndex, UvLocation};

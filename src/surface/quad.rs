@@ -4,7 +4,7 @@ use glam::{Mat4, Vec2, Vec3};
 
 use super::shape::{LocalPoint, ShapeCommon, all_finite, in_unit_square};
 use super::tessellation::{TriangleMesh, grid};
-use super::{Ray, ShapeError, SurfaceHit, SurfacePoint, SurfaceRaycaster};
+use super::{HitFaces, Ray, ShapeError, SurfaceHit, SurfacePoint, SurfaceRaycaster};
 
 /// A flat panel: `P(u, v) = origin + u · u_edge + v · v_edge` for UV in
 /// `[0,1]²`. `origin` is the UV (0,0) corner (top-left as seen from the front),
@@ -91,9 +91,10 @@ impl QuadSurface {
         Ok(self)
     }
 
-    /// `true` (default): hit from both sides; `false`: front side only.
-    pub fn with_two_sided(mut self, two_sided: bool) -> QuadSurface {
-        self.common.two_sided = two_sided;
+    /// Which sides rays hit: [`HitFaces::Both`] (the default) or the front
+    /// side only.
+    pub fn with_hit_faces(mut self, faces: HitFaces) -> QuadSurface {
+        self.common.two_sided = faces.two_sided();
         self
     }
 

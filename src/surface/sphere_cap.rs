@@ -4,7 +4,7 @@ use glam::{Mat4, Vec2, Vec3};
 
 use super::shape::{LocalPoint, ShapeCommon, all_finite, in_unit_square, quadratic};
 use super::tessellation::{TriangleMesh, grid};
-use super::{Ray, ShapeError, SurfaceHit, SurfacePoint, SurfaceRaycaster};
+use super::{HitFaces, Ray, ShapeError, SurfaceHit, SurfacePoint, SurfaceRaycaster};
 
 /// A bulged screen: the part of a sphere of `radius` that lies over a
 /// `width × height` rectangle, like the glass of an old CRT. World units before
@@ -86,9 +86,10 @@ impl SphereCapSurface {
         Ok(self)
     }
 
-    /// `true` (default): hit from both sides; `false`: the convex front only.
-    pub fn with_two_sided(mut self, two_sided: bool) -> SphereCapSurface {
-        self.common.two_sided = two_sided;
+    /// Which sides rays hit: [`HitFaces::Both`] (the default) or the front
+    /// side only.
+    pub fn with_hit_faces(mut self, faces: HitFaces) -> SphereCapSurface {
+        self.common.two_sided = faces.two_sided();
         self
     }
 

@@ -338,13 +338,8 @@ impl EventCtx<'_> {
         let Ok(root) = self.tree.insert(Box::new(content), None, None) else {
             return WidgetId::new(u32::MAX, u32::MAX);
         };
-        open_popup(
-            self.tree,
-            &mut self.state.popups,
-            Some(self.id),
-            root,
-            options,
-        )
+        self.tree.geometry_dirty = true;
+        open_popup(&mut self.state.popups, Some(self.id), root, options)
     }
 
     /// Closes a popup by its root id (after the handler returns). Unknown ids

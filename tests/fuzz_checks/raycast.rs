@@ -186,7 +186,12 @@ pub fn check(data: &[u8]) {
         (Ok(_), Some(want)) => panic!("bad mesh accepted, expected {want}"),
         (Err(e), None) => panic!("valid mesh rejected: {e}"),
     };
-    let mesh = mesh.with_two_sided(input.two_sided);
+    let faces = if input.two_sided {
+        diegetic::HitFaces::Both
+    } else {
+        diegetic::HitFaces::FrontOnly
+    };
+    let mesh = mesh.with_hit_faces(faces);
     let mesh = match input.model {
         Some(m) => match mesh.with_transform(m) {
             Ok(mesh) => mesh,

@@ -74,7 +74,7 @@ struct Score {
 /// itself), then again with the warp removed from input.
 fn click_every_button(panel: &mut Panel, ids: &[WidgetId], rects: &[Rect]) -> Score {
     let rays = rays_at_displayed_centres(panel, rects);
-    panel.set_effect_in_input(true);
+    panel.set_input_warp(diegetic::InputWarp::ThroughEffect);
     for (i, ray) in &rays {
         assert_eq!(
             click(panel, P, ray),
@@ -82,14 +82,14 @@ fn click_every_button(panel: &mut Panel, ids: &[WidgetId], rects: &[Rect]) -> Sc
             "button {i} through the warp"
         );
     }
-    panel.set_effect_in_input(false);
+    panel.set_input_warp(diegetic::InputWarp::Undistorted);
     let mut wrong = Vec::new();
     for (i, ray) in &rays {
         if click(panel, P, ray) != vec![ids[*i]] {
             wrong.push(*i);
         }
     }
-    panel.set_effect_in_input(true);
+    panel.set_input_warp(diegetic::InputWarp::ThroughEffect);
     Score {
         visible: rays.len(),
         wrong_without_warp: wrong,

@@ -8,11 +8,12 @@ pub mod containers;
 pub mod controls;
 
 pub use containers::{
-    Alignment, Column, CrossAxisAlignment, Frame, Grid, MainAxisAlignment, Padding, Row, SizedBox,
-    Stack,
+    Alignment, Column, CrossAxisAlignment, Frame, FramePointer, Grid, MainAxisAlignment, Overflow,
+    Padding, Row, SizedBox, Stack, StackSizing,
 };
 pub use controls::{
-    Button, Checkbox, CurvedLabel, Image, ImageFit, Label, Orientation, ProgressBar, Slider, Toggle,
+    Button, Checkbox, CurvedLabel, Image, ImageFit, Label, Orientation, ProgressBar,
+    ProgressCaption, Slider, Toggle,
 };
 
 pub mod theme;

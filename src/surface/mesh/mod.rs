@@ -10,7 +10,7 @@ mod validate;
 use glam::{Mat4, Vec2, Vec3};
 
 use super::placement::{self, Placement};
-use super::{MeshError, Ray, SurfaceHit, SurfacePoint, SurfaceRaycaster};
+use super::{HitFaces, MeshError, Ray, SurfaceHit, SurfacePoint, SurfaceRaycaster};
 use crate::surface::triangle_hit::uv_frame;
 use bvh::MeshBvh;
 pub(crate) use triangle::is_degenerate;
@@ -100,7 +100,7 @@ impl MeshSurface {
     /// Uses per-vertex normals (mesh space, one per position; need not be unit
     /// length), interpolated with the barycentrics, instead of the geometric
     /// normal. Where they interpolate to zero the geometric normal is used.
-    /// Facing (`front_face`, [`with_two_sided`](Self::with_two_sided)) always
+    /// Facing (`front_face`, [`with_hit_faces`](Self::with_hit_faces)) always
     /// follows the winding.
     ///
     /// Errors: [`MeshError::NormalCountMismatch`], [`MeshError::NonFinite`].
@@ -124,10 +124,10 @@ impl MeshSurface {
         Ok(self)
     }
 
-    /// `true` (the default): both sides of each triangle can be hit. `false`:
-    /// only the counter-clockwise (front) side.
-    pub fn with_two_sided(mut self, two_sided: bool) -> MeshSurface {
-        self.two_sided = two_sided;
+    /// Which sides of each triangle rays hit: [`HitFaces::Both`] (the
+    /// default) or only the counter-clockwise (front) side.
+    pub fn with_hit_faces(mut self, faces: HitFaces) -> MeshSurface {
+        self.two_sided = faces.two_sided();
         self
     }
 

@@ -9,6 +9,6 @@ mod stack;
 
 pub use flex::{Column, CrossAxisAlignment, MainAxisAlignment, Row};
 pub use grid::Grid;
-pub use padding::{Frame, Padding};
+pub use padding::{Frame, FramePointer, Overflow, Padding};
 pub use sized_box::SizedBox;
-pub use stack::{Alignment, Stack};
+pub use stack::{Alignment, Stack, StackSizing};

@@ -74,6 +74,27 @@ impl Widget for Padding {
     }
 }
 
+/// Whether a [`Frame`]'s content may paint and be hit outside the frame.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Overflow {
+    /// Content outside the frame's rect shows and can be hit.
+    #[default]
+    Visible,
+    /// Content is clipped to the frame's rect (painting and hit testing).
+    Clip,
+}
+
+/// Whether a [`Frame`] itself takes pointer input.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum FramePointer {
+    /// The frame is pointer-transparent: hits on its empty parts fall
+    /// through to what lies behind it.
+    #[default]
+    PassThrough,
+    /// The frame takes the pointer, so nothing behind it is hit.
+    Block,
+}
+
 /// A padded box with a minimum size that can clip its content; the render pass
 /// draws its background and border. Pointer-transparent unless
 /// [`Frame::blocking`] is set, in which case it swallows hits behind it (a
@@ -116,15 +137,17 @@ impl Frame {
         self
     }
 
-    /// Clip the content to the frame's rect.
-    pub fn clip(mut self, clip: bool) -> Frame {
-        self.clip = clip;
+    /// Whether the content is clipped to the frame's rect (default
+    /// [`Overflow::Visible`]).
+    pub fn overflow(mut self, overflow: Overflow) -> Frame {
+        self.clip = overflow == Overflow::Clip;
         self
     }
 
-    /// Accept the pointer, so hits do not fall through to what is behind.
-    pub fn blocking(mut self, blocking: bool) -> Frame {
-        self.blocking = blocking;
+    /// Whether the frame takes the pointer itself, so hits do not fall
+    /// through to what is behind it (default [`FramePointer::PassThrough`]).
+    pub fn pointer(mut self, pointer: FramePointer) -> Frame {
+        self.blocking = pointer == FramePointer::Block;
         self
     }
 

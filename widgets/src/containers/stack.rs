@@ -42,6 +42,16 @@ impl Alignment {
     }
 }
 
+/// How big a [`Stack`] is.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum StackSizing {
+    /// The size of its largest child (within the constraints).
+    #[default]
+    FitChildren,
+    /// All the bounded room it is offered.
+    Expand,
+}
+
 /// Overlays its children (tree order = back to front); sized to the largest
 /// child, or to all available room with [`Stack::expand`].
 pub struct Stack {
@@ -72,9 +82,10 @@ impl Stack {
         self
     }
 
-    /// Take all bounded room instead of the largest child's size.
-    pub fn expand(mut self, expand: bool) -> Stack {
-        self.expand = expand;
+    /// How big the stack is: the largest child's size (the default) or all
+    /// the bounded room it is offered.
+    pub fn sizing(mut self, sizing: StackSizing) -> Stack {
+        self.expand = sizing == StackSizing::Expand;
         self
     }
 

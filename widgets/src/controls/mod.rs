@@ -21,6 +21,6 @@ pub use checkbox::{Checkbox, Toggle};
 pub use curved_label::CurvedLabel;
 pub use image::{Image, ImageFit};
 pub use label::Label;
-pub use progress::{INDETERMINATE_PERIOD, ProgressBar};
+pub use progress::{INDETERMINATE_PERIOD, ProgressBar, ProgressCaption};
 pub use slider::{Orientation, Slider};
 pub use visual::FADE_SECONDS;

@@ -20,6 +20,16 @@ const SEGMENT: f32 = 0.3;
 /// it reads as "busy" rather than "empty".
 const STILL_PHASE: f32 = 0.5;
 
+/// What a [`ProgressBar`] writes on itself.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum ProgressCaption {
+    /// Nothing: the bar alone.
+    #[default]
+    None,
+    /// The percentage, e.g. "42%", centred on the bar (not while indeterminate).
+    Percentage,
+}
+
 /// A horizontal bar filled to a fraction in `0.0..=1.0`, optionally with the
 /// percentage written on it; or, while the amount is unknown
 /// ([`ProgressBar::indeterminate`]), a segment sweeping across it (moving
@@ -33,9 +43,9 @@ const STILL_PHASE: f32 = 0.5;
 /// `control_height` tall with the percentage shown; clamped to the constraints.
 ///
 /// ```
-/// use diegetic_widgets::ProgressBar;
+/// use diegetic_widgets::{ProgressBar, ProgressCaption};
 ///
-/// let mut loading = ProgressBar::new(0.25).show_percentage(true);
+/// let mut loading = ProgressBar::new(0.25).caption(ProgressCaption::Percentage);
 /// loading.set_progress(2.0);
 /// assert_eq!(loading.progress(), 1.0);
 /// ```
@@ -103,9 +113,10 @@ impl ProgressBar {
         TextStyle::sized((theme.font_size * 0.8).round()).with_align(TextAlign::Center)
     }
 
-    /// Builder: write the percentage ("42%") centred on the bar.
-    pub fn show_percentage(mut self, show: bool) -> ProgressBar {
-        self.show_percentage = show;
+    /// Builder: what is written on the bar — nothing (the default) or the
+    /// percentage ("42%") centred on it.
+    pub fn caption(mut self, caption: ProgressCaption) -> ProgressBar {
+        self.show_percentage = caption == ProgressCaption::Percentage;
         self
     }
 

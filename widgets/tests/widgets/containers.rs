@@ -138,8 +138,8 @@ fn padding_and_frame_inset_their_child() {
                 Frame::new()
                     .padding(Insets::uniform(2.0))
                     .min_size(Size::new(50.0, 30.0))
-                    .clip(true)
-                    .blocking(true)
+                    .overflow(diegetic_widgets::Overflow::Clip)
+                    .pointer(diegetic_widgets::FramePointer::Block)
                     .with_child(SizedBox::new(80.0, 10.0)),
             ),
     );
@@ -218,7 +218,7 @@ fn containers_survive_bad_sizes_and_empty_children() {
             .with_child(SizedBox::new(f32::NAN, f32::INFINITY))
             .with_flex_child(Row::new(), f32::INFINITY)
             .with_child(Grid::new(0))
-            .with_child(Stack::new().expand(true)),
+            .with_child(Stack::new().sizing(diegetic_widgets::StackSizing::Expand)),
     );
     u.update();
     for c in u.children(root) {

@@ -129,7 +129,10 @@ fn progress_bar_clamps_and_reports() {
     assert_eq!(p.progress(), 0.0);
     p.set_progress(7.0);
     assert_eq!(p.progress(), 1.0);
-    let (mut h, id) = in_column(300.0, ProgressBar::new(0.5).show_percentage(true));
+    let (mut h, id) = in_column(
+        300.0,
+        ProgressBar::new(0.5).caption(diegetic_widgets::ProgressCaption::Percentage),
+    );
     let r = h.ui().rect(id).unwrap();
     assert_eq!(r.width(), 300.0, "fills the available width");
     h.ui_mut()

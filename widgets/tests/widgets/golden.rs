@@ -240,7 +240,7 @@ fn golden_labels_images_progress() {
                     .with_child(fit(ImageFit::None)),
             )
             .with_child(ProgressBar::new(0.35).with_theme(t.clone()))
-            .with_child(ProgressBar::new(0.62).with_theme(t.clone()).show_percentage(true))
+            .with_child(ProgressBar::new(0.62).with_theme(t.clone()).caption(diegetic_widgets::ProgressCaption::Percentage))
     });
     h.render();
     assert_golden(h.canvas(), golden("display"));

@@ -38,7 +38,9 @@ fn every_interaction_repaints_exactly() {
             .with_child(Checkbox::new("Subtitles"))
             .with_child(Toggle::new("Vibration"))
             .with_child(Slider::new(0.0..=1.0).with_step(0.05))
-            .with_child(ProgressBar::new(0.3).show_percentage(true)),
+            .with_child(
+                ProgressBar::new(0.3).caption(diegetic_widgets::ProgressCaption::Percentage),
+            ),
     );
     h.ui_mut().set_background(Theme::dark().background);
     let ids: Vec<WidgetId> = h.ui().children(h.root().unwrap()).to_vec();

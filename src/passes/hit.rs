@@ -11,9 +11,9 @@
 
 use glam::Vec2;
 
-use crate::WidgetId;
 use crate::geom::Rect;
 use crate::tree::Tree;
+use crate::tree::WidgetId;
 
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct HitEntry {
