@@ -20,8 +20,8 @@ impl TexelToWorld for Panel {
 
 impl Panel {
     /// A widget's window-space bounds in pixels, as a screen reader should
-    /// highlight it: [`panel_window_rect`](crate::a11y::bounds::panel_window_rect) of its layout rect with
-    /// [`EDGE_SAMPLES`](crate::a11y::bounds::EDGE_SAMPLES) samples per edge. `None` for stale ids and widgets the
+    /// highlight it: [`panel_window_rect`] of its layout rect with
+    /// [`EDGE_SAMPLES`] samples per edge. `None` for stale ids and widgets the
     /// camera cannot see.
     pub fn accessibility_window_bounds(
         &self,

@@ -142,6 +142,10 @@ impl<'a> PaintItem<'a> {
         self.st.z_index
     }
     /// Effective enabled state (false when it or an ancestor is disabled).
+    #[allow(
+        clippy::misnamed_getters,
+        reason = "the effective state, as documented; `NodeState::enabled` is the widget's own flag"
+    )]
     pub fn enabled(&self) -> bool {
         self.st.eff_enabled
     }

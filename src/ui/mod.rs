@@ -402,7 +402,7 @@ impl Ui {
     /// Opens a popup with `content` as its root on a new topmost layer, placed
     /// at the next update (see [`place_popup`](crate::input::place_popup); until then its rects
     /// are `None`). A popup a widget opens from an input handler
-    /// ([`EventCtx::open_popup`]) is placed before that input call returns. `owner` (if any) is told
+    /// ([`EventCtx::open_popup`](crate::EventCtx::open_popup)) is placed before that input call returns. `owner` (if any) is told
     /// when it closes and closing follows it when it is removed.
     pub fn open_popup(
         &mut self,

@@ -95,10 +95,10 @@ pub enum FramePointer {
     Block,
 }
 
-/// A padded box with a minimum size that can clip its content; the render pass
-/// draws its background and border. Pointer-transparent unless
-/// [`Frame::blocking`] is set, in which case it swallows hits behind it (a
-/// panel background).
+/// A padded box with a minimum size that can clip its content
+/// ([`Frame::overflow`]); the render pass draws its background and border.
+/// Pointer-transparent unless [`Frame::pointer`] is [`FramePointer::Block`],
+/// in which case it swallows hits behind it (a panel background).
 pub struct Frame {
     insets: Insets,
     min_size: Size,

@@ -53,7 +53,7 @@ pub enum StackSizing {
 }
 
 /// Overlays its children (tree order = back to front); sized to the largest
-/// child, or to all available room with [`Stack::expand`].
+/// child, or to all available room with [`Stack::sizing`].
 pub struct Stack {
     alignment: Alignment,
     expand: bool,
