@@ -1,6 +1,9 @@
 //! Accessibility through AccessKit: one AccessKit (sub)tree per [`Ui`](crate::Ui),
-//! built incrementally from the widget tree's `needs_accessibility` flags, and
-//! action requests from assistive technology routed back to widgets as events.
+//! built incrementally from the widget tree's `needs_accessibility` flags (by
+//! the accessibility pass, [`Ui::accessibility_update`](crate::Ui::accessibility_update)),
+//! and action requests from assistive technology routed back to widgets as
+//! events. This module holds the ids, the action type, what the last update
+//! sent, and the bounds conversions.
 //!
 //! # The tree a `Ui` exposes
 //!

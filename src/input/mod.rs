@@ -1,5 +1,8 @@
-//! Input: events in, hit testing with z-order, per-pointer hover / press /
-//! capture, click synthesis, keyboard focus and navigation, popups, actions out.
+//! Input: the event types that come in, per-pointer options and state, the
+//! input state of a [`Ui`](crate::Ui) (hover, press, capture, focus, open
+//! popups, pending requests), popup options and placement, and the actions
+//! that go out. Routing events to widgets is the event pass, hit testing the
+//! hit index the compose pass builds (both in the crate's `passes`).
 
 mod action;
 mod event;

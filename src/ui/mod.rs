@@ -1,4 +1,6 @@
-//! [`Ui`]: one widget tree with its layout, hit testing and input routing.
+//! [`Ui`]: one widget tree with its layout, hit testing and input routing —
+//! the public API over the passes that do the work (see [`Ui::update`] for
+//! their order).
 
 mod a11y;
 mod anim;
