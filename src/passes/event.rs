@@ -14,7 +14,7 @@ use crate::a11y::AccessAction;
 use crate::input::pointer::Press;
 use crate::input::{
     Key, KeyEvent, NavDirection, PointerButton, PointerEvent, PointerEventKind, PointerId,
-    PointerInput, PopupClose, StatusChange,
+    PointerInput, StatusChange,
 };
 use crate::tree::WidgetId;
 use crate::tree::{TreeError, WidgetFlags};
@@ -84,18 +84,8 @@ impl UiCore {
             // Another button while one is held: only the capturer hears about it.
             return self.dispatch_pointer(c, pointer, PointerEventKind::Down(button), pos);
         }
-        if let Some(top) = self.st.popups.last()
-            && !top.rect.contains(pos)
-        {
-            match top.options.close {
-                PopupClose::OnOutsidePress => {
-                    let root = top.root;
-                    self.close_popup_now(root);
-                    return true;
-                }
-                PopupClose::Modal => return true,
-                PopupClose::Ignore => {}
-            }
+        if self.press_outside_topmost_popup(pos) {
+            return true;
         }
         self.set_hover(pointer, raw);
         let Some(target) = raw else {
@@ -109,10 +99,7 @@ impl UiCore {
             if self.can_focus(f) {
                 break;
             }
-            focus_target = self.tree.parent(f).or_else(|| {
-                let i = self.st.popup_index(f)?;
-                self.st.popups.get(i).and_then(|p| p.owner)
-            });
+            focus_target = self.logical_parent(f);
         }
         self.set_focus_internal(focus_target);
         let ps = self.st.pointer_mut(pointer);

@@ -1,6 +1,7 @@
 //! Popups through every pass, in one place: opening (the record itself is
-//! `input::popup`), placement by the layout pass, closing (by request, by an
-//! outside press, by Escape, with the owner told), pruning when the root or
+//! `input::popup`), placement by the layout pass, what a press outside the
+//! topmost popup does, modal layers, closing (by request, by an outside
+//! press, by Escape, with the owner told), pruning when the root or
 //! owner goes, closing when the owner becomes unusable, the layers compose
 //! gives them, and where the accessibility pass puts them in the tree.
 //!
@@ -17,7 +18,7 @@ use super::UiCore;
 use crate::a11y::node_id;
 use crate::geom::{Rect, Size};
 use crate::input::popup::{Popup, layer_of, open_popup, owned_by, place_popup};
-use crate::input::{PopupInfo, PopupOptions, StatusChange};
+use crate::input::{PopupClose, PopupInfo, PopupOptions, StatusChange};
 use crate::layout::BoxConstraints;
 use crate::tree::TreeError;
 use crate::tree::WidgetId;
@@ -189,12 +190,43 @@ impl UiCore {
             })
     }
 
+    /// A press at `pos` (canvas texels) outside the topmost popup: closes it
+    /// when it is [`PopupClose::OnOutsidePress`]; returns whether the press
+    /// is consumed (then, or when the popup is [`PopupClose::Modal`]).
+    pub(crate) fn press_outside_topmost_popup(&mut self, pos: glam::Vec2) -> bool {
+        let Some(top) = self.st.popups.last() else {
+            return false;
+        };
+        if top.rect.contains(pos) {
+            return false;
+        }
+        match top.options.close {
+            PopupClose::OnOutsidePress => {
+                let root = top.root;
+                self.close_popup_now(root);
+                true
+            }
+            PopupClose::Modal => true,
+            PopupClose::Ignore => false,
+        }
+    }
+
+    /// The parent of `id`, where a popup's root counts as a child of the
+    /// popup's owner (focus and pointer presses in a dropdown's list belong
+    /// to the dropdown).
+    pub(crate) fn logical_parent(&self, id: WidgetId) -> Option<WidgetId> {
+        self.tree.parent(id).or_else(|| {
+            let i = self.st.popup_index(id)?;
+            self.st.popups.get(i).and_then(|p| p.owner)
+        })
+    }
+
     /// The layer below which a modal popup blocks pointer input, if one is open.
     pub(crate) fn modal_layer(&self) -> Option<u16> {
         self.st
             .popups
             .iter()
-            .rposition(|p| p.options.close == crate::input::PopupClose::Modal)
+            .rposition(|p| p.options.close == PopupClose::Modal)
             .map(layer_of)
     }
 }
