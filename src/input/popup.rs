@@ -1,8 +1,13 @@
 //! Popups: widget subtrees on layers above the base layer, placed inside the
 //! canvas next to an anchor rect.
+//!
+//! This file holds what a popup is (its options, its record in the open
+//! list, its placement rule) and the list operations any context may use;
+//! the passes that close, place, prune and describe popups live in
+//! `passes::popup`.
 
-use crate::WidgetId;
 use crate::geom::{Rect, Size};
+use crate::tree::WidgetId;
 
 /// What a press outside the topmost popup does.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -76,6 +81,39 @@ pub(crate) struct Popup {
     pub rect: Rect,
     /// Must be laid out / placed again (new, or canvas changed).
     pub dirty: bool,
+}
+
+/// The layer of the popup at `index` in the open list (bottom to top): the
+/// base tree is layer 0, so popup `i` is on layer `i + 1`.
+pub(crate) fn layer_of(index: usize) -> u16 {
+    (index + 1).min(u16::MAX as usize) as u16
+}
+
+/// Opens a popup: registers `root` (just inserted as a detached root) on a
+/// new topmost layer, to be placed by the next layout pass (the caller marks
+/// the geometry dirty).
+pub(crate) fn open_popup(
+    popups: &mut Vec<Popup>,
+    owner: Option<WidgetId>,
+    root: WidgetId,
+    options: PopupOptions,
+) -> WidgetId {
+    popups.push(Popup {
+        root,
+        owner,
+        options,
+        rect: Rect::ZERO,
+        dirty: true,
+    });
+    root
+}
+
+/// Root ids of the open popups `owner` opened, bottom to top.
+pub(crate) fn owned_by(popups: &[Popup], owner: WidgetId) -> impl Iterator<Item = WidgetId> + '_ {
+    popups
+        .iter()
+        .filter(move |p| p.owner == Some(owner))
+        .map(|p| p.root)
 }
 
 /// Places a popup of natural size `content` next to `anchor` inside a canvas of

@@ -39,6 +39,10 @@ pub enum TreeError {
     /// no id is issued twice). Practically unreachable; removing widgets
     /// frees slots.
     ArenaFull,
+    /// An event handler may edit directly only its own subtree and the
+    /// popups it opened (with their subtrees); edits of any other widget go
+    /// through [`EventCtx::mutate_later`](crate::EventCtx::mutate_later).
+    NotOwned(WidgetId),
 }
 
 impl fmt::Display for TreeError {
@@ -56,6 +60,12 @@ impl fmt::Display for TreeError {
             TreeError::NotFocusable(id) => write!(f, "widget {id} cannot take keyboard focus"),
             TreeError::IsRoot(id) => write!(f, "widget {id} is a root"),
             TreeError::ArenaFull => f.write_str("the widget arena has no slot left"),
+            TreeError::NotOwned(id) => {
+                write!(
+                    f,
+                    "widget {id} is outside the handler's own subtree and popups"
+                )
+            }
         }
     }
 }
