@@ -38,6 +38,20 @@ pub(crate) struct UiState {
     pub popups: Vec<Popup>,
     pub actions: VecDeque<ActionEvent>,
     pub pending: Pending,
+    /// Key and text input that widgets sent to the focused widget
+    /// (`EventCtx::send_key` / `send_text`), fed in order after the input
+    /// call that produced them, through the same path as the host's.
+    pub injected: VecDeque<InjectedInput>,
+    /// The injected queue is being drained (input fed from it does not
+    /// drain it again).
+    pub injecting: bool,
+}
+
+/// One entry of [`UiState::injected`].
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) enum InjectedInput {
+    Key(crate::input::KeyEvent),
+    Text(String),
 }
 
 impl UiState {
@@ -51,6 +65,8 @@ impl UiState {
             popups: Vec::new(),
             actions: VecDeque::new(),
             pending: Pending::default(),
+            injected: VecDeque::new(),
+            injecting: false,
         }
     }
 

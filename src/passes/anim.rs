@@ -75,13 +75,15 @@ impl UiCore {
             {
                 let mut cx = AnimCtx {
                     tree: &mut *tree,
-                    state: &*st,
+                    state: &mut *st,
                     id,
                 };
                 w.on_anim_frame(&mut cx, dt);
             }
             tree.put_widget(id, w);
         }
+        // Key repeat of an on-surface keyboard arrives from its frames.
+        self.feed_injected();
     }
 
     /// The work of [`Ui::is_animating`](crate::Ui::is_animating).

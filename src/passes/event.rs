@@ -94,14 +94,27 @@ impl UiCore {
         };
         // A popup belongs to its owner: a press on a non-focusable part of
         // it (a dropdown's list) keeps focus on the owner instead of clearing it.
+        // A widget that keeps focus on press (an on-surface keyboard) stops
+        // the walk: focus stays where it was.
         let mut focus_target = Some(target);
+        let mut keep = false;
         while let Some(f) = focus_target {
             if self.can_focus(f) {
                 break;
             }
+            if self
+                .tree
+                .widget(f)
+                .is_some_and(|w| w.keeps_focus_on_press())
+            {
+                keep = true;
+                break;
+            }
             focus_target = self.logical_parent(f);
         }
-        self.set_focus_internal(focus_target);
+        if !keep {
+            self.set_focus_internal(focus_target);
+        }
         let ps = self.st.pointer_mut(pointer);
         ps.press = Some(Press {
             widget: target,

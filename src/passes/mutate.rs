@@ -15,8 +15,13 @@
 //! and popups whose root or owner is gone close (`passes::popup`).
 
 use super::{Limit, MAX_MESSAGE_ROUNDS, UiCore};
+use crate::input::state::InjectedInput;
 use crate::tree::WidgetId;
 use crate::tree::{Deferred, WidgetMut};
+
+/// The most key / text events widgets may send during one input call
+/// (an on-surface keyboard sends one or two per key press).
+pub(crate) const MAX_INJECTED: usize = 64;
 
 impl UiCore {
     /// The end of every input call: requests made by handlers are applied,
@@ -26,6 +31,37 @@ impl UiCore {
     pub(crate) fn finish_input(&mut self) {
         self.process_pending();
         self.update();
+        self.feed_injected();
+    }
+
+    /// Feeds the key and text input widgets sent (an on-surface keyboard)
+    /// to the focused widget, in order, each as the host's own
+    /// `Ui::key_event` / `Ui::text_event` would — at most
+    /// [`MAX_INJECTED`] per input call; what a fed event sends in turn
+    /// joins the queue. Runs at the outermost input call only.
+    pub(crate) fn feed_injected(&mut self) {
+        if self.st.injecting || self.st.injected.is_empty() {
+            return;
+        }
+        self.st.injecting = true;
+        for _ in 0..MAX_INJECTED {
+            let Some(input) = self.st.injected.pop_front() else {
+                break;
+            };
+            match input {
+                InjectedInput::Key(event) => {
+                    self.key_event(event);
+                }
+                InjectedInput::Text(text) => {
+                    self.text_event(&text);
+                }
+            }
+        }
+        if !self.st.injected.is_empty() {
+            self.note_limit(Limit::Messages);
+            self.st.injected.clear();
+        }
+        self.st.injecting = false;
     }
 
     /// Applies requests made by handlers until none are left, in at most

@@ -11,7 +11,7 @@ use super::{Motion, Widget};
 use crate::geom::{Rect, Size};
 use crate::input::popup::{open_popup, owned_by};
 use crate::input::state::UiState;
-use crate::input::{Action, ActionEvent, PointerId, PopupOptions};
+use crate::input::{Action, ActionEvent, KeyEvent, PointerId, PopupOptions};
 use crate::layout::BoxConstraints;
 use crate::render::{Painter, TextSystem};
 use crate::tree::node::NodeState;
@@ -291,6 +291,30 @@ impl EventCtx<'_> {
         self.state.pending.focus = Some(Some(self.id));
     }
 
+    /// Sends a key event to the focused widget, as if the host had called
+    /// [`Ui::key_event`](crate::Ui::key_event) right after this input call:
+    /// the same routing (bubbling, Tab / Enter / Escape / arrows when
+    /// unhandled). For on-surface keyboards; combine with
+    /// [`Widget::keeps_focus_on_press`](crate::Widget::keeps_focus_on_press)
+    /// so pressing the keyboard does not take the focus away. At most 64
+    /// events per input call are fed; more are dropped.
+    pub fn send_key(&mut self, event: KeyEvent) {
+        self.state
+            .injected
+            .push_back(crate::input::state::InjectedInput::Key(event));
+    }
+
+    /// Sends typed text to the focused widget, as if the host had called
+    /// [`Ui::text_event`](crate::Ui::text_event) right after this input
+    /// call (see [`send_key`](Self::send_key)). Empty text is ignored.
+    pub fn send_text(&mut self, text: &str) {
+        if !text.is_empty() {
+            self.state
+                .injected
+                .push_back(crate::input::state::InjectedInput::Text(text.to_owned()));
+        }
+    }
+
     /// Gives up keyboard focus if this widget has it.
     pub fn resign_focus(&mut self) {
         if self.state.focus == Some(self.id) {
@@ -525,11 +549,29 @@ impl<'a> PaintCtx<'a> {
 /// only (no input steering, tree edits or actions).
 pub struct AnimCtx<'a> {
     pub(crate) tree: &'a mut Tree,
-    pub(crate) state: &'a UiState,
+    pub(crate) state: &'a mut UiState,
     pub(crate) id: WidgetId,
 }
 
 impl AnimCtx<'_> {
+    /// [`EventCtx::send_key`] from an animation frame (key repeat of an
+    /// on-surface keyboard); fed when [`Ui::advance`](crate::Ui::advance)
+    /// has run every frame callback.
+    pub fn send_key(&mut self, event: KeyEvent) {
+        self.state
+            .injected
+            .push_back(crate::input::state::InjectedInput::Key(event));
+    }
+
+    /// [`EventCtx::send_text`] from an animation frame.
+    pub fn send_text(&mut self, text: &str) {
+        if !text.is_empty() {
+            self.state
+                .injected
+                .push_back(crate::input::state::InjectedInput::Text(text.to_owned()));
+        }
+    }
+
     /// Whether widgets animate (see [`Motion`]).
     pub fn motion(&self) -> Motion {
         self.tree.motion

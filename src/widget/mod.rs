@@ -205,6 +205,16 @@ pub trait Widget: Any + Send {
         false
     }
 
+    /// Whether a press on this widget (or on a descendant that takes no
+    /// focus) leaves keyboard focus where it is. By default a press moves
+    /// focus to the nearest focusable widget under the pointer, or clears
+    /// it; an on-surface keyboard returns `true`, so typing on it keeps the
+    /// focus in the text field it types into (see
+    /// [`EventCtx::send_key`]).
+    fn keeps_focus_on_press(&self) -> bool {
+        false
+    }
+
     /// The hit shape: whether `local` (texels from the widget's top-left; always
     /// inside its `size` rect and its clips when called) hits the widget. The
     /// default is the whole rect; override for rounded corners or curves.

@@ -21,9 +21,11 @@ pub mod theme;
 pub use theme::Theme;
 
 pub mod dropdown;
+pub mod keyboard;
 pub mod scroll_view;
 pub mod text_input;
 
 pub use dropdown::Dropdown;
+pub use keyboard::{KeyboardPage, ShiftState, VirtualKeyboard};
 pub use scroll_view::{ScrollAxes, ScrollView};
 pub use text_input::{Clipboard, MemoryClipboard, TextEditor, TextInput};

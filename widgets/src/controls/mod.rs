@@ -14,7 +14,7 @@ mod label;
 mod press;
 mod progress;
 mod slider;
-mod visual;
+pub(crate) mod visual;
 
 pub use button::Button;
 pub use checkbox::{Checkbox, Toggle};

@@ -16,6 +16,7 @@ mod containers;
 mod display;
 mod dropdown;
 mod golden;
+mod keyboard;
 mod partial_repaint;
 mod repaint;
 mod scroll_stick;
