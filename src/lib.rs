@@ -122,8 +122,8 @@ pub use widget::{AccessCtx, AnimCtx, EventCtx, InsertCtx, LayoutCtx, Motion, Pai
 
 pub mod panel;
 pub use panel::{
-    Contact, DwellClick, DwellOptions, DwellStatus, InputWarp, Panel, PointerOutcome,
-    RoutedPointer, route_pointer_ray,
+    Contact, DwellClick, DwellOptions, DwellStatus, InputWarp, Panel, PointerOutcome, PokeOptions,
+    PokeOutcome, PokePhase, RoutedPointer, ScrollStickOptions, route_pointer_ray,
 };
 
 /// The README's quick-start, compiled and run as a doctest.

@@ -6,6 +6,8 @@
 
 #[path = "../examples/vr_panel/gauge.rs"]
 mod gauge;
+#[path = "../examples/vr_panel/keyboard.rs"]
+mod keyboard;
 #[path = "../examples/vr_panel/scene.rs"]
 mod scene;
 #[path = "../examples/vr_panel/script.rs"]
@@ -255,4 +257,29 @@ fn a_ray_at_a_glyph_of_the_curved_caption_clicks_it() {
         .widget::<diegetic_widgets::Label>(r.vr.status)
         .expect("status label");
     assert_eq!(status.text(), "\"MASTER\" pressed");
+}
+
+/// The fingertip types "Ava" on the keyboard tray by poking keys (Shift
+/// makes the first letter upper case), focus stays on the name field, and
+/// the poke on "Done" clicks it once.
+#[test]
+fn a_fingertip_types_a_name_on_the_keyboard_and_pokes_done() {
+    let report = report();
+    let t = &report.typing;
+    assert_eq!(t.name, "Ava");
+    assert!(
+        t.focus_kept,
+        "typing on the keyboard kept focus on the name field"
+    );
+    assert_eq!(
+        t.presses, 6,
+        "one press per poke: field, Shift, a, v, a, Done"
+    );
+    let done = report.tray.done;
+    assert_eq!(
+        t.clicked.iter().filter(|&&w| w == done).count(),
+        1,
+        "{:?}",
+        t.clicked
+    );
 }

@@ -15,6 +15,7 @@
 mod view;
 
 mod gauge;
+mod keyboard;
 mod scene;
 mod script;
 
@@ -78,6 +79,23 @@ fn main() -> ExitCode {
         "final: Music = {:.2}, Effects = {:.2}",
         report.slider_value(report.vr.music).unwrap_or(f32::NAN),
         report.slider_value(report.vr.effects).unwrap_or(f32::NAN)
+    );
+    println!(
+        "keyboard tray: a fingertip poked the name field, 4 keys and \"Done\" ({} presses); \
+         the name field reads {:?}{}; \"Done\" clicked {} time(s)",
+        report.typing.presses,
+        report.typing.name,
+        if report.typing.focus_kept {
+            ", focus stayed on it while typing"
+        } else {
+            ""
+        },
+        report
+            .typing
+            .clicked
+            .iter()
+            .filter(|&&w| w == report.tray.done)
+            .count()
     );
     for path in &report.images {
         println!("wrote {}", path.display());

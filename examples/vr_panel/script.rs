@@ -18,6 +18,7 @@ use diegetic_widgets::{
 };
 
 use crate::gauge::{self, Gauge};
+use crate::keyboard::{self, Tray, Typing};
 use crate::scene;
 use crate::view::{self, Camera, Marker, Material, Object, Texture};
 
@@ -228,6 +229,10 @@ pub struct Report {
     pub images: Vec<PathBuf>,
     /// The final panel, for inspection.
     pub panel: Panel,
+    /// What the fingertip typed on the keyboard tray.
+    pub typing: Typing,
+    /// The tray's widgets.
+    pub tray: Tray,
 }
 
 impl Report {
@@ -244,6 +249,16 @@ pub fn camera() -> Camera {
         eye: Vec3::new(0.42, 1.85, 0.62),
         target: Vec3::new(-0.04, 1.36, -1.0),
         fov_y: 52f32.to_radians(),
+    }
+}
+
+/// The camera of the keyboard picture: over the user's right shoulder,
+/// looking down at the tray in front of the chest.
+pub fn keyboard_camera() -> Camera {
+    Camera {
+        eye: Vec3::new(0.1, 1.5, 0.02),
+        target: Vec3::new(0.0, 1.1, -0.42),
+        fov_y: 48f32.to_radians(),
     }
 }
 
@@ -272,6 +287,9 @@ struct Session {
     images: Vec<PathBuf>,
     out: Option<PathBuf>,
     beams: [Option<Beam>; 3],
+    /// The keyboard tray, once it is shown, and the fingertip poking it.
+    tray: Option<Panel>,
+    fingertip: Option<Vec3>,
 }
 
 fn beam_slot(p: PointerId) -> usize {
@@ -418,7 +436,7 @@ impl Session {
         let ui_path = dir.join(format!("ui_{tag}.png"));
         canvas.save_png(&ui_path)?;
         let (floor, floor_color) = scene::floor()?;
-        let objects = [
+        let mut objects = vec![
             Object {
                 surface: self.panel.surface(),
                 material: Material::Screen(Texture {
@@ -432,8 +450,36 @@ impl Session {
                 material: Material::Matte(floor_color),
             },
         ];
-        let markers = self.markers();
-        let cam = camera();
+        if let Some(tray) = &self.tray {
+            let c = tray.canvas();
+            tray.canvas()
+                .save_png(dir.join(format!("ui_{tag}_tray.png")))?;
+            objects.push(Object {
+                surface: tray.surface(),
+                material: Material::Screen(Texture {
+                    pixels: c.pixels(),
+                    width: c.width(),
+                    height: c.height(),
+                }),
+            });
+        }
+        let mut markers = self.markers();
+        if let Some(tip) = self.fingertip {
+            // The fingertip, and the finger back towards the hand.
+            let hand = scene::RIGHT_HAND;
+            for i in 0..12 {
+                markers.push(Marker {
+                    position: tip.lerp(hand, i as f32 / 24.0),
+                    color: [230, 190, 160],
+                    radius: 5.0 - i as f32 * 0.15,
+                });
+            }
+        }
+        let cam = if self.tray.is_some() {
+            keyboard_camera()
+        } else {
+            camera()
+        };
         let (vw, vh) = (960, 540);
         let img = view::render(&objects, &cam, &markers, vw, vh, 2);
         let view_path = dir.join(format!("view_{tag}.png"));
@@ -505,6 +551,8 @@ pub fn run(out: Option<&Path>) -> Result<Report, Box<dyn Error>> {
         images: Vec::new(),
         out: out.map(Path::to_path_buf),
         beams: [None; 3],
+        tray: None,
+        fingertip: None,
     };
     s.panel.update();
     let damage = s.panel.render().rects().to_vec();
@@ -609,10 +657,25 @@ pub fn run(out: Option<&Path>) -> Result<Report, Box<dyn Error>> {
     s.send(right, "release on the caption", on_caption, release, 0.0)?;
     s.snapshot("5_caption")?;
 
+    // The keyboard tray comes up within reach; the right index finger
+    // pokes the name field, types "Ava" and pokes "Done" (no lasers).
+    let (tray_ui, tray) = keyboard::build(&vr_theme())?;
+    let mut tray_panel = Panel::new(tray_ui, keyboard::surface()?);
+    tray_panel.update();
+    let typing = keyboard::poke_name(&mut tray_panel, &tray)?;
+    tray_panel.update();
+    let _ = tray_panel.render();
+    s.fingertip = Some(typing.fingertip);
+    s.beams = [None; 3];
+    s.tray = Some(tray_panel);
+    s.snapshot("6_keyboard")?;
+
     Ok(Report {
         vr: s.vr,
         steps: s.steps,
         images: s.images,
         panel: s.panel,
+        typing,
+        tray,
     })
 }

@@ -185,7 +185,9 @@ impl Widget for VirtualKeyboard {
         let mut slot = 0;
         for (r, &n) in ROWS.iter().enumerate() {
             let units: f32 = self.widths.iter().skip(slot).take(n).sum();
-            let row_w = units * unit_w + (n as f32 - 1.0) * gap;
+            // Gaps between keys and inside the wide ones (a key `w` units
+            // wide spans the gaps it covers), so every full row is as wide.
+            let row_w = units * unit_w + (units - 1.0).max(0.0) * gap;
             let mut x = ((size.width - row_w) / 2.0).max(0.0);
             let y = r as f32 * (row_h + gap);
             for _ in 0..n {
