@@ -27,6 +27,9 @@ mod gauge;
 #[path = "support/heap_counter.rs"]
 mod heap_counter;
 #[allow(dead_code)]
+#[path = "../examples/vr_panel/keyboard.rs"]
+mod keyboard;
+#[allow(dead_code)]
 #[path = "../examples/common/menu.rs"]
 mod menu;
 #[allow(dead_code)]
