@@ -111,7 +111,7 @@ pub mod widget;
 
 pub use a11y::AccessAction;
 pub use input::{
-    Action, ActionEvent, CustomAction, Key, KeyEvent, KeyState, Modifiers, NavDirection,
+    Action, ActionEvent, CustomAction, ImeEvent, Key, KeyEvent, KeyState, Modifiers, NavDirection,
     PointerButton, PointerEvent, PointerEventKind, PointerId, PointerInput, PointerOptions,
     PopupClose, PopupInfo, PopupOptions, StatusChange,
 };

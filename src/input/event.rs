@@ -255,3 +255,24 @@ pub enum StatusChange {
     /// child visible.
     DescendantFocused(crate::WidgetId),
 }
+
+/// Input-method (IME) composition, as a host receives it from the platform
+/// (winit's `WindowEvent::Ime`), for the focused widget. Players typing
+/// Japanese, Chinese or Korean compose text in several steps before it is
+/// committed.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum ImeEvent {
+    /// The text being composed (not yet part of the field), and the cursor
+    /// inside it as a byte range (`None`: no cursor shown). An empty text
+    /// ends the composition without inserting anything (cancel).
+    Preedit {
+        /// The composition, shown at the caret.
+        text: String,
+        /// Cursor / selection inside `text`, byte offsets.
+        cursor: Option<(usize, usize)>,
+    },
+    /// Text to insert (the composition's result); ends the composition.
+    Commit(String),
+    /// The input method was turned off: a composition in progress is dropped.
+    Disabled,
+}

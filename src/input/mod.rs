@@ -12,7 +12,7 @@ pub(crate) mod state;
 
 pub use action::{Action, ActionEvent, CustomAction};
 pub use event::{
-    Key, KeyEvent, KeyState, Modifiers, NavDirection, PointerButton, PointerEvent,
+    ImeEvent, Key, KeyEvent, KeyState, Modifiers, NavDirection, PointerButton, PointerEvent,
     PointerEventKind, PointerId, PointerInput, StatusChange,
 };
 pub use pointer::PointerOptions;

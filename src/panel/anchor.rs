@@ -29,4 +29,14 @@ impl Panel {
     pub fn widget_to_world(&self, widget: WidgetId) -> Option<SurfacePoint> {
         self.texel_to_world(self.ui.rect(widget)?.center())
     }
+
+    /// Where the focused widget's text cursor is seen in the world (the
+    /// middle of the bottom edge of [`Ui::ime_cursor_area`](crate::Ui::ime_cursor_area)),
+    /// so a host can put the IME's candidate window next to it (project
+    /// it with its camera for `Window::set_ime_cursor_area`). `None` when
+    /// nothing focused has a text cursor, or the surface does not carry it.
+    pub fn ime_cursor_world(&self) -> Option<SurfacePoint> {
+        let area = self.ui.ime_cursor_area()?;
+        self.texel_to_world(Vec2::new(area.center().x, area.max.y))
+    }
 }

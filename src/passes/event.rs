@@ -348,6 +348,25 @@ impl UiCore {
         handled
     }
 
+    /// The work of [`Ui::ime_event`](crate::Ui::ime_event).
+    pub(crate) fn ime_event(&mut self, event: &crate::input::ImeEvent) -> bool {
+        self.update();
+        let handled = match self.focused() {
+            Some(f) => self.bubble(f, None, |w, cx| w.on_ime(cx, event)),
+            None => false,
+        };
+        self.finish_input();
+        handled
+    }
+
+    /// The work of [`Ui::ime_cursor_area`](crate::Ui::ime_cursor_area).
+    pub(crate) fn ime_cursor_area(&self) -> Option<crate::geom::Rect> {
+        let f = self.focused()?;
+        // Not before an update placed it: a rect of zero would be a guess.
+        let rect = self.rect(f)?;
+        self.tree.widget(f)?.ime_cursor_area(rect)
+    }
+
     /// The work of [`Ui::focus_next`](crate::Ui::focus_next).
     pub(crate) fn focus_next(&mut self) -> bool {
         self.update();

@@ -45,6 +45,24 @@ impl Ui {
         self.core.text_event(text)
     }
 
+    /// Feeds an input-method composition step to the focused widget,
+    /// bubbling (see [`ImeEvent`](crate::ImeEvent); map winit's
+    /// `Ime::Preedit` / `Commit` / `Disabled` one to one). Returns whether a
+    /// widget handled it (false when nothing is focused).
+    pub fn ime_event(&mut self, event: &crate::ImeEvent) -> bool {
+        self.core.ime_event(event)
+    }
+
+    /// Where the focused widget's text cursor is, canvas texels, as of the
+    /// last update (`None` when nothing focused has one, or no update has
+    /// placed it yet): where a host puts the IME's
+    /// candidate window (winit's `Window::set_ime_cursor_area`, through
+    /// [`Panel::texel_to_world`](crate::Panel::texel_to_world) and the
+    /// camera for an in-world panel).
+    pub fn ime_cursor_area(&self) -> Option<crate::Rect> {
+        self.core.ime_cursor_area()
+    }
+
     /// Moves focus to the next focusable widget in order (Tab); wraps around.
     pub fn focus_next(&mut self) -> bool {
         self.core.focus_next()

@@ -205,6 +205,25 @@ pub trait Widget: Any + Send {
         false
     }
 
+    /// An input-method composition step (see [`ImeEvent`](crate::ImeEvent)),
+    /// sent to the focused widget and bubbling like text. The default
+    /// treats a commit as typed text ([`Widget::on_text`]) and ignores the
+    /// rest; a text field shows the composition at its caret.
+    fn on_ime(&mut self, cx: &mut EventCtx<'_>, event: &crate::ImeEvent) {
+        if let crate::ImeEvent::Commit(text) = event {
+            self.on_text(cx, text);
+        }
+    }
+
+    /// Where the text cursor is, canvas texels, for a widget laid out at
+    /// `rect` (canvas texels): the host places the IME's candidate window
+    /// there ([`Ui::ime_cursor_area`](crate::Ui::ime_cursor_area)). `None`
+    /// (the default) for widgets without a text cursor.
+    fn ime_cursor_area(&self, rect: Rect) -> Option<Rect> {
+        let _ = rect;
+        None
+    }
+
     /// Whether a press on this widget (or on a descendant that takes no
     /// focus) leaves keyboard focus where it is. By default a press moves
     /// focus to the nearest focusable widget under the pointer, or clears

@@ -17,9 +17,9 @@ use diegetic::accesskit;
 use diegetic::glam::Vec2;
 use diegetic::render::TextWrap;
 use diegetic::{
-    AccessCtx, Action, AnimCtx, BoxConstraints, CachedText, EventCtx, Key, KeyEvent, LayoutCtx,
-    PaintCtx, PointerButton, PointerEvent, PointerEventKind, PointerId, Rect, Size, StatusChange,
-    TextStyle, Widget,
+    AccessCtx, Action, AnimCtx, BoxConstraints, CachedText, EventCtx, ImeEvent, Key, KeyEvent,
+    LayoutCtx, PaintCtx, PointerButton, PointerEvent, PointerEventKind, PointerId, Rect, Size,
+    StatusChange, TextStyle, Widget,
 };
 
 use crate::Theme;
@@ -40,6 +40,12 @@ const DEFAULT_WIDTH: f32 = 240.0;
 ///
 /// Actions: [`Action::TextChanged`] after every edit that changed the text,
 /// [`Action::Submitted`] on Enter.
+///
+/// Input methods ([`ImeEvent`], fed with `Ui::ime_event`): the composition
+/// is shown underlined at the caret, with its own cursor, replacing the
+/// selection on screen; a commit inserts it (one `TextChanged`), an empty
+/// composition or `Disabled` cancels it and leaves the text as it was. The
+/// caret rect for the candidate window is `Ui::ime_cursor_area`.
 pub struct TextInput {
     editor: TextEditor,
     theme: Theme,
@@ -55,6 +61,17 @@ pub struct TextInput {
     /// Seconds into the current blink cycle (`0..2 * CARET_BLINK`), while
     /// the caret blinks (focused, [`Motion::Animated`]); `None`: steady.
     blink: Option<f32>,
+    /// An input-method composition in progress.
+    preedit: Option<Preedit>,
+}
+
+/// The text an input method is composing: shown at the caret (in place of
+/// the selection), not yet part of the field.
+#[derive(Clone, Debug, PartialEq, Eq)]
+struct Preedit {
+    text: String,
+    /// Cursor inside `text` (byte offset of its end), `None`: hidden.
+    cursor: Option<usize>,
 }
 
 impl TextInput {
@@ -80,6 +97,7 @@ impl TextInput {
             scroll_x: 0.0,
             drag: None,
             blink: None,
+            preedit: None,
         }
     }
 
@@ -139,6 +157,7 @@ impl TextInput {
     /// Replaces the text (no action is emitted; use through
     /// `WidgetMut::downcast_mut`, which relays out).
     pub fn set_text(&mut self, text: &str) {
+        self.preedit = None;
         self.editor.set_text(text);
         self.text.set_text(self.editor.text());
     }
@@ -207,7 +226,44 @@ impl TextInput {
     fn caret_offset(&self) -> f32 {
         self.text
             .current_layout()
-            .map_or(0.0, |l| caret_x(l, self.editor.caret()))
+            .map_or(0.0, |l| caret_x(l, self.display_caret()))
+    }
+
+    /// The text shown: the field's, with a composition in progress shown at
+    /// the start of the selection (which it will replace).
+    fn display_text(&self) -> String {
+        let text = self.editor.text();
+        match &self.preedit {
+            Some(p) => {
+                let at = self.editor.selection().start;
+                let end = self.editor.selection().end;
+                format!("{}{}{}", &text[..at], p.text, &text[end..])
+            }
+            None => text.to_owned(),
+        }
+    }
+
+    /// The caret's byte offset in [`display_text`](Self::display_text).
+    fn display_caret(&self) -> usize {
+        match &self.preedit {
+            Some(p) => self.editor.selection().start + p.cursor.unwrap_or(p.text.len()),
+            None => self.editor.caret(),
+        }
+    }
+
+    /// Whether an input-method composition is in progress.
+    pub fn is_composing(&self) -> bool {
+        self.preedit.is_some()
+    }
+
+    /// The composition in progress (not yet part of [`text`](Self::text)).
+    pub fn composition(&self) -> Option<&str> {
+        self.preedit.as_ref().map(|p| p.text.as_str())
+    }
+
+    /// Ends a composition without inserting it; `true` when there was one.
+    fn cancel_composition(&mut self) -> bool {
+        self.preedit.take().is_some()
     }
 
     /// Canvas position of the text layout's top-left for a field at `field`.
@@ -229,8 +285,9 @@ impl TextInput {
 
     /// After an edit: sync the shaped text, relayout (scroll), tell the app.
     fn changed(&mut self, cx: &mut EventCtx<'_>, text_changed: bool) {
+        let shown = self.display_text();
+        self.text.set_text(&shown);
         if text_changed {
-            self.text.set_text(self.editor.text());
             cx.emit(Action::TextChanged(self.editor.text().to_owned()));
             cx.request_accessibility();
         }
@@ -276,8 +333,9 @@ impl Widget for TextInput {
         let size = bc.constrain(Size::new(w, self.theme.control_height));
         let inner = (size.width - 2.0 * self.theme.padding).max(0.0);
         self.placeholder_text.layout(cx.text(), f32::INFINITY);
+        let caret_byte = self.display_caret();
         let layout = self.text.layout(cx.text(), f32::INFINITY);
-        let caret = caret_x(layout, self.editor.caret());
+        let caret = caret_x(layout, caret_byte);
         let text_w = layout.size().width;
         if caret - self.scroll_x < 0.0 {
             self.scroll_x = caret;
@@ -311,14 +369,20 @@ impl Widget for TextInput {
         let inner = self.inner(r);
         let origin = self.text_origin(r);
         p.push_clip(inner);
-        if self.editor.text().is_empty() {
+        if self.editor.text().is_empty() && self.preedit.is_none() {
             if let Some(l) = self.placeholder_text.current_layout() {
                 let color = if disabled { t.disabled } else { t.text_dim };
                 p.draw_text(l, Vec2::new(r.min.x + t.padding, origin.y), color);
             }
         } else if let Some(l) = self.text.current_layout() {
             let sel = self.editor.selection();
-            if !sel.is_empty() {
+            if let Some(pre) = &self.preedit {
+                // The composition, underlined where it sits.
+                let x0 = caret_x(l, sel.start);
+                let x1 = caret_x(l, sel.start + pre.text.len());
+                let y = origin.y + l.size().height - 2.0;
+                p.fill_rect(Rect::new(origin.x + x0, y, (x1 - x0).max(1.0), 2.0), t.text);
+            } else if !sel.is_empty() {
                 let x0 = caret_x(l, sel.start);
                 let x1 = caret_x(l, sel.end);
                 let h = l.size().height;
@@ -332,7 +396,8 @@ impl Widget for TextInput {
             let color = if disabled { t.disabled } else { t.text };
             p.draw_text(l, origin, color);
         }
-        if focused && !disabled && self.caret_shown() {
+        let cursor_hidden = self.preedit.as_ref().is_some_and(|p| p.cursor.is_none());
+        if focused && !disabled && self.caret_shown() && !cursor_hidden {
             let caret = self.caret_rect(r);
             p.fill_rect(
                 Rect::new(
@@ -359,6 +424,10 @@ impl Widget for TextInput {
     fn on_pointer(&mut self, cx: &mut EventCtx<'_>, event: &PointerEvent) {
         match event.kind {
             PointerEventKind::Down(PointerButton::Primary) => {
+                // A press ends a composition (the input method resets too).
+                if self.cancel_composition() {
+                    self.changed(cx, false);
+                }
                 let b = self.byte_at(cx, event.position.x);
                 self.editor.set_caret(b, false);
                 self.drag = Some(event.pointer);
@@ -443,9 +512,47 @@ impl Widget for TextInput {
     }
 
     fn on_text(&mut self, cx: &mut EventCtx<'_>, text: &str) {
+        self.cancel_composition();
         let changed = self.editor.insert(text);
         self.changed(cx, changed);
         cx.set_handled();
+    }
+
+    fn on_ime(&mut self, cx: &mut EventCtx<'_>, event: &ImeEvent) {
+        match event {
+            ImeEvent::Preedit { text, cursor } if !text.is_empty() => {
+                // Only cursor offsets on char boundaries inside the text.
+                let cursor = cursor
+                    .map(|(_, end)| end)
+                    .filter(|&e| e <= text.len() && text.is_char_boundary(e));
+                let clean: String = text.chars().filter(|c| !c.is_control()).collect();
+                let cursor = if clean.len() == text.len() {
+                    cursor
+                } else {
+                    None
+                };
+                self.preedit = Some(Preedit {
+                    text: clean,
+                    cursor,
+                });
+                self.changed(cx, false);
+            }
+            ImeEvent::Preedit { .. } | ImeEvent::Disabled => {
+                if self.cancel_composition() {
+                    self.changed(cx, false);
+                }
+            }
+            ImeEvent::Commit(text) => {
+                self.cancel_composition();
+                let changed = self.editor.insert(text);
+                self.changed(cx, changed);
+            }
+        }
+        cx.set_handled();
+    }
+
+    fn ime_cursor_area(&self, rect: Rect) -> Option<Rect> {
+        Some(self.caret_rect(rect))
     }
 
     fn on_status(&mut self, cx: &mut EventCtx<'_>, status: &StatusChange) {

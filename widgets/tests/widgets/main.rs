@@ -16,6 +16,7 @@ mod containers;
 mod display;
 mod dropdown;
 mod golden;
+mod ime;
 mod keyboard;
 mod partial_repaint;
 mod repaint;
