@@ -111,9 +111,9 @@ pub mod widget;
 
 pub use a11y::AccessAction;
 pub use input::{
-    Action, ActionEvent, CustomAction, ImeEvent, Key, KeyEvent, KeyState, Modifiers, NavDirection,
-    PointerButton, PointerEvent, PointerEventKind, PointerId, PointerInput, PointerOptions,
-    PopupClose, PopupInfo, PopupOptions, StatusChange,
+    Action, ActionEvent, CustomAction, ImeEvent, Key, KeyEvent, KeyState, MULTI_CLICK_SECONDS,
+    Modifiers, NavDirection, PointerButton, PointerEvent, PointerEventKind, PointerId,
+    PointerInput, PointerOptions, PopupClose, PopupInfo, PopupOptions, StatusChange,
 };
 pub use layout::{BoxConstraints, Insets};
 pub use tree::{TreeError, WidgetId, WidgetMut};

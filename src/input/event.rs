@@ -82,7 +82,19 @@ pub struct PointerEvent {
     pub position: Vec2,
     /// The same position relative to the receiving widget's top-left corner, texels.
     pub local: Vec2,
+    /// Presses in the current quick series of this pointer: 1 for a single
+    /// press, 2 for a double-click, 3 for a triple-click, … — set on `Down`
+    /// and kept for the events until the next press. Presses count as one
+    /// series when each comes within [`MULTI_CLICK_SECONDS`] of UI time
+    /// ([`Ui::advance`](crate::Ui::advance)) and the pointer's drag
+    /// threshold of the last, with the same button; a host that never
+    /// advances time gets 1 for every press.
+    pub clicks: u32,
 }
+
+/// Longest pause between the presses of a double- or triple-click, seconds
+/// of UI time.
+pub const MULTI_CLICK_SECONDS: f64 = 0.5;
 
 /// Modifier keys held during a key event.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]

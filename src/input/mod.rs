@@ -12,8 +12,8 @@ pub(crate) mod state;
 
 pub use action::{Action, ActionEvent, CustomAction};
 pub use event::{
-    ImeEvent, Key, KeyEvent, KeyState, Modifiers, NavDirection, PointerButton, PointerEvent,
-    PointerEventKind, PointerId, PointerInput, StatusChange,
+    ImeEvent, Key, KeyEvent, KeyState, MULTI_CLICK_SECONDS, Modifiers, NavDirection, PointerButton,
+    PointerEvent, PointerEventKind, PointerId, PointerInput, StatusChange,
 };
 pub use pointer::PointerOptions;
 pub(crate) use popup::Popup;

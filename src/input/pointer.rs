@@ -43,6 +43,10 @@ pub(crate) struct PointerState {
     pub capture: Option<WidgetId>,
     pub press: Option<Press>,
     pub position: Option<Vec2>,
+    /// Presses in the current quick series (double-, triple-click), and the
+    /// UI time, position and button of the last press.
+    pub clicks: u32,
+    pub last_down: Option<(f64, Vec2, crate::input::PointerButton)>,
 }
 
 impl PointerState {
@@ -54,6 +58,8 @@ impl PointerState {
             capture: None,
             press: None,
             position: None,
+            clicks: 0,
+            last_down: None,
         }
     }
 }

@@ -45,6 +45,9 @@ pub(crate) struct UiState {
     /// The injected queue is being drained (input fed from it does not
     /// drain it again).
     pub injecting: bool,
+    /// UI time: the sum of `Ui::advance` steps, seconds; `None` until the
+    /// host first advances (multi-click counting needs a clock).
+    pub clock: Option<f64>,
 }
 
 /// One entry of [`UiState::injected`].
@@ -67,6 +70,7 @@ impl UiState {
             pending: Pending::default(),
             injected: VecDeque::new(),
             injecting: false,
+            clock: None,
         }
     }
 

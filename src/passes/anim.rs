@@ -35,6 +35,10 @@ fn clamp_dt(dt: f32) -> f32 {
 impl UiCore {
     /// The work of [`Ui::advance`](crate::Ui::advance).
     pub(crate) fn advance(&mut self, dt: f32) {
+        // UI time runs whether or not anything animates (multi-click
+        // counting reads it); one step is capped like the frames.
+        let step = f64::from(clamp_dt(dt));
+        self.st.clock = Some(self.st.clock.unwrap_or(0.0) + step);
         if !self.is_animating() {
             return;
         }

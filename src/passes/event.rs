@@ -78,8 +78,22 @@ impl UiCore {
 
     fn on_down(&mut self, pointer: PointerId, button: PointerButton, pos: Vec2) -> bool {
         let raw = self.target_at(pointer, pos);
+        let now = self.st.clock;
         let ps = self.st.pointer_mut(pointer);
         ps.position = Some(pos);
+        // Count the press into a quick series (double-, triple-click).
+        let near = ps.options.drag_threshold.max(1.0);
+        ps.clicks = match (now, ps.last_down) {
+            (Some(t), Some((t0, p0, b0)))
+                if b0 == button
+                    && t - t0 <= crate::input::MULTI_CLICK_SECONDS
+                    && pos.distance(p0) <= near =>
+            {
+                ps.clicks.saturating_add(1)
+            }
+            _ => 1,
+        };
+        ps.last_down = now.map(|t| (t, pos, button));
         if let Some(c) = ps.capture {
             // Another button while one is held: only the capturer hears about it.
             return self.dispatch_pointer(c, pointer, PointerEventKind::Down(button), pos);
@@ -214,12 +228,14 @@ impl UiCore {
         kind: PointerEventKind,
         position: Vec2,
     ) -> bool {
+        let clicks = self.st.pointer(pointer).map_or(1, |p| p.clicks.max(1));
         self.bubble(target, Some(pointer), |w, cx| {
             let event = PointerEvent {
                 pointer,
                 kind,
                 position,
                 local: position - cx.rect().min,
+                clicks,
             };
             w.on_pointer(cx, &event);
         })

@@ -10,5 +10,6 @@ mod hit_tree;
 
 mod focus;
 mod hit_oracle;
+mod multi_click;
 mod pointer;
 mod popup;

@@ -159,6 +159,33 @@ impl TextEditor {
         self.caret = self.text.len();
     }
 
+    /// Selects the word (a run of one character class: letters and digits,
+    /// punctuation, or spaces) around byte `byte` (snapped to a boundary),
+    /// as a double-click does; the caret ends at the word's end.
+    pub fn select_word_at(&mut self, byte: usize) {
+        let at = self.boundary_at_or_before(byte);
+        // The class of the cluster under the point: the one after `at`,
+        // or at the end of the text the one before.
+        let Some(k) = self
+            .char_after(at)
+            .or_else(|| self.char_before(at))
+            .map(class)
+        else {
+            self.set_caret(at, false);
+            return;
+        };
+        let mut start = at;
+        while self.char_before(start).is_some_and(|c| class(c) == k) {
+            start = self.prev_boundary(start);
+        }
+        let mut end = at;
+        while self.char_after(end).is_some_and(|c| class(c) == k) {
+            end = self.next_boundary(end);
+        }
+        self.anchor = start;
+        self.caret = end;
+    }
+
     /// The grapheme boundary before `from` (a boundary), or 0.
     fn prev_boundary(&self, from: usize) -> usize {
         self.text

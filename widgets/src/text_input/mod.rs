@@ -36,7 +36,8 @@ const DEFAULT_WIDTH: f32 = 240.0;
 /// Keys: Left / Right (Ctrl: by word; Shift: extend the selection), Home /
 /// End, Backspace / Delete (Ctrl: by word), Ctrl+A select all, Ctrl+C / X / V
 /// through the [`Clipboard`] hook, Enter submits. Typed text arrives through
-/// text events. A pointer press places the caret; dragging selects.
+/// text events. A pointer press places the caret; dragging selects; a
+/// double-click selects a word, a triple-click the whole line.
 ///
 /// Actions: [`Action::TextChanged`] after every edit that changed the text,
 /// [`Action::Submitted`] on Enter.
@@ -429,8 +430,14 @@ impl Widget for TextInput {
                     self.changed(cx, false);
                 }
                 let b = self.byte_at(cx, event.position.x);
-                self.editor.set_caret(b, false);
-                self.drag = Some(event.pointer);
+                match event.clicks {
+                    // Double-click: the word; triple-click: the line (the
+                    // whole text of a single-line field).
+                    2 => self.editor.select_word_at(b),
+                    n if n >= 3 => self.editor.select_all(),
+                    _ => self.editor.set_caret(b, false),
+                }
+                self.drag = (event.clicks <= 1).then_some(event.pointer);
                 cx.request_focus();
                 self.changed(cx, false);
                 cx.set_handled();

@@ -320,3 +320,58 @@ fn golden_text_input_states() {
     h.click_widget(kids[0]).unwrap();
     check_golden("text_input_focused_empty", &mut h);
 }
+
+/// Double-click selects the word under the pointer, triple-click the line;
+/// presses farther apart in time (UI time, `advance`) are single clicks.
+#[test]
+fn double_click_selects_a_word_and_triple_click_the_line() {
+    use diegetic::testing::Harness;
+    use diegetic::{PointerId, Size};
+    use diegetic_widgets::TextInput;
+    let mut h = Harness::new(
+        Size::new(400.0, 60.0),
+        TextInput::with_text("hello big world"),
+    );
+    let id = h.root().unwrap();
+    h.advance(0.0);
+    let field = |h: &Harness| {
+        h.ui()
+            .widget::<TextInput>(id)
+            .unwrap()
+            .editor()
+            .selected_text()
+            .to_owned()
+    };
+    // A point inside "big": the caret rect of byte 7 in the field.
+    h.ui_mut()
+        .widget_mut(id)
+        .unwrap()
+        .downcast_mut::<TextInput>()
+        .unwrap()
+        .set_selection(7, 7);
+    h.update();
+    let rect = h.ui().rect(id).unwrap();
+    let x = h
+        .ui()
+        .widget::<TextInput>(id)
+        .unwrap()
+        .caret_rect(rect)
+        .min
+        .x;
+    let at = diegetic::glam::Vec2::new(x, rect.center().y);
+    let click = |h: &mut Harness| {
+        h.pointer_down(PointerId::MOUSE, at);
+        h.pointer_up(PointerId::MOUSE, at);
+        h.advance(0.1);
+    };
+    click(&mut h);
+    assert_eq!(field(&h), "", "one click places the caret");
+    click(&mut h);
+    assert_eq!(field(&h), "big", "double-click: the word");
+    click(&mut h);
+    assert_eq!(field(&h), "hello big world", "triple-click: the line");
+    // After a pause the series starts over.
+    h.advance(1.0);
+    click(&mut h);
+    assert_eq!(field(&h), "");
+}
