@@ -35,6 +35,19 @@ fn random_widened_inputs() {
     common::run_random_prefixed(0x5eed_0014, 150, 800, &[events::WIDENED], damage::check);
 }
 
+#[test]
+fn random_text_inputs() {
+    // Inputs that also add text fields and keyboards and feed IME
+    // composition (see `events::WIDENED_TEXT`).
+    common::run_random_prefixed(
+        0x5eed_0024,
+        150,
+        800,
+        &[events::WIDENED_TEXT],
+        damage::check,
+    );
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
     #[test]

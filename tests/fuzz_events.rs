@@ -31,6 +31,19 @@ fn random_widened_inputs() {
     common::run_random_prefixed(0x5eed_0012, 600, 800, &[events::WIDENED], events::check);
 }
 
+#[test]
+fn random_text_inputs() {
+    // Inputs that also add text fields and keyboards and feed IME
+    // composition (see `events::WIDENED_TEXT`).
+    common::run_random_prefixed(
+        0x5eed_0022,
+        600,
+        800,
+        &[events::WIDENED_TEXT],
+        events::check,
+    );
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 128, ..ProptestConfig::default() })]
     #[test]

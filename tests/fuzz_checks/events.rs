@@ -330,6 +330,47 @@ enum Step {
 /// First byte of an input whose steps are [`Step`]s rather than [`Op`]s.
 pub const WIDENED: u8 = 0xC2;
 
+/// The steps of an input that starts with [`WIDENED_TEXT`]: every [`Step`],
+/// plus text fields, on-surface keyboards and input-method composition.
+/// Apart from `Step` for the same reason `Step` is apart from `Op`.
+#[derive(Clone, Copy, Debug, Arbitrary)]
+enum TextStep {
+    Step(Step),
+    /// Adds a `TextInput` under the picked widget.
+    InsertTextInput(u8),
+    /// Adds a `VirtualKeyboard` (37 key buttons) under the picked widget.
+    InsertKeyboard(u8),
+    /// An IME event for the focused widget: preedit (with a cursor, maybe
+    /// off a char boundary), commit, an empty preedit (cancel), disabled.
+    Ime(u8, u8),
+}
+
+/// First byte of an input whose steps are [`TextStep`]s.
+pub const WIDENED_TEXT: u8 = 0xC3;
+
+/// Compositions and commits the IME steps use: multi-byte, combining,
+/// empty and control characters.
+const IME_TEXTS: [&str; 6] = ["ka", "にほん", "한국어", "", "e\u{301}", "a\u{0}b"];
+
+fn ime_event(kind: u8, t: u8) -> diegetic::ImeEvent {
+    let text = IME_TEXTS[usize::from(t) % IME_TEXTS.len()].to_owned();
+    match kind % 4 {
+        0 => {
+            let c = usize::from(t / 8);
+            diegetic::ImeEvent::Preedit {
+                text,
+                cursor: Some((c, c)),
+            }
+        }
+        1 => diegetic::ImeEvent::Commit(text),
+        2 => diegetic::ImeEvent::Preedit {
+            text: String::new(),
+            cursor: None,
+        },
+        _ => diegetic::ImeEvent::Disabled,
+    }
+}
+
 const POINTERS: u32 = 4;
 
 /// Text on an arc that sticks out of the widget's rect (the painter cuts
@@ -411,6 +452,40 @@ impl Run {
         if let Ok(id) = r {
             self.shared.borrow_mut().created.push(id);
         }
+    }
+
+    fn apply_text_step(&mut self, step: TextStep, u: &mut Unstructured<'_>) -> Result<()> {
+        match step {
+            TextStep::Step(s) => return self.apply_step(s, u),
+            TextStep::InsertTextInput(k) => {
+                if let Some(parent) = self.pick(k)
+                    && !full(&self.shared)
+                    && let Ok(id) = self
+                        .ui
+                        .add_child(parent, diegetic_widgets::TextInput::new())
+                {
+                    self.shared.borrow_mut().created.push(id);
+                }
+            }
+            TextStep::InsertKeyboard(k) => {
+                if let Some(parent) = self.pick(k)
+                    && !full(&self.shared)
+                    && let Ok(id) = self
+                        .ui
+                        .add_child(parent, diegetic_widgets::VirtualKeyboard::new())
+                {
+                    let keys = self.ui.children(id).to_vec();
+                    let mut shared = self.shared.borrow_mut();
+                    shared.created.push(id);
+                    shared.created.extend(keys);
+                }
+            }
+            TextStep::Ime(kind, t) => {
+                self.ui.ime_event(&ime_event(kind, t));
+                let _ = self.ui.ime_cursor_area();
+            }
+        }
+        Ok(())
     }
 
     fn apply_step(&mut self, step: Step, u: &mut Unstructured<'_>) -> Result<()> {
@@ -752,9 +827,11 @@ pub fn check(data: &[u8]) {
 /// At most `max_steps` steps.
 /// Shared with the `damage` checker.
 pub fn drive(data: &[u8], max_steps: usize, mut after_step: impl FnMut(&mut Ui, bool)) {
+    // 0: `Op`s, 1: `Step`s, 2: `TextStep`s (see the markers).
     let (widened, data) = match data.split_first() {
-        Some((&WIDENED, rest)) => (true, rest),
-        _ => (false, data),
+        Some((&WIDENED, rest)) => (1, rest),
+        Some((&WIDENED_TEXT, rest)) => (2, rest),
+        _ => (0, data),
     };
     let mut u = Unstructured::new(data);
     let shared = SharedRef::default();
@@ -777,10 +854,10 @@ pub fn drive(data: &[u8], max_steps: usize, mut after_step: impl FnMut(&mut Ui, 
     let root = run.ui.set_root(Scripted::new(&shared));
     shared.borrow_mut().created.push(root);
     for _ in 0..max_steps {
-        let step = if widened {
-            Step::arbitrary(&mut u)
-        } else {
-            Op::arbitrary(&mut u).map(Step::Op)
+        let step = match widened {
+            2 => TextStep::arbitrary(&mut u),
+            1 => Step::arbitrary(&mut u).map(TextStep::Step),
+            _ => Op::arbitrary(&mut u).map(|op| TextStep::Step(Step::Op(op))),
         };
         let Ok(op) = step else {
             break;
@@ -788,7 +865,7 @@ pub fn drive(data: &[u8], max_steps: usize, mut after_step: impl FnMut(&mut Ui, 
         crate::common::debug_input(&(op, run.ui.len()));
         let before = reachable(&run.ui);
         let created_before = shared.borrow().created.len();
-        if run.apply_step(op, &mut u).is_err() {
+        if run.apply_text_step(op, &mut u).is_err() {
             break;
         }
         let allowed: HashSet<WidgetId> = before
@@ -802,7 +879,8 @@ pub fn drive(data: &[u8], max_steps: usize, mut after_step: impl FnMut(&mut Ui, 
                 a.widget
             );
         }
-        let update = matches!(op, Step::Op(Op::Update)) || u.ratio(1, 4).unwrap_or(false);
+        let update =
+            matches!(op, TextStep::Step(Step::Op(Op::Update))) || u.ratio(1, 4).unwrap_or(false);
         after_step(&mut run.ui, update);
     }
 }

@@ -226,6 +226,43 @@ pub fn check(data: &[u8]) {
         exact_check(&tris, &input, ray, ours.as_ref());
         project_check(&mesh, &tris, &input, ray.origin());
     }
+    poke_check(mesh, &input);
+}
+
+/// Fingertips poking a panel on the mesh along each ray (approach, touch,
+/// push through, withdraw): no panic, finite distances, and every press
+/// ends once the hands leave.
+fn poke_check(mesh: MeshSurface, input: &Input) {
+    use diegetic::{Panel, Size, Ui};
+    let mut ui = Ui::new(Size::new(64.0, 64.0));
+    ui.set_root(diegetic_widgets::Button::new("poke"));
+    let mut panel = Panel::new(ui, mesh);
+    for (i, ray) in input.rays.iter().enumerate().take(8) {
+        let finger = diegetic::PointerId(10 + (i % 3) as u32);
+        let d = panel.cast(ray).map_or(1.0, |h| h.distance);
+        for t in [
+            0.0,
+            d - 0.05,
+            d - 0.004,
+            d + 0.01,
+            d - 0.002,
+            d - 0.03,
+            d + 0.5,
+        ] {
+            let out = panel.pointer_poke(finger, ray.at(t));
+            if let Some(dist) = out.distance {
+                assert!(dist.is_finite(), "poke distance {dist}");
+            }
+        }
+    }
+    for k in 0..3 {
+        let finger = diegetic::PointerId(10 + k);
+        panel.pointer_poke(finger, Vec3::NAN);
+        assert!(
+            panel.ui().pressed(finger).is_none(),
+            "a lost finger still presses"
+        );
+    }
 }
 
 /// `project` never panics, answers within its limit, and (for moderate
