@@ -92,6 +92,9 @@ fn every_widget() -> (Harness, Ids) {
     ui.add_child(col, CurvedLabel::new("MASTER", arc()).clickable())
         .unwrap();
     ui.add_child(col, CurvedLabel::new("RPM", arc())).unwrap();
+    // Its keys are buttons (named by what they do), not focusable.
+    ui.add_child(col, diegetic_widgets::VirtualKeyboard::new())
+        .unwrap();
     let mut list = Column::new();
     for i in 0..10 {
         list = list.with_child(Label::new(format!("Line {i}")));

@@ -15,6 +15,7 @@ use diegetic::{
 use diegetic_widgets::{
     Button, Checkbox, Column, Dropdown, Frame, Grid, Image, Label, MemoryClipboard, Padding,
     ProgressBar, Row, ScrollView, SizedBox, Slider, Stack, TextEditor, TextInput, Theme, Toggle,
+    VirtualKeyboard,
 };
 
 const fn assert_send<T: Send + ?Sized>() {}
@@ -38,6 +39,7 @@ const _: () = {
     assert_send::<Label>();
     assert_send::<Image>();
     assert_send::<ProgressBar>();
+    assert_send::<VirtualKeyboard>();
     assert_send::<Dropdown>();
     assert_send::<TextInput>();
     assert_send::<TextEditor>();
