@@ -6,6 +6,10 @@
 use diegetic::glam::{Mat4, Quat, Vec2, Vec3};
 use diegetic::{MeshSurface, Ray, SurfaceRaycaster};
 
+#[path = "support/point_triangle.rs"]
+mod point_triangle;
+use point_triangle::point_triangle_distance;
+
 /// xorshift64*: deterministic, dependency-free.
 struct Rng(u64);
 impl Rng {
@@ -445,35 +449,6 @@ fn transformed_mesh_matches_pre_transformed_mesh() {
     assert!(compared > 1000);
 }
 
-/// Distance from `p` to triangle `a, b, c` the long way: the projection onto
-/// the plane when it falls inside (barycentrics from a 2 × 2 solve), else
-/// the nearest of the three edges.
-fn brute_triangle_distance(p: Vec3, a: Vec3, b: Vec3, c: Vec3) -> f32 {
-    let seg = |x: Vec3, y: Vec3| {
-        let d = y - x;
-        let t = if d.length_squared() > 0.0 {
-            ((p - x).dot(d) / d.length_squared()).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        (x + d * t).distance(p)
-    };
-    let edges = seg(a, b).min(seg(b, c)).min(seg(c, a));
-    let (e1, e2, r) = ((b - a).as_dvec3(), (c - a).as_dvec3(), (p - a).as_dvec3());
-    let (g11, g12, g22) = (e1.dot(e1), e1.dot(e2), e2.dot(e2));
-    let det = g11 * g22 - g12 * g12;
-    if det > 1e-300 {
-        let (r1, r2) = (r.dot(e1), r.dot(e2));
-        let u = (g22 * r1 - g12 * r2) / det;
-        let v = (g11 * r2 - g12 * r1) / det;
-        if u >= 0.0 && v >= 0.0 && u + v <= 1.0 {
-            let foot = e1 * u + e2 * v;
-            return (foot.distance(r) as f32).min(edges);
-        }
-    }
-    edges
-}
-
 /// `MeshSurface::project` against the nearest of all (world-space)
 /// triangles, on the same meshes and transforms as the ray oracle: 0
 /// disagreements over 10,000+ points near, on and far from the surface.
@@ -521,7 +496,10 @@ fn mesh_project_matches_brute_force_nearest_triangle() {
             };
             let brute = tris
                 .iter()
-                .map(|[a, b, c]| brute_triangle_distance(q, *a, *b, *c))
+                .map(|[a, b, c]| {
+                    point_triangle_distance(q.as_dvec3(), a.as_dvec3(), b.as_dvec3(), c.as_dvec3())
+                        as f32
+                })
                 .fold(f32::INFINITY, f32::min);
             let Some(hit) = surface.project(q, f32::INFINITY) else {
                 disagreements.push(format!("{}: no answer at {q}", m.name));

@@ -15,6 +15,10 @@ use parry3d::shape::FeatureId;
 use crate::alloc_counter;
 use crate::measure::{Rng, median, time};
 
+#[path = "../../tests/support/point_triangle.rs"]
+mod point_triangle;
+use point_triangle::point_triangle_distance;
+
 const RAYS: usize = 10_000;
 /// Interleaved timing rounds (each contender once per round).
 const ROUNDS: usize = 15;
@@ -280,7 +284,8 @@ fn project(surface: &MeshSurface, positions: &[Vec3], indices: &[u32]) {
             .chunks_exact(3)
             .map(|t| {
                 let [a, b, c] = [0, 1, 2].map(|k| positions[t[k] as usize]);
-                triangle_distance(q, a, b, c)
+                point_triangle_distance(q.as_dvec3(), a.as_dvec3(), b.as_dvec3(), c.as_dvec3())
+                    as f32
             })
             .fold(f32::INFINITY, f32::min)
     };
@@ -313,31 +318,4 @@ fn project(surface: &MeshSurface, positions: &[Vec3], indices: &[u32]) {
     println!("project_ns_per_point: {ns:.0}");
     println!("project_vs_bruteforce: {ratio:.0}");
     println!("project_bruteforce_disagreements: {disagree}");
-}
-
-/// Distance from `p` to triangle `a, b, c`: the plane's foot point when it
-/// lies inside, else the nearest edge.
-fn triangle_distance(p: Vec3, a: Vec3, b: Vec3, c: Vec3) -> f32 {
-    let seg = |x: Vec3, y: Vec3| {
-        let d = y - x;
-        let l = d.length_squared();
-        let t = if l > 0.0 {
-            ((p - x).dot(d) / l).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        (x + d * t).distance(p)
-    };
-    let (e1, e2, r) = (b - a, c - a, p - a);
-    let (g11, g12, g22) = (e1.dot(e1), e1.dot(e2), e2.dot(e2));
-    let det = g11 * g22 - g12 * g12;
-    if det > 0.0 {
-        let (r1, r2) = (r.dot(e1), r.dot(e2));
-        let u = (g22 * r1 - g12 * r2) / det;
-        let v = (g11 * r2 - g12 * r1) / det;
-        if u >= 0.0 && v >= 0.0 && u + v <= 1.0 {
-            return (e1 * u + e2 * v).distance(r);
-        }
-    }
-    seg(a, b).min(seg(b, c)).min(seg(c, a))
 }

@@ -74,6 +74,19 @@ impl UiState {
         }
     }
 
+    /// Queues a key event for the focused widget (`EventCtx::send_key`).
+    pub fn inject_key(&mut self, event: crate::input::KeyEvent) {
+        self.injected.push_back(InjectedInput::Key(event));
+    }
+
+    /// Queues typed text for the focused widget; empty text is dropped.
+    pub fn inject_text(&mut self, text: &str) {
+        if !text.is_empty() {
+            self.injected
+                .push_back(InjectedInput::Text(text.to_owned()));
+        }
+    }
+
     pub fn pointer(&self, id: PointerId) -> Option<&PointerState> {
         self.pointers.iter().find(|p| p.id == id)
     }

@@ -299,20 +299,14 @@ impl EventCtx<'_> {
     /// so pressing the keyboard does not take the focus away. At most 64
     /// events per input call are fed; more are dropped.
     pub fn send_key(&mut self, event: KeyEvent) {
-        self.state
-            .injected
-            .push_back(crate::input::state::InjectedInput::Key(event));
+        self.state.inject_key(event);
     }
 
     /// Sends typed text to the focused widget, as if the host had called
     /// [`Ui::text_event`](crate::Ui::text_event) right after this input
     /// call (see [`send_key`](Self::send_key)). Empty text is ignored.
     pub fn send_text(&mut self, text: &str) {
-        if !text.is_empty() {
-            self.state
-                .injected
-                .push_back(crate::input::state::InjectedInput::Text(text.to_owned()));
-        }
+        self.state.inject_text(text);
     }
 
     /// Gives up keyboard focus if this widget has it.
@@ -558,18 +552,12 @@ impl AnimCtx<'_> {
     /// on-surface keyboard); fed when [`Ui::advance`](crate::Ui::advance)
     /// has run every frame callback.
     pub fn send_key(&mut self, event: KeyEvent) {
-        self.state
-            .injected
-            .push_back(crate::input::state::InjectedInput::Key(event));
+        self.state.inject_key(event);
     }
 
     /// [`EventCtx::send_text`] from an animation frame.
     pub fn send_text(&mut self, text: &str) {
-        if !text.is_empty() {
-            self.state
-                .injected
-                .push_back(crate::input::state::InjectedInput::Text(text.to_owned()));
-        }
+        self.state.inject_text(text);
     }
 
     /// Whether widgets animate (see [`Motion`]).

@@ -22,6 +22,10 @@ use diegetic::{MeshError, MeshSurface, Ray, SurfaceRaycaster};
 
 use crate::common::{half, wild_f32};
 
+#[path = "../support/point_triangle.rs"]
+mod point_triangle;
+use point_triangle::point_triangle_distance;
+
 #[derive(Debug)]
 struct Input {
     positions: Vec<Vec3>,
@@ -298,33 +302,6 @@ fn project_check(mesh: &MeshSurface, tris: &[[Vec3; 3]], input: &Input, q: Vec3)
             hit.distance
         );
     }
-}
-
-/// Distance from `p` to a triangle in f64: the plane's foot point when
-/// inside, else the nearest edge.
-fn point_triangle_distance(p: DVec3, a: DVec3, b: DVec3, c: DVec3) -> f64 {
-    let seg = |x: DVec3, y: DVec3| {
-        let d = y - x;
-        let l = d.length_squared();
-        let t = if l > 0.0 {
-            ((p - x).dot(d) / l).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        (x + d * t).distance(p)
-    };
-    let (e1, e2, r) = (b - a, c - a, p - a);
-    let (g11, g12, g22) = (e1.dot(e1), e1.dot(e2), e2.dot(e2));
-    let det = g11 * g22 - g12 * g12;
-    if det > 0.0 {
-        let (r1, r2) = (r.dot(e1), r.dot(e2));
-        let u = (g22 * r1 - g12 * r2) / det;
-        let v = (g11 * r2 - g12 * r1) / det;
-        if u >= 0.0 && v >= 0.0 && u + v <= 1.0 {
-            return (e1 * u + e2 * v).distance(r);
-        }
-    }
-    seg(a, b).min(seg(b, c)).min(seg(c, a))
 }
 
 // ----- mirror oracle: the library's f32 arithmetic, no BVH -------------------

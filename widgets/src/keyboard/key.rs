@@ -59,35 +59,42 @@ impl KeyCap {
         )
     }
 
-    /// Types (or sends) what the key stands for, through the same path as
-    /// a physical keyboard.
-    fn fire(&self, send_text: &mut dyn FnMut(&str), send_key: &mut dyn FnMut(KeyEvent)) {
+    /// What the key sends, through the same path as a physical keyboard:
+    /// text for characters and Space, a press and a release for keys.
+    fn outputs(&self, repeat: bool) -> Vec<Output> {
         match self.kind {
-            KeyKind::Key(k) => {
-                send_key(KeyEvent::press(k));
-                send_key(KeyEvent::release(k));
-            }
+            KeyKind::Key(k) => vec![
+                Output::Key(KeyEvent {
+                    repeat,
+                    ..KeyEvent::press(k)
+                }),
+                Output::Key(KeyEvent {
+                    repeat,
+                    ..KeyEvent::release(k)
+                }),
+            ],
             KeyKind::Char(_) | KeyKind::Space => {
-                if let Some(t) = &self.output {
-                    send_text(t);
-                }
+                self.output.iter().cloned().map(Output::Text).collect()
             }
-            KeyKind::Shift | KeyKind::Page(_) => {}
+            KeyKind::Shift | KeyKind::Page(_) => Vec::new(),
         }
     }
 
     fn press(&mut self, cx: &mut EventCtx<'_>) {
-        let mut texts: Vec<String> = Vec::new();
-        let mut keys: Vec<KeyEvent> = Vec::new();
-        self.fire(&mut |t| texts.push(t.to_owned()), &mut |k| keys.push(k));
-        for t in &texts {
-            cx.send_text(t);
-        }
-        for k in keys {
-            cx.send_key(k);
+        for out in self.outputs(false) {
+            match out {
+                Output::Text(t) => cx.send_text(&t),
+                Output::Key(k) => cx.send_key(k),
+            }
         }
         cx.send_message(self.owner, KeyPressed(self.slot));
     }
+}
+
+/// One thing a key sends.
+enum Output {
+    Text(String),
+    Key(KeyEvent),
 }
 
 impl Widget for KeyCap {
@@ -153,14 +160,11 @@ impl Widget for KeyCap {
         // few characters, not hundreds).
         let mut fired = 0;
         while elapsed >= next && fired < 4 {
-            let mut texts: Vec<String> = Vec::new();
-            let mut keys: Vec<KeyEvent> = Vec::new();
-            self.fire(&mut |t| texts.push(t.to_owned()), &mut |k| keys.push(k));
-            for t in &texts {
-                cx.send_text(t);
-            }
-            for k in keys {
-                cx.send_key(KeyEvent { repeat: true, ..k });
+            for out in self.outputs(true) {
+                match out {
+                    Output::Text(t) => cx.send_text(&t),
+                    Output::Key(k) => cx.send_key(k),
+                }
             }
             next += REPEAT_INTERVAL;
             fired += 1;
