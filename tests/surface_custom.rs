@@ -41,6 +41,9 @@ enum Bug {
     /// A collider a little smaller than the render mesh: rays near the
     /// border slip past.
     ShrunkCollider,
+    /// `project` answers with the query point itself (distance 0) instead
+    /// of the nearest surface point.
+    ProjectIsQuery,
 }
 
 /// An indexed triangle mesh, ray cast by brute force.
@@ -133,6 +136,18 @@ impl SurfaceRaycaster for HostMesh {
         }
         self.index.locate(uv, &self.positions)
     }
+
+    fn project(&self, point: Vec3, max_distance: f32) -> Option<SurfaceHit> {
+        if self.bug != Bug::ProjectIsQuery || !point.is_finite() || !(max_distance >= 0.0) {
+            return None;
+        }
+        let down = self.cast(&Ray::new(point + Vec3::Z * 10.0, -Vec3::Z))?;
+        Some(SurfaceHit {
+            position: point,
+            distance: 0.0,
+            ..down
+        })
+    }
 }
 
 fn cylinder_mesh() -> (Vec<Vec3>, Vec<Vec2>, Vec<u32>) {
@@ -206,6 +221,11 @@ fn a_panic_on_a_nan_ray_is_reported_not_propagated() {
 #[test]
 fn a_collider_smaller_than_the_canvas_is_caught_at_the_edges() {
     assert_caught(Bug::ShrunkCollider, Property::Edge);
+}
+
+#[test]
+fn a_project_that_answers_the_query_point_is_caught() {
+    assert_caught(Bug::ProjectIsQuery, Property::Project);
 }
 
 #[test]

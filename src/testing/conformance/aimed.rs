@@ -18,6 +18,18 @@ enum Side {
 impl Kit<'_> {
     /// Invalid rays must miss and non-finite UVs must not locate.
     pub(super) fn invalid_inputs(&mut self) {
+        for (q, limit) in [
+            (Vec3::NAN, f32::INFINITY),
+            (Vec3::splat(f32::INFINITY), 1.0),
+            (Vec3::ZERO, -1.0),
+            (Vec3::ZERO, f32::NAN),
+        ] {
+            if let Some(h) = self.project(q, limit) {
+                self.report.fail(Property::Project, || {
+                    format!("project({q:?}, {limit}) answered {h:?} for bad input")
+                });
+            }
+        }
         let (nan, inf) = (f32::NAN, f32::INFINITY);
         let rays = [
             ("NaN origin", Vec3::new(nan, 0.0, 1.0), -Vec3::Z),
@@ -105,6 +117,41 @@ impl Kit<'_> {
             self.aimed(&ray, hit, &p, &frame, side);
         }
         self.grazing(&p, &frame, normal, reach);
+        self.projected(&p, &frame, normal);
+    }
+
+    /// `project` of a point a hair in front of the located point `p` (a
+    /// thousandth of the local size: nearer than any other part of an
+    /// ordinary surface) must come back to `p`. Skipped for raycasters
+    /// that never answer `project` (the default).
+    fn projected(&mut self, p: &SurfacePoint, frame: &Frame, normal: Vec3) {
+        let offset = 1e-3 * frame.size;
+        let q = p.position + normal * offset;
+        let Some(h) = self.project(q, f32::INFINITY) else {
+            if self.report.projected() > 0 {
+                self.report.fail(Property::Project, || {
+                    format!(
+                        "project({q:?}) just in front of uv {:?} answered None",
+                        p.uv
+                    )
+                });
+            }
+            return;
+        };
+        self.report.count_projected();
+        let slack = self.o.position_tolerance * frame.size;
+        let wrong_point = !(h.position.distance(p.position) <= slack);
+        let wrong_distance = !((h.distance - offset).abs() <= slack);
+        let wrong_side = self.o.unmirrored && !h.front_face;
+        if wrong_point || wrong_distance || wrong_side || !h.uv.is_finite() {
+            self.report.fail(Property::Project, || {
+                format!(
+                    "project({q:?}), {offset} in front of uv {:?} at {:?}, answered position {:?}, \
+                     distance {}, front_face {}",
+                    p.uv, p.position, h.position, h.distance, h.front_face
+                )
+            });
+        }
     }
 
     /// A ray aimed at the located point `p` from `side`.

@@ -37,7 +37,10 @@
 //!   not locate;
 //! - grazing rays and rays in the tangent plane give a miss or a consistent
 //!   hit; rays just inside the UV border hit, rays on and just past it give a
-//!   miss or a consistent hit.
+//!   miss or a consistent hit;
+//! - where `project` is implemented (it answers at least once), a point a
+//!   hair in front of each located point projects back onto it, with its
+//!   distance and `front_face`; bad input gets no answer.
 
 // `!(x <= tol)` is used on purpose: unlike `x > tol` it also fails NaN,
 // which is what a checker of untrusted answers needs.
@@ -181,6 +184,22 @@ impl Kit<'_> {
             Err(payload) => {
                 self.panicked(|| {
                     format!("cast({}) panicked: {}", show_ray(ray), message(&*payload))
+                });
+                None
+            }
+        }
+    }
+
+    fn project(&mut self, q: glam::Vec3, limit: f32) -> Option<SurfaceHit> {
+        if self.panics >= MAX_PANICS {
+            return None;
+        }
+        let surface = self.surface;
+        match catch_unwind(AssertUnwindSafe(|| surface.project(q, limit))) {
+            Ok(h) => h,
+            Err(payload) => {
+                self.panicked(|| {
+                    format!("project({q:?}, {limit}) panicked: {}", message(&*payload))
                 });
                 None
             }

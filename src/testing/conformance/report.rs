@@ -50,6 +50,10 @@ pub enum Property {
     /// A ray at a located point just inside the border of the UV region
     /// missed it, or a ray at or just past the border gave an inconsistent hit.
     Edge,
+    /// `project` (when implemented: it answered at least once) of a point
+    /// just in front of a located point did not return that point, its
+    /// distance, and `front_face`; or it answered for bad input.
+    Project,
 }
 
 impl Property {
@@ -72,6 +76,7 @@ impl Property {
             Property::InvalidInput => "invalid_input",
             Property::Grazing => "grazing",
             Property::Edge => "edge",
+            Property::Project => "project",
         }
     }
 
@@ -101,6 +106,9 @@ impl Property {
             Property::InvalidInput => "NaN rays from a lost tracker click things",
             Property::Grazing => "rays along the surface click at wrong places",
             Property::Edge => "clicks at the canvas border are lost or misplaced",
+            Property::Project => {
+                "fingertips (Panel::pointer_poke) press at the wrong place or not at all"
+            }
         }
     }
 }
@@ -133,6 +141,7 @@ pub struct Report {
     failures: Vec<Failure>,
     casts: u32,
     located: u32,
+    projected: u32,
     occluded: u32,
     /// The raycaster panicked too often to go on; later failures are ignored.
     stopped: bool,
@@ -167,6 +176,11 @@ impl Report {
     /// Number of sampled UVs `locate` answered.
     pub fn located(&self) -> u32 {
         self.located
+    }
+
+    /// Points `project` answered for (0 for a raycaster without `project`).
+    pub fn projected(&self) -> u32 {
+        self.projected
     }
 
     /// Rays that hit a nearer part of the surface than the point they aimed
@@ -204,6 +218,10 @@ impl Report {
 
     pub(crate) fn count_located(&mut self) {
         self.located += 1;
+    }
+
+    pub(crate) fn count_projected(&mut self) {
+        self.projected += 1;
     }
 
     pub(crate) fn count_occluded(&mut self) {
