@@ -138,7 +138,11 @@ impl SurfaceRaycaster for HostMesh {
     }
 
     fn project(&self, point: Vec3, max_distance: f32) -> Option<SurfaceHit> {
-        if self.bug != Bug::ProjectIsQuery || !point.is_finite() || !(max_distance >= 0.0) {
+        if self.bug != Bug::ProjectIsQuery
+            || !point.is_finite()
+            || max_distance.is_nan()
+            || max_distance < 0.0
+        {
             return None;
         }
         let down = self.cast(&Ray::new(point + Vec3::Z * 10.0, -Vec3::Z))?;
