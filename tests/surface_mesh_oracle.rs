@@ -548,4 +548,12 @@ fn mesh_project_reports_the_point_like_locate_and_its_side() {
     assert!(surface.project(Vec3::NAN, 1.0).is_none());
     assert!(surface.project(above, f32::NAN).is_none());
     assert!(surface.project(above, -1.0).is_none());
+    // So far out that the distance overflows f32: no answer rather than an
+    // infinite one (a fuzz finding).
+    let far = Vec3::new(3e38, -3e38, 3e38);
+    assert!(
+        surface
+            .project(far, f32::INFINITY)
+            .is_none_or(|h| h.distance.is_finite())
+    );
 }

@@ -150,6 +150,13 @@ impl SurfaceHit {
         }
     }
 
+    /// Whether this [`projected`](Self::projected) answer may be returned by
+    /// `project` with the limit `max_distance`: finite (a query far out in
+    /// f32's range can put the distance past it) and within the limit.
+    pub(crate) fn answers_within(&self, max_distance: f32) -> bool {
+        self.distance.is_finite() && self.distance <= max_distance && self.position.is_finite()
+    }
+
     /// Builds a hit from a surface point reached along `ray` at `distance`.
     pub(crate) fn from_point(point: SurfacePoint, ray: &Ray, distance: f32) -> SurfaceHit {
         let front_face = ray.direction().dot(point.normal) < 0.0;

@@ -240,5 +240,5 @@ pub(crate) fn project_placed(
     let local = surface.project(p.point_to_local(point), max_distance / sigma)?;
     let world = p.surface_point_to_world(local.point());
     let hit = SurfaceHit::projected(world, point);
-    (hit.distance <= max_distance && hit.position.is_finite()).then_some(hit)
+    hit.answers_within(max_distance).then_some(hit)
 }

@@ -166,7 +166,7 @@ impl SurfaceRaycaster for QuadSurface {
         let (ue, ve) = (corner(Vec2::X) - o, corner(Vec2::Y) - o);
         let uv = nearest_on_parallelogram(point - o, ue, ve);
         let hit = SurfaceHit::projected(self.common.place(self.local(uv)), point);
-        (hit.distance <= max_distance && hit.position.is_finite()).then_some(hit)
+        hit.answers_within(max_distance).then_some(hit)
     }
 }
 

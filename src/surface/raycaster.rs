@@ -52,7 +52,8 @@ pub trait SurfaceRaycaster {
 
     /// The point of the surface nearest to the world-space `point`, when one
     /// lies within `max_distance` world units of it (`f32::INFINITY`: no
-    /// limit); `None` otherwise, and for non-finite input. Never panics.
+    /// limit); `None` otherwise, for non-finite input, and where the
+    /// distance would not be finite in f32. Never panics.
     ///
     /// The answer is a [`SurfaceHit`] whose `position`, `normal`, `uv`,
     /// `dpdu`, `dpdv`, `triangle` and `barycentric` describe the nearest

@@ -145,7 +145,7 @@ impl ShapeCommon {
             uv = best.1;
         }
         let hit = SurfaceHit::projected(self.place(local(uv)), point);
-        (hit.distance <= max_distance && hit.position.is_finite()).then_some(hit)
+        hit.answers_within(max_distance).then_some(hit)
     }
 }
 

@@ -96,7 +96,7 @@ impl HeightField {
         let mut hit = SurfaceHit::projected(p, point);
         // The side follows the exact surface, as for casts.
         hit.front_face = (point - p.position).dot(p.dpdv.cross(p.dpdu)) >= 0.0;
-        (hit.distance <= max_distance && hit.position.is_finite()).then_some(hit)
+        hit.answers_within(max_distance).then_some(hit)
     }
 }
 

@@ -303,9 +303,7 @@ impl SurfaceRaycaster for MeshSurface {
         let found = self.bvh.nearest(q, max_distance, sigma, &metric)?;
         let surface_point =
             self.point_from(found.triangle, found.corners, found.uvs, found.barycentric);
-        surface_point
-            .position
-            .is_finite()
-            .then(|| SurfaceHit::projected(surface_point, point))
+        let hit = SurfaceHit::projected(surface_point, point);
+        hit.answers_within(max_distance).then_some(hit)
     }
 }
