@@ -43,7 +43,7 @@ impl ParrySurface {
         let vertices = positions.iter().map(|p| to_parry(*p)).collect();
         let collider = parry3d::shape::TriMesh::new(vertices, triangles.clone())
             .map_err(|e| format!("parry3d rejected the mesh: {e:?}"))?;
-        Ok(ParrySurface {
+        Ok(Self {
             collider,
             positions,
             uvs,

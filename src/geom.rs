@@ -17,14 +17,14 @@ pub struct Size {
 
 impl Size {
     /// The empty size.
-    pub const ZERO: Size = Size {
+    pub const ZERO: Self = Self {
         width: 0.0,
         height: 0.0,
     };
 
     /// A size of `width × height` texels.
-    pub const fn new(width: f32, height: f32) -> Size {
-        Size { width, height }
+    pub const fn new(width: f32, height: f32) -> Self {
+        Self { width, height }
     }
 
     /// The size as a vector `(width, height)`.
@@ -46,27 +46,27 @@ pub struct Rect {
 
 impl Rect {
     /// The empty rect at the origin.
-    pub const ZERO: Rect = Rect {
+    pub const ZERO: Self = Self {
         min: Vec2::ZERO,
         max: Vec2::ZERO,
     };
 
     /// A rect from its top-left corner and size, texels.
-    pub fn new(x: f32, y: f32, width: f32, height: f32) -> Rect {
-        Rect {
+    pub fn new(x: f32, y: f32, width: f32, height: f32) -> Self {
+        Self {
             min: Vec2::new(x, y),
             max: Vec2::new(x + width, y + height),
         }
     }
 
     /// A rect from two corners, texels.
-    pub fn from_min_max(min: Vec2, max: Vec2) -> Rect {
-        Rect { min, max }
+    pub fn from_min_max(min: Vec2, max: Vec2) -> Self {
+        Self { min, max }
     }
 
     /// A rect from its top-left corner and a [`Size`].
-    pub fn from_origin_size(origin: Vec2, size: Size) -> Rect {
-        Rect {
+    pub fn from_origin_size(origin: Vec2, size: Size) -> Self {
+        Self {
             min: origin,
             max: origin + size.to_vec2(),
         }
@@ -112,51 +112,51 @@ impl Rect {
     }
 
     /// The overlap of two rects (may be empty).
-    pub fn intersect(&self, other: &Rect) -> Rect {
-        Rect {
+    pub fn intersect(&self, other: &Self) -> Self {
+        Self {
             min: self.min.max(other.min),
             max: self.max.min(other.max),
         }
     }
 
     /// True when the two rects share some area.
-    pub fn intersects(&self, other: &Rect) -> bool {
+    pub fn intersects(&self, other: &Self) -> bool {
         !self.intersect(other).is_empty()
     }
 
     /// The smallest rect containing both; an empty operand is ignored.
-    pub fn union(&self, other: &Rect) -> Rect {
+    pub fn union(&self, other: &Self) -> Self {
         if self.is_empty() {
             return *other;
         }
         if other.is_empty() {
             return *self;
         }
-        Rect {
+        Self {
             min: self.min.min(other.min),
             max: self.max.max(other.max),
         }
     }
 
     /// The rect moved by `offset` texels.
-    pub fn translate(&self, offset: Vec2) -> Rect {
-        Rect {
+    pub fn translate(&self, offset: Vec2) -> Self {
+        Self {
             min: self.min + offset,
             max: self.max + offset,
         }
     }
 
     /// The rect grown by `amount` texels on every side (shrunk when negative).
-    pub fn inflate(&self, amount: f32) -> Rect {
-        Rect {
+    pub fn inflate(&self, amount: f32) -> Self {
+        Self {
             min: self.min - Vec2::splat(amount),
             max: self.max + Vec2::splat(amount),
         }
     }
 
     /// The smallest rect with integer corners that contains this one.
-    pub fn round_out(&self) -> Rect {
-        Rect {
+    pub fn round_out(&self) -> Self {
+        Self {
             min: self.min.floor(),
             max: self.max.ceil(),
         }

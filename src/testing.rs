@@ -32,17 +32,17 @@ pub struct Harness {
 impl Harness {
     /// A harness for a canvas of `canvas` texels with `root` as the base root,
     /// already updated.
-    pub fn new(canvas: Size, root: impl Widget) -> Harness {
+    pub fn new(canvas: Size, root: impl Widget) -> Self {
         let mut ui = Ui::new(canvas);
         ui.set_root(root);
         ui.update();
-        Harness { ui }
+        Self { ui }
     }
 
     /// A harness around an existing `Ui` (updated now).
-    pub fn from_ui(mut ui: Ui) -> Harness {
+    pub fn from_ui(mut ui: Ui) -> Self {
         ui.update();
-        Harness { ui }
+        Self { ui }
     }
 
     /// The UI.

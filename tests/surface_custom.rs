@@ -53,13 +53,13 @@ struct HostMesh {
 }
 
 impl HostMesh {
-    fn new((positions, uvs, indices): (Vec<Vec3>, Vec<Vec2>, Vec<u32>), bug: Bug) -> HostMesh {
+    fn new((positions, uvs, indices): (Vec<Vec3>, Vec<Vec2>, Vec<u32>), bug: Bug) -> Self {
         let index = UvIndex::new(&uvs, &indices).expect("valid buffers");
         let triangles = indices
             .chunks_exact(3)
             .map(|c| [c[0], c[1], c[2]])
             .collect();
-        HostMesh {
+        Self {
             positions,
             uvs,
             triangles,

@@ -80,7 +80,7 @@ struct Tex {
 }
 
 impl Tex {
-    fn new(w: u32, h: u32, f: impl Fn(u32, u32) -> [u8; 3]) -> Tex {
+    fn new(w: u32, h: u32, f: impl Fn(u32, u32) -> [u8; 3]) -> Self {
         let mut px = Vec::with_capacity((w * h * 4) as usize);
         for y in 0..h {
             for x in 0..w {
@@ -88,7 +88,7 @@ impl Tex {
                 px.extend_from_slice(&[r, g, b, 255]);
             }
         }
-        Tex { w, h, px }
+        Self { w, h, px }
     }
 
     fn texel(&self, x: i64, y: i64) -> [f32; 4] {

@@ -49,29 +49,27 @@ impl AccessAction {
     /// The action a request asks for; `None` for actions diegetic does not
     /// route and for requests missing the data their action needs.
     /// `ScrollIntoView` gets an empty rect here; the `Ui` fills it in.
-    pub fn from_request(request: &ActionRequest) -> Option<AccessAction> {
+    pub fn from_request(request: &ActionRequest) -> Option<Self> {
         use accesskit::Action as A;
         let text = || match &request.data {
             Some(ActionData::Value(v)) => Some(v.to_string()),
             _ => None,
         };
         Some(match request.action {
-            A::Click => AccessAction::Click,
-            A::Focus => AccessAction::Focus,
-            A::Blur => AccessAction::Blur,
-            A::Expand => AccessAction::Expand,
-            A::Collapse => AccessAction::Collapse,
-            A::Increment => AccessAction::Increment,
-            A::Decrement => AccessAction::Decrement,
+            A::Click => Self::Click,
+            A::Focus => Self::Focus,
+            A::Blur => Self::Blur,
+            A::Expand => Self::Expand,
+            A::Collapse => Self::Collapse,
+            A::Increment => Self::Increment,
+            A::Decrement => Self::Decrement,
             A::SetValue => match &request.data {
-                Some(ActionData::Value(v)) => AccessAction::SetValue(v.to_string()),
-                Some(ActionData::NumericValue(v)) if v.is_finite() => {
-                    AccessAction::SetNumericValue(*v)
-                }
+                Some(ActionData::Value(v)) => Self::SetValue(v.to_string()),
+                Some(ActionData::NumericValue(v)) if v.is_finite() => Self::SetNumericValue(*v),
                 _ => return None,
             },
-            A::ReplaceSelectedText => AccessAction::ReplaceSelectedText(text()?),
-            A::ScrollIntoView => AccessAction::ScrollIntoView { rect: Rect::ZERO },
+            A::ReplaceSelectedText => Self::ReplaceSelectedText(text()?),
+            A::ScrollIntoView => Self::ScrollIntoView { rect: Rect::ZERO },
             _ => return None,
         })
     }

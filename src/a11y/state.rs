@@ -30,7 +30,7 @@ pub(crate) struct AccessState {
 
 impl Default for AccessState {
     fn default() -> Self {
-        AccessState {
+        Self {
             tree_id: TreeId::ROOT,
             transform: None,
             name: None,

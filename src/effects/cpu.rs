@@ -21,7 +21,7 @@ pub struct CanvasRef<'a> {
 impl<'a> CanvasRef<'a> {
     /// Wraps `pixels` as a `width × height` texel image. Errors on a zero size
     /// or a length other than `width * height * 4`.
-    pub fn new(pixels: &'a [u8], width: u32, height: u32) -> Result<CanvasRef<'a>, CrtError> {
+    pub fn new(pixels: &'a [u8], width: u32, height: u32) -> Result<Self, CrtError> {
         if width == 0 || height == 0 {
             return Err(CrtError::EmptyCanvas);
         }

@@ -27,11 +27,11 @@ pub enum CrtError {
 impl fmt::Display for CrtError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            CrtError::EmptyCanvas => write!(f, "the canvas has zero width or height"),
-            CrtError::BufferSize { expected, actual } => {
+            Self::EmptyCanvas => write!(f, "the canvas has zero width or height"),
+            Self::BufferSize { expected, actual } => {
                 write!(f, "pixel buffer holds {actual} bytes, expected {expected}")
             }
-            CrtError::CanvasMismatch { frame, canvas } => write!(
+            Self::CanvasMismatch { frame, canvas } => write!(
                 f,
                 "frame resolved for a {}x{} canvas, got {}x{}",
                 frame.0, frame.1, canvas.0, canvas.1

@@ -88,7 +88,7 @@ impl CrtFrame {
     /// During a freeze ([`is_frozen`](Self::is_frozen)) every time-dependent
     /// value — displacement, grain, stripes, interference — is taken at the
     /// instant the freeze began, so the picture *and the warp* are the held frame.
-    pub fn new(crt: &Crt, time: f32, canvas: Size) -> CrtFrame {
+    pub fn new(crt: &Crt, time: f32, canvas: Size) -> Self {
         let t = if time.is_finite() {
             f64::from(time)
         } else {
@@ -119,7 +119,7 @@ impl CrtFrame {
         let stripe_count = sane(s.count, 0.0, 100_000.0);
         let n = &crt.noise;
 
-        CrtFrame {
+        Self {
             canvas: Vec2::new(cw, ch),
             inv_canvas: Vec2::new(1.0 / cw, 1.0 / ch),
             curvature: sane(crt.curvature, 0.0, 2.0),

@@ -104,13 +104,13 @@ pub struct Crt {
 
 impl Crt {
     /// No effect: the picture is the canvas (over black), the warp is the identity.
-    pub fn off() -> Crt {
-        Crt::default()
+    pub fn off() -> Self {
+        Self::default()
     }
 
     /// A gentle tube: slight curvature, faint scanlines and grain.
-    pub fn subtle() -> Crt {
-        Crt {
+    pub fn subtle() -> Self {
+        Self {
             curvature: 0.08,
             noise: Noise {
                 amount: 0.04,
@@ -123,56 +123,56 @@ impl Crt {
                 ..Stripes::default()
             },
             vignette: 0.25,
-            ..Crt::default()
+            ..Self::default()
         }
     }
 
     /// Paper step 1: barrel curvature alone (with the tube's vignette).
-    pub fn only_curvature() -> Crt {
-        Crt {
+    pub fn only_curvature() -> Self {
+        Self {
             curvature: 0.3,
             vignette: 0.35,
-            ..Crt::default()
+            ..Self::default()
         }
     }
 
     /// Paper step 2: pixelation alone.
-    pub fn only_pixelation() -> Crt {
-        Crt {
+    pub fn only_pixelation() -> Self {
+        Self {
             pixel_size: 8.0,
-            ..Crt::default()
+            ..Self::default()
         }
     }
 
     /// Paper step 3: animated grain and a rolling interference bar.
-    pub fn only_noise() -> Crt {
-        Crt {
+    pub fn only_noise() -> Self {
+        Self {
             noise: Noise {
                 amount: 0.3,
                 rate: 30.0,
                 interference: 0.35,
                 roll_speed: 0.3,
             },
-            ..Crt::default()
+            ..Self::default()
         }
     }
 
     /// Paper step 4: horizontal stripes alone.
-    pub fn only_stripes() -> Crt {
-        Crt {
+    pub fn only_stripes() -> Self {
+        Self {
             stripes: Stripes {
                 count: 96.0,
                 direction: StripeDirection::Horizontal,
                 intensity: 0.6,
                 speed: 1.5,
             },
-            ..Crt::default()
+            ..Self::default()
         }
     }
 
     /// Paper step 5: displaced bands and freeze periods.
-    pub fn only_displacement() -> Crt {
-        Crt {
+    pub fn only_displacement() -> Self {
+        Self {
             displacement: Displacement {
                 amplitude: 0.06,
                 rate: 5.0,
@@ -183,13 +183,13 @@ impl Crt {
                 period: 3.0,
                 duty: 0.2,
             },
-            ..Crt::default()
+            ..Self::default()
         }
     }
 
     /// Paper step 6: everything at once, a badly tuned old set.
-    pub fn broken_tv() -> Crt {
-        Crt {
+    pub fn broken_tv() -> Self {
+        Self {
             seed: 7,
             curvature: 0.28,
             pixel_size: 3.0,
@@ -221,14 +221,14 @@ impl Crt {
 
     /// The six steps of the paper's Figure 1, with short names:
     /// curvature, pixelation, noise, stripes, displacement (and freeze), combined.
-    pub fn paper_steps() -> [(&'static str, Crt); 6] {
+    pub fn paper_steps() -> [(&'static str, Self); 6] {
         [
-            ("curvature", Crt::only_curvature()),
-            ("pixelation", Crt::only_pixelation()),
-            ("noise", Crt::only_noise()),
-            ("stripes", Crt::only_stripes()),
-            ("displacement", Crt::only_displacement()),
-            ("combined", Crt::broken_tv()),
+            ("curvature", Self::only_curvature()),
+            ("pixelation", Self::only_pixelation()),
+            ("noise", Self::only_noise()),
+            ("stripes", Self::only_stripes()),
+            ("displacement", Self::only_displacement()),
+            ("combined", Self::broken_tv()),
         ]
     }
 }

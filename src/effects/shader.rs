@@ -45,7 +45,7 @@ impl CrtUniforms {
 
     /// Uniforms for rendering `frame` into an output of `out_width × out_height`
     /// pixels (each clamped to at least 1).
-    pub fn new(frame: &CrtFrame, out_width: u32, out_height: u32) -> CrtUniforms {
+    pub fn new(frame: &CrtFrame, out_width: u32, out_height: u32) -> Self {
         let ow = out_width.max(1) as f32;
         let oh = out_height.max(1) as f32;
         // The curved tube's rim is anti-aliased over about two output pixels.
@@ -56,7 +56,7 @@ impl CrtUniforms {
         } else {
             1e30
         };
-        CrtUniforms {
+        Self {
             canvas: [
                 frame.canvas.x,
                 frame.canvas.y,

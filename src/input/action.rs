@@ -32,8 +32,8 @@ pub struct CustomAction(Arc<dyn Any + Send + Sync>);
 
 impl CustomAction {
     /// Wraps any value.
-    pub fn new<T: Any + Send + Sync>(value: T) -> CustomAction {
-        CustomAction(Arc::new(value))
+    pub fn new<T: Any + Send + Sync>(value: T) -> Self {
+        Self(Arc::new(value))
     }
 
     /// The payload, if it is a `T`.

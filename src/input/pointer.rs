@@ -19,7 +19,7 @@ pub struct PointerOptions {
 
 impl Default for PointerOptions {
     fn default() -> Self {
-        PointerOptions {
+        Self {
             drag_threshold: 4.0,
             search_radius: 0.0,
         }
@@ -46,8 +46,8 @@ pub(crate) struct PointerState {
 }
 
 impl PointerState {
-    pub fn new(id: PointerId) -> PointerState {
-        PointerState {
+    pub fn new(id: PointerId) -> Self {
+        Self {
             id,
             options: PointerOptions::default(),
             hovered: None,

@@ -36,8 +36,8 @@ pub struct PopupOptions {
 
 impl PopupOptions {
     /// A popup below `anchor` that closes on an outside press.
-    pub fn anchored(anchor: Rect) -> PopupOptions {
-        PopupOptions {
+    pub fn anchored(anchor: Rect) -> Self {
+        Self {
             anchor,
             close: PopupClose::OnOutsidePress,
             match_anchor_width: false,
@@ -45,13 +45,13 @@ impl PopupOptions {
     }
 
     /// The same options with another close behaviour.
-    pub fn with_close(self, close: PopupClose) -> PopupOptions {
-        PopupOptions { close, ..self }
+    pub fn with_close(self, close: PopupClose) -> Self {
+        Self { close, ..self }
     }
 
     /// The same options, at least as wide as the anchor.
-    pub fn matching_anchor_width(self) -> PopupOptions {
-        PopupOptions {
+    pub fn matching_anchor_width(self) -> Self {
+        Self {
             match_anchor_width: true,
             ..self
         }

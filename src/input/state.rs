@@ -41,8 +41,8 @@ pub(crate) struct UiState {
 }
 
 impl UiState {
-    pub fn new(canvas: Size) -> UiState {
-        UiState {
+    pub fn new(canvas: Size) -> Self {
+        Self {
             canvas,
             canvas_changed: true,
             root: None,

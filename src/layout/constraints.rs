@@ -16,14 +16,14 @@ pub struct BoxConstraints {
 
 impl BoxConstraints {
     /// No limits: any size from zero to infinity.
-    pub const UNBOUNDED: BoxConstraints = BoxConstraints {
+    pub const UNBOUNDED: Self = Self {
         min: Size::ZERO,
         max: Size::new(f32::INFINITY, f32::INFINITY),
     };
 
     /// Constraints from bounds; sanitised so that `0 <= min <= max`, NaN
     /// becoming 0 (for `min`) or infinity (for `max`).
-    pub fn new(min: Size, max: Size) -> BoxConstraints {
+    pub fn new(min: Size, max: Size) -> Self {
         let fix_min = |v: f32| if v.is_finite() { v.max(0.0) } else { 0.0 };
         let fix_max = |v: f32, lo: f32| if v.is_nan() { f32::INFINITY } else { v.max(lo) };
         let min = Size::new(fix_min(min.width), fix_min(min.height));
@@ -31,28 +31,28 @@ impl BoxConstraints {
             fix_max(max.width, min.width),
             fix_max(max.height, min.height),
         );
-        BoxConstraints { min, max }
+        Self { min, max }
     }
 
     /// Exactly `size`.
-    pub fn tight(size: Size) -> BoxConstraints {
-        BoxConstraints::new(size, size)
+    pub fn tight(size: Size) -> Self {
+        Self::new(size, size)
     }
 
     /// Anything from zero up to `max`.
-    pub fn loose(max: Size) -> BoxConstraints {
-        BoxConstraints::new(Size::ZERO, max)
+    pub fn loose(max: Size) -> Self {
+        Self::new(Size::ZERO, max)
     }
 
     /// The same maxima with the minima dropped to zero.
-    pub fn loosen(&self) -> BoxConstraints {
-        BoxConstraints::new(Size::ZERO, self.max)
+    pub fn loosen(&self) -> Self {
+        Self::new(Size::ZERO, self.max)
     }
 
     /// Shrinks both bounds by `amount` texels per axis (for padding), never
     /// below zero.
-    pub fn shrink(&self, amount: Vec2) -> BoxConstraints {
-        BoxConstraints::new(
+    pub fn shrink(&self, amount: Vec2) -> Self {
+        Self::new(
             Size::new(self.min.width - amount.x, self.min.height - amount.y),
             Size::new(self.max.width - amount.x, self.max.height - amount.y),
         )
@@ -103,11 +103,11 @@ pub struct Insets {
 
 impl Insets {
     /// No insets.
-    pub const ZERO: Insets = Insets::uniform(0.0);
+    pub const ZERO: Self = Self::uniform(0.0);
 
     /// The same inset on all four sides.
-    pub const fn uniform(v: f32) -> Insets {
-        Insets {
+    pub const fn uniform(v: f32) -> Self {
+        Self {
             left: v,
             top: v,
             right: v,
@@ -116,8 +116,8 @@ impl Insets {
     }
 
     /// `h` on left and right, `v` on top and bottom.
-    pub const fn symmetric(h: f32, v: f32) -> Insets {
-        Insets {
+    pub const fn symmetric(h: f32, v: f32) -> Self {
+        Self {
             left: h,
             top: v,
             right: h,

@@ -39,7 +39,7 @@ impl UiCore {
             return;
         }
         let dt = clamp_dt(dt);
-        let UiCore { tree, st, anim, .. } = self;
+        let Self { tree, st, anim, .. } = self;
         anim.stack.clear();
         let roots = st.root.into_iter().chain(st.popups.iter().map(|p| p.root));
         for r in roots {

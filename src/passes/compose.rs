@@ -32,7 +32,7 @@ pub struct PaintOrder<'a> {
 }
 
 impl<'a> PaintOrder<'a> {
-    pub(crate) fn new(tree: &'a Tree, slots: &'a [PaintSlot]) -> PaintOrder<'a> {
+    pub(crate) fn new(tree: &'a Tree, slots: &'a [PaintSlot]) -> Self {
         PaintOrder { tree, slots }
     }
     /// The number of visible widgets.
@@ -114,7 +114,7 @@ pub struct PaintItem<'a> {
 }
 
 impl<'a> PaintItem<'a> {
-    fn of(tree: &'a Tree, slot: PaintSlot) -> Option<PaintItem<'a>> {
+    fn of(tree: &'a Tree, slot: PaintSlot) -> Option<Self> {
         Some(PaintItem {
             id: slot.id,
             layer: slot.layer,

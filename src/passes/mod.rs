@@ -86,8 +86,8 @@ pub(crate) struct UiCore {
 }
 
 impl UiCore {
-    pub(crate) fn new(canvas: Size) -> UiCore {
-        UiCore {
+    pub(crate) fn new(canvas: Size) -> Self {
+        Self {
             tree: Tree::default(),
             st: UiState::new(canvas),
             geo: compose::Geometry::default(),

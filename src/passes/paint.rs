@@ -47,8 +47,8 @@ pub(crate) struct Gfx {
 }
 
 impl Gfx {
-    pub fn new() -> Gfx {
-        Gfx {
+    pub fn new() -> Self {
+        Self {
             // Allocated at the first render, so UIs used only for input or
             // layout (and tests building thousands of them) cost no pixels.
             canvas: Canvas::default(),
@@ -100,7 +100,7 @@ impl UiCore {
                 self.gfx.dirty.add(r);
             }
         }
-        let UiCore {
+        let Self {
             tree,
             st,
             geo,
@@ -137,7 +137,7 @@ impl UiCore {
         self.update();
         let (w, h) = pixel_size(self.st.canvas);
         let _ = target.resize(w, h);
-        let UiCore {
+        let Self {
             tree,
             st,
             geo,

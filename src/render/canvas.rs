@@ -22,8 +22,8 @@ pub struct Canvas {
 
 impl Default for Canvas {
     /// An empty (zero-sized) canvas.
-    fn default() -> Canvas {
-        Canvas {
+    fn default() -> Self {
+        Self {
             pixmap: None,
             width: 0,
             height: 0,
@@ -35,8 +35,8 @@ impl Canvas {
     /// A transparent canvas of `width × height` texels.
     ///
     /// Errors with [`RenderError::TooLarge`] beyond [`MAX_CANVAS_SIDE`].
-    pub fn new(width: u32, height: u32) -> Result<Canvas, RenderError> {
-        let mut c = Canvas {
+    pub fn new(width: u32, height: u32) -> Result<Self, RenderError> {
+        let mut c = Self {
             pixmap: None,
             width: 0,
             height: 0,
@@ -145,7 +145,7 @@ pub struct PixelsMut<'a> {
 impl<'a> PixelsMut<'a> {
     /// Wraps `data` as `width × height` pixels; `None` when `data` is shorter
     /// than `width * height * 4` bytes.
-    pub fn new(data: &'a mut [u8], width: u32, height: u32) -> Option<PixelsMut<'a>> {
+    pub fn new(data: &'a mut [u8], width: u32, height: u32) -> Option<Self> {
         let need = (width as usize)
             .checked_mul(height as usize)?
             .checked_mul(4)?;
@@ -158,7 +158,7 @@ impl<'a> PixelsMut<'a> {
     }
 
     /// A view of a tiny-skia pixmap.
-    pub fn from_pixmap(pixmap: &'a mut tiny_skia::Pixmap) -> PixelsMut<'a> {
+    pub fn from_pixmap(pixmap: &'a mut tiny_skia::Pixmap) -> Self {
         let (width, height) = (pixmap.width(), pixmap.height());
         PixelsMut {
             data: pixmap.data_mut(),

@@ -21,25 +21,25 @@ pub struct Color {
 
 impl Color {
     /// Fully transparent black.
-    pub const TRANSPARENT: Color = Color::rgba(0, 0, 0, 0);
+    pub const TRANSPARENT: Self = Self::rgba(0, 0, 0, 0);
     /// Opaque black.
-    pub const BLACK: Color = Color::rgb(0, 0, 0);
+    pub const BLACK: Self = Self::rgb(0, 0, 0);
     /// Opaque white.
-    pub const WHITE: Color = Color::rgb(255, 255, 255);
+    pub const WHITE: Self = Self::rgb(255, 255, 255);
 
     /// A color from sRGB-encoded 8-bit channels and straight alpha.
-    pub const fn rgba(r: u8, g: u8, b: u8, a: u8) -> Color {
-        Color { r, g, b, a }
+    pub const fn rgba(r: u8, g: u8, b: u8, a: u8) -> Self {
+        Self { r, g, b, a }
     }
 
     /// An opaque color from sRGB-encoded 8-bit channels.
-    pub const fn rgb(r: u8, g: u8, b: u8) -> Color {
-        Color::rgba(r, g, b, 255)
+    pub const fn rgb(r: u8, g: u8, b: u8) -> Self {
+        Self::rgba(r, g, b, 255)
     }
 
     /// A color from a packed `0xRRGGBBAA` value.
-    pub const fn from_rgba_u32(rgba: u32) -> Color {
-        Color::rgba(
+    pub const fn from_rgba_u32(rgba: u32) -> Self {
+        Self::rgba(
             (rgba >> 24) as u8,
             (rgba >> 16) as u8,
             (rgba >> 8) as u8,
@@ -48,17 +48,17 @@ impl Color {
     }
 
     /// An opaque color from a packed `0xRRGGBB` value.
-    pub const fn from_rgb_u32(rgb: u32) -> Color {
-        Color::rgb((rgb >> 16) as u8, (rgb >> 8) as u8, rgb as u8)
+    pub const fn from_rgb_u32(rgb: u32) -> Self {
+        Self::rgb((rgb >> 16) as u8, (rgb >> 8) as u8, rgb as u8)
     }
 
     /// A color from sRGB-encoded channels in `0.0..=1.0` (clamped; NaN becomes 0).
-    pub fn from_rgba_f32(r: f32, g: f32, b: f32, a: f32) -> Color {
-        Color::rgba(unit_to_u8(r), unit_to_u8(g), unit_to_u8(b), unit_to_u8(a))
+    pub fn from_rgba_f32(r: f32, g: f32, b: f32, a: f32) -> Self {
+        Self::rgba(unit_to_u8(r), unit_to_u8(g), unit_to_u8(b), unit_to_u8(a))
     }
 
     /// Parses `#rgb`, `#rgba`, `#rrggbb` or `#rrggbbaa` (the `#` is optional).
-    pub fn from_hex(hex: &str) -> Result<Color, ParseColorError> {
+    pub fn from_hex(hex: &str) -> Result<Self, ParseColorError> {
         let digits = hex.strip_prefix('#').unwrap_or(hex);
         let mut nibbles = [0u8; 8];
         if digits.len() > 8 {
@@ -69,14 +69,14 @@ impl Color {
         }
         let n = &nibbles;
         match digits.len() {
-            3 => Ok(Color::rgb(n[0] * 17, n[1] * 17, n[2] * 17)),
-            4 => Ok(Color::rgba(n[0] * 17, n[1] * 17, n[2] * 17, n[3] * 17)),
-            6 => Ok(Color::rgb(
+            3 => Ok(Self::rgb(n[0] * 17, n[1] * 17, n[2] * 17)),
+            4 => Ok(Self::rgba(n[0] * 17, n[1] * 17, n[2] * 17, n[3] * 17)),
+            6 => Ok(Self::rgb(
                 n[0] << 4 | n[1],
                 n[2] << 4 | n[3],
                 n[4] << 4 | n[5],
             )),
-            8 => Ok(Color::rgba(
+            8 => Ok(Self::rgba(
                 n[0] << 4 | n[1],
                 n[2] << 4 | n[3],
                 n[4] << 4 | n[5],
@@ -87,14 +87,14 @@ impl Color {
     }
 
     /// The same color with its alpha multiplied by `opacity` (`0.0..=1.0`, clamped).
-    pub fn with_opacity(self, opacity: f32) -> Color {
+    pub fn with_opacity(self, opacity: f32) -> Self {
         let a = (f32::from(self.a) * clamp_unit(opacity) + 0.5) as u8;
-        Color { a, ..self }
+        Self { a, ..self }
     }
 
     /// The same color with alpha replaced.
-    pub const fn with_alpha(self, a: u8) -> Color {
-        Color { a, ..self }
+    pub const fn with_alpha(self, a: u8) -> Self {
+        Self { a, ..self }
     }
 
     /// True when alpha is 255.

@@ -26,8 +26,8 @@ pub struct PixelRect {
 
 impl PixelRect {
     /// A rect from its top-left texel and size.
-    pub const fn new(x: u32, y: u32, width: u32, height: u32) -> PixelRect {
-        PixelRect {
+    pub const fn new(x: u32, y: u32, width: u32, height: u32) -> Self {
+        Self {
             x,
             y,
             width,
@@ -61,7 +61,7 @@ impl PixelRect {
     }
 
     /// True when `other` lies entirely inside `self` (empty rects are inside anything).
-    pub fn contains_rect(&self, other: &PixelRect) -> bool {
+    pub fn contains_rect(&self, other: &Self) -> bool {
         other.is_empty()
             || (other.x >= self.x
                 && other.y >= self.y
@@ -70,25 +70,25 @@ impl PixelRect {
     }
 
     /// The overlap (empty when disjoint).
-    pub fn intersect(&self, other: &PixelRect) -> PixelRect {
+    pub fn intersect(&self, other: &Self) -> Self {
         let x0 = self.x.max(other.x);
         let y0 = self.y.max(other.y);
         let x1 = self.right().min(other.right());
         let y1 = self.bottom().min(other.bottom());
         if x1 <= x0 || y1 <= y0 {
-            PixelRect::default()
+            Self::default()
         } else {
-            PixelRect::new(x0, y0, x1 - x0, y1 - y0)
+            Self::new(x0, y0, x1 - x0, y1 - y0)
         }
     }
 
     /// True when the two share a texel.
-    pub fn intersects(&self, other: &PixelRect) -> bool {
+    pub fn intersects(&self, other: &Self) -> bool {
         !self.intersect(other).is_empty()
     }
 
     /// The bounding rect of both (an empty operand is ignored).
-    pub fn union(&self, other: &PixelRect) -> PixelRect {
+    pub fn union(&self, other: &Self) -> Self {
         if self.is_empty() {
             return *other;
         }
@@ -99,14 +99,14 @@ impl PixelRect {
         let y0 = self.y.min(other.y);
         let x1 = self.right().max(other.right());
         let y1 = self.bottom().max(other.bottom());
-        PixelRect::new(x0, y0, x1 - x0, y1 - y0)
+        Self::new(x0, y0, x1 - x0, y1 - y0)
     }
 
     /// The smallest texel rect covering `rect` (canvas texels), clamped to a
     /// `width × height` canvas. NaN / empty rects give an empty result.
-    pub fn from_rect_clamped(rect: Rect, width: u32, height: u32) -> PixelRect {
+    pub fn from_rect_clamped(rect: Rect, width: u32, height: u32) -> Self {
         if rect.is_empty() {
-            return PixelRect::default();
+            return Self::default();
         }
         let clampf = |v: f32, max: u32| -> u32 { v.clamp(0.0, max as f32) as u32 };
         let x0 = clampf(rect.min.x.floor(), width);
@@ -114,9 +114,9 @@ impl PixelRect {
         let x1 = clampf(rect.max.x.ceil(), width);
         let y1 = clampf(rect.max.y.ceil(), height);
         if x1 <= x0 || y1 <= y0 {
-            PixelRect::default()
+            Self::default()
         } else {
-            PixelRect::new(x0, y0, x1 - x0, y1 - y0)
+            Self::new(x0, y0, x1 - x0, y1 - y0)
         }
     }
 
@@ -146,13 +146,13 @@ impl DirtyRegion {
     pub const DEFAULT_MAX_RECTS: usize = 4;
 
     /// An empty region for a `width × height` canvas, with the default cap.
-    pub fn new(width: u32, height: u32) -> DirtyRegion {
-        DirtyRegion::with_max_rects(width, height, DirtyRegion::DEFAULT_MAX_RECTS)
+    pub fn new(width: u32, height: u32) -> Self {
+        Self::with_max_rects(width, height, Self::DEFAULT_MAX_RECTS)
     }
 
     /// An empty region keeping at most `max_rects` rects (at least 1).
-    pub fn with_max_rects(width: u32, height: u32, max_rects: usize) -> DirtyRegion {
-        DirtyRegion {
+    pub fn with_max_rects(width: u32, height: u32, max_rects: usize) -> Self {
+        Self {
             rects: SmallVec::new(),
             max_rects: max_rects.max(1),
             width,

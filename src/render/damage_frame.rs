@@ -19,7 +19,7 @@ pub struct Damage<'a> {
 }
 
 impl<'a> Damage<'a> {
-    pub(crate) fn new(canvas: &'a Canvas, rects: &'a [PixelRect]) -> Damage<'a> {
+    pub(crate) fn new(canvas: &'a Canvas, rects: &'a [PixelRect]) -> Self {
         Damage { canvas, rects }
     }
 

@@ -30,16 +30,16 @@ pub enum RenderError {
 impl fmt::Display for RenderError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            RenderError::TooLarge { width, height } => write!(
+            Self::TooLarge { width, height } => write!(
                 f,
                 "{width}x{height} texels exceeds the maximum of {} per side",
                 super::MAX_CANVAS_SIDE
             ),
-            RenderError::BadPixelData { expected, actual } => {
+            Self::BadPixelData { expected, actual } => {
                 write!(f, "pixel data has {actual} bytes, expected {expected}")
             }
-            RenderError::Png(msg) => write!(f, "png: {msg}"),
-            RenderError::Io(e) => write!(f, "io: {e}"),
+            Self::Png(msg) => write!(f, "png: {msg}"),
+            Self::Io(e) => write!(f, "io: {e}"),
         }
     }
 }
@@ -47,7 +47,7 @@ impl fmt::Display for RenderError {
 impl std::error::Error for RenderError {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
-            RenderError::Io(e) => Some(e),
+            Self::Io(e) => Some(e),
             _ => None,
         }
     }
@@ -55,6 +55,6 @@ impl std::error::Error for RenderError {
 
 impl From<std::io::Error> for RenderError {
     fn from(e: std::io::Error) -> Self {
-        RenderError::Io(e)
+        Self::Io(e)
     }
 }

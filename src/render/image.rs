@@ -42,7 +42,7 @@ impl ImageData {
         width: u32,
         height: u32,
         mut data: Vec<u8>,
-    ) -> Result<ImageData, RenderError> {
+    ) -> Result<Self, RenderError> {
         check(width, height, data.len())?;
         for px in data.chunks_exact_mut(4) {
             let a = px[3];
@@ -50,7 +50,7 @@ impl ImageData {
                 *c = (*c).min(a);
             }
         }
-        Ok(ImageData {
+        Ok(Self {
             width,
             height,
             data,
@@ -58,18 +58,14 @@ impl ImageData {
     }
 
     /// From straight-alpha sRGB RGBA8 bytes (what PNG decoders produce).
-    pub fn from_straight_rgba(
-        width: u32,
-        height: u32,
-        rgba: &[u8],
-    ) -> Result<ImageData, RenderError> {
+    pub fn from_straight_rgba(width: u32, height: u32, rgba: &[u8]) -> Result<Self, RenderError> {
         check(width, height, rgba.len())?;
         let mut data = Vec::with_capacity(rgba.len());
         for px in rgba.chunks_exact(4) {
             let p = tiny_skia::ColorU8::from_rgba(px[0], px[1], px[2], px[3]).premultiply();
             data.extend_from_slice(&[p.red(), p.green(), p.blue(), p.alpha()]);
         }
-        Ok(ImageData {
+        Ok(Self {
             width,
             height,
             data,
@@ -77,16 +73,16 @@ impl ImageData {
     }
 
     /// From a tiny-skia pixmap (already premultiplied).
-    pub fn from_pixmap(pixmap: tiny_skia::Pixmap) -> Result<ImageData, RenderError> {
+    pub fn from_pixmap(pixmap: tiny_skia::Pixmap) -> Result<Self, RenderError> {
         let (w, h) = (pixmap.width(), pixmap.height());
-        ImageData::from_premultiplied(w, h, pixmap.take())
+        Self::from_premultiplied(w, h, pixmap.take())
     }
 
     /// Decodes a PNG file's bytes.
-    pub fn decode_png(bytes: &[u8]) -> Result<ImageData, RenderError> {
+    pub fn decode_png(bytes: &[u8]) -> Result<Self, RenderError> {
         let p =
             tiny_skia::Pixmap::decode_png(bytes).map_err(|e| RenderError::Png(e.to_string()))?;
-        ImageData::from_pixmap(p)
+        Self::from_pixmap(p)
     }
 
     /// Width in pixels.

@@ -19,37 +19,37 @@ pub(crate) fn to_i32(v: f32) -> i32 {
 }
 
 impl IRect {
-    pub const EMPTY: IRect = IRect {
+    pub const EMPTY: Self = Self {
         x0: 0,
         y0: 0,
         x1: 0,
         y1: 0,
     };
 
-    pub fn new(x0: i32, y0: i32, x1: i32, y1: i32) -> IRect {
-        IRect { x0, y0, x1, y1 }
+    pub fn new(x0: i32, y0: i32, x1: i32, y1: i32) -> Self {
+        Self { x0, y0, x1, y1 }
     }
 
     pub fn is_empty(&self) -> bool {
         self.x1 <= self.x0 || self.y1 <= self.y0
     }
 
-    pub fn intersect(&self, o: &IRect) -> IRect {
-        let r = IRect {
+    pub fn intersect(&self, o: &Self) -> Self {
+        let r = Self {
             x0: self.x0.max(o.x0),
             y0: self.y0.max(o.y0),
             x1: self.x1.min(o.x1),
             y1: self.y1.min(o.y1),
         };
-        if r.is_empty() { IRect::EMPTY } else { r }
+        if r.is_empty() { Self::EMPTY } else { r }
     }
 
     /// The texels touched by `r` (floor of min, ceil of max); empty for NaN.
-    pub fn round_out(r: &Rect) -> IRect {
+    pub fn round_out(r: &Rect) -> Self {
         if r.is_empty() {
-            return IRect::EMPTY;
+            return Self::EMPTY;
         }
-        IRect::new(
+        Self::new(
             to_i32(r.min.x.floor()),
             to_i32(r.min.y.floor()),
             to_i32(r.max.x.ceil()),
@@ -58,17 +58,17 @@ impl IRect {
     }
 
     /// `r` with edges rounded to the nearest texel (clip / scissor semantics).
-    pub fn round(r: &Rect) -> IRect {
+    pub fn round(r: &Rect) -> Self {
         if r.is_empty() {
-            return IRect::EMPTY;
+            return Self::EMPTY;
         }
-        let v = IRect::new(
+        let v = Self::new(
             to_i32(r.min.x.round()),
             to_i32(r.min.y.round()),
             to_i32(r.max.x.round()),
             to_i32(r.max.y.round()),
         );
-        if v.is_empty() { IRect::EMPTY } else { v }
+        if v.is_empty() { Self::EMPTY } else { v }
     }
 
     pub fn to_rect(self) -> Rect {

@@ -46,7 +46,7 @@ pub struct CacheLimits {
 
 impl CacheLimits {
     /// The defaults listed on each field.
-    pub const DEFAULT: CacheLimits = CacheLimits {
+    pub const DEFAULT: Self = Self {
         glyph_bytes: 4 << 20,
         outline_bytes: 1 << 20,
         paint_scratch_bytes: 4 << 20,
@@ -57,7 +57,7 @@ impl CacheLimits {
 
 impl Default for CacheLimits {
     fn default() -> Self {
-        CacheLimits::DEFAULT
+        Self::DEFAULT
     }
 }
 

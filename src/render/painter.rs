@@ -64,7 +64,7 @@ impl<'a> Painter<'a> {
         origin: IVec2,
         text: &'a mut TextSystem,
         masks: &'a mut MaskScratch,
-    ) -> Painter<'a> {
+    ) -> Self {
         let w = target.width.min(i32::MAX as u32) as i32;
         let h = target.height.min(i32::MAX as u32) as i32;
         let rect = IRect::new(
@@ -149,7 +149,7 @@ impl<'a> Painter<'a> {
     }
 
     /// Runs `f` with `rect` pushed as a clip.
-    pub fn with_clip<R>(&mut self, rect: Rect, f: impl FnOnce(&mut Painter<'a>) -> R) -> R {
+    pub fn with_clip<R>(&mut self, rect: Rect, f: impl FnOnce(&mut Self) -> R) -> R {
         self.push_clip(rect);
         let r = f(self);
         self.pop_clip();

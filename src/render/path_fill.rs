@@ -52,8 +52,8 @@ impl std::fmt::Debug for MaskScratch {
 
 impl MaskScratch {
     /// Empty scratch; masks are allocated on first use.
-    pub fn new() -> MaskScratch {
-        MaskScratch::default()
+    pub fn new() -> Self {
+        Self::default()
     }
 
     /// Bytes held by the masks (at most 256 KiB + 16 KiB).

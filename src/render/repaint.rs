@@ -34,7 +34,7 @@ pub struct PaintScratch {
 
 impl Default for PaintScratch {
     fn default() -> Self {
-        PaintScratch {
+        Self {
             target: Vec::new(),
             limit: CacheLimits::DEFAULT.paint_scratch_bytes,
             masks: MaskScratch::default(),
@@ -44,8 +44,8 @@ impl Default for PaintScratch {
 
 impl PaintScratch {
     /// Empty scratch with the default limit.
-    pub fn new() -> PaintScratch {
-        PaintScratch::default()
+    pub fn new() -> Self {
+        Self::default()
     }
 
     /// Bytes currently reserved for the scratch target.

@@ -18,8 +18,8 @@ pub struct CornerRadii {
 
 impl CornerRadii {
     /// The same radius on every corner.
-    pub const fn all(r: f32) -> CornerRadii {
-        CornerRadii {
+    pub const fn all(r: f32) -> Self {
+        Self {
             top_left: r,
             top_right: r,
             bottom_right: r,
@@ -30,7 +30,7 @@ impl CornerRadii {
 
 impl From<f32> for CornerRadii {
     fn from(r: f32) -> Self {
-        CornerRadii::all(r)
+        Self::all(r)
     }
 }
 
@@ -63,7 +63,7 @@ fn sane_radius(r: f32, max: f32) -> f32 {
 
 impl RoundedBox {
     /// `None` for empty, inverted or non-finite boxes.
-    pub fn new(x0: f32, y0: f32, x1: f32, y1: f32, radii: CornerRadii) -> Option<RoundedBox> {
+    pub fn new(x0: f32, y0: f32, x1: f32, y1: f32, radii: CornerRadii) -> Option<Self> {
         if !(x0.is_finite() && y0.is_finite() && x1.is_finite() && y1.is_finite()) {
             return None;
         }
@@ -73,7 +73,7 @@ impl RoundedBox {
         let bx = (x1 - x0) * 0.5;
         let by = (y1 - y0) * 0.5;
         let max = bx.min(by);
-        Some(RoundedBox {
+        Some(Self {
             x0,
             y0,
             x1,

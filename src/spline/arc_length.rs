@@ -100,7 +100,7 @@ pub(crate) struct ArcTable {
 
 impl ArcTable {
     pub(crate) fn new(segments: &[CubicBezier<DVec3>]) -> Self {
-        let mut table = ArcTable {
+        let mut table = Self {
             pieces: Vec::with_capacity(segments.len() * 8),
             seg_first: Vec::with_capacity(segments.len() + 1),
             total: 0.0,

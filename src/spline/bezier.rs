@@ -37,7 +37,7 @@ pub struct CubicBezier<P> {
 impl<P: BezierPoint> CubicBezier<P> {
     /// A segment from its four control points.
     pub fn new(p0: P, p1: P, p2: P, p3: P) -> Self {
-        CubicBezier { p0, p1, p2, p3 }
+        Self { p0, p1, p2, p3 }
     }
 
     /// `P(x)` (eq. 9).
@@ -89,10 +89,7 @@ impl<P: BezierPoint> CubicBezier<P> {
         let d = lerp(a, b);
         let e = lerp(b, c);
         let m = lerp(d, e);
-        (
-            CubicBezier::new(self.p0, a, d, m),
-            CubicBezier::new(m, e, c, self.p3),
-        )
+        (Self::new(self.p0, a, d, m), Self::new(m, e, c, self.p3))
     }
 }
 

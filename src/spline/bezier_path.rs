@@ -46,7 +46,7 @@ impl<P: SplinePoint> BezierKnot<P> {
     /// A knot whose handles are computed ([`TangentMode::Auto`]).
     pub fn auto(position: P) -> Self {
         let zero = P::from_dvec3(DVec3::ZERO);
-        BezierKnot {
+        Self {
             position,
             in_handle: zero,
             out_handle: zero,
@@ -56,7 +56,7 @@ impl<P: SplinePoint> BezierKnot<P> {
 
     /// A smooth knot with mirrored handles (`in = −out`).
     pub fn mirrored(position: P, out_handle: P) -> Self {
-        BezierKnot {
+        Self {
             position,
             in_handle: out_handle * -1.0,
             out_handle,

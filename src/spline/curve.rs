@@ -117,7 +117,7 @@ impl<P: SplinePoint> Spline<P> {
         if !((table.total() as f32).is_finite()) {
             return Err(SplineError::OutOfRange);
         }
-        Ok(Spline {
+        Ok(Self {
             segments,
             wide,
             tree,

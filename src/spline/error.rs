@@ -26,17 +26,15 @@ pub enum SplineError {
 impl fmt::Display for SplineError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(match self {
-            SplineError::TooFewPoints => {
+            Self::TooFewPoints => {
                 "spline needs at least two distinct points (three for a closed curve)"
             }
-            SplineError::NonFinite => "spline input contains a NaN or infinite coordinate",
-            SplineError::LengthMismatch => "spline inputs that go together have different lengths",
-            SplineError::OutOfRange => {
+            Self::NonFinite => "spline input contains a NaN or infinite coordinate",
+            Self::LengthMismatch => "spline inputs that go together have different lengths",
+            Self::OutOfRange => {
                 "spline input is so large that its control points or length overflow f32"
             }
-            SplineError::Disconnected => {
-                "spline segment does not start where the previous one ends"
-            }
+            Self::Disconnected => "spline segment does not start where the previous one ends",
         })
     }
 }

@@ -59,7 +59,7 @@ impl SegmentTree {
                 .collect();
             levels.push(up);
         }
-        SegmentTree { levels }
+        Self { levels }
     }
 }
 

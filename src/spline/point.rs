@@ -62,7 +62,7 @@ impl SplinePoint for Vec2 {
         DVec3::new(self.x as f64, self.y as f64, 0.0)
     }
     fn from_dvec3(v: DVec3) -> Self {
-        Vec2::new(v.x as f32, v.y as f32)
+        Self::new(v.x as f32, v.y as f32)
     }
     fn is_finite_point(self) -> bool {
         self.is_finite()

@@ -49,7 +49,7 @@ impl CylinderSurface {
         arc_angle: f32,
         height: f32,
         facing: CylinderFacing,
-    ) -> Result<CylinderSurface, ShapeError> {
+    ) -> Result<Self, ShapeError> {
         if !all_finite(&[radius, arc_angle, height]) {
             return Err(ShapeError::NonFinite);
         }
@@ -59,7 +59,7 @@ impl CylinderSurface {
         if !(arc_angle > 0.0 && arc_angle <= TAU) {
             return Err(ShapeError::ArcOutOfRange);
         }
-        Ok(CylinderSurface {
+        Ok(Self {
             radius,
             arc_angle,
             height,
@@ -70,21 +70,21 @@ impl CylinderSurface {
 
     /// Places the panel with `model` (local → world). Errors:
     /// [`ShapeError::InvalidTransform`].
-    pub fn with_transform(mut self, model: Mat4) -> Result<CylinderSurface, ShapeError> {
+    pub fn with_transform(mut self, model: Mat4) -> Result<Self, ShapeError> {
         self.common.set_transform(model)?;
         Ok(self)
     }
 
     /// Which sides rays hit: [`HitFaces::Both`] (the default) or the front
     /// side only.
-    pub fn with_hit_faces(mut self, faces: HitFaces) -> CylinderSurface {
+    pub fn with_hit_faces(mut self, faces: HitFaces) -> Self {
         self.common.two_sided = faces.two_sided();
         self
     }
 
     /// Ignore hits farther than `max_distance` world units. Errors:
     /// [`ShapeError::NonFinite`] for NaN or negative values.
-    pub fn with_max_distance(mut self, max_distance: f32) -> Result<CylinderSurface, ShapeError> {
+    pub fn with_max_distance(mut self, max_distance: f32) -> Result<Self, ShapeError> {
         self.common.set_max_distance(max_distance)?;
         Ok(self)
     }

@@ -16,9 +16,9 @@ pub enum MeshData {
 impl fmt::Display for MeshData {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(match self {
-            MeshData::Positions => "position",
-            MeshData::Uvs => "uv",
-            MeshData::Normals => "normal",
+            Self::Positions => "position",
+            Self::Uvs => "uv",
+            Self::Normals => "normal",
         })
     }
 }
@@ -71,18 +71,18 @@ pub enum MeshError {
 impl fmt::Display for MeshError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
-            MeshError::UvCountMismatch { positions, uvs } => write!(
+            Self::UvCountMismatch { positions, uvs } => write!(
                 f,
                 "mesh has {positions} positions but {uvs} uvs (need one uv per position)"
             ),
-            MeshError::NormalCountMismatch { positions, normals } => write!(
+            Self::NormalCountMismatch { positions, normals } => write!(
                 f,
                 "mesh has {positions} positions but {normals} normals (need one normal per position)"
             ),
-            MeshError::IndexCountNotMultipleOf3 { count } => {
+            Self::IndexCountNotMultipleOf3 { count } => {
                 write!(f, "index count {count} is not a multiple of 3")
             }
-            MeshError::IndexOutOfRange {
+            Self::IndexOutOfRange {
                 at,
                 index,
                 vertex_count,
@@ -90,13 +90,13 @@ impl fmt::Display for MeshError {
                 f,
                 "index {index} at position {at} is out of range for {vertex_count} vertices"
             ),
-            MeshError::NonFinite { data, vertex } => {
+            Self::NonFinite { data, vertex } => {
                 write!(f, "{data} of vertex {vertex} is not finite")
             }
-            MeshError::InvalidTransform => {
+            Self::InvalidTransform => {
                 f.write_str("model transform is not finite or not invertible")
             }
-            MeshError::InvalidMaxDistance => f.write_str("max distance is NaN or negative"),
+            Self::InvalidMaxDistance => f.write_str("max distance is NaN or negative"),
         }
     }
 }
@@ -125,11 +125,11 @@ pub enum ShapeError {
 impl fmt::Display for ShapeError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(match self {
-            ShapeError::NonFinite => "surface parameter is not finite",
-            ShapeError::Degenerate => "surface has zero or negative size",
-            ShapeError::ArcOutOfRange => "cylinder arc angle must be in (0, 2π]",
-            ShapeError::RadiusTooSmall => "sphere radius is smaller than half the cap diagonal",
-            ShapeError::InvalidTransform => "placement transform is not finite or not invertible",
+            Self::NonFinite => "surface parameter is not finite",
+            Self::Degenerate => "surface has zero or negative size",
+            Self::ArcOutOfRange => "cylinder arc angle must be in (0, 2π]",
+            Self::RadiusTooSmall => "sphere radius is smaller than half the cap diagonal",
+            Self::InvalidTransform => "placement transform is not finite or not invertible",
         })
     }
 }

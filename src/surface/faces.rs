@@ -17,6 +17,6 @@ pub enum HitFaces {
 impl HitFaces {
     /// Whether back faces take hits.
     pub(crate) fn two_sided(self) -> bool {
-        self == HitFaces::Both
+        self == Self::Both
     }
 }

@@ -135,9 +135,9 @@ impl SurfaceHit {
     /// `distance` is `|query − position|` (world units) and `front_face`
     /// whether `query` lies on the front side of `point`'s normal (or on
     /// the surface).
-    pub fn projected(point: SurfacePoint, query: Vec3) -> SurfaceHit {
+    pub fn projected(point: SurfacePoint, query: Vec3) -> Self {
         let offset = query - point.position;
-        SurfaceHit {
+        Self {
             distance: offset.length(),
             position: point.position,
             normal: point.normal,
@@ -151,9 +151,9 @@ impl SurfaceHit {
     }
 
     /// Builds a hit from a surface point reached along `ray` at `distance`.
-    pub(crate) fn from_point(point: SurfacePoint, ray: &Ray, distance: f32) -> SurfaceHit {
+    pub(crate) fn from_point(point: SurfacePoint, ray: &Ray, distance: f32) -> Self {
         let front_face = ray.direction().dot(point.normal) < 0.0;
-        SurfaceHit {
+        Self {
             distance,
             position: point.position,
             normal: point.normal,

@@ -38,8 +38,8 @@ pub struct CanvasMapping {
 
 impl CanvasMapping {
     /// A canvas of `width × height` texels covering all of UV `[0,1]²`.
-    pub fn new(width: u32, height: u32) -> CanvasMapping {
-        CanvasMapping {
+    pub fn new(width: u32, height: u32) -> Self {
+        Self {
             size: Vec2::new(width as f32, height as f32),
             uv_min: Vec2::ZERO,
             uv_max: Vec2::ONE,
@@ -49,14 +49,14 @@ impl CanvasMapping {
 
     /// The canvas occupies the UV rectangle from `uv_min` to `uv_max` (UV space,
     /// in the surface's own convention; `min` has the smaller coordinates).
-    pub fn with_uv_rect(mut self, uv_min: Vec2, uv_max: Vec2) -> CanvasMapping {
+    pub fn with_uv_rect(mut self, uv_min: Vec2, uv_max: Vec2) -> Self {
         self.uv_min = uv_min;
         self.uv_max = uv_max;
         self
     }
 
     /// Which way the surface's UVs run (default [`UvOrigin::TopLeft`]).
-    pub fn with_uv_origin(mut self, origin: UvOrigin) -> CanvasMapping {
+    pub fn with_uv_origin(mut self, origin: UvOrigin) -> Self {
         self.origin = origin;
         self
     }

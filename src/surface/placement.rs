@@ -19,7 +19,7 @@ pub(crate) struct Placement {
 
 impl Placement {
     /// `None` when `model` has non-finite entries or is (numerically) singular.
-    pub(crate) fn new(model: Mat4) -> Option<Placement> {
+    pub(crate) fn new(model: Mat4) -> Option<Self> {
         if !model.is_finite() {
             return None;
         }
@@ -33,7 +33,7 @@ impl Placement {
         if !inverse.is_finite() || !normal.is_finite() {
             return None;
         }
-        Some(Placement {
+        Some(Self {
             model,
             inverse,
             linear,

@@ -30,7 +30,7 @@ impl QuadSurface {
     ///
     /// Errors: [`ShapeError::NonFinite`]; [`ShapeError::Degenerate`] when the
     /// edges are zero or parallel.
-    pub fn new(origin: Vec3, u_edge: Vec3, v_edge: Vec3) -> Result<QuadSurface, ShapeError> {
+    pub fn new(origin: Vec3, u_edge: Vec3, v_edge: Vec3) -> Result<Self, ShapeError> {
         if !(origin.is_finite() && u_edge.is_finite() && v_edge.is_finite()) {
             return Err(ShapeError::NonFinite);
         }
@@ -43,7 +43,7 @@ impl QuadSurface {
         {
             return Err(ShapeError::Degenerate);
         }
-        Ok(QuadSurface {
+        Ok(Self {
             origin,
             u_edge,
             v_edge,
@@ -66,7 +66,7 @@ impl QuadSurface {
         up: Vec3,
         width: f32,
         height: f32,
-    ) -> Result<QuadSurface, ShapeError> {
+    ) -> Result<Self, ShapeError> {
         if !(all_finite(&[width, height])
             && center.is_finite()
             && right.is_finite()
@@ -81,26 +81,26 @@ impl QuadSurface {
         let u = (up - r * up.dot(r)).normalize_or_zero();
         let u_edge = r * width;
         let v_edge = -u * height;
-        QuadSurface::new(center - u_edge * 0.5 - v_edge * 0.5, u_edge, v_edge)
+        Self::new(center - u_edge * 0.5 - v_edge * 0.5, u_edge, v_edge)
     }
 
     /// Places the quad with `model` (local → world). Errors:
     /// [`ShapeError::InvalidTransform`].
-    pub fn with_transform(mut self, model: Mat4) -> Result<QuadSurface, ShapeError> {
+    pub fn with_transform(mut self, model: Mat4) -> Result<Self, ShapeError> {
         self.common.set_transform(model)?;
         Ok(self)
     }
 
     /// Which sides rays hit: [`HitFaces::Both`] (the default) or the front
     /// side only.
-    pub fn with_hit_faces(mut self, faces: HitFaces) -> QuadSurface {
+    pub fn with_hit_faces(mut self, faces: HitFaces) -> Self {
         self.common.two_sided = faces.two_sided();
         self
     }
 
     /// Ignore hits farther than `max_distance` world units. Errors:
     /// [`ShapeError::NonFinite`] for NaN or negative values.
-    pub fn with_max_distance(mut self, max_distance: f32) -> Result<QuadSurface, ShapeError> {
+    pub fn with_max_distance(mut self, max_distance: f32) -> Result<Self, ShapeError> {
         self.common.set_max_distance(max_distance)?;
         Ok(self)
     }

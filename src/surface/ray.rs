@@ -18,7 +18,7 @@ pub struct Ray {
 impl Ray {
     /// A ray from `origin` (world units) towards `dir`. `dir` need not be unit
     /// length; it is normalised here, so hit distances are world units along it.
-    pub fn new(origin: Vec3, dir: Vec3) -> Ray {
+    pub fn new(origin: Vec3, dir: Vec3) -> Self {
         // Pre-scale by the largest component so huge or subnormal (but
         // non-zero, finite) directions normalise without overflow/underflow.
         let scale = dir.abs().max_element();
@@ -29,7 +29,7 @@ impl Ray {
             Vec3::ZERO
         };
         let valid = valid && direction.is_finite() && direction != Vec3::ZERO;
-        Ray {
+        Self {
             origin,
             direction: if valid { direction } else { Vec3::ZERO },
             valid,

@@ -25,7 +25,7 @@ pub(crate) struct ShapeCommon {
 
 impl Default for ShapeCommon {
     fn default() -> Self {
-        ShapeCommon {
+        Self {
             placement: None,
             two_sided: true,
             max_distance: f32::INFINITY,

@@ -34,7 +34,7 @@ impl SphereCapSurface {
     ///
     /// Errors: [`ShapeError::NonFinite`], [`ShapeError::Degenerate`] (sizes
     /// `<= 0`), [`ShapeError::RadiusTooSmall`].
-    pub fn new(width: f32, height: f32, radius: f32) -> Result<SphereCapSurface, ShapeError> {
+    pub fn new(width: f32, height: f32, radius: f32) -> Result<Self, ShapeError> {
         if !all_finite(&[width, height, radius]) {
             return Err(ShapeError::NonFinite);
         }
@@ -45,7 +45,7 @@ impl SphereCapSurface {
         if radius * radius < half_diag2 {
             return Err(ShapeError::RadiusTooSmall);
         }
-        Ok(SphereCapSurface {
+        Ok(Self {
             width,
             height,
             radius,
@@ -59,7 +59,7 @@ impl SphereCapSurface {
     ///
     /// Errors as for [`new`](Self::new); a bulge beyond the half diagonal is
     /// [`ShapeError::RadiusTooSmall`].
-    pub fn from_bulge(width: f32, height: f32, bulge: f32) -> Result<SphereCapSurface, ShapeError> {
+    pub fn from_bulge(width: f32, height: f32, bulge: f32) -> Result<Self, ShapeError> {
         if !all_finite(&[width, height, bulge]) {
             return Err(ShapeError::NonFinite);
         }
@@ -71,7 +71,7 @@ impl SphereCapSurface {
             return Err(ShapeError::RadiusTooSmall);
         }
         let radius = (half_diag2 + bulge * bulge) / (2.0 * bulge);
-        SphereCapSurface::new(width, height, radius)
+        Self::new(width, height, radius)
     }
 
     /// The sphere radius, world units.
@@ -81,21 +81,21 @@ impl SphereCapSurface {
 
     /// Places the screen with `model` (local → world). Errors:
     /// [`ShapeError::InvalidTransform`].
-    pub fn with_transform(mut self, model: Mat4) -> Result<SphereCapSurface, ShapeError> {
+    pub fn with_transform(mut self, model: Mat4) -> Result<Self, ShapeError> {
         self.common.set_transform(model)?;
         Ok(self)
     }
 
     /// Which sides rays hit: [`HitFaces::Both`] (the default) or the front
     /// side only.
-    pub fn with_hit_faces(mut self, faces: HitFaces) -> SphereCapSurface {
+    pub fn with_hit_faces(mut self, faces: HitFaces) -> Self {
         self.common.two_sided = faces.two_sided();
         self
     }
 
     /// Ignore hits farther than `max_distance` world units. Errors:
     /// [`ShapeError::NonFinite`] for NaN or negative values.
-    pub fn with_max_distance(mut self, max_distance: f32) -> Result<SphereCapSurface, ShapeError> {
+    pub fn with_max_distance(mut self, max_distance: f32) -> Result<Self, ShapeError> {
         self.common.set_max_distance(max_distance)?;
         Ok(self)
     }

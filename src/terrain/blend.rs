@@ -38,14 +38,14 @@ impl RoadBlendUniforms {
 
     /// Uniforms for an edge falloff of `falloff` world units; NaN, negative
     /// or zero falloff is a hard edge.
-    pub fn new(falloff: f32) -> RoadBlendUniforms {
+    pub fn new(falloff: f32) -> Self {
         let falloff = if falloff > 0.0 && falloff.is_finite() {
             falloff
         } else {
             0.0
         };
         let inv = if falloff > 0.0 { 1.0 / falloff } else { 1e30 };
-        RoadBlendUniforms {
+        Self {
             params: [falloff, inv, 0.0, 0.0],
         }
     }

@@ -44,26 +44,26 @@ pub enum TerrainError {
 impl fmt::Display for TerrainError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            TerrainError::TooSmall { columns, rows } => write!(
+            Self::TooSmall { columns, rows } => write!(
                 f,
                 "height field of {columns}x{rows} samples: at least 2x2 are needed"
             ),
-            TerrainError::LengthMismatch { expected, actual } => {
+            Self::LengthMismatch { expected, actual } => {
                 write!(f, "{actual} heights given, {expected} expected")
             }
-            TerrainError::TooLarge { columns, rows } => write!(
+            Self::TooLarge { columns, rows } => write!(
                 f,
                 "height field of {columns}x{rows} samples: at most {} are allowed",
                 super::HeightField::MAX_SAMPLES
             ),
-            TerrainError::NonFiniteHeight { index } => {
+            Self::NonFiniteHeight { index } => {
                 write!(f, "height {index} is NaN or infinite")
             }
-            TerrainError::BadGeometry => write!(
+            Self::BadGeometry => write!(
                 f,
                 "spacing must be finite and positive, origin and extent finite"
             ),
-            TerrainError::Png(e) => write!(f, "height map png: {e}"),
+            Self::Png(e) => write!(f, "height map png: {e}"),
         }
     }
 }

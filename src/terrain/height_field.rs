@@ -48,7 +48,7 @@ impl HeightField {
         spacing: f32,
         origin: Vec2,
         heights: &[f32],
-    ) -> Result<HeightField, TerrainError> {
+    ) -> Result<Self, TerrainError> {
         if columns < 2 || rows < 2 {
             return Err(TerrainError::TooSmall { columns, rows });
         }
@@ -81,7 +81,7 @@ impl HeightField {
         spacing: f32,
         origin: Vec2,
         mut f: impl FnMut(f32, f32) -> f32,
-    ) -> Result<HeightField, TerrainError> {
+    ) -> Result<Self, TerrainError> {
         if columns < 2 || rows < 2 {
             return Err(TerrainError::TooSmall { columns, rows });
         }
@@ -105,13 +105,13 @@ impl HeightField {
         spacing: f32,
         origin: Vec2,
         heights: Vec<f32>,
-    ) -> HeightField {
+    ) -> Self {
         let (min, max) = heights
             .iter()
             .fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), &h| {
                 (lo.min(h), hi.max(h))
             });
-        HeightField {
+        Self {
             columns,
             rows,
             spacing,
@@ -276,6 +276,6 @@ impl Terrain for HeightField {
 
     /// Inside the field's extent (see [`HeightField::contains`]).
     fn contains(&self, x: f32, z: f32) -> bool {
-        HeightField::contains(self, x, z)
+        Self::contains(self, x, z)
     }
 }

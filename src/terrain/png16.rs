@@ -24,7 +24,7 @@ impl HeightField {
         origin: Vec2,
         low: f32,
         high: f32,
-    ) -> Result<HeightField, TerrainError> {
+    ) -> Result<Self, TerrainError> {
         if !low.is_finite() || !high.is_finite() || !(high - low).is_finite() {
             return Err(TerrainError::BadGeometry);
         }
@@ -36,7 +36,7 @@ impl HeightField {
         let (columns, rows) = (header.width, header.height);
         // Before decoding, so a hostile header cannot make the decoder
         // allocate without bound.
-        if u64::from(columns) * u64::from(rows) > HeightField::MAX_SAMPLES {
+        if u64::from(columns) * u64::from(rows) > Self::MAX_SAMPLES {
             return Err(TerrainError::TooLarge { columns, rows });
         }
         let mut reader = decoder.read_info().map_err(png_err)?;
@@ -68,6 +68,6 @@ impl HeightField {
                 heights.push(low + (high - low) * (g / scale));
             }
         }
-        HeightField::new(columns, rows, spacing, origin, &heights)
+        Self::new(columns, rows, spacing, origin, &heights)
     }
 }

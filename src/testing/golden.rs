@@ -58,14 +58,14 @@ pub enum Mismatch {
 impl fmt::Display for Mismatch {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Mismatch::Missing => write!(f, "the reference PNG is missing"),
-            Mismatch::Unreadable(why) => write!(f, "the reference PNG is unreadable: {why}"),
-            Mismatch::Size { expected, actual } => write!(
+            Self::Missing => write!(f, "the reference PNG is missing"),
+            Self::Unreadable(why) => write!(f, "the reference PNG is unreadable: {why}"),
+            Self::Size { expected, actual } => write!(
                 f,
                 "size {}x{} differs from the reference's {}x{}",
                 actual.0, actual.1, expected.0, expected.1
             ),
-            Mismatch::Texels {
+            Self::Texels {
                 differing,
                 max_channel_diff,
             } => write!(
@@ -106,11 +106,11 @@ pub enum GoldenError {
 impl fmt::Display for GoldenError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            GoldenError::EmptyCanvas => write!(f, "a zero-sized canvas has no golden image"),
-            GoldenError::Write { path, message } => {
+            Self::EmptyCanvas => write!(f, "a zero-sized canvas has no golden image"),
+            Self::Write { path, message } => {
                 write!(f, "cannot write {}: {message}", path.display())
             }
-            GoldenError::Mismatch {
+            Self::Mismatch {
                 golden,
                 mismatch,
                 actual,
@@ -163,8 +163,8 @@ impl Golden {
     /// A check against the reference PNG at `path`: exact texels, blessing
     /// when [`BLESS_ENV`] is set, actual/diff images into
     /// [`default_output_dir`].
-    pub fn new(path: impl AsRef<Path>) -> Golden {
-        Golden {
+    pub fn new(path: impl AsRef<Path>) -> Self {
+        Self {
             path: path.as_ref().to_path_buf(),
             tolerance: 0,
             bless: std::env::var_os(BLESS_ENV).is_some(),
@@ -175,20 +175,20 @@ impl Golden {
     /// Accepts channel differences (0–255, per texel and channel) up to
     /// `tolerance`, for pictures whose float maths may round differently
     /// across machines.
-    pub fn with_tolerance(mut self, tolerance: u8) -> Golden {
+    pub fn with_tolerance(mut self, tolerance: u8) -> Self {
         self.tolerance = tolerance;
         self
     }
 
     /// Blesses (`true`) or compares (`false`) regardless of [`BLESS_ENV`].
-    pub fn with_bless(mut self, bless: bool) -> Golden {
+    pub fn with_bless(mut self, bless: bool) -> Self {
         self.bless = bless;
         self
     }
 
     /// Writes actual and diff images into `dir` instead of
     /// [`default_output_dir`].
-    pub fn with_output_dir(mut self, dir: impl AsRef<Path>) -> Golden {
+    pub fn with_output_dir(mut self, dir: impl AsRef<Path>) -> Self {
         self.output_dir = Some(dir.as_ref().to_path_buf());
         self
     }

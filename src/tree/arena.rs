@@ -66,7 +66,7 @@ pub(crate) const MAX_SLOTS: u32 = u32::MAX;
 
 impl Default for Tree {
     fn default() -> Self {
-        Tree {
+        Self {
             slots: Vec::new(),
             free: Vec::new(),
             len: 0,
@@ -93,7 +93,7 @@ pub(crate) struct DamageList {
 
 impl Default for DamageList {
     fn default() -> Self {
-        DamageList {
+        Self {
             rects: Vec::new(),
             limit: CacheLimits::DEFAULT.damage_rects,
         }

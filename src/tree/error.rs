@@ -48,19 +48,19 @@ pub enum TreeError {
 impl fmt::Display for TreeError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            TreeError::StaleId(id) => write!(f, "widget id {id} is stale or unknown"),
-            TreeError::NotAChild { parent, child } => {
+            Self::StaleId(id) => write!(f, "widget id {id} is stale or unknown"),
+            Self::NotAChild { parent, child } => {
                 write!(f, "widget {child} is not a child of {parent}")
             }
-            TreeError::WouldCycle(id) => write!(f, "moving {id} would make it its own ancestor"),
-            TreeError::IndexOutOfRange { index, len } => {
+            Self::WouldCycle(id) => write!(f, "moving {id} would make it its own ancestor"),
+            Self::IndexOutOfRange { index, len } => {
                 write!(f, "child index {index} out of range (len {len})")
             }
-            TreeError::Busy(id) => write!(f, "widget {id} is running its own handler"),
-            TreeError::NotFocusable(id) => write!(f, "widget {id} cannot take keyboard focus"),
-            TreeError::IsRoot(id) => write!(f, "widget {id} is a root"),
-            TreeError::ArenaFull => f.write_str("the widget arena has no slot left"),
-            TreeError::NotOwned(id) => {
+            Self::Busy(id) => write!(f, "widget {id} is running its own handler"),
+            Self::NotFocusable(id) => write!(f, "widget {id} cannot take keyboard focus"),
+            Self::IsRoot(id) => write!(f, "widget {id} is a root"),
+            Self::ArenaFull => f.write_str("the widget arena has no slot left"),
+            Self::NotOwned(id) => {
                 write!(
                     f,
                     "widget {id} is outside the handler's own subtree and popups"

@@ -19,7 +19,7 @@ pub struct WidgetMut<'a> {
 }
 
 impl<'a> WidgetMut<'a> {
-    pub(crate) fn new(tree: &'a mut Tree, id: WidgetId) -> Result<WidgetMut<'a>, TreeError> {
+    pub(crate) fn new(tree: &'a mut Tree, id: WidgetId) -> Result<Self, TreeError> {
         if tree.contains(id) {
             Ok(WidgetMut { tree, id })
         } else {

@@ -20,8 +20,8 @@ pub struct WidgetId {
 }
 
 impl WidgetId {
-    pub(crate) const fn new(index: u32, generation: u32) -> WidgetId {
-        WidgetId { index, generation }
+    pub(crate) const fn new(index: u32, generation: u32) -> Self {
+        Self { index, generation }
     }
 
     /// The arena slot index (reused after removal).

@@ -63,7 +63,7 @@ pub(crate) struct NodeState {
 
 impl Default for NodeState {
     fn default() -> Self {
-        NodeState {
+        Self {
             flags: WidgetFlags::default(),
             visible: true,
             enabled: true,

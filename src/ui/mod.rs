@@ -54,8 +54,8 @@ impl Ui {
     /// dimensions above [`MAX_CANVAS_SIDE`](crate::render::MAX_CANVAS_SIDE)
     /// are clamped to it. The pixel canvas ([`Ui::canvas`]) is
     /// `canvas` rounded up to whole texels, allocated at the first render.
-    pub fn new(canvas: Size) -> Ui {
-        Ui {
+    pub fn new(canvas: Size) -> Self {
+        Self {
             core: UiCore::new(sanitize_canvas(canvas)),
         }
     }

@@ -25,6 +25,6 @@ pub enum Motion {
 impl Motion {
     /// True for [`Motion::Animated`].
     pub fn is_animated(self) -> bool {
-        self == Motion::Animated
+        self == Self::Animated
     }
 }

@@ -45,12 +45,12 @@ pub struct Screen {
 
 impl Screen {
     /// Takes the first update (which must carry the tree info) and checks it.
-    pub fn new(ui: &mut Ui) -> Screen {
+    pub fn new(ui: &mut Ui) -> Self {
         let first = ui.accessibility_update().expect("first update");
         assert!(first.tree.is_some(), "first update carries the tree info");
         let n = first.nodes.len();
         assert_eq!(n, ui.len() + 1, "first update has every widget + the root");
-        let s = Screen {
+        let s = Self {
             tree: Tree::new(first, true),
             last_nodes: Some(n),
             changes: Changes::default(),

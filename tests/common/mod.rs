@@ -48,8 +48,8 @@ pub struct Probe {
 }
 
 impl Probe {
-    pub fn new(name: &'static str, w: f32, h: f32) -> Probe {
-        Probe {
+    pub fn new(name: &'static str, w: f32, h: f32) -> Self {
+        Self {
             name,
             size: Size::new(w, h),
             child_rects: Vec::new(),
@@ -66,8 +66,8 @@ impl Probe {
     }
 
     /// A clickable, focusable button-like probe.
-    pub fn button(name: &'static str, w: f32, h: f32) -> Probe {
-        let mut p = Probe::new(name, w, h);
+    pub fn button(name: &'static str, w: f32, h: f32) -> Self {
+        let mut p = Self::new(name, w, h);
         p.pointer = true;
         p.focus = true;
         p.handle_down = true;
@@ -75,17 +75,17 @@ impl Probe {
         p
     }
 
-    pub fn logged(mut self, log: &Log) -> Probe {
+    pub fn logged(mut self, log: &Log) -> Self {
         self.log = Some(log.clone());
         self
     }
 
-    pub fn children(mut self, rects: &[Rect]) -> Probe {
+    pub fn children(mut self, rects: &[Rect]) -> Self {
         self.child_rects = rects.to_vec();
         self
     }
 
-    pub fn hook(mut self, hook: impl FnMut(&mut EventCtx<'_>, &Ev) + Send + 'static) -> Probe {
+    pub fn hook(mut self, hook: impl FnMut(&mut EventCtx<'_>, &Ev) + Send + 'static) -> Self {
         self.hook = Some(Box::new(hook));
         self
     }

@@ -114,11 +114,11 @@ struct Scripted {
 }
 
 impl Scripted {
-    fn new(shared: &SharedRef) -> Scripted {
+    fn new(shared: &SharedRef) -> Self {
         let mut s = shared.borrow_mut();
         let tag = s.next_tag;
         s.next_tag += 1;
-        Scripted {
+        Self {
             tag,
             cols: 1 + (tag as u32 * 7 + 3) % 3,
             accepts_pointer: !tag.is_multiple_of(5),
@@ -158,7 +158,7 @@ impl Scripted {
                         PopupClose::Modal,
                     ][k as usize % 3];
                     let anchor = cx.rect();
-                    let w = Scripted::new(&self.shared);
+                    let w = Self::new(&self.shared);
                     let id = cx.open_popup(w, PopupOptions::anchored(anchor).with_close(close));
                     self.shared.borrow_mut().created.push(id);
                 }
@@ -172,7 +172,7 @@ impl Scripted {
                     }
                 }
                 Reaction::AddChild => {
-                    let w = Scripted::new(&self.shared);
+                    let w = Self::new(&self.shared);
                     let id = cx.add_child(w);
                     self.shared.borrow_mut().created.push(id);
                 }

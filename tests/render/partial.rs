@@ -58,7 +58,7 @@ fn image() -> ImageData {
 }
 
 impl W {
-    fn new(kind: Kind, hue: u8, size: Size) -> W {
+    fn new(kind: Kind, hue: u8, size: Size) -> Self {
         let text = match &kind {
             Kind::Text { size, text } => Some(CachedText::new(
                 text.clone(),
@@ -66,7 +66,7 @@ impl W {
             )),
             _ => None,
         };
-        W {
+        Self {
             kind,
             hue,
             size,

@@ -56,14 +56,14 @@ pub enum Continuity {
 impl Kind {
     pub fn continuity(self) -> Continuity {
         match self {
-            Kind::Natural | Kind::Clamped | Kind::Closed => Continuity::C2,
-            Kind::CatmullUniform | Kind::CatmullUniformClosed => Continuity::C1,
-            Kind::CatmullCentripetal | Kind::CatmullCentripetalClosed => Continuity::G1,
-            Kind::Hermite | Kind::HermiteClosed => Continuity::C1,
-            Kind::PathBroken => Continuity::C0,
-            Kind::PathAligned => Continuity::G1,
-            Kind::PathMirrored => Continuity::C1,
-            Kind::PathAuto | Kind::PathAutoClosed => Continuity::G1,
+            Self::Natural | Self::Clamped | Self::Closed => Continuity::C2,
+            Self::CatmullUniform | Self::CatmullUniformClosed => Continuity::C1,
+            Self::CatmullCentripetal | Self::CatmullCentripetalClosed => Continuity::G1,
+            Self::Hermite | Self::HermiteClosed => Continuity::C1,
+            Self::PathBroken => Continuity::C0,
+            Self::PathAligned => Continuity::G1,
+            Self::PathMirrored => Continuity::C1,
+            Self::PathAuto | Self::PathAutoClosed => Continuity::G1,
         }
     }
 
@@ -72,26 +72,26 @@ impl Kind {
     pub fn build<P: SplinePoint>(self, points: &[P], extra: &[P]) -> Spline<P> {
         let half = |p: P| p * 0.5;
         let r = match self {
-            Kind::Natural => Spline::natural(points),
-            Kind::Clamped => Spline::clamped(points, extra[0], extra[extra.len() - 1]),
-            Kind::Closed => Spline::closed(points),
-            Kind::CatmullUniform => Spline::catmull_rom(points, CatmullRom::Uniform, Closure::Open),
-            Kind::CatmullUniformClosed => {
+            Self::Natural => Spline::natural(points),
+            Self::Clamped => Spline::clamped(points, extra[0], extra[extra.len() - 1]),
+            Self::Closed => Spline::closed(points),
+            Self::CatmullUniform => Spline::catmull_rom(points, CatmullRom::Uniform, Closure::Open),
+            Self::CatmullUniformClosed => {
                 Spline::catmull_rom(points, CatmullRom::Uniform, Closure::Closed)
             }
-            Kind::CatmullCentripetal => {
+            Self::CatmullCentripetal => {
                 Spline::catmull_rom(points, CatmullRom::Centripetal, Closure::Open)
             }
-            Kind::CatmullCentripetalClosed => {
+            Self::CatmullCentripetalClosed => {
                 Spline::catmull_rom(points, CatmullRom::Centripetal, Closure::Closed)
             }
-            Kind::Hermite => Spline::hermite(points, extra, Closure::Open),
-            Kind::HermiteClosed => Spline::hermite(points, extra, Closure::Closed),
-            Kind::PathBroken | Kind::PathAligned | Kind::PathMirrored | Kind::PathAuto => {
+            Self::Hermite => Spline::hermite(points, extra, Closure::Open),
+            Self::HermiteClosed => Spline::hermite(points, extra, Closure::Closed),
+            Self::PathBroken | Self::PathAligned | Self::PathMirrored | Self::PathAuto => {
                 let mode = match self {
-                    Kind::PathBroken => TangentMode::Broken,
-                    Kind::PathAligned => TangentMode::Aligned,
-                    Kind::PathMirrored => TangentMode::Mirrored,
+                    Self::PathBroken => TangentMode::Broken,
+                    Self::PathAligned => TangentMode::Aligned,
+                    Self::PathMirrored => TangentMode::Mirrored,
                     _ => TangentMode::Auto,
                 };
                 let knots: Vec<_> = points
@@ -108,7 +108,7 @@ impl Kind {
                     .collect();
                 Spline::bezier_path(&knots, Closure::Open)
             }
-            Kind::PathAutoClosed => {
+            Self::PathAutoClosed => {
                 let knots: Vec<_> = points.iter().map(|&p| BezierKnot::auto(p)).collect();
                 Spline::bezier_path(&knots, Closure::Closed)
             }

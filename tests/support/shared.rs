@@ -12,13 +12,13 @@ pub struct Shared<T>(Arc<Mutex<T>>);
 
 impl<T> Clone for Shared<T> {
     fn clone(&self) -> Self {
-        Shared(self.0.clone())
+        Self(self.0.clone())
     }
 }
 
 impl<T> Shared<T> {
-    pub fn new(value: T) -> Shared<T> {
-        Shared(Arc::new(Mutex::new(value)))
+    pub fn new(value: T) -> Self {
+        Self(Arc::new(Mutex::new(value)))
     }
 
     /// The value (a failed assertion elsewhere may have poisoned the lock;
@@ -37,8 +37,8 @@ impl<T> Shared<T> {
 pub struct Counter(Arc<AtomicUsize>);
 
 impl Counter {
-    pub fn new(value: usize) -> Counter {
-        Counter(Arc::new(AtomicUsize::new(value)))
+    pub fn new(value: usize) -> Self {
+        Self(Arc::new(AtomicUsize::new(value)))
     }
 
     pub fn get(&self) -> usize {

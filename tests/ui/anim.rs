@@ -32,8 +32,8 @@ struct Ticker {
 const SQUARE: f32 = 4.0;
 
 impl Ticker {
-    fn new(seen: &Shared<Vec<f32>>, frames: u32) -> Ticker {
-        Ticker {
+    fn new(seen: &Shared<Vec<f32>>, frames: u32) -> Self {
+        Self {
             seen: seen.clone(),
             left: 0,
             frames,

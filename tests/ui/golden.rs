@@ -59,8 +59,8 @@ struct Label {
 }
 
 impl Label {
-    fn new(text: &str, style: TextStyle, color: u32) -> Label {
-        Label {
+    fn new(text: &str, style: TextStyle, color: u32) -> Self {
+        Self {
             text: CachedText::new(text, style),
             color,
         }
@@ -91,8 +91,8 @@ struct Button {
 }
 
 impl Button {
-    fn new(text: &str) -> Button {
-        Button {
+    fn new(text: &str) -> Self {
+        Self {
             text: CachedText::new(text, TextStyle::sized(13.0).with_align(TextAlign::Center)),
             items: &[],
         }
@@ -159,8 +159,8 @@ struct List {
 }
 
 impl List {
-    fn new(items: &[&str]) -> List {
-        List {
+    fn new(items: &[&str]) -> Self {
+        Self {
             rows: items
                 .iter()
                 .map(|i| CachedText::new(*i, TextStyle::sized(13.0)))

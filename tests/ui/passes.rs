@@ -32,14 +32,14 @@ struct Cell {
 }
 
 impl Cell {
-    fn new(name: &'static str, log: &Log) -> Cell {
-        Cell {
+    fn new(name: &'static str, log: &Log) -> Self {
+        Self {
             name,
             log: log.clone(),
             hook: None,
         }
     }
-    fn on_click(mut self, hook: impl FnMut(&mut EventCtx<'_>, &str) + Send + 'static) -> Cell {
+    fn on_click(mut self, hook: impl FnMut(&mut EventCtx<'_>, &str) + Send + 'static) -> Self {
         self.hook = Some(Box::new(hook));
         self
     }

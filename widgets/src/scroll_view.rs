@@ -84,10 +84,10 @@ impl ScrollAxes {
     /// `[horizontal, vertical]`.
     fn flags(self) -> [bool; 2] {
         match self {
-            ScrollAxes::Vertical => [false, true],
-            ScrollAxes::Horizontal => [true, false],
-            ScrollAxes::Both => [true, true],
-            ScrollAxes::Neither => [false, false],
+            Self::Vertical => [false, true],
+            Self::Horizontal => [true, false],
+            Self::Both => [true, true],
+            Self::Neither => [false, false],
         }
     }
 }
@@ -123,8 +123,8 @@ pub struct ScrollView {
 
 impl ScrollView {
     /// A vertically scrolling view over `content`, in the default theme.
-    pub fn new(content: impl Widget) -> ScrollView {
-        ScrollView {
+    pub fn new(content: impl Widget) -> Self {
+        Self {
             theme: Theme::default(),
             axes: ScrollAxes::Vertical.flags(),
             pending: Some(Box::new(content)),
@@ -142,7 +142,7 @@ impl ScrollView {
     }
 
     /// Builder: the theme (scrollbar colours).
-    pub fn with_theme(mut self, theme: Theme) -> ScrollView {
+    pub fn with_theme(mut self, theme: Theme) -> Self {
         self.theme = theme;
         self
     }
@@ -150,13 +150,13 @@ impl ScrollView {
     /// Builder: the directions it scrolls in (default
     /// [`ScrollAxes::Vertical`]); content may be wider than the view along a
     /// horizontal axis, taller along a vertical one.
-    pub fn with_axes(mut self, axes: ScrollAxes) -> ScrollView {
+    pub fn with_axes(mut self, axes: ScrollAxes) -> Self {
         self.axes = axes.flags();
         self
     }
 
     /// Builder: bring `rect` (content texels) into view at the first layout.
-    pub fn with_reveal(mut self, rect: Rect) -> ScrollView {
+    pub fn with_reveal(mut self, rect: Rect) -> Self {
         self.reveal = Some(rect);
         self
     }

@@ -53,8 +53,8 @@ pub struct Theme {
 
 impl Theme {
     /// The default: a dark sci-fi terminal look (phosphor green on near-black).
-    pub fn dark() -> Theme {
-        Theme {
+    pub fn dark() -> Self {
+        Self {
             background: Color::from_rgb_u32(0x0b1410),
             surface: Color::from_rgb_u32(0x14281f),
             surface_hover: Color::from_rgb_u32(0x1d3b2d),
@@ -79,8 +79,8 @@ impl Theme {
     }
 
     /// A light theme for daylight scenes and bright cockpit displays.
-    pub fn light() -> Theme {
-        Theme {
+    pub fn light() -> Self {
+        Self {
             background: Color::from_rgb_u32(0xf2f4f7),
             surface: Color::from_rgb_u32(0xffffff),
             surface_hover: Color::from_rgb_u32(0xe6ecf5),
@@ -93,13 +93,13 @@ impl Theme {
             text_dim: Color::from_rgb_u32(0x6b7280),
             disabled: Color::from_rgb_u32(0xb8bec8),
             focus_ring: Color::from_rgb_u32(0xf59e0b),
-            ..Theme::dark()
+            ..Self::dark()
         }
     }
 }
 
 impl Default for Theme {
-    fn default() -> Theme {
-        Theme::dark()
+    fn default() -> Self {
+        Self::dark()
     }
 }

@@ -30,15 +30,15 @@ pub enum HostError {
 impl fmt::Display for HostError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            HostError::NoAdapter(e) => write!(f, "no Vulkan adapter: {e}"),
-            HostError::Device(e) => write!(f, "could not create a device: {e}"),
-            HostError::CanvasSize { expected, actual } => {
+            Self::NoAdapter(e) => write!(f, "no Vulkan adapter: {e}"),
+            Self::Device(e) => write!(f, "could not create a device: {e}"),
+            Self::CanvasSize { expected, actual } => {
                 write!(f, "canvas holds {actual} bytes, expected {expected}")
             }
-            HostError::BadSize { width, height } => {
+            Self::BadSize { width, height } => {
                 write!(f, "unsupported size {width}x{height}")
             }
-            HostError::Gpu(e) => write!(f, "GPU error: {e}"),
+            Self::Gpu(e) => write!(f, "GPU error: {e}"),
         }
     }
 }

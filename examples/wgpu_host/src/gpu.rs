@@ -27,7 +27,7 @@ pub struct GpuCrt {
 impl GpuCrt {
     /// Opens the first Vulkan adapter (a CPU one such as lavapipe is fine) and
     /// creates a `width × height` texel canvas texture, initially transparent.
-    pub fn new(width: u32, height: u32) -> Result<GpuCrt, HostError> {
+    pub fn new(width: u32, height: u32) -> Result<Self, HostError> {
         let (adapter_info, device, queue) = open_device("diegetic-crt")?;
         let max_size = device.limits().max_texture_dimension_2d;
         if width == 0 || height == 0 || width > max_size || height > max_size {
@@ -129,7 +129,7 @@ impl GpuCrt {
         if let Some(e) = block_on(scope.pop()) {
             return Err(HostError::Gpu(e.to_string()));
         }
-        Ok(GpuCrt {
+        Ok(Self {
             adapter_info,
             device,
             queue,

@@ -19,7 +19,7 @@ pub struct GpuRoadBlend {
 
 impl GpuRoadBlend {
     /// Opens the first Vulkan adapter and builds the pipeline.
-    pub fn new() -> Result<GpuRoadBlend, HostError> {
+    pub fn new() -> Result<Self, HostError> {
         let (adapter_info, device, queue) = open_device("diegetic-road-blend")?;
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
@@ -88,7 +88,7 @@ impl GpuRoadBlend {
             return Err(HostError::Gpu(e.to_string()));
         }
         let max_size = device.limits().max_texture_dimension_2d;
-        Ok(GpuRoadBlend {
+        Ok(Self {
             adapter_info,
             device,
             queue,

@@ -41,8 +41,8 @@ pub struct ArcPath {
 
 impl ArcPath {
     /// An arc of `radius` texels around `center` from `start_angle` through `sweep` radians.
-    pub fn new(center: Vec2, radius: f32, start_angle: f32, sweep: f32) -> ArcPath {
-        ArcPath {
+    pub fn new(center: Vec2, radius: f32, start_angle: f32, sweep: f32) -> Self {
+        Self {
             center,
             radius,
             start_angle,
@@ -51,8 +51,8 @@ impl ArcPath {
     }
 
     /// A full circle, clockwise on screen from `start_angle`.
-    pub fn circle(center: Vec2, radius: f32, start_angle: f32) -> ArcPath {
-        ArcPath::new(center, radius, start_angle, TAU)
+    pub fn circle(center: Vec2, radius: f32, start_angle: f32) -> Self {
+        Self::new(center, radius, start_angle, TAU)
     }
 
     fn valid(&self) -> bool {

@@ -24,8 +24,8 @@ pub struct CachedText {
 
 impl CachedText {
     /// A block showing `text` in `style`; nothing is computed until first use.
-    pub fn new(text: impl Into<String>, style: TextStyle) -> CachedText {
-        CachedText {
+    pub fn new(text: impl Into<String>, style: TextStyle) -> Self {
+        Self {
             text: text.into(),
             style,
             shaped: None,

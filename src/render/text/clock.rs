@@ -38,7 +38,7 @@ impl<K: Copy + Eq + Hash, V> ClockCache<K, V> {
 
     /// An empty cache holding at most `budget` bytes and `max_entries` entries.
     pub fn new(budget: usize, max_entries: usize) -> Self {
-        ClockCache {
+        Self {
             map: HashMap::default(),
             entries: Vec::new(),
             hand: 0,

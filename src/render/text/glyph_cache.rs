@@ -65,7 +65,7 @@ pub(crate) struct GlyphCache {
 impl Default for GlyphCache {
     fn default() -> Self {
         let limits = CacheLimits::default();
-        GlyphCache {
+        Self {
             cache: ClockCache::new(limits.glyph_bytes, usize::MAX),
             rasterizations: 0,
         }

@@ -79,8 +79,8 @@ pub struct TextLayout {
 
 impl TextLayout {
     /// An empty layout (no lines, zero size).
-    pub fn empty() -> TextLayout {
-        TextLayout {
+    pub fn empty() -> Self {
+        Self {
             font: FontId::DEFAULT,
             px: 0.0,
             glyphs: Vec::new(),

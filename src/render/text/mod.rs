@@ -51,7 +51,7 @@ pub struct FontId(pub u32);
 
 impl FontId {
     /// The first font loaded: DejaVu Sans with the `default-font` feature.
-    pub const DEFAULT: FontId = FontId(0);
+    pub const DEFAULT: Self = Self(0);
 }
 
 /// Font bytes that could not be loaded.
@@ -67,8 +67,8 @@ pub enum FontError {
 impl fmt::Display for FontError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            FontError::Invalid(msg) => write!(f, "invalid font data: {msg}"),
-            FontError::NoGlyphs => f.write_str("font has no glyphs"),
+            Self::Invalid(msg) => write!(f, "invalid font data: {msg}"),
+            Self::NoGlyphs => f.write_str("font has no glyphs"),
         }
     }
 }
@@ -102,16 +102,16 @@ impl fmt::Debug for TextSystem {
 
 impl Default for TextSystem {
     fn default() -> Self {
-        TextSystem::new()
+        Self::new()
     }
 }
 
 impl TextSystem {
     /// A text system with the default font loaded as [`FontId::DEFAULT`] (with
     /// the `default-font` feature; otherwise empty).
-    pub fn new() -> TextSystem {
+    pub fn new() -> Self {
         #[allow(unused_mut)]
-        let mut ts = TextSystem::without_fonts();
+        let mut ts = Self::without_fonts();
         #[cfg(feature = "default-font")]
         {
             static REGULAR: OnceLock<Option<Arc<fontdue::Font>>> = OnceLock::new();
@@ -124,8 +124,8 @@ impl TextSystem {
     }
 
     /// A text system with no fonts (text lays out empty until one is added).
-    pub fn without_fonts() -> TextSystem {
-        TextSystem {
+    pub fn without_fonts() -> Self {
+        Self {
             fonts: Vec::new(),
             font_data: Vec::new(),
             cache: GlyphCache::default(),
@@ -334,8 +334,8 @@ enum FontData {
 impl FontData {
     fn bytes(&self) -> &[u8] {
         match self {
-            FontData::Static(b) => b,
-            FontData::Shared(b) => b,
+            Self::Static(b) => b,
+            Self::Shared(b) => b,
         }
     }
 }

@@ -59,7 +59,7 @@ pub enum StartOffset {
 
 impl Default for StartOffset {
     fn default() -> Self {
-        StartOffset::Texels(0.0)
+        Self::Texels(0.0)
     }
 }
 
@@ -249,8 +249,8 @@ pub struct PathTextLayout {
 
 impl PathTextLayout {
     /// An empty layout.
-    pub fn empty() -> PathTextLayout {
-        PathTextLayout {
+    pub fn empty() -> Self {
+        Self {
             font: FontId::DEFAULT,
             px: 0.0,
             glyphs: Vec::new(),
@@ -727,11 +727,11 @@ fn quads_overlap(a: &[Vec2; 4], b: &[Vec2; 4]) -> bool {
 /// convention as [`TextPath::curvature_at_distance`]). Closed splines wrap.
 impl TextPath for crate::spline::Spline<Vec2> {
     fn length(&self) -> f32 {
-        crate::spline::Spline::length(self)
+        Self::length(self)
     }
 
     fn is_closed(&self) -> bool {
-        crate::spline::Spline::is_closed(self)
+        Self::is_closed(self)
     }
 
     fn point_and_tangent(&self, s: f32) -> (Vec2, Vec2) {
@@ -741,6 +741,6 @@ impl TextPath for crate::spline::Spline<Vec2> {
     }
 
     fn curvature_at_distance(&self, s: f32) -> f32 {
-        crate::spline::Spline::curvature_at_distance(self, s)
+        Self::curvature_at_distance(self, s)
     }
 }

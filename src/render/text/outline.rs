@@ -62,7 +62,7 @@ pub(crate) struct OutlineCache {
 
 impl Default for OutlineCache {
     fn default() -> Self {
-        OutlineCache {
+        Self {
             cache: ClockCache::new(CacheLimits::default().outline_bytes, MAX_OUTLINES),
             builds: 0,
         }

@@ -58,7 +58,7 @@ pub struct TextStyle {
 
 impl Default for TextStyle {
     fn default() -> Self {
-        TextStyle {
+        Self {
             font: FontId::DEFAULT,
             size: 16.0,
             line_height: 1.0,
@@ -72,10 +72,10 @@ impl Default for TextStyle {
 
 impl TextStyle {
     /// The default style at `size` texels.
-    pub fn sized(size: f32) -> TextStyle {
-        TextStyle {
+    pub fn sized(size: f32) -> Self {
+        Self {
             size,
-            ..TextStyle::default()
+            ..Self::default()
         }
     }
 
@@ -134,13 +134,13 @@ impl TextStyle {
 
     /// True when `other` needs new glyph shaping (font or size changed), as
     /// opposed to only re-wrapping.
-    pub(crate) fn shaping_differs(&self, other: &TextStyle) -> bool {
+    pub(crate) fn shaping_differs(&self, other: &Self) -> bool {
         self.font != other.font
             || self.effective_size().to_bits() != other.effective_size().to_bits()
     }
 
     /// Bitwise equality (NaN-safe) used for cache invalidation.
-    pub(crate) fn same_as(&self, other: &TextStyle) -> bool {
+    pub(crate) fn same_as(&self, other: &Self) -> bool {
         !self.shaping_differs(other)
             && self.line_height.to_bits() == other.line_height.to_bits()
             && self.align == other.align

@@ -69,11 +69,7 @@ impl MeshSurface {
     /// Errors: [`MeshError::UvCountMismatch`],
     /// [`MeshError::IndexCountNotMultipleOf3`], [`MeshError::IndexOutOfRange`],
     /// [`MeshError::NonFinite`] (positions or UVs).
-    pub fn new(
-        positions: &[Vec3],
-        uvs: &[Vec2],
-        indices: &[u32],
-    ) -> Result<MeshSurface, MeshError> {
+    pub fn new(positions: &[Vec3], uvs: &[Vec2], indices: &[u32]) -> Result<Self, MeshError> {
         let triangles = validate::mesh(positions, uvs, indices)?;
         let bvh = MeshBvh::build(positions, uvs, &triangles);
         let degenerate: Vec<bool> = triangles
@@ -86,7 +82,7 @@ impl MeshSurface {
         let uv_index = UvIndex::build(uvs.to_vec(), triangles, |i| {
             !degenerate.get(i).copied().unwrap_or(true)
         });
-        Ok(MeshSurface {
+        Ok(Self {
             positions: positions.to_vec(),
             normals: None,
             bvh,
@@ -104,7 +100,7 @@ impl MeshSurface {
     /// follows the winding.
     ///
     /// Errors: [`MeshError::NormalCountMismatch`], [`MeshError::NonFinite`].
-    pub fn with_normals(mut self, normals: &[Vec3]) -> Result<MeshSurface, MeshError> {
+    pub fn with_normals(mut self, normals: &[Vec3]) -> Result<Self, MeshError> {
         validate::normals(self.positions.len(), normals)?;
         self.normals = Some(normals.to_vec());
         Ok(self)
@@ -115,7 +111,7 @@ impl MeshSurface {
     /// and mirroring). No rebuild: rays are moved into mesh space instead.
     ///
     /// Errors: [`MeshError::InvalidTransform`] for non-finite or singular matrices.
-    pub fn with_transform(mut self, model: Mat4) -> Result<MeshSurface, MeshError> {
+    pub fn with_transform(mut self, model: Mat4) -> Result<Self, MeshError> {
         self.placement = if model == Mat4::IDENTITY {
             None
         } else {
@@ -126,7 +122,7 @@ impl MeshSurface {
 
     /// Which sides of each triangle rays hit: [`HitFaces::Both`] (the
     /// default) or only the counter-clockwise (front) side.
-    pub fn with_hit_faces(mut self, faces: HitFaces) -> MeshSurface {
+    pub fn with_hit_faces(mut self, faces: HitFaces) -> Self {
         self.two_sided = faces.two_sided();
         self
     }
@@ -134,7 +130,7 @@ impl MeshSurface {
     /// Ignore hits farther than `max_distance` world units (default: infinity).
     ///
     /// Errors: [`MeshError::InvalidMaxDistance`] for NaN or negative values.
-    pub fn with_max_distance(mut self, max_distance: f32) -> Result<MeshSurface, MeshError> {
+    pub fn with_max_distance(mut self, max_distance: f32) -> Result<Self, MeshError> {
         if !(max_distance >= 0.0) {
             return Err(MeshError::InvalidMaxDistance);
         }

@@ -42,9 +42,9 @@ pub(crate) struct TriHit {
 impl RtTri {
     /// Corners `p` (mesh space) with their UVs `uv`; `id` is the triangle's
     /// index in the mesh.
-    pub(crate) fn new(p: [Vec3; 3], uv: [Vec2; 3], id: u32) -> RtTri {
+    pub(crate) fn new(p: [Vec3; 3], uv: [Vec2; 3], id: u32) -> Self {
         let [a, b, c] = p;
-        RtTri {
+        Self {
             v0: a.extend(uv[0].x),
             e1: (b - a).extend(uv[0].y),
             e2: (c - a).extend(uv[1].x),

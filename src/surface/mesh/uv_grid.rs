@@ -42,7 +42,7 @@ pub(crate) fn inside(l: [f32; 3]) -> bool {
 impl UvGrid {
     /// `uv_tris` are the UV corners of each triangle; `None` entries (UV- or
     /// 3D-degenerate triangles) are never located.
-    pub(crate) fn build(uv_tris: &[Option<[Vec2; 3]>]) -> UvGrid {
+    pub(crate) fn build(uv_tris: &[Option<[Vec2; 3]>]) -> Self {
         let mut lo = Vec2::splat(f32::INFINITY);
         let mut hi = Vec2::splat(f32::NEG_INFINITY);
         let mut count = 0usize;
@@ -54,7 +54,7 @@ impl UvGrid {
             count += 1;
         }
         if count == 0 {
-            return UvGrid {
+            return Self {
                 min: Vec2::ZERO,
                 scale: Vec2::ZERO,
                 nx: 0,
@@ -120,7 +120,7 @@ impl UvGrid {
                 }
             }
         }
-        UvGrid {
+        Self {
             min: lo,
             scale,
             nx,

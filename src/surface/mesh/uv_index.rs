@@ -58,7 +58,7 @@ impl UvIndex {
     ///
     /// Errors: [`MeshError::IndexCountNotMultipleOf3`],
     /// [`MeshError::IndexOutOfRange`], [`MeshError::NonFinite`] (UVs).
-    pub fn new(uvs: &[Vec2], indices: &[u32]) -> Result<UvIndex, MeshError> {
+    pub fn new(uvs: &[Vec2], indices: &[u32]) -> Result<Self, MeshError> {
         if let Some(vertex) = uvs.iter().position(|p| !p.is_finite()) {
             return Err(MeshError::NonFinite {
                 data: MeshData::Uvs,
@@ -66,7 +66,7 @@ impl UvIndex {
             });
         }
         let triangles = validate::triangles(uvs.len(), indices)?;
-        Ok(UvIndex::build(uvs.to_vec(), triangles, |_| true))
+        Ok(Self::build(uvs.to_vec(), triangles, |_| true))
     }
 
     /// Builds from validated buffers, leaving out the triangles `keep` rejects
@@ -75,7 +75,7 @@ impl UvIndex {
         uvs: Vec<Vec2>,
         triangles: Vec<[u32; 3]>,
         keep: impl Fn(usize) -> bool,
-    ) -> UvIndex {
+    ) -> Self {
         let uv_tris: Vec<Option<[Vec2; 3]>> = triangles
             .iter()
             .enumerate()
@@ -85,7 +85,7 @@ impl UvIndex {
                 (uv_area != 0.0 && keep(i)).then_some(uv)
             })
             .collect();
-        UvIndex {
+        Self {
             grid: UvGrid::build(&uv_tris),
             uvs,
             triangles,

@@ -37,8 +37,8 @@ pub struct TerrainEdit {
 
 impl TerrainEdit {
     /// Flatten with a margin of 1.5 cells of `field` and a falloff of `falloff`.
-    pub fn flatten(field: &HeightField, falloff: f32) -> TerrainEdit {
-        TerrainEdit {
+    pub fn flatten(field: &HeightField, falloff: f32) -> Self {
+        Self {
             mode: EditMode::Flatten,
             margin: 1.5 * field.spacing(),
             falloff,

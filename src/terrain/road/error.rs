@@ -33,17 +33,17 @@ pub enum RoadError {
 impl fmt::Display for RoadError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            RoadError::BadWidth => write!(
+            Self::BadWidth => write!(
                 f,
                 "road width must be positive and finite, keyed at ascending distances"
             ),
-            RoadError::BadStyle(field) => write!(f, "road style field `{field}` is out of range"),
-            RoadError::OutsideTerrain { distance } => {
+            Self::BadStyle(field) => write!(f, "road style field `{field}` is out of range"),
+            Self::OutsideTerrain { distance } => {
                 write!(f, "road leaves the terrain {distance} units along")
             }
-            RoadError::NonFiniteTerrain => write!(f, "terrain height under the road is not finite"),
-            RoadError::TooLarge => write!(f, "road mesh exceeds the vertex limit"),
-            RoadError::Mesh(e) => write!(f, "road surface: {e}"),
+            Self::NonFiniteTerrain => write!(f, "terrain height under the road is not finite"),
+            Self::TooLarge => write!(f, "road mesh exceeds the vertex limit"),
+            Self::Mesh(e) => write!(f, "road surface: {e}"),
         }
     }
 }

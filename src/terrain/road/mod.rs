@@ -61,7 +61,7 @@ impl Road {
         centreline: Spline<Vec2>,
         style: RoadStyle,
         terrain: &impl Terrain,
-    ) -> Result<Road, RoadError> {
+    ) -> Result<Self, RoadError> {
         style.validate()?;
         // v = length / texture scale must stay finite, with some headroom for
         // the draped (3D) length.
@@ -69,7 +69,7 @@ impl Road {
             return Err(RoadError::BadStyle("texture_scale"));
         }
         let profile = Profile::sample(&centreline, &style, terrain)?;
-        Ok(Road {
+        Ok(Self {
             centreline,
             style,
             profile,

@@ -25,7 +25,7 @@ impl Profile {
         centreline: &Spline<Vec2>,
         style: &RoadStyle,
         terrain: &impl Terrain,
-    ) -> Result<Profile, RoadError> {
+    ) -> Result<Self, RoadError> {
         let length = centreline.length();
         let n = ((length / 0.25).ceil() as usize).clamp(2, MAX_PROFILE);
         let step = length / n as f32;
@@ -58,7 +58,7 @@ impl Profile {
             0
         };
         let limit = curvature_limit(style, terrain);
-        Ok(Profile {
+        Ok(Self {
             heights: smooth_to_limit(&raw, half_window, closed, step, limit),
             step,
             closed,

@@ -15,8 +15,8 @@ impl Width {
     /// The same width everywhere.
     ///
     /// Errors: [`RoadError::BadWidth`] for zero, negative or non-finite widths.
-    pub fn constant(width: f32) -> Result<Width, RoadError> {
-        Width::keyed(&[(0.0, width)])
+    pub fn constant(width: f32) -> Result<Self, RoadError> {
+        Self::keyed(&[(0.0, width)])
     }
 
     /// Keys `(distance along the road, width)`, world units, distances in
@@ -24,7 +24,7 @@ impl Width {
     ///
     /// Errors: [`RoadError::BadWidth`] for no keys, zero, negative or
     /// non-finite widths, non-finite or descending distances.
-    pub fn keyed(keys: &[(f32, f32)]) -> Result<Width, RoadError> {
+    pub fn keyed(keys: &[(f32, f32)]) -> Result<Self, RoadError> {
         let ascending = keys.windows(2).all(|w| w[0].0 <= w[1].0);
         let valid = keys
             .iter()
@@ -32,7 +32,7 @@ impl Width {
         if keys.is_empty() || !ascending || !valid {
             return Err(RoadError::BadWidth);
         }
-        Ok(Width {
+        Ok(Self {
             keys: keys.to_vec(),
         })
     }
@@ -127,8 +127,8 @@ impl RoadStyle {
     /// heights smoothed over twice the width.
     ///
     /// Errors: [`RoadError::BadWidth`].
-    pub fn new(width: f32) -> Result<RoadStyle, RoadError> {
-        Ok(RoadStyle {
+    pub fn new(width: f32) -> Result<Self, RoadError> {
+        Ok(Self {
             width: Width::constant(width)?,
             edge_falloff: width * 0.1,
             cross_segments: 4,

@@ -29,11 +29,11 @@ pub struct RoadSurface {
 
 impl RoadSurface {
     /// Builds the BVH over `mesh`. Errors: [`RoadError::Mesh`].
-    pub fn new(mesh: &RoadMesh) -> Result<RoadSurface, RoadError> {
+    pub fn new(mesh: &RoadMesh) -> Result<Self, RoadError> {
         let surface = MeshSurface::new(&mesh.positions, &mesh.uvs, &mesh.indices)
             .and_then(|m| m.with_normals(&mesh.normals))
             .map_err(RoadError::Mesh)?;
-        Ok(RoadSurface {
+        Ok(Self {
             mesh: surface,
             indices: mesh.indices.clone(),
             distances: mesh.distances.clone(),

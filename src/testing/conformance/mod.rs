@@ -99,7 +99,7 @@ pub struct CheckOptions {
 
 impl Default for CheckOptions {
     fn default() -> Self {
-        CheckOptions {
+        Self {
             seed: 0x5eed_d1e9_e71c,
             samples: 64,
             uv_min: Vec2::ZERO,

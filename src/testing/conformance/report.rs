@@ -56,51 +56,51 @@ impl Property {
     /// A short stable name (`"round_trip"`, `"dpdu"`, …).
     pub fn name(self) -> &'static str {
         match self {
-            Property::Panic => "panic",
-            Property::LocateMissing => "locate_missing",
-            Property::LocateUv => "locate_uv",
-            Property::NonFinite => "non_finite",
-            Property::CastMissed => "cast_missed",
-            Property::RoundTrip => "round_trip",
-            Property::Distance => "distance",
-            Property::Dpdu => "dpdu",
-            Property::Dpdv => "dpdv",
-            Property::NormalUnit => "normal_unit",
-            Property::NormalPerpendicular => "normal_perpendicular",
-            Property::Orientation => "orientation",
-            Property::FrontFace => "front_face",
-            Property::InvalidInput => "invalid_input",
-            Property::Grazing => "grazing",
-            Property::Edge => "edge",
+            Self::Panic => "panic",
+            Self::LocateMissing => "locate_missing",
+            Self::LocateUv => "locate_uv",
+            Self::NonFinite => "non_finite",
+            Self::CastMissed => "cast_missed",
+            Self::RoundTrip => "round_trip",
+            Self::Distance => "distance",
+            Self::Dpdu => "dpdu",
+            Self::Dpdv => "dpdv",
+            Self::NormalUnit => "normal_unit",
+            Self::NormalPerpendicular => "normal_perpendicular",
+            Self::Orientation => "orientation",
+            Self::FrontFace => "front_face",
+            Self::InvalidInput => "invalid_input",
+            Self::Grazing => "grazing",
+            Self::Edge => "edge",
         }
     }
 
     /// What a user of a panel on this surface notices when the property fails.
     pub fn consequence(self) -> &'static str {
         match self {
-            Property::Panic => "a bad ray from the host crashes the game",
-            Property::LocateMissing => {
+            Self::Panic => "a bad ray from the host crashes the game",
+            Self::LocateMissing => {
                 "widget_to_world, texel_to_world and accessibility window bounds return None; \
                  drags begun with pointer_uv and drags over missing dpdu/dpdv are held at the edge"
             }
-            Property::LocateUv => "anchors and accessibility bounds land beside their widgets",
-            Property::NonFinite => "pointer positions become NaN and input is dropped",
-            Property::CastMissed => "parts of the canvas cannot be clicked",
-            Property::RoundTrip => "clicks land on the wrong widget",
-            Property::Distance => {
+            Self::LocateUv => "anchors and accessibility bounds land beside their widgets",
+            Self::NonFinite => "pointer positions become NaN and input is dropped",
+            Self::CastMissed => "parts of the canvas cannot be clicked",
+            Self::RoundTrip => "clicks land on the wrong widget",
+            Self::Distance => {
                 "route_pointer_ray gives the pointer to the wrong one of several panels"
             }
-            Property::Dpdu | Property::Dpdv => {
+            Self::Dpdu | Self::Dpdv => {
                 "a captured drag past the surface's edge moves the wrong way or at the wrong speed"
             }
-            Property::NormalUnit | Property::NormalPerpendicular => {
+            Self::NormalUnit | Self::NormalPerpendicular => {
                 "cursor dots and decals placed along the normal float off or tilt"
             }
-            Property::Orientation => "the host culls or lights the wrong side",
-            Property::FrontFace => "one-sided picking in the host accepts the wrong side",
-            Property::InvalidInput => "NaN rays from a lost tracker click things",
-            Property::Grazing => "rays along the surface click at wrong places",
-            Property::Edge => "clicks at the canvas border are lost or misplaced",
+            Self::Orientation => "the host culls or lights the wrong side",
+            Self::FrontFace => "one-sided picking in the host accepts the wrong side",
+            Self::InvalidInput => "NaN rays from a lost tracker click things",
+            Self::Grazing => "rays along the surface click at wrong places",
+            Self::Edge => "clicks at the canvas border are lost or misplaced",
         }
     }
 }

@@ -45,26 +45,26 @@ enum Axis {
 impl Axis {
     fn main(self, s: Size) -> f32 {
         match self {
-            Axis::Horizontal => s.width,
-            Axis::Vertical => s.height,
+            Self::Horizontal => s.width,
+            Self::Vertical => s.height,
         }
     }
     fn cross(self, s: Size) -> f32 {
         match self {
-            Axis::Horizontal => s.height,
-            Axis::Vertical => s.width,
+            Self::Horizontal => s.height,
+            Self::Vertical => s.width,
         }
     }
     fn size(self, main: f32, cross: f32) -> Size {
         match self {
-            Axis::Horizontal => Size::new(main, cross),
-            Axis::Vertical => Size::new(cross, main),
+            Self::Horizontal => Size::new(main, cross),
+            Self::Vertical => Size::new(cross, main),
         }
     }
     fn point(self, main: f32, cross: f32) -> Vec2 {
         match self {
-            Axis::Horizontal => Vec2::new(main, cross),
-            Axis::Vertical => Vec2::new(cross, main),
+            Self::Horizontal => Vec2::new(main, cross),
+            Self::Vertical => Vec2::new(cross, main),
         }
     }
 }
@@ -82,8 +82,8 @@ struct Flex {
 }
 
 impl Flex {
-    fn new(axis: Axis) -> Flex {
-        Flex {
+    fn new(axis: Axis) -> Self {
+        Self {
             axis,
             gap: 0.0,
             padding: Insets::ZERO,

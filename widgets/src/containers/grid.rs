@@ -17,8 +17,8 @@ pub struct Grid {
 
 impl Grid {
     /// A grid with `columns` columns (at least 1).
-    pub fn new(columns: usize) -> Grid {
-        Grid {
+    pub fn new(columns: usize) -> Self {
+        Self {
             columns: columns.max(1),
             column_gap: 0.0,
             row_gap: 0.0,
@@ -28,7 +28,7 @@ impl Grid {
     }
 
     /// Gaps between columns and between rows, texels.
-    pub fn gaps(mut self, column_gap: f32, row_gap: f32) -> Grid {
+    pub fn gaps(mut self, column_gap: f32, row_gap: f32) -> Self {
         let f = |v: f32| if v.is_finite() { v.max(0.0) } else { 0.0 };
         self.column_gap = f(column_gap);
         self.row_gap = f(row_gap);
@@ -36,13 +36,13 @@ impl Grid {
     }
 
     /// Space inside the grid's edges, texels.
-    pub fn padding(mut self, padding: Insets) -> Grid {
+    pub fn padding(mut self, padding: Insets) -> Self {
         self.padding = padding;
         self
     }
 
     /// Adds a child in the next cell.
-    pub fn with_child(mut self, child: impl Widget) -> Grid {
+    pub fn with_child(mut self, child: impl Widget) -> Self {
         self.pending.push(Box::new(child));
         self
     }

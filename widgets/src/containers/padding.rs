@@ -31,16 +31,16 @@ pub struct Padding {
 
 impl Padding {
     /// Padding around `child`.
-    pub fn new(insets: Insets, child: impl Widget) -> Padding {
-        Padding {
+    pub fn new(insets: Insets, child: impl Widget) -> Self {
+        Self {
             insets,
             pending: Some(Box::new(child)),
         }
     }
 
     /// Padding with no child yet (add one through the tree).
-    pub fn empty(insets: Insets) -> Padding {
-        Padding {
+    pub fn empty(insets: Insets) -> Self {
+        Self {
             insets,
             pending: None,
         }
@@ -115,8 +115,8 @@ impl Default for Frame {
 
 impl Frame {
     /// An empty frame: no insets, no minimum size, no clipping.
-    pub fn new() -> Frame {
-        Frame {
+    pub fn new() -> Self {
+        Self {
             insets: Insets::ZERO,
             min_size: Size::ZERO,
             clip: false,
@@ -126,33 +126,33 @@ impl Frame {
     }
 
     /// Inner padding, texels.
-    pub fn padding(mut self, insets: Insets) -> Frame {
+    pub fn padding(mut self, insets: Insets) -> Self {
         self.insets = insets;
         self
     }
 
     /// Minimum outer size, texels.
-    pub fn min_size(mut self, size: Size) -> Frame {
+    pub fn min_size(mut self, size: Size) -> Self {
         self.min_size = size;
         self
     }
 
     /// Whether the content is clipped to the frame's rect (default
     /// [`Overflow::Visible`]).
-    pub fn overflow(mut self, overflow: Overflow) -> Frame {
+    pub fn overflow(mut self, overflow: Overflow) -> Self {
         self.clip = overflow == Overflow::Clip;
         self
     }
 
     /// Whether the frame takes the pointer itself, so hits do not fall
     /// through to what is behind it (default [`FramePointer::PassThrough`]).
-    pub fn pointer(mut self, pointer: FramePointer) -> Frame {
+    pub fn pointer(mut self, pointer: FramePointer) -> Self {
         self.blocking = pointer == FramePointer::Block;
         self
     }
 
     /// The content.
-    pub fn with_child(mut self, child: impl Widget) -> Frame {
+    pub fn with_child(mut self, child: impl Widget) -> Self {
         self.pending = Some(Box::new(child));
         self
     }

@@ -12,8 +12,8 @@ pub struct SizedBox {
 
 impl SizedBox {
     /// A `width × height` box.
-    pub fn new(width: f32, height: f32) -> SizedBox {
-        SizedBox {
+    pub fn new(width: f32, height: f32) -> Self {
+        Self {
             width: Some(width),
             height: Some(height),
             pending: None,
@@ -21,8 +21,8 @@ impl SizedBox {
     }
 
     /// A box fixed in width only.
-    pub fn width(width: f32) -> SizedBox {
-        SizedBox {
+    pub fn width(width: f32) -> Self {
+        Self {
             width: Some(width),
             height: None,
             pending: None,
@@ -30,8 +30,8 @@ impl SizedBox {
     }
 
     /// A box fixed in height only.
-    pub fn height(height: f32) -> SizedBox {
-        SizedBox {
+    pub fn height(height: f32) -> Self {
+        Self {
             width: None,
             height: Some(height),
             pending: None,
@@ -39,7 +39,7 @@ impl SizedBox {
     }
 
     /// The content, laid out with the box's size as tight constraints.
-    pub fn with_child(mut self, child: impl Widget) -> SizedBox {
+    pub fn with_child(mut self, child: impl Widget) -> Self {
         self.pending = Some(Box::new(child));
         self
     }

@@ -15,13 +15,13 @@ pub struct Alignment {
 
 impl Alignment {
     /// Top-left corner.
-    pub const TOP_LEFT: Alignment = Alignment { x: 0.0, y: 0.0 };
+    pub const TOP_LEFT: Self = Self { x: 0.0, y: 0.0 };
     /// Top edge, centred.
-    pub const TOP: Alignment = Alignment { x: 0.5, y: 0.0 };
+    pub const TOP: Self = Self { x: 0.5, y: 0.0 };
     /// Centre.
-    pub const CENTER: Alignment = Alignment { x: 0.5, y: 0.5 };
+    pub const CENTER: Self = Self { x: 0.5, y: 0.5 };
     /// Bottom-right corner.
-    pub const BOTTOM_RIGHT: Alignment = Alignment { x: 1.0, y: 1.0 };
+    pub const BOTTOM_RIGHT: Self = Self { x: 1.0, y: 1.0 };
 
     /// The offset of a `child` box aligned inside `outer`, texels.
     pub fn offset(&self, outer: Size, child: Size) -> Vec2 {
@@ -68,8 +68,8 @@ impl Default for Stack {
 
 impl Stack {
     /// An empty stack aligning children top-left.
-    pub fn new() -> Stack {
-        Stack {
+    pub fn new() -> Self {
+        Self {
             alignment: Alignment::TOP_LEFT,
             expand: false,
             pending: Vec::new(),
@@ -77,20 +77,20 @@ impl Stack {
     }
 
     /// Where children are placed inside the stack.
-    pub fn alignment(mut self, a: Alignment) -> Stack {
+    pub fn alignment(mut self, a: Alignment) -> Self {
         self.alignment = a;
         self
     }
 
     /// How big the stack is: the largest child's size (the default) or all
     /// the bounded room it is offered.
-    pub fn sizing(mut self, sizing: StackSizing) -> Stack {
+    pub fn sizing(mut self, sizing: StackSizing) -> Self {
         self.expand = sizing == StackSizing::Expand;
         self
     }
 
     /// Adds a child (in front of the previous ones).
-    pub fn with_child(mut self, child: impl Widget) -> Stack {
+    pub fn with_child(mut self, child: impl Widget) -> Self {
         self.pending.push(Box::new(child));
         self
     }

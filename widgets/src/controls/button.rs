@@ -52,9 +52,9 @@ pub struct Button {
 
 impl Button {
     /// A button labelled `text`, in the default (dark) theme.
-    pub fn new(text: impl Into<String>) -> Button {
+    pub fn new(text: impl Into<String>) -> Self {
         let theme = Theme::default();
-        Button {
+        Self {
             label: CachedText::new(text, TextStyle::sized(theme.font_size)),
             image: None,
             image_size: None,
@@ -68,7 +68,7 @@ impl Button {
     }
 
     /// Builder: the theme.
-    pub fn with_theme(mut self, theme: Theme) -> Button {
+    pub fn with_theme(mut self, theme: Theme) -> Self {
         self.label.set_style(TextStyle::sized(theme.font_size));
         self.theme = theme;
         self
@@ -76,33 +76,33 @@ impl Button {
 
     /// Builder: an image (icon) shown left of the text, scaled to fit a square
     /// of [`Button::with_image_size`] texels (default: 1.3 × the font size).
-    pub fn with_image(mut self, image: impl Into<Arc<diegetic::ImageData>>) -> Button {
+    pub fn with_image(mut self, image: impl Into<Arc<diegetic::ImageData>>) -> Self {
         self.image = Some(image.into());
         self
     }
 
     /// Builder: the side of the image's square, texels.
-    pub fn with_image_size(mut self, side: f32) -> Button {
+    pub fn with_image_size(mut self, side: f32) -> Self {
         self.image_size = Some(side);
         self
     }
 
     /// Builder: how the image is sampled when scaled (default bilinear;
     /// [`ImageQuality::Nearest`] keeps pixel-art icons crisp).
-    pub fn with_image_quality(mut self, quality: ImageQuality) -> Button {
+    pub fn with_image_quality(mut self, quality: ImageQuality) -> Self {
         self.image_quality = quality;
         self
     }
 
     /// Builder: the accessible name (what a screen reader announces), when
     /// the text is not enough (default: the text).
-    pub fn with_label(mut self, label: &str) -> Button {
+    pub fn with_label(mut self, label: &str) -> Self {
         self.access_label = Some(label.to_owned());
         self
     }
 
     /// Builder: enabled (default) or disabled.
-    pub fn enabled(mut self, enabled: bool) -> Button {
+    pub fn enabled(mut self, enabled: bool) -> Self {
         self.enabled = enabled;
         self
     }

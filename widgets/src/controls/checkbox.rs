@@ -25,9 +25,9 @@ struct TwoState {
 }
 
 impl TwoState {
-    fn new(text: String) -> TwoState {
+    fn new(text: String) -> Self {
         let theme = Theme::default();
-        TwoState {
+        Self {
             label: CachedText::new(text, TextStyle::sized(theme.font_size)),
             checked: false,
             theme,
@@ -245,8 +245,8 @@ pub struct Checkbox(TwoState);
 
 impl Checkbox {
     /// An unchecked check box labelled `text`.
-    pub fn new(text: impl Into<String>) -> Checkbox {
-        Checkbox(TwoState::new(text.into()))
+    pub fn new(text: impl Into<String>) -> Self {
+        Self(TwoState::new(text.into()))
     }
 
     fn indicator(&self) -> Size {
@@ -323,8 +323,8 @@ pub struct Toggle(TwoState);
 
 impl Toggle {
     /// An "off" switch labelled `text`.
-    pub fn new(text: impl Into<String>) -> Toggle {
-        Toggle(TwoState::new(text.into()))
+    pub fn new(text: impl Into<String>) -> Self {
+        Self(TwoState::new(text.into()))
     }
 
     fn indicator(&self) -> Size {

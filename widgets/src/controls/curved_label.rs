@@ -84,11 +84,8 @@ pub struct CurvedLabel {
 impl CurvedLabel {
     /// A label showing `text` along `path` (widget-local texels), in the
     /// default theme's body size and colour.
-    pub fn new(
-        text: impl Into<String>,
-        path: impl TextPath + Send + Sync + 'static,
-    ) -> CurvedLabel {
-        CurvedLabel {
+    pub fn new(text: impl Into<String>, path: impl TextPath + Send + Sync + 'static) -> Self {
+        Self {
             text: text.into(),
             path: Arc::new(path),
             options: PathTextOptions::default(),
@@ -104,44 +101,44 @@ impl CurvedLabel {
     }
 
     /// Builder: how the text follows the path (offset, anchor, method, side, spacing).
-    pub fn with_options(mut self, options: PathTextOptions) -> CurvedLabel {
+    pub fn with_options(mut self, options: PathTextOptions) -> Self {
         self.options = options;
         self
     }
 
     /// Builder: the theme (font size and colours unless overridden).
-    pub fn with_theme(mut self, theme: Theme) -> CurvedLabel {
+    pub fn with_theme(mut self, theme: Theme) -> Self {
         self.theme = theme;
         self
     }
 
     /// Builder: font size in texels.
-    pub fn with_font_size(mut self, size: f32) -> CurvedLabel {
+    pub fn with_font_size(mut self, size: f32) -> Self {
         self.font_size = Some(size);
         self
     }
 
     /// Builder: text colour (instead of the theme's).
-    pub fn with_color(mut self, color: Color) -> CurvedLabel {
+    pub fn with_color(mut self, color: Color) -> Self {
         self.color = Some(color);
         self
     }
 
     /// Builder: the preferred size, texels (default: the text's ink extent).
-    pub fn with_size(mut self, size: Size) -> CurvedLabel {
+    pub fn with_size(mut self, size: Size) -> Self {
         self.size = Some(size);
         self
     }
 
     /// Builder: takes pointer hits on its text band and focus, and emits
     /// [`Action::Clicked`].
-    pub fn clickable(mut self) -> CurvedLabel {
+    pub fn clickable(mut self) -> Self {
         self.clickable = true;
         self
     }
 
     /// Builder: enabled (default) or disabled (drawn in the theme's disabled colour).
-    pub fn enabled(mut self, enabled: bool) -> CurvedLabel {
+    pub fn enabled(mut self, enabled: bool) -> Self {
         self.enabled = enabled;
         self
     }

@@ -71,8 +71,8 @@ pub struct Image {
 
 impl Image {
     /// A widget showing `image`.
-    pub fn new(image: impl Into<Arc<diegetic::ImageData>>) -> Image {
-        Image {
+    pub fn new(image: impl Into<Arc<diegetic::ImageData>>) -> Self {
+        Self {
             image: image.into(),
             fit: ImageFit::default(),
             quality: ImageQuality::Bilinear,
@@ -83,31 +83,31 @@ impl Image {
     }
 
     /// Builder: the fit mode.
-    pub fn with_fit(mut self, fit: ImageFit) -> Image {
+    pub fn with_fit(mut self, fit: ImageFit) -> Self {
         self.fit = fit;
         self
     }
 
     /// Builder: the sampling quality ([`ImageQuality::Nearest`] for pixel art).
-    pub fn with_quality(mut self, quality: ImageQuality) -> Image {
+    pub fn with_quality(mut self, quality: ImageQuality) -> Self {
         self.quality = quality;
         self
     }
 
     /// Builder: the preferred widget size in texels (instead of the image's size).
-    pub fn with_size(mut self, size: Size) -> Image {
+    pub fn with_size(mut self, size: Size) -> Self {
         self.size = Some(size);
         self
     }
 
     /// Builder: the text alternative read by screen readers.
-    pub fn with_alt(mut self, alt: impl Into<String>) -> Image {
+    pub fn with_alt(mut self, alt: impl Into<String>) -> Self {
         self.alt = alt.into();
         self
     }
 
     /// Builder: opacity in `0.0..=1.0` (clamped; NaN means opaque).
-    pub fn with_opacity(mut self, opacity: f32) -> Image {
+    pub fn with_opacity(mut self, opacity: f32) -> Self {
         self.set_opacity(opacity);
         self
     }

@@ -42,8 +42,8 @@ pub struct Label {
 
 impl Label {
     /// A label showing `text` in the default (dark) theme's body size and colour.
-    pub fn new(text: impl Into<String>) -> Label {
-        let mut l = Label {
+    pub fn new(text: impl Into<String>) -> Self {
+        let mut l = Self {
             text: CachedText::new(text, TextStyle::default()),
             theme: Theme::default(),
             size: None,
@@ -59,41 +59,41 @@ impl Label {
     }
 
     /// Builder: the theme (body font size and text colour unless overridden).
-    pub fn with_theme(mut self, theme: Theme) -> Label {
+    pub fn with_theme(mut self, theme: Theme) -> Self {
         self.theme = theme;
         self.sync_style();
         self
     }
 
     /// Builder: font size in texels (em height).
-    pub fn with_size(mut self, size: f32) -> Label {
+    pub fn with_size(mut self, size: f32) -> Self {
         self.size = Some(size);
         self.sync_style();
         self
     }
 
     /// Builder: text colour (instead of the theme's text colour).
-    pub fn with_color(mut self, color: Color) -> Label {
+    pub fn with_color(mut self, color: Color) -> Self {
         self.color = Some(color);
         self
     }
 
     /// Builder: horizontal alignment of the lines within the label's width.
-    pub fn with_align(mut self, align: TextAlign) -> Label {
+    pub fn with_align(mut self, align: TextAlign) -> Self {
         self.align = align;
         self.sync_style();
         self
     }
 
     /// Builder: no word wrapping (explicit `'\n'` still breaks lines).
-    pub fn single_line(mut self) -> Label {
+    pub fn single_line(mut self) -> Self {
         self.wrap = false;
         self.sync_style();
         self
     }
 
     /// Builder: keep at most `lines` lines (0 is treated as 1).
-    pub fn with_max_lines(mut self, lines: u32) -> Label {
+    pub fn with_max_lines(mut self, lines: u32) -> Self {
         self.max_lines = Some(lines.max(1));
         self.sync_style();
         self
@@ -101,14 +101,14 @@ impl Label {
 
     /// Builder: end text that does not fit (the width for a single line, or
     /// [`Label::with_max_lines`]) with "…".
-    pub fn with_ellipsis(mut self) -> Label {
+    pub fn with_ellipsis(mut self) -> Self {
         self.ellipsis = true;
         self.sync_style();
         self
     }
 
     /// Builder: enabled (default) or disabled (drawn in the theme's disabled colour).
-    pub fn enabled(mut self, enabled: bool) -> Label {
+    pub fn enabled(mut self, enabled: bool) -> Self {
         self.enabled = enabled;
         self
     }

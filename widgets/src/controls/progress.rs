@@ -65,9 +65,9 @@ pub struct ProgressBar {
 
 impl ProgressBar {
     /// A bar at `progress` (clamped to `0.0..=1.0`; NaN is 0).
-    pub fn new(progress: f32) -> ProgressBar {
+    pub fn new(progress: f32) -> Self {
         let theme = Theme::default();
-        let mut bar = ProgressBar {
+        let mut bar = Self {
             progress: 0.0,
             show_percentage: false,
             caption: CachedText::new("", Self::caption_style(&theme)),
@@ -82,8 +82,8 @@ impl ProgressBar {
     }
 
     /// A bar for a task of unknown length: a segment sweeps across it.
-    pub fn indeterminate() -> ProgressBar {
-        let mut bar = ProgressBar::new(0.0);
+    pub fn indeterminate() -> Self {
+        let mut bar = Self::new(0.0);
         bar.set_indeterminate();
         bar
     }
@@ -115,13 +115,13 @@ impl ProgressBar {
 
     /// Builder: what is written on the bar — nothing (the default) or the
     /// percentage ("42%") centred on it.
-    pub fn caption(mut self, caption: ProgressCaption) -> ProgressBar {
+    pub fn caption(mut self, caption: ProgressCaption) -> Self {
         self.show_percentage = caption == ProgressCaption::Percentage;
         self
     }
 
     /// Builder: the theme.
-    pub fn with_theme(mut self, theme: Theme) -> ProgressBar {
+    pub fn with_theme(mut self, theme: Theme) -> Self {
         self.caption.set_style(Self::caption_style(&theme));
         self.theme = theme;
         self
@@ -129,13 +129,13 @@ impl ProgressBar {
 
     /// Builder: the accessible name (what a screen reader announces): what is
     /// progressing ("Download").
-    pub fn with_label(mut self, label: &str) -> ProgressBar {
+    pub fn with_label(mut self, label: &str) -> Self {
         self.access_label = Some(label.to_owned());
         self
     }
 
     /// Builder: the preferred width, texels.
-    pub fn with_width(mut self, width: f32) -> ProgressBar {
+    pub fn with_width(mut self, width: f32) -> Self {
         self.width = Some(width).filter(|w| w.is_finite() && *w >= 0.0);
         self
     }

@@ -86,9 +86,9 @@ fn sane_range(range: &RangeInclusive<f32>) -> (f32, f32) {
 impl Slider {
     /// A horizontal slider over `range` (a reversed range is swapped; a
     /// non-finite one becomes `0.0..=1.0`) with the value at its minimum.
-    pub fn new(range: RangeInclusive<f32>) -> Slider {
+    pub fn new(range: RangeInclusive<f32>) -> Self {
         let (min, max) = sane_range(&range);
-        Slider {
+        Self {
             min,
             max,
             step: None,
@@ -104,38 +104,38 @@ impl Slider {
 
     /// Builder: snap values to `min + k * step` (and `max`). Zero, negative or
     /// non-finite steps mean continuous.
-    pub fn with_step(mut self, step: f32) -> Slider {
+    pub fn with_step(mut self, step: f32) -> Self {
         self.set_step(Some(step));
         self
     }
 
     /// Builder: the initial value (clamped and snapped).
-    pub fn with_value(mut self, value: f32) -> Slider {
+    pub fn with_value(mut self, value: f32) -> Self {
         self.set_value(value);
         self
     }
 
     /// Builder: a vertical slider (minimum at the bottom).
-    pub fn vertical(mut self) -> Slider {
+    pub fn vertical(mut self) -> Self {
         self.orientation = Orientation::Vertical;
         self
     }
 
     /// Builder: a horizontal slider (the default).
-    pub fn horizontal(mut self) -> Slider {
+    pub fn horizontal(mut self) -> Self {
         self.orientation = Orientation::Horizontal;
         self
     }
 
     /// Builder: the slider's length along its track, texels (default: the
     /// available length, or 200 when unbounded).
-    pub fn with_length(mut self, length: f32) -> Slider {
+    pub fn with_length(mut self, length: f32) -> Self {
         self.length = Some(length).filter(|l| l.is_finite() && *l >= 0.0);
         self
     }
 
     /// Builder: the theme.
-    pub fn with_theme(mut self, theme: Theme) -> Slider {
+    pub fn with_theme(mut self, theme: Theme) -> Self {
         self.theme = theme;
         self
     }
@@ -144,13 +144,13 @@ impl Slider {
     /// shows no text, so without a name (this, or
     /// [`WidgetMut::set_labelled_by`](diegetic::WidgetMut::set_labelled_by)
     /// pointing at a label next to it) it is announced as an unnamed slider.
-    pub fn with_label(mut self, label: &str) -> Slider {
+    pub fn with_label(mut self, label: &str) -> Self {
         self.access_label = Some(label.to_owned());
         self
     }
 
     /// Builder: enabled (default) or disabled.
-    pub fn enabled(mut self, enabled: bool) -> Slider {
+    pub fn enabled(mut self, enabled: bool) -> Self {
         self.set_enabled(enabled);
         self
     }

@@ -27,9 +27,9 @@ pub(crate) struct Look {
 
 impl Look {
     /// The look from the paint context and the control's own enabled flag.
-    pub fn of(cx: &PaintCtx<'_>, enabled: bool) -> Look {
+    pub fn of(cx: &PaintCtx<'_>, enabled: bool) -> Self {
         let disabled = !enabled || cx.is_disabled();
-        Look {
+        Self {
             hovered: !disabled && cx.is_hovered(),
             pressed: !disabled && cx.is_pressed() && cx.is_hovered(),
             focused: !disabled && cx.is_focused(),

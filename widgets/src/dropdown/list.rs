@@ -56,8 +56,8 @@ pub(crate) struct ListSpec {
 }
 
 impl DropdownList {
-    pub fn new(spec: ListSpec) -> DropdownList {
-        DropdownList {
+    pub fn new(spec: ListSpec) -> Self {
+        Self {
             theme: spec.theme,
             labels: spec.labels,
             max_visible: spec.max_visible,

@@ -73,14 +73,14 @@ pub struct Dropdown {
 
 impl Dropdown {
     /// A dropdown over `items`, nothing selected, default theme.
-    pub fn new<I, S>(items: I) -> Dropdown
+    pub fn new<I, S>(items: I) -> Self
     where
         I: IntoIterator<Item = S>,
         S: Into<String>,
     {
         let theme = Theme::default();
         let style = TextStyle::sized(theme.font_size).with_wrap(TextWrap::None);
-        let mut d = Dropdown {
+        let mut d = Self {
             items: items.into_iter().map(Into::into).collect(),
             selected: None,
             theme,
@@ -96,13 +96,13 @@ impl Dropdown {
     }
 
     /// Builder: the selected item (ignored when out of range).
-    pub fn with_selected(mut self, index: usize) -> Dropdown {
+    pub fn with_selected(mut self, index: usize) -> Self {
         self.set_selected(Some(index));
         self
     }
 
     /// Builder: the theme.
-    pub fn with_theme(mut self, theme: Theme) -> Dropdown {
+    pub fn with_theme(mut self, theme: Theme) -> Self {
         let style = TextStyle::sized(theme.font_size).with_wrap(TextWrap::None);
         self.field_text.set_style(style);
         self.theme = theme;
@@ -111,20 +111,20 @@ impl Dropdown {
     }
 
     /// Builder: how many items show before the list scrolls (at least 1).
-    pub fn with_max_visible(mut self, count: usize) -> Dropdown {
+    pub fn with_max_visible(mut self, count: usize) -> Self {
         self.max_visible = count.max(1);
         self
     }
 
     /// Builder: text shown while nothing is selected.
-    pub fn with_placeholder(mut self, text: &str) -> Dropdown {
+    pub fn with_placeholder(mut self, text: &str) -> Self {
         self.placeholder = text.to_owned();
         self.sync_field();
         self
     }
 
     /// Builder: the accessible name (what a screen reader announces).
-    pub fn with_label(mut self, label: &str) -> Dropdown {
+    pub fn with_label(mut self, label: &str) -> Self {
         self.label = Some(label.to_owned());
         self
     }

@@ -12,8 +12,8 @@ pub(crate) struct ScrollTrack {
 }
 
 impl ScrollTrack {
-    pub(crate) fn new(theme: &Theme) -> ScrollTrack {
-        ScrollTrack {
+    pub(crate) fn new(theme: &Theme) -> Self {
+        Self {
             color: theme.border.with_opacity(0.35),
         }
     }
@@ -42,8 +42,8 @@ pub(crate) struct ScrollThumb {
 }
 
 impl ScrollThumb {
-    pub(crate) fn new(theme: &Theme) -> ScrollThumb {
-        ScrollThumb {
+    pub(crate) fn new(theme: &Theme) -> Self {
+        Self {
             rest: theme.text_dim,
             hot: theme.accent,
         }

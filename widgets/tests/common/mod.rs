@@ -24,15 +24,15 @@ pub struct Place {
 }
 
 impl Place {
-    pub fn new() -> Place {
-        Place {
+    pub fn new() -> Self {
+        Self {
             background: diegetic_widgets::Theme::dark().background,
             slots: Vec::new(),
             pending: Vec::new(),
         }
     }
 
-    pub fn at(mut self, rect: Rect, w: impl Widget) -> Place {
+    pub fn at(mut self, rect: Rect, w: impl Widget) -> Self {
         self.slots.push(rect);
         self.pending.push(Box::new(w));
         self
@@ -106,8 +106,8 @@ pub struct Row {
 }
 
 impl Row {
-    pub fn new(index: usize, height: f32) -> Row {
-        Row {
+    pub fn new(index: usize, height: f32) -> Self {
+        Self {
             height,
             index,
             focusable: false,
@@ -119,12 +119,12 @@ impl Row {
         }
     }
 
-    pub fn focusable(mut self) -> Row {
+    pub fn focusable(mut self) -> Self {
         self.focusable = true;
         self
     }
 
-    pub fn eating_down(mut self) -> Row {
+    pub fn eating_down(mut self) -> Self {
         self.eats_down = true;
         self
     }

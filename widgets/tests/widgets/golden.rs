@@ -36,8 +36,8 @@ struct Backdrop {
 }
 
 impl Backdrop {
-    fn new(color: Color, child: impl Widget) -> Backdrop {
-        Backdrop {
+    fn new(color: Color, child: impl Widget) -> Self {
+        Self {
             color,
             child: Some(Box::new(child)),
         }

@@ -66,7 +66,7 @@ pub(crate) struct ClosestHit {
 
 impl MeshBvh {
     /// Builds over the non-degenerate triangles of the (validated) mesh.
-    pub(crate) fn build(positions: &[Vec3], uvs: &[Vec2], triangles: &[[u32; 3]]) -> MeshBvh {
+    pub(crate) fn build(positions: &[Vec3], uvs: &[Vec2], triangles: &[[u32; 3]]) -> Self {
         let corner = |i: u32| positions.get(i as usize).copied().unwrap_or(Vec3::ZERO);
         let uv = |i: u32| uvs.get(i as usize).copied().unwrap_or(Vec2::ZERO);
         // Records in mesh order first: reading the mesh in its own order is
@@ -82,7 +82,7 @@ impl MeshBvh {
                 }
             }
         }
-        let empty = MeshBvh {
+        let empty = Self {
             root_box: None,
             root: Child::NONE,
             nodes: Vec::new(),
@@ -137,7 +137,7 @@ impl MeshBvh {
         else {
             return empty;
         };
-        MeshBvh {
+        Self {
             root_box: Some(root_box),
             root,
             nodes,

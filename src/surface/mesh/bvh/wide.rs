@@ -45,7 +45,7 @@ pub(super) const INNER: u32 = 0;
 pub(super) const EMPTY: u32 = u32::MAX;
 
 impl Child {
-    pub(super) const NONE: Child = Child {
+    pub(super) const NONE: Self = Self {
         first: 0,
         count: EMPTY,
     };
@@ -68,8 +68,8 @@ pub(super) struct Lanes {
 }
 
 impl Lanes {
-    pub(super) fn new(origin: Vec3A, inv: Vec3A) -> Lanes {
-        Lanes {
+    pub(super) fn new(origin: Vec3A, inv: Vec3A) -> Self {
+        Self {
             o: [origin.x, origin.y, origin.z].map(Vec4::splat),
             inv: [inv.x, inv.y, inv.z].map(Vec4::splat),
         }
@@ -77,7 +77,7 @@ impl Lanes {
 }
 
 impl Node4 {
-    const UNUSED: Node4 = Node4 {
+    const UNUSED: Self = Self {
         min: [Vec4::ZERO; 3],
         max: [Vec4::ZERO; 3],
         child: [Child::NONE; 4],
