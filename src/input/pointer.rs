@@ -46,7 +46,7 @@ pub(crate) struct PointerState {
 }
 
 impl PointerState {
-    pub fn new(id: PointerId) -> Self {
+    pub(crate) fn new(id: PointerId) -> Self {
         Self {
             id,
             options: PointerOptions::default(),

@@ -23,7 +23,7 @@ pub(crate) struct Pending {
 }
 
 impl Pending {
-    pub fn is_empty(&self) -> bool {
+    pub(crate) fn is_empty(&self) -> bool {
         self.focus.is_none() && self.close_popups.is_empty()
     }
 }
@@ -41,7 +41,7 @@ pub(crate) struct UiState {
 }
 
 impl UiState {
-    pub fn new(canvas: Size) -> Self {
+    pub(crate) fn new(canvas: Size) -> Self {
         Self {
             canvas,
             canvas_changed: true,
@@ -54,11 +54,11 @@ impl UiState {
         }
     }
 
-    pub fn pointer(&self, id: PointerId) -> Option<&PointerState> {
+    pub(crate) fn pointer(&self, id: PointerId) -> Option<&PointerState> {
         self.pointers.iter().find(|p| p.id == id)
     }
 
-    pub fn pointer_mut(&mut self, id: PointerId) -> &mut PointerState {
+    pub(crate) fn pointer_mut(&mut self, id: PointerId) -> &mut PointerState {
         let i = match self.pointers.iter().position(|p| p.id == id) {
             Some(i) => i,
             None => {
@@ -69,17 +69,17 @@ impl UiState {
         &mut self.pointers[i]
     }
 
-    pub fn is_hovered(&self, id: WidgetId) -> bool {
+    pub(crate) fn is_hovered(&self, id: WidgetId) -> bool {
         self.pointers.iter().any(|p| p.hovered == Some(id))
     }
 
-    pub fn is_pressed(&self, id: WidgetId) -> bool {
+    pub(crate) fn is_pressed(&self, id: WidgetId) -> bool {
         self.pointers
             .iter()
             .any(|p| p.press.is_some_and(|pr| pr.widget == id))
     }
 
-    pub fn popup_index(&self, root: WidgetId) -> Option<usize> {
+    pub(crate) fn popup_index(&self, root: WidgetId) -> Option<usize> {
         self.popups.iter().position(|p| p.root == root)
     }
 }

@@ -211,7 +211,7 @@ pub(crate) struct Geometry {
 impl Geometry {
     /// Rebuilds everything from the tree. Allocation-free once the buffers have
     /// grown to the tree's size.
-    pub fn rebuild(&mut self, tree: &mut Tree, state: &UiState) {
+    pub(crate) fn rebuild(&mut self, tree: &mut Tree, state: &UiState) {
         self.items.clear();
         let canvas = Rect::from_origin_size(Vec2::ZERO, state.canvas);
         let roots = state.root.map(|r| (r, 0u16, false)).into_iter().chain(

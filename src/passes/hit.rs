@@ -57,17 +57,17 @@ pub(crate) struct HitIndex {
 }
 
 impl HitIndex {
-    pub fn clear(&mut self) {
+    pub(crate) fn clear(&mut self) {
         self.entries.clear();
     }
 
     /// Adds a candidate; call in front-to-back order, then [`HitIndex::build`].
-    pub fn push(&mut self, e: HitEntry) {
+    pub(crate) fn push(&mut self, e: HitEntry) {
         self.entries.push(e);
     }
 
     /// Builds the grid over `area` (the canvas) from the pushed entries.
-    pub fn build(&mut self, area: Rect) {
+    pub(crate) fn build(&mut self, area: Rect) {
         self.area = area;
         self.origin = area.min;
         let n = self.entries.len();
@@ -186,7 +186,7 @@ impl HitIndex {
     }
 
     /// The frontmost widget under `p` (see [`crate::Ui::hit_test`]).
-    pub fn hit(&self, tree: &Tree, p: Vec2) -> Option<&HitEntry> {
+    pub(crate) fn hit(&self, tree: &Tree, p: Vec2) -> Option<&HitEntry> {
         let (cell, wide) = self.candidates_at(p);
         let in_cell = cell
             .iter()
@@ -202,7 +202,7 @@ impl HitIndex {
     }
 
     /// Every widget under `p`, front to back.
-    pub fn hit_all(&self, tree: &Tree, p: Vec2, out: &mut Vec<WidgetId>) {
+    pub(crate) fn hit_all(&self, tree: &Tree, p: Vec2, out: &mut Vec<WidgetId>) {
         let (mut cell, mut wide) = self.candidates_at(p);
         // Merge the two ascending lists.
         loop {
@@ -230,7 +230,7 @@ impl HitIndex {
 
     /// The frontmost hit, or else the pointer-accepting widget whose visible
     /// rect is nearest to `p` within `radius` texels (ties: the one in front).
-    pub fn hit_radius(&self, tree: &Tree, p: Vec2, radius: f32) -> Option<&HitEntry> {
+    pub(crate) fn hit_radius(&self, tree: &Tree, p: Vec2, radius: f32) -> Option<&HitEntry> {
         if let Some(e) = self.hit(tree, p) {
             return Some(e);
         }

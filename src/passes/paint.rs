@@ -47,7 +47,7 @@ pub(crate) struct Gfx {
 }
 
 impl Gfx {
-    pub fn new() -> Self {
+    pub(crate) fn new() -> Self {
         Self {
             // Allocated at the first render, so UIs used only for input or
             // layout (and tests building thousands of them) cost no pixels.

@@ -19,22 +19,22 @@ pub(crate) fn to_i32(v: f32) -> i32 {
 }
 
 impl IRect {
-    pub const EMPTY: Self = Self {
+    pub(super) const EMPTY: Self = Self {
         x0: 0,
         y0: 0,
         x1: 0,
         y1: 0,
     };
 
-    pub fn new(x0: i32, y0: i32, x1: i32, y1: i32) -> Self {
+    pub(super) fn new(x0: i32, y0: i32, x1: i32, y1: i32) -> Self {
         Self { x0, y0, x1, y1 }
     }
 
-    pub fn is_empty(&self) -> bool {
+    pub(super) fn is_empty(&self) -> bool {
         self.x1 <= self.x0 || self.y1 <= self.y0
     }
 
-    pub fn intersect(&self, o: &Self) -> Self {
+    pub(super) fn intersect(&self, o: &Self) -> Self {
         let r = Self {
             x0: self.x0.max(o.x0),
             y0: self.y0.max(o.y0),
@@ -45,7 +45,7 @@ impl IRect {
     }
 
     /// The texels touched by `r` (floor of min, ceil of max); empty for NaN.
-    pub fn round_out(r: &Rect) -> Self {
+    pub(super) fn round_out(r: &Rect) -> Self {
         if r.is_empty() {
             return Self::EMPTY;
         }
@@ -58,7 +58,7 @@ impl IRect {
     }
 
     /// `r` with edges rounded to the nearest texel (clip / scissor semantics).
-    pub fn round(r: &Rect) -> Self {
+    pub(super) fn round(r: &Rect) -> Self {
         if r.is_empty() {
             return Self::EMPTY;
         }
@@ -71,7 +71,7 @@ impl IRect {
         if v.is_empty() { Self::EMPTY } else { v }
     }
 
-    pub fn to_rect(self) -> Rect {
+    pub(super) fn to_rect(self) -> Rect {
         Rect::new(
             self.x0 as f32,
             self.y0 as f32,

@@ -63,7 +63,7 @@ fn sane_radius(r: f32, max: f32) -> f32 {
 
 impl RoundedBox {
     /// `None` for empty, inverted or non-finite boxes.
-    pub fn new(x0: f32, y0: f32, x1: f32, y1: f32, radii: CornerRadii) -> Option<Self> {
+    pub(super) fn new(x0: f32, y0: f32, x1: f32, y1: f32, radii: CornerRadii) -> Option<Self> {
         if !(x0.is_finite() && y0.is_finite() && x1.is_finite() && y1.is_finite()) {
             return None;
         }
@@ -93,7 +93,7 @@ impl RoundedBox {
 
     /// Signed distance from `(px, py)` to the outline (negative inside), texels.
     #[inline]
-    pub fn signed_distance(&self, px: f32, py: f32) -> f32 {
+    pub(super) fn signed_distance(&self, px: f32, py: f32) -> f32 {
         let r = if px > self.cx {
             if py > self.cy { self.r[2] } else { self.r[1] }
         } else if py > self.cy {
@@ -109,12 +109,12 @@ impl RoundedBox {
 
     /// Area coverage estimate of the pixel centred at `(px, py)`, `0.0..=1.0`.
     #[inline]
-    pub fn coverage(&self, px: f32, py: f32) -> f32 {
+    pub(super) fn coverage(&self, px: f32, py: f32) -> f32 {
         (0.5 - self.signed_distance(px, py)).clamp(0.0, 1.0)
     }
 
     /// The row of pixel centres at `py`, or `None` when the row is outside.
-    pub fn row(&self, py: f32) -> Option<RowSpans> {
+    pub(super) fn row(&self, py: f32) -> Option<RowSpans> {
         let dy = (py - self.cy).abs() - self.by;
         if dy >= 0.5 {
             return None;

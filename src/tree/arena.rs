@@ -101,7 +101,7 @@ impl Default for DamageList {
 }
 
 impl DamageList {
-    pub fn push(&mut self, rect: Rect) {
+    pub(crate) fn push(&mut self, rect: Rect) {
         if self.rects.len() >= self.limit {
             let all = self
                 .rects
@@ -114,31 +114,31 @@ impl DamageList {
         }
     }
 
-    pub fn extend(&mut self, rects: impl IntoIterator<Item = Rect>) {
+    pub(crate) fn extend(&mut self, rects: impl IntoIterator<Item = Rect>) {
         for r in rects {
             self.push(r);
         }
     }
 
-    pub fn drain(&mut self, range: std::ops::RangeFull) -> std::vec::Drain<'_, Rect> {
+    pub(crate) fn drain(&mut self, range: std::ops::RangeFull) -> std::vec::Drain<'_, Rect> {
         self.rects.drain(range)
     }
 
-    pub fn clear(&mut self) {
+    pub(crate) fn clear(&mut self) {
         self.rects.clear();
     }
 
-    pub fn is_empty(&self) -> bool {
+    pub(crate) fn is_empty(&self) -> bool {
         self.rects.is_empty()
     }
 
-    pub fn len(&self) -> usize {
+    pub(crate) fn len(&self) -> usize {
         self.rects.len()
     }
 
     /// Sets the rect limit (at least 1), folding what is over it now; the
     /// storage shrinks to the new limit.
-    pub fn set_limit(&mut self, limit: usize) {
+    pub(crate) fn set_limit(&mut self, limit: usize) {
         self.limit = limit.max(1);
         if self.rects.len() > self.limit {
             let all = self.rects.drain(..).fold(Rect::ZERO, |a, r| a.union(&r));
@@ -185,7 +185,7 @@ pub(crate) enum Deferred {
 impl Tree {
     /// Whether a queued removal will take `id` (it or an ancestor): such a
     /// widget hears no more events, as if it were gone already.
-    pub fn removal_queued(&self, id: WidgetId) -> bool {
+    pub(crate) fn removal_queued(&self, id: WidgetId) -> bool {
         self.deferred.iter().any(|d| match d {
             Deferred::Remove(t) => self.is_ancestor_or_self(*t, id),
             _ => false,
@@ -194,15 +194,15 @@ impl Tree {
 }
 
 impl Tree {
-    pub fn len(&self) -> usize {
+    pub(crate) fn len(&self) -> usize {
         self.len
     }
 
-    pub fn contains(&self, id: WidgetId) -> bool {
+    pub(crate) fn contains(&self, id: WidgetId) -> bool {
         self.get(id).is_some()
     }
 
-    pub fn get(&self, id: WidgetId) -> Option<&Node> {
+    pub(crate) fn get(&self, id: WidgetId) -> Option<&Node> {
         let slot = self.slots.get(id.index() as usize)?;
         if slot.generation != id.generation() {
             return None;
@@ -210,7 +210,7 @@ impl Tree {
         slot.node.as_ref()
     }
 
-    pub fn get_mut(&mut self, id: WidgetId) -> Option<&mut Node> {
+    pub(crate) fn get_mut(&mut self, id: WidgetId) -> Option<&mut Node> {
         let slot = self.slots.get_mut(id.index() as usize)?;
         if slot.generation != id.generation() {
             return None;
@@ -218,24 +218,24 @@ impl Tree {
         slot.node.as_mut()
     }
 
-    pub fn state(&self, id: WidgetId) -> Option<&NodeState> {
+    pub(crate) fn state(&self, id: WidgetId) -> Option<&NodeState> {
         self.get(id).map(|n| &n.st)
     }
 
-    pub fn parent(&self, id: WidgetId) -> Option<WidgetId> {
+    pub(crate) fn parent(&self, id: WidgetId) -> Option<WidgetId> {
         self.get(id).and_then(|n| n.parent)
     }
 
-    pub fn children(&self, id: WidgetId) -> &[WidgetId] {
+    pub(crate) fn children(&self, id: WidgetId) -> &[WidgetId] {
         self.get(id).map_or(&[], |n| n.children.as_slice())
     }
 
-    pub fn widget(&self, id: WidgetId) -> Option<&dyn Widget> {
+    pub(crate) fn widget(&self, id: WidgetId) -> Option<&dyn Widget> {
         self.get(id).and_then(|n| n.widget.as_deref())
     }
 
     /// True when `ancestor` is `id` or one of its ancestors.
-    pub fn is_ancestor_or_self(&self, ancestor: WidgetId, id: WidgetId) -> bool {
+    pub(crate) fn is_ancestor_or_self(&self, ancestor: WidgetId, id: WidgetId) -> bool {
         let mut cur = Some(id);
         while let Some(c) = cur {
             if c == ancestor {
@@ -247,13 +247,13 @@ impl Tree {
     }
 
     /// Takes the widget out of its slot while it runs (see [`Node::widget`]).
-    pub fn take_widget(&mut self, id: WidgetId) -> Option<Box<dyn Widget>> {
+    pub(crate) fn take_widget(&mut self, id: WidgetId) -> Option<Box<dyn Widget>> {
         self.get_mut(id).and_then(|n| n.widget.take())
     }
 
     /// Puts a taken widget back. If its node was removed meanwhile (even if the
     /// slot was reused), the box is simply dropped.
-    pub fn put_widget(&mut self, id: WidgetId, widget: Box<dyn Widget>) {
+    pub(crate) fn put_widget(&mut self, id: WidgetId, widget: Box<dyn Widget>) {
         if let Some(n) = self.get_mut(id) {
             n.widget = Some(widget);
         }
@@ -261,7 +261,7 @@ impl Tree {
 
     /// Sets `request` bits on `id` and the matching `needs_*` bits on it and
     /// every ancestor. Stale ids are ignored.
-    pub fn mark(&mut self, id: WidgetId, request: u8) {
+    pub(crate) fn mark(&mut self, id: WidgetId, request: u8) {
         let needs = WidgetFlags::needs_for(request);
         let Some(n) = self.get_mut(id) else { return };
         n.st.flags.insert(request | needs);
@@ -279,7 +279,7 @@ impl Tree {
     /// top-left) only: the rect joins the widget's pending partial repaint
     /// and `needs_paint` is merged up, without `request_paint` (which would
     /// damage the whole widget). Empty or non-finite rects are ignored.
-    pub fn mark_paint_rect(&mut self, id: WidgetId, local: Rect) {
+    pub(crate) fn mark_paint_rect(&mut self, id: WidgetId, local: Rect) {
         if local.is_empty() || !local.min.is_finite() || !local.max.is_finite() {
             return;
         }
@@ -310,7 +310,7 @@ impl Tree {
     /// Withdraws `id`'s animation-frame request and clears `needs_anim` on it
     /// and its ancestors where nothing below them still animates, so
     /// [`Ui::is_animating`](crate::Ui::is_animating) is exact right away.
-    pub fn cancel_anim(&mut self, id: WidgetId) {
+    pub(crate) fn cancel_anim(&mut self, id: WidgetId) {
         let Some(n) = self.get_mut(id) else { return };
         n.st.flags.remove(WidgetFlags::REQUEST_ANIM);
         self.refresh_needs_anim(Some(id));
@@ -345,7 +345,7 @@ impl Tree {
     /// [`Tree::mark`] for `id` and every descendant: for changes that alter how
     /// a whole subtree paints (its paint order among siblings, its enabled
     /// state) without moving it.
-    pub fn mark_subtree(&mut self, id: WidgetId, request: u8) {
+    pub(crate) fn mark_subtree(&mut self, id: WidgetId, request: u8) {
         self.mark(id, request);
         let bits = request | WidgetFlags::needs_for(request);
         let mut stack: ChildIds = ChildIds::from_slice(self.children(id));
@@ -359,7 +359,7 @@ impl Tree {
 
     /// Inserts `widget` as a child of `parent` at `index` (end when `None`), or
     /// as a detached root when `parent` is `None`; then runs its `on_insert`.
-    pub fn insert(
+    pub(crate) fn insert(
         &mut self,
         widget: Box<dyn Widget>,
         parent: Option<WidgetId>,
@@ -426,7 +426,7 @@ impl Tree {
 
     /// Removes `id` and its whole subtree. Their last paint bounds go to the
     /// damage list; their ids become stale.
-    pub fn remove(&mut self, id: WidgetId) -> Result<(), TreeError> {
+    pub(crate) fn remove(&mut self, id: WidgetId) -> Result<(), TreeError> {
         let node = self.get(id).ok_or(TreeError::StaleId(id))?;
         let (parent, animating) = (node.parent, node.st.flags.needs_anim());
         if let Some(p) = parent
@@ -474,7 +474,7 @@ impl Tree {
     /// Drops the names of removed widgets and `labelled_by` links to
     /// removed widgets (so none dangles in the accessibility tree); a widget
     /// that lost its labelling widget is described again.
-    pub fn prune_access_names(&mut self) {
+    pub(crate) fn prune_access_names(&mut self) {
         if self.access_names.is_empty() {
             return;
         }
@@ -498,7 +498,11 @@ impl Tree {
 
     /// Edits `id`'s accessible name with `f` (which says whether it changed);
     /// a change asks for the node to be described again.
-    pub fn edit_access_name(&mut self, id: WidgetId, f: impl FnOnce(&mut AccessName) -> bool) {
+    pub(crate) fn edit_access_name(
+        &mut self,
+        id: WidgetId,
+        f: impl FnOnce(&mut AccessName) -> bool,
+    ) {
         let name = self.access_names.entry(id).or_default();
         let changed = f(name);
         if name.is_empty() {
@@ -510,7 +514,7 @@ impl Tree {
     }
 
     /// Moves `id` under `new_parent` at `index` (end when `None`).
-    pub fn reparent(
+    pub(crate) fn reparent(
         &mut self,
         id: WidgetId,
         new_parent: WidgetId,
@@ -558,7 +562,7 @@ impl Tree {
     }
 
     /// Moves the child at `from` to position `to` among `parent`'s children.
-    pub fn move_child(
+    pub(crate) fn move_child(
         &mut self,
         parent: WidgetId,
         from: usize,
@@ -587,7 +591,7 @@ impl Tree {
 
     /// Clears the paint flags and pending partial repaints of every live
     /// widget (the render pass consumed them).
-    pub fn clear_paint_requests(&mut self) {
+    pub(crate) fn clear_paint_requests(&mut self) {
         for slot in &mut self.slots {
             if let Some(n) = slot.node.as_mut() {
                 n.st.flags.remove(WidgetFlags::PAINT);

@@ -33,11 +33,11 @@ pub(crate) struct ClockCache<K, V> {
 impl<K: Copy + Eq + Hash, V> ClockCache<K, V> {
     /// Bookkeeping bytes per entry on top of the value's payload: the entry
     /// itself and its hash-map slot (key, index, control byte).
-    pub const ENTRY_OVERHEAD: usize =
+    pub(super) const ENTRY_OVERHEAD: usize =
         std::mem::size_of::<Entry<K, V>>() + std::mem::size_of::<(K, u32)>() + 1;
 
     /// An empty cache holding at most `budget` bytes and `max_entries` entries.
-    pub fn new(budget: usize, max_entries: usize) -> Self {
+    pub(super) fn new(budget: usize, max_entries: usize) -> Self {
         Self {
             map: HashMap::default(),
             entries: Vec::new(),
@@ -51,7 +51,7 @@ impl<K: Copy + Eq + Hash, V> ClockCache<K, V> {
 
     /// The cached value for `key`, marked as used.
     #[cfg(test)]
-    pub fn get(&mut self, key: &K) -> Option<&V> {
+    pub(crate) fn get(&mut self, key: &K) -> Option<&V> {
         let i = *self.map.get(key)? as usize;
         let e = self.entries.get_mut(i)?;
         e.used = true;
@@ -60,7 +60,7 @@ impl<K: Copy + Eq + Hash, V> ClockCache<K, V> {
 
     /// The value for `key` (marked as used), or the one `make` returns
     /// (value, payload bytes) inserted as by [`ClockCache::insert`].
-    pub fn get_or_insert_with(&mut self, key: K, make: impl FnOnce() -> (V, usize)) -> &V {
+    pub(super) fn get_or_insert_with(&mut self, key: K, make: impl FnOnce() -> (V, usize)) -> &V {
         if let Some(&i) = self.map.get(&key)
             && (i as usize) < self.entries.len()
         {
@@ -74,7 +74,7 @@ impl<K: Copy + Eq + Hash, V> ClockCache<K, V> {
 
     /// Inserts `value` (absent key) costing `payload` heap bytes, evicting
     /// unused entries first until it fits; returns the stored value.
-    pub fn insert(&mut self, key: K, value: V, payload: usize) -> &V {
+    pub(super) fn insert(&mut self, key: K, value: V, payload: usize) -> &V {
         let cost = payload.saturating_add(Self::ENTRY_OVERHEAD);
         while !self.entries.is_empty()
             && (self.bytes.saturating_add(cost) > self.budget
@@ -122,7 +122,7 @@ impl<K: Copy + Eq + Hash, V> ClockCache<K, V> {
 
     /// Changes the limits, evicting down to them now. The map and entry
     /// storage are shrunk too, so lowering the budget releases memory.
-    pub fn set_limits(&mut self, budget: usize, max_entries: usize) {
+    pub(super) fn set_limits(&mut self, budget: usize, max_entries: usize) {
         self.budget = budget;
         self.max_entries = max_entries.max(1);
         while !self.entries.is_empty()
@@ -135,24 +135,24 @@ impl<K: Copy + Eq + Hash, V> ClockCache<K, V> {
     }
 
     #[cfg(test)]
-    pub fn budget(&self) -> usize {
+    pub(crate) fn budget(&self) -> usize {
         self.budget
     }
 
     /// Bytes accounted to the entries held (payloads + per-entry overhead).
-    pub fn bytes(&self) -> usize {
+    pub(super) fn bytes(&self) -> usize {
         self.bytes
     }
 
-    pub fn len(&self) -> usize {
+    pub(super) fn len(&self) -> usize {
         self.entries.len()
     }
 
-    pub fn evictions(&self) -> u64 {
+    pub(super) fn evictions(&self) -> u64 {
         self.evictions
     }
 
-    pub fn clear(&mut self) {
+    pub(super) fn clear(&mut self) {
         self.entries.clear();
         self.map.clear();
         self.hand = 0;

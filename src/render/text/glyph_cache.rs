@@ -73,7 +73,7 @@ impl Default for GlyphCache {
 }
 
 impl GlyphCache {
-    pub fn get_or_rasterize(&mut self, key: GlyphKey, font: &fontdue::Font) -> &RasterGlyph {
+    pub(super) fn get_or_rasterize(&mut self, key: GlyphKey, font: &fontdue::Font) -> &RasterGlyph {
         let rasterizations = &mut self.rasterizations;
         self.cache.get_or_insert_with(key, || {
             *rasterizations += 1;
@@ -92,27 +92,27 @@ impl GlyphCache {
         })
     }
 
-    pub fn rasterizations(&self) -> u64 {
+    pub(super) fn rasterizations(&self) -> u64 {
         self.rasterizations
     }
 
-    pub fn len(&self) -> usize {
+    pub(super) fn len(&self) -> usize {
         self.cache.len()
     }
 
-    pub fn bytes(&self) -> usize {
+    pub(super) fn bytes(&self) -> usize {
         self.cache.bytes()
     }
 
-    pub fn evictions(&self) -> u64 {
+    pub(super) fn evictions(&self) -> u64 {
         self.cache.evictions()
     }
 
-    pub fn set_budget(&mut self, bytes: usize) {
+    pub(super) fn set_budget(&mut self, bytes: usize) {
         self.cache.set_limits(bytes, usize::MAX);
     }
 
-    pub fn clear(&mut self) {
+    pub(super) fn clear(&mut self) {
         self.cache.clear();
     }
 }

@@ -78,7 +78,12 @@ fn path_bytes(path: &Option<Path>) -> usize {
 
 impl OutlineCache {
     /// The cached outline, built from `font_data` on first request.
-    pub fn get_or_build(&mut self, font: FontId, glyph: u16, font_data: &[u8]) -> Option<&Path> {
+    pub(super) fn get_or_build(
+        &mut self,
+        font: FontId,
+        glyph: u16,
+        font_data: &[u8],
+    ) -> Option<&Path> {
         let builds = &mut self.builds;
         self.cache
             .get_or_insert_with((font, glyph), || {
@@ -91,23 +96,23 @@ impl OutlineCache {
     }
 
     /// Outlines built since creation.
-    pub fn builds(&self) -> u64 {
+    pub(super) fn builds(&self) -> u64 {
         self.builds
     }
 
-    pub fn len(&self) -> usize {
+    pub(super) fn len(&self) -> usize {
         self.cache.len()
     }
 
-    pub fn bytes(&self) -> usize {
+    pub(super) fn bytes(&self) -> usize {
         self.cache.bytes()
     }
 
-    pub fn set_budget(&mut self, bytes: usize) {
+    pub(super) fn set_budget(&mut self, bytes: usize) {
         self.cache.set_limits(bytes, MAX_OUTLINES);
     }
 
-    pub fn clear(&mut self) {
+    pub(super) fn clear(&mut self) {
         self.cache.clear();
     }
 }

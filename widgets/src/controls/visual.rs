@@ -27,7 +27,7 @@ pub(crate) struct Look {
 
 impl Look {
     /// The look from the paint context and the control's own enabled flag.
-    pub fn of(cx: &PaintCtx<'_>, enabled: bool) -> Self {
+    pub(super) fn of(cx: &PaintCtx<'_>, enabled: bool) -> Self {
         let disabled = !enabled || cx.is_disabled();
         Self {
             hovered: !disabled && cx.is_hovered(),
@@ -38,7 +38,7 @@ impl Look {
     }
 
     /// Body fill of a raised control.
-    pub fn fill(&self, theme: &Theme) -> Color {
+    pub(super) fn fill(&self, theme: &Theme) -> Color {
         if self.disabled {
             theme.surface.with_opacity(0.45)
         } else if self.pressed {
@@ -52,7 +52,7 @@ impl Look {
     }
 
     /// Body outline of a raised control.
-    pub fn border(&self, theme: &Theme) -> Color {
+    pub(super) fn border(&self, theme: &Theme) -> Color {
         if self.disabled {
             theme.disabled
         } else if self.pressed || self.hovered {
@@ -63,7 +63,7 @@ impl Look {
     }
 
     /// Text colour on a raised control.
-    pub fn text(&self, theme: &Theme) -> Color {
+    pub(super) fn text(&self, theme: &Theme) -> Color {
         if self.disabled {
             theme.disabled
         } else {
@@ -72,7 +72,7 @@ impl Look {
     }
 
     /// The accent (checked boxes, slider fill), dimmed when disabled.
-    pub fn accent(&self, theme: &Theme) -> Color {
+    pub(super) fn accent(&self, theme: &Theme) -> Color {
         if self.disabled {
             theme.disabled
         } else {
@@ -191,7 +191,7 @@ impl Fade {
     }
 
     /// Fill and border for the look `now` (what paint sees).
-    pub fn colors(&self, now: Look, theme: &Theme) -> (Color, Color) {
+    pub(super) fn colors(&self, now: Look, theme: &Theme) -> (Color, Color) {
         let to = (now.fill(theme), now.border(theme));
         match self.progress() {
             None => to,
@@ -201,7 +201,7 @@ impl Fade {
 
     /// The look changes to `next` (from an event handler). Returns whether
     /// an animation frame must be requested (a fade started from rest).
-    pub fn retarget(&mut self, next: Look, theme: &Theme, motion: diegetic::Motion) -> bool {
+    pub(super) fn retarget(&mut self, next: Look, theme: &Theme, motion: diegetic::Motion) -> bool {
         let same =
             |a: Look, b: Look| a.fill(theme) == b.fill(theme) && a.border(theme) == b.border(theme);
         if same(next, self.target) {
@@ -224,7 +224,7 @@ impl Fade {
     /// Moves the fade on by `dt` seconds. Returns whether it is still
     /// running (then the caller asks for the next frame); either way the
     /// caller repaints.
-    pub fn advance(&mut self, dt: f32, motion: diegetic::Motion) -> bool {
+    pub(super) fn advance(&mut self, dt: f32, motion: diegetic::Motion) -> bool {
         let Some(e) = self.elapsed else { return false };
         let e = e + dt;
         if !motion.is_animated() || e >= FADE_SECONDS || e.is_nan() {
@@ -236,7 +236,7 @@ impl Fade {
     }
 
     /// Whether a fade is running.
-    pub fn is_running(&self) -> bool {
+    pub(super) fn is_running(&self) -> bool {
         self.elapsed.is_some()
     }
 }

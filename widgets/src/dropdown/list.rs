@@ -56,7 +56,7 @@ pub(crate) struct ListSpec {
 }
 
 impl DropdownList {
-    pub fn new(spec: ListSpec) -> Self {
+    pub(super) fn new(spec: ListSpec) -> Self {
         Self {
             theme: spec.theme,
             labels: spec.labels,
