@@ -23,6 +23,7 @@ use diegetic_widgets::Slider;
 use parry3d::query::RayCast;
 
 /// The engine's collider plus the render mesh's UVs, world space.
+#[derive(Debug)]
 pub struct ParrySurface {
     collider: parry3d::shape::TriMesh,
     positions: Vec<Vec3>,

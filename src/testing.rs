@@ -25,6 +25,7 @@ use crate::widget::Widget;
 
 /// Drives a [`Ui`] in tests (see the module docs). Pointer helpers without a
 /// pointer argument use [`PointerId::MOUSE`] and the primary button.
+#[derive(Debug)]
 pub struct Harness {
     ui: Ui,
 }

@@ -85,7 +85,7 @@ fn invalid_rays_miss_everything_without_panicking() {
 fn every_mesh_error_variant() {
     let p = [Vec3::ZERO, Vec3::X, Vec3::Y];
     let uv = [Vec2::ZERO, Vec2::X, Vec2::Y];
-    let e = |r: Result<MeshSurface, MeshError>| r.err().expect("must fail");
+    let e = |r: Result<MeshSurface, MeshError>| r.expect_err("must fail");
     assert_eq!(
         e(MeshSurface::new(&p, &uv[..2], &[0, 1, 2])),
         MeshError::UvCountMismatch {

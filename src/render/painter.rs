@@ -34,6 +34,7 @@ use crate::geom::Rect;
 /// Draws into a [`PixelsMut`] target in canvas texel coordinates.
 ///
 /// Create one per repainted region (cheap: no allocation), paint, drop.
+#[derive(Debug)]
 pub struct Painter<'a> {
     data: &'a mut [u8],
     width: u32,

@@ -18,6 +18,15 @@ pub struct WidgetMut<'a> {
     pub(crate) id: WidgetId,
 }
 
+/// The handle's widget; the tree it borrows is not listed.
+impl std::fmt::Debug for WidgetMut<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("WidgetMut")
+            .field("id", &self.id)
+            .finish_non_exhaustive()
+    }
+}
+
 impl<'a> WidgetMut<'a> {
     pub(crate) fn new(tree: &'a mut Tree, id: WidgetId) -> Result<Self, TreeError> {
         if tree.contains(id) {

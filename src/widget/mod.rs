@@ -251,6 +251,14 @@ pub trait Widget: Any + Send {
     }
 }
 
+/// The widget's [`Widget::type_name`], so containers holding boxed widgets
+/// can derive `Debug`.
+impl std::fmt::Debug for dyn Widget {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.type_name())
+    }
+}
+
 /// Whether `local` lies inside a `size` rect with corners rounded by `radius`
 /// texels — a helper for [`Widget::hit_shape_contains`].
 pub fn rounded_rect_contains(local: Vec2, size: Size, radius: f32) -> bool {

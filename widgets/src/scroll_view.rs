@@ -104,6 +104,7 @@ struct Bars {
 ///
 /// Units: offsets and sizes are texels; the offset is how far the content is
 /// moved up / left (0 = content top-left at the view's top-left).
+#[derive(Debug)]
 pub struct ScrollView {
     theme: Theme,
     axes: [bool; 2],

@@ -10,6 +10,7 @@ use crate::offscreen::{FORMAT, draw_and_read, extent, open_device};
 
 /// The CRT effect on a wgpu device: the canvas texture, the pipeline and the
 /// uniform buffer. Output targets are created per call of [`render`](Self::render).
+#[derive(Debug)]
 pub struct GpuCrt {
     adapter_info: wgpu::AdapterInfo,
     device: wgpu::Device,

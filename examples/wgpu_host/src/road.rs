@@ -8,6 +8,7 @@ use crate::offscreen::{FORMAT, draw_and_read, open_device, texture, write_whole}
 
 /// The road blend `Lerp(base, detail, alpha)` (eq. 12) on a wgpu device:
 /// the pipeline; textures are created per [`render`](Self::render) call.
+#[derive(Debug)]
 pub struct GpuRoadBlend {
     adapter_info: wgpu::AdapterInfo,
     device: wgpu::Device,

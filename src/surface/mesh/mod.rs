@@ -60,6 +60,19 @@ pub struct MeshSurface {
     max_distance: f32,
 }
 
+/// A summary: the vertex and index data can be large.
+impl std::fmt::Debug for MeshSurface {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("MeshSurface")
+            .field("triangles", &self.triangle_count())
+            .field("vertices", &self.vertex_count())
+            .field("transform", &self.transform())
+            .field("two_sided", &self.two_sided)
+            .field("max_distance", &self.max_distance)
+            .finish_non_exhaustive()
+    }
+}
+
 impl MeshSurface {
     /// Builds the surface from mesh-space `positions`, one UV per position
     /// (UV space) and three `indices` per triangle. Builds the BVH and the UV

@@ -70,6 +70,7 @@ impl Axis {
 }
 
 /// The shared line layout behind [`Column`] and [`Row`].
+#[derive(Debug)]
 struct Flex {
     axis: Axis,
     gap: f32,
@@ -210,6 +211,7 @@ impl Flex {
 macro_rules! line_container {
     ($(#[$doc:meta])* $name:ident, $axis:expr) => {
         $(#[$doc])*
+        #[derive(Debug)]
         pub struct $name {
             flex: Flex,
         }

@@ -7,6 +7,7 @@ use diegetic::{BoxConstraints, InsertCtx, Insets, LayoutCtx, Size, Widget};
 /// columns share it equally (children get that exact width); unbounded, each
 /// column is as wide as its widest child. Each row is as tall as its tallest
 /// child; children sit at the top-left of their cell.
+#[derive(Debug)]
 pub struct Grid {
     columns: usize,
     column_gap: f32,

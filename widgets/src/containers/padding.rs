@@ -24,6 +24,7 @@ fn layout_inset(
 }
 
 /// Insets its (first) child by fixed amounts, texels.
+#[derive(Debug)]
 pub struct Padding {
     insets: Insets,
     pending: Option<Box<dyn Widget>>,
@@ -99,6 +100,7 @@ pub enum FramePointer {
 /// ([`Frame::overflow`]); the render pass draws its background and border.
 /// Pointer-transparent unless [`Frame::pointer`] is [`FramePointer::Block`],
 /// in which case it swallows hits behind it (a panel background).
+#[derive(Debug)]
 pub struct Frame {
     insets: Insets,
     min_size: Size,

@@ -4,6 +4,7 @@ use diegetic::{BoxConstraints, InsertCtx, LayoutCtx, Size, Widget};
 
 /// Forces a width and/or height (texels, within the parent's constraints);
 /// an axis left `None` takes the child's size (0 without a child).
+#[derive(Debug)]
 pub struct SizedBox {
     width: Option<f32>,
     height: Option<f32>,

@@ -54,6 +54,7 @@ pub enum StackSizing {
 
 /// Overlays its children (tree order = back to front); sized to the largest
 /// child, or to all available room with [`Stack::sizing`].
+#[derive(Debug)]
 pub struct Stack {
     alignment: Alignment,
     expand: bool,

@@ -35,6 +35,7 @@ use super::visual::{self, Fade, Look};
 /// h.click_widget(button).expect("live");
 /// assert_eq!(h.pop_action().map(|a| a.action), Some(Action::Clicked));
 /// ```
+#[derive(Debug)]
 pub struct Button {
     label: CachedText,
     image: Option<Arc<diegetic::ImageData>>,

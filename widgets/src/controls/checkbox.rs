@@ -14,6 +14,7 @@ use crate::Theme;
 use super::visual::{self, Look};
 
 /// State and input handling shared by [`Checkbox`] and [`Toggle`].
+#[derive(Debug)]
 struct TwoState {
     label: CachedText,
     checked: bool,
@@ -241,6 +242,7 @@ macro_rules! two_state_widget {
 /// assert_eq!(h.pop_action().map(|a| a.action), Some(Action::Toggled(true)));
 /// assert!(h.ui().widget::<Checkbox>(cb).is_some_and(|c| c.is_checked()));
 /// ```
+#[derive(Debug)]
 pub struct Checkbox(TwoState);
 
 impl Checkbox {
@@ -319,6 +321,7 @@ impl Widget for Checkbox {
 /// A switch (pill track with a sliding knob) with a text label right of it.
 /// Behaves like [`Checkbox`]: click, Enter, Space or gamepad confirm flips it
 /// and emits [`Action::Toggled`] with the new state.
+#[derive(Debug)]
 pub struct Toggle(TwoState);
 
 impl Toggle {

@@ -81,6 +81,24 @@ pub struct CurvedLabel {
     layout: Option<PathTextLayout>,
 }
 
+/// Every field but the path, which is any `TextPath`.
+impl std::fmt::Debug for CurvedLabel {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("CurvedLabel")
+            .field("text", &self.text)
+            .field("options", &self.options)
+            .field("theme", &self.theme)
+            .field("font_size", &self.font_size)
+            .field("color", &self.color)
+            .field("size", &self.size)
+            .field("clickable", &self.clickable)
+            .field("enabled", &self.enabled)
+            .field("press", &self.press)
+            .field("layout", &self.layout)
+            .finish_non_exhaustive()
+    }
+}
+
 impl CurvedLabel {
     /// A label showing `text` along `path` (widget-local texels), in the
     /// default theme's body size and colour.

@@ -60,6 +60,7 @@ pub(crate) fn fit_rect(width: u32, height: u32, area: Rect, fit: ImageFit) -> Re
 /// let logo = Image::new(pixels).with_fit(ImageFit::Cover).with_alt("Company logo");
 /// assert_eq!(logo.fit(), ImageFit::Cover);
 /// ```
+#[derive(Debug)]
 pub struct Image {
     image: Arc<diegetic::ImageData>,
     fit: ImageFit,

@@ -28,6 +28,7 @@ use super::visual;
 ///     .with_align(TextAlign::Center);
 /// assert_eq!(title.text(), "MISSION LOG");
 /// ```
+#[derive(Debug)]
 pub struct Label {
     text: CachedText,
     theme: Theme,

@@ -49,6 +49,7 @@ pub enum ProgressCaption {
 /// loading.set_progress(2.0);
 /// assert_eq!(loading.progress(), 1.0);
 /// ```
+#[derive(Debug)]
 pub struct ProgressBar {
     progress: f32,
     show_percentage: bool,

@@ -52,6 +52,7 @@ const HALO: f32 = 4.0;
 /// let pitch = Slider::new(-10.0..=10.0).vertical();
 /// assert_eq!(pitch.value(), -10.0);
 /// ```
+#[derive(Debug)]
 pub struct Slider {
     min: f32,
     max: f32,

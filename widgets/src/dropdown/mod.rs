@@ -32,6 +32,7 @@ pub const DEFAULT_MAX_VISIBLE: usize = 8;
 const CHEVRON_ROOM: f32 = 28.0;
 
 /// The dropdown's side of an open list.
+#[derive(Debug)]
 struct OpenList {
     /// The popup root.
     root: WidgetId,
@@ -59,6 +60,7 @@ impl OpenList {
 ///
 /// Action: [`Action::Selected`] with the item index, from the dropdown's id,
 /// whenever the user chooses an item.
+#[derive(Debug)]
 pub struct Dropdown {
     items: Vec<String>,
     selected: Option<usize>,
