@@ -7,7 +7,10 @@
 
 // The shared menu module also serves `tv_menu`, which reads every widget id;
 // this example only hovers one button.
-#[allow(dead_code)]
+#[allow(
+    dead_code,
+    reason = "shared with other binaries; this one uses a subset"
+)]
 #[path = "common/menu.rs"]
 mod menu;
 

@@ -3,7 +3,7 @@
 //! same as with a cache large enough never to evict — and the incremental
 //! canvas still equals a full repaint.
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 #[path = "support/heap_counter.rs"]
 mod heap_counter;

@@ -2,7 +2,10 @@
 //! conformance kit and a slider drag on it follows past both screen edges.
 
 #[path = "../examples/custom_raycaster.rs"]
-#[allow(dead_code)]
+#[allow(
+    dead_code,
+    reason = "shared with other binaries; this one uses a subset"
+)]
 mod example;
 
 use diegetic::Contact;

@@ -11,7 +11,10 @@ mod scene;
 #[path = "../examples/vr_panel/script.rs"]
 mod script;
 // Shared with tv_menu, which also aims rays from its camera (`Camera::ray_to`).
-#[allow(dead_code)]
+#[allow(
+    dead_code,
+    reason = "shared with other binaries; this one uses a subset"
+)]
 #[path = "../examples/common/view.rs"]
 mod view;
 

@@ -7,7 +7,10 @@ mod common;
 #[path = "fuzz_checks/damage.rs"]
 mod damage;
 // Only its `drive` is used here.
-#[allow(dead_code)]
+#[allow(
+    dead_code,
+    reason = "shared with other binaries; this one uses a subset"
+)]
 #[path = "fuzz_checks/events.rs"]
 mod events;
 

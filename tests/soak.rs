@@ -21,24 +21,42 @@
 
 #[path = "a11y_support/mod.rs"]
 mod a11y_support;
-#[allow(dead_code)]
+#[allow(
+    dead_code,
+    reason = "shared with other binaries; this one uses a subset"
+)]
 #[path = "../examples/vr_panel/gauge.rs"]
 mod gauge;
 #[path = "support/heap_counter.rs"]
 mod heap_counter;
-#[allow(dead_code)]
+#[allow(
+    dead_code,
+    reason = "shared with other binaries; this one uses a subset"
+)]
 #[path = "../examples/common/menu.rs"]
 mod menu;
-#[allow(dead_code)]
+#[allow(
+    dead_code,
+    reason = "shared with other binaries; this one uses a subset"
+)]
 #[path = "../examples/vr_panel/scene.rs"]
 mod scene;
-#[allow(dead_code)]
+#[allow(
+    dead_code,
+    reason = "shared with other binaries; this one uses a subset"
+)]
 #[path = "../examples/vr_panel/script.rs"]
 mod script;
-#[allow(dead_code)]
+#[allow(
+    dead_code,
+    reason = "shared with other binaries; this one uses a subset"
+)]
 #[path = "../examples/tv_menu/scene.rs"]
 mod tv_scene;
-#[allow(dead_code)]
+#[allow(
+    dead_code,
+    reason = "shared with other binaries; this one uses a subset"
+)]
 #[path = "../examples/common/view.rs"]
 mod view;
 

@@ -15,7 +15,10 @@ mod hittest;
 mod hit_tree;
 // The examples' game menu (the `crt` section's hover frame); only part of it is used here.
 mod measure;
-#[allow(dead_code)]
+#[allow(
+    dead_code,
+    reason = "shared with other binaries; this one uses a subset"
+)]
 #[path = "../common/menu.rs"]
 mod menu;
 mod raycast;

@@ -12,7 +12,10 @@
 //! uses: the `HeightField` itself and the road's `RoadSurface`. World units
 //! are metres.
 
-#[allow(dead_code)]
+#[allow(
+    dead_code,
+    reason = "shared with other binaries; this one uses a subset"
+)]
 #[path = "../common/view.rs"]
 mod view;
 

@@ -133,7 +133,10 @@ impl ArcTable {
         table
     }
 
-    #[allow(clippy::too_many_arguments)]
+    #[allow(
+        clippy::too_many_arguments,
+        reason = "one step of a recursive subdivision: the curve, its span, the tolerance and the depth"
+    )]
     fn refine(
         &mut self,
         b: &CubicBezier<DVec3>,

@@ -13,7 +13,10 @@
 
 // `!(x >= 0.0)` is used on purpose throughout: unlike `x < 0.0` it also
 // rejects NaN, which is exactly what bad-input handling needs.
-#![allow(clippy::neg_cmp_op_on_partial_ord)]
+#![allow(
+    clippy::neg_cmp_op_on_partial_ord,
+    reason = "a negated comparison also rejects NaN"
+)]
 
 pub(crate) mod closest_point;
 mod cylinder;

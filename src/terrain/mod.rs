@@ -24,7 +24,10 @@
 //! heights and distances are world units (metres in the examples).
 
 // `!(x >= 0.0)` is used on purpose: unlike `x < 0.0` it also rejects NaN.
-#![allow(clippy::neg_cmp_op_on_partial_ord)]
+#![allow(
+    clippy::neg_cmp_op_on_partial_ord,
+    reason = "a negated comparison also rejects NaN"
+)]
 
 mod blend;
 mod error;

@@ -4,7 +4,7 @@
 //! from outside (`WidgetMut::set_accessible_label`) or after another widget
 //! (`WidgetMut::set_labelled_by`).
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use crate::a11y_support;
 

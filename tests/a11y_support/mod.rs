@@ -2,7 +2,10 @@
 //! an `accesskit_consumer` tree (which panics on malformed updates), and after
 //! each one the consumer tree is compared with the `Ui`'s own description and
 //! with its widget tree.
-#![allow(dead_code)]
+#![allow(
+    dead_code,
+    reason = "shared by several test binaries; each uses a subset"
+)]
 
 pub mod local;
 

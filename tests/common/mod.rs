@@ -1,6 +1,9 @@
 //! Shared test widgets: `Probe` logs everything it receives and places its
 //! children at fixed local rects.
-#![allow(dead_code)]
+#![allow(
+    dead_code,
+    reason = "shared by several test binaries; each uses a subset"
+)]
 
 #[path = "../support/shared.rs"]
 mod shared;

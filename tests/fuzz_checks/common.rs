@@ -5,7 +5,7 @@
 //! Included with `#[path]` both by the cargo-fuzz targets in `fuzz/` and by
 //! the root tests `tests/fuzz_*.rs`, so there is one copy of every checker.
 
-#![allow(dead_code)] // Each includer uses a subset.
+#![allow(dead_code, reason = "each includer uses a subset")]
 
 use arbitrary::{Result, Unstructured};
 

@@ -14,7 +14,10 @@
 //!    Near edges and near-ties either answer is right.
 
 // NaN-rejecting negated comparisons, as in the library code mirrored here.
-#![allow(clippy::neg_cmp_op_on_partial_ord)]
+#![allow(
+    clippy::neg_cmp_op_on_partial_ord,
+    reason = "a negated comparison also rejects NaN"
+)]
 
 use arbitrary::{Result, Unstructured};
 use diegetic::glam::{DMat4, DVec3, Mat4, Quat, Vec2, Vec3, Vec3A};

@@ -12,7 +12,10 @@
 //!    finite.
 
 // NaN-rejecting negated comparisons, as in the library code checked here.
-#![allow(clippy::neg_cmp_op_on_partial_ord)]
+#![allow(
+    clippy::neg_cmp_op_on_partial_ord,
+    reason = "a negated comparison also rejects NaN"
+)]
 
 use arbitrary::{Result, Unstructured};
 use diegetic::glam::{Vec2, Vec3};

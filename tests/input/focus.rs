@@ -1,7 +1,7 @@
 //! Keyboard focus: Tab order, directional navigation, activation, key and
 //! text bubbling, Escape.
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use crate::common;
 

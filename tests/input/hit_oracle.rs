@@ -3,7 +3,7 @@
 //! pointer-transparent widgets, a non-rectangular hit shape, random points.
 //! `hit_test`, `hit_test_all` (order included) and the radius search must agree.
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use crate::hit_tree;
 

@@ -1,7 +1,7 @@
 //! Pointer routing: click synthesis, hover per pointer, capture, two pointers
 //! at once, scroll bubbling, removal of widgets in use, bad input.
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use crate::common;
 

@@ -1,7 +1,7 @@
 //! Popups: outside presses, modal / ignore behaviour, opening from a handler,
 //! placement at all four canvas edges.
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use crate::common;
 

@@ -3,7 +3,7 @@
 //! `update()`; and geometry getters of a widget nothing has placed yet say
 //! `None` instead of reporting the canvas corner.
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use diegetic::glam::{Mat4, Vec2, Vec3, Vec4};
 use diegetic::panel::Panel;

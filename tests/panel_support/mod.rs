@@ -1,5 +1,8 @@
 //! Test-local widgets and aiming helpers shared by the `panel_*` tests.
-#![allow(dead_code)]
+#![allow(
+    dead_code,
+    reason = "shared by several test binaries; each uses a subset"
+)]
 
 #[path = "../support/shared.rs"]
 mod shared;

@@ -1,6 +1,6 @@
 //! Shared builders and brute-force oracles for the spline tests.
 
-#![allow(dead_code)] // Each includer uses a subset.
+#![allow(dead_code, reason = "each includer uses a subset")]
 
 use diegetic::glam::{DVec3, Vec2, Vec3};
 use diegetic::spline::{

@@ -7,7 +7,10 @@
 //! not disturb a measurement.
 // GlobalAlloc is an unsafe trait; the impl below only forwards to the system
 // allocator, and this module is the only place the tests allow unsafe code.
-#![allow(unsafe_code)]
+#![allow(
+    unsafe_code,
+    reason = "a counting global allocator: GlobalAlloc is an unsafe trait"
+)]
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;

@@ -6,7 +6,10 @@
 //! tests running in parallel do not disturb each other's measurement.
 // GlobalAlloc is an unsafe trait; the impl below only forwards to the system
 // allocator and keeps a per-thread tally.
-#![allow(unsafe_code)]
+#![allow(
+    unsafe_code,
+    reason = "a counting global allocator: GlobalAlloc is an unsafe trait"
+)]
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;

@@ -7,7 +7,7 @@
 //! (proptest strategies), by the `hit_test` fuzz checker (decoded bytes) and,
 //! for its [`Placed`] widget, by `perf_report`'s `hittest` section.
 
-#![allow(dead_code)] // Each includer uses a subset.
+#![allow(dead_code, reason = "each includer uses a subset")]
 
 use std::cmp::Ordering;
 

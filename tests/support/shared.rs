@@ -1,7 +1,10 @@
 //! `Send` stand-ins for `Rc<RefCell<T>>` and `Rc<Cell<usize>>`, for test
 //! widgets that report what they saw (widgets must be `Send`). Same method
 //! names as the `Rc` versions, so test code reads the same.
-#![allow(dead_code)]
+#![allow(
+    dead_code,
+    reason = "shared by several test binaries; each uses a subset"
+)]
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard, PoisonError};

@@ -1,6 +1,6 @@
 //! Random terrains, splines and the road checks shared by the terrain tests.
 
-#![allow(dead_code)] // Each includer uses a subset.
+#![allow(dead_code, reason = "each includer uses a subset")]
 
 use diegetic::glam::{Vec2, Vec3};
 use diegetic::spline::Spline;

@@ -4,7 +4,7 @@
 //! `is_animating` at once; `request_paint_rect` damages just that part and
 //! stays exact; `Panel::advance` drives it too.
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use crate::alloc_counter::allocations;
 use crate::common::Shared;

@@ -1,7 +1,7 @@
 //! Layout re-runs only for the subtrees that asked: changing one leaf lays out
 //! its ancestor chain, never its untouched siblings' subtrees.
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use crate::common;
 

@@ -1,7 +1,7 @@
 //! The generational arena: stale ids, subtree removal, reparenting,
 //! reordering, flag merging.
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use crate::common;
 

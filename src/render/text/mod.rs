@@ -110,7 +110,7 @@ impl TextSystem {
     /// A text system with the default font loaded as [`FontId::DEFAULT`] (with
     /// the `default-font` feature; otherwise empty).
     pub fn new() -> Self {
-        #[allow(unused_mut)]
+        #[allow(unused_mut, reason = "mutated only with the default-font feature")]
         let mut ts = Self::without_fonts();
         #[cfg(feature = "default-font")]
         {
@@ -325,7 +325,10 @@ impl TextSystem {
 #[derive(Clone)]
 enum FontData {
     /// Embedded in the binary (the default fonts).
-    #[cfg_attr(not(feature = "default-font"), allow(dead_code))]
+    #[cfg_attr(
+        not(feature = "default-font"),
+        allow(dead_code, reason = "only the default fonts are embedded")
+    )]
     Static(&'static [u8]),
     /// Copied from [`TextSystem::add_font`]'s argument.
     Shared(Arc<[u8]>),

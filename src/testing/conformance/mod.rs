@@ -41,7 +41,10 @@
 
 // `!(x <= tol)` is used on purpose: unlike `x > tol` it also fails NaN,
 // which is what a checker of untrusted answers needs.
-#![allow(clippy::neg_cmp_op_on_partial_ord)]
+#![allow(
+    clippy::neg_cmp_op_on_partial_ord,
+    reason = "a negated comparison also rejects NaN"
+)]
 
 mod aimed;
 mod border;

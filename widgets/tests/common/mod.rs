@@ -5,7 +5,10 @@
 //! mismatch writes `<name>.actual.png` / `<name>.diff.png` under the
 //! workspace `target/golden/`.
 
-#![allow(dead_code)]
+#![allow(
+    dead_code,
+    reason = "shared by several test binaries; each uses a subset"
+)]
 
 use diegetic::glam::Vec2;
 use diegetic::testing::Harness;

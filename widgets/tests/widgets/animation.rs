@@ -4,7 +4,7 @@
 //! sweeps, `scroll_to` glides, and the same `dt` script gives the same pixels
 //! with partial repaint equal to a full one at every step.
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use crate::alloc_counter::allocations;
 use crate::common::Place;

@@ -4,7 +4,7 @@
 //! incremental canvas equals a full repaint byte for byte, and every texel
 //! that changed lies inside the damage the render returned.
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use crate::common::Place;
 use diegetic::glam::Vec2;

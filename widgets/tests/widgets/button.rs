@@ -1,7 +1,7 @@
 //! Button through the harness: pointer, keyboard and gamepad activation,
 //! release outside, disabled.
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use diegetic::glam::Vec2;
 use diegetic::testing::Harness;

@@ -1,6 +1,6 @@
 //! Containers through the public API only.
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use diegetic::glam::Vec2;
 use diegetic::{Insets, Rect, Size, Ui, WidgetId};

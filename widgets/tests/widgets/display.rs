@@ -1,7 +1,7 @@
 //! Label, Image and ProgressBar: layout a user would see, pointer
 //! transparency, app-side updates.
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use std::sync::Arc;
 

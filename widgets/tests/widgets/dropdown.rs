@@ -2,7 +2,7 @@
 //! on the same `Ui`, edge placement, click-through safety, keyboard-only use,
 //! long lists, disabled state, accessibility roles and a golden image.
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use crate::common;
 

@@ -7,7 +7,7 @@
 //! a mismatch writes actual and diff PNGs under `target/golden/` (see
 //! `diegetic::testing::golden`).
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use diegetic::testing::Harness;
 use diegetic::testing::golden::assert_golden;

@@ -3,7 +3,7 @@
 //! request paint for everything they change (hover and keyboard highlight,
 //! caret, selection, scrolling, popups opening and closing).
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use crate::common;
 

@@ -2,7 +2,7 @@
 //! step the incrementally repainted canvas equals a full repaint, and an idle
 //! frame repaints nothing.
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use diegetic::glam::Vec2;
 use diegetic::testing::Harness;

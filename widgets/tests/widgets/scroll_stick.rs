@@ -3,7 +3,7 @@
 //! zone, stopping when released, and at the focused widget when the pointer
 //! is not on the canvas.
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use crate::common;
 

@@ -2,7 +2,7 @@
 //! threshold, scrollbar drag with capture, focus kept in view, clipping,
 //! and a golden of a scrolled list.
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use crate::common;
 

@@ -3,7 +3,7 @@
 //! at compile time (this file does not build if one of them is not `Send`),
 //! and once at run time by moving a live panel to another thread.
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use diegetic::glam::Vec3;
 use diegetic::render::TextSystem;

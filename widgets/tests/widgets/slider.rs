@@ -2,7 +2,7 @@
 //! outside the canvas), two pointers at once, step snapping, range clamping,
 //! keys, vertical sliders, disabled.
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use diegetic::glam::Vec2;
 use diegetic::testing::Harness;

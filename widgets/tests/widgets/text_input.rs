@@ -2,7 +2,7 @@
 //! selection by keyboard and by pointer drag, clipboard hooks, placeholder,
 //! max length, caret scrolling, multi-byte text, disabled state, golden.
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use crate::common;
 

@@ -1,6 +1,6 @@
 //! Checkbox and Toggle through the harness.
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use diegetic::glam::Vec2;
 use diegetic::testing::Harness;
