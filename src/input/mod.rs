@@ -1,6 +1,6 @@
 //! Input: the event types that come in, per-pointer options and state, the
 //! input state of a [`Ui`](crate::Ui) (hover, press, capture, focus, open
-//! popups, pending requests), popup options and placement, and the actions
+//! popups, the capture a handler asked for), popup options and placement, and the actions
 //! that go out. Routing events to widgets is the event pass, hit testing the
 //! hit index the compose pass builds (both in the crate's `passes`).
 

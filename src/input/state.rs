@@ -1,6 +1,7 @@
 //! The input state of a `Ui` that event contexts can reach besides the tree:
-//! pointers, focus, open popups, queued actions and the requests handlers
-//! made (applied by the mutate pass, `passes::mutate`).
+//! pointers, focus, open popups, queued actions and the pointer capture a
+//! handler asked for. Handlers' other requests wait in the tree's deferred
+//! queue for the mutate pass (`passes::mutate`).
 
 use std::collections::VecDeque;
 
@@ -11,21 +12,14 @@ use super::{ActionEvent, PointerId, Popup};
 use crate::geom::Size;
 use crate::tree::WidgetId;
 
-/// Requests made from inside handlers, applied by the `Ui` once the handler
-/// returned (so a handler never observes a half-applied change).
+/// The pointer capture asked for from inside a pointer handler, settled by
+/// the event pass once the handler returned. Every other request (focus,
+/// popup closes, messages, edits, removals) waits in the tree's deferred
+/// queue for the mutate pass.
 #[derive(Default)]
 pub(crate) struct Pending {
-    /// `Some(new_focus)` when a handler asked to change focus.
-    pub focus: Option<Option<WidgetId>>,
     /// The last capture / release asked for during a pointer event.
     pub capture: Option<(PointerId, Option<WidgetId>)>,
-    pub close_popups: SmallVec<[WidgetId; 2]>,
-}
-
-impl Pending {
-    pub(crate) fn is_empty(&self) -> bool {
-        self.focus.is_none() && self.close_popups.is_empty()
-    }
 }
 
 pub(crate) struct UiState {

@@ -1,13 +1,13 @@
 //! The mutate pass: what handlers asked for beyond their own widget is
 //! applied once they returned, so no handler observes a half-applied change.
 //!
-//! Requests wait in the input state's queue (`input::state::Pending`: focus
-//! changes, popup closes; the pointer capture of the running pointer event is
-//! settled by the event pass itself) and in the tree's deferred queue
-//! (`EventCtx::send_message`, `EventCtx::mutate_later`, removals beyond the
-//! handler's own subtree). A round applies the focus request, then the popup
-//! closes, then the deferred entries queued so far, in the order asked;
-//! replies wait for the next round. At most [`MAX_MESSAGE_ROUNDS`] rounds run, so
+//! Requests wait in one FIFO, the tree's deferred queue: messages
+//! (`EventCtx::send_message`), edits (`EventCtx::mutate_later`), removals
+//! beyond the handler's own subtree, focus changes (`request_focus`,
+//! `resign_focus`; a newer one replaces one not yet applied) and popup closes.
+//! (The pointer capture of the running pointer event is settled by the event
+//! pass itself.) A round applies the entries queued so far, in the order
+//! asked; replies wait for the next round. At most [`MAX_MESSAGE_ROUNDS`] rounds run, so
 //! two widgets that keep answering each other cannot loop forever.
 //!
 //! Pruning belongs here too: after any removal, ids of removed widgets are
@@ -34,19 +34,8 @@ impl UiCore {
         for _ in 0..MAX_MESSAGE_ROUNDS {
             self.prune();
             self.st.pending.capture = None;
-            if self.st.pending.is_empty() && self.tree.deferred.is_empty() {
+            if self.tree.deferred.is_empty() {
                 return;
-            }
-            if let Some(req) = self.st.pending.focus.take() {
-                match req {
-                    Some(id) if self.can_focus(id) => self.set_focus_internal(Some(id)),
-                    Some(_) => {}
-                    None => self.set_focus_internal(None),
-                }
-            }
-            let closes = std::mem::take(&mut self.st.pending.close_popups);
-            for root in closes {
-                self.close_popup_now(root);
             }
             // Only what was queued so far: replies wait for the next round,
             // so the round limit also bounds a ping-pong.
@@ -57,7 +46,7 @@ impl UiCore {
                 self.apply(d);
             }
         }
-        if !self.st.pending.is_empty() || !self.tree.deferred.is_empty() {
+        if !self.tree.deferred.is_empty() {
             // What is left waits for the next input call or update.
             self.note_limit(Limit::Messages);
         }
@@ -79,6 +68,15 @@ impl UiCore {
                     self.st.root = None;
                 }
                 let _ = self.tree.remove(target);
+            }
+            Deferred::Focus(Some(id)) => {
+                if self.can_focus(id) {
+                    self.set_focus_internal(Some(id));
+                }
+            }
+            Deferred::Focus(None) => self.set_focus_internal(None),
+            Deferred::ClosePopup(root) => {
+                self.close_popup_now(root);
             }
         }
     }

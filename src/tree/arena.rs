@@ -180,9 +180,21 @@ pub(crate) enum Deferred {
     },
     /// The removal of `target` and its subtree.
     Remove(WidgetId),
+    /// A focus change (`None`: nothing focused); a widget that cannot take
+    /// focus when it is applied is not focused.
+    Focus(Option<WidgetId>),
+    /// Closing the popup rooted at this id (unknown ids are ignored).
+    ClosePopup(WidgetId),
 }
 
 impl Tree {
+    /// Queues a focus change, replacing any not yet applied: the last request
+    /// wins, and no widget gains focus only to lose it in the same batch.
+    pub(crate) fn queue_focus(&mut self, focus: Option<WidgetId>) {
+        self.deferred.retain(|d| !matches!(d, Deferred::Focus(_)));
+        self.deferred.push_back(Deferred::Focus(focus));
+    }
+
     /// Whether a queued removal will take `id` (it or an ancestor): such a
     /// widget hears no more events, as if it were gone already.
     pub(crate) fn removal_queued(&self, id: WidgetId) -> bool {

@@ -288,13 +288,13 @@ impl EventCtx<'_> {
 
     /// Asks for keyboard focus (applied after the handler returns).
     pub fn request_focus(&mut self) {
-        self.state.pending.focus = Some(Some(self.id));
+        self.tree.queue_focus(Some(self.id));
     }
 
     /// Gives up keyboard focus if this widget has it.
     pub fn resign_focus(&mut self) {
         if self.state.focus == Some(self.id) {
-            self.state.pending.focus = Some(None);
+            self.tree.queue_focus(None);
         }
     }
 
@@ -345,13 +345,13 @@ impl EventCtx<'_> {
     /// Closes a popup by its root id (after the handler returns). Unknown ids
     /// are ignored.
     pub fn close_popup(&mut self, root: WidgetId) {
-        self.state.pending.close_popups.push(root);
+        self.tree.deferred.push_back(Deferred::ClosePopup(root));
     }
 
     /// Closes every popup this widget opened.
     pub fn close_own_popups(&mut self) {
-        let roots: ChildIds = owned_by(&self.state.popups, self.id).collect();
-        self.state.pending.close_popups.extend(roots);
+        let roots = owned_by(&self.state.popups, self.id).map(Deferred::ClosePopup);
+        self.tree.deferred.extend(roots);
     }
 
     /// Root ids of the popups this widget opened that are still open.
