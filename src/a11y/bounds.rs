@@ -36,6 +36,10 @@ pub fn rect_to_accesskit(r: Rect) -> accesskit::Rect {
 }
 
 /// An AccessKit rect as a texel-space [`Rect`] (`f32`).
+#[expect(
+    clippy::cast_possible_truncation,
+    reason = "f64 → f32 rounds to the nearest texel coordinate; beyond f32 it becomes ±inf, which the rect's users treat as any non-finite rect"
+)]
 pub fn rect_from_accesskit(r: accesskit::Rect) -> Rect {
     Rect::from_min_max(
         Vec2::new(r.x0 as f32, r.y0 as f32),
@@ -143,6 +147,10 @@ pub(crate) fn fit_affine(pairs: &[(Vec2, Vec2)]) -> Option<Affine2> {
         out
     };
     let (px, py) = (solve(bx), solve(by));
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "solved in f64 for accuracy, stored as f32; a coefficient beyond f32 becomes ±inf and is rejected by the is_finite check below"
+    )]
     let t = Affine2::from_cols_array(&[
         px[0] as f32,
         py[0] as f32,

@@ -18,6 +18,10 @@ pub const fn node_id(widget: WidgetId) -> NodeId {
 
 /// The widget a node id names (`None` for [`ROOT_NODE_ID`]). The id may be
 /// stale: check it with [`Ui::contains`](crate::Ui::contains).
+#[expect(
+    clippy::cast_possible_truncation,
+    reason = "the node id packs the index in its low and the generation in its high 32 bits (see `node_id`)"
+)]
 pub const fn widget_id(node: NodeId) -> Option<WidgetId> {
     if node.0 == ROOT_NODE_ID.0 {
         return None;

@@ -86,7 +86,7 @@ pub(crate) struct Popup {
 /// The layer of the popup at `index` in the open list (bottom to top): the
 /// base tree is layer 0, so popup `i` is on layer `i + 1`.
 pub(crate) fn layer_of(index: usize) -> u16 {
-    (index + 1).min(u16::MAX as usize) as u16
+    u16::try_from(index + 1).unwrap_or(u16::MAX)
 }
 
 /// Opens a popup: registers `root` (just inserted as a detached root) on a

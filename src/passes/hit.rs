@@ -67,6 +67,11 @@ impl HitIndex {
     }
 
     /// Builds the grid over `area` (the canvas) from the pushed entries.
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "grid sides: float → usize saturates (NaN → 0) and is clamped right after; entry indices fit u32, as widget slots do"
+    )]
     pub(crate) fn build(&mut self, area: Rect) {
         self.area = area;
         self.origin = area.min;
@@ -148,6 +153,11 @@ impl HitIndex {
 
     /// Cell coordinates of a finite point, clamped into the grid. Division is
     /// monotonic, so any point inside a rect maps between the rect's corner cells.
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "float → usize saturates (NaN → 0), non-negative by the max and clamped into the grid by the min"
+    )]
     fn cell_of(&self, p: Vec2) -> (usize, usize) {
         let q = (p - self.origin) / self.cell;
         let cx = (q.x.floor().max(0.0) as usize).min(self.cols - 1);

@@ -64,6 +64,11 @@ impl Gfx {
 /// The canvas size in whole texels for a UI canvas of `size` texels: rounded
 /// up, at most [`MAX_CANVAS_SIDE`].
 pub(crate) fn pixel_size(size: Size) -> (u32, u32) {
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "finite and positive here; float → u32 saturates and is capped right after"
+    )]
     let f = |v: f32| {
         if v.is_finite() && v > 0.0 {
             (v.ceil() as u32).min(MAX_CANVAS_SIDE)

@@ -3,6 +3,14 @@
 //! public `diegetic::Widget` API only, exactly as a third-party widget would be.
 
 #![forbid(unsafe_code)]
+// Casts that may truncate, lose the sign or wrap say why at the smallest
+// scope (`#[expect]` with a reason) or go through a checked conversion: the
+// widgets handle canvas, pointer and accessibility values a user controls.
+#![warn(
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss,
+    clippy::cast_possible_wrap
+)]
 
 pub mod containers;
 pub mod controls;

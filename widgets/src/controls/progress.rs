@@ -155,6 +155,11 @@ impl ProgressBar {
         } else {
             progress.clamp(0.0, 1.0)
         };
+        #[expect(
+            clippy::cast_possible_truncation,
+            clippy::cast_sign_loss,
+            reason = "progress is clamped to 0..=1 above, so the percentage is 0..=100"
+        )]
         let pct = format!("{}%", (self.progress * 100.0).round() as u32);
         self.caption.set_text(&pct);
     }

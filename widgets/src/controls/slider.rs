@@ -475,6 +475,10 @@ impl Widget for Slider {
             return;
         }
         let target = match action {
+            #[expect(
+                clippy::cast_possible_truncation,
+                reason = "finite (the core drops non-finite values); f64 → f32 rounds to nearest, beyond f32 it becomes ±inf, which `snap` clamps into the range"
+            )]
             A::SetNumericValue(v) => *v as f32,
             A::SetValue(s) => match s.trim().parse::<f32>() {
                 Ok(v) if v.is_finite() => v,

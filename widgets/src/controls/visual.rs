@@ -84,6 +84,11 @@ impl Look {
 /// `a` blended towards `b` by `t` in `0.0..=1.0` (per sRGB channel, alpha too).
 pub(crate) fn mix(a: Color, b: Color, t: f32) -> Color {
     let t = t.clamp(0.0, 1.0);
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "a blend of two u8 values by t in 0..=1 stays in 0..=255"
+    )]
     let l = |x: u8, y: u8| (f32::from(x) + (f32::from(y) - f32::from(x)) * t).round() as u8;
     Color::rgba(l(a.r, b.r), l(a.g, b.g), l(a.b, b.b), l(a.a, b.a))
 }
