@@ -44,8 +44,8 @@ pub struct Gauge {
 
 impl Gauge {
     /// A gauge showing `level` in `0..=1`.
-    pub fn new(level: f32, theme: Theme) -> Gauge {
-        Gauge { level, theme }
+    pub fn new(level: f32, theme: Theme) -> Self {
+        Self { level, theme }
     }
 
     /// Sets the level (through `widget_mut`, which repaints the gauge).

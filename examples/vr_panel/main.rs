@@ -10,7 +10,10 @@
 //! of the UI texture and of a software-rendered 3D view under `target/vr_panel/`.
 
 // Shared with tv_menu, which also aims rays from its camera (`Camera::ray_to`).
-#[allow(dead_code)]
+#[allow(
+    dead_code,
+    reason = "shared with other binaries; this one uses a subset"
+)]
 #[path = "../common/view.rs"]
 mod view;
 

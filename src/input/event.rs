@@ -9,13 +9,13 @@ pub struct PointerId(pub u32);
 
 impl PointerId {
     /// The desktop mouse.
-    pub const MOUSE: PointerId = PointerId(0);
+    pub const MOUSE: Self = Self(0);
     /// The left XR controller / hand ray.
-    pub const LEFT_HAND: PointerId = PointerId(1);
+    pub const LEFT_HAND: Self = Self(1);
     /// The right XR controller / hand ray.
-    pub const RIGHT_HAND: PointerId = PointerId(2);
+    pub const RIGHT_HAND: Self = Self(2);
     /// A gaze ray.
-    pub const GAZE: PointerId = PointerId(3);
+    pub const GAZE: Self = Self(3);
 }
 
 /// A pointer button (or trigger / pinch for XR pointers).
@@ -97,19 +97,19 @@ pub struct Modifiers {
 
 impl Modifiers {
     /// No modifier.
-    pub const NONE: Modifiers = Modifiers {
+    pub const NONE: Self = Self {
         shift: false,
         ctrl: false,
         alt: false,
     };
     /// Shift alone.
-    pub const SHIFT: Modifiers = Modifiers {
+    pub const SHIFT: Self = Self {
         shift: true,
         ctrl: false,
         alt: false,
     };
     /// Control alone.
-    pub const CTRL: Modifiers = Modifiers {
+    pub const CTRL: Self = Self {
         shift: false,
         ctrl: true,
         alt: false,
@@ -178,8 +178,8 @@ pub struct KeyEvent {
 
 impl KeyEvent {
     /// A key press without modifiers.
-    pub fn press(key: Key) -> KeyEvent {
-        KeyEvent {
+    pub fn press(key: Key) -> Self {
+        Self {
             key,
             state: KeyState::Pressed,
             modifiers: Modifiers::NONE,
@@ -188,16 +188,16 @@ impl KeyEvent {
     }
 
     /// A key release without modifiers.
-    pub fn release(key: Key) -> KeyEvent {
-        KeyEvent {
+    pub fn release(key: Key) -> Self {
+        Self {
             state: KeyState::Released,
-            ..KeyEvent::press(key)
+            ..Self::press(key)
         }
     }
 
     /// The same event with `modifiers` held.
-    pub fn with_modifiers(self, modifiers: Modifiers) -> KeyEvent {
-        KeyEvent { modifiers, ..self }
+    pub fn with_modifiers(self, modifiers: Modifiers) -> Self {
+        Self { modifiers, ..self }
     }
 
     /// True for a press (including repeats).
@@ -223,10 +223,10 @@ impl NavDirection {
     /// Unit vector in texture space (y down).
     pub fn vector(self) -> Vec2 {
         match self {
-            NavDirection::Up => Vec2::new(0.0, -1.0),
-            NavDirection::Down => Vec2::new(0.0, 1.0),
-            NavDirection::Left => Vec2::new(-1.0, 0.0),
-            NavDirection::Right => Vec2::new(1.0, 0.0),
+            Self::Up => Vec2::new(0.0, -1.0),
+            Self::Down => Vec2::new(0.0, 1.0),
+            Self::Left => Vec2::new(-1.0, 0.0),
+            Self::Right => Vec2::new(1.0, 0.0),
         }
     }
 }

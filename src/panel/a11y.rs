@@ -14,7 +14,7 @@ use crate::tree::WidgetId;
 
 impl TexelToWorld for Panel {
     fn texel_to_world(&self, texel: Vec2) -> Option<SurfacePoint> {
-        Panel::texel_to_world(self, texel)
+        Self::texel_to_world(self, texel)
     }
 }
 

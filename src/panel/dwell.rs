@@ -24,8 +24,8 @@ pub struct DwellOptions {
 
 impl DwellOptions {
     /// A primary-button dwell click after `seconds`.
-    pub fn new(seconds: f32) -> DwellOptions {
-        DwellOptions {
+    pub fn new(seconds: f32) -> Self {
+        Self {
             duration: seconds,
             button: PointerButton::Primary,
         }
@@ -64,8 +64,8 @@ pub(crate) struct DwellState {
 }
 
 impl DwellState {
-    fn new(options: DwellOptions) -> DwellState {
-        DwellState {
+    fn new(options: DwellOptions) -> Self {
+        Self {
             options,
             target: None,
             elapsed: 0.0,

@@ -118,13 +118,13 @@ pub struct Panel {
 impl Panel {
     /// A panel showing `ui`'s canvas over the whole UV square `[0,1]²` of
     /// `surface`, without effect.
-    pub fn new(ui: Ui, surface: impl SurfaceRaycaster + Send + 'static) -> Panel {
-        Panel::from_boxed(ui, Box::new(surface))
+    pub fn new(ui: Ui, surface: impl SurfaceRaycaster + Send + 'static) -> Self {
+        Self::from_boxed(ui, Box::new(surface))
     }
 
     /// [`Panel::new`] for an already boxed surface.
-    pub fn from_boxed(ui: Ui, surface: Box<dyn SurfaceRaycaster + Send>) -> Panel {
-        Panel {
+    pub fn from_boxed(ui: Ui, surface: Box<dyn SurfaceRaycaster + Send>) -> Self {
+        Self {
             ui,
             surface,
             uv_min: Vec2::ZERO,
@@ -141,7 +141,7 @@ impl Panel {
     /// The canvas occupies the UV rectangle `uv_min..uv_max` of the surface
     /// (UV space, surface convention; an atlas uses a part). An empty or
     /// non-finite rectangle maps nothing: every ray then misses the canvas.
-    pub fn with_uv_rect(mut self, uv_min: Vec2, uv_max: Vec2) -> Panel {
+    pub fn with_uv_rect(mut self, uv_min: Vec2, uv_max: Vec2) -> Self {
         self.uv_min = uv_min;
         self.uv_max = uv_max;
         self
@@ -149,21 +149,21 @@ impl Panel {
 
     /// Which way the surface's UVs run: [`UvOrigin::BottomLeft`] for OpenGL-style
     /// UVs whose v grows upwards (default [`UvOrigin::TopLeft`]).
-    pub fn with_uv_origin(mut self, origin: UvOrigin) -> Panel {
+    pub fn with_uv_origin(mut self, origin: UvOrigin) -> Self {
         self.uv_origin = origin;
         self
     }
 
     /// Adopts the UV rectangle and UV origin of `mapping`. Its texel size is
     /// ignored: the panel's mapping always has the Ui's canvas size.
-    pub fn with_mapping(self, mapping: CanvasMapping) -> Panel {
+    pub fn with_mapping(self, mapping: CanvasMapping) -> Self {
         let (min, max) = mapping.uv_rect();
         self.with_uv_rect(min, max)
             .with_uv_origin(mapping.uv_origin())
     }
 
     /// Shows the canvas through `effect`, and maps input through its warp.
-    pub fn with_effect(mut self, effect: Crt) -> Panel {
+    pub fn with_effect(mut self, effect: Crt) -> Self {
         self.effect = Some(effect);
         self
     }

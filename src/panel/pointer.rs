@@ -94,8 +94,8 @@ pub(crate) struct PointerTrack {
 }
 
 impl PointerTrack {
-    pub fn new(id: PointerId) -> PointerTrack {
-        PointerTrack {
+    pub(super) fn new(id: PointerId) -> Self {
+        Self {
             id,
             last_point: None,
             last_uv: None,
@@ -109,19 +109,19 @@ impl PointerTrack {
 
     /// Moves the remembered surface point with the panel (`delta`: old world
     /// → new world).
-    pub fn move_surface(&mut self, delta: &Placement) {
+    pub(super) fn move_surface(&mut self, delta: &Placement) {
         if let Some(p) = &mut self.last_point {
             *p = delta.surface_point_to_world(*p);
         }
     }
 
     /// The UV of the last surface point or UV sample.
-    pub fn last_surface_uv(&self) -> Option<Vec2> {
+    pub(super) fn last_surface_uv(&self) -> Option<Vec2> {
         self.last_point.map(|p| p.uv).or(self.last_uv)
     }
 
     /// Drops everything that refers to the surface's geometry.
-    pub fn forget_surface(&mut self) {
+    pub(super) fn forget_surface(&mut self) {
         self.last_point = None;
         self.last_uv = None;
         self.anchor = None;

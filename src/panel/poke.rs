@@ -45,7 +45,7 @@ pub struct PokeOptions {
 
 impl Default for PokeOptions {
     fn default() -> Self {
-        PokeOptions {
+        Self {
             hover_distance: 0.05,
             touch_distance: 0.005,
             release_distance: 0.015,
@@ -58,11 +58,11 @@ impl PokeOptions {
     /// The options with every distance finite and non-negative and
     /// `touch ≤ release ≤ hover` (NaN counts as 0; a release nearer than
     /// the touch is raised to it, a hover nearer than the release too).
-    fn sanitized(self) -> PokeOptions {
+    fn sanitized(self) -> Self {
         let clean = |x: f32| if x >= 0.0 && x.is_finite() { x } else { 0.0 };
         let touch = clean(self.touch_distance);
         let release = clean(self.release_distance).max(touch);
-        PokeOptions {
+        Self {
             hover_distance: clean(self.hover_distance).max(release),
             touch_distance: touch,
             release_distance: release,

@@ -26,7 +26,7 @@ pub struct ScrollStickOptions {
 
 impl Default for ScrollStickOptions {
     fn default() -> Self {
-        ScrollStickOptions {
+        Self {
             speed: 600.0,
             dead_zone: 0.15,
             acceleration: 1.5,

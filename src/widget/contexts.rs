@@ -628,3 +628,19 @@ macro_rules! widget_state_getters {
 }
 
 widget_state_getters!(EventCtx, PaintCtx, AnimCtx, AccessCtx);
+
+/// The contexts borrow the tree and the input state; their `Debug` shows the
+/// widget they are for.
+macro_rules! impl_context_debug {
+    ($($ctx:ident),* $(,)?) => {$(
+        impl std::fmt::Debug for $ctx<'_> {
+            fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.debug_struct(stringify!($ctx))
+                    .field("id", &self.id)
+                    .finish_non_exhaustive()
+            }
+        }
+    )*};
+}
+
+impl_context_debug!(InsertCtx, LayoutCtx, EventCtx, PaintCtx, AnimCtx, AccessCtx);

@@ -3,6 +3,10 @@
 //! public `diegetic::Widget` API only, exactly as a third-party widget would be.
 
 #![forbid(unsafe_code)]
+// A library's `pub` should mean "part of the API": items only the crate uses
+// say `pub(crate)`. Not workspace-wide: a test or example binary exports
+// nothing, so there the lint would only ask for `pub(crate)` everywhere.
+#![warn(unreachable_pub)]
 // Casts that may truncate, lose the sign or wrap say why at the smallest
 // scope (`#[expect]` with a reason) or go through a checked conversion: the
 // widgets handle canvas, pointer and accessibility values a user controls.

@@ -22,6 +22,10 @@
 //! ```
 
 #![forbid(unsafe_code)]
+// A library's `pub` should mean "part of the API": items only the crate uses
+// say `pub(crate)`. Not workspace-wide: a test or example binary exports
+// nothing, so there the lint would only ask for `pub(crate)` everywhere.
+#![warn(unreachable_pub)]
 
 mod block_on;
 mod error;

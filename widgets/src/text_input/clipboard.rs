@@ -19,8 +19,8 @@ pub struct MemoryClipboard(Arc<Mutex<String>>);
 
 impl MemoryClipboard {
     /// An empty clipboard.
-    pub fn new() -> MemoryClipboard {
-        MemoryClipboard::default()
+    pub fn new() -> Self {
+        Self::default()
     }
 
     /// The current contents.

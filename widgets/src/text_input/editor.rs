@@ -45,10 +45,10 @@ pub struct TextEditor {
 impl TextEditor {
     /// An editor holding `text` (control characters and newlines dropped),
     /// caret at the end.
-    pub fn new(text: &str) -> TextEditor {
+    pub fn new(text: &str) -> Self {
         let text = sanitize(text);
         let end = text.len();
-        TextEditor {
+        Self {
             text,
             caret: end,
             anchor: end,

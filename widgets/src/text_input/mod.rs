@@ -57,18 +57,35 @@ pub struct TextInput {
     blink: Option<f32>,
 }
 
+/// Every field but the clipboard hook, which is any `Clipboard`.
+impl std::fmt::Debug for TextInput {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("TextInput")
+            .field("editor", &self.editor)
+            .field("theme", &self.theme)
+            .field("placeholder", &self.placeholder)
+            .field("label", &self.label)
+            .field("has_clipboard", &self.clipboard.is_some())
+            .field("width", &self.width)
+            .field("scroll_x", &self.scroll_x)
+            .field("drag", &self.drag)
+            .field("blink", &self.blink)
+            .finish_non_exhaustive()
+    }
+}
+
 impl TextInput {
     /// An empty field in the default theme.
-    pub fn new() -> TextInput {
-        TextInput::with_text("")
+    pub fn new() -> Self {
+        Self::with_text("")
     }
 
     /// A field holding `text` (control characters dropped), caret at the end.
-    pub fn with_text(text: &str) -> TextInput {
+    pub fn with_text(text: &str) -> Self {
         let theme = Theme::default();
         let style = style_for(&theme);
         let editor = TextEditor::new(text);
-        TextInput {
+        Self {
             text: CachedText::new(editor.text(), style),
             placeholder_text: CachedText::new("", style),
             editor,
@@ -84,7 +101,7 @@ impl TextInput {
     }
 
     /// Builder: the theme.
-    pub fn with_theme(mut self, theme: Theme) -> TextInput {
+    pub fn with_theme(mut self, theme: Theme) -> Self {
         let style = style_for(&theme);
         self.text.set_style(style);
         self.placeholder_text.set_style(style);
@@ -93,33 +110,33 @@ impl TextInput {
     }
 
     /// Builder: text shown dimmed while the field is empty.
-    pub fn with_placeholder(mut self, placeholder: &str) -> TextInput {
+    pub fn with_placeholder(mut self, placeholder: &str) -> Self {
         self.placeholder = placeholder.to_owned();
         self.placeholder_text.set_text(placeholder);
         self
     }
 
     /// Builder: at most `max` chars (not bytes); longer text is cut.
-    pub fn with_max_chars(mut self, max: usize) -> TextInput {
+    pub fn with_max_chars(mut self, max: usize) -> Self {
         self.editor.set_max_chars(Some(max));
         self.text.set_text(self.editor.text());
         self
     }
 
     /// Builder: the clipboard used for copy / cut / paste.
-    pub fn with_clipboard(mut self, clipboard: impl Clipboard + 'static) -> TextInput {
+    pub fn with_clipboard(mut self, clipboard: impl Clipboard + 'static) -> Self {
         self.clipboard = Some(Box::new(clipboard));
         self
     }
 
     /// Builder: the accessible name (what a screen reader announces).
-    pub fn with_label(mut self, label: &str) -> TextInput {
+    pub fn with_label(mut self, label: &str) -> Self {
         self.label = Some(label.to_owned());
         self
     }
 
     /// Builder: preferred width when the parent does not fix it, texels.
-    pub fn with_width(mut self, width: f32) -> TextInput {
+    pub fn with_width(mut self, width: f32) -> Self {
         if width.is_finite() && width > 0.0 {
             self.width = width;
         }
@@ -258,7 +275,7 @@ impl TextInput {
 
 impl Default for TextInput {
     fn default() -> Self {
-        TextInput::new()
+        Self::new()
     }
 }
 
