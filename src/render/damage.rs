@@ -6,6 +6,14 @@
 //! grows the covered area least is merged. Rects are whole texels, clamped to
 //! the canvas.
 
+// Casts that may truncate, lose the sign or wrap say why (`#[expect]` with a
+// reason) or go through a checked conversion: rects here come from widgets.
+#![warn(
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss,
+    clippy::cast_possible_wrap
+)]
+
 use smallvec::SmallVec;
 
 use crate::geom::Rect;
@@ -108,6 +116,11 @@ impl PixelRect {
         if rect.is_empty() {
             return Self::default();
         }
+        #[expect(
+            clippy::cast_possible_truncation,
+            clippy::cast_sign_loss,
+            reason = "clamped to 0..=max first; float → u32 maps NaN to 0"
+        )]
         let clampf = |v: f32, max: u32| -> u32 { v.clamp(0.0, max as f32) as u32 };
         let x0 = clampf(rect.min.x.floor(), width);
         let y0 = clampf(rect.min.y.floor(), height);

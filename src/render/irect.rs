@@ -1,5 +1,13 @@
 //! Integer texel rectangles used internally for regions and clips.
 
+// Casts that may truncate, lose the sign or wrap say why (`#[expect]` with a
+// reason) or go through a checked conversion: rects here come from widgets.
+#![warn(
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss,
+    clippy::cast_possible_wrap
+)]
+
 use crate::geom::Rect;
 
 /// Half-open integer rect `[x0, x1) × [y0, y1)` in canvas texels.
@@ -13,6 +21,10 @@ pub(crate) struct IRect {
 
 /// Float → int with NaN → 0 and saturation, after `f` (floor / ceil / round).
 #[inline]
+#[expect(
+    clippy::cast_possible_truncation,
+    reason = "the saturating float → int conversion is the point of this helper"
+)]
 pub(crate) fn to_i32(v: f32) -> i32 {
     // `as` saturates and maps NaN to 0; the clamp keeps later +1s from overflowing.
     (v as i32).clamp(-(1 << 30), 1 << 30)

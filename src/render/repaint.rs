@@ -9,6 +9,14 @@
 //!   rect as the clip. No copy; preferred when nothing else reads the canvas
 //!   concurrently.
 
+// Casts that may truncate, lose the sign or wrap say why (`#[expect]` with a
+// reason) or go through a checked conversion: rects here come from widgets.
+#![warn(
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss,
+    clippy::cast_possible_wrap
+)]
+
 use glam::IVec2;
 
 use super::canvas::{Canvas, PixelsMut};
@@ -100,7 +108,8 @@ impl Canvas {
             return PixelRect::default();
         }
         let row_bytes = r.width as usize * 4;
-        let band_rows = (scratch.limit / row_bytes).clamp(1, r.height as usize) as u32;
+        let band_rows = u32::try_from((scratch.limit / row_bytes).clamp(1, r.height as usize))
+            .unwrap_or(r.height);
         let mut y = r.y;
         while y < r.bottom() {
             let rows = band_rows.min(r.bottom() - y);
@@ -130,7 +139,11 @@ impl Canvas {
             return;
         };
         {
-            let origin = IVec2::new(band.x as i32, band.y as i32);
+            // Canvas sides are at most MAX_CANVAS_SIDE, far inside i32.
+            let origin = IVec2::new(
+                i32::try_from(band.x).unwrap_or(i32::MAX),
+                i32::try_from(band.y).unwrap_or(i32::MAX),
+            );
             let mut p = Painter::new(target, origin, text, &mut scratch.masks);
             p.clear(background);
             paint(&mut p);

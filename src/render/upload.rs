@@ -29,6 +29,14 @@
 //!   `write_texture` does not require 256-byte row alignment (only buffer
 //!   copies do).
 
+// Casts that may truncate, lose the sign or wrap say why (`#[expect]` with a
+// reason) or go through a checked conversion: rects here come from widgets.
+#![warn(
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss,
+    clippy::cast_possible_wrap
+)]
+
 use super::canvas::Canvas;
 use super::damage::PixelRect;
 
@@ -138,7 +146,13 @@ pub fn linear_to_srgb(l: f32) -> u8 {
     } else {
         1.055 * l.powf(1.0 / 2.4) - 0.055
     };
-    (c * 255.0 + 0.5) as u8
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "c is in 0..=1 (l is clamped), so this rounds into 0..=255"
+    )]
+    let byte = (c * 255.0 + 0.5) as u8;
+    byte
 }
 
 /// Converts premultiplied sRGB-encoded RGBA8 to **straight-alpha linear-light**
