@@ -23,6 +23,7 @@ use diegetic_widgets::Slider;
 use parry3d::query::RayCast;
 
 /// The engine's collider plus the render mesh's UVs, world space.
+#[derive(Debug)]
 pub struct ParrySurface {
     collider: parry3d::shape::TriMesh,
     positions: Vec<Vec3>,
@@ -43,7 +44,7 @@ impl ParrySurface {
         let vertices = positions.iter().map(|p| to_parry(*p)).collect();
         let collider = parry3d::shape::TriMesh::new(vertices, triangles.clone())
             .map_err(|e| format!("parry3d rejected the mesh: {e:?}"))?;
-        Ok(ParrySurface {
+        Ok(Self {
             collider,
             positions,
             uvs,

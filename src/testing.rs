@@ -25,6 +25,7 @@ use crate::widget::Widget;
 
 /// Drives a [`Ui`] in tests (see the module docs). Pointer helpers without a
 /// pointer argument use [`PointerId::MOUSE`] and the primary button.
+#[derive(Debug)]
 pub struct Harness {
     ui: Ui,
 }
@@ -32,17 +33,17 @@ pub struct Harness {
 impl Harness {
     /// A harness for a canvas of `canvas` texels with `root` as the base root,
     /// already updated.
-    pub fn new(canvas: Size, root: impl Widget) -> Harness {
+    pub fn new(canvas: Size, root: impl Widget) -> Self {
         let mut ui = Ui::new(canvas);
         ui.set_root(root);
         ui.update();
-        Harness { ui }
+        Self { ui }
     }
 
     /// A harness around an existing `Ui` (updated now).
-    pub fn from_ui(mut ui: Ui) -> Harness {
+    pub fn from_ui(mut ui: Ui) -> Self {
         ui.update();
-        Harness { ui }
+        Self { ui }
     }
 
     /// The UI.

@@ -36,8 +36,8 @@ pub struct PopupOptions {
 
 impl PopupOptions {
     /// A popup below `anchor` that closes on an outside press.
-    pub fn anchored(anchor: Rect) -> PopupOptions {
-        PopupOptions {
+    pub fn anchored(anchor: Rect) -> Self {
+        Self {
             anchor,
             close: PopupClose::OnOutsidePress,
             match_anchor_width: false,
@@ -45,13 +45,13 @@ impl PopupOptions {
     }
 
     /// The same options with another close behaviour.
-    pub fn with_close(self, close: PopupClose) -> PopupOptions {
-        PopupOptions { close, ..self }
+    pub fn with_close(self, close: PopupClose) -> Self {
+        Self { close, ..self }
     }
 
     /// The same options, at least as wide as the anchor.
-    pub fn matching_anchor_width(self) -> PopupOptions {
-        PopupOptions {
+    pub fn matching_anchor_width(self) -> Self {
+        Self {
             match_anchor_width: true,
             ..self
         }
@@ -86,7 +86,7 @@ pub(crate) struct Popup {
 /// The layer of the popup at `index` in the open list (bottom to top): the
 /// base tree is layer 0, so popup `i` is on layer `i + 1`.
 pub(crate) fn layer_of(index: usize) -> u16 {
-    (index + 1).min(u16::MAX as usize) as u16
+    u16::try_from(index + 1).unwrap_or(u16::MAX)
 }
 
 /// Opens a popup: registers `root` (just inserted as a detached root) on a

@@ -1,6 +1,7 @@
 //! The input state of a `Ui` that event contexts can reach besides the tree:
-//! pointers, focus, open popups, queued actions and the requests handlers
-//! made (applied by the mutate pass, `passes::mutate`).
+//! pointers, focus, open popups, queued actions and the pointer capture a
+//! handler asked for. Handlers' other requests wait in the tree's deferred
+//! queue for the mutate pass (`passes::mutate`).
 
 use std::collections::VecDeque;
 
@@ -11,21 +12,14 @@ use super::{ActionEvent, PointerId, Popup};
 use crate::geom::Size;
 use crate::tree::WidgetId;
 
-/// Requests made from inside handlers, applied by the `Ui` once the handler
-/// returned (so a handler never observes a half-applied change).
+/// The pointer capture asked for from inside a pointer handler, settled by
+/// the event pass once the handler returned. Every other request (focus,
+/// popup closes, messages, edits, removals) waits in the tree's deferred
+/// queue for the mutate pass.
 #[derive(Default)]
 pub(crate) struct Pending {
-    /// `Some(new_focus)` when a handler asked to change focus.
-    pub focus: Option<Option<WidgetId>>,
     /// The last capture / release asked for during a pointer event.
     pub capture: Option<(PointerId, Option<WidgetId>)>,
-    pub close_popups: SmallVec<[WidgetId; 2]>,
-}
-
-impl Pending {
-    pub fn is_empty(&self) -> bool {
-        self.focus.is_none() && self.close_popups.is_empty()
-    }
 }
 
 pub(crate) struct UiState {
@@ -58,8 +52,8 @@ pub(crate) enum InjectedInput {
 }
 
 impl UiState {
-    pub fn new(canvas: Size) -> UiState {
-        UiState {
+    pub(crate) fn new(canvas: Size) -> Self {
+        Self {
             canvas,
             canvas_changed: true,
             root: None,
@@ -75,23 +69,23 @@ impl UiState {
     }
 
     /// Queues a key event for the focused widget (`EventCtx::send_key`).
-    pub fn inject_key(&mut self, event: crate::input::KeyEvent) {
+    pub(crate) fn inject_key(&mut self, event: crate::input::KeyEvent) {
         self.injected.push_back(InjectedInput::Key(event));
     }
 
     /// Queues typed text for the focused widget; empty text is dropped.
-    pub fn inject_text(&mut self, text: &str) {
+    pub(crate) fn inject_text(&mut self, text: &str) {
         if !text.is_empty() {
             self.injected
                 .push_back(InjectedInput::Text(text.to_owned()));
         }
     }
 
-    pub fn pointer(&self, id: PointerId) -> Option<&PointerState> {
+    pub(crate) fn pointer(&self, id: PointerId) -> Option<&PointerState> {
         self.pointers.iter().find(|p| p.id == id)
     }
 
-    pub fn pointer_mut(&mut self, id: PointerId) -> &mut PointerState {
+    pub(crate) fn pointer_mut(&mut self, id: PointerId) -> &mut PointerState {
         let i = match self.pointers.iter().position(|p| p.id == id) {
             Some(i) => i,
             None => {
@@ -102,17 +96,17 @@ impl UiState {
         &mut self.pointers[i]
     }
 
-    pub fn is_hovered(&self, id: WidgetId) -> bool {
+    pub(crate) fn is_hovered(&self, id: WidgetId) -> bool {
         self.pointers.iter().any(|p| p.hovered == Some(id))
     }
 
-    pub fn is_pressed(&self, id: WidgetId) -> bool {
+    pub(crate) fn is_pressed(&self, id: WidgetId) -> bool {
         self.pointers
             .iter()
             .any(|p| p.press.is_some_and(|pr| pr.widget == id))
     }
 
-    pub fn popup_index(&self, root: WidgetId) -> Option<usize> {
+    pub(crate) fn popup_index(&self, root: WidgetId) -> Option<usize> {
         self.popups.iter().position(|p| p.root == root)
     }
 }

@@ -43,7 +43,7 @@ impl UiCore {
             return;
         }
         let dt = clamp_dt(dt);
-        let UiCore { tree, st, anim, .. } = self;
+        let Self { tree, st, anim, .. } = self;
         anim.stack.clear();
         let roots = st.root.into_iter().chain(st.popups.iter().map(|p| p.root));
         for r in roots {

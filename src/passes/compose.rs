@@ -32,7 +32,7 @@ pub struct PaintOrder<'a> {
 }
 
 impl<'a> PaintOrder<'a> {
-    pub(crate) fn new(tree: &'a Tree, slots: &'a [PaintSlot]) -> PaintOrder<'a> {
+    pub(crate) fn new(tree: &'a Tree, slots: &'a [PaintSlot]) -> Self {
         PaintOrder { tree, slots }
     }
     /// The number of visible widgets.
@@ -114,7 +114,7 @@ pub struct PaintItem<'a> {
 }
 
 impl<'a> PaintItem<'a> {
-    fn of(tree: &'a Tree, slot: PaintSlot) -> Option<PaintItem<'a>> {
+    fn of(tree: &'a Tree, slot: PaintSlot) -> Option<Self> {
         Some(PaintItem {
             id: slot.id,
             layer: slot.layer,
@@ -211,7 +211,7 @@ pub(crate) struct Geometry {
 impl Geometry {
     /// Rebuilds everything from the tree. Allocation-free once the buffers have
     /// grown to the tree's size.
-    pub fn rebuild(&mut self, tree: &mut Tree, state: &UiState) {
+    pub(crate) fn rebuild(&mut self, tree: &mut Tree, state: &UiState) {
         self.items.clear();
         let canvas = Rect::from_origin_size(Vec2::ZERO, state.canvas);
         let roots = state.root.map(|r| (r, 0u16, false)).into_iter().chain(

@@ -47,8 +47,8 @@ pub(crate) struct Gfx {
 }
 
 impl Gfx {
-    pub fn new() -> Gfx {
-        Gfx {
+    pub(crate) fn new() -> Self {
+        Self {
             // Allocated at the first render, so UIs used only for input or
             // layout (and tests building thousands of them) cost no pixels.
             canvas: Canvas::default(),
@@ -64,6 +64,11 @@ impl Gfx {
 /// The canvas size in whole texels for a UI canvas of `size` texels: rounded
 /// up, at most [`MAX_CANVAS_SIDE`].
 pub(crate) fn pixel_size(size: Size) -> (u32, u32) {
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "finite and positive here; float → u32 saturates and is capped right after"
+    )]
     let f = |v: f32| {
         if v.is_finite() && v > 0.0 {
             (v.ceil() as u32).min(MAX_CANVAS_SIDE)
@@ -100,7 +105,7 @@ impl UiCore {
                 self.gfx.dirty.add(r);
             }
         }
-        let UiCore {
+        let Self {
             tree,
             st,
             geo,
@@ -137,7 +142,7 @@ impl UiCore {
         self.update();
         let (w, h) = pixel_size(self.st.canvas);
         let _ = target.resize(w, h);
-        let UiCore {
+        let Self {
             tree,
             st,
             geo,

@@ -1,5 +1,13 @@
 //! Integer texel rectangles used internally for regions and clips.
 
+// Casts that may truncate, lose the sign or wrap say why (`#[expect]` with a
+// reason) or go through a checked conversion: rects here come from widgets.
+#![warn(
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss,
+    clippy::cast_possible_wrap
+)]
+
 use crate::geom::Rect;
 
 /// Half-open integer rect `[x0, x1) × [y0, y1)` in canvas texels.
@@ -13,43 +21,47 @@ pub(crate) struct IRect {
 
 /// Float → int with NaN → 0 and saturation, after `f` (floor / ceil / round).
 #[inline]
+#[expect(
+    clippy::cast_possible_truncation,
+    reason = "the saturating float → int conversion is the point of this helper"
+)]
 pub(crate) fn to_i32(v: f32) -> i32 {
     // `as` saturates and maps NaN to 0; the clamp keeps later +1s from overflowing.
     (v as i32).clamp(-(1 << 30), 1 << 30)
 }
 
 impl IRect {
-    pub const EMPTY: IRect = IRect {
+    pub(super) const EMPTY: Self = Self {
         x0: 0,
         y0: 0,
         x1: 0,
         y1: 0,
     };
 
-    pub fn new(x0: i32, y0: i32, x1: i32, y1: i32) -> IRect {
-        IRect { x0, y0, x1, y1 }
+    pub(super) fn new(x0: i32, y0: i32, x1: i32, y1: i32) -> Self {
+        Self { x0, y0, x1, y1 }
     }
 
-    pub fn is_empty(&self) -> bool {
+    pub(super) fn is_empty(&self) -> bool {
         self.x1 <= self.x0 || self.y1 <= self.y0
     }
 
-    pub fn intersect(&self, o: &IRect) -> IRect {
-        let r = IRect {
+    pub(super) fn intersect(&self, o: &Self) -> Self {
+        let r = Self {
             x0: self.x0.max(o.x0),
             y0: self.y0.max(o.y0),
             x1: self.x1.min(o.x1),
             y1: self.y1.min(o.y1),
         };
-        if r.is_empty() { IRect::EMPTY } else { r }
+        if r.is_empty() { Self::EMPTY } else { r }
     }
 
     /// The texels touched by `r` (floor of min, ceil of max); empty for NaN.
-    pub fn round_out(r: &Rect) -> IRect {
+    pub(super) fn round_out(r: &Rect) -> Self {
         if r.is_empty() {
-            return IRect::EMPTY;
+            return Self::EMPTY;
         }
-        IRect::new(
+        Self::new(
             to_i32(r.min.x.floor()),
             to_i32(r.min.y.floor()),
             to_i32(r.max.x.ceil()),
@@ -58,20 +70,20 @@ impl IRect {
     }
 
     /// `r` with edges rounded to the nearest texel (clip / scissor semantics).
-    pub fn round(r: &Rect) -> IRect {
+    pub(super) fn round(r: &Rect) -> Self {
         if r.is_empty() {
-            return IRect::EMPTY;
+            return Self::EMPTY;
         }
-        let v = IRect::new(
+        let v = Self::new(
             to_i32(r.min.x.round()),
             to_i32(r.min.y.round()),
             to_i32(r.max.x.round()),
             to_i32(r.max.y.round()),
         );
-        if v.is_empty() { IRect::EMPTY } else { v }
+        if v.is_empty() { Self::EMPTY } else { v }
     }
 
-    pub fn to_rect(self) -> Rect {
+    pub(super) fn to_rect(self) -> Rect {
         Rect::new(
             self.x0 as f32,
             self.y0 as f32,

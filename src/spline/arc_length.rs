@@ -100,7 +100,7 @@ pub(crate) struct ArcTable {
 
 impl ArcTable {
     pub(crate) fn new(segments: &[CubicBezier<DVec3>]) -> Self {
-        let mut table = ArcTable {
+        let mut table = Self {
             pieces: Vec::with_capacity(segments.len() * 8),
             seg_first: Vec::with_capacity(segments.len() + 1),
             total: 0.0,
@@ -133,7 +133,10 @@ impl ArcTable {
         table
     }
 
-    #[allow(clippy::too_many_arguments)]
+    #[allow(
+        clippy::too_many_arguments,
+        reason = "one step of a recursive subdivision: the curve, its span, the tolerance and the depth"
+    )]
     fn refine(
         &mut self,
         b: &CubicBezier<DVec3>,

@@ -288,7 +288,7 @@ impl EventCtx<'_> {
 
     /// Asks for keyboard focus (applied after the handler returns).
     pub fn request_focus(&mut self) {
-        self.state.pending.focus = Some(Some(self.id));
+        self.tree.queue_focus(Some(self.id));
     }
 
     /// Sends a key event to the focused widget, as if the host had called
@@ -312,7 +312,7 @@ impl EventCtx<'_> {
     /// Gives up keyboard focus if this widget has it.
     pub fn resign_focus(&mut self) {
         if self.state.focus == Some(self.id) {
-            self.state.pending.focus = Some(None);
+            self.tree.queue_focus(None);
         }
     }
 
@@ -363,13 +363,13 @@ impl EventCtx<'_> {
     /// Closes a popup by its root id (after the handler returns). Unknown ids
     /// are ignored.
     pub fn close_popup(&mut self, root: WidgetId) {
-        self.state.pending.close_popups.push(root);
+        self.tree.deferred.push_back(Deferred::ClosePopup(root));
     }
 
     /// Closes every popup this widget opened.
     pub fn close_own_popups(&mut self) {
-        let roots: ChildIds = owned_by(&self.state.popups, self.id).collect();
-        self.state.pending.close_popups.extend(roots);
+        let roots = owned_by(&self.state.popups, self.id).map(Deferred::ClosePopup);
+        self.tree.deferred.extend(roots);
     }
 
     /// Root ids of the popups this widget opened that are still open.
@@ -658,3 +658,19 @@ macro_rules! widget_state_getters {
 }
 
 widget_state_getters!(EventCtx, PaintCtx, AnimCtx, AccessCtx);
+
+/// The contexts borrow the tree and the input state; their `Debug` shows the
+/// widget they are for.
+macro_rules! impl_context_debug {
+    ($($ctx:ident),* $(,)?) => {$(
+        impl std::fmt::Debug for $ctx<'_> {
+            fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.debug_struct(stringify!($ctx))
+                    .field("id", &self.id)
+                    .finish_non_exhaustive()
+            }
+        }
+    )*};
+}
+
+impl_context_debug!(InsertCtx, LayoutCtx, EventCtx, PaintCtx, AnimCtx, AccessCtx);

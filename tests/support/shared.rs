@@ -1,7 +1,10 @@
 //! `Send` stand-ins for `Rc<RefCell<T>>` and `Rc<Cell<usize>>`, for test
 //! widgets that report what they saw (widgets must be `Send`). Same method
 //! names as the `Rc` versions, so test code reads the same.
-#![allow(dead_code)]
+#![allow(
+    dead_code,
+    reason = "shared by several test binaries; each uses a subset"
+)]
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard, PoisonError};
@@ -12,13 +15,13 @@ pub struct Shared<T>(Arc<Mutex<T>>);
 
 impl<T> Clone for Shared<T> {
     fn clone(&self) -> Self {
-        Shared(self.0.clone())
+        Self(self.0.clone())
     }
 }
 
 impl<T> Shared<T> {
-    pub fn new(value: T) -> Shared<T> {
-        Shared(Arc::new(Mutex::new(value)))
+    pub fn new(value: T) -> Self {
+        Self(Arc::new(Mutex::new(value)))
     }
 
     /// The value (a failed assertion elsewhere may have poisoned the lock;
@@ -37,8 +40,8 @@ impl<T> Shared<T> {
 pub struct Counter(Arc<AtomicUsize>);
 
 impl Counter {
-    pub fn new(value: usize) -> Counter {
-        Counter(Arc::new(AtomicUsize::new(value)))
+    pub fn new(value: usize) -> Self {
+        Self(Arc::new(AtomicUsize::new(value)))
     }
 
     pub fn get(&self) -> usize {

@@ -4,7 +4,7 @@
 //! `is_animating` at once; `request_paint_rect` damages just that part and
 //! stays exact; `Panel::advance` drives it too.
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use crate::alloc_counter::allocations;
 use crate::common::Shared;
@@ -32,8 +32,8 @@ struct Ticker {
 const SQUARE: f32 = 4.0;
 
 impl Ticker {
-    fn new(seen: &Shared<Vec<f32>>, frames: u32) -> Ticker {
-        Ticker {
+    fn new(seen: &Shared<Vec<f32>>, frames: u32) -> Self {
+        Self {
             seen: seen.clone(),
             left: 0,
             frames,

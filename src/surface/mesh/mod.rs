@@ -60,6 +60,19 @@ pub struct MeshSurface {
     max_distance: f32,
 }
 
+/// A summary: the vertex and index data can be large.
+impl std::fmt::Debug for MeshSurface {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("MeshSurface")
+            .field("triangles", &self.triangle_count())
+            .field("vertices", &self.vertex_count())
+            .field("transform", &self.transform())
+            .field("two_sided", &self.two_sided)
+            .field("max_distance", &self.max_distance)
+            .finish_non_exhaustive()
+    }
+}
+
 impl MeshSurface {
     /// Builds the surface from mesh-space `positions`, one UV per position
     /// (UV space) and three `indices` per triangle. Builds the BVH and the UV
@@ -69,11 +82,7 @@ impl MeshSurface {
     /// Errors: [`MeshError::UvCountMismatch`],
     /// [`MeshError::IndexCountNotMultipleOf3`], [`MeshError::IndexOutOfRange`],
     /// [`MeshError::NonFinite`] (positions or UVs).
-    pub fn new(
-        positions: &[Vec3],
-        uvs: &[Vec2],
-        indices: &[u32],
-    ) -> Result<MeshSurface, MeshError> {
+    pub fn new(positions: &[Vec3], uvs: &[Vec2], indices: &[u32]) -> Result<Self, MeshError> {
         let triangles = validate::mesh(positions, uvs, indices)?;
         let bvh = MeshBvh::build(positions, uvs, &triangles);
         let degenerate: Vec<bool> = triangles
@@ -86,7 +95,7 @@ impl MeshSurface {
         let uv_index = UvIndex::build(uvs.to_vec(), triangles, |i| {
             !degenerate.get(i).copied().unwrap_or(true)
         });
-        Ok(MeshSurface {
+        Ok(Self {
             positions: positions.to_vec(),
             normals: None,
             bvh,
@@ -104,7 +113,7 @@ impl MeshSurface {
     /// follows the winding.
     ///
     /// Errors: [`MeshError::NormalCountMismatch`], [`MeshError::NonFinite`].
-    pub fn with_normals(mut self, normals: &[Vec3]) -> Result<MeshSurface, MeshError> {
+    pub fn with_normals(mut self, normals: &[Vec3]) -> Result<Self, MeshError> {
         validate::normals(self.positions.len(), normals)?;
         self.normals = Some(normals.to_vec());
         Ok(self)
@@ -115,7 +124,7 @@ impl MeshSurface {
     /// and mirroring). No rebuild: rays are moved into mesh space instead.
     ///
     /// Errors: [`MeshError::InvalidTransform`] for non-finite or singular matrices.
-    pub fn with_transform(mut self, model: Mat4) -> Result<MeshSurface, MeshError> {
+    pub fn with_transform(mut self, model: Mat4) -> Result<Self, MeshError> {
         self.placement = if model == Mat4::IDENTITY {
             None
         } else {
@@ -126,7 +135,7 @@ impl MeshSurface {
 
     /// Which sides of each triangle rays hit: [`HitFaces::Both`] (the
     /// default) or only the counter-clockwise (front) side.
-    pub fn with_hit_faces(mut self, faces: HitFaces) -> MeshSurface {
+    pub fn with_hit_faces(mut self, faces: HitFaces) -> Self {
         self.two_sided = faces.two_sided();
         self
     }
@@ -134,7 +143,7 @@ impl MeshSurface {
     /// Ignore hits farther than `max_distance` world units (default: infinity).
     ///
     /// Errors: [`MeshError::InvalidMaxDistance`] for NaN or negative values.
-    pub fn with_max_distance(mut self, max_distance: f32) -> Result<MeshSurface, MeshError> {
+    pub fn with_max_distance(mut self, max_distance: f32) -> Result<Self, MeshError> {
         if !(max_distance >= 0.0) {
             return Err(MeshError::InvalidMaxDistance);
         }

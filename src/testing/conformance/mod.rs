@@ -44,7 +44,10 @@
 
 // `!(x <= tol)` is used on purpose: unlike `x > tol` it also fails NaN,
 // which is what a checker of untrusted answers needs.
-#![allow(clippy::neg_cmp_op_on_partial_ord)]
+#![allow(
+    clippy::neg_cmp_op_on_partial_ord,
+    reason = "a negated comparison also rejects NaN"
+)]
 
 mod aimed;
 mod border;
@@ -102,7 +105,7 @@ pub struct CheckOptions {
 
 impl Default for CheckOptions {
     fn default() -> Self {
-        CheckOptions {
+        Self {
             seed: 0x5eed_d1e9_e71c,
             samples: 64,
             uv_min: Vec2::ZERO,

@@ -14,6 +14,7 @@ use crate::Theme;
 use super::visual::{self, Look};
 
 /// State and input handling shared by [`Checkbox`] and [`Toggle`].
+#[derive(Debug)]
 struct TwoState {
     label: CachedText,
     checked: bool,
@@ -25,9 +26,9 @@ struct TwoState {
 }
 
 impl TwoState {
-    fn new(text: String) -> TwoState {
+    fn new(text: String) -> Self {
         let theme = Theme::default();
-        TwoState {
+        Self {
             label: CachedText::new(text, TextStyle::sized(theme.font_size)),
             checked: false,
             theme,
@@ -241,12 +242,13 @@ macro_rules! two_state_widget {
 /// assert_eq!(h.pop_action().map(|a| a.action), Some(Action::Toggled(true)));
 /// assert!(h.ui().widget::<Checkbox>(cb).is_some_and(|c| c.is_checked()));
 /// ```
+#[derive(Debug)]
 pub struct Checkbox(TwoState);
 
 impl Checkbox {
     /// An unchecked check box labelled `text`.
-    pub fn new(text: impl Into<String>) -> Checkbox {
-        Checkbox(TwoState::new(text.into()))
+    pub fn new(text: impl Into<String>) -> Self {
+        Self(TwoState::new(text.into()))
     }
 
     fn indicator(&self) -> Size {
@@ -319,12 +321,13 @@ impl Widget for Checkbox {
 /// A switch (pill track with a sliding knob) with a text label right of it.
 /// Behaves like [`Checkbox`]: click, Enter, Space or gamepad confirm flips it
 /// and emits [`Action::Toggled`] with the new state.
+#[derive(Debug)]
 pub struct Toggle(TwoState);
 
 impl Toggle {
     /// An "off" switch labelled `text`.
-    pub fn new(text: impl Into<String>) -> Toggle {
-        Toggle(TwoState::new(text.into()))
+    pub fn new(text: impl Into<String>) -> Self {
+        Self(TwoState::new(text.into()))
     }
 
     fn indicator(&self) -> Size {

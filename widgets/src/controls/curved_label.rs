@@ -81,14 +81,29 @@ pub struct CurvedLabel {
     layout: Option<PathTextLayout>,
 }
 
+/// Every field but the path, which is any `TextPath`.
+impl std::fmt::Debug for CurvedLabel {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("CurvedLabel")
+            .field("text", &self.text)
+            .field("options", &self.options)
+            .field("theme", &self.theme)
+            .field("font_size", &self.font_size)
+            .field("color", &self.color)
+            .field("size", &self.size)
+            .field("clickable", &self.clickable)
+            .field("enabled", &self.enabled)
+            .field("press", &self.press)
+            .field("layout", &self.layout)
+            .finish_non_exhaustive()
+    }
+}
+
 impl CurvedLabel {
     /// A label showing `text` along `path` (widget-local texels), in the
     /// default theme's body size and colour.
-    pub fn new(
-        text: impl Into<String>,
-        path: impl TextPath + Send + Sync + 'static,
-    ) -> CurvedLabel {
-        CurvedLabel {
+    pub fn new(text: impl Into<String>, path: impl TextPath + Send + Sync + 'static) -> Self {
+        Self {
             text: text.into(),
             path: Arc::new(path),
             options: PathTextOptions::default(),
@@ -104,44 +119,44 @@ impl CurvedLabel {
     }
 
     /// Builder: how the text follows the path (offset, anchor, method, side, spacing).
-    pub fn with_options(mut self, options: PathTextOptions) -> CurvedLabel {
+    pub fn with_options(mut self, options: PathTextOptions) -> Self {
         self.options = options;
         self
     }
 
     /// Builder: the theme (font size and colours unless overridden).
-    pub fn with_theme(mut self, theme: Theme) -> CurvedLabel {
+    pub fn with_theme(mut self, theme: Theme) -> Self {
         self.theme = theme;
         self
     }
 
     /// Builder: font size in texels.
-    pub fn with_font_size(mut self, size: f32) -> CurvedLabel {
+    pub fn with_font_size(mut self, size: f32) -> Self {
         self.font_size = Some(size);
         self
     }
 
     /// Builder: text colour (instead of the theme's).
-    pub fn with_color(mut self, color: Color) -> CurvedLabel {
+    pub fn with_color(mut self, color: Color) -> Self {
         self.color = Some(color);
         self
     }
 
     /// Builder: the preferred size, texels (default: the text's ink extent).
-    pub fn with_size(mut self, size: Size) -> CurvedLabel {
+    pub fn with_size(mut self, size: Size) -> Self {
         self.size = Some(size);
         self
     }
 
     /// Builder: takes pointer hits on its text band and focus, and emits
     /// [`Action::Clicked`].
-    pub fn clickable(mut self) -> CurvedLabel {
+    pub fn clickable(mut self) -> Self {
         self.clickable = true;
         self
     }
 
     /// Builder: enabled (default) or disabled (drawn in the theme's disabled colour).
-    pub fn enabled(mut self, enabled: bool) -> CurvedLabel {
+    pub fn enabled(mut self, enabled: bool) -> Self {
         self.enabled = enabled;
         self
     }

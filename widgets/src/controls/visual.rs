@@ -27,9 +27,9 @@ pub(crate) struct Look {
 
 impl Look {
     /// The look from the paint context and the control's own enabled flag.
-    pub fn of(cx: &PaintCtx<'_>, enabled: bool) -> Look {
+    pub(crate) fn of(cx: &PaintCtx<'_>, enabled: bool) -> Self {
         let disabled = !enabled || cx.is_disabled();
-        Look {
+        Self {
             hovered: !disabled && cx.is_hovered(),
             pressed: !disabled && cx.is_pressed() && cx.is_hovered(),
             focused: !disabled && cx.is_focused(),
@@ -38,7 +38,7 @@ impl Look {
     }
 
     /// Body fill of a raised control.
-    pub fn fill(&self, theme: &Theme) -> Color {
+    pub(crate) fn fill(&self, theme: &Theme) -> Color {
         if self.disabled {
             theme.surface.with_opacity(0.45)
         } else if self.pressed {
@@ -52,7 +52,7 @@ impl Look {
     }
 
     /// Body outline of a raised control.
-    pub fn border(&self, theme: &Theme) -> Color {
+    pub(crate) fn border(&self, theme: &Theme) -> Color {
         if self.disabled {
             theme.disabled
         } else if self.pressed || self.hovered {
@@ -63,7 +63,7 @@ impl Look {
     }
 
     /// Text colour on a raised control.
-    pub fn text(&self, theme: &Theme) -> Color {
+    pub(crate) fn text(&self, theme: &Theme) -> Color {
         if self.disabled {
             theme.disabled
         } else {
@@ -72,7 +72,7 @@ impl Look {
     }
 
     /// The accent (checked boxes, slider fill), dimmed when disabled.
-    pub fn accent(&self, theme: &Theme) -> Color {
+    pub(crate) fn accent(&self, theme: &Theme) -> Color {
         if self.disabled {
             theme.disabled
         } else {
@@ -84,6 +84,11 @@ impl Look {
 /// `a` blended towards `b` by `t` in `0.0..=1.0` (per sRGB channel, alpha too).
 pub(crate) fn mix(a: Color, b: Color, t: f32) -> Color {
     let t = t.clamp(0.0, 1.0);
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "a blend of two u8 values by t in 0..=1 stays in 0..=255"
+    )]
     let l = |x: u8, y: u8| (f32::from(x) + (f32::from(y) - f32::from(x)) * t).round() as u8;
     Color::rgba(l(a.r, b.r), l(a.g, b.g), l(a.b, b.b), l(a.a, b.a))
 }
@@ -191,7 +196,7 @@ impl Fade {
     }
 
     /// Fill and border for the look `now` (what paint sees).
-    pub fn colors(&self, now: Look, theme: &Theme) -> (Color, Color) {
+    pub(crate) fn colors(&self, now: Look, theme: &Theme) -> (Color, Color) {
         let to = (now.fill(theme), now.border(theme));
         match self.progress() {
             None => to,
@@ -201,7 +206,7 @@ impl Fade {
 
     /// The look changes to `next` (from an event handler). Returns whether
     /// an animation frame must be requested (a fade started from rest).
-    pub fn retarget(&mut self, next: Look, theme: &Theme, motion: diegetic::Motion) -> bool {
+    pub(crate) fn retarget(&mut self, next: Look, theme: &Theme, motion: diegetic::Motion) -> bool {
         let same =
             |a: Look, b: Look| a.fill(theme) == b.fill(theme) && a.border(theme) == b.border(theme);
         if same(next, self.target) {
@@ -224,7 +229,7 @@ impl Fade {
     /// Moves the fade on by `dt` seconds. Returns whether it is still
     /// running (then the caller asks for the next frame); either way the
     /// caller repaints.
-    pub fn advance(&mut self, dt: f32, motion: diegetic::Motion) -> bool {
+    pub(crate) fn advance(&mut self, dt: f32, motion: diegetic::Motion) -> bool {
         let Some(e) = self.elapsed else { return false };
         let e = e + dt;
         if !motion.is_animated() || e >= FADE_SECONDS || e.is_nan() {
@@ -236,7 +241,7 @@ impl Fade {
     }
 
     /// Whether a fade is running.
-    pub fn is_running(&self) -> bool {
+    pub(crate) fn is_running(&self) -> bool {
         self.elapsed.is_some()
     }
 }

@@ -32,6 +32,7 @@ pub const DEFAULT_MAX_VISIBLE: usize = 8;
 const CHEVRON_ROOM: f32 = 28.0;
 
 /// The dropdown's side of an open list.
+#[derive(Debug)]
 struct OpenList {
     /// The popup root.
     root: WidgetId,
@@ -59,6 +60,7 @@ impl OpenList {
 ///
 /// Action: [`Action::Selected`] with the item index, from the dropdown's id,
 /// whenever the user chooses an item.
+#[derive(Debug)]
 pub struct Dropdown {
     items: Vec<String>,
     selected: Option<usize>,
@@ -73,14 +75,14 @@ pub struct Dropdown {
 
 impl Dropdown {
     /// A dropdown over `items`, nothing selected, default theme.
-    pub fn new<I, S>(items: I) -> Dropdown
+    pub fn new<I, S>(items: I) -> Self
     where
         I: IntoIterator<Item = S>,
         S: Into<String>,
     {
         let theme = Theme::default();
         let style = TextStyle::sized(theme.font_size).with_wrap(TextWrap::None);
-        let mut d = Dropdown {
+        let mut d = Self {
             items: items.into_iter().map(Into::into).collect(),
             selected: None,
             theme,
@@ -96,13 +98,13 @@ impl Dropdown {
     }
 
     /// Builder: the selected item (ignored when out of range).
-    pub fn with_selected(mut self, index: usize) -> Dropdown {
+    pub fn with_selected(mut self, index: usize) -> Self {
         self.set_selected(Some(index));
         self
     }
 
     /// Builder: the theme.
-    pub fn with_theme(mut self, theme: Theme) -> Dropdown {
+    pub fn with_theme(mut self, theme: Theme) -> Self {
         let style = TextStyle::sized(theme.font_size).with_wrap(TextWrap::None);
         self.field_text.set_style(style);
         self.theme = theme;
@@ -111,20 +113,20 @@ impl Dropdown {
     }
 
     /// Builder: how many items show before the list scrolls (at least 1).
-    pub fn with_max_visible(mut self, count: usize) -> Dropdown {
+    pub fn with_max_visible(mut self, count: usize) -> Self {
         self.max_visible = count.max(1);
         self
     }
 
     /// Builder: text shown while nothing is selected.
-    pub fn with_placeholder(mut self, text: &str) -> Dropdown {
+    pub fn with_placeholder(mut self, text: &str) -> Self {
         self.placeholder = text.to_owned();
         self.sync_field();
         self
     }
 
     /// Builder: the accessible name (what a screen reader announces).
-    pub fn with_label(mut self, label: &str) -> Dropdown {
+    pub fn with_label(mut self, label: &str) -> Self {
         self.label = Some(label.to_owned());
         self
     }

@@ -35,9 +35,9 @@ pub(crate) struct KeyCap {
 }
 
 impl KeyCap {
-    pub fn new(owner: WidgetId, slot: usize, theme: Theme) -> KeyCap {
+    pub(super) fn new(owner: WidgetId, slot: usize, theme: Theme) -> Self {
         let style = TextStyle::sized(theme.font_size);
-        KeyCap {
+        Self {
             owner,
             slot,
             kind: KeyKind::Space,

@@ -43,6 +43,7 @@ pub enum ShiftState {
 /// ("q", "Backspace", "Shift", "Symbols"). Size: 11 key units wide, four
 /// rows, filling the constraints (default 11 × 4 keys of the theme's control
 /// height). Lengths in texels.
+#[derive(Debug)]
 pub struct VirtualKeyboard {
     theme: Theme,
     page: KeyboardPage,
@@ -55,14 +56,14 @@ pub struct VirtualKeyboard {
 
 impl Default for VirtualKeyboard {
     fn default() -> Self {
-        VirtualKeyboard::new()
+        Self::new()
     }
 }
 
 impl VirtualKeyboard {
     /// A keyboard on its letters page, Shift off, in the default theme.
-    pub fn new() -> VirtualKeyboard {
-        VirtualKeyboard {
+    pub fn new() -> Self {
+        Self {
             theme: Theme::default(),
             page: KeyboardPage::Letters,
             shift: ShiftState::Off,
@@ -73,7 +74,7 @@ impl VirtualKeyboard {
     }
 
     /// The same keyboard in `theme`.
-    pub fn with_theme(mut self, theme: Theme) -> VirtualKeyboard {
+    pub fn with_theme(mut self, theme: Theme) -> Self {
         self.theme = theme;
         self
     }

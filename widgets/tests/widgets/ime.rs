@@ -3,7 +3,7 @@
 //! once, cancelling restores, the selection is replaced, and the cursor
 //! area for the candidate window follows the composition's cursor.
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use diegetic::testing::Harness;
 use diegetic::{Action, ImeEvent, Size, WidgetId};

@@ -3,7 +3,7 @@
 //! shifts, locks caps, switches pages, repeats held keys and names every key
 //! for a screen reader.
 
-#![allow(clippy::unwrap_used)] // Tests fail loudly on purpose.
+#![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
 use diegetic::testing::Harness;
 use diegetic::{PointerId, Size, WidgetId};
