@@ -2,23 +2,27 @@
 //! an incremental update after one label changed, and the idle frame.
 //!
 //! Scene: a fixed grid (so a text change moves nothing) of standard Labels and
-//! Buttons. Times are medians; the one-change update is timed after `update()`
+//! Buttons. Times are medians of interleaved rounds; the one-change update is timed after `update()`
 //! ran the layout, so it measures the accessibility pass alone, like the full
 //! build it is compared with.
 
+use std::cell::RefCell;
 use std::hint::black_box;
-use std::time::Instant;
 
 use diegetic::glam::Vec2;
 use diegetic::{BoxConstraints, LayoutCtx, Size, Ui, Widget, WidgetId};
 use diegetic_widgets::{Button, Label};
 
 use crate::alloc_counter::allocations;
-use crate::measure::median;
+use crate::measure::{interleaved, time};
 
 const WIDGETS: usize = 5_000;
 const COLUMNS: usize = 50;
 const CELL: Vec2 = Vec2::new(40.0, 12.0);
+/// Interleaved timing rounds.
+const ROUNDS: usize = 31;
+/// One-label changes a round.
+const CHANGES: usize = 10;
 
 /// Lays children out in fixed cells, row-major.
 struct FixedGrid;
@@ -57,34 +61,46 @@ pub fn run() {
     ui.update();
     // The first update carries everything; take it out of the way.
     black_box(ui.accessibility_update());
+    let ui_cell = RefCell::new(ui);
 
-    let full: Vec<f64> = (0..15)
-        .map(|_| {
-            let t = Instant::now();
-            let u = black_box(ui.accessibility_full_update());
-            let dt = t.elapsed().as_secs_f64();
-            assert!(u.nodes.len() > WIDGETS, "full update lists every node");
-            dt
-        })
-        .collect();
-    let full = median(full);
-
-    let mut one = Vec::new();
+    // Interleaved: the full build, and CHANGES one-label changes a round
+    // (the text change and layout untimed, the accessibility pass timed).
     let mut nodes = 0;
-    for k in 0..201 {
-        let id = labels[(k * 37) % labels.len()];
-        if let Ok(mut w) = ui.widget_mut(id)
-            && let Some(l) = w.downcast_mut::<Label>()
-        {
-            l.set_text(&format!("C{k:05}"));
-        }
-        ui.update();
-        let t = Instant::now();
-        let u = black_box(ui.accessibility_update());
-        one.push(t.elapsed().as_secs_f64());
-        nodes = nodes.max(u.map_or(0, |u| u.nodes.len()));
-    }
-    let one = median(one);
+    let mut k = 0;
+    let rounds = interleaved(
+        ROUNDS,
+        &mut [
+            &mut |_| {
+                let mut ui = ui_cell.borrow_mut();
+                // Kept past the clock: its drop is not part of the build.
+                let mut u = None;
+                let dt = time(|| u = Some(black_box(ui.accessibility_full_update())));
+                let listed = u.map_or(0, |u| u.nodes.len());
+                assert!(listed > WIDGETS, "full update lists every node");
+                dt
+            },
+            &mut |_| {
+                let mut ui = ui_cell.borrow_mut();
+                let mut secs = 0.0;
+                for _ in 0..CHANGES {
+                    let id = labels[(k * 37) % labels.len()];
+                    if let Ok(mut w) = ui.widget_mut(id)
+                        && let Some(l) = w.downcast_mut::<Label>()
+                    {
+                        l.set_text(&format!("C{k:05}"));
+                    }
+                    k += 1;
+                    ui.update();
+                    let mut u = None;
+                    secs += time(|| u = black_box(ui.accessibility_update()));
+                    nodes = nodes.max(u.map_or(0, |u| u.nodes.len()));
+                }
+                secs / CHANGES as f64
+            },
+        ],
+    );
+    let mut ui = ui_cell.into_inner();
+    let (full, one) = (rounds.median(0), rounds.median(1));
 
     let before = allocations();
     let mut idle_some = 0;
@@ -97,7 +113,7 @@ pub fn run() {
     println!("a11y_full_update_us: {:.0}", full * 1e6);
     println!("a11y_one_change_us: {:.2}", one * 1e6);
     println!("a11y_one_change_nodes: {nodes}");
-    println!("a11y_one_change_vs_full: {:.4}", one / full);
+    rounds.ratio(1, 0).print("a11y_one_change_vs_full", 4);
     println!("a11y_idle_updates: {idle_some}");
     println!("a11y_idle_allocs: {idle_allocs}");
 }

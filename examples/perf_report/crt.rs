@@ -2,28 +2,31 @@
 //! Vulkan device is present — the bytes a GPU host uploads for a hover frame
 //! (damage rects only) against a whole-canvas upload.
 
-use std::time::Instant;
+use std::cell::RefCell;
 
 use diegetic::effects::{CanvasRef, Crt, render_cpu};
 use diegetic::{PixelRect, PointerId, PointerInput, Size};
 use diegetic_wgpu_host::{GpuCrt, HostError};
 
-const N: u32 = 1024;
-const RUNS: usize = 7;
+use crate::measure::{interleaved, time};
 
-/// Median milliseconds of `RUNS` CPU renders of `crt` over a 1024² canvas.
-fn median_ms(crt: &Crt, canvas: &[u8]) -> Option<f64> {
-    let src = CanvasRef::new(canvas, N, N).ok()?;
-    let mut out = vec![0u8; (N * N * 4) as usize];
-    let mut times = Vec::with_capacity(RUNS);
-    for i in 0..RUNS {
-        let frame = crt.frame(0.5 + i as f32 * 0.1, Size::new(N as f32, N as f32));
-        let start = Instant::now();
-        render_cpu(&frame, src, &mut out, N, N).ok()?;
-        times.push(start.elapsed().as_secs_f64() * 1e3);
+const N: u32 = 1024;
+/// Interleaved timing rounds.
+const ROUNDS: usize = 15;
+/// Fills of the baseline a round.
+const FILLS: usize = 4;
+
+/// Seconds of one CPU render of `crt` over a 1024² canvas at a time that
+/// moves with the round (so noise and displacement differ from round to
+/// round, as in a running effect).
+fn render_s(crt: &Crt, src: CanvasRef<'_>, out: &mut [u8], round: usize) -> f64 {
+    let frame = crt.frame(0.5 + round as f32 * 0.1, Size::new(N as f32, N as f32));
+    let mut result = Ok(());
+    let secs = time(|| result = render_cpu(&frame, src, out, N, N));
+    if let Err(e) = result {
+        panic!("crt: the CPU render failed: {e}");
     }
-    times.sort_by(f64::total_cmp);
-    times.get(RUNS / 2).copied()
+    secs
 }
 
 pub fn run() {
@@ -34,17 +37,40 @@ pub fn run() {
             [h as u8, (h >> 8) as u8, (h >> 16) as u8, 255]
         })
         .collect();
-    let (Some(full), Some(off)) = (
-        median_ms(&Crt::broken_tv(), &canvas),
-        median_ms(&Crt::off(), &canvas),
-    ) else {
-        println!("crt_error: render failed");
+    let src = match CanvasRef::new(&canvas, N, N) {
+        Ok(s) => s,
+        Err(e) => {
+            println!("crt_error: {e}");
+            return;
+        }
+    };
+    let mut out = vec![0u8; (N * N * 4) as usize];
+    let Some(mut pixmap) = tiny_skia::Pixmap::new(N, N) else {
+        println!("crt_error: pixmap");
         return;
     };
-    println!("crt_cpu_ms_1024: {full:.2}");
+    let (full, off) = (Crt::broken_tv(), Crt::off());
+    let out = RefCell::new(&mut out[..]);
+    let rounds = interleaved(
+        ROUNDS,
+        &mut [
+            &mut |round| render_s(&full, src, &mut out.borrow_mut(), round),
+            &mut |round| render_s(&off, src, &mut out.borrow_mut(), round),
+            &mut |_| {
+                time(|| {
+                    for _ in 0..FILLS {
+                        pixmap.fill(tiny_skia::Color::from_rgba8(20, 22, 28, 255));
+                    }
+                }) / FILLS as f64
+            },
+        ],
+    );
+    println!("crt_cpu_ms_1024: {:.2}", rounds.median(0) * 1e3);
     // Baseline: the same pass with every effect off (warp + bilinear + store).
-    println!("crt_cpu_off_ms_1024: {off:.2}");
-    println!("crt_cpu_ratio_vs_off: {:.2}", full / off);
+    println!("crt_cpu_off_ms_1024: {:.2}", rounds.median(1) * 1e3);
+    rounds.ratio(0, 1).print("crt_cpu_ratio_vs_off", 2);
+    // The full effect against filling a canvas of the same size.
+    rounds.ratio(0, 2).print("crt_cpu_vs_fill", 1);
     gpu_upload();
 }
 

@@ -7,16 +7,23 @@
 //! Unity's GraphicRaycaster does.
 
 use std::hint::black_box;
-use std::time::Instant;
 
 use diegetic::glam::Vec2;
 use diegetic::{Rect, Size, Ui, WidgetId};
 
 use crate::alloc_counter::allocations;
 use crate::hit_tree::Placed;
+use crate::measure::{interleaved, spread_sample, time};
 
 const CANVAS: f32 = 1024.0;
 const QUERIES: usize = 10_000;
+/// Interleaved timing rounds.
+const ROUNDS: usize = 41;
+/// Queries the index answers in a timed sample: short samples (well under a
+/// scheduler time slice here) are rarely interrupted.
+const TIMED_QUERIES: usize = 2_000;
+/// Queries the linear scan answers in a timed sample.
+const LINEAR_QUERIES: usize = 200;
 
 /// A tiny deterministic xorshift generator.
 struct Rng(u64);
@@ -213,17 +220,13 @@ fn points(rng: &mut Rng) -> Vec<Vec2> {
         .collect()
 }
 
-/// Nanoseconds per query of the index, best of a few rounds.
+/// Seconds per query of the index over every point.
 fn time_ours(ui: &Ui, pts: &[Vec2]) -> f64 {
-    let mut best = f64::INFINITY;
-    for _ in 0..7 {
-        let t = Instant::now();
+    time(|| {
         for &p in pts {
             black_box(ui.hit_test(black_box(p)));
         }
-        best = best.min(t.elapsed().as_nanos() as f64 / pts.len() as f64);
-    }
-    best
+    }) / pts.len() as f64
 }
 
 pub fn run() {
@@ -238,16 +241,6 @@ pub fn run() {
         .filter(|&&p| ui.hit_test(p) != linear(&flat, p, &mut cand))
         .count();
 
-    let ours = time_ours(&ui, &pts);
-    let mut lin = f64::INFINITY;
-    for _ in 0..2 {
-        let t = Instant::now();
-        for &p in &pts {
-            black_box(linear(&flat, black_box(p), &mut cand));
-        }
-        lin = lin.min(t.elapsed().as_nanos() as f64 / pts.len() as f64);
-    }
-
     let a0 = allocations();
     for &p in &pts {
         black_box(ui.hit_test(black_box(p)));
@@ -255,14 +248,33 @@ pub fn run() {
     let allocs = (allocations() - a0) as f64 / pts.len() as f64;
 
     let (small, _) = scene(500, &mut rng);
-    let small_ns = time_ours(&small, &pts);
+
+    // Interleaved: the index on 5,000 widgets, the linear scan (on fewer
+    // points: it is slow), the index on 500 widgets; the same points, spread
+    // over the canvas, every round.
+    let timed_pts = spread_sample(&pts, TIMED_QUERIES);
+    let linear_pts = spread_sample(&pts, LINEAR_QUERIES);
+    let rounds = interleaved(
+        ROUNDS,
+        &mut [
+            &mut |_| time_ours(&ui, &timed_pts),
+            &mut |_| {
+                time(|| {
+                    for &p in &linear_pts {
+                        black_box(linear(&flat, black_box(p), &mut cand));
+                    }
+                }) / linear_pts.len() as f64
+            },
+            &mut |_| time_ours(&small, &timed_pts),
+        ],
+    );
 
     println!("hittest_widgets: {}", ui.len());
     println!("hittest_widgets_small: {}", small.len());
     println!("hittest_mismatches_vs_linear: {mismatches}");
-    println!("hittest_ns_per_query: {ours:.1}");
-    println!("hittest_linear_ns_per_query: {lin:.1}");
-    println!("hittest_vs_linear: {:.1}", lin / ours);
-    println!("hittest_scaling_5000_vs_500: {:.2}", ours / small_ns);
+    println!("hittest_ns_per_query: {:.1}", rounds.median(0) * 1e9);
+    println!("hittest_linear_ns_per_query: {:.1}", rounds.median(1) * 1e9);
+    rounds.ratio(1, 0).print("hittest_vs_linear", 1);
+    rounds.ratio(0, 2).print("hittest_scaling_5000_vs_500", 2);
     println!("hittest_allocs_per_query: {allocs}");
 }

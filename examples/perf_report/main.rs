@@ -66,6 +66,7 @@ const SECTIONS: &[Section] = &[
 fn main() -> ExitCode {
     let wanted: Vec<String> = std::env::args().skip(1).collect();
     let mut ran = 0;
+    println!("# timing: {}", measure::clock());
     for s in SECTIONS {
         if wanted.is_empty() || wanted.iter().any(|w| w == s.name) {
             println!("# section {}", s.name);

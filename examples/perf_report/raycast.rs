@@ -3,7 +3,7 @@
 //! nearest-point query (`project`) against the nearest of all triangles.
 
 use std::hint::black_box;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use diegetic::glam::{Vec2, Vec3};
 use diegetic::{MeshSurface, Ray, SurfaceRaycaster};
@@ -13,14 +13,17 @@ use parry3d::query::RayCast;
 use parry3d::shape::FeatureId;
 
 use crate::alloc_counter;
-use crate::measure::{Rng, median, time};
+use crate::measure::{Rng, interleaved, spread_sample, time};
 
 const RAYS: usize = 10_000;
 /// Interleaved timing rounds (each contender once per round).
-const ROUNDS: usize = 15;
-/// Rays timed for the (very slow) brute force, spread over the rounds;
-/// scaled per ray.
+const ROUNDS: usize = 21;
+/// Interleaved rounds of the three BVH builds.
+const BUILD_ROUNDS: usize = 11;
+/// Rays the (very slow) brute force is checked on.
 const BRUTE_RAYS: usize = 60;
+/// Rays it is timed on every round; scaled per ray.
+const BRUTE_RAYS_PER_ROUND: usize = 4;
 
 impl Rng {
     fn unit(&mut self) -> Vec3 {
@@ -90,17 +93,12 @@ pub fn run() {
     let (positions, uvs, indices) = displaced_sphere(224);
     let tri_count = indices.len() / 3;
 
-    let mut builds = Vec::new();
-    let mut surface = None;
-    for _ in 0..5 {
-        let t = Instant::now();
-        let s = MeshSurface::new(&positions, &uvs, &indices);
-        builds.push(t.elapsed().as_secs_f64() * 1e3);
-        surface = Some(s);
-    }
-    let Some(Ok(surface)) = surface else {
-        eprintln!("raycast: mesh rejected");
-        return;
+    let surface = match MeshSurface::new(&positions, &uvs, &indices) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("raycast: mesh rejected: {e}");
+            return;
+        }
     };
 
     // ~70% of the rays aim inside the sphere's silhouette.
@@ -139,12 +137,10 @@ pub fn run() {
         .chunks_exact(3)
         .map(|c| [c[0], c[1], c[2]])
         .collect();
-    let parry_build = Instant::now();
-    let Ok(trimesh) = parry3d::shape::TriMesh::new(pverts, ptris) else {
+    let Ok(trimesh) = parry3d::shape::TriMesh::new(pverts.clone(), ptris.clone()) else {
         eprintln!("raycast: parry3d rejected the mesh");
         return;
     };
-    let parry_build_ms = parry_build.elapsed().as_secs_f64() * 1e3;
     let parry_rays: Vec<parry3d::query::Ray> = rays
         .iter()
         .map(|r| {
@@ -185,78 +181,111 @@ pub fn run() {
         .collect();
     let mut dur = Duration::ZERO;
     let params = BvhBuildParams::fast_build();
-    let cw_build = Instant::now();
     let cw = obvhs::cwbvh::builder::build_cwbvh_from_tris(&tris, params, &mut dur);
-    let cw_build_ms = cw_build.elapsed().as_secs_f64() * 1e3;
     let b2 = obvhs::bvh2::builder::build_bvh2_from_tris(&tris, params, &mut dur);
     let bvh_rays: Vec<BvhRay> = rays
         .iter()
         .map(|r| BvhRay::new_inf(r.origin().into(), (r.direction() + Vec3::ZERO).into()))
         .collect();
 
-    // Interleaved rounds: every contender runs once per round, so drift on
-    // this shared machine hits all of them alike; ratios are medians of the
-    // per-round ratios. Brute force times BRUTE_RAYS / ROUNDS rays a round.
-    let brute_chunk = BRUTE_RAYS / ROUNDS;
+    // Brute force times the same few rays every round.
+    let brute_rays = spread_sample(&rays, BRUTE_RAYS_PER_ROUND);
     // Seconds per ray of one obvhs traversal over every ray.
     let obvhs_pass = |cast: &dyn Fn(&BvhRay)| time(|| bvh_rays.iter().for_each(cast)) / RAYS as f64;
-    let mut per_round: Vec<[f64; 5]> = Vec::with_capacity(ROUNDS);
-    for round in 0..ROUNDS {
-        let ours = time(|| {
-            for r in &rays {
-                black_box(surface.cast(black_box(r)));
-            }
-        }) / RAYS as f64;
-        let parry = time(|| {
-            black_box(parry_pass());
-        }) / RAYS as f64;
-        let cwbvh = obvhs_pass(&|r| {
-            let mut h = RayHit::none();
-            black_box(cw.ray_traverse(*r, &mut h, |ray, id| {
-                tris[cw.primitive_indices[id] as usize].intersect(ray)
-            }));
-        });
-        let bvh2 = obvhs_pass(&|r| {
-            let mut h = RayHit::none();
-            black_box(b2.ray_traverse(*r, &mut h, |ray, id| {
-                tris[b2.primitive_indices[id] as usize].intersect(ray)
-            }));
-        });
-        let chunk = rays.iter().skip(round * brute_chunk).take(brute_chunk);
-        let brute = time(|| {
-            for r in chunk {
-                black_box(brute_force(&positions, &indices, black_box(r)));
-            }
-        }) / brute_chunk as f64;
-        per_round.push([ours, parry, cwbvh, bvh2, brute]);
-    }
-    let col = |k: usize| median(per_round.iter().map(|r| r[k]).collect());
-    let ratio = |k: usize| median(per_round.iter().map(|r| r[k] / r[0]).collect());
+    let rounds = interleaved(
+        ROUNDS,
+        &mut [
+            &mut |_| {
+                time(|| {
+                    for r in &rays {
+                        black_box(surface.cast(black_box(r)));
+                    }
+                }) / RAYS as f64
+            },
+            &mut |_| {
+                time(|| {
+                    black_box(parry_pass());
+                }) / RAYS as f64
+            },
+            &mut |_| {
+                obvhs_pass(&|r| {
+                    let mut h = RayHit::none();
+                    black_box(cw.ray_traverse(*r, &mut h, |ray, id| {
+                        tris[cw.primitive_indices[id] as usize].intersect(ray)
+                    }));
+                })
+            },
+            &mut |_| {
+                obvhs_pass(&|r| {
+                    let mut h = RayHit::none();
+                    black_box(b2.ray_traverse(*r, &mut h, |ray, id| {
+                        tris[b2.primitive_indices[id] as usize].intersect(ray)
+                    }));
+                })
+            },
+            &mut |_| {
+                time(|| {
+                    for r in &brute_rays {
+                        black_box(brute_force(&positions, &indices, black_box(r)));
+                    }
+                }) / brute_rays.len() as f64
+            },
+        ],
+    );
+
+    // Builds: ours, parry3d's TriMesh (its BVH included) and obvhs's
+    // CWBVH, each from its own copy of the input, interleaved.
+    let builds = interleaved(
+        BUILD_ROUNDS,
+        &mut [
+            &mut |_| time(|| drop(black_box(MeshSurface::new(&positions, &uvs, &indices)))),
+            &mut |_| {
+                let (v, t) = (pverts.clone(), ptris.clone());
+                time(|| drop(black_box(parry3d::shape::TriMesh::new(v, t))))
+            },
+            &mut |_| {
+                let mut dur = Duration::ZERO;
+                time(|| {
+                    drop(black_box(obvhs::cwbvh::builder::build_cwbvh_from_tris(
+                        &tris, params, &mut dur,
+                    )))
+                })
+            },
+        ],
+    );
 
     println!("raycast_triangles: {tri_count}");
     println!("raycast_rays: {RAYS}");
     println!("raycast_hit_fraction: {:.3}", hits as f64 / RAYS as f64);
-    println!("raycast_ns_per_ray: {:.1}", col(0) * 1e9);
-    println!("raycast_vs_bruteforce: {:.0}", ratio(4));
+    println!("raycast_ns_per_ray: {:.1}", rounds.median(0) * 1e9);
+    rounds.ratio(4, 0).print("raycast_vs_bruteforce", 0);
     println!("raycast_bruteforce_disagreements: {disagree}");
-    println!("raycast_vs_parry3d: {:.2}", ratio(1));
+    rounds.ratio(1, 0).print("raycast_vs_parry3d", 2);
     println!(
         "raycast_parry3d_hit_fraction: {:.3}",
         parry_hits as f64 / RAYS as f64
     );
-    println!("parry3d_build_ms: {parry_build_ms:.1}");
-    println!("bvh_build_ms: {:.1}", median(builds));
+    println!("parry3d_build_ms: {:.1}", builds.median(1) * 1e3);
+    println!("bvh_build_ms: {:.1}", builds.median(0) * 1e3);
+    builds.ratio(0, 1).print("bvh_build_vs_parry3d", 2);
     println!("raycast_allocs_per_ray: {}", allocs as f64 / RAYS as f64);
-    println!("obvhs_cwbvh_build_ms: {cw_build_ms:.1}");
-    println!("raycast_vs_obvhs_cwbvh: {:.2}", ratio(2));
-    println!("raycast_vs_obvhs_bvh2: {:.2}", ratio(3));
+    println!("obvhs_cwbvh_build_ms: {:.1}", builds.median(2) * 1e3);
+    rounds.ratio(2, 0).print("raycast_vs_obvhs_cwbvh", 2);
+    rounds.ratio(3, 0).print("raycast_vs_obvhs_bvh2", 2);
     project(&surface, &positions, &indices);
 }
 
-/// Points projected per round.
+/// Query points (the index is timed on some of them, the brute force on
+/// fewer).
 const PROJECT_POINTS: usize = 2_000;
-/// Points timed for the brute force, spread over the rounds.
+/// Interleaved rounds of the projections.
+const PROJECT_ROUNDS: usize = 31;
+/// Points the brute force is checked on.
 const BRUTE_POINTS: usize = 60;
+/// Points it is timed on every round.
+const BRUTE_POINTS_PER_ROUND: usize = 2;
+/// Points the index projects in a timed sample (a few milliseconds).
+const TIMED_POINTS: usize = 500;
 
 /// `SurfaceRaycaster::project` (nearest surface point, no distance limit)
 /// at points near and around the mesh, against the nearest of all
@@ -293,25 +322,30 @@ fn project(surface: &MeshSurface, positions: &[Vec3], indices: &[u32]) {
             disagree += 1;
         }
     }
-    let chunk = BRUTE_POINTS / ROUNDS;
-    let mut per_round = Vec::with_capacity(ROUNDS);
-    for round in 0..ROUNDS {
-        let ours = time(|| {
-            for &q in &points {
-                black_box(surface.project(black_box(q), f32::INFINITY));
-            }
-        }) / PROJECT_POINTS as f64;
-        let slow = time(|| {
-            for &q in points.iter().skip(round * chunk).take(chunk) {
-                black_box(brute(black_box(q)));
-            }
-        }) / chunk as f64;
-        per_round.push((ours, slow));
-    }
-    let ns = median(per_round.iter().map(|r| r.0).collect()) * 1e9;
-    let ratio = median(per_round.iter().map(|r| r.1 / r.0).collect());
-    println!("project_ns_per_point: {ns:.0}");
-    println!("project_vs_bruteforce: {ratio:.0}");
+    let brute_points = spread_sample(&points, BRUTE_POINTS_PER_ROUND);
+    // The first points, not a strided pick: every fourth point is a far one.
+    let timed_points = &points[..TIMED_POINTS.min(points.len())];
+    let rounds = interleaved(
+        PROJECT_ROUNDS,
+        &mut [
+            &mut |_| {
+                time(|| {
+                    for &q in timed_points {
+                        black_box(surface.project(black_box(q), f32::INFINITY));
+                    }
+                }) / timed_points.len() as f64
+            },
+            &mut |_| {
+                time(|| {
+                    for &q in &brute_points {
+                        black_box(brute(black_box(q)));
+                    }
+                }) / brute_points.len() as f64
+            },
+        ],
+    );
+    println!("project_ns_per_point: {:.0}", rounds.median(0) * 1e9);
+    rounds.ratio(1, 0).print("project_vs_bruteforce", 0);
     println!("project_bruteforce_disagreements: {disagree}");
 }
 

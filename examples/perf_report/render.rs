@@ -3,7 +3,7 @@
 //! one `Pixmap::fill`, the frame after one button's hover change, an idle
 //! frame, and glyph rasterizations when unchanged text is drawn again.
 
-use std::time::Instant;
+use std::cell::RefCell;
 
 use diegetic::glam::Vec2;
 use diegetic::{
@@ -12,9 +12,16 @@ use diegetic::{
 };
 
 use crate::alloc_counter::allocations;
+use crate::measure::{interleaved, median, time};
 
 const SIDE: u32 = 1024;
 const BG: Color = Color::rgb(20, 22, 28);
+/// Interleaved timing rounds.
+const ROUNDS: usize = 41;
+/// Fills of the baseline a round (one is short next to a redraw).
+const FILLS: usize = 4;
+/// Hover frames a round (even: the round ends where it began).
+const HOVER_FRAMES: usize = 10;
 
 /// Places children at fixed local rects; paints a rounded, outlined panel
 /// (the root paints nothing: the background clear is its backdrop).
@@ -147,42 +154,15 @@ fn build() -> (Ui, Rect) {
     (ui, first)
 }
 
-/// The fastest of `runs` timings, ns. The minimum, not the median: the
-/// machines this runs on are shared, and a 2 ms frame is preempted far more
-/// often than a 70 µs fill, which would skew the ratios; the minimum is the
-/// same estimator for both sides of every ratio.
-fn min_ns(mut f: impl FnMut(), runs: usize) -> f64 {
-    (0..runs)
-        .map(|_| {
-            let s = Instant::now();
-            f();
-            s.elapsed().as_nanos() as f64
-        })
-        .fold(f64::INFINITY, f64::min)
-}
-
 pub fn run() {
     let (mut ui, button) = build();
-
-    let mut pixmap = tiny_skia::Pixmap::new(SIDE, SIDE).expect("pixmap");
-    let fill = min_ns(
-        || pixmap.fill(tiny_skia::Color::from_rgba8(20, 22, 28, 255)),
-        101,
-    );
-
     ui.render(); // first frame: allocates the canvas, warms the glyph cache
-    let full_ns = min_ns(
-        || {
-            ui.request_full_repaint();
-            ui.render();
-        },
-        61,
-    );
     let raster_before = ui.text().rasterizations();
     ui.request_full_repaint();
     ui.render();
     let rerender_raster = ui.text().rasterizations() - raster_before;
 
+    let mut pixmap = tiny_skia::Pixmap::new(SIDE, SIDE).expect("pixmap");
     // Hover one button, then move off it onto the panel: each frame repaints
     // exactly one button's hover change.
     let on = button.center();
@@ -191,19 +171,43 @@ pub fn run() {
     let mut hover_px = 0u64;
     let mut hover_allocs = 0u64;
     let mut frames = 0u64;
-    let hover_ns = min_ns(
-        || {
-            hovered = !hovered;
-            let at = if hovered { on } else { off };
-            ui.pointer_event(PointerId::MOUSE, PointerInput::Move, at);
-            let a0 = allocations();
-            let damage = ui.render();
-            hover_allocs += allocations() - a0;
-            hover_px = hover_px.max(damage.iter().map(|r| r.area()).sum());
-            frames += 1;
-        },
-        51,
+    // Both the full redraw and the hover frames drive the one `Ui`.
+    let ui = RefCell::new(ui);
+    let rounds = interleaved(
+        ROUNDS,
+        &mut [
+            &mut |_| {
+                time(|| {
+                    for _ in 0..FILLS {
+                        pixmap.fill(tiny_skia::Color::from_rgba8(20, 22, 28, 255));
+                    }
+                }) / FILLS as f64
+            },
+            &mut |_| {
+                let mut ui = ui.borrow_mut();
+                time(|| {
+                    ui.request_full_repaint();
+                    ui.render();
+                })
+            },
+            &mut |_| {
+                let mut ui = ui.borrow_mut();
+                time(|| {
+                    for _ in 0..HOVER_FRAMES {
+                        hovered = !hovered;
+                        let at = if hovered { on } else { off };
+                        ui.pointer_event(PointerId::MOUSE, PointerInput::Move, at);
+                        let a0 = allocations();
+                        let damage = ui.render();
+                        hover_allocs += allocations() - a0;
+                        hover_px = hover_px.max(damage.iter().map(|r| r.area()).sum());
+                        frames += 1;
+                    }
+                }) / HOVER_FRAMES as f64
+            },
+        ],
     );
+    let mut ui = ui.into_inner();
     let hover_px = hover_px as f64 / f64::from(SIDE * SIDE);
 
     // Idle frame: nothing changed.
@@ -211,16 +215,20 @@ pub fn run() {
     let a0 = allocations();
     let idle_damage = ui.render().len();
     let idle_allocs = allocations() - a0;
-    let idle_ns = min_ns(
-        || {
-            ui.render();
-        },
-        101,
-    );
+    let idle_ns = median(
+        (0..101)
+            .map(|_| {
+                time(|| {
+                    ui.render();
+                })
+            })
+            .collect(),
+    ) * 1e9;
+    let (fill, full_ns) = (rounds.median(0) * 1e9, rounds.median(1) * 1e9);
 
     println!("full_redraw_ms: {:.3}", full_ns / 1e6);
-    println!("full_redraw_vs_fill: {:.2}", full_ns / fill);
-    println!("hover_repaint_ratio: {:.4}", hover_ns / full_ns);
+    rounds.ratio(1, 0).print("full_redraw_vs_fill", 2);
+    rounds.ratio(2, 1).print("hover_repaint_ratio", 4);
     println!("hover_repaint_pixel_fraction: {:.5}", hover_px);
     println!("idle_frame_ns: {idle_ns:.0}");
     println!("idle_frame_allocs: {idle_allocs}");

@@ -4,15 +4,19 @@
 
 use std::hint::black_box;
 
-use crate::measure::{median, time};
+use crate::measure::{interleaved, spread_sample, time};
 use diegetic::glam::{Vec2, Vec3};
 use diegetic::spline::Spline;
 use diegetic::terrain::{HeightField, Road, RoadStyle, Terrain, TerrainEdit};
 use diegetic::{Ray, SurfaceRaycaster};
 
-const ROUNDS: usize = 7;
+const ROUNDS: usize = 9;
+/// Interleaved rounds of the casts against the marcher.
+const CAST_ROUNDS: usize = 31;
 const RAYS: usize = 4000;
-/// Rays marched per round (the marcher is slow).
+/// Rays cast in a timed sample, the same ones every round.
+const TIMED_RAYS: usize = 1000;
+/// Rays marched every round, the same ones (the marcher is slow).
 const MARCH_RAYS: usize = 40;
 
 fn field() -> HeightField {
@@ -112,49 +116,63 @@ pub fn run() {
         })
         .count();
 
-    let mut builds = Vec::with_capacity(ROUNDS);
-    let mut flattens = Vec::with_capacity(ROUNDS);
-    let mut casts = Vec::with_capacity(ROUNDS);
-    let mut ratios = Vec::with_capacity(ROUNDS);
     let mut triangles = 0;
-    for round in 0..ROUNDS {
-        builds.push(time(|| {
-            let road = Road::new(centre.clone(), style.clone(), &field)
-                .unwrap_or_else(|e| panic!("road: {e}"));
-            let mesh = road.mesh(&field).unwrap_or_else(|e| panic!("mesh: {e}"));
-            triangles = mesh.indices.len() / 3;
-            black_box(mesh);
-        }));
-        let road = Road::new(centre.clone(), style.clone(), &field)
-            .unwrap_or_else(|e| panic!("road: {e}"));
-        flattens.push(time(|| {
-            black_box(road.flatten(&field, &edit));
-        }));
-        let cast = time(|| {
-            for r in &rays {
-                black_box(field.cast(black_box(r)));
-            }
-        }) / RAYS as f64;
-        let chunk = rays.iter().skip(round * MARCH_RAYS).take(MARCH_RAYS);
-        let marched = time(|| {
-            for r in chunk {
-                black_box(march(&field, black_box(r), 400.0));
-            }
-        }) / MARCH_RAYS as f64;
-        casts.push(cast);
-        ratios.push(marched / cast);
-    }
+    let road =
+        Road::new(centre.clone(), style.clone(), &field).unwrap_or_else(|e| panic!("road: {e}"));
+    let builds = interleaved(
+        ROUNDS,
+        &mut [
+            &mut |_| {
+                time(|| {
+                    let road = Road::new(centre.clone(), style.clone(), &field)
+                        .unwrap_or_else(|e| panic!("road: {e}"));
+                    let mesh = road.mesh(&field).unwrap_or_else(|e| panic!("mesh: {e}"));
+                    triangles = mesh.indices.len() / 3;
+                    black_box(mesh);
+                })
+            },
+            &mut |_| {
+                time(|| {
+                    black_box(road.flatten(&field, &edit));
+                })
+            },
+        ],
+    );
+    // The casts against the marcher in rounds of their own, short ones (a
+    // millisecond or two a sample), the same rays every round: the
+    // marcher's cost grows with the distance to the hit.
+    let timed_rays = spread_sample(&rays, TIMED_RAYS);
+    let march_rays = spread_sample(&rays, MARCH_RAYS);
+    let casts = interleaved(
+        CAST_ROUNDS,
+        &mut [
+            &mut |_| {
+                time(|| {
+                    for r in &timed_rays {
+                        black_box(field.cast(black_box(r)));
+                    }
+                }) / timed_rays.len() as f64
+            },
+            &mut |_| {
+                time(|| {
+                    for r in &march_rays {
+                        black_box(march(&field, black_box(r), 400.0));
+                    }
+                }) / march_rays.len() as f64
+            },
+        ],
+    );
     let length = centre.length();
     println!("road_length_m: {length:.1}");
     println!("road_triangles_1km: {triangles}");
-    println!("road_build_ms_1km: {:.1}", median(builds) * 1e3);
-    println!("road_flatten_ms_1km: {:.1}", median(flattens) * 1e3);
+    println!("road_build_ms_1km: {:.1}", builds.median(0) * 1e3);
+    println!("road_flatten_ms_1km: {:.1}", builds.median(1) * 1e3);
     println!("heightfield_cast_rays: {RAYS}");
     println!(
         "heightfield_cast_hit_fraction: {:.3}",
         hits as f64 / RAYS as f64
     );
-    println!("heightfield_cast_ns: {:.0}", median(casts) * 1e9);
-    println!("heightfield_cast_vs_march: {:.0}", median(ratios));
+    println!("heightfield_cast_ns: {:.0}", casts.median(0) * 1e9);
+    casts.ratio(1, 0).print("heightfield_cast_vs_march", 0);
     println!("heightfield_cast_march_disagreements: {disagree}");
 }

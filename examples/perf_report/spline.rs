@@ -14,15 +14,15 @@ use diegetic::glam::Vec2;
 use diegetic::spline::{CubicBezier, Spline};
 
 use crate::alloc_counter::allocations;
-use crate::measure::{Rng, median, time};
+use crate::measure::{Rng, interleaved, median, spread_sample, time};
 
 const SEGMENTS: usize = 1_000;
 const QUERIES: usize = 2_000;
 /// Interleaved timing rounds (each contender once per round).
-const ROUNDS: usize = 11;
+const ROUNDS: usize = 21;
 /// Samples per segment of the brute-force nearest point.
 const BRUTE_SAMPLES: usize = 100;
-/// Queries timed for brute force per round.
+/// Queries timed for brute force every round (the same ones).
 const BRUTE_QUERIES: usize = 4;
 
 /// Closest of `BRUTE_SAMPLES` samples per segment: (distance, parameter).
@@ -88,38 +88,43 @@ pub fn run() {
         brute_excess = brute_excess.max(brute - ours);
     }
 
-    let mut per_round: Vec<[f64; 4]> = Vec::with_capacity(ROUNDS);
-    for round in 0..ROUNDS {
-        let inv = time(|| {
-            for &d in &distances {
-                black_box(spline.param_at_distance(black_box(d)));
-            }
-        }) / QUERIES as f64;
-        let near = time(|| {
-            for &q in &queries {
-                black_box(spline.nearest(black_box(q)));
-            }
-        }) / QUERIES as f64;
-        let chunk = queries
-            .iter()
-            .skip(round * BRUTE_QUERIES)
-            .take(BRUTE_QUERIES);
-        let brute = time(|| {
-            for &q in chunk {
-                black_box(brute_nearest(&spline, black_box(q)));
-            }
-        }) / BRUTE_QUERIES as f64;
-        let near_small = small.as_ref().map_or(0.0, |s| {
-            time(|| {
-                for &q in &queries {
-                    black_box(s.nearest(black_box(q)));
-                }
-            }) / QUERIES as f64
-        });
-        per_round.push([inv, near, brute, near_small]);
-    }
-    let col = |k: usize| median(per_round.iter().map(|r| r[k]).collect());
-    let ratio = median(per_round.iter().map(|r| r[2] / r[1]).collect());
+    let brute_queries = spread_sample(&queries, BRUTE_QUERIES);
+    let rounds = interleaved(
+        ROUNDS,
+        &mut [
+            &mut |_| {
+                time(|| {
+                    for &d in &distances {
+                        black_box(spline.param_at_distance(black_box(d)));
+                    }
+                }) / QUERIES as f64
+            },
+            &mut |_| {
+                time(|| {
+                    for &q in &queries {
+                        black_box(spline.nearest(black_box(q)));
+                    }
+                }) / QUERIES as f64
+            },
+            &mut |_| {
+                time(|| {
+                    for &q in &brute_queries {
+                        black_box(brute_nearest(&spline, black_box(q)));
+                    }
+                }) / brute_queries.len() as f64
+            },
+            &mut |_| {
+                small.as_ref().map_or(0.0, |s| {
+                    time(|| {
+                        for &q in &queries {
+                            black_box(s.nearest(black_box(q)));
+                        }
+                    }) / QUERIES as f64
+                })
+            },
+        ],
+    );
+    let col = |k: usize| rounds.median(k);
 
     // Every query method, after one warm-up call each: no allocation.
     let mut out = Vec::new();
@@ -160,7 +165,7 @@ pub fn run() {
     println!("spline_nearest_ns_20_segments: {:.0}", col(3) * 1e9);
     println!("spline_nearest_bruteforce_ns: {:.0}", col(2) * 1e9);
     println!("spline_nearest_bruteforce_samples_per_segment: {BRUTE_SAMPLES}");
-    println!("spline_nearest_vs_bruteforce: {ratio:.0}");
+    rounds.ratio(2, 1).print("spline_nearest_vs_bruteforce", 0);
     println!("spline_nearest_worse_than_bruteforce: {worse}");
     println!("spline_nearest_bruteforce_max_excess_texels: {brute_excess:.4}");
     println!("spline_query_allocs: {query_allocs}");

@@ -7,7 +7,7 @@
 
 use std::hint::black_box;
 
-use crate::measure::{median, time};
+use crate::measure::{interleaved, median, time};
 use diegetic::glam::Vec2;
 use diegetic::render::{
     Canvas, Color, PaintScratch, PathSpacing, PathTextOptions, TextStyle, TextSystem,
@@ -16,7 +16,7 @@ use diegetic::spline::Spline;
 
 const GLYPHS: usize = 200;
 /// Interleaved timing rounds.
-const ROUNDS: usize = 11;
+const ROUNDS: usize = 21;
 /// Layouts per round and contender.
 const REPEATS: usize = 20;
 
@@ -42,22 +42,18 @@ pub fn run() {
     let exact = PathTextOptions::default().with_spacing(PathSpacing::Exact);
     let probe = ts.layout_on_path(&text, &style, &wave, &auto);
 
-    let mut rounds: Vec<[f64; 2]> = Vec::with_capacity(ROUNDS);
-    for _ in 0..ROUNDS {
-        let a = time(|| {
+    let layouts = |opts: &PathTextOptions| {
+        time(|| {
             for _ in 0..REPEATS {
-                black_box(ts.layout_on_path(black_box(&text), &style, &wave, &auto));
+                black_box(ts.layout_on_path(black_box(&text), &style, &wave, opts));
             }
-        }) / REPEATS as f64;
-        let e = time(|| {
-            for _ in 0..REPEATS {
-                black_box(ts.layout_on_path(black_box(&text), &style, &wave, &exact));
-            }
-        }) / REPEATS as f64;
-        rounds.push([a, e]);
-    }
-    let col = |k: usize| median(rounds.iter().map(|r| r[k]).collect());
-    let ratio = median(rounds.iter().map(|r| r[0] / r[1]).collect());
+        }) / REPEATS as f64
+    };
+    let rounds = interleaved(
+        ROUNDS,
+        &mut [&mut |_| layouts(&auto), &mut |_| layouts(&exact)],
+    );
+    let col = |k: usize| rounds.median(k);
 
     // Drawing: the first draw builds the outlines, later ones only fill.
     let mut ts = ts;
@@ -82,7 +78,7 @@ pub fn run() {
         "text_on_path_layout_exact_us_200_glyphs: {:.1}",
         col(1) * 1e6
     );
-    println!("text_on_path_auto_vs_exact: {ratio:.2}");
+    rounds.ratio(0, 1).print("text_on_path_auto_vs_exact", 2);
     println!("text_on_path_draw_first_us_200_glyphs: {:.0}", first * 1e6);
     println!(
         "text_on_path_draw_us_200_glyphs: {:.0}",
