@@ -90,8 +90,21 @@ fn byte_len(width: u32, height: u32) -> usize {
 }
 
 fn unorm(b: u8) -> f32 {
-    f32::from(b) / 255.0
+    UNORM[usize::from(b)]
 }
+
+/// `b / 255` for every byte `b`: the same correctly rounded quotients as
+/// dividing each time, looked up instead (twelve a pixel in the bilinear
+/// filter).
+const UNORM: [f32; 256] = {
+    let mut t = [0.0; 256];
+    let mut i = 0;
+    while i < 256 {
+        t[i] = i as f32 / 255.0;
+        i += 1;
+    }
+    t
+};
 
 /// `a + (b - a) * t`, spelled out because WGSL's `mix` may round differently.
 fn lerp(a: f32, b: f32, t: f32) -> f32 {
@@ -132,8 +145,9 @@ pub fn render_cpu(
     let grain_key = pcg(frame.seed ^ SALT_GRAIN);
     let rows = out.chunks_exact_mut(out_width as usize * 4);
     for (y, row) in (0u32..).zip(rows) {
+        let line = Line::new(frame, &u, y);
         for (x, px) in (0u32..).zip(row.chunks_exact_mut(4)) {
-            let rgb = shade(frame, &u, canvas, grain_key, x, y);
+            let rgb = shade(frame, &u, &line, canvas, grain_key, x, y);
             px[0] = quantise(rgb[0]);
             px[1] = quantise(rgb[1]);
             px[2] = quantise(rgb[2]);
@@ -148,18 +162,48 @@ fn quantise(c: f32) -> u8 {
     (c.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
 }
 
+/// What [`shade`] computes from the output row alone, once a row.
+struct Line {
+    /// Displayed V of the row's pixel centres.
+    dy: f32,
+    /// The displacement band's sideways shift at `dy`.
+    shift: f32,
+    /// The interference bar's profile at `dy`, before the grain.
+    bar: f32,
+}
+
+impl Line {
+    fn new(frame: &CrtFrame, u: &CrtUniforms, y: u32) -> Line {
+        let dy = (y as f32 + 0.5) * u.output[1];
+        // Interference: a bright bar (profile (4t(1-t))^16) rolling down the screen.
+        let mut t = dy - u.noise[2];
+        t -= t.floor();
+        let mut bar = 4.0 * t * (1.0 - t);
+        bar *= bar;
+        bar *= bar;
+        bar *= bar;
+        bar *= bar;
+        Line {
+            dy,
+            shift: frame.band_shift(dy),
+            bar,
+        }
+    }
+}
+
 /// The colour of output pixel `(x, y)`: keep in sync with `fs_main` in `crt.wgsl`.
 fn shade(
     frame: &CrtFrame,
     u: &CrtUniforms,
+    line: &Line,
     canvas: CanvasRef<'_>,
     grain_key: u32,
     x: u32,
     y: u32,
 ) -> [f32; 3] {
     let dx = (x as f32 + 0.5) * u.output[0];
-    let dy = (y as f32 + 0.5) * u.output[1];
-    let Some(w) = frame.warp_parts(glam::Vec2::new(dx, dy)) else {
+    let dy = line.dy;
+    let Some(w) = frame.warp_parts_shifted(glam::Vec2::new(dx, dy), line.shift) else {
         return [0.0; 3];
     };
     let sharp = u.output[2];
@@ -181,17 +225,8 @@ fn shade(
 
     // Grain: one random grey per output pixel and grain frame.
     let n = unit_f32(hash3(x, y, frame.noise_frame ^ grain_key));
-    let [amount, interference, roll, _] = u.noise;
-
-    // Interference: a bright bar (profile (4t(1-t))^16) rolling down the screen.
-    let mut t = dy - roll;
-    t -= t.floor();
-    let mut bar = 4.0 * t * (1.0 - t);
-    bar *= bar;
-    bar *= bar;
-    bar *= bar;
-    bar *= bar;
-    let glow = interference * bar * (0.5 + 0.5 * n);
+    let [amount, interference, _, _] = u.noise;
+    let glow = interference * line.bar * (0.5 + 0.5 * n);
 
     let e = 16.0 * w.curved.x * (1.0 - w.curved.x) * w.curved.y * (1.0 - w.curved.y);
     let vig = 1.0 - u.output[3] * (1.0 - e);

@@ -62,6 +62,13 @@ impl CrtFrame {
     /// The full warp with its intermediate points; `None` on the black border.
     /// Keep the operation order in sync with `fn warp` in `crt.wgsl`.
     pub(crate) fn warp_parts(&self, d: Vec2) -> Option<Warped> {
+        self.warp_parts_shifted(d, self.band_shift(d.y))
+    }
+
+    /// [`Self::warp_parts`] with the displacement band's shift at `d.y`
+    /// given (`shift == self.band_shift(d.y)`): the same for a whole output
+    /// row, so the CPU reference takes it once a row.
+    pub(crate) fn warp_parts_shifted(&self, d: Vec2, shift: f32) -> Option<Warped> {
         if !d.is_finite() {
             return None;
         }
@@ -77,7 +84,7 @@ impl CrtFrame {
         if !on_picture {
             return None;
         }
-        let px = cx + self.band_shift(d.y);
+        let px = cx + shift;
         let on_picture = edge_distance(px, cy) > 0.0;
         if !on_picture {
             return None;
