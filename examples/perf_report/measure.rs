@@ -90,8 +90,8 @@ pub struct Spread {
 
 impl Spread {
     /// The spread of `v` (not empty).
-    pub fn of(v: Vec<f64>) -> Spread {
-        Spread {
+    pub fn of(v: Vec<f64>) -> Self {
+        Self {
             median: median(v.clone()),
             p10: quantile(v.clone(), 0.1),
             p90: quantile(v, 0.9),

@@ -173,7 +173,7 @@ struct Line {
 }
 
 impl Line {
-    fn new(frame: &CrtFrame, u: &CrtUniforms, y: u32) -> Line {
+    fn new(frame: &CrtFrame, u: &CrtUniforms, y: u32) -> Self {
         let dy = (y as f32 + 0.5) * u.output[1];
         // Interference: a bright bar (profile (4t(1-t))^16) rolling down the screen.
         let mut t = dy - u.noise[2];
@@ -183,7 +183,7 @@ impl Line {
         bar *= bar;
         bar *= bar;
         bar *= bar;
-        Line {
+        Self {
             dy,
             shift: frame.band_shift(dy),
             bar,
