@@ -1,46 +1,61 @@
 //! The point of a triangle nearest to a point (Ericson, *Real-Time Collision
 //! Detection* §5.1.5: Voronoi regions of the vertices, edges and face).
 
-use glam::Vec3;
+use glam::{DVec3, Vec3};
 
 /// Barycentric weights `(wa, wb, wc)` of the point of triangle `a, b, c`
 /// nearest to `p` (any space; weights sum to 1 and are ≥ 0). A degenerate
 /// triangle answers for its nearest edge or vertex.
+///
+/// In f64: the region tests subtract products of dot products, which in
+/// f32 cancel to the wrong sign on needles (an edge 1e-10 long beside one a
+/// metre long) and send the answer to the wrong vertex.
+#[cfg(test)]
 pub(crate) fn closest_on_triangle(p: Vec3, a: Vec3, b: Vec3, c: Vec3) -> Vec3 {
+    closest_on_triangle_f64(p.as_dvec3(), a.as_dvec3(), b.as_dvec3(), c.as_dvec3()).as_vec3()
+}
+
+/// [`closest_on_triangle`] on f64 points.
+pub(crate) fn closest_on_triangle_f64(p: DVec3, a: DVec3, b: DVec3, c: DVec3) -> DVec3 {
+    // A zero-length edge turns the region tests' products to 0 = 0 and
+    // would end at a vertex: the triangle is a segment, measure its edges.
+    if a == b || b == c || c == a {
+        return nearest_edge(p, a, b, c);
+    }
     let ab = b - a;
     let ac = c - a;
     let ap = p - a;
     let d1 = ab.dot(ap);
     let d2 = ac.dot(ap);
     if d1 <= 0.0 && d2 <= 0.0 {
-        return Vec3::X;
+        return DVec3::X;
     }
     let bp = p - b;
     let d3 = ab.dot(bp);
     let d4 = ac.dot(bp);
     if d3 >= 0.0 && d4 <= d3 {
-        return Vec3::Y;
+        return DVec3::Y;
     }
     let vc = d1 * d4 - d3 * d2;
     if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
         let v = ratio(d1, d1 - d3);
-        return Vec3::new(1.0 - v, v, 0.0);
+        return DVec3::new(1.0 - v, v, 0.0);
     }
     let cp = p - c;
     let d5 = ab.dot(cp);
     let d6 = ac.dot(cp);
     if d6 >= 0.0 && d5 <= d6 {
-        return Vec3::Z;
+        return DVec3::Z;
     }
     let vb = d5 * d2 - d1 * d6;
     if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
         let w = ratio(d2, d2 - d6);
-        return Vec3::new(1.0 - w, 0.0, w);
+        return DVec3::new(1.0 - w, 0.0, w);
     }
     let va = d3 * d6 - d5 * d4;
     if va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0 {
         let w = ratio(d4 - d3, (d4 - d3) + (d5 - d6));
-        return Vec3::new(0.0, 1.0 - w, w);
+        return DVec3::new(0.0, 1.0 - w, w);
     }
     let sum = va + vb + vc;
     if !(sum > 0.0) || !sum.is_finite() {
@@ -49,11 +64,11 @@ pub(crate) fn closest_on_triangle(p: Vec3, a: Vec3, b: Vec3, c: Vec3) -> Vec3 {
     }
     let v = vb / sum;
     let w = vc / sum;
-    Vec3::new(1.0 - v - w, v, w)
+    DVec3::new(1.0 - v - w, v, w)
 }
 
 /// `n / d` clamped to `0..=1` (0 for a zero or non-finite quotient).
-fn ratio(n: f32, d: f32) -> f32 {
+fn ratio(n: f64, d: f64) -> f64 {
     let r = n / d;
     if r.is_finite() {
         r.clamp(0.0, 1.0)
@@ -62,8 +77,8 @@ fn ratio(n: f32, d: f32) -> f32 {
     }
 }
 
-fn nearest_edge(p: Vec3, a: Vec3, b: Vec3, c: Vec3) -> Vec3 {
-    let on = |x: Vec3, y: Vec3| {
+fn nearest_edge(p: DVec3, a: DVec3, b: DVec3, c: DVec3) -> DVec3 {
+    let on = |x: DVec3, y: DVec3| {
         let d = y - x;
         ratio((p - x).dot(d), d.length_squared())
     };
@@ -71,9 +86,9 @@ fn nearest_edge(p: Vec3, a: Vec3, b: Vec3, c: Vec3) -> Vec3 {
     let t_bc = on(b, c);
     let t_ca = on(c, a);
     let candidates = [
-        (a.lerp(b, t_ab), Vec3::new(1.0 - t_ab, t_ab, 0.0)),
-        (b.lerp(c, t_bc), Vec3::new(0.0, 1.0 - t_bc, t_bc)),
-        (c.lerp(a, t_ca), Vec3::new(t_ca, 0.0, 1.0 - t_ca)),
+        (a.lerp(b, t_ab), DVec3::new(1.0 - t_ab, t_ab, 0.0)),
+        (b.lerp(c, t_bc), DVec3::new(0.0, 1.0 - t_bc, t_bc)),
+        (c.lerp(a, t_ca), DVec3::new(t_ca, 0.0, 1.0 - t_ca)),
     ];
     let mut best = candidates[0];
     for cand in &candidates[1..] {
@@ -120,6 +135,21 @@ mod tests {
             assert!(got <= best + 1e-5, "{got} vs sampled {best}");
             assert!(got >= best - 0.02, "{got} vs sampled {best}");
         }
+    }
+
+    /// A needle: an edge 1e-10 long beside one a unit long. f32 region
+    /// tests picked the near vertex (distance 1) for a point by the far one.
+    #[test]
+    fn needles_find_their_far_end() {
+        let (a, b, c) = (
+            Vec3::new(3e-10, 4e-10, 5e-11),
+            Vec3::new(2.8e-10, 4.1e-10, 6e-11),
+            Vec3::new(3.2e-10, 3.95e-10, 1.0),
+        );
+        let p = Vec3::new(0.07, 0.0, 0.9975);
+        let w = closest_on_triangle(p, a, b, c);
+        let d = (a * w.x + b * w.y + c * w.z).distance(p);
+        assert!(d < 0.071, "{d} ({w})");
     }
 
     #[test]

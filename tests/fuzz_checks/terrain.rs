@@ -141,8 +141,11 @@ fn check_casts(u: &mut Unstructured<'_>, field: &HeightField) -> Result<()> {
         let gap = (hit.position.y - field.height(hit.position.x, hit.position.z)).abs();
         // Steep cells magnify horizontal rounding; allow for the slope.
         let slope = field.gradient(hit.position.x, hit.position.z).length();
+        // Heights near f32's limit make the slope (and so the bound) NaN or
+        // infinite: nothing to compare then.
+        let bound = slack * (1.0 + slope);
         assert!(
-            gap <= slack * (1.0 + slope) || !gap.is_finite() && !slope.is_finite(),
+            gap <= bound || !bound.is_finite() || !gap.is_finite() && !slope.is_finite(),
             "hit {gap} off the surface (slack {slack}, slope {slope}): {hit:?}"
         );
     }

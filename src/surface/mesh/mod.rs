@@ -308,7 +308,8 @@ impl SurfaceRaycaster for MeshSurface {
         if !q.is_finite() || !(sigma > 0.0) {
             return None;
         }
-        let metric = |v: Vec3| linear.map_or(v, |l| l * v);
+        let linear = linear.map(|l| l.as_dmat3());
+        let metric = |v: glam::DVec3| linear.map_or(v, |l| l * v);
         let found = self.bvh.nearest(q, max_distance, sigma, &metric)?;
         let surface_point =
             self.point_from(found.triangle, found.corners, found.uvs, found.barycentric);

@@ -29,7 +29,7 @@
 
 mod wide;
 
-use glam::{Vec2, Vec3, Vec3A, Vec4};
+use glam::{DVec3, Vec2, Vec3, Vec3A, Vec4};
 use obvhs::aabb::Aabb;
 use obvhs::ploc::{PlocBuilder, PlocSearchDistance, SortPrecision};
 use smallvec::SmallVec;
@@ -245,7 +245,7 @@ pub(crate) struct NearestTri {
 impl MeshBvh {
     /// The triangle nearest to the point `q` (mesh space), measuring in a
     /// metric `metric` (the placement's linear part: distances are
-    /// `|metric(x − q)|`, world units) of which `sigma` is a lower bound on
+    /// `|metric(x − q)|`, world units, in f64) of which `sigma` is a lower bound on
     /// the stretch (`|metric(v)| >= sigma·|v|`), so a box `d` mesh units away
     /// is at least `sigma·d` away. Only triangles nearer than `limit` count.
     /// Exact: every triangle the bound cannot rule out is measured.
@@ -254,10 +254,11 @@ impl MeshBvh {
         q: Vec3,
         limit: f32,
         sigma: f32,
-        metric: &dyn Fn(Vec3) -> Vec3,
+        metric: &dyn Fn(DVec3) -> DVec3,
     ) -> Option<NearestTri> {
         let root_box = self.root_box?;
         let qa = Vec3A::from(q);
+        let qd = q.as_dvec3();
         let mut best: Option<(usize, Vec3)> = None;
         let mut best_d = limit;
         // Box distances are compared squared, in mesh units.
@@ -272,14 +273,16 @@ impl MeshBvh {
             let first = leaf.first as usize;
             let end = first + leaf.count as usize;
             for (k, tri) in self.tris.get(first..end).unwrap_or(&[]).iter().enumerate() {
-                let [a, b, c] = tri.corners();
-                let (wa, wb, wc) = (metric(a - q), metric(b - q), metric(c - q));
+                // In f64 from the subtraction on: a needle's corners differ
+                // by far less than f32 resolves next to a distant query.
+                let [a, b, c] = tri.corners().map(|v| v.as_dvec3());
+                let (wa, wb, wc) = (metric(a - qd), metric(b - qd), metric(c - qd));
                 // Nearest to the origin of the measured (placed) triangle.
-                let w = closest_point::closest_on_triangle(Vec3::ZERO, wa, wb, wc);
-                let d = (wa * w.x + wb * w.y + wc * w.z).length();
+                let w = closest_point::closest_on_triangle_f64(DVec3::ZERO, wa, wb, wc);
+                let d = (wa * w.x + wb * w.y + wc * w.z).length() as f32;
                 if d < *best_d || (best.is_none() && d <= *best_d) {
                     *best_d = d;
-                    *best = Some((first + k, w));
+                    *best = Some((first + k, w.as_vec3()));
                 }
             }
         };
