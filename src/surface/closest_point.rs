@@ -1,7 +1,9 @@
 //! The point of a triangle nearest to a point (Ericson, *Real-Time Collision
 //! Detection* §5.1.5: Voronoi regions of the vertices, edges and face).
 
-use glam::{DVec3, Vec3};
+use glam::DVec3;
+#[cfg(test)]
+use glam::Vec3;
 
 /// Barycentric weights `(wa, wb, wc)` of the point of triangle `a, b, c`
 /// nearest to `p` (any space; weights sum to 1 and are ≥ 0). A degenerate
