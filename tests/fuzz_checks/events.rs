@@ -343,6 +343,11 @@ enum TextStep {
     /// An IME event for the focused widget: preedit (with a cursor, maybe
     /// off a char boundary), commit, an empty preedit (cancel), disabled.
     Ime(u8, u8),
+    /// A fingertip poking the canvas (shown on a 1 × 1 quad) at texel
+    /// `(x, y)`: a sequence of distances in front of / behind the surface,
+    /// chosen by the last byte (approach and touch, jitter at the
+    /// threshold, from behind, through and back, a lost hand).
+    Poke(u8, u8, u8, u8),
 }
 
 /// First byte of an input whose steps are [`TextStep`]s.
@@ -454,6 +459,44 @@ impl Run {
         }
     }
 
+    /// One poke gesture through a panel around the UI (the panel's poke
+    /// memory lasts the gesture; a press it leaves stays in the UI, as a
+    /// held pointer would).
+    fn poke(&mut self, p: u8, x: u8, y: u8, seq: u8) {
+        const GESTURES: [&[f32]; 6] = [
+            &[0.08, 0.03, 0.004, -0.002, 0.03],
+            &[0.03, 0.004, 0.007, 0.004, 0.007, 0.004, 0.02],
+            &[-0.05, -0.01, 0.002, 0.03],
+            &[0.03, 0.002, -0.2, 0.03],
+            &[0.03, 0.002, f32::NAN],
+            &[0.03, 0.001, 0.001, 0.001],
+        ];
+        let Ok(quad) = diegetic::QuadSurface::from_center(
+            diegetic::glam::Vec3::ZERO,
+            diegetic::glam::Vec3::X,
+            diegetic::glam::Vec3::Y,
+            1.0,
+            1.0,
+        ) else {
+            return;
+        };
+        let ui = std::mem::replace(&mut self.ui, Ui::new(Size::new(1.0, 1.0)));
+        let mut panel = diegetic::Panel::new(ui, quad);
+        let finger = PointerId(u32::from(p) % POINTERS);
+        let uv = Vec2::new(f32::from(x) / 255.0, f32::from(y) / 255.0);
+        if let Some(at) = panel.surface().locate(uv) {
+            for &d in GESTURES[usize::from(seq) % GESTURES.len()] {
+                let out = panel.pointer_poke(finger, at.position + at.normal * d);
+                assert!(
+                    out.distance.is_none_or(f32::is_finite),
+                    "poke distance {:?}",
+                    out.distance
+                );
+            }
+        }
+        self.ui = panel.into_ui();
+    }
+
     fn apply_text_step(&mut self, step: TextStep, u: &mut Unstructured<'_>) -> Result<()> {
         match step {
             TextStep::Step(s) => return self.apply_step(s, u),
@@ -484,6 +527,7 @@ impl Run {
                 self.ui.ime_event(&ime_event(kind, t));
                 let _ = self.ui.ime_cursor_area();
             }
+            TextStep::Poke(p, x, y, seq) => self.poke(p, x, y, seq),
         }
         Ok(())
     }
