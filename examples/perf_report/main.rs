@@ -9,6 +9,7 @@ mod a11y;
 #[path = "../../tests/support/alloc_counter.rs"]
 mod alloc_counter;
 mod crt;
+mod frame;
 mod hittest;
 // The hit tests' `Placed` widget (fixed child rects); the rest is unused here.
 #[path = "../../tests/support/hit_tree.rs"]
@@ -26,6 +27,7 @@ mod render;
 mod road;
 mod spline;
 mod text_path;
+mod tree;
 
 use std::process::ExitCode;
 
@@ -55,6 +57,14 @@ const SECTIONS: &[Section] = &[
     Section {
         name: "a11y",
         run: a11y::run,
+    },
+    Section {
+        name: "tree",
+        run: tree::run,
+    },
+    Section {
+        name: "frame",
+        run: frame::run,
     },
     Section {
         name: "spline",

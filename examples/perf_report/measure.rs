@@ -108,6 +108,11 @@ impl Spread {
 }
 
 impl Rounds {
+    /// Seconds of contender `k` in round `round`.
+    pub fn time(&self, round: usize, k: usize) -> f64 {
+        self.times[round][k]
+    }
+
     /// Median seconds of contender `k` over the rounds.
     pub fn median(&self, k: usize) -> f64 {
         median(self.times.iter().map(|r| r[k]).collect())

@@ -3,7 +3,7 @@
 
 use super::press::Press;
 use diegetic::glam::Vec2;
-use diegetic::render::{LineCap, LineJoin, PathBuilder, Stroke};
+use diegetic::render::{FillRule, LineCap, LineJoin, Path, PathBuilder, Stroke};
 use diegetic::{
     AccessCtx, Action, BoxConstraints, CachedText, EventCtx, LayoutCtx, PaintCtx, Painter,
     PointerEvent, Rect, Size, TextStyle, Widget,
@@ -243,12 +243,50 @@ macro_rules! two_state_widget {
 /// assert!(h.ui().widget::<Checkbox>(cb).is_some_and(|c| c.is_checked()));
 /// ```
 #[derive(Debug)]
-pub struct Checkbox(TwoState);
+pub struct Checkbox(TwoState, TickOutline);
+
+/// The tick's stroked outline for the indicator rect it was built for, kept
+/// between paints: stroking allocates, and a hovered check box repaints on
+/// every frame of its fade.
+#[derive(Debug, Default)]
+struct TickOutline(Option<(Rect, Path)>);
+
+impl TickOutline {
+    /// The outline for an indicator at `ind` (canvas texels), stroked again
+    /// only when the indicator moved or changed size.
+    fn outline(&mut self, ind: Rect) -> Option<&Path> {
+        if self.0.as_ref().is_none_or(|(at, _)| *at != ind) {
+            self.0 = Self::stroke(ind).map(|path| (ind, path));
+        }
+        self.0.as_ref().map(|(_, path)| path)
+    }
+
+    /// The tick, in box-relative fractions so it scales with the font.
+    fn stroke(ind: Rect) -> Option<Path> {
+        let (w, h) = (ind.width(), ind.height());
+        let at = |fx: f32, fy: f32| (ind.min.x + fx * w, ind.min.y + fy * h);
+        let mut pb = PathBuilder::new();
+        let (x, y) = at(0.24, 0.52);
+        pb.move_to(x, y);
+        let (x, y) = at(0.43, 0.71);
+        pb.line_to(x, y);
+        let (x, y) = at(0.77, 0.31);
+        pb.line_to(x, y);
+        let stroke = Stroke {
+            width: (w * 0.14).max(1.5),
+            line_cap: LineCap::Round,
+            line_join: LineJoin::Round,
+            ..Stroke::default()
+        };
+        // What `Painter::stroke_path` does, kept instead of redone.
+        pb.finish()?.stroke(&stroke, 1.0)
+    }
+}
 
 impl Checkbox {
     /// An unchecked check box labelled `text`.
     pub fn new(text: impl Into<String>) -> Self {
-        Self(TwoState::new(text.into()))
+        Self(TwoState::new(text.into()), TickOutline::default())
     }
 
     fn indicator(&self) -> Size {
@@ -275,29 +313,13 @@ impl Widget for Checkbox {
         let radius = (t.radius * 0.6).round();
         if self.0.checked {
             p.fill_rounded_rect(ind, radius, look.accent(t));
-            // The tick, in box-relative fractions so it scales with the font.
-            let (w, h) = (ind.width(), ind.height());
-            let at = |fx: f32, fy: f32| (ind.min.x + fx * w, ind.min.y + fy * h);
-            let mut pb = PathBuilder::new();
-            let (x, y) = at(0.24, 0.52);
-            pb.move_to(x, y);
-            let (x, y) = at(0.43, 0.71);
-            pb.line_to(x, y);
-            let (x, y) = at(0.77, 0.31);
-            pb.line_to(x, y);
-            if let Some(path) = pb.finish() {
-                let stroke = Stroke {
-                    width: (w * 0.14).max(1.5),
-                    line_cap: LineCap::Round,
-                    line_join: LineJoin::Round,
-                    ..Stroke::default()
-                };
-                let tick = if look.disabled {
-                    t.surface
-                } else {
-                    t.on_accent
-                };
-                p.stroke_path(&path, &stroke, tick);
+            let tick = if look.disabled {
+                t.surface
+            } else {
+                t.on_accent
+            };
+            if let Some(outline) = self.1.outline(ind) {
+                p.fill_path(outline, FillRule::Winding, tick);
             }
         } else {
             p.fill_rounded_rect(ind, radius, look.fill(t));
