@@ -52,6 +52,7 @@ mod poke;
 mod scroll_stick;
 #[cfg(test)]
 mod tests;
+mod touch;
 
 use glam::{Mat4, Vec2};
 use smallvec::SmallVec;
@@ -59,8 +60,9 @@ use smallvec::SmallVec;
 pub use dwell::{DwellClick, DwellOptions, DwellStatus};
 pub use multi::{RoutedPointer, route_pointer_ray};
 pub use pointer::{Contact, PointerOutcome};
-pub use poke::{PokeOptions, PokeOutcome, PokePhase};
+pub use poke::PokeOutcome;
 pub use scroll_stick::ScrollStickOptions;
+pub use touch::{PokeOptions, PokePhase};
 
 use crate::effects::{Crt, CrtFrame};
 use crate::input::{PointerId, PointerInput, PointerOptions};

@@ -87,8 +87,8 @@ pub(crate) struct PointerTrack {
     anchor: Option<(Vec2, Vec2)>,
     pub dwell: Option<DwellState>,
     /// Touch input ([`Panel::pointer_poke`]).
-    pub poke: super::poke::PokeState,
-    pub poke_options: Option<super::poke::PokeOptions>,
+    pub poke: super::touch::PokeState,
+    pub poke_options: Option<super::touch::PokeOptions>,
     /// Thumbstick scrolling ([`Panel::set_scroll_stick`]).
     pub scroll_stick: super::scroll_stick::ScrollStick,
 }
@@ -101,7 +101,7 @@ impl PointerTrack {
             last_uv: None,
             anchor: None,
             dwell: None,
-            poke: super::poke::PokeState::default(),
+            poke: super::touch::PokeState::default(),
             poke_options: None,
             scroll_stick: super::scroll_stick::ScrollStick::default(),
         }
