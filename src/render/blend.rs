@@ -12,13 +12,21 @@ pub(crate) fn mul255(a: u32, b: u32) -> u32 {
 
 /// Coverage in `0.0..=1.0` to `0..=255`.
 #[inline(always)]
+#[expect(
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss,
+    reason = "clamped to 0..=1 first (NaN saturates to 0 in the cast), so this rounds into 0..=255"
+)]
 pub(crate) fn coverage_u8(c: f32) -> u32 {
-    // NaN and negatives saturate to 0 in the cast.
     (c.clamp(0.0, 1.0) * 255.0 + 0.5) as u32
 }
 
 /// Blends the premultiplied color `src` scaled by coverage `c` (0–255) over `dst`.
 #[inline(always)]
+#[expect(
+    clippy::cast_possible_truncation,
+    reason = "source-over of premultiplied channels: s <= sa, so s + d·(255 - sa)/255 <= 255"
+)]
 pub(crate) fn blend_solid(dst: &mut [u8], src: [u8; 4], c: u32) {
     if c == 0 {
         return;
@@ -55,6 +63,10 @@ fn mul255_u16(a: u16, b: u16) -> u16 {
 /// 255 fall out of the formula), so the compiler vectorises it; blocks of
 /// four zero-coverage pixels are skipped.
 #[inline]
+#[expect(
+    clippy::cast_possible_truncation,
+    reason = "as in `blend_solid`: premultiplied source-over stays within 0..=255 per channel"
+)]
 pub(crate) fn blend_coverage_row(row: &mut [u8], src: [u8; 4], cov: &[u8]) {
     let n = (row.len() / 4).min(cov.len());
     let (row, cov) = (&mut row[..n * 4], &cov[..n]);
@@ -119,6 +131,10 @@ pub(crate) fn fill_copy(row: &mut [u8], px: [u8; 4]) {
 
 /// Fills a run of pixels (`row.len()` a multiple of 4) with `src` at constant coverage `c`.
 #[inline]
+#[expect(
+    clippy::cast_possible_truncation,
+    reason = "as in `blend_solid`: premultiplied source-over stays within 0..=255 per channel"
+)]
 pub(crate) fn fill_span(row: &mut [u8], src: [u8; 4], c: u32) {
     if c == 0 {
         return;
@@ -147,6 +163,11 @@ mod tests {
     use super::*;
 
     #[test]
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "a rounded quotient of two bytes by 255 is in 0..=255"
+    )]
     fn mul255_is_rounded_division() {
         for a in 0..=255u32 {
             for b in 0..=255u32 {
@@ -159,6 +180,10 @@ mod tests {
     /// The four-pixel row blend equals `blend_solid` pixel by pixel, for
     /// every source alpha, coverage (0 and 255 included) and row length.
     #[test]
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "alphas are at most 255; the destination pattern wraps to a byte on purpose"
+    )]
     fn row_blend_equals_per_pixel_blend() {
         for a in (0..=255u16).step_by(15).chain([254, 255]) {
             // Premultiplied: channels at most alpha.

@@ -39,17 +39,14 @@ impl Color {
 
     /// A color from a packed `0xRRGGBBAA` value.
     pub const fn from_rgba_u32(rgba: u32) -> Self {
-        Self::rgba(
-            (rgba >> 24) as u8,
-            (rgba >> 16) as u8,
-            (rgba >> 8) as u8,
-            rgba as u8,
-        )
+        let [r, g, b, a] = rgba.to_be_bytes();
+        Self::rgba(r, g, b, a)
     }
 
     /// An opaque color from a packed `0xRRGGBB` value.
     pub const fn from_rgb_u32(rgb: u32) -> Self {
-        Self::rgb((rgb >> 16) as u8, (rgb >> 8) as u8, rgb as u8)
+        let [_, r, g, b] = rgb.to_be_bytes();
+        Self::rgb(r, g, b)
     }
 
     /// A color from sRGB-encoded channels in `0.0..=1.0` (clamped; NaN becomes 0).
@@ -65,7 +62,10 @@ impl Color {
             return Err(ParseColorError);
         }
         for (slot, ch) in nibbles.iter_mut().zip(digits.chars()) {
-            *slot = ch.to_digit(16).ok_or(ParseColorError)? as u8;
+            *slot = ch
+                .to_digit(16)
+                .and_then(|d| u8::try_from(d).ok())
+                .ok_or(ParseColorError)?;
         }
         let n = &nibbles;
         match digits.len() {
@@ -87,6 +87,11 @@ impl Color {
     }
 
     /// The same color with its alpha multiplied by `opacity` (`0.0..=1.0`, clamped).
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "an alpha byte times a factor clamped to 0..=1, plus 0.5, rounds into 0..=255"
+    )]
     pub fn with_opacity(self, opacity: f32) -> Self {
         let a = (f32::from(self.a) * clamp_unit(opacity) + 0.5) as u8;
         Self { a, ..self }
@@ -123,6 +128,11 @@ fn clamp_unit(v: f32) -> f32 {
     if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) }
 }
 
+#[expect(
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss,
+    reason = "clamped to 0..=1 (NaN to 0) first, so this rounds into 0..=255"
+)]
 fn unit_to_u8(v: f32) -> u8 {
     (clamp_unit(v) * 255.0 + 0.5) as u8
 }

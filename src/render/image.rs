@@ -112,6 +112,11 @@ impl ImageData {
     /// Samples at image-space position `(u, v)` in pixels (pixel centres at
     /// `i + 0.5`), clamping at the edges. Returns premultiplied channels.
     #[inline]
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "texel indices are clamped into 0..=side - 1 and weights are in 0..=256 before the cast; NaN (from a non-finite position) saturates to texel 0 / weight 0"
+    )]
     pub(crate) fn sample(&self, u: f32, v: f32, quality: ImageQuality) -> [u32; 4] {
         let (w, h) = (self.width as f32, self.height as f32);
         match quality {

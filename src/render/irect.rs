@@ -30,6 +30,19 @@ pub(crate) fn to_i32(v: f32) -> i32 {
     (v as i32).clamp(-(1 << 30), 1 << 30)
 }
 
+/// The texel distance `hi - lo` as an index, for `lo <= hi`: a texel inside a
+/// clip against the clip's or the target's origin. Hot loops index rows with
+/// it, so it is a plain cast; `lo > hi` is a caller bug (checked in debug).
+#[inline(always)]
+#[expect(
+    clippy::cast_sign_loss,
+    reason = "callers pass `lo <= hi` (a texel inside the clip, which lies inside the target, against the target's or clip's origin), so the difference is non-negative"
+)]
+pub(crate) fn offset(lo: i32, hi: i32) -> usize {
+    debug_assert!(lo <= hi, "texel offset {lo} > {hi}");
+    (hi - lo) as usize
+}
+
 impl IRect {
     pub(super) const EMPTY: Self = Self {
         x0: 0,

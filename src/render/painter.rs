@@ -25,7 +25,7 @@ use super::blend::{
 };
 use super::canvas::PixelsMut;
 use super::image::{ImageData, ImageQuality};
-use super::irect::{IRect, to_i32};
+use super::irect::{IRect, offset, to_i32};
 use super::path_fill::{self, MaskScratch};
 use super::shape::{CornerRadii, RoundedBox};
 use super::text::{PathTextLayout, TextLayout, TextSystem};
@@ -66,8 +66,8 @@ impl<'a> Painter<'a> {
         text: &'a mut TextSystem,
         masks: &'a mut MaskScratch,
     ) -> Self {
-        let w = target.width.min(i32::MAX as u32) as i32;
-        let h = target.height.min(i32::MAX as u32) as i32;
+        let w = i32::try_from(target.width).unwrap_or(i32::MAX);
+        let h = i32::try_from(target.height).unwrap_or(i32::MAX);
         let rect = IRect::new(
             origin.x,
             origin.y,
@@ -160,10 +160,10 @@ impl<'a> Painter<'a> {
     #[inline]
     fn row_mut(&mut self, y: i32, x0: i32, x1: i32) -> &mut [u8] {
         // Callers pass rows/columns inside `self.clip` ⊆ `self.target`.
-        let ty = (y - self.origin.y) as usize;
+        let ty = offset(self.origin.y, y);
         let stride = self.width as usize * 4;
-        let a = ty * stride + (x0 - self.origin.x) as usize * 4;
-        let b = ty * stride + (x1 - self.origin.x) as usize * 4;
+        let a = ty * stride + offset(self.origin.x, x0) * 4;
+        let b = ty * stride + offset(self.origin.x, x1) * 4;
         self.data.get_mut(a..b).unwrap_or(&mut [])
     }
 
@@ -307,13 +307,13 @@ impl<'a> Painter<'a> {
             let row = self.row_mut(y, b.x0, b.x1);
             for x in (b.x0..l).chain(r..b.x1) {
                 let c = coverage_u8(cov(x as f32 + 0.5));
-                let i = (x - b.x0) as usize * 4;
+                let i = offset(b.x0, x) * 4;
                 if let Some(px) = row.get_mut(i..i + 4) {
                     blend_solid(px, src, c);
                 }
             }
             if r > l {
-                let (a, e) = ((l - b.x0) as usize * 4, (r - b.x0) as usize * 4);
+                let (a, e) = (offset(b.x0, l) * 4, offset(b.x0, r) * 4);
                 if let Some(span) = row.get_mut(a..e) {
                     fill_span(span, src, coverage_u8(mid));
                 }
@@ -332,7 +332,7 @@ impl<'a> Painter<'a> {
         let stride = self.width as usize * 4;
         let data = &mut *self.data;
         path_fill::fill_path(self.masks, path, fill_rule, clip, &mut |x, y, cov| {
-            let a = (y - origin.y) as usize * stride + (x - origin.x) as usize * 4;
+            let a = offset(origin.y, y) * stride + offset(origin.x, x) * 4;
             if let Some(row) = data.get_mut(a..a + cov.len() * 4) {
                 blend_coverage_row(row, src, cov);
             }
@@ -376,8 +376,7 @@ impl<'a> Painter<'a> {
             let cy = span_cov(y, dest.min.y, dest.max.y);
             let v = (y as f32 + 0.5 - dest.min.y) * sy;
             let row = self.row_mut(y, b.x0, b.x1);
-            for (i, px) in row.chunks_exact_mut(4).enumerate() {
-                let x = b.x0 + i as i32;
+            for (x, px) in (b.x0..b.x1).zip(row.chunks_exact_mut(4)) {
                 let c = mul255(coverage_u8(span_cov(x, dest.min.x, dest.max.x) * cy), alpha);
                 if c == 0 {
                     continue;
@@ -437,8 +436,8 @@ impl<'a> Painter<'a> {
                 let rect = IRect::new(
                     gx,
                     gy,
-                    gx.saturating_add(g.width as i32),
-                    gy.saturating_add(g.height as i32),
+                    gx.saturating_add(i32::try_from(g.width).unwrap_or(i32::MAX)),
+                    gy.saturating_add(i32::try_from(g.height).unwrap_or(i32::MAX)),
                 );
                 let vis = rect.intersect(&clip);
                 if vis.is_empty() {
@@ -450,16 +449,20 @@ impl<'a> Painter<'a> {
                 // The raster's own placement is authoritative for its buffer.
                 let rx = ox.saturating_add(g.x).saturating_add(raster.left);
                 let ry = oy.saturating_add(g.baseline).saturating_add(raster.top);
-                let rrect = IRect::new(rx, ry, rx + raster.width as i32, ry + raster.height as i32);
+                let rrect = IRect::new(
+                    rx,
+                    ry,
+                    rx.saturating_add(i32::try_from(raster.width).unwrap_or(i32::MAX)),
+                    ry.saturating_add(i32::try_from(raster.height).unwrap_or(i32::MAX)),
+                );
                 let vis = rrect.intersect(&clip);
                 for y in vis.y0..vis.y1 {
-                    let gr = (y - ry) as usize * raster.width as usize;
+                    let gr = offset(ry, y) * raster.width as usize;
                     let cov = raster
                         .coverage
-                        .get(gr + (vis.x0 - rx) as usize..gr + (vis.x1 - rx) as usize)
+                        .get(gr + offset(rx, vis.x0)..gr + offset(rx, vis.x1))
                         .unwrap_or(&[]);
-                    let a = (y - self.origin.y) as usize * stride
-                        + (vis.x0 - self.origin.x) as usize * 4;
+                    let a = offset(self.origin.y, y) * stride + offset(self.origin.x, vis.x0) * 4;
                     if let Some(row) = self.data.get_mut(a..a + cov.len() * 4) {
                         blend_coverage_row(row, src, cov);
                     }
@@ -521,7 +524,7 @@ impl<'a> Painter<'a> {
                 FillRule::Winding,
                 clip,
                 &mut |x, y, cov| {
-                    let a = (y - target.y) as usize * stride + (x - target.x) as usize * 4;
+                    let a = offset(target.y, y) * stride + offset(target.x, x) * 4;
                     if let Some(row) = data.get_mut(a..a + cov.len() * 4) {
                         blend_coverage_row(row, src, cov);
                     }

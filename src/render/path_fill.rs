@@ -16,7 +16,7 @@
 
 use tiny_skia::{FillRule, Mask, Path, Transform};
 
-use super::irect::{IRect, to_i32};
+use super::irect::{IRect, offset, to_i32};
 
 /// Tile side for large paths, texels.
 pub(crate) const TILE: i32 = 128;
@@ -63,7 +63,7 @@ impl MaskScratch {
     }
 }
 
-fn clear_block(mask: &mut Mask, w: i32, h: i32) {
+fn clear_block(mask: &mut Mask, w: u32, h: u32) {
     let stride = mask.width() as usize;
     let data = mask.data_mut();
     for row in 0..h as usize {
@@ -127,23 +127,28 @@ pub(crate) fn fill_path_transformed(
         return;
     }
     if i64::from(w) * i64::from(h) <= LOCAL_MAX_AREA && w <= LOCAL_MAX_SIDE && h <= LOCAL_MAX_SIDE {
+        // Both are at least 1 (the ceiling of the right edge is not left of
+        // the floor of the left one), so this never returns.
+        let (Ok(w), Ok(h)) = (u32::try_from(w), u32::try_from(h)) else {
+            return;
+        };
         let need_new = match &masks.local {
-            Some(m) => (m.width() as i32) < w || (m.height() as i32) < h,
+            Some(m) => m.width() < w || m.height() < h,
             None => true,
         };
         if need_new {
             let (cw, ch) = masks
                 .local
                 .as_ref()
-                .map_or((0, 0), |m| (m.width() as i32, m.height() as i32));
+                .map_or((0, 0), |m| (m.width(), m.height()));
             let (mut nw, mut nh) = (cw.max(w).max(64), ch.max(h).max(64));
             // A wide path then a tall one would grow the mask to the
             // product of both extents (up to 4096² bytes); start from this
             // path's own size instead, which keeps it within LOCAL_MASK_MAX_BYTES.
-            if i64::from(nw) * i64::from(nh) > LOCAL_MASK_MAX_BYTES as i64 {
+            if nw as usize * nh as usize > LOCAL_MASK_MAX_BYTES {
                 (nw, nh) = (w.max(64), h.max(64));
             }
-            masks.local = Mask::new(nw as u32, nh as u32);
+            masks.local = Mask::new(nw, nh);
         }
         let Some(mask) = masks.local.as_mut() else {
             return;
@@ -192,9 +197,10 @@ fn blit_mask(mask: &Mask, ox: i32, oy: i32, vis: IRect, blit: &mut dyn FnMut(i32
     let stride = mask.width() as usize;
     let data = mask.data();
     for y in vis.y0..vis.y1 {
-        let row = (y - oy) as usize * stride;
-        let a = row + (vis.x0 - ox) as usize;
-        let b = row + (vis.x1 - ox) as usize;
+        // `vis` lies inside the mask placed at `(ox, oy)`.
+        let row = offset(oy, y) * stride;
+        let a = row + offset(ox, vis.x0);
+        let b = row + offset(ox, vis.x1);
         if let Some(cov) = data.get(a..b) {
             blit(vis.x0, y, cov);
         }

@@ -30,6 +30,10 @@ pub(crate) struct ClockCache<K, V> {
     evictions: u64,
 }
 
+/// The map stores entry indices as `u32`; limits above this many entries are
+/// capped to it, so every index fits.
+const MAX_ENTRIES: usize = u32::MAX as usize;
+
 impl<K: Copy + Eq + Hash, V> ClockCache<K, V> {
     /// Bookkeeping bytes per entry on top of the value's payload: the entry
     /// itself and its hash-map slot (key, index, control byte).
@@ -44,7 +48,7 @@ impl<K: Copy + Eq + Hash, V> ClockCache<K, V> {
             hand: 0,
             bytes: 0,
             budget,
-            max_entries: max_entries.max(1),
+            max_entries: max_entries.clamp(1, MAX_ENTRIES),
             evictions: 0,
         }
     }
@@ -74,6 +78,10 @@ impl<K: Copy + Eq + Hash, V> ClockCache<K, V> {
 
     /// Inserts `value` (absent key) costing `payload` heap bytes, evicting
     /// unused entries first until it fits; returns the stored value.
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "eviction keeps fewer than `max_entries <= u32::MAX` entries before the push, so the new index fits u32"
+    )]
     pub(super) fn insert(&mut self, key: K, value: V, payload: usize) -> &V {
         let cost = payload.saturating_add(Self::ENTRY_OVERHEAD);
         while !self.entries.is_empty()
@@ -96,6 +104,10 @@ impl<K: Copy + Eq + Hash, V> ClockCache<K, V> {
 
     /// Removes the first entry the clock hand finds unused (clearing the
     /// used bit of every entry it passes).
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "`hand` indexes an entry, and there are at most `max_entries <= u32::MAX` of them"
+    )]
     fn evict_one(&mut self) {
         loop {
             if self.hand >= self.entries.len() {
@@ -124,7 +136,7 @@ impl<K: Copy + Eq + Hash, V> ClockCache<K, V> {
     /// storage are shrunk too, so lowering the budget releases memory.
     pub(super) fn set_limits(&mut self, budget: usize, max_entries: usize) {
         self.budget = budget;
-        self.max_entries = max_entries.max(1);
+        self.max_entries = max_entries.clamp(1, MAX_ENTRIES);
         while !self.entries.is_empty()
             && (self.bytes > self.budget || self.entries.len() > self.max_entries)
         {

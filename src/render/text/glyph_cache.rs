@@ -78,11 +78,17 @@ impl GlyphCache {
         self.cache.get_or_insert_with(key, || {
             *rasterizations += 1;
             let (m, coverage) = font.rasterize_indexed(key.glyph, f32::from_bits(key.px_bits));
-            let (width, height) = (m.width as u32, m.height as u32);
+            // A size that does not fit fails the length check below.
+            let (width, height) = (
+                u32::try_from(m.width).unwrap_or(u32::MAX),
+                u32::try_from(m.height).unwrap_or(u32::MAX),
+            );
             let ok = coverage.len() == width as usize * height as usize;
             let glyph = RasterGlyph {
                 left: m.xmin,
-                top: -(m.ymin.saturating_add(height as i32)),
+                top: -(m
+                    .ymin
+                    .saturating_add(i32::try_from(height).unwrap_or(i32::MAX))),
                 width: if ok { width } else { 0 },
                 height: if ok { height } else { 0 },
                 coverage: if ok { coverage } else { Vec::new() },

@@ -4,6 +4,7 @@
 use std::ops::Range;
 
 use crate::geom::{Rect, Size};
+use crate::render::irect::to_i32;
 
 use super::FontId;
 use super::shape::{GlyphKind, ShapedGlyph, ShapedText};
@@ -292,7 +293,7 @@ pub(crate) fn layout(shaped: &ShapedText, style: &TextStyle, max_width: f32) -> 
     let mut ink: Option<[i32; 4]> = None;
     for (i, span) in spans.iter().enumerate() {
         let top = i as f32 * line_h;
-        let baseline = (top + half_leading + shaped.ascent).round() as i32;
+        let baseline = to_i32((top + half_leading + shaped.ascent).round());
         let x = match style.align {
             TextAlign::Start => 0.0,
             TextAlign::Center => ((align_w - span.width) * 0.5).round(),
@@ -306,7 +307,7 @@ pub(crate) fn layout(shaped: &ShapedText, style: &TextStyle, max_width: f32) -> 
         for (k, gl) in src.iter().chain(ell.iter()).enumerate() {
             let kern = if k > 0 && k < src.len() { gl.kern } else { 0.0 };
             pen += kern;
-            let gx = pen.round() as i32;
+            let gx = to_i32(pen.round());
             let pg = PositionedGlyph {
                 glyph: gl.glyph,
                 byte: gl.byte,
@@ -323,8 +324,8 @@ pub(crate) fn layout(shaped: &ShapedText, style: &TextStyle, max_width: f32) -> 
             if pg.width > 0 && pg.height > 0 {
                 let bx0 = gx.saturating_add(gl.left);
                 let by0 = baseline.saturating_add(gl.top);
-                let bx1 = bx0.saturating_add(gl.width as i32);
-                let by1 = by0.saturating_add(gl.height as i32);
+                let bx1 = bx0.saturating_add(i32::try_from(gl.width).unwrap_or(i32::MAX));
+                let by1 = by0.saturating_add(i32::try_from(gl.height).unwrap_or(i32::MAX));
                 ink_y = (ink_y.0.min(by0), ink_y.1.max(by1));
                 ink = Some(match ink {
                     None => [bx0, by0, bx1, by1],

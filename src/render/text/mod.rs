@@ -142,7 +142,8 @@ impl TextSystem {
     }
 
     fn push_font(&mut self, font: Arc<fontdue::Font>, data: FontData) -> FontId {
-        let id = FontId(self.fonts.len() as u32);
+        // Saturates only past four billion fonts, which do not fit in memory.
+        let id = FontId(u32::try_from(self.fonts.len()).unwrap_or(u32::MAX));
         self.fonts.push(font);
         self.font_data.push(data);
         id

@@ -441,6 +441,11 @@ impl Oriented<'_> {
         }
         // A path at most MAX_STEPS steps long is crossed in a bounded number
         // of steps; the budget only guards against float surprises.
+        #[expect(
+            clippy::cast_possible_truncation,
+            clippy::cast_sign_loss,
+            reason = "a constant: 4 · 65536 / 0.1 ≈ 2.6e6 fits u32"
+        )]
         let mut budget = (4.0 * MAX_STEPS / MIN_FACTOR) as u32;
         while d > 0.0 {
             budget = budget.saturating_sub(1);

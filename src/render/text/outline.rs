@@ -136,6 +136,10 @@ mod tests {
     }
 
     #[test]
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "MAX_OUTLINES + 10 is far below u16::MAX"
+    )]
     fn the_cache_is_bounded() {
         let mut c = OutlineCache::default();
         for g in 0..(MAX_OUTLINES as u16 + 10) {

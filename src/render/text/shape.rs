@@ -60,7 +60,7 @@ pub(crate) struct ShapedText {
 
 fn glyph_for(font: &fontdue::Font, index: u16, px: f32, byte: u32, kind: GlyphKind) -> ShapedGlyph {
     let m = font.metrics_indexed(index, px);
-    let height = m.height as u32;
+    let height = u32::try_from(m.height).unwrap_or(u32::MAX);
     ShapedGlyph {
         byte,
         glyph: index,
@@ -72,8 +72,10 @@ fn glyph_for(font: &fontdue::Font, index: u16, px: f32, byte: u32, kind: GlyphKi
         kern: 0.0,
         kind,
         left: m.xmin,
-        top: -(m.ymin.saturating_add(height as i32)),
-        width: m.width as u32,
+        top: -(m
+            .ymin
+            .saturating_add(i32::try_from(height).unwrap_or(i32::MAX))),
+        width: u32::try_from(m.width).unwrap_or(u32::MAX),
         height,
         outline: {
             let b = m.bounds;
@@ -95,7 +97,8 @@ pub(crate) fn shape(font_id: FontId, font: &fontdue::Font, text: &str, px: f32) 
     let mut prev: Option<u16> = None;
     let space = font.lookup_glyph_index(' ');
     for (byte, ch) in text.char_indices() {
-        let byte = byte as u32;
+        // Offsets past 4 GiB saturate, like `text_len`.
+        let byte = u32::try_from(byte).unwrap_or(u32::MAX);
         if ch == '\n' {
             paragraphs.push(para_start..glyphs.len());
             para_start = glyphs.len();
@@ -123,7 +126,7 @@ pub(crate) fn shape(font_id: FontId, font: &fontdue::Font, text: &str, px: f32) 
     }
     paragraphs.push(para_start..glyphs.len());
 
-    let text_len = text.len().min(u32::MAX as usize) as u32;
+    let text_len = u32::try_from(text.len()).unwrap_or(u32::MAX);
     let mut ellipsis = smallvec::SmallVec::new();
     let ell = font.lookup_glyph_index('…');
     if ell != 0 {
