@@ -51,8 +51,10 @@ impl<'a> CanvasRef<'a> {
 
     /// Premultiplied RGB of texel `(x, y)` in `0..1`, coordinates clamped to the edge.
     fn texel(&self, x: i32, y: i32) -> [f32; 3] {
-        let x = x.clamp(0, self.width as i32 - 1) as usize;
-        let y = y.clamp(0, self.height as i32 - 1) as usize;
+        // Negative coordinates clamp to 0, the rest to the last texel (`new`
+        // rejects a zero side); compared as u32, so no side can wrap.
+        let x = u32::try_from(x).unwrap_or(0).min(self.width - 1) as usize;
+        let y = u32::try_from(y).unwrap_or(0).min(self.height - 1) as usize;
         let i = (y * self.width as usize + x) * 4;
         match self.pixels.get(i..i + 3) {
             Some(p) => [unorm(p[0]), unorm(p[1]), unorm(p[2])],
@@ -62,6 +64,10 @@ impl<'a> CanvasRef<'a> {
 
     /// Manual bilinear filter at canvas UV `uv`, on texel centres, clamp to
     /// edge — the definition `sample_canvas` in `crt.wgsl` follows.
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "the warp returns only on-picture UVs (0..=1), so the texel coordinates lie within -1..=side; float → i32 saturates regardless"
+    )]
     fn bilinear(&self, uv_x: f32, uv_y: f32) -> [f32; 3] {
         let px = uv_x * self.width as f32 - 0.5;
         let py = uv_y * self.height as f32 - 0.5;
@@ -133,6 +139,11 @@ pub fn render_cpu(
     }
     let fc = frame.canvas_size();
     if fc.width != canvas.width as f32 || fc.height != canvas.height as f32 {
+        #[expect(
+            clippy::cast_possible_truncation,
+            clippy::cast_sign_loss,
+            reason = "the frame's canvas size is finite and at least 1 (`CrtFrame::new` clamps it); float → u32 saturates a size beyond u32, which the error reports as such"
+        )]
         return Err(CrtError::CanvasMismatch {
             frame: (fc.width as u32, fc.height as u32),
             canvas: (canvas.width, canvas.height),
@@ -158,6 +169,11 @@ pub fn render_cpu(
 }
 
 /// Float colour `0..1` to a byte, round to nearest (what `Rgba8Unorm` stores).
+#[expect(
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss,
+    reason = "clamped to 0..=1 first (NaN saturates to 0), so this rounds into 0..=255"
+)]
 fn quantise(c: f32) -> u8 {
     (c.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
 }

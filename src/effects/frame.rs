@@ -64,8 +64,12 @@ fn positive(x: f32) -> f64 {
 }
 
 /// `floor(t * rate)` as a wrapping counter (negative times wrap, never panic).
+#[expect(
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss,
+    reason = "`as i64` saturates (NaN to 0); truncating to u32 afterwards is the intended wrap of a counter that only feeds hashes"
+)]
 fn counter(t: f64, rate: f64) -> u32 {
-    // `as i64` saturates; truncating to u32 afterwards is the intended wrap.
     ((t * rate).floor() as i64) as u32
 }
 
@@ -76,6 +80,10 @@ fn phase(t: f64, speed: f32) -> f32 {
     } else {
         0.0
     };
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "a fraction in 0..1 rounds to the nearest f32 (possibly 1.0, handled below)"
+    )]
     let p = (t * s).rem_euclid(1.0) as f32;
     // Rounding to f32 can produce exactly 1.0.
     if p >= 1.0 { 0.0 } else { p }
@@ -88,6 +96,10 @@ impl CrtFrame {
     /// During a freeze ([`is_frozen`](Self::is_frozen)) every time-dependent
     /// value — displacement, grain, stripes, interference — is taken at the
     /// instant the freeze began, so the picture *and the warp* are the held frame.
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "`t` came from an f32 and rounds back exactly; `t_eff` lies within one freeze period of it and rounds to the nearest f32 (±inf only next to f32::MAX, where that is the honest rounding)"
+    )]
     pub fn new(crt: &Crt, time: f32, canvas: Size) -> Self {
         let t = if time.is_finite() {
             f64::from(time)

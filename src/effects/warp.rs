@@ -105,6 +105,11 @@ impl CrtFrame {
     }
 
     /// Sideways shift (canvas UV) of the displacement band at displayed `v`.
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "clamped into 0..band_count (at most 4096, see `CrtFrame::new`) first; NaN saturates to band 0"
+    )]
     pub(crate) fn band_shift(&self, v: f32) -> f32 {
         if self.band_count <= 0.0 {
             return 0.0;

@@ -256,9 +256,13 @@ impl Panel {
 
     /// Width and height of the texture the canvas is rendered into, texels:
     /// the Ui's canvas size rounded up.
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "Ui sanitises its size to finite, non-negative values at most MAX_CANVAS_SIDE, so the rounded-up sides fit u32"
+    )]
     pub fn texture_size(&self) -> (u32, u32) {
         let s = self.ui.canvas_size();
-        // Ui sanitises its size to finite, non-negative values; `as` saturates.
         (s.width.ceil() as u32, s.height.ceil() as u32)
     }
 
