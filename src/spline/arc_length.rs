@@ -99,6 +99,10 @@ pub(crate) struct ArcTable {
 }
 
 impl ArcTable {
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "segment and piece indices: at most 2048 pieces a segment, and 2³² segments or pieces (tens of bytes each) cannot be allocated, so every index fits u32"
+    )]
     pub(crate) fn new(segments: &[CubicBezier<DVec3>]) -> Self {
         let mut table = Self {
             pieces: Vec::with_capacity(segments.len() * 8),
@@ -238,6 +242,10 @@ impl ArcTable {
 
 impl<P: SplinePoint> Spline<P> {
     /// Total arc length, in the points' units.
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "f64 → f32 rounds to nearest; construction refuses a spline whose length is not finite in f32"
+    )]
     pub fn length(&self) -> f32 {
         self.table.total() as f32
     }
@@ -268,6 +276,10 @@ impl<P: SplinePoint> Spline<P> {
     /// the curve stands still for a while (coincident control points), every
     /// parameter of the stretch is at the same distance; the one returned is
     /// at the stretch's end.
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "f64 → f32 rounds a parameter in 0..=segment count, which fits f32"
+    )]
     pub fn param_at_distance(&self, s: f32) -> f32 {
         self.param_of(self.loc_at_distance(s as f64)) as f32
     }
@@ -285,6 +297,10 @@ impl<P: SplinePoint> Spline<P> {
     }
 
     /// Arc length from the start to parameter `t`.
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "f64 → f32 rounds a distance in 0..=length, and the length is finite in f32"
+    )]
     pub fn distance_at_param(&self, t: f32) -> f32 {
         self.table.distance_at(&self.wide, self.locate(t as f64)) as f32
     }
@@ -327,6 +343,10 @@ pub struct DistanceSamples<'a, P> {
 impl<P: SplinePoint> Iterator for DistanceSamples<'_, P> {
     type Item = (f32, P);
 
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "f64 → f32 rounds a distance in 0..=length, and the length is finite in f32"
+    )]
     fn next(&mut self) -> Option<(f32, P)> {
         if self.done {
             return None;

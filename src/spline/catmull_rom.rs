@@ -32,6 +32,11 @@ impl<P: SplinePoint> Spline<P> {
     /// same continuity at the seam. Consecutive coincident points are merged
     /// first (and a closing point equal to the first is dropped); needs 2
     /// distinct points open, 3 closed.
+    #[expect(
+        clippy::cast_possible_wrap,
+        clippy::cast_sign_loss,
+        reason = "a Vec holds at most isize::MAX points, so counts and indices convert to isize; an index goes back to usize only where it is non-negative (rem_euclid, or past the `i < 0` branch)"
+    )]
     pub fn catmull_rom(
         points: &[P],
         kind: CatmullRom,

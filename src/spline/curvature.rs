@@ -30,6 +30,17 @@ fn segment_curvature(b: &CubicBezier<DVec3>, x: f64) -> f64 {
     if k.is_finite() { k } else { 0.0 }
 }
 
+/// A curvature in f32, kept finite as documented: one beyond f32 (only a
+/// curve far smaller than a unit, next to a cusp, gets there) saturates at
+/// ±`f32::MAX` instead of becoming ±inf.
+#[expect(
+    clippy::cast_possible_truncation,
+    reason = "f64 → f32 rounds to nearest; the clamp turns the ±inf of an overflow back into the largest finite value"
+)]
+fn to_f32_finite(k: f64) -> f32 {
+    (k as f32).clamp(-f32::MAX, f32::MAX)
+}
+
 impl Spline<Vec2> {
     /// Signed curvature at parameter `t`, in 1 / units (1 / radius of the
     /// osculating circle; 0 on straight stretches).
@@ -41,13 +52,13 @@ impl Spline<Vec2> {
     /// curvature just beside `t` is reported; it is always finite.
     pub fn curvature(&self, t: f32) -> f32 {
         let l = self.locate(t as f64);
-        segment_curvature(&self.wide[l.seg], l.x) as f32
+        to_f32_finite(segment_curvature(&self.wide[l.seg], l.x))
     }
 
     /// Signed curvature at arc length `s` (see [`curvature`](Self::curvature)).
     pub fn curvature_at_distance(&self, s: f32) -> f32 {
         let l = self.loc_at_distance(s as f64);
-        segment_curvature(&self.wide[l.seg], l.x) as f32
+        to_f32_finite(segment_curvature(&self.wide[l.seg], l.x))
     }
 
     /// Unit normal at arc length `s`: the unit tangent rotated by +90°,

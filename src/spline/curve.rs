@@ -114,7 +114,12 @@ impl<P: SplinePoint> Spline<P> {
         let wide: Vec<_> = segments.iter().map(CubicBezier::to_dvec3).collect();
         let tree = SegmentTree::new(&wide);
         let table = ArcTable::new(&wide);
-        if !((table.total() as f32).is_finite()) {
+        #[expect(
+            clippy::cast_possible_truncation,
+            reason = "the rounding to f32 is what is checked: a length beyond f32 becomes inf and is refused"
+        )]
+        let total = table.total() as f32;
+        if !total.is_finite() {
             return Err(SplineError::OutOfRange);
         }
         Ok(Self {
@@ -172,6 +177,11 @@ impl<P: SplinePoint> Spline<P> {
 
     /// Maps a global parameter to (segment, local parameter), applying the
     /// clamp / wrap / NaN rules of the type docs.
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "t is clamped or wrapped into 0..=n first (NaN → 0), so the floor is a segment index, capped at n - 1"
+    )]
     pub(crate) fn locate(&self, t: f64) -> Loc {
         let n = self.wide.len();
         let nf = n as f64;

@@ -20,6 +20,11 @@ impl<P: SplinePoint> Spline<P> {
     /// flattens as finely as allowed ([`MAX_CHORDS_PER_SEGMENT`] chords per
     /// segment, which also caps tiny tolerances); an infinite one gives one
     /// chord per segment. Reuses `out`'s allocation.
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "a finite, non-negative chord count: float → usize saturates and is clamped into 1..=MAX_CHORDS_PER_SEGMENT right after"
+    )]
     pub fn flatten(&self, tolerance: f32, out: &mut Vec<P>) {
         out.clear();
         let tol = tolerance as f64;

@@ -97,6 +97,11 @@ impl Spline<Vec3> {
     ///
     /// A non-finite or zero `up`, or one along the start tangent, falls back
     /// to +Y, then +Z.
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "float → usize saturates (NaN → 0): the step count is clamped into 1..=2¹⁶ after it, the knot index is a parameter in 0..=segment count floored at 0; f64 → f32 rounds a distance in 0..=length, which is finite in f32"
+    )]
     pub fn frames_by_distance_from(
         &self,
         spacing: f32,

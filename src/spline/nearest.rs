@@ -266,6 +266,10 @@ impl<P: SplinePoint> Spline<P> {
     /// distance. Of equally near points, the one found first is returned.
     /// Never allocates. A NaN or infinite query point gives the start of the curve
     /// with `distance = f32::INFINITY`.
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "f64 → f32 rounds a parameter in 0..=segment count and a distance in 0..=length (finite in f32); the distance to the point is capped at f32::MAX"
+    )]
     pub fn nearest(&self, point: P) -> Nearest<P> {
         let q = point.to_dvec3();
         if !q.is_finite() {

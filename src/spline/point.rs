@@ -61,6 +61,10 @@ impl SplinePoint for Vec2 {
     fn to_dvec3(self) -> DVec3 {
         DVec3::new(self.x as f64, self.y as f64, 0.0)
     }
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "rounds to f32, as the trait documents (and as `Vec3`'s `as_vec3` does)"
+    )]
     fn from_dvec3(v: DVec3) -> Self {
         Self::new(v.x as f32, v.y as f32)
     }

@@ -212,6 +212,10 @@ impl Spline<Vec3> {
     /// segment's size. `dir` need not be unit length; distances are in world
     /// units along the normalised direction. `None` for a NaN / infinite
     /// origin or a zero / non-finite direction. Never allocates.
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "f64 → f32 rounds a parameter in 0..=segment count; the two distances are capped at f32::MAX"
+    )]
     pub fn closest_to_ray(&self, origin: Vec3, dir: Vec3) -> Option<RayApproach> {
         let o = origin.as_dvec3();
         let d = dir.as_dvec3().try_normalize()?;
