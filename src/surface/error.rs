@@ -62,6 +62,12 @@ pub enum MeshError {
         /// The vertex index.
         vertex: usize,
     },
+    /// More triangles than `u32::MAX`: triangles are numbered with `u32`
+    /// (as in [`SurfaceHit::triangle`](crate::SurfaceHit::triangle)).
+    TooManyTriangles {
+        /// Number of triangles in the index buffer.
+        count: usize,
+    },
     /// The model transform is not finite or not invertible.
     InvalidTransform,
     /// The maximum distance is NaN or negative.
@@ -93,6 +99,11 @@ impl fmt::Display for MeshError {
             Self::NonFinite { data, vertex } => {
                 write!(f, "{data} of vertex {vertex} is not finite")
             }
+            Self::TooManyTriangles { count } => write!(
+                f,
+                "mesh has {count} triangles, more than the {} a u32 numbers",
+                u32::MAX
+            ),
             Self::InvalidTransform => {
                 f.write_str("model transform is not finite or not invertible")
             }

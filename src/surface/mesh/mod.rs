@@ -81,7 +81,7 @@ impl MeshSurface {
     ///
     /// Errors: [`MeshError::UvCountMismatch`],
     /// [`MeshError::IndexCountNotMultipleOf3`], [`MeshError::IndexOutOfRange`],
-    /// [`MeshError::NonFinite`] (positions or UVs).
+    /// [`MeshError::NonFinite`] (positions or UVs), [`MeshError::TooManyTriangles`].
     pub fn new(positions: &[Vec3], uvs: &[Vec2], indices: &[u32]) -> Result<Self, MeshError> {
         let triangles = validate::mesh(positions, uvs, indices)?;
         let bvh = MeshBvh::build(positions, uvs, &triangles);

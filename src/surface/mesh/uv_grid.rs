@@ -42,6 +42,11 @@ pub(crate) fn inside(l: [f32; 3]) -> bool {
 impl UvGrid {
     /// `uv_tris` are the UV corners of each triangle; `None` entries (UV- or
     /// 3D-degenerate triangles) are never located.
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "grid sides: float → u32 saturates (NaN → 0) and is clamped into 1..=4096 right after; triangle numbers: validation (`validate::triangles`) refuses more than u32::MAX triangles"
+    )]
     pub(crate) fn build(uv_tris: &[Option<[Vec2; 3]>]) -> Self {
         let mut lo = Vec2::splat(f32::INFINITY);
         let mut hi = Vec2::splat(f32::NEG_INFINITY);
@@ -131,6 +136,11 @@ impl UvGrid {
     }
 
     /// Candidate triangles for `uv`, ascending; empty outside the grid.
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "the grid position is finite and within the slack of 0..=side here; floored at 0, truncated (= floor) and capped at side - 1"
+    )]
     pub(crate) fn candidates(&self, uv: Vec2) -> &[u32] {
         if self.nx == 0 || !uv.is_finite() {
             return &[];
@@ -157,6 +167,11 @@ impl UvGrid {
 
 /// The inclusive cell range covered by a triangle's UV bounding box, grown by
 /// the edge slack so border points fall in every cell that may claim them.
+#[expect(
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss,
+    reason = "floored at 0 (NaN too), saturated by the cast and capped at side - 1"
+)]
 fn cell_span(t: &[Vec2; 3], lo: Vec2, scale: Vec2, nx: u32, ny: u32) -> (u32, u32, u32, u32) {
     let tmin = t[0].min(t[1]).min(t[2]);
     let tmax = t[0].max(t[1]).max(t[2]);

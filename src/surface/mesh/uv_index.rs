@@ -57,7 +57,8 @@ impl UvIndex {
     /// per triangle.
     ///
     /// Errors: [`MeshError::IndexCountNotMultipleOf3`],
-    /// [`MeshError::IndexOutOfRange`], [`MeshError::NonFinite`] (UVs).
+    /// [`MeshError::IndexOutOfRange`], [`MeshError::NonFinite`] (UVs),
+    /// [`MeshError::TooManyTriangles`].
     pub fn new(uvs: &[Vec2], indices: &[u32]) -> Result<Self, MeshError> {
         if let Some(vertex) = uvs.iter().position(|p| !p.is_finite()) {
             return Err(MeshError::NonFinite {

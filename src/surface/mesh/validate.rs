@@ -44,6 +44,10 @@ pub(crate) fn triangles(vertex_count: usize, indices: &[u32]) -> Result<Vec<[u32
             count: indices.len(),
         });
     }
+    let count = indices.len() / 3;
+    if u32::try_from(count).is_err() {
+        return Err(MeshError::TooManyTriangles { count });
+    }
     if let Some((at, &index)) = indices
         .iter()
         .enumerate()

@@ -66,6 +66,10 @@ pub(crate) struct ClosestHit {
 
 impl MeshBvh {
     /// Builds over the non-degenerate triangles of the (validated) mesh.
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "triangle numbers: validation (`validate::triangles`) refuses more than u32::MAX triangles, so every index fits u32"
+    )]
     pub(crate) fn build(positions: &[Vec3], uvs: &[Vec2], triangles: &[[u32; 3]]) -> Self {
         let corner = |i: u32| positions.get(i as usize).copied().unwrap_or(Vec3::ZERO);
         let uv = |i: u32| uvs.get(i as usize).copied().unwrap_or(Vec2::ZERO);
@@ -249,6 +253,10 @@ impl MeshBvh {
     /// the stretch (`|metric(v)| >= sigma·|v|`), so a box `d` mesh units away
     /// is at least `sigma·d` away. Only triangles nearer than `limit` count.
     /// Exact: every triangle the bound cannot rule out is measured.
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "f64 → f32 rounds the distance, the precision it is compared and reported in; beyond f32 it becomes inf, which only loses to any finite candidate"
+    )]
     pub(crate) fn nearest(
         &self,
         q: Vec3,

@@ -139,6 +139,10 @@ pub(super) struct Wide {
 /// `tri(prim)` makes primitive `prim`'s record. `None` for an empty tree;
 /// malformed links (impossible for obvhs's output) are dropped rather than
 /// followed.
+#[expect(
+    clippy::cast_possible_truncation,
+    reason = "leaf ranges index the triangles and node slots number at most one node per triangle; validation (`validate::triangles`) refuses more than u32::MAX triangles, so both fit u32"
+)]
 pub(super) fn widen(bvh: &Bvh2, tri: impl Fn(u32) -> RtTri) -> Option<Wide> {
     let root = bvh.nodes.first()?;
     let root_box = Box3 {
