@@ -85,6 +85,11 @@ pub fn edge_alpha(edge: f32, falloff: f32) -> f32 {
 
 /// `Lerp(base, detail, alpha)` per channel on premultiplied RGBA8 (each
 /// channel as `c / 255`), rounded to nearest: eq. 12 for one texel.
+#[expect(
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss,
+    reason = "clamped to 0..=255 right before the cast"
+)]
 pub fn lerp_rgba8(base: [u8; 4], detail: [u8; 4], alpha: f32) -> [u8; 4] {
     let a = if alpha.is_nan() {
         0.0
@@ -152,9 +157,13 @@ pub fn blend_cpu(
             _ => [0; 4],
         }
     };
-    let w = base.width.max(1);
+    // Texel coordinates from the index in usize: a base of more than 2³²
+    // texels is valid, and they fit u32 again (x < width, y < height).
+    let w = base.width.max(1) as usize;
     for (k, (px, e)) in out.chunks_exact_mut(4).zip(edge).enumerate() {
-        let (x, y) = ((k as u32) % w, (k as u32) / w);
+        let (Ok(x), Ok(y)) = (u32::try_from(k % w), u32::try_from(k / w)) else {
+            break;
+        };
         let b = texel(&base, x, y);
         let d = texel(&detail, x % detail.width, y % detail.height);
         px.copy_from_slice(&lerp_rgba8(b, d, uniforms.alpha(*e)));

@@ -197,10 +197,14 @@ impl HeightField {
 
     /// The cell containing world `(x, z)` (clamped to the field) and the
     /// position inside it, each in `[0, 1]`.
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "clamped into the field first; float → u32 saturates (NaN → 0) and is capped at the last cell"
+    )]
     pub(crate) fn cell_at(&self, x: f32, z: f32) -> (u32, u32, f32, f32) {
         let gx = ((x - self.origin.x) / self.spacing).clamp(0.0, (self.columns - 1) as f32);
         let gz = ((z - self.origin.y) / self.spacing).clamp(0.0, (self.rows - 1) as f32);
-        // `as` saturates (NaN → 0), so the indices are always in range.
         let i = (gx.floor() as u32).min(self.columns - 2);
         let j = (gz.floor() as u32).min(self.rows - 2);
         (i, j, gx - i as f32, gz - j as f32)
@@ -240,6 +244,10 @@ fn check_geometry(columns: u32, rows: u32, spacing: f32, origin: Vec2) -> Result
 impl Terrain for HeightField {
     /// Bilinear interpolation of the four samples around `(x, z)`; outside
     /// the field the border continues. NaN coordinates give NaN.
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "a bilinear blend of f32 samples lies between them, so f64 → f32 only rounds"
+    )]
     fn height(&self, x: f32, z: f32) -> f32 {
         if x.is_nan() || z.is_nan() {
             return f32::NAN;

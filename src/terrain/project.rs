@@ -24,8 +24,13 @@ impl HeightField {
         // Grid coordinates: x and z in cells from sample (0, 0).
         let g = DVec2::new((q.x - origin.x) / sp, (q.z - origin.y) / sp);
         let (cols, rows) = (i64::from(self.columns()) - 1, i64::from(self.rows()) - 1);
-        let ci = (g.x.floor() as i64).clamp(0, cols - 1);
-        let cj = (g.y.floor() as i64).clamp(0, rows - 1);
+        // Finite (`q`, the origin and the spacing are): float → i64 saturates
+        // and the clamp puts the cell in the field.
+        #[expect(clippy::cast_possible_truncation, reason = "see above")]
+        let (ci, cj) = (
+            (g.x.floor() as i64).clamp(0, cols - 1),
+            (g.y.floor() as i64).clamp(0, rows - 1),
+        );
         let mut best: Option<(f64, f64, f64)> = None;
         let mut best_d2 = f64::from(limit) * f64::from(limit);
         let max_ring = cols.max(rows);
@@ -39,10 +44,12 @@ impl HeightField {
             }
             let (i0, i1, j0, j1) = (ci - ring, ci + ring, cj - ring, cj + ring);
             let mut visit = |i: i64, j: i64| {
-                if i < 0 || j < 0 || i >= cols || j >= rows {
+                if i >= cols || j >= rows {
                     return;
                 }
-                let (i, j) = (i as u32, j as u32);
+                let (Ok(i), Ok(j)) = (u32::try_from(i), u32::try_from(j)) else {
+                    return;
+                };
                 let [h00, h10, h01, h11] = self.corners(i, j).map(f64::from);
                 let lo = h00.min(h10).min(h01).min(h11);
                 let hi = h00.max(h10).max(h01).max(h11);
@@ -88,8 +95,12 @@ impl HeightField {
             return None;
         }
         let (x, z, _) = self.nearest_point(point, max_distance)?;
-        let (x, z) = (x as f32, z as f32);
         // Rounding to f32 must not leave the field.
+        #[expect(
+            clippy::cast_possible_truncation,
+            reason = "a point of the field, whose corners are finite in f32; clamped into it right after"
+        )]
+        let (x, z) = (x as f32, z as f32);
         let (lo, hi) = (self.origin(), self.origin() + self.extent());
         let (x, z) = (x.clamp(lo.x, hi.x), z.clamp(lo.y, hi.y));
         let p = self.point_at(x, z);

@@ -45,8 +45,17 @@ impl HeightField {
         let cols = self.columns() - 2;
         let rows = self.rows() - 2;
         let start = go + gd * t_in;
-        let mut i = (start.x.floor().max(0.0) as u32).min(cols);
-        let mut j = (start.z.floor().max(0.0) as u32).min(rows);
+        // The entry point lies on the clipped box up to rounding: floored at
+        // 0 (NaN too), saturated by the cast and capped at the last cell.
+        #[expect(
+            clippy::cast_possible_truncation,
+            clippy::cast_sign_loss,
+            reason = "see above"
+        )]
+        let (mut i, mut j) = (
+            (start.x.floor().max(0.0) as u32).min(cols),
+            (start.z.floor().max(0.0) as u32).min(rows),
+        );
         let step_i: i64 = if gd.x > 0.0 { 1 } else { -1 };
         let step_j: i64 = if gd.z > 0.0 { 1 } else { -1 };
         // Parameter of the next x / z cell boundary, and per cell.
@@ -87,18 +96,16 @@ impl HeightField {
             }
             t0 = t1;
             if t_next_x <= t_next_z {
-                let ni = i64::from(i) + step_i;
-                if ni < 0 || ni > i64::from(cols) {
-                    return None;
+                match u32::try_from(i64::from(i) + step_i) {
+                    Ok(ni) if ni <= cols => i = ni,
+                    _ => return None,
                 }
-                i = ni as u32;
                 t_next_x += dt_x;
             } else {
-                let nj = i64::from(j) + step_j;
-                if nj < 0 || nj > i64::from(rows) {
-                    return None;
+                match u32::try_from(i64::from(j) + step_j) {
+                    Ok(nj) if nj <= rows => j = nj,
+                    _ => return None,
                 }
-                j = nj as u32;
                 t_next_z += dt_z;
             }
         }
@@ -225,6 +232,10 @@ impl SurfaceRaycaster for HeightField {
     /// `CheckOptions { shading_normals: true, .. }`; `dpdu`/`dpdv` are the
     /// exact surface derivatives. A ray that only meets the clamped continuation outside
     /// the field misses.
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "f64 → f32 rounds; a position or distance beyond f32 becomes ±inf and is refused by the finiteness check below"
+    )]
     fn cast(&self, ray: &Ray) -> Option<SurfaceHit> {
         let (t, i, j, s, u) = self.cast_distance(ray)?;
         let sp = f64::from(self.spacing());

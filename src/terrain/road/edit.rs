@@ -71,6 +71,10 @@ impl HeightEdit {
     /// A new field: `field` with the edit applied (the input is unchanged).
     /// `field` should be the one the edit was made for; samples outside it
     /// are ignored.
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "a blend between two f32 heights (weight in 0..1) lies between them, so f64 → f32 only rounds; an overflowed target is skipped below"
+    )]
     pub fn apply(&self, field: &HeightField) -> HeightField {
         let mut heights = field.heights().to_vec();
         let cols = field.columns() as usize;
@@ -142,13 +146,13 @@ impl Dilation<'_> {
         weight: &[f32],
         along: &mut [f32],
     ) {
-        let (w, h) = (self.grid.columns as i64, self.grid.rows as i64);
+        let (w, h) = (self.grid.columns as usize, self.grid.rows as usize);
         for _ in 0..steps {
             let before = covered.to_vec();
             let mut changed = false;
             for j in 0..h {
                 for i in 0..w {
-                    let k = (j * w + i) as usize;
+                    let k = j * w + i;
                     // Only into the indent: the falloff keeps its easing.
                     if before[k] || weight[k] < 1.0 {
                         continue;
@@ -165,11 +169,15 @@ impl Dilation<'_> {
                         (0, 1),
                         (1, 1),
                     ] {
-                        let (x, y) = (i + di, j + dj);
-                        if x < 0 || y < 0 || x >= w || y >= h {
+                        let (Some(x), Some(y)) =
+                            (i.checked_add_signed(di), j.checked_add_signed(dj))
+                        else {
+                            continue;
+                        };
+                        if x >= w || y >= h {
                             continue;
                         }
-                        let n = (y * w + x) as usize;
+                        let n = y * w + x;
                         if before[n] && best.is_none_or(|b| target[n] > target[b]) {
                             best = Some(n);
                         }
@@ -295,6 +303,11 @@ impl Road {
         // cell the road touches has its four corners on the road surface.
         // (No ring count beyond the grid's size matters; huge margins saturate.)
         let rings = (grid.columns + grid.rows) as f32;
+        #[expect(
+            clippy::cast_possible_truncation,
+            clippy::cast_sign_loss,
+            reason = "the margin is finite or +inf and non-negative, capped at the ring count; float → usize saturates"
+        )]
         let steps = (margin / sp).ceil().min(rings) as usize + 1;
         let chord = (0.25 * sp).min(0.5);
         let polyline: Vec<(f32, Vec2)> = self.centreline().samples_by_distance(chord).collect();
@@ -312,6 +325,10 @@ impl Road {
         let (mut i0, mut j0, mut i1, mut j1) = (u32::MAX, u32::MAX, 0, 0);
         for (k, w) in weight.iter().enumerate() {
             if *w > 0.0 {
+                #[expect(
+                    clippy::cast_possible_truncation,
+                    reason = "k indexes the grid's columns × rows samples, so its column and row fit u32"
+                )]
                 let (i, j) = (
                     (k % grid.columns as usize) as u32,
                     (k / grid.columns as usize) as u32,
@@ -352,6 +369,11 @@ impl Road {
 
     /// Writes the level road surface's height (no lift) into every grid
     /// sample a triangle of the level mesh covers, at full weight.
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "cell ranges: floored at 0 (NaN too) or capped at the last sample, with negative upper ends skipped; float → u32 saturates"
+    )]
     fn rasterise_level_surface(
         &self,
         field: &HeightField,

@@ -126,6 +126,11 @@ impl Road {
     /// that unresolvable turn.
     ///
     /// Errors: [`RoadError::NonFiniteTerrain`], [`RoadError::TooLarge`].
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "column counts: finite, float → u32 saturates and is capped at MAX_COLUMNS or floored at 1 right after"
+    )]
     pub fn mesh(&self, terrain: &impl Terrain) -> Result<RoadMesh, RoadError> {
         let detail = terrain
             .detail_spacing()
@@ -230,6 +235,11 @@ impl Road {
 
     /// Cross-sections in order along the road, and whether every strip
     /// conformed before reaching the smallest step.
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "step counts: float → usize saturates (NaN → 0), is floored at 1 or capped at 64, and a saturated row count fails the MAX_ROAD_VERTICES check"
+    )]
     fn sections(
         &self,
         terrain: &impl Terrain,
@@ -356,6 +366,10 @@ impl Road {
         }
     }
 
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "vertex indices are below count <= MAX_ROAD_VERTICES (2²⁴) and columns at most MAX_COLUMNS, so they fit u32; f64 → f32 rounds the texture v, and an overflow to ±inf is refused below"
+    )]
     fn assemble(
         &self,
         terrain: &impl Terrain,

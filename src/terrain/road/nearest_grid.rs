@@ -56,6 +56,11 @@ impl Road {
 
 /// `ends`: whether this chord starts / ends the open road, where `along`
 /// continues past the end.
+#[expect(
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss,
+    reason = "cell ranges: floored at 0 (NaN too) or capped at the last sample, with negative upper ends returned early; float → u32 saturates"
+)]
 fn stamp(
     out: &mut NearestGrid,
     grid: &Grid,

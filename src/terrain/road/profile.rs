@@ -21,6 +21,11 @@ impl Profile {
     /// Samples `terrain` along `centreline` every quarter unit (or coarser on
     /// very long roads), checking that the centreline and both edges stay on
     /// the terrain.
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "sample counts: float → usize saturates (NaN → 0) and is clamped into 2..=MAX_PROFILE or capped at n right after"
+    )]
     pub(crate) fn sample(
         centreline: &Spline<Vec2>,
         style: &RoadStyle,
@@ -89,6 +94,11 @@ impl Profile {
 
     /// The smoothed height at arc length `s` (linear between samples;
     /// clamped on open roads, wrapped on closed ones).
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "s is wrapped or clamped into 0..=total first (NaN → 0), so the floor is a sample index, capped at n - 1"
+    )]
     pub(crate) fn at(&self, s: f32) -> f32 {
         let n = self.heights.len().saturating_sub(1);
         if n == 0 || !(self.step > 0.0) {
@@ -174,6 +184,12 @@ fn max_curvature(heights: &[f32], step: f64) -> f64 {
 /// continued past each end by point reflection through the end sample, so
 /// the average keeps the end height and a straight grade unchanged and adds
 /// no bend at the ends.
+#[expect(
+    clippy::cast_possible_truncation,
+    clippy::cast_possible_wrap,
+    clippy::cast_sign_loss,
+    reason = "at most MAX_PROFILE + 1 samples, so counts and indices convert to isize, and an index goes back to usize only where it is non-negative; f64 → f32 rounds averages of f32 heights (a reflection past an open end leaves f32 only for heights near f32::MAX, where ±inf is the rounding)"
+)]
 fn smooth(raw: &[f64], half: usize, closed: bool) -> Vec<f32> {
     let n = raw.len();
     if half == 0 || n < 3 {
