@@ -18,7 +18,8 @@
 //!
 //! - **Errors** (`Result`): building surfaces — [`MeshSurface::new`] and
 //!   its `with_*` builders ([`MeshError`]: buffer length mismatch, index count
-//!   not a multiple of 3, index out of range, NaN / infinite positions, UVs or
+//!   not a multiple of 3, index out of range, more than `u32::MAX`
+//!   triangles, NaN / infinite positions, UVs or
 //!   normals, singular transform, negative max distance), the analytic shapes
 //!   ([`ShapeError`]); pixel buffers — [`Canvas::new`] / `resize` beyond the
 //!   size limit, images with wrong data lengths, PNG decoding
@@ -79,6 +80,14 @@
 // say `pub(crate)`. Not workspace-wide: a test or example binary exports
 // nothing, so there the lint would only ask for `pub(crate)` everywhere.
 #![warn(unreachable_pub)]
+// Casts that may truncate, lose the sign or wrap say why at the smallest
+// scope (`#[expect]` with the reason the value is in range) or go through a
+// checked conversion: sizes, coordinates, counts and indices come from users.
+#![warn(
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss,
+    clippy::cast_possible_wrap
+)]
 
 pub use accesskit;
 pub use glam;

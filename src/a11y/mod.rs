@@ -36,15 +36,6 @@
 //! [`Ui::accessibility_action`](crate::Ui::accessibility_action) ignores those
 //! for other trees, so a host can offer each request to every panel.
 
-// Casts that may truncate, lose the sign or wrap say why at the smallest
-// scope (`#[expect]` with a reason) or go through a checked conversion: this
-// code handles canvas, pointer and accessibility values a user controls.
-#![warn(
-    clippy::cast_possible_truncation,
-    clippy::cast_sign_loss,
-    clippy::cast_possible_wrap
-)]
-
 pub(crate) mod actions;
 pub mod bounds;
 pub mod ids;

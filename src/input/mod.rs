@@ -4,15 +4,6 @@
 //! that go out. Routing events to widgets is the event pass, hit testing the
 //! hit index the compose pass builds (both in the crate's `passes`).
 
-// Casts that may truncate, lose the sign or wrap say why at the smallest
-// scope (`#[expect]` with a reason) or go through a checked conversion: this
-// code handles canvas, pointer and accessibility values a user controls.
-#![warn(
-    clippy::cast_possible_truncation,
-    clippy::cast_sign_loss,
-    clippy::cast_possible_wrap
-)]
-
 mod action;
 mod event;
 pub(crate) mod pointer;

@@ -16,15 +16,6 @@
 //!
 //! Popups take part in most of them; `popup` holds that part in one place.
 
-// Casts that may truncate, lose the sign or wrap say why at the smallest
-// scope (`#[expect]` with a reason) or go through a checked conversion: this
-// code handles canvas, pointer and accessibility values a user controls.
-#![warn(
-    clippy::cast_possible_truncation,
-    clippy::cast_sign_loss,
-    clippy::cast_possible_wrap
-)]
-
 pub(crate) mod accessibility;
 pub(crate) mod anim;
 pub(crate) mod compose;

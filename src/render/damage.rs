@@ -6,14 +6,6 @@
 //! grows the covered area least is merged. Rects are whole texels, clamped to
 //! the canvas.
 
-// Casts that may truncate, lose the sign or wrap say why (`#[expect]` with a
-// reason) or go through a checked conversion: rects here come from widgets.
-#![warn(
-    clippy::cast_possible_truncation,
-    clippy::cast_sign_loss,
-    clippy::cast_possible_wrap
-)]
-
 use smallvec::SmallVec;
 
 use crate::geom::Rect;

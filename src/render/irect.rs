@@ -1,13 +1,5 @@
 //! Integer texel rectangles used internally for regions and clips.
 
-// Casts that may truncate, lose the sign or wrap say why (`#[expect]` with a
-// reason) or go through a checked conversion: rects here come from widgets.
-#![warn(
-    clippy::cast_possible_truncation,
-    clippy::cast_sign_loss,
-    clippy::cast_possible_wrap
-)]
-
 use crate::geom::Rect;
 
 /// Half-open integer rect `[x0, x1) × [y0, y1)` in canvas texels.

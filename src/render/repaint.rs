@@ -9,14 +9,6 @@
 //!   rect as the clip. No copy; preferred when nothing else reads the canvas
 //!   concurrently.
 
-// Casts that may truncate, lose the sign or wrap say why (`#[expect]` with a
-// reason) or go through a checked conversion: rects here come from widgets.
-#![warn(
-    clippy::cast_possible_truncation,
-    clippy::cast_sign_loss,
-    clippy::cast_possible_wrap
-)]
-
 use glam::IVec2;
 
 use super::canvas::{Canvas, PixelsMut};

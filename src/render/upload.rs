@@ -29,14 +29,6 @@
 //!   `write_texture` does not require 256-byte row alignment (only buffer
 //!   copies do).
 
-// Casts that may truncate, lose the sign or wrap say why (`#[expect]` with a
-// reason) or go through a checked conversion: rects here come from widgets.
-#![warn(
-    clippy::cast_possible_truncation,
-    clippy::cast_sign_loss,
-    clippy::cast_possible_wrap
-)]
-
 use super::canvas::Canvas;
 use super::damage::PixelRect;
 
