@@ -1,13 +1,5 @@
 //! Integer texel rectangles used internally for regions and clips.
 
-// Casts that may truncate, lose the sign or wrap say why (`#[expect]` with a
-// reason) or go through a checked conversion: rects here come from widgets.
-#![warn(
-    clippy::cast_possible_truncation,
-    clippy::cast_sign_loss,
-    clippy::cast_possible_wrap
-)]
-
 use crate::geom::Rect;
 
 /// Half-open integer rect `[x0, x1) × [y0, y1)` in canvas texels.
@@ -28,6 +20,19 @@ pub(crate) struct IRect {
 pub(crate) fn to_i32(v: f32) -> i32 {
     // `as` saturates and maps NaN to 0; the clamp keeps later +1s from overflowing.
     (v as i32).clamp(-(1 << 30), 1 << 30)
+}
+
+/// The texel distance `hi - lo` as an index, for `lo <= hi`: a texel inside a
+/// clip against the clip's or the target's origin. Hot loops index rows with
+/// it, so it is a plain cast; `lo > hi` is a caller bug (checked in debug).
+#[inline(always)]
+#[expect(
+    clippy::cast_sign_loss,
+    reason = "callers pass `lo <= hi` (a texel inside the clip, which lies inside the target, against the target's or clip's origin), so the difference is non-negative"
+)]
+pub(crate) fn offset(lo: i32, hi: i32) -> usize {
+    debug_assert!(lo <= hi, "texel offset {lo} > {hi}");
+    (hi - lo) as usize
 }
 
 impl IRect {
