@@ -1,9 +1,9 @@
-//! Fuzz target `big_tree`: see `tests/fuzz_checks/big_tree.rs` (shared with `cargo test`).
+//! Fuzz target `big_tree`: see `tests/fuzz/checks/big_tree.rs` (shared with `cargo test`).
 #![no_main]
 
-#[path = "../../tests/fuzz_checks/common.rs"]
+#[path = "../../tests/fuzz/checks/common.rs"]
 mod common;
-#[path = "../../tests/fuzz_checks/big_tree.rs"]
+#[path = "../../tests/fuzz/checks/big_tree.rs"]
 mod big_tree;
 #[path = "../../tests/support/hit_tree.rs"]
 mod hit_tree;

@@ -1,9 +1,9 @@
-//! Fuzz target `canvas`: see `tests/fuzz_checks/canvas.rs` (shared with `cargo test`).
+//! Fuzz target `canvas`: see `tests/fuzz/checks/canvas.rs` (shared with `cargo test`).
 #![no_main]
 
-#[path = "../../tests/fuzz_checks/common.rs"]
+#[path = "../../tests/fuzz/checks/common.rs"]
 mod common;
-#[path = "../../tests/fuzz_checks/canvas.rs"]
+#[path = "../../tests/fuzz/checks/canvas.rs"]
 mod canvas;
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| canvas::check(data));

@@ -1,13 +1,13 @@
-//! Fuzz target `damage`: see `tests/fuzz_checks/damage.rs` (shared with `cargo test`).
+//! Fuzz target `damage`: see `tests/fuzz/checks/damage.rs` (shared with `cargo test`).
 #![no_main]
 
-#[path = "../../tests/fuzz_checks/common.rs"]
+#[path = "../../tests/fuzz/checks/common.rs"]
 mod common;
-#[path = "../../tests/fuzz_checks/damage.rs"]
+#[path = "../../tests/fuzz/checks/damage.rs"]
 mod damage;
 // Only its `drive` is used here.
 #[allow(dead_code)]
-#[path = "../../tests/fuzz_checks/events.rs"]
+#[path = "../../tests/fuzz/checks/events.rs"]
 mod events;
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| damage::check(data));

@@ -1,9 +1,9 @@
-//! Fuzz target `hit_test`: see `tests/fuzz_checks/hit_test.rs` (shared with `cargo test`).
+//! Fuzz target `hit_test`: see `tests/fuzz/checks/hit_test.rs` (shared with `cargo test`).
 #![no_main]
 
-#[path = "../../tests/fuzz_checks/common.rs"]
+#[path = "../../tests/fuzz/checks/common.rs"]
 mod common;
-#[path = "../../tests/fuzz_checks/hit_test.rs"]
+#[path = "../../tests/fuzz/checks/hit_test.rs"]
 mod hit_test;
 #[path = "../../tests/support/hit_tree.rs"]
 mod hit_tree;

@@ -1,9 +1,9 @@
-//! Fuzz target `raycast`: see `tests/fuzz_checks/raycast.rs` (shared with `cargo test`).
+//! Fuzz target `raycast`: see `tests/fuzz/checks/raycast.rs` (shared with `cargo test`).
 #![no_main]
 
-#[path = "../../tests/fuzz_checks/common.rs"]
+#[path = "../../tests/fuzz/checks/common.rs"]
 mod common;
-#[path = "../../tests/fuzz_checks/raycast.rs"]
+#[path = "../../tests/fuzz/checks/raycast.rs"]
 mod raycast;
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| raycast::check(data));

@@ -1,9 +1,9 @@
-//! Fuzz target `spline`: see `tests/fuzz_checks/spline.rs` (shared with `cargo test`).
+//! Fuzz target `spline`: see `tests/fuzz/checks/spline.rs` (shared with `cargo test`).
 #![no_main]
 
-#[path = "../../tests/fuzz_checks/common.rs"]
+#[path = "../../tests/fuzz/checks/common.rs"]
 mod common;
-#[path = "../../tests/fuzz_checks/spline.rs"]
+#[path = "../../tests/fuzz/checks/spline.rs"]
 mod spline;
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| spline::check(data));

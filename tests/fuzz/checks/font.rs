@@ -131,7 +131,7 @@ pub fn check(data: &[u8]) {
     let Ok(input) = decode(data) else {
         return;
     };
-    crate::common::debug_input(&input);
+    super::common::debug_input(&input);
     let bytes = font_bytes(&input.bytes);
     let mut ts = TextSystem::without_fonts();
     let Ok(font) = ts.add_font(&bytes) else {

@@ -12,8 +12,8 @@ use arbitrary::{Result, Unstructured};
 use diegetic::Rect;
 use diegetic::glam::Vec2;
 
-use crate::common::Rng;
-use crate::hit_tree::{CANVAS, PopupSpec, Spec, build, oracle_hits, oracle_radius};
+use super::common::Rng;
+use super::hit_tree::{CANVAS, PopupSpec, Spec, build, oracle_hits, oracle_radius};
 
 /// Most widgets in one input.
 pub const MAX_WIDGETS: usize = 100_000;
@@ -139,7 +139,7 @@ pub fn check(data: &[u8]) {
     let Ok(input) = decode(data) else {
         return;
     };
-    crate::common::debug_input(&input);
+    super::common::debug_input(&input);
     let mut rng = Rng(input.seed | 1);
     let base = specs(&mut rng, input.n, input.shape);
     let popups: Vec<PopupSpec> = input

@@ -1,13 +1,10 @@
-//! The `events` fuzz checker (`tests/fuzz_checks/events.rs`) on stable:
+//! The `events` fuzz checker (`tests/fuzz/checks/events.rs`) on stable:
 //! over the committed corpus `fuzz/corpus/events/`, fixed-seed random
 //! bytes, and a proptest budget.
 
-#[path = "fuzz_checks/common.rs"]
-mod common;
-#[path = "fuzz_checks/events.rs"]
-mod events;
-
+use crate::checks::{common, events};
 use proptest::prelude::*;
+use proptest::test_runner::FileFailurePersistence;
 
 #[test]
 fn corpus() {
@@ -16,7 +13,7 @@ fn corpus() {
 
 #[test]
 fn replay() {
-    // `DIEGETIC_FUZZ_INPUT=path cargo test --test fuzz_events replay` reruns one input.
+    // `DIEGETIC_FUZZ_INPUT=path cargo test --test fuzz events::replay` reruns one input.
     common::replay_env(events::check);
 }
 
@@ -45,7 +42,13 @@ fn random_text_inputs() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 128, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        cases: 128,
+        // Past failures are kept next to this file; the default location
+        // would be beside the area's main.rs.
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+        ..ProptestConfig::default()
+    })]
     #[test]
     fn proptest_bytes(data in prop::collection::vec(any::<u8>(), 0..800)) {
         events::check(&data);

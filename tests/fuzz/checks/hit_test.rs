@@ -13,8 +13,8 @@ use arbitrary::{Result, Unstructured};
 use diegetic::glam::Vec2;
 use diegetic::{Rect, Size, Ui, WidgetId};
 
-use crate::common::{half, wild_f32};
-use crate::hit_tree::{PopupSpec, Spec, build, oracle_hits, oracle_radius};
+use super::common::{half, wild_f32};
+use super::hit_tree::{PopupSpec, Spec, build, oracle_hits, oracle_radius};
 
 #[derive(Debug)]
 struct Input {

@@ -26,7 +26,7 @@ use diegetic::terrain::{
 };
 use diegetic::{Ray, SurfaceRaycaster};
 
-use crate::common::{half, wild_f32};
+use super::common::{half, wild_f32};
 
 /// `wild_f32` with the regular value computed first (both borrow the input).
 macro_rules! wild {

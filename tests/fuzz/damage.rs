@@ -1,20 +1,10 @@
-//! The `damage` fuzz checker (`tests/fuzz_checks/damage.rs`) on stable:
+//! The `damage` fuzz checker (`tests/fuzz/checks/damage.rs`) on stable:
 //! over the committed corpus `fuzz/corpus/damage/`, fixed-seed random
 //! bytes, and a proptest budget.
 
-#[path = "fuzz_checks/common.rs"]
-mod common;
-#[path = "fuzz_checks/damage.rs"]
-mod damage;
-// Only its `drive` is used here.
-#[allow(
-    dead_code,
-    reason = "shared with other binaries; this one uses a subset"
-)]
-#[path = "fuzz_checks/events.rs"]
-mod events;
-
+use crate::checks::{common, damage, events};
 use proptest::prelude::*;
+use proptest::test_runner::FileFailurePersistence;
 
 #[test]
 fn corpus() {
@@ -23,7 +13,7 @@ fn corpus() {
 
 #[test]
 fn replay() {
-    // `DIEGETIC_FUZZ_INPUT=path cargo test --test fuzz_damage replay` reruns one input.
+    // `DIEGETIC_FUZZ_INPUT=path cargo test --test fuzz damage::replay` reruns one input.
     common::replay_env(damage::check);
 }
 
@@ -52,7 +42,13 @@ fn random_text_inputs() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        cases: 48,
+        // Past failures are kept next to this file; the default location
+        // would be beside the area's main.rs.
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+        ..ProptestConfig::default()
+    })]
     #[test]
     fn proptest_bytes(data in prop::collection::vec(any::<u8>(), 0..800)) {
         damage::check(&data);

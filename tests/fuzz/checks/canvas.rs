@@ -14,7 +14,7 @@ use diegetic::render::MAX_CANVAS_SIDE;
 use diegetic::{Canvas, Color, Insets, RenderError, Size, Ui, WidgetId};
 use diegetic_widgets::{Button, Column, CrossAxisAlignment, Label, ProgressBar};
 
-use crate::common::SPECIAL_F32;
+use super::common::SPECIAL_F32;
 
 #[derive(Debug)]
 enum Step {
@@ -191,7 +191,7 @@ pub fn check(data: &[u8]) {
     let Ok(input) = decode(data) else {
         return;
     };
-    crate::common::debug_input(&input);
+    super::common::debug_input(&input);
     let mut s = scene(input.first);
     let mut raw = Canvas::default();
     let mut buf = Vec::new();

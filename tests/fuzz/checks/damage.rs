@@ -12,7 +12,7 @@ pub fn check(data: &[u8]) {
     let mut prev: Option<(u32, u32, Vec<u8>)> = None;
     let mut step = 0;
     // Two renders per step: fewer steps than `events` keeps inputs fast.
-    crate::events::drive(data, 48, |ui, _| {
+    super::events::drive(data, 48, |ui, _| {
         step += 1;
         let damage: Vec<PixelRect> = ui.render().to_vec();
         let (w, h) = (ui.canvas().width(), ui.canvas().height());

@@ -23,9 +23,9 @@ use arbitrary::{Result, Unstructured};
 use diegetic::glam::{DMat4, DVec3, Mat4, Quat, Vec2, Vec3, Vec3A};
 use diegetic::{MeshError, MeshSurface, Ray, SurfaceRaycaster};
 
-use crate::common::{half, wild_f32};
+use super::common::{half, wild_f32};
 
-#[path = "../support/point_triangle.rs"]
+#[path = "../../support/point_triangle.rs"]
 mod point_triangle;
 use point_triangle::point_triangle_distance;
 
@@ -180,7 +180,7 @@ pub fn check(data: &[u8]) {
     let Ok(input) = decode(data) else {
         return;
     };
-    crate::common::debug_input(&input);
+    super::common::debug_input(&input);
     let built = MeshSurface::new(&input.positions, &input.uvs, &input.indices);
     let mesh = match (built, expected_error(&input)) {
         (Ok(m), None) => m,

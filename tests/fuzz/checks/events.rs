@@ -28,7 +28,7 @@ use diegetic::{
 use diegetic::render::{ArcPath, PathSide, PathTextOptions, StartOffset};
 use diegetic_widgets::CurvedLabel;
 
-use crate::common::{half, wild_f32};
+use super::common::{half, wild_f32};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Arbitrary)]
 enum Trigger {
@@ -906,7 +906,7 @@ pub fn drive(data: &[u8], max_steps: usize, mut after_step: impl FnMut(&mut Ui, 
         let Ok(op) = step else {
             break;
         };
-        crate::common::debug_input(&(op, run.ui.len()));
+        super::common::debug_input(&(op, run.ui.len()));
         let before = reachable(&run.ui);
         let created_before = shared.borrow().created.len();
         if run.apply_text_step(op, &mut u).is_err() {

@@ -16,7 +16,7 @@ use diegetic::effects::{
 use diegetic::glam::Vec2;
 use diegetic::{Crt, CrtFrame, Size};
 
-use crate::common::{any_f32, wild_f32};
+use super::common::{any_f32, wild_f32};
 
 #[derive(Debug)]
 struct Input {
@@ -92,7 +92,7 @@ fn decode(data: &[u8]) -> Result<Input> {
 
 /// Premultiplied texels from a seed (channels never above alpha).
 fn pixels(seed: u64, w: u32, h: u32) -> Vec<u8> {
-    let mut rng = crate::common::Rng(seed | 1);
+    let mut rng = super::common::Rng(seed | 1);
     let mut px = rng.bytes(w as usize * h as usize * 4);
     for p in px.chunks_exact_mut(4) {
         let a = p[3];
@@ -107,7 +107,7 @@ pub fn check(data: &[u8]) {
     let Ok(input) = decode(data) else {
         return;
     };
-    crate::common::debug_input(&input);
+    super::common::debug_input(&input);
     let (cw, ch) = input.canvas;
     let frame = CrtFrame::new(&input.crt, input.time, Size::new(cw as f32, ch as f32));
     let _ = (frame.time(), frame.effective_time(), frame.is_frozen());

@@ -3,7 +3,7 @@
 //! runner used by the stable `cargo test` side.
 //!
 //! Included with `#[path]` both by the cargo-fuzz targets in `fuzz/` and by
-//! the root tests `tests/fuzz_*.rs`, so there is one copy of every checker.
+//! the stable tests in `tests/fuzz/`, so there is one copy of every checker.
 
 #![allow(dead_code, reason = "each includer uses a subset")]
 

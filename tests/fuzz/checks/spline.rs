@@ -18,7 +18,7 @@ use diegetic::spline::{
     SplinePoint, TangentMode,
 };
 
-use crate::common::{half, wild_f32};
+use super::common::{half, wild_f32};
 
 /// Most points per spline.
 const MAX_POINTS: usize = 24;

@@ -14,7 +14,7 @@ use arbitrary::{Result, Unstructured};
 use diegetic::render::{MAX_CANVAS_SIDE, PaintScratch};
 use diegetic::{Canvas, Color, ImageData, ImageQuality, PixelRect, Rect, RenderError, TextSystem};
 
-use crate::common::wild_f32;
+use super::common::wild_f32;
 
 const PNG_SIGNATURE: [u8; 8] = [0x89, b'P', b'N', b'G', 0x0d, 0x0a, 0x1a, 0x0a];
 /// Canvas the images are drawn into, texels.
@@ -52,7 +52,7 @@ fn side(u: &mut Unstructured<'_>) -> Result<u32> {
 }
 
 fn coord(u: &mut Unstructured<'_>, lo: i32, hi: i32) -> Result<f32> {
-    let v = crate::common::half(u, lo, hi)?;
+    let v = super::common::half(u, lo, hi)?;
     wild_f32(u, v)
 }
 
@@ -158,7 +158,7 @@ pub fn check(data: &[u8]) {
     let Ok(input) = decode(data) else {
         return;
     };
-    crate::common::debug_input(&input);
+    super::common::debug_input(&input);
     let (w, h, len) = (input.width, input.height, input.len);
     let pre = ImageData::from_premultiplied(w, h, input.bytes.clone());
     expect_result(w, h, len, &pre);

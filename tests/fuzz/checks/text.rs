@@ -17,7 +17,7 @@ use diegetic::render::{
 };
 use diegetic::{CachedText, Canvas, Color, FontId, Painter, TextAlign, TextStyle, TextSystem};
 
-use crate::common::{SPECIAL_F32, any_f32};
+use super::common::{SPECIAL_F32, any_f32};
 
 /// Longest text built, in chars (the "100k characters").
 const MAX_CHARS: usize = 100_000;
@@ -220,7 +220,7 @@ pub fn check(data: &[u8]) {
     let Ok(input) = decode(data) else {
         return;
     };
-    crate::common::debug_input(&(&input.style, &input.widths, input.text.len()));
+    super::common::debug_input(&(&input.style, &input.widths, input.text.len()));
     // Parsing the embedded font costs far more than a layout: keep one per
     // thread (its glyph cache bounded).
     thread_local! {
