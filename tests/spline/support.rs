@@ -1,6 +1,4 @@
-//! Shared builders and brute-force oracles for the spline tests.
-
-#![allow(dead_code, reason = "each includer uses a subset")]
+//! Builders and brute-force oracles shared by the spline tests.
 
 use diegetic::glam::{DVec3, Vec2, Vec3};
 use diegetic::spline::{

@@ -2,14 +2,13 @@
 //! 10⁶-chord polyline, the inverse by re-measuring, nearest point against
 //! dense sampling.
 
-mod spline_support;
-
+use crate::support::{
+    KINDS, Kind, brute_nearest, extras2, extras3, points2, points3, reference_distance,
+};
 use diegetic::glam::{Vec2, Vec3};
 use diegetic::spline::{Spline, SplinePoint};
 use proptest::prelude::*;
-use spline_support::{
-    KINDS, Kind, brute_nearest, extras2, extras3, points2, points3, reference_distance,
-};
+use proptest::test_runner::FileFailurePersistence;
 
 fn check_length<P: SplinePoint>(s: &Spline<P>, kind: Kind) {
     let n = s.segments().len() as f64;
@@ -75,7 +74,13 @@ fn check_nearest<P: SplinePoint>(s: &Spline<P>, kind: Kind, queries: &[P]) {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        cases: 24,
+        // Past failures are kept next to this file; the default location
+        // would be beside the area's main.rs.
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn length_matches_polyline_2d(points in points2(8)) {
@@ -220,7 +225,13 @@ fn dense_polygon(s: &Spline<Vec2>) -> Vec<Vec2> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        cases: 24,
+        // Past failures are kept next to this file; the default location
+        // would be beside the area's main.rs.
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn winding_number_matches_dense_polygon(
@@ -375,7 +386,13 @@ fn brute_ray(s: &Spline<Vec3>, o: Vec3, d: Vec3, per: usize) -> f64 {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 32, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        cases: 32,
+        // Past failures are kept next to this file; the default location
+        // would be beside the area's main.rs.
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn closest_to_ray_is_the_global_minimum(

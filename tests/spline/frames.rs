@@ -2,12 +2,11 @@
 //! tangent, defined on straight stretches, seams closed on loops, roll per
 //! knot.
 
-mod spline_support;
-
+use crate::support::points3;
 use diegetic::glam::Vec3;
 use diegetic::spline::{CatmullRom, Closure, Frame, Spline};
 use proptest::prelude::*;
-use spline_support::points3;
+use proptest::test_runner::FileFailurePersistence;
 
 fn check_basis(f: &Frame) {
     for v in [f.tangent, f.normal, f.binormal] {
@@ -21,7 +20,13 @@ fn check_basis(f: &Frame) {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 32, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        cases: 32,
+        // Past failures are kept next to this file; the default location
+        // would be beside the area's main.rs.
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn frames_are_orthonormal_and_do_not_twist(points in points3(7)) {

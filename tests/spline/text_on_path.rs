@@ -3,7 +3,7 @@
 //! paths, hidden overflow, anchors and sides; and a golden image of rotated
 //! glyphs drawn from outlines next to upright text.
 //!
-//! Bless the golden image with `DIEGETIC_BLESS=1 cargo test --test render_text_on_path`.
+//! Bless the golden image with `DIEGETIC_BLESS=1 cargo test --test spline text_on_path`.
 
 use std::f32::consts::{PI, TAU};
 
@@ -663,11 +663,18 @@ fn outline_glyphs_match_the_upright_bitmap_at_0_and_90_degrees() {
 mod props {
     use super::*;
     use proptest::prelude::*;
+    use proptest::test_runner::FileFailurePersistence;
 
     const WORDS: [&str; 5] = ["dial", "AVAWAY To", "curved caption", "ij.,;:!", "Wg 0123"];
 
     proptest! {
-        #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
+        #![proptest_config(ProptestConfig {
+            cases: 96,
+            // Past failures are kept next to this file; the default location
+            // would be beside the area's main.rs.
+            failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+            ..ProptestConfig::default()
+        })]
 
         /// On any arc, every shown glyph sits on the circle (±0.5 texel),
         /// in reading order, inside an open arc, and stretch spans exactly

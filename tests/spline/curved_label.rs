@@ -3,7 +3,7 @@
 //! to assistive technology, and every step repaints exactly like a full
 //! repaint.
 
-mod a11y_support;
+use crate::a11y_support;
 
 use std::f32::consts::PI;
 

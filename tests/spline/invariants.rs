@@ -2,14 +2,13 @@
 //! API and the f64 Bezier path), the continuity every construction claims
 //! at every joint, Figure 8's observation about F″, and bad input.
 
-mod spline_support;
-
+use crate::support::{Continuity, KINDS, Kind, extras2, extras3, points2, points3, scale};
 use diegetic::glam::{DVec3, Vec2, Vec3};
 use diegetic::spline::{
     BezierKnot, CatmullRom, Closure, CubicBezier, Spline, SplineError, SplinePoint, TangentMode,
 };
 use proptest::prelude::*;
-use spline_support::{Continuity, KINDS, Kind, extras2, extras3, points2, points3, scale};
+use proptest::test_runner::FileFailurePersistence;
 
 /// Derivative and second derivative of the f32 API match central
 /// differences of the level below within 1e-3 (relative). The five-point
@@ -103,7 +102,13 @@ fn check_joints<P: SplinePoint>(s: &Spline<P>, kind: Kind) {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        cases: 64,
+        // Past failures are kept next to this file; the default location
+        // would be beside the area's main.rs.
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn derivatives_and_joints_2d(points in points2(10)) {
