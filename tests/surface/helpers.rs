@@ -8,6 +8,7 @@ use diegetic::glam::{Vec2, Vec3};
 use diegetic::surface::{UvIndex, triangle_barycentric, triangle_hit, triangle_point};
 use diegetic::{MeshError, MeshSurface, Ray, SurfaceHit, SurfaceRaycaster};
 use proptest::prelude::*;
+use proptest::test_runner::FileFailurePersistence;
 
 fn vec3(range: f32) -> impl Strategy<Value = Vec3> {
     (-range..range, -range..range, -range..range).prop_map(|(x, y, z)| Vec3::new(x, y, z))
@@ -33,7 +34,13 @@ fn assert_same(a: &SurfaceHit, b: &SurfaceHit) -> Result<(), TestCaseError> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        cases: 400,
+        // Past failures are kept next to this file; the default location
+        // would be beside the area's main.rs.
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn triangle_hit_agrees_with_mesh_surface(

@@ -7,7 +7,7 @@
 //! it; through a `Panel` it drags past the edge (also with `dpdu`/`dpdv` left
 //! at zero, through the locate-derived frame) and anchors widgets in 3D.
 
-mod panel_support;
+use crate::panel_support;
 
 use diegetic::glam::{Mat4, Vec2, Vec3};
 use diegetic::panel::{Contact, Panel};

@@ -6,9 +6,7 @@
 use diegetic::glam::{Mat4, Quat, Vec2, Vec3};
 use diegetic::{MeshSurface, Ray, SurfaceRaycaster};
 
-#[path = "support/point_triangle.rs"]
-mod point_triangle;
-use point_triangle::point_triangle_distance;
+use crate::point_triangle::point_triangle_distance;
 
 /// xorshift64*: deterministic, dependency-free.
 struct Rng(u64);
