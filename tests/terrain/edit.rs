@@ -2,14 +2,13 @@
 //! the splat mask, and hit testing on the road against the spline's
 //! nearest-point query.
 
-mod terrain_support;
-
+use crate::support::{bad_triangles, conformity, spline, terrain};
 use diegetic::Ray;
 use diegetic::glam::{Vec2, Vec3};
 use diegetic::spline::Spline;
 use diegetic::terrain::{Banking, EditMode, Road, RoadError, RoadStyle, Terrain, TerrainEdit};
 use proptest::prelude::*;
-use terrain_support::{bad_triangles, conformity, spline, terrain};
+use proptest::test_runner::FileFailurePersistence;
 
 fn gentle(pts: &[(f32, f32)]) -> Spline<Vec2> {
     spline(pts, 63.0, 12.0)
@@ -31,7 +30,13 @@ fn overlaps_itself(road: &Road, field: &impl Terrain) -> bool {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: std::env::var("TERRAIN_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(16), ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        cases: std::env::var("TERRAIN_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(16),
+        // Past failures are kept next to this file; the default location
+        // would be beside the area's main.rs.
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+        ..ProptestConfig::default()
+    })]
 
     /// After flattening, a coarse road (2 quads across, sections up to 20
     /// units apart) with no lift lies on the edited terrain within its 3 cm

@@ -1,7 +1,5 @@
 //! Random terrains, splines and the road checks shared by the terrain tests.
 
-#![allow(dead_code, reason = "each includer uses a subset")]
-
 use diegetic::glam::{Vec2, Vec3};
 use diegetic::spline::Spline;
 use diegetic::terrain::{HeightField, RoadMesh, Terrain};

@@ -1,13 +1,12 @@
 //! Roads on terrain: conformity, triangle orientation, UVs and alpha, over
 //! random terrains and splines; tight bends; bad input.
 
-mod terrain_support;
-
+use crate::support::{bad_triangles, conformity, spline, terrain};
 use diegetic::glam::Vec2;
 use diegetic::spline::Spline;
 use diegetic::terrain::{Banking, Road, RoadError, RoadMesh, RoadStyle, Terrain, Width};
 use proptest::prelude::*;
-use terrain_support::{bad_triangles, conformity, spline, terrain};
+use proptest::test_runner::FileFailurePersistence;
 
 /// The road's centre polyline length (3D, draped like the mesh) from the
 /// start to `s`, by dense sampling (1 cm).
@@ -86,7 +85,13 @@ fn points_strategy() -> impl Strategy<Value = Vec<(f32, f32)>> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        cases: 24,
+        // Past failures are kept next to this file; the default location
+        // would be beside the area's main.rs.
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn draped_roads_conform_face_up_and_map_uvs_by_length(

@@ -5,6 +5,7 @@ use diegetic::glam::{Vec2, Vec3};
 use diegetic::terrain::{HeightField, Terrain, TerrainError};
 use diegetic::{Ray, SurfaceRaycaster};
 use proptest::prelude::*;
+use proptest::test_runner::FileFailurePersistence;
 
 fn field(columns: u32, rows: u32, spacing: f32, seed: u64) -> HeightField {
     let mut s = seed | 1;
@@ -212,7 +213,13 @@ fn march(f: &HeightField, ray: &Ray, t_max: f32) -> Option<f32> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        cases: 256,
+        // Past failures are kept next to this file; the default location
+        // would be beside the area's main.rs.
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+        ..ProptestConfig::default()
+    })]
 
     /// Exact casts agree with the marcher on hit/miss and position within
     /// 1e-3 × the cell size. Rays whose crossing is too shallow for the
