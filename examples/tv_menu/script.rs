@@ -1,5 +1,5 @@
 //! The scripted session of the `tv_menu` example, shared with its test
-//! (`tests/example_tv_menu.rs`): a game menu on a bulged CRT screen, driven
+//! (`tests/examples/tv_menu.rs`): a game menu on a bulged CRT screen, driven
 //! only by 3D rays from a camera, through the CRT effect.
 
 use std::error::Error;
@@ -13,9 +13,11 @@ use diegetic::{
 };
 use diegetic_widgets::{Dropdown, Slider};
 
-use crate::menu::{CANVAS, Menu, build_menu};
-use crate::scene;
-use crate::view::{self, Camera, Marker, Material, Object, Texture};
+// `super::`, not `crate::`: the tests include this file as a module of their
+// own (`tests/examples/`), beside the modules it names.
+use super::menu::{CANVAS, Menu, build_menu};
+use super::scene;
+use super::view::{self, Camera, Marker, Material, Object, Texture};
 
 /// One step of the script, as printed by the example.
 pub struct Step {

@@ -1,5 +1,5 @@
 //! The scripted session of the `vr_panel` example, shared with its test
-//! (`tests/example_vr_panel.rs`): a curved settings panel around a VR user,
+//! (`tests/examples/vr_panel.rs`): a curved settings panel around a VR user,
 //! two hand lasers dragging their own sliders at the same time (one past the
 //! panel's edge), then a gaze pointer dwell-clicking a button, then the
 //! right hand clicking the caption that curves over the master-level dial
@@ -17,10 +17,12 @@ use diegetic_widgets::{
     Button, Column, CrossAxisAlignment, CurvedLabel, Label, Row, Slider, Theme,
 };
 
-use crate::gauge::{self, Gauge};
-use crate::keyboard::{self, Tray, Typing};
-use crate::scene;
-use crate::view::{self, Camera, Marker, Material, Object, Texture};
+// `super::`, not `crate::`: the tests include this file as a module of their
+// own (`tests/examples/`), beside the modules it names.
+use super::gauge::{self, Gauge};
+use super::keyboard::{self, Tray, Typing};
+use super::scene;
+use super::view::{self, Camera, Marker, Material, Object, Texture};
 
 /// Where the music slider starts and where the left hand drags it.
 pub const MUSIC_START: f32 = 0.6;

@@ -2,14 +2,14 @@
 //! checks that the rays did what the script says: every step landed on the
 //! widget it aimed at, through the CRT warp on the bulged screen.
 
-#[path = "../examples/common/menu.rs"]
+#[path = "../../examples/common/menu.rs"]
 mod menu;
-#[path = "../examples/tv_menu/scene.rs"]
+#[path = "../../examples/tv_menu/scene.rs"]
 mod scene;
-#[path = "../examples/tv_menu/script.rs"]
+#[path = "../../examples/tv_menu/script.rs"]
 mod script;
-#[path = "../examples/common/view.rs"]
-mod view;
+// The scripts name it as `super::view`.
+use crate::view;
 
 #[test]
 fn the_scripted_tv_session_emits_the_expected_actions() {

@@ -4,21 +4,16 @@
 //! button exactly once while it keeps resting there, and a hand ray at a
 //! glyph of the caption curving over the dial clicks that caption.
 
-#[path = "../examples/vr_panel/gauge.rs"]
+#[path = "../../examples/vr_panel/gauge.rs"]
 mod gauge;
-#[path = "../examples/vr_panel/keyboard.rs"]
+#[path = "../../examples/vr_panel/keyboard.rs"]
 mod keyboard;
-#[path = "../examples/vr_panel/scene.rs"]
+#[path = "../../examples/vr_panel/scene.rs"]
 mod scene;
-#[path = "../examples/vr_panel/script.rs"]
+#[path = "../../examples/vr_panel/script.rs"]
 mod script;
-// Shared with tv_menu, which also aims rays from its camera (`Camera::ray_to`).
-#[allow(
-    dead_code,
-    reason = "shared with other binaries; this one uses a subset"
-)]
-#[path = "../examples/common/view.rs"]
-mod view;
+// The scripts name it as `super::view`.
+use crate::view;
 
 use diegetic::{Action, Contact, PointerId};
 
