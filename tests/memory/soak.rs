@@ -12,63 +12,39 @@
 //! sampled at a fixed event interval and must plateau: the second half of
 //! the run grows by less than 1 % of the peak.
 //!
-//! `cargo test --test soak` runs a short version with small cache limits
+//! `cargo test --test memory soak` runs a short version with small cache limits
 //! (so the caches fill and evict within it). The long version,
-//! `cargo test --release --test soak -- --ignored --nocapture`, runs
+//! `cargo test --release --test memory soak -- --ignored --nocapture`, runs
 //! `DIEGETIC_SOAK_EVENTS` (default 1,000,000) events per UI with the default
 //! limits and prints the heap samples and the per-event time of the first
 //! and last 10 % (reported, not asserted: timing is never asserted in tests).
 
-#[path = "a11y_support/mod.rs"]
-mod a11y_support;
-#[allow(
-    dead_code,
-    reason = "shared with other binaries; this one uses a subset"
-)]
-#[path = "../examples/vr_panel/gauge.rs"]
+#[allow(dead_code, reason = "shared with the examples; the soak uses a subset")]
+#[path = "../../examples/vr_panel/gauge.rs"]
 mod gauge;
-#[path = "support/heap_counter.rs"]
-mod heap_counter;
-#[allow(
-    dead_code,
-    reason = "shared with other binaries; this one uses a subset"
-)]
-#[path = "../examples/vr_panel/keyboard.rs"]
+#[allow(dead_code, reason = "shared with the examples; the soak uses a subset")]
+#[path = "../../examples/vr_panel/keyboard.rs"]
 mod keyboard;
-#[allow(
-    dead_code,
-    reason = "shared with other binaries; this one uses a subset"
-)]
-#[path = "../examples/common/menu.rs"]
+#[allow(dead_code, reason = "shared with the examples; the soak uses a subset")]
+#[path = "../../examples/common/menu.rs"]
 mod menu;
-#[allow(
-    dead_code,
-    reason = "shared with other binaries; this one uses a subset"
-)]
-#[path = "../examples/vr_panel/scene.rs"]
+#[allow(dead_code, reason = "shared with the examples; the soak uses a subset")]
+#[path = "../../examples/vr_panel/scene.rs"]
 mod scene;
-#[allow(
-    dead_code,
-    reason = "shared with other binaries; this one uses a subset"
-)]
-#[path = "../examples/vr_panel/script.rs"]
+#[allow(dead_code, reason = "shared with the examples; the soak uses a subset")]
+#[path = "../../examples/vr_panel/script.rs"]
 mod script;
-#[allow(
-    dead_code,
-    reason = "shared with other binaries; this one uses a subset"
-)]
-#[path = "../examples/tv_menu/scene.rs"]
+#[allow(dead_code, reason = "shared with the examples; the soak uses a subset")]
+#[path = "../../examples/tv_menu/scene.rs"]
 mod tv_scene;
-#[allow(
-    dead_code,
-    reason = "shared with other binaries; this one uses a subset"
-)]
-#[path = "../examples/common/view.rs"]
+#[allow(dead_code, reason = "shared with the examples; the soak uses a subset")]
+#[path = "../../examples/common/view.rs"]
 mod view;
 
 use std::time::{Duration, Instant};
 
-use a11y_support::Screen;
+use crate::a11y_support::Screen;
+use crate::heap_counter;
 use diegetic::glam::{Mat4, Vec2, Vec3};
 use diegetic::render::CacheLimits;
 use diegetic::{

@@ -5,9 +5,6 @@
 
 #![allow(clippy::unwrap_used, reason = "tests fail loudly on purpose")]
 
-#[path = "support/heap_counter.rs"]
-mod heap_counter;
-
 use std::f32::consts::PI;
 
 use diegetic::glam::Vec2;
@@ -17,6 +14,8 @@ use diegetic::{
     TextStyle, TextSystem, Ui, Widget, WidgetId,
 };
 use diegetic_widgets::{Column, CurvedLabel, Label};
+
+use crate::heap_counter;
 
 /// Text in several scripts the default font covers, so every character is
 /// a distinct glyph.

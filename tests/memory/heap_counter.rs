@@ -1,6 +1,5 @@
-//! A byte-counting global allocator for the soak test: include it with
-//! `#[path = "support/heap_counter.rs"] mod heap_counter;` and it becomes the
-//! binary's `#[global_allocator]`.
+//! A byte-counting global allocator for the memory tests: declared once in
+//! `main.rs`, it is the binary's `#[global_allocator]`.
 //!
 //! Counts are per thread (live bytes = allocated − freed on this thread), so
 //! tests running in parallel do not disturb each other's measurement.
