@@ -623,8 +623,8 @@ fn check(world: &mut World, previous: &[u8], step: usize) -> Result<(), TestCase
 proptest! {
     #![proptest_config(ProptestConfig {
         cases: 500,
-        // Past failures are kept next to this file; the default location
-        // would be beside the area's main.rs.
+        // Past failures are kept next to this file; by default proptest
+        // would keep them in tests/proptest-regressions/, apart from it.
         failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
         ..ProptestConfig::default()
     })]

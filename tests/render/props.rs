@@ -199,8 +199,8 @@ const BG: Color = Color::rgb(20, 22, 28);
 proptest! {
     #![proptest_config(ProptestConfig {
         cases: 500,
-        // Past failures are kept next to this file; the default location
-        // would be beside the area's main.rs.
+        // Past failures are kept next to this file; by default proptest
+        // would keep them in tests/proptest-regressions/, apart from it.
         failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
         ..ProptestConfig::default()
     })]

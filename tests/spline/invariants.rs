@@ -104,8 +104,8 @@ fn check_joints<P: SplinePoint>(s: &Spline<P>, kind: Kind) {
 proptest! {
     #![proptest_config(ProptestConfig {
         cases: 64,
-        // Past failures are kept next to this file; the default location
-        // would be beside the area's main.rs.
+        // Past failures are kept next to this file; by default proptest
+        // would keep them in tests/proptest-regressions/, apart from it.
         failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
         ..ProptestConfig::default()
     })]

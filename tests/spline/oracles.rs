@@ -76,8 +76,8 @@ fn check_nearest<P: SplinePoint>(s: &Spline<P>, kind: Kind, queries: &[P]) {
 proptest! {
     #![proptest_config(ProptestConfig {
         cases: 24,
-        // Past failures are kept next to this file; the default location
-        // would be beside the area's main.rs.
+        // Past failures are kept next to this file; by default proptest
+        // would keep them in tests/proptest-regressions/, apart from it.
         failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
         ..ProptestConfig::default()
     })]
@@ -227,8 +227,8 @@ fn dense_polygon(s: &Spline<Vec2>) -> Vec<Vec2> {
 proptest! {
     #![proptest_config(ProptestConfig {
         cases: 24,
-        // Past failures are kept next to this file; the default location
-        // would be beside the area's main.rs.
+        // Past failures are kept next to this file; by default proptest
+        // would keep them in tests/proptest-regressions/, apart from it.
         failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
         ..ProptestConfig::default()
     })]
@@ -388,8 +388,8 @@ fn brute_ray(s: &Spline<Vec3>, o: Vec3, d: Vec3, per: usize) -> f64 {
 proptest! {
     #![proptest_config(ProptestConfig {
         cases: 32,
-        // Past failures are kept next to this file; the default location
-        // would be beside the area's main.rs.
+        // Past failures are kept next to this file; by default proptest
+        // would keep them in tests/proptest-regressions/, apart from it.
         failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
         ..ProptestConfig::default()
     })]

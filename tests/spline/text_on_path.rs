@@ -670,8 +670,8 @@ mod props {
     proptest! {
         #![proptest_config(ProptestConfig {
             cases: 96,
-            // Past failures are kept next to this file; the default location
-            // would be beside the area's main.rs.
+            // Past failures are kept next to this file; by default proptest
+            // would keep them in tests/proptest-regressions/, apart from it.
             failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
             ..ProptestConfig::default()
         })]

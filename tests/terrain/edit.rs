@@ -32,8 +32,8 @@ fn overlaps_itself(road: &Road, field: &impl Terrain) -> bool {
 proptest! {
     #![proptest_config(ProptestConfig {
         cases: std::env::var("TERRAIN_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(16),
-        // Past failures are kept next to this file; the default location
-        // would be beside the area's main.rs.
+        // Past failures are kept next to this file; by default proptest
+        // would keep them in tests/proptest-regressions/, apart from it.
         failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
         ..ProptestConfig::default()
     })]
