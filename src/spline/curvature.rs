@@ -3,7 +3,8 @@
 use glam::{DVec3, Vec2};
 
 use super::bezier::CubicBezier;
-use super::curve::{Loc, Spline, segment_size};
+use super::curve::Spline;
+use super::segment::{Loc, segment_size};
 
 /// Signed curvature of a 2D segment (z ignored) at `x`, with the zero-speed
 /// fallback of [`Spline::curvature`].

@@ -3,11 +3,12 @@
 
 use glam::DVec3;
 
-use super::arc_length::ArcTable;
+use super::arc_table::ArcTable;
 use super::bezier::CubicBezier;
 use super::error::SplineError;
-use super::nearest::SegmentTree;
 use super::point::SplinePoint;
+use super::segment::{Loc, segment_size};
+use super::segment_tree::SegmentTree;
 
 /// Whether a curve's end joins its start.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -47,13 +48,6 @@ pub struct Spline<P> {
     pub(crate) tree: SegmentTree,
     pub(crate) table: ArcTable,
     closed: bool,
-}
-
-/// A position on the spline as (segment index, local Bezier parameter in f64).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Loc {
-    pub seg: usize,
-    pub x: f64,
 }
 
 impl<P: SplinePoint> Spline<P> {
@@ -235,12 +229,6 @@ impl<P: SplinePoint> Spline<P> {
         }
         DVec3::X
     }
-}
-
-/// The segment's size: largest control-point offset from `p0` (0 for a point).
-pub(crate) fn segment_size(b: &CubicBezier<DVec3>) -> f64 {
-    let (lo, hi) = b.control_bounds();
-    (hi - lo).max_element()
 }
 
 /// Unit tangent of one segment at `x`, or `None` if the segment is a point.

@@ -5,7 +5,8 @@
 
 use glam::{DQuat, DVec3, Vec3};
 
-use super::curve::{Loc, Spline};
+use super::curve::Spline;
+use super::segment::Loc;
 
 /// One frame along a spline: an orthonormal right-handed basis
 /// (`binormal = tangent × normal`) at a point, in world space.

@@ -48,6 +48,7 @@
 //! or wrap, and finite queries on a built spline never return NaN.
 
 mod arc_length;
+mod arc_table;
 mod bezier;
 mod bezier_path;
 mod catmull_rom;
@@ -62,6 +63,8 @@ mod interpolate;
 mod nearest;
 mod point;
 mod ray;
+mod segment;
+mod segment_tree;
 mod winding;
 
 pub use arc_length::{DistanceSamples, MAX_SAMPLES};

@@ -6,8 +6,9 @@
 use glam::DVec3;
 
 use super::bezier::CubicBezier;
-use super::curve::{Loc, Spline};
+use super::curve::Spline;
 use super::point::SplinePoint;
+use super::segment::{Loc, segment_size};
 
 /// Pieces are subdivided until their control polygon is within this
 /// fraction of the segment's size from their chord; the curve then stays
@@ -30,38 +31,6 @@ const STACK: usize = 48;
 
 /// Stack for the tree walk: two entries per level, at most 64 levels.
 const TREE_STACK: usize = 130;
-
-/// Control-point boxes over ranges of consecutive segments: level 0 holds
-/// one box per segment, level `k + 1` the union of pairs of level `k`, up to
-/// a single root. Consecutive segments are close in space, so this implicit
-/// tree culls like a bounding volume hierarchy at no build cost.
-#[derive(Clone, Debug)]
-pub(crate) struct SegmentTree {
-    pub(crate) levels: Vec<Vec<(DVec3, DVec3)>>,
-}
-
-impl SegmentTree {
-    pub(crate) fn new(segments: &[CubicBezier<DVec3>]) -> Self {
-        let mut levels = vec![
-            segments
-                .iter()
-                .map(CubicBezier::control_bounds)
-                .collect::<Vec<_>>(),
-        ];
-        while levels[levels.len() - 1].len() > 1 {
-            let below = &levels[levels.len() - 1];
-            let up = below
-                .chunks(2)
-                .map(|c| {
-                    c.iter()
-                        .fold((c[0].0, c[0].1), |(lo, hi), b| (lo.min(b.0), hi.max(b.1)))
-                })
-                .collect();
-            levels.push(up);
-        }
-        Self { levels }
-    }
-}
 
 /// The answer of [`Spline::nearest`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -194,7 +163,7 @@ fn chord_speed(piece: &CubicBezier<DVec3>) -> Option<f64> {
 /// minimum), or it is flat to within rounding and never moves backward
 /// along its chord (one minimum up to rounding).
 fn segment_nearest(b: &CubicBezier<DVec3>, q: DVec3, best_d2: &mut f64, best_x: &mut Option<f64>) {
-    let flat_tol = FLAT_REL * super::curve::segment_size(b);
+    let flat_tol = FLAT_REL * segment_size(b);
     let mut stack = [(*b, 0.0f64, 1.0f64); STACK];
     let mut len = 1;
     let mut budget = BUDGET;

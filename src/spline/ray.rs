@@ -5,7 +5,8 @@
 use glam::{DVec3, Vec3};
 
 use super::bezier::CubicBezier;
-use super::curve::{Loc, Spline, segment_size};
+use super::curve::Spline;
+use super::segment::{Loc, segment_size};
 
 /// Pieces are subdivided until their control points lie within this
 /// fraction of the segment's size of their centre.

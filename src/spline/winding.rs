@@ -71,7 +71,7 @@ impl Spline<Vec2> {
             );
             // Without the size floor a point-like segment sitting on q
             // would split into 2²⁰ pieces that all contain q.
-            let tiny = 1e-7 * super::curve::segment_size(b);
+            let tiny = 1e-7 * super::segment::segment_size(b);
             w += crossings(&b2, q, 0, tiny);
         }
         if !self.is_closed() {

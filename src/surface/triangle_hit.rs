@@ -5,8 +5,18 @@
 
 use glam::{Vec2, Vec3};
 
-use super::mesh::is_degenerate;
 use super::{Ray, SurfaceHit, SurfacePoint};
+
+/// Degenerate triangles (repeated or collinear vertices, or non-finite) never
+/// hit. "Collinear" means the sine of the angle between the two edges from
+/// `a` is below 1e-6: below that, f32 cannot tell the triangle from a line.
+pub(crate) fn is_degenerate(a: Vec3, b: Vec3, c: Vec3) -> bool {
+    let e1 = b - a;
+    let e2 = c - a;
+    let cross = e1.cross(e2).length();
+    let scale = e1.length() * e2.length();
+    !(cross > 1e-6 * scale) || !cross.is_finite() || !scale.is_finite()
+}
 
 /// The tangent frame `(dpdu, dpdv)` of a triangle with edges `e1 = b − a`,
 /// `e2 = c − a` (any space) and UV edges `d1 = uv_b − uv_a`, `d2 = uv_c − uv_a`:

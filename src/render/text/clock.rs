@@ -9,9 +9,7 @@
 //! Clock rather than strict LRU: a hit only sets a bit, no list is relinked.
 
 use std::collections::HashMap;
-use std::hash::{BuildHasherDefault, Hash};
-
-use super::glyph_cache::FxHasher;
+use std::hash::{BuildHasherDefault, Hash, Hasher};
 
 struct Entry<K, V> {
     key: K,
@@ -28,6 +26,31 @@ pub(crate) struct ClockCache<K, V> {
     budget: usize,
     max_entries: usize,
     evictions: u64,
+}
+
+/// A tiny multiplicative hasher (FxHash): the keys are small integers we
+/// create ourselves, so DoS-resistant SipHash buys nothing here.
+#[derive(Default)]
+struct FxHasher(u64);
+
+impl Hasher for FxHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(u64::from(b));
+        }
+    }
+    fn write_u64(&mut self, v: u64) {
+        self.0 = (self.0.rotate_left(5) ^ v).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+    fn write_u32(&mut self, v: u32) {
+        self.write_u64(u64::from(v));
+    }
+    fn write_u16(&mut self, v: u16) {
+        self.write_u64(u64::from(v));
+    }
 }
 
 /// The map stores entry indices as `u32`; limits above this many entries are

@@ -1,36 +1,9 @@
 //! Rasterized glyph coverage, cached per (font, glyph, size) so unchanged text
 //! is never rasterized twice.
 
-use std::hash::Hasher;
-
 use super::FontId;
 use super::clock::ClockCache;
 use crate::render::CacheLimits;
-
-/// A tiny multiplicative hasher (FxHash): the keys are small integers we
-/// create ourselves, so DoS-resistant SipHash buys nothing here.
-#[derive(Default)]
-pub(crate) struct FxHasher(u64);
-
-impl Hasher for FxHasher {
-    fn finish(&self) -> u64 {
-        self.0
-    }
-    fn write(&mut self, bytes: &[u8]) {
-        for &b in bytes {
-            self.write_u64(u64::from(b));
-        }
-    }
-    fn write_u64(&mut self, v: u64) {
-        self.0 = (self.0.rotate_left(5) ^ v).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
-    }
-    fn write_u32(&mut self, v: u32) {
-        self.write_u64(u64::from(v));
-    }
-    fn write_u16(&mut self, v: u16) {
-        self.write_u64(u64::from(v));
-    }
-}
 
 /// Cache key: glyph origins are snapped to whole texels, so no subpixel bucket.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

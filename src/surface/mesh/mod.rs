@@ -10,10 +10,10 @@ mod validate;
 use glam::{Mat4, Vec2, Vec3};
 
 use super::placement::{self, Placement};
+use super::triangle_hit::is_degenerate;
 use super::{HitFaces, MeshError, Ray, SurfaceHit, SurfacePoint, SurfaceRaycaster};
 use crate::surface::triangle_hit::uv_frame;
 use bvh::MeshBvh;
-pub(crate) use triangle::is_degenerate;
 pub use uv_index::{UvIndex, UvLocation};
 
 /// A UV-mapped triangle mesh that can be ray cast (through a 4-wide BVH built

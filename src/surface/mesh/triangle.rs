@@ -126,14 +126,3 @@ impl RtTri {
         Some(TriHit { t, u, v, front })
     }
 }
-
-/// Degenerate triangles (repeated or collinear vertices, or non-finite) never
-/// hit. "Collinear" means the sine of the angle between the two edges from
-/// `a` is below 1e-6: below that, f32 cannot tell the triangle from a line.
-pub(crate) fn is_degenerate(a: Vec3, b: Vec3, c: Vec3) -> bool {
-    let e1 = b - a;
-    let e2 = c - a;
-    let cross = e1.cross(e2).length();
-    let scale = e1.length() * e2.length();
-    !(cross > 1e-6 * scale) || !cross.is_finite() || !scale.is_finite()
-}

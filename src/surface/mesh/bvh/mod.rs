@@ -34,8 +34,9 @@ use obvhs::aabb::Aabb;
 use obvhs::ploc::{PlocBuilder, PlocSearchDistance, SortPrecision};
 use smallvec::SmallVec;
 
-use super::triangle::{RtTri, TriHit, is_degenerate};
+use super::triangle::{RtTri, TriHit};
 use crate::surface::closest_point;
+use crate::surface::triangle_hit::is_degenerate;
 use wide::{Box3, Child, EMPTY, INNER, Lanes, Node4, Wide, widen};
 
 /// Traversal stack entries kept on the call stack. The stack grows by at
