@@ -260,12 +260,12 @@ pub enum StatusChange {
     Focused(bool),
     /// A popup this widget opened was closed (by an outside press, Escape, the
     /// app or the widget itself); the value is the popup's root id.
-    PopupClosed(crate::WidgetId),
+    PopupClosed(crate::tree::WidgetId),
     /// A descendant of this widget (the value) gained keyboard focus. Sent to
     /// every ancestor of the newly focused widget, nearest first, after the
     /// widget's own `Focused(true)`; scroll views use it to keep the focused
     /// child visible.
-    DescendantFocused(crate::WidgetId),
+    DescendantFocused(crate::tree::WidgetId),
 }
 
 /// Input-method (IME) composition, as a host receives it from the platform

@@ -49,7 +49,7 @@ impl Ui {
     /// bubbling (see [`ImeEvent`](crate::ImeEvent); map winit's
     /// `Ime::Preedit` / `Commit` / `Disabled` one to one). Returns whether a
     /// widget handled it (false when nothing is focused).
-    pub fn ime_event(&mut self, event: &crate::ImeEvent) -> bool {
+    pub fn ime_event(&mut self, event: &crate::input::ImeEvent) -> bool {
         self.core.ime_event(event)
     }
 
@@ -59,7 +59,7 @@ impl Ui {
     /// candidate window (winit's `Window::set_ime_cursor_area`, through
     /// [`Panel::texel_to_world`](crate::Panel::texel_to_world) and the
     /// camera for an in-world panel).
-    pub fn ime_cursor_area(&self) -> Option<crate::Rect> {
+    pub fn ime_cursor_area(&self) -> Option<crate::geom::Rect> {
         self.core.ime_cursor_area()
     }
 

@@ -6,8 +6,9 @@ use super::Ui;
 use crate::geom::{Rect, Size};
 use crate::input::{PointerButton, PointerId, PointerInput};
 use crate::layout::BoxConstraints;
+use crate::render::PixelRect;
+use crate::tree::WidgetId;
 use crate::widget::{LayoutCtx, PaintCtx, Widget};
-use crate::{PixelRect, WidgetId};
 
 type Seen = (WidgetId, Rect, bool, bool, bool);
 
@@ -123,7 +124,7 @@ fn moved_removed_and_closed_rects_are_damaged() {
         .open_popup(
             None,
             leaf(5.0, 5.0),
-            crate::PopupOptions::anchored(Rect::new(1.0, 1.0, 2.0, 2.0)),
+            crate::input::PopupOptions::anchored(Rect::new(1.0, 1.0, 2.0, 2.0)),
         )
         .unwrap_or(root);
     ui.update();

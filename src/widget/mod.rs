@@ -209,8 +209,8 @@ pub trait Widget: Any + Send {
     /// sent to the focused widget and bubbling like text. The default
     /// treats a commit as typed text ([`Widget::on_text`]) and ignores the
     /// rest; a text field shows the composition at its caret.
-    fn on_ime(&mut self, cx: &mut EventCtx<'_>, event: &crate::ImeEvent) {
-        if let crate::ImeEvent::Commit(text) = event {
+    fn on_ime(&mut self, cx: &mut EventCtx<'_>, event: &crate::input::ImeEvent) {
+        if let crate::input::ImeEvent::Commit(text) = event {
             self.on_text(cx, text);
         }
     }
