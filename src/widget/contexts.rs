@@ -136,23 +136,6 @@ impl LayoutCtx<'_> {
             h.set_scroll_offset(offset);
         }
     }
-
-    /// Asks for a repaint of this widget.
-    pub fn request_paint(&mut self) {
-        self.tree.mark(self.id, WidgetFlags::REQUEST_PAINT);
-    }
-
-    /// Asks for one [`Widget::on_anim_frame`] at the next
-    /// [`Ui::advance`](crate::Ui::advance) (e.g. to start an animation a
-    /// property change set up).
-    pub fn request_anim_frame(&mut self) {
-        self.tree.mark(self.id, WidgetFlags::REQUEST_ANIM);
-    }
-
-    /// Whether widgets animate (see [`Motion`]).
-    pub fn motion(&self) -> Motion {
-        self.tree.motion
-    }
 }
 
 /// Given to event handlers ([`Widget::on_pointer`], [`Widget::on_key`], …):
@@ -204,51 +187,12 @@ impl EventCtx<'_> {
         self.handled
     }
 
-    /// Asks for this widget to be repainted.
-    pub fn request_paint(&mut self) {
-        self.tree.mark(self.id, WidgetFlags::REQUEST_PAINT);
-    }
-
-    /// Asks for a repaint of `local` only (texels relative to the widget's
-    /// top-left, cut to its paint bounds), e.g. a caret: the damage is that
-    /// rect, not the whole widget. Only what changed inside `local` may
-    /// differ from the last paint, and the widget's paint bounds must not
-    /// change (request a whole repaint then). Empty or non-finite rects are
-    /// ignored.
-    pub fn request_paint_rect(&mut self, local: Rect) {
-        self.tree.mark_paint_rect(self.id, local);
-    }
-
-    /// Asks for this widget to be laid out (and repainted) again.
-    pub fn request_layout(&mut self) {
-        self.tree.mark(
-            self.id,
-            WidgetFlags::REQUEST_LAYOUT | WidgetFlags::REQUEST_PAINT,
-        );
-    }
-
-    /// Asks for this widget's accessibility node to be rebuilt.
-    pub fn request_accessibility(&mut self) {
-        self.tree.mark(self.id, WidgetFlags::REQUEST_ACCESSIBILITY);
-    }
-
-    /// Asks for one [`Widget::on_anim_frame`] at the next
-    /// [`Ui::advance`](crate::Ui::advance).
-    pub fn request_anim_frame(&mut self) {
-        self.tree.mark(self.id, WidgetFlags::REQUEST_ANIM);
-    }
-
     /// Withdraws this widget's pending animation-frame request (e.g. a caret
     /// that stops blinking on focus loss), so
     /// [`Ui::is_animating`](crate::Ui::is_animating) turns false at once when
     /// nothing else animates.
     pub fn cancel_anim_frame(&mut self) {
         self.tree.cancel_anim(self.id);
-    }
-
-    /// Whether widgets animate (see [`Motion`]).
-    pub fn motion(&self) -> Motion {
-        self.tree.motion
     }
 
     /// Routes the current pointer to this widget until it is released or
@@ -559,37 +503,6 @@ impl AnimCtx<'_> {
     pub fn send_text(&mut self, text: &str) {
         self.state.inject_text(text);
     }
-
-    /// Whether widgets animate (see [`Motion`]).
-    pub fn motion(&self) -> Motion {
-        self.tree.motion
-    }
-    /// Asks for the next animation frame (each request gives one).
-    pub fn request_anim_frame(&mut self) {
-        self.tree.mark(self.id, WidgetFlags::REQUEST_ANIM);
-    }
-    /// Asks for a repaint of the whole widget.
-    pub fn request_paint(&mut self) {
-        self.tree.mark(self.id, WidgetFlags::REQUEST_PAINT);
-    }
-    /// Asks for a repaint of `local` only, like
-    /// [`EventCtx::request_paint_rect`] (texels relative to the widget's
-    /// top-left).
-    pub fn request_paint_rect(&mut self, local: Rect) {
-        self.tree.mark_paint_rect(self.id, local);
-    }
-    /// Asks for this widget to be laid out (and repainted) again, e.g. a
-    /// scroll view moving its content.
-    pub fn request_layout(&mut self) {
-        self.tree.mark(
-            self.id,
-            WidgetFlags::REQUEST_LAYOUT | WidgetFlags::REQUEST_PAINT,
-        );
-    }
-    /// Asks for this widget's accessibility node to be rebuilt.
-    pub fn request_accessibility(&mut self) {
-        self.tree.mark(self.id, WidgetFlags::REQUEST_ACCESSIBILITY);
-    }
 }
 
 /// Given to [`Widget::accessibility`]; the accessibility pass fills it out.
@@ -605,6 +518,65 @@ impl AccessCtx<'_> {
         self.tree.children(self.id)
     }
 }
+
+/// The requests a widget makes about itself, written once for every context
+/// that may make them: each sets a `REQUEST_*` flag on the widget, merged up
+/// the tree and cleared by the pass that owns it.
+macro_rules! paint_and_anim_requests {
+    ($($ctx:ident),+) => {$(
+        impl $ctx<'_> {
+            /// Asks for this widget to be repainted (whole).
+            pub fn request_paint(&mut self) {
+                self.tree.mark(self.id, WidgetFlags::REQUEST_PAINT);
+            }
+            /// Asks for one [`Widget::on_anim_frame`] at the next
+            /// [`Ui::advance`](crate::Ui::advance) (each request gives one
+            /// frame; ask again from the frame to keep animating).
+            pub fn request_anim_frame(&mut self) {
+                self.tree.mark(self.id, WidgetFlags::REQUEST_ANIM);
+            }
+            /// Whether widgets animate (see [`Motion`]).
+            pub fn motion(&self) -> Motion {
+                self.tree.motion
+            }
+        }
+    )+};
+}
+
+paint_and_anim_requests!(LayoutCtx, EventCtx, AnimCtx);
+
+/// The requests a widget makes from outside layout (an event or an
+/// animation frame), written once for both contexts.
+macro_rules! state_change_requests {
+    ($($ctx:ident),+) => {$(
+        impl $ctx<'_> {
+            /// Asks for a repaint of `local` only (texels relative to the
+            /// widget's top-left, cut to its paint bounds), e.g. a caret: the
+            /// damage is that rect, not the whole widget. Only what changed
+            /// inside `local` may differ from the last paint, and the widget's
+            /// paint bounds must not change (request a whole repaint then).
+            /// Empty or non-finite rects are ignored.
+            pub fn request_paint_rect(&mut self, local: Rect) {
+                self.tree.mark_paint_rect(self.id, local);
+            }
+            /// Asks for this widget to be laid out (and repainted) again,
+            /// e.g. a label whose text changed or a scroll view moving its
+            /// content.
+            pub fn request_layout(&mut self) {
+                self.tree.mark(
+                    self.id,
+                    WidgetFlags::REQUEST_LAYOUT | WidgetFlags::REQUEST_PAINT,
+                );
+            }
+            /// Asks for this widget's accessibility node to be rebuilt.
+            pub fn request_accessibility(&mut self) {
+                self.tree.mark(self.id, WidgetFlags::REQUEST_ACCESSIBILITY);
+            }
+        }
+    )+};
+}
+
+state_change_requests!(EventCtx, AnimCtx);
 
 /// The getters every context that knows its widget shares, written once:
 /// identity, geometry from the last compose pass, and interaction state, all
