@@ -3,24 +3,8 @@
 //! bytes, and a proptest budget.
 
 use crate::checks::{common, damage, events};
-use proptest::prelude::*;
-use proptest::test_runner::FileFailurePersistence;
 
-#[test]
-fn corpus() {
-    assert!(common::run_corpus("damage", damage::check) > 0);
-}
-
-#[test]
-fn replay() {
-    // `DIEGETIC_FUZZ_INPUT=path cargo test --test fuzz damage::replay` reruns one input.
-    common::replay_env(damage::check);
-}
-
-#[test]
-fn random_inputs() {
-    common::run_random(0x5eed_0004, 300, 800, damage::check);
-}
+checker_tests!(damage, seed: 0x5eed_0004, random: (300, 800), proptest: (48, 800));
 
 #[test]
 fn random_widened_inputs() {
@@ -39,18 +23,4 @@ fn random_text_inputs() {
         &[events::WIDENED_TEXT],
         damage::check,
     );
-}
-
-proptest! {
-    #![proptest_config(ProptestConfig {
-        cases: 48,
-        // Past failures are kept next to this file; by default proptest
-        // would keep them in tests/proptest-regressions/, apart from it.
-        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
-        ..ProptestConfig::default()
-    })]
-    #[test]
-    fn proptest_bytes(data in prop::collection::vec(any::<u8>(), 0..800)) {
-        damage::check(&data);
-    }
 }

@@ -3,24 +3,8 @@
 //! bytes, and a proptest budget.
 
 use crate::checks::{common, events};
-use proptest::prelude::*;
-use proptest::test_runner::FileFailurePersistence;
 
-#[test]
-fn corpus() {
-    assert!(common::run_corpus("events", events::check) > 0);
-}
-
-#[test]
-fn replay() {
-    // `DIEGETIC_FUZZ_INPUT=path cargo test --test fuzz events::replay` reruns one input.
-    common::replay_env(events::check);
-}
-
-#[test]
-fn random_inputs() {
-    common::run_random(0x5eed_0002, 1500, 800, events::check);
-}
+checker_tests!(events, seed: 0x5eed_0002, random: (1500, 800), proptest: (128, 800));
 
 #[test]
 fn random_widened_inputs() {
@@ -39,18 +23,4 @@ fn random_text_inputs() {
         &[events::WIDENED_TEXT],
         events::check,
     );
-}
-
-proptest! {
-    #![proptest_config(ProptestConfig {
-        cases: 128,
-        // Past failures are kept next to this file; by default proptest
-        // would keep them in tests/proptest-regressions/, apart from it.
-        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
-        ..ProptestConfig::default()
-    })]
-    #[test]
-    fn proptest_bytes(data in prop::collection::vec(any::<u8>(), 0..800)) {
-        events::check(&data);
-    }
 }
