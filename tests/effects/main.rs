@@ -7,3 +7,7 @@ mod cpu;
 mod input;
 mod shader;
 mod warp;
+
+// The naga checks shared with the other shipped shader.
+#[path = "../support/wgsl.rs"]
+mod wgsl;

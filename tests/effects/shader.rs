@@ -3,23 +3,11 @@
 
 use diegetic::Size;
 use diegetic::effects::{CRT_WGSL, Crt, CrtUniforms};
-use naga::back::{glsl, spv};
-use naga::valid::{Capabilities, ValidationFlags, Validator};
+
+use crate::wgsl;
 
 fn module() -> (naga::Module, naga::valid::ModuleInfo) {
-    let module = match naga::front::wgsl::parse_str(CRT_WGSL) {
-        Ok(m) => m,
-        Err(e) => panic!("crt.wgsl does not parse:\n{}", e.emit_to_string(CRT_WGSL)),
-    };
-    let info = match Validator::new(ValidationFlags::all(), Capabilities::empty()).validate(&module)
-    {
-        Ok(i) => i,
-        Err(e) => panic!(
-            "crt.wgsl does not validate:\n{}",
-            e.emit_to_string(CRT_WGSL)
-        ),
-    };
-    (module, info)
+    wgsl::module("crt.wgsl", CRT_WGSL)
 }
 
 #[test]
@@ -43,56 +31,21 @@ fn wgsl_validates_with_both_entry_points() {
 #[test]
 fn wgsl_translates_to_glsl() {
     let (module, info) = module();
-    for (stage, entry) in [
-        (naga::ShaderStage::Vertex, "vs_main"),
-        (naga::ShaderStage::Fragment, "fs_main"),
-    ] {
-        let options = glsl::Options {
-            version: glsl::Version::Desktop(450),
-            ..glsl::Options::default()
-        };
-        let pipeline = glsl::PipelineOptions {
-            shader_stage: stage,
-            entry_point: entry.to_string(),
-            multiview: None,
-        };
-        let mut out = String::new();
-        let mut writer = glsl::Writer::new(
-            &mut out,
-            &module,
-            &info,
-            &options,
-            &pipeline,
-            naga::proc::BoundsCheckPolicies::default(),
-        )
-        .unwrap_or_else(|e| panic!("glsl writer for {entry}: {e}"));
-        writer
-            .write()
-            .unwrap_or_else(|e| panic!("glsl output for {entry}: {e}"));
-        assert!(out.contains("void main()"), "{entry}:\n{out}");
+    for (stage, entry) in wgsl::ENTRY_POINTS {
+        wgsl::glsl(&module, &info, stage, entry);
     }
 }
 
 #[test]
 fn wgsl_translates_to_spirv() {
     let (module, info) = module();
-    let words = spv::write_vec(&module, &info, &spv::Options::default(), None)
-        .unwrap_or_else(|e| panic!("spir-v output: {e}"));
-    assert_eq!(words.first(), Some(&0x0723_0203), "SPIR-V magic number");
-    assert!(words.len() > 100);
+    assert!(wgsl::spirv(&module, &info).len() > 100);
 }
 
 #[test]
 fn uniform_block_layout_matches_the_rust_struct() {
     let (module, _) = module();
-    let ty = module
-        .types
-        .iter()
-        .find(|(_, t)| t.name.as_deref() == Some("CrtUniforms"))
-        .map(|(_, t)| t.inner.clone());
-    let Some(naga::TypeInner::Struct { members, span }) = ty else {
-        panic!("no struct CrtUniforms in crt.wgsl");
-    };
+    let (members, span) = wgsl::uniform_struct(&module, "CrtUniforms");
     assert_eq!(span as usize, CrtUniforms::SIZE);
     let names: Vec<_> = members
         .iter()

@@ -10,3 +10,7 @@ mod edit;
 mod heightfield;
 mod road;
 mod road_blend;
+
+// The naga checks shared with the other shipped shader.
+#[path = "../support/wgsl.rs"]
+mod wgsl;

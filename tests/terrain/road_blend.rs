@@ -6,8 +6,8 @@
 use diegetic::terrain::{
     ROAD_BLEND_WGSL, Rgba8, RoadBlendUniforms, TerrainError, blend_cpu, edge_alpha, lerp_rgba8,
 };
-use naga::back::{glsl, spv};
-use naga::valid::{Capabilities, ValidationFlags, Validator};
+
+use crate::wgsl;
 
 #[test]
 fn alpha_is_one_on_the_core_zero_at_the_edge_and_smooth_between() {
@@ -88,64 +88,16 @@ fn blend_cpu_tiles_detail_and_checks_sizes() {
 }
 
 fn module() -> (naga::Module, naga::valid::ModuleInfo) {
-    let module = match naga::front::wgsl::parse_str(ROAD_BLEND_WGSL) {
-        Ok(m) => m,
-        Err(e) => panic!(
-            "road_blend.wgsl does not parse:\n{}",
-            e.emit_to_string(ROAD_BLEND_WGSL)
-        ),
-    };
-    let info = match Validator::new(ValidationFlags::all(), Capabilities::empty()).validate(&module)
-    {
-        Ok(i) => i,
-        Err(e) => panic!(
-            "road_blend.wgsl does not validate:\n{}",
-            e.emit_to_string(ROAD_BLEND_WGSL)
-        ),
-    };
-    (module, info)
+    wgsl::module("road_blend.wgsl", ROAD_BLEND_WGSL)
 }
 
 #[test]
 fn wgsl_validates_and_translates() {
     let (module, info) = module();
-    for (stage, entry) in [
-        (naga::ShaderStage::Vertex, "vs_main"),
-        (naga::ShaderStage::Fragment, "fs_main"),
-    ] {
-        assert!(
-            module
-                .entry_points
-                .iter()
-                .any(|e| e.name == entry && e.stage == stage)
-        );
-        let options = glsl::Options {
-            version: glsl::Version::Desktop(450),
-            ..glsl::Options::default()
-        };
-        let pipeline = glsl::PipelineOptions {
-            shader_stage: stage,
-            entry_point: entry.to_string(),
-            multiview: None,
-        };
-        let mut out = String::new();
-        let mut writer = glsl::Writer::new(
-            &mut out,
-            &module,
-            &info,
-            &options,
-            &pipeline,
-            naga::proc::BoundsCheckPolicies::default(),
-        )
-        .unwrap_or_else(|e| panic!("glsl writer for {entry}: {e}"));
-        writer
-            .write()
-            .unwrap_or_else(|e| panic!("glsl output for {entry}: {e}"));
-        assert!(out.contains("void main()"));
+    for (stage, entry) in wgsl::ENTRY_POINTS {
+        wgsl::glsl(&module, &info, stage, entry);
     }
-    let words = spv::write_vec(&module, &info, &spv::Options::default(), None)
-        .unwrap_or_else(|e| panic!("spir-v output: {e}"));
-    assert_eq!(words.first(), Some(&0x0723_0203));
+    wgsl::spirv(&module, &info);
     // The reusable functions are there for hosts' own shaders.
     for f in ["road_alpha", "road_blend"] {
         assert!(
@@ -161,14 +113,7 @@ fn wgsl_validates_and_translates() {
 #[test]
 fn uniform_block_layout_matches_the_rust_struct() {
     let (module, _) = module();
-    let ty = module
-        .types
-        .iter()
-        .find(|(_, t)| t.name.as_deref() == Some("RoadBlendUniforms"))
-        .map(|(_, t)| t.inner.clone());
-    let Some(naga::TypeInner::Struct { members, span }) = ty else {
-        panic!("no struct RoadBlendUniforms in road_blend.wgsl");
-    };
+    let (members, span) = wgsl::uniform_struct(&module, "RoadBlendUniforms");
     assert_eq!(span as usize, RoadBlendUniforms::SIZE);
     assert_eq!(
         std::mem::size_of::<RoadBlendUniforms>(),
