@@ -2,11 +2,11 @@
 
 use std::f32::consts::TAU;
 
-use glam::{Mat4, Vec2, Vec3};
+use glam::{Vec2, Vec3};
 
 use super::shape::{LocalPoint, ShapeCommon, all_finite, in_unit_square, quadratic};
 use super::tessellation::{TriangleMesh, grid};
-use super::{HitFaces, Ray, ShapeError, SurfaceHit, SurfacePoint, SurfaceRaycaster};
+use super::{Ray, ShapeError, SurfaceHit, SurfacePoint, SurfaceRaycaster};
 
 /// Which side of the cylinder wall shows the UI.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -38,6 +38,8 @@ pub struct CylinderSurface {
     common: ShapeCommon,
 }
 
+super::shape::placement_builders!(CylinderSurface, "the panel");
+
 impl CylinderSurface {
     /// A panel of `radius` and `height` (world units) spanning `arc_angle`
     /// radians (`0 < arc_angle <= 2π`).
@@ -66,32 +68,6 @@ impl CylinderSurface {
             facing,
             common: ShapeCommon::default(),
         })
-    }
-
-    /// Places the panel with `model` (local → world). Errors:
-    /// [`ShapeError::InvalidTransform`].
-    pub fn with_transform(mut self, model: Mat4) -> Result<Self, ShapeError> {
-        self.common.set_transform(model)?;
-        Ok(self)
-    }
-
-    /// Which sides rays hit: [`HitFaces::Both`] (the default) or the front
-    /// side only.
-    pub fn with_hit_faces(mut self, faces: HitFaces) -> Self {
-        self.common.two_sided = faces.two_sided();
-        self
-    }
-
-    /// Ignore hits farther than `max_distance` world units. Errors:
-    /// [`ShapeError::NonFinite`] for NaN or negative values.
-    pub fn with_max_distance(mut self, max_distance: f32) -> Result<Self, ShapeError> {
-        self.common.set_max_distance(max_distance)?;
-        Ok(self)
-    }
-
-    /// The placement matrix (local → world).
-    pub fn transform(&self) -> Mat4 {
-        self.common.transform()
     }
 
     /// `segments` straight strips along the arc (one row along the height), in

@@ -1,10 +1,10 @@
 //! [`QuadSurface`]: a flat parallelogram (usually a rectangle).
 
-use glam::{Mat4, Vec2, Vec3};
+use glam::{Vec2, Vec3};
 
 use super::shape::{LocalPoint, ShapeCommon, all_finite, in_unit_square};
 use super::tessellation::{TriangleMesh, grid};
-use super::{HitFaces, Ray, ShapeError, SurfaceHit, SurfacePoint, SurfaceRaycaster};
+use super::{Ray, ShapeError, SurfaceHit, SurfacePoint, SurfaceRaycaster};
 
 /// A flat panel: `P(u, v) = origin + u · u_edge + v · v_edge` for UV in
 /// `[0,1]²`. `origin` is the UV (0,0) corner (top-left as seen from the front),
@@ -24,6 +24,8 @@ pub struct QuadSurface {
     inv_gram: [f32; 3],
     common: ShapeCommon,
 }
+
+super::shape::placement_builders!(QuadSurface, "the quad");
 
 impl QuadSurface {
     /// A quad from its UV (0,0) corner and two edge vectors (world units).
@@ -82,32 +84,6 @@ impl QuadSurface {
         let u_edge = r * width;
         let v_edge = -u * height;
         Self::new(center - u_edge * 0.5 - v_edge * 0.5, u_edge, v_edge)
-    }
-
-    /// Places the quad with `model` (local → world). Errors:
-    /// [`ShapeError::InvalidTransform`].
-    pub fn with_transform(mut self, model: Mat4) -> Result<Self, ShapeError> {
-        self.common.set_transform(model)?;
-        Ok(self)
-    }
-
-    /// Which sides rays hit: [`HitFaces::Both`] (the default) or the front
-    /// side only.
-    pub fn with_hit_faces(mut self, faces: HitFaces) -> Self {
-        self.common.two_sided = faces.two_sided();
-        self
-    }
-
-    /// Ignore hits farther than `max_distance` world units. Errors:
-    /// [`ShapeError::NonFinite`] for NaN or negative values.
-    pub fn with_max_distance(mut self, max_distance: f32) -> Result<Self, ShapeError> {
-        self.common.set_max_distance(max_distance)?;
-        Ok(self)
-    }
-
-    /// The placement matrix (local → world).
-    pub fn transform(&self) -> Mat4 {
-        self.common.transform()
     }
 
     /// A `segments × segments` grid of the quad (world space), counter-clockwise

@@ -248,3 +248,47 @@ pub(crate) fn all_finite(values: &[f32]) -> bool {
 pub(crate) fn in_unit_square(uv: Vec2) -> bool {
     uv.x >= 0.0 && uv.x <= 1.0 && uv.y >= 0.0 && uv.y <= 1.0
 }
+
+/// The placement builders every analytic shape has, written once over its
+/// `common: ShapeCommon` field: `with_transform`, `with_hit_faces`,
+/// `with_max_distance` and `transform`. `$what` names the shape in the docs.
+macro_rules! placement_builders {
+    ($ty:ident, $what:literal) => {
+        impl $ty {
+            #[doc = concat!("Places ", $what, " with `model` (local → world). Errors:")]
+            /// [`ShapeError::InvalidTransform`](crate::surface::ShapeError::InvalidTransform).
+            pub fn with_transform(
+                mut self,
+                model: $crate::glam::Mat4,
+            ) -> Result<Self, $crate::surface::ShapeError> {
+                self.common.set_transform(model)?;
+                Ok(self)
+            }
+
+            /// Which sides rays hit: [`HitFaces::Both`](crate::surface::HitFaces::Both)
+            /// (the default) or the front side only.
+            pub fn with_hit_faces(mut self, faces: $crate::surface::HitFaces) -> Self {
+                self.common.two_sided = faces.two_sided();
+                self
+            }
+
+            /// Ignore hits farther than `max_distance` world units. Errors:
+            /// [`ShapeError::NonFinite`](crate::surface::ShapeError::NonFinite) for NaN or
+            /// negative values.
+            pub fn with_max_distance(
+                mut self,
+                max_distance: f32,
+            ) -> Result<Self, $crate::surface::ShapeError> {
+                self.common.set_max_distance(max_distance)?;
+                Ok(self)
+            }
+
+            /// The placement matrix (local → world).
+            pub fn transform(&self) -> $crate::glam::Mat4 {
+                self.common.transform()
+            }
+        }
+    };
+}
+
+pub(crate) use placement_builders;

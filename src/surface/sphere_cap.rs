@@ -1,10 +1,10 @@
 //! [`SphereCapSurface`]: a CRT-style bulged screen.
 
-use glam::{Mat4, Vec2, Vec3};
+use glam::{Vec2, Vec3};
 
 use super::shape::{LocalPoint, ShapeCommon, all_finite, in_unit_square, quadratic};
 use super::tessellation::{TriangleMesh, grid};
-use super::{HitFaces, Ray, ShapeError, SurfaceHit, SurfacePoint, SurfaceRaycaster};
+use super::{Ray, ShapeError, SurfaceHit, SurfacePoint, SurfaceRaycaster};
 
 /// A bulged screen: the part of a sphere of `radius` that lies over a
 /// `width × height` rectangle, like the glass of an old CRT. World units before
@@ -27,6 +27,8 @@ pub struct SphereCapSurface {
     radius: f32,
     common: ShapeCommon,
 }
+
+super::shape::placement_builders!(SphereCapSurface, "the screen");
 
 impl SphereCapSurface {
     /// A cap of `width × height` (world units, measured on the projection
@@ -77,32 +79,6 @@ impl SphereCapSurface {
     /// The sphere radius, world units.
     pub fn radius(&self) -> f32 {
         self.radius
-    }
-
-    /// Places the screen with `model` (local → world). Errors:
-    /// [`ShapeError::InvalidTransform`].
-    pub fn with_transform(mut self, model: Mat4) -> Result<Self, ShapeError> {
-        self.common.set_transform(model)?;
-        Ok(self)
-    }
-
-    /// Which sides rays hit: [`HitFaces::Both`] (the default) or the front
-    /// side only.
-    pub fn with_hit_faces(mut self, faces: HitFaces) -> Self {
-        self.common.two_sided = faces.two_sided();
-        self
-    }
-
-    /// Ignore hits farther than `max_distance` world units. Errors:
-    /// [`ShapeError::NonFinite`] for NaN or negative values.
-    pub fn with_max_distance(mut self, max_distance: f32) -> Result<Self, ShapeError> {
-        self.common.set_max_distance(max_distance)?;
-        Ok(self)
-    }
-
-    /// The placement matrix (local → world).
-    pub fn transform(&self) -> Mat4 {
-        self.common.transform()
     }
 
     /// A `segments × segments` grid (uniform in UV), world space,
