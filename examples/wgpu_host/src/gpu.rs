@@ -6,7 +6,7 @@ use crate::block_on::block_on;
 use diegetic::PixelRect;
 
 use crate::HostError;
-use crate::offscreen::{FORMAT, draw_and_read, extent, open_device};
+use crate::offscreen::{FORMAT, draw_and_read, extent, fullscreen_pipeline, open_device};
 
 /// The CRT effect on a wgpu device: the canvas texture, the pipeline and the
 /// uniform buffer. Output targets are created per call of [`render`](Self::render).
@@ -65,36 +65,7 @@ impl GpuCrt {
                 },
             ],
         });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("crt"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("crt"),
-            layout: Some(&pipeline_layout),
-            vertex: wgpu::VertexState {
-                module: &shader,
-                entry_point: Some("vs_main"),
-                compilation_options: wgpu::PipelineCompilationOptions::default(),
-                buffers: &[],
-            },
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: None,
-            multisample: wgpu::MultisampleState::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &shader,
-                entry_point: Some("fs_main"),
-                compilation_options: wgpu::PipelineCompilationOptions::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format: FORMAT,
-                    blend: None,
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+        let pipeline = fullscreen_pipeline(&device, &shader, &layout, "crt");
         let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("crt uniforms"),
             size: CrtUniforms::SIZE as u64,

@@ -4,7 +4,9 @@ use diegetic::terrain::{ROAD_BLEND_WGSL, Rgba8, RoadBlendUniforms};
 
 use crate::HostError;
 use crate::block_on::block_on;
-use crate::offscreen::{FORMAT, draw_and_read, open_device, texture, write_whole};
+use crate::offscreen::{
+    FORMAT, draw_and_read, fullscreen_pipeline, open_device, texture, write_whole,
+};
 
 /// The road blend `Lerp(base, detail, alpha)` (eq. 12) on a wgpu device:
 /// the pipeline; textures are created per [`render`](Self::render) call.
@@ -55,36 +57,7 @@ impl GpuRoadBlend {
                 tex_entry(3),
             ],
         });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("road blend"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("road blend"),
-            layout: Some(&pipeline_layout),
-            vertex: wgpu::VertexState {
-                module: &shader,
-                entry_point: Some("vs_main"),
-                compilation_options: wgpu::PipelineCompilationOptions::default(),
-                buffers: &[],
-            },
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: None,
-            multisample: wgpu::MultisampleState::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &shader,
-                entry_point: Some("fs_main"),
-                compilation_options: wgpu::PipelineCompilationOptions::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format: FORMAT,
-                    blend: None,
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+        let pipeline = fullscreen_pipeline(&device, &shader, &layout, "road blend");
         if let Some(e) = block_on(scope.pop()) {
             return Err(HostError::Gpu(e.to_string()));
         }
