@@ -4,7 +4,7 @@
 //! Without a Vulkan adapter the tests print a loud SKIP and pass, unless
 //! `DIEGETIC_REQUIRE_GPU=1` (set by `.ci/run`), where they fail instead.
 
-use std::io::Write;
+mod support;
 
 use diegetic::effects::{CanvasRef, Crt, render_cpu};
 use diegetic::{PixelRect, Size};
@@ -20,26 +20,9 @@ use tiny_skia::{
 const TOLERANCE: u8 = 2;
 
 fn gpu(width: u32, height: u32) -> Option<GpuCrt> {
-    match GpuCrt::new(width, height) {
-        Ok(g) => {
-            eprintln!("GPU adapter: {:?}", g.adapter_info());
-            Some(g)
-        }
-        Err(e @ (HostError::NoAdapter(_) | HostError::Device(_))) => {
-            if std::env::var("DIEGETIC_REQUIRE_GPU").is_ok_and(|v| v == "1") {
-                panic!("DIEGETIC_REQUIRE_GPU=1 but no usable Vulkan device: {e}");
-            }
-            // Straight to stderr, past the test harness's output capture, so
-            // the skip is seen even when the test passes.
-            let _ = writeln!(
-                std::io::stderr(),
-                "\n!!!!!!!! SKIP: no Vulkan device ({e}); install mesa-vulkan-drivers (lavapipe) \
-                 to run the GPU-vs-CPU comparison !!!!!!!!\n"
-            );
-            None
-        }
-        Err(e) => panic!("GPU host failed: {e}"),
-    }
+    support::gpu_or_skip(GpuCrt::new(width, height), "GPU-vs-CPU comparison", |g| {
+        format!("{:?}", g.adapter_info())
+    })
 }
 
 /// Gradients, hard edges, 1-texel lines and tiny "glyphs", partly translucent.

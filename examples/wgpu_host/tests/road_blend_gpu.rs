@@ -4,7 +4,7 @@
 //! Without a Vulkan adapter the test prints a loud SKIP and passes, unless
 //! `DIEGETIC_REQUIRE_GPU=1` (set by `.ci/run`), where it fails instead.
 
-use std::io::Write;
+mod support;
 
 use diegetic::terrain::{Rgba8, RoadBlendUniforms, blend_cpu};
 use diegetic_wgpu_host::{GpuRoadBlend, HostError};
@@ -14,24 +14,11 @@ use diegetic_wgpu_host::{GpuRoadBlend, HostError};
 const TOLERANCE: u8 = 2;
 
 fn gpu() -> Option<GpuRoadBlend> {
-    match GpuRoadBlend::new() {
-        Ok(g) => {
-            eprintln!("GPU adapter: {:?}", g.adapter_info());
-            Some(g)
-        }
-        Err(e @ (HostError::NoAdapter(_) | HostError::Device(_))) => {
-            if std::env::var("DIEGETIC_REQUIRE_GPU").is_ok_and(|v| v == "1") {
-                panic!("DIEGETIC_REQUIRE_GPU=1 but no usable Vulkan device: {e}");
-            }
-            let _ = writeln!(
-                std::io::stderr(),
-                "\n!!!!!!!! SKIP: no Vulkan device ({e}); install mesa-vulkan-drivers (lavapipe) \
-                 to run the road-blend GPU-vs-CPU comparison !!!!!!!!\n"
-            );
-            None
-        }
-        Err(e) => panic!("GPU host failed: {e}"),
-    }
+    support::gpu_or_skip(
+        GpuRoadBlend::new(),
+        "road-blend GPU-vs-CPU comparison",
+        |g| format!("{:?}", g.adapter_info()),
+    )
 }
 
 /// Premultiplied test image: smooth gradients plus a hard checker, partly translucent.
