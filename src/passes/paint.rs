@@ -24,7 +24,8 @@ use super::compose::{PaintSlot, paint_bounds_of};
 use crate::geom::Size;
 use crate::input::state::UiState;
 use crate::render::{
-    Canvas, Color, DirtyRegion, MAX_CANVAS_SIDE, PaintScratch, Painter, PixelRect,
+    Canvas, Color, DirtyRegion, MAX_CANVAS_SIDE, MaskScratch, PaintScratch, Painter, PixelRect,
+    TextSystem,
 };
 use crate::tree::Tree;
 use crate::tree::WidgetId;
@@ -115,20 +116,24 @@ impl UiCore {
         } = self;
         let whole = PixelRect::new(0, 0, w, h);
         for &rect in gfx.dirty.rects() {
-            let paint = |p: &mut Painter<'_>| paint_items(tree, st, &geo.items, p);
             if rect == whole {
-                // The whole canvas: paint in place instead of through a
-                // canvas-sized scratch buffer (same bytes, no copy).
-                gfx.canvas.repaint_rect_in_place(
-                    rect,
+                // In place instead of through a canvas-sized scratch buffer
+                // (same bytes, no copy).
+                let masks = &mut gfx.scratch.masks;
+                repaint_whole(
+                    &mut gfx.canvas,
                     gfx.background,
+                    masks,
                     text,
-                    &mut gfx.scratch.masks,
-                    paint,
+                    tree,
+                    st,
+                    &geo.items,
                 );
             } else {
                 gfx.canvas
-                    .repaint_rect(rect, gfx.background, text, &mut gfx.scratch, paint);
+                    .repaint_rect(rect, gfx.background, text, &mut gfx.scratch, |p| {
+                        paint_items(tree, st, &geo.items, p);
+                    });
             }
         }
         if needs_paint {
@@ -150,13 +155,8 @@ impl UiCore {
             text,
             ..
         } = self;
-        target.repaint_rect_in_place(
-            PixelRect::new(0, 0, w, h),
-            gfx.background,
-            text,
-            &mut gfx.scratch.masks,
-            |p| paint_items(tree, st, &geo.items, p),
-        );
+        let masks = &mut gfx.scratch.masks;
+        repaint_whole(target, gfx.background, masks, text, tree, st, &geo.items);
     }
 
     /// Whether anything needs repainting.
@@ -206,6 +206,23 @@ impl UiCore {
 
 /// Paints every item whose paint bounds meet the painter's clip, in order,
 /// each through a painter clipped to its bounds.
+/// Repaints all of `target` in place from `background` up: a full repaint,
+/// into the UI's own canvas or a host's.
+fn repaint_whole(
+    target: &mut Canvas,
+    background: Color,
+    masks: &mut MaskScratch,
+    text: &mut TextSystem,
+    tree: &mut Tree,
+    st: &UiState,
+    items: &[PaintSlot],
+) {
+    let whole = PixelRect::new(0, 0, target.width(), target.height());
+    target.repaint_rect_in_place(whole, background, text, masks, |p| {
+        paint_items(tree, st, items, p);
+    });
+}
+
 fn paint_items(tree: &mut Tree, st: &UiState, items: &[PaintSlot], p: &mut Painter<'_>) {
     for item in items {
         let id = item.id;
