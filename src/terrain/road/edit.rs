@@ -275,7 +275,9 @@ impl Road {
             columns: field.columns(),
             rows: field.rows(),
         };
-        let near = self.nearest_on_grid(&grid, reach, (0.25 * sp).min(0.5));
+        let chord = (0.25 * sp).min(0.5);
+        let polyline = self.centreline_polyline(chord);
+        let near = self.nearest_on_grid(&grid, reach, &polyline);
         let n = near.distance.len();
         let mut weight = vec![0.0f32; n];
         let mut target = vec![0.0f32; n];
@@ -309,8 +311,6 @@ impl Road {
             reason = "the margin is finite or +inf and non-negative, capped at the ring count; float → usize saturates"
         )]
         let steps = (margin / sp).ceil().min(rings) as usize + 1;
-        let chord = (0.25 * sp).min(0.5);
-        let polyline: Vec<(f32, Vec2)> = self.centreline().samples_by_distance(chord).collect();
         let grow = Dilation {
             grid: &grid,
             polyline: &polyline,

@@ -29,10 +29,23 @@ pub(crate) struct NearestGrid {
 }
 
 impl Road {
+    /// The centreline as a polyline `(arc length, point)` sampled every
+    /// `chord` world units, for [`nearest_on_grid`](Self::nearest_on_grid)
+    /// and the terrain edit's margin.
+    pub(crate) fn centreline_polyline(&self, chord: f32) -> Vec<(f32, Vec2)> {
+        self.centreline().samples_by_distance(chord).collect()
+    }
+
     /// The nearest centreline point for every point of `grid` within `reach`
-    /// world units of the centreline. The centreline is sampled every
-    /// `chord` world units (the polyline's error is far below the grid step).
-    pub(crate) fn nearest_on_grid(&self, grid: &Grid, reach: f32, chord: f32) -> NearestGrid {
+    /// world units of the centreline, from its `polyline`
+    /// ([`centreline_polyline`](Self::centreline_polyline) with a chord far
+    /// below the grid step, so the polyline's error is too).
+    pub(crate) fn nearest_on_grid(
+        &self,
+        grid: &Grid,
+        reach: f32,
+        polyline: &[(f32, Vec2)],
+    ) -> NearestGrid {
         let n = grid.columns as usize * grid.rows as usize;
         let mut out = NearestGrid {
             distance: vec![f32::INFINITY; n],
@@ -43,7 +56,7 @@ impl Road {
         let open = !c.is_closed();
         let length = c.length();
         let mut prev: Option<(f32, Vec2)> = None;
-        for (s, p) in c.samples_by_distance(chord) {
+        for &(s, p) in polyline {
             if let Some((s0, p0)) = prev {
                 let ends = (open && s0 <= 0.0, open && s >= length);
                 stamp(&mut out, grid, reach, (s0, p0), (s, p), ends);

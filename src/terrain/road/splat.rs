@@ -73,7 +73,8 @@ impl Road {
             rows: height,
         };
         let reach = 0.5 * self.style().width.max() + step.max_element();
-        let near = self.nearest_on_grid(&grid, reach, (0.25 * step.min_element()).clamp(0.01, 0.5));
+        let polyline = self.centreline_polyline((0.25 * step.min_element()).clamp(0.01, 0.5));
+        let near = self.nearest_on_grid(&grid, reach, &polyline);
         let edges = near
             .distance
             .iter()
