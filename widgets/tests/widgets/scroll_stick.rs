@@ -99,3 +99,63 @@ fn without_a_pointer_the_stick_scrolls_at_the_focused_widget() {
     }
     assert!(offset(&panel, sv) > 50.0, "{}", offset(&panel, sv));
 }
+
+#[test]
+fn a_hand_scrolls_an_open_dropdown_with_its_stick_and_picks_what_it_sees() {
+    use diegetic::{Action, PointerButton};
+    use diegetic_widgets::Dropdown;
+
+    let items: Vec<String> = (0..60).map(|i| format!("Item {i:02}")).collect();
+    let field = Rect::new(20.0, 10.0, 160.0, 30.0);
+    let mut ui = Ui::new(CANVAS);
+    let root = ui.set_root(Place::new().at(field, Dropdown::new(items).with_max_visible(5)));
+    ui.update();
+    let dd = ui.children(root)[0];
+    let quad = QuadSurface::from_center(Vec3::ZERO, Vec3::X, Vec3::Y, 3.0, 2.4).unwrap();
+    let mut panel = Panel::new(ui, quad);
+    let hand = PointerId::RIGHT_HAND;
+    let uv = |t: Vec2| t / CANVAS.to_vec2();
+    let press = |panel: &mut Panel, at: Vec2| {
+        panel.pointer_uv(hand, uv(at), PointerInput::Move);
+        panel.pointer_uv(hand, uv(at), PointerInput::Down(PointerButton::Primary));
+        panel.pointer_uv(hand, uv(at), PointerInput::Up(PointerButton::Primary));
+    };
+    press(&mut panel, field.center());
+    let list = panel
+        .ui()
+        .popups()
+        .last()
+        .expect("the hand's click opens the list");
+    let list_items = panel.ui().widget::<Dropdown>(dd).unwrap().list_items();
+    let first_y = |p: &Panel| p.ui().rect(list_items[0]).unwrap().min.y;
+    let top = first_y(&panel);
+    // The hand points into the list and pushes its stick down for half a second.
+    let aim = list.rect.center();
+    panel.pointer_uv(hand, uv(aim), PointerInput::Move);
+    panel.set_scroll_stick(hand, Vec2::new(0.0, -1.0));
+    for _ in 0..30 {
+        panel.advance(1.0 / 60.0);
+    }
+    panel.set_scroll_stick(hand, Vec2::ZERO);
+    let scrolled = top - first_y(&panel);
+    assert!(scrolled > 100.0, "the list scrolled by {scrolled} texels");
+    assert!(
+        panel.ui().popups().last().is_some(),
+        "scrolling keeps it open"
+    );
+    // The item now under the hand is the one a click picks.
+    let under = panel.ui().hit_test(aim).expect("an item under the hand");
+    let index = list_items
+        .iter()
+        .position(|i| *i == under)
+        .expect("a list item");
+    assert!(index >= 5, "an item that was out of view before: {index}");
+    panel.ui_mut().drain_actions().for_each(drop);
+    press(&mut panel, aim);
+    let chosen: Vec<_> = panel.ui_mut().drain_actions().map(|a| a.action).collect();
+    assert_eq!(chosen, vec![Action::Selected(index)]);
+    assert!(
+        panel.ui().popups().last().is_none(),
+        "choosing closes the list"
+    );
+}
