@@ -13,9 +13,9 @@ use diegetic::{
     SurfaceRaycaster, Ui, Widget,
 };
 use diegetic_widgets::{
-    Button, Checkbox, Column, Dropdown, Frame, Grid, Image, Label, MemoryClipboard, Padding,
-    ProgressBar, Row, ScrollView, SizedBox, Slider, Stack, TextEditor, TextInput, Theme, Toggle,
-    VirtualKeyboard,
+    Button, Checkbox, Column, CurvedLabel, Dropdown, Frame, Grid, Image, Label, MemoryClipboard,
+    Padding, ProgressBar, Row, ScrollView, SizedBox, Slider, Stack, TextEditor, TextInput, Theme,
+    Toggle, VirtualKeyboard,
 };
 
 const fn assert_send<T: Send + ?Sized>() {}
@@ -31,12 +31,15 @@ const _: () = {
     assert_send::<Box<dyn SurfaceRaycaster + Send>>();
     assert_send::<MeshSurface>();
     assert_send::<QuadSurface>();
+    assert_send::<diegetic::CylinderSurface>();
+    assert_send::<diegetic::SphereCapSurface>();
     // Every standard widget.
     assert_send::<Button>();
     assert_send::<Checkbox>();
     assert_send::<Toggle>();
     assert_send::<Slider>();
     assert_send::<Label>();
+    assert_send::<CurvedLabel>();
     assert_send::<Image>();
     assert_send::<ProgressBar>();
     assert_send::<VirtualKeyboard>();
