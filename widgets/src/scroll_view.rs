@@ -6,6 +6,8 @@
 //! painted above it and hit first; the view moves them against its own scroll
 //! offset at every layout so they stay put while the content moves.
 
+use std::sync::Arc;
+
 mod bar;
 
 use diegetic::accesskit;
@@ -106,7 +108,7 @@ struct Bars {
 /// moved up / left (0 = content top-left at the view's top-left).
 #[derive(Debug)]
 pub struct ScrollView {
-    theme: Theme,
+    theme: Arc<Theme>,
     axes: [bool; 2],
     pending: Option<Box<dyn Widget>>,
     content: Option<WidgetId>,
@@ -126,7 +128,7 @@ impl ScrollView {
     /// A vertically scrolling view over `content`, in the default theme.
     pub fn new(content: impl Widget) -> Self {
         Self {
-            theme: Theme::default(),
+            theme: Theme::shared_default(),
             axes: ScrollAxes::Vertical.flags(),
             pending: Some(Box::new(content)),
             content: None,
@@ -143,7 +145,9 @@ impl ScrollView {
     }
 
     /// Builder: the theme (scrollbar colours).
-    pub fn with_theme(mut self, theme: Theme) -> Self {
+    /// A [`Theme`], or an `Arc<Theme>` shared with other widgets.
+    pub fn with_theme(mut self, theme: impl Into<Arc<Theme>>) -> Self {
+        let theme = theme.into();
         self.theme = theme;
         self
     }

@@ -1,8 +1,13 @@
 //! Colours, radii, font sizes and spacing shared by the standard widgets.
 //!
 //! All lengths are in canvas texels; colours are sRGB-encoded straight alpha
-//! ([`diegetic::Color`]). A widget takes a copy of the [`Theme`] it is built
-//! with, so two panels can use different themes side by side.
+//! ([`diegetic::Color`]). A widget holds the [`Theme`] it is built with
+//! behind an [`Arc`], so two panels can use different themes side by side
+//! while the widgets of one share a single copy: every widget built without
+//! `with_theme` points at one process-wide default, and passing the same
+//! `Arc<Theme>` to many `with_theme` calls shares it too.
+
+use std::sync::{Arc, LazyLock};
 
 use diegetic::Color;
 
@@ -95,6 +100,16 @@ impl Theme {
             focus_ring: Color::from_rgb_u32(0xf59e0b),
             ..Self::dark()
         }
+    }
+}
+
+impl Theme {
+    /// The default theme ([`Theme::dark`]) shared by every widget built
+    /// without `with_theme`: one allocation per process, not one copy per
+    /// widget.
+    pub(crate) fn shared_default() -> Arc<Theme> {
+        static DEFAULT: LazyLock<Arc<Theme>> = LazyLock::new(|| Arc::new(Theme::default()));
+        Arc::clone(&DEFAULT)
     }
 }
 

@@ -3,7 +3,7 @@
 use crate::geom::Size;
 
 use super::layout::{self, TextLayout};
-use super::shape::ShapedText;
+use super::shape::{GlyphKind, ShapedGlyph, ShapedText};
 use super::{TextStyle, TextSystem};
 
 /// Source text + style with its cached shaping and layout, owned by a widget.
@@ -17,9 +17,23 @@ pub struct CachedText {
     text: String,
     style: TextStyle,
     shaped: Option<ShapedText>,
+    /// Non-empty while the shaped glyphs are folded into the layout: when
+    /// the layout shows every shaped glyph unchanged (no line cut, no
+    /// ellipsis), its glyphs already hold all of a shaped glyph but the
+    /// kerning and kind, so only those stay here and `shaped.glyphs` is
+    /// empty — one copy of each glyph instead of two. A re-wrap rebuilds
+    /// the shaped glyphs from both first (no re-shaping).
+    folded: Box<[GlyphRest]>,
     layout: Option<(u32, TextLayout)>,
     shapes: u64,
     layouts: u64,
+}
+
+/// What a shaped glyph has that its laid-out twin does not.
+#[derive(Clone, Copy, Debug)]
+struct GlyphRest {
+    kern: f32,
+    kind: GlyphKind,
 }
 
 impl CachedText {
@@ -29,6 +43,7 @@ impl CachedText {
             text: text.into(),
             style,
             shaped: None,
+            folded: Box::default(),
             layout: None,
             shapes: 0,
             layouts: 0,
@@ -53,6 +68,7 @@ impl CachedText {
         self.text.clear();
         self.text.push_str(text);
         self.shaped = None;
+        self.folded = Box::default();
         self.layout = None;
         true
     }
@@ -65,6 +81,10 @@ impl CachedText {
         }
         if self.style.shaping_differs(&style) {
             self.shaped = None;
+            self.folded = Box::default();
+        } else {
+            // The layout is dropped: take the glyphs folded into it back.
+            self.unfold();
         }
         self.layout = None;
         self.style = style;
@@ -77,6 +97,7 @@ impl CachedText {
         let width_bits = max_width.to_bits();
         let fresh = matches!(&self.layout, Some((w, _)) if *w == width_bits);
         if !fresh {
+            self.unfold();
             if self.shaped.is_none() {
                 self.shaped = text_system.shape(&self.text, &self.style);
                 self.shapes += 1;
@@ -87,12 +108,78 @@ impl CachedText {
             };
             self.layouts += 1;
             self.layout = Some((width_bits, laid));
+            self.fold();
         }
         // Always filled above; the closure never runs.
         &self
             .layout
             .get_or_insert_with(|| (width_bits, TextLayout::empty()))
             .1
+    }
+
+    /// Moves the shaped glyphs into the layout's (see `folded`) when the
+    /// layout holds each of them, in order, with the same glyph, source
+    /// byte, advance and bitmap box; otherwise keeps both.
+    fn fold(&mut self) {
+        let (Some(shaped), Some((_, laid))) = (&mut self.shaped, &self.layout) else {
+            return;
+        };
+        let same = |s: &ShapedGlyph, p: &layout::PositionedGlyph| {
+            s.glyph == p.glyph
+                && s.byte == p.byte
+                && s.advance.to_bits() == p.advance.to_bits()
+                && (s.left, s.top, s.width, s.height) == (p.left, p.top, p.width, p.height)
+        };
+        if shaped.glyphs.is_empty()
+            || shaped.glyphs.len() != laid.glyphs.len()
+            || !shaped
+                .glyphs
+                .iter()
+                .zip(&laid.glyphs)
+                .all(|(s, p)| same(s, p))
+        {
+            return;
+        }
+        self.folded = shaped
+            .glyphs
+            .iter()
+            .map(|g| GlyphRest {
+                kern: g.kern,
+                kind: g.kind,
+            })
+            .collect();
+        shaped.glyphs = Vec::new();
+    }
+
+    /// Rebuilds the shaped glyphs folded into the layout, exactly as shaped.
+    fn unfold(&mut self) {
+        if self.folded.is_empty() {
+            return;
+        }
+        let rest = std::mem::take(&mut self.folded);
+        match (&mut self.shaped, &self.layout) {
+            (Some(shaped), Some((_, laid))) => {
+                shaped.glyphs = laid
+                    .glyphs
+                    .iter()
+                    .zip(&rest)
+                    .map(|(p, r)| ShapedGlyph {
+                        byte: p.byte,
+                        glyph: p.glyph,
+                        advance: p.advance,
+                        kern: r.kern,
+                        kind: r.kind,
+                        left: p.left,
+                        top: p.top,
+                        width: p.width,
+                        height: p.height,
+                    })
+                    .collect();
+            }
+            // Folding needs both and only `set_text` / `set_style` drop
+            // them, clearing or unfolding first; shape again if not.
+            _ => self.shaped = None,
+        }
     }
 
     /// The measured size for `max_width` (see [`TextLayout::size`]).

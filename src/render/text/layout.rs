@@ -145,10 +145,10 @@ struct LineSpan {
 
 /// Width of `g` as one line (kerning inside, none before the first glyph),
 /// without trailing spaces.
-fn ink_width(g: &[ShapedGlyph]) -> f32 {
+fn ink_width<'a>(g: impl IntoIterator<Item = &'a ShapedGlyph>) -> f32 {
     let mut w = 0.0;
     let mut ink = 0.0;
-    for (i, gl) in g.iter().enumerate() {
+    for (i, gl) in g.into_iter().enumerate() {
         w += if i > 0 { gl.kern } else { 0.0 } + gl.advance;
         if gl.kind == GlyphKind::Ink {
             ink = w;
@@ -246,7 +246,7 @@ pub(crate) fn layout(shaped: &ShapedText, style: &TextStyle, max_width: f32) -> 
         }
     }
 
-    let ell_w = ink_width(&shaped.ellipsis);
+    let ell_w = ink_width(shaped.ellipsis());
     if ellipsize {
         let last = spans.len().saturating_sub(1);
         for (i, span) in spans.iter_mut().enumerate() {
@@ -288,7 +288,13 @@ pub(crate) fn layout(shaped: &ShapedText, style: &TextStyle, max_width: f32) -> 
     let align_w = if max_w.is_finite() { max_w } else { content_w };
     let half_leading = (line_h - (shaped.ascent - shaped.descent)) * 0.5;
 
-    let mut glyphs = Vec::with_capacity(shaped.glyphs.len().min(1 << 20));
+    // Exactly the glyphs pushed below: the layout is kept as long as the text
+    // is shown.
+    let placed: usize = spans
+        .iter()
+        .map(|s| s.glyphs.len() + if s.ellipsis { shaped.ellipsis_len() } else { 0 })
+        .sum();
+    let mut glyphs = Vec::with_capacity(placed.min(1 << 20));
     let mut lines = Vec::with_capacity(spans.len());
     let mut ink: Option<[i32; 4]> = None;
     for (i, span) in spans.iter().enumerate() {
@@ -303,8 +309,12 @@ pub(crate) fn layout(shaped: &ShapedText, style: &TextStyle, max_width: f32) -> 
         let mut pen = x;
         let mut ink_y = (i32::MAX, i32::MIN);
         let src = shaped.glyphs.get(span.glyphs.clone()).unwrap_or(&[]);
-        let ell: &[ShapedGlyph] = if span.ellipsis { &shaped.ellipsis } else { &[] };
-        for (k, gl) in src.iter().chain(ell.iter()).enumerate() {
+        let ell = shaped.ellipsis().take(if span.ellipsis {
+            shaped.ellipsis_len()
+        } else {
+            0
+        });
+        for (k, gl) in src.iter().chain(ell).enumerate() {
             let kern = if k > 0 && k < src.len() { gl.kern } else { 0.0 };
             pen += kern;
             let gx = to_i32(pen.round());

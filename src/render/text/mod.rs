@@ -183,7 +183,7 @@ impl TextSystem {
 
     pub(crate) fn shape(&self, text: &str, style: &TextStyle) -> Option<ShapedText> {
         let (id, font) = self.resolve(style.font)?;
-        Some(shape::shape(id, font, text, style.effective_size()))
+        Some(shape::shape(id, font, text, style.effective_size(), None))
     }
 
     /// Lays out `text` in `style` within `max_width` texels (`f32::INFINITY`
@@ -206,10 +206,12 @@ impl TextSystem {
         path: &dyn TextPath,
         options: &PathTextOptions,
     ) -> PathTextLayout {
-        let Some(shaped) = self.shape(text, style) else {
+        let Some((id, font)) = self.resolve(style.font) else {
             return PathTextLayout::empty();
         };
-        on_path::layout(&shaped, self.x_height(style), path, options)
+        let mut outlines = Vec::new();
+        let shaped = shape::shape(id, font, text, style.effective_size(), Some(&mut outlines));
+        on_path::layout(&shaped, &outlines, self.x_height(style), path, options)
     }
 
     /// The x-height of `style`'s font in texels (the height of 'x'; half the

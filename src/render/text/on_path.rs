@@ -20,7 +20,7 @@ use glam::Vec2;
 use crate::geom::Rect;
 
 use super::FontId;
-use super::shape::ShapedText;
+use super::shape::{OutlineBox, ShapedText};
 
 /// A curve text can follow, parameterised by arc length.
 ///
@@ -491,9 +491,11 @@ fn finite_or_zero(v: f32) -> f32 {
     if v.is_finite() { v } else { 0.0 }
 }
 
-/// Lays `shaped` along `path`. `x_height` is the font's x-height in texels.
+/// Lays `shaped` along `path`. `outlines` holds each glyph's outline box
+/// (from the same shaping); `x_height` is the font's x-height in texels.
 pub(crate) fn layout(
     shaped: &ShapedText,
+    outlines: &[OutlineBox],
     x_height: f32,
     path: &dyn TextPath,
     options: &PathTextOptions,
@@ -583,7 +585,7 @@ pub(crate) fn layout(
     // (`place`); when that pushed glyphs on, a centred or end-anchored text
     // is moved back by the extra length so its anchor stays put.
     let separate = options.spacing == PathSpacing::Auto && options.method == PathMethod::Align;
-    let place_at = |s0: f32| place(&view, shaped, &starts, scale, s0, shift, separate);
+    let place_at = |s0: f32| place(&view, shaped, outlines, &starts, scale, s0, shift, separate);
     let (mut glyphs, mut hidden, extra, mut last) = place_at(s_start);
     let mut s_start = s_start;
     let back = match options.anchor {
@@ -605,9 +607,14 @@ pub(crate) fn layout(
 /// Places the glyphs from `s_start`: returns them, the number hidden, the
 /// arc length added to keep ink boxes apart (when `separate`), and the last
 /// glyph's (text position, arc length) of its mid point.
+#[expect(
+    clippy::too_many_arguments,
+    reason = "one placement run over the layout's shared inputs"
+)]
 fn place(
     view: &Oriented<'_>,
     shaped: &ShapedText,
+    outlines: &[OutlineBox],
     starts: &[f32],
     scale: f32,
     s_start: f32,
@@ -627,7 +634,7 @@ fn place(
     // Walk forward glyph by glyph (mid points are increasing unless letter
     // spacing is negative, which `walk` handles backwards).
     let mut at = (0.0f32, s_start);
-    for (g, &x) in shaped.glyphs.iter().zip(starts) {
+    for ((g, &x), &outline) in shaped.glyphs.iter().zip(starts).zip(outlines) {
         let mid = (x + g.advance * 0.5) * scale;
         let mut s = view.walk(at.1, mid - at.0);
         let make = |s: f32| -> Option<PathGlyph> {
@@ -648,17 +655,17 @@ fn place(
                 distance: if closed { s.rem_euclid(len) } else { s },
                 advance,
                 scale_x: scale,
-                ink: g.outline,
+                ink: outline,
             })
         };
         let mut placed = make(s);
-        let has_ink = g.outline.2 > 0.0 && g.outline.3 > 0.0;
+        let has_ink = outline.2 > 0.0 && outline.3 > 0.0;
         // Pairs whose boxes overlap in straight text too (kerned "AV") are
         // as the font wants them.
         if separate
             && has_ink
             && let (Some((prev, prev_end)), Some(_)) = (prev_ink, placed)
-            && prev_end <= x + g.outline.0
+            && prev_end <= x + outline.0
         {
             let clear = |push: f32| match make(s + push) {
                 Some(c) => !quads_overlap(&prev, &c.corners()),
@@ -693,7 +700,7 @@ fn place(
             continue;
         };
         if has_ink {
-            prev_ink = Some((glyph.corners(), x + g.outline.0 + g.outline.2));
+            prev_ink = Some((glyph.corners(), x + outline.0 + outline.2));
         }
         glyphs.push(glyph);
     }

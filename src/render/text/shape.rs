@@ -34,10 +34,13 @@ pub(crate) struct ShapedGlyph {
     pub top: i32,
     pub width: u32,
     pub height: u32,
-    /// Exact outline box `(left, top, width, height)` relative to the pen
-    /// origin, y down, texels (the bitmap box above is this rounded out).
-    pub outline: (f32, f32, f32, f32),
 }
+
+/// A glyph's exact outline box `(left, top, width, height)` relative to the
+/// pen origin, y down, texels (the bitmap box of its [`ShapedGlyph`] is this
+/// rounded out). Only text along a path needs it, so it is collected beside
+/// the shaping on request rather than kept in every [`ShapedGlyph`].
+pub(crate) type OutlineBox = (f32, f32, f32, f32);
 
 /// Text shaped with one font at one size, split into paragraphs at `'\n'`.
 #[derive(Clone, Debug)]
@@ -45,23 +48,46 @@ pub(crate) struct ShapedText {
     pub font: FontId,
     pub px: f32,
     pub glyphs: Vec<ShapedGlyph>,
-    /// Glyph ranges of the paragraphs; at least one (possibly empty).
-    pub paragraphs: Vec<Range<usize>>,
+    /// Glyph ranges of the paragraphs; at least one (possibly empty). Most
+    /// text is one paragraph, kept inline.
+    pub paragraphs: smallvec::SmallVec<[Range<usize>; 1]>,
     /// Font ascent above the baseline, texels (positive).
     pub ascent: f32,
     /// Font descent below the baseline, texels (negative).
     pub descent: f32,
     pub line_gap: f32,
-    /// The glyphs of the ellipsis ("…", or "..." if the font lacks it).
-    pub ellipsis: smallvec::SmallVec<[ShapedGlyph; 3]>,
+    /// The ellipsis glyph: "…", or "." when the font lacks it (then drawn
+    /// three times, see [`ShapedText::ellipsis`]).
+    ellipsis_glyph: ShapedGlyph,
+    /// How many times `ellipsis_glyph` is drawn: 1 or 3.
+    ellipsis_count: u8,
     /// Length of the source text in bytes.
     pub text_len: u32,
 }
 
-fn glyph_for(font: &fontdue::Font, index: u16, px: f32, byte: u32, kind: GlyphKind) -> ShapedGlyph {
+impl ShapedText {
+    /// The glyphs of the ellipsis ("…", or "..." if the font lacks it). The
+    /// dots are one glyph repeated, so one copy is stored.
+    pub(crate) fn ellipsis(&self) -> impl Iterator<Item = &ShapedGlyph> + Clone {
+        std::iter::repeat_n(&self.ellipsis_glyph, usize::from(self.ellipsis_count))
+    }
+
+    /// How many glyphs [`ShapedText::ellipsis`] yields.
+    pub(crate) fn ellipsis_len(&self) -> usize {
+        usize::from(self.ellipsis_count)
+    }
+}
+
+fn glyph_for(
+    font: &fontdue::Font,
+    index: u16,
+    px: f32,
+    byte: u32,
+    kind: GlyphKind,
+) -> (ShapedGlyph, OutlineBox) {
     let m = font.metrics_indexed(index, px);
     let height = u32::try_from(m.height).unwrap_or(u32::MAX);
-    ShapedGlyph {
+    let glyph = ShapedGlyph {
         byte,
         glyph: index,
         advance: if m.advance_width.is_finite() {
@@ -77,22 +103,31 @@ fn glyph_for(font: &fontdue::Font, index: u16, px: f32, byte: u32, kind: GlyphKi
             .saturating_add(i32::try_from(height).unwrap_or(i32::MAX))),
         width: u32::try_from(m.width).unwrap_or(u32::MAX),
         height,
-        outline: {
-            let b = m.bounds;
-            let v = (b.xmin, -(b.ymin + b.height), b.width, b.height);
-            if v.0.is_finite() && v.1.is_finite() && v.2.is_finite() && v.3.is_finite() {
-                v
-            } else {
-                (0.0, 0.0, 0.0, 0.0)
-            }
-        },
-    }
+    };
+    let b = m.bounds;
+    let v = (b.xmin, -(b.ymin + b.height), b.width, b.height);
+    let outline = if v.0.is_finite() && v.1.is_finite() && v.2.is_finite() && v.3.is_finite() {
+        v
+    } else {
+        (0.0, 0.0, 0.0, 0.0)
+    };
+    (glyph, outline)
 }
 
 /// Shapes `text` with `font` at `px` texels (already sanitised, `0..=MAX_FONT_PX`).
-pub(crate) fn shape(font_id: FontId, font: &fontdue::Font, text: &str, px: f32) -> ShapedText {
+/// With `outlines`, also pushes each glyph's [`OutlineBox`] there, one per
+/// glyph of the result, in order.
+pub(crate) fn shape(
+    font_id: FontId,
+    font: &fontdue::Font,
+    text: &str,
+    px: f32,
+    mut outlines: Option<&mut Vec<OutlineBox>>,
+) -> ShapedText {
+    // One glyph per byte at most; kept to fit below, since widgets keep
+    // their shaping for as long as they show the text.
     let mut glyphs = Vec::with_capacity(text.len());
-    let mut paragraphs = Vec::new();
+    let mut paragraphs = smallvec::SmallVec::new();
     let mut para_start = 0;
     let mut prev: Option<u16> = None;
     let space = font.lookup_glyph_index(' ');
@@ -111,7 +146,10 @@ pub(crate) fn shape(font_id: FontId, font: &fontdue::Font, text: &str, px: f32) 
             c if c.is_control() => continue,
             c => (font.lookup_glyph_index(c), GlyphKind::Ink),
         };
-        let mut g = glyph_for(font, index, px, byte, kind);
+        let (mut g, outline) = glyph_for(font, index, px, byte, kind);
+        if let Some(o) = outlines.as_deref_mut() {
+            o.push(outline);
+        }
         if ch == '\u{a0}' {
             g.kind = GlyphKind::Ink; // no-break space: never a break opportunity
         }
@@ -125,18 +163,16 @@ pub(crate) fn shape(font_id: FontId, font: &fontdue::Font, text: &str, px: f32) 
         glyphs.push(g);
     }
     paragraphs.push(para_start..glyphs.len());
+    glyphs.shrink_to_fit();
 
     let text_len = u32::try_from(text.len()).unwrap_or(u32::MAX);
-    let mut ellipsis = smallvec::SmallVec::new();
     let ell = font.lookup_glyph_index('…');
-    if ell != 0 {
-        ellipsis.push(glyph_for(font, ell, px, text_len, GlyphKind::Ink));
+    let (ellipsis_glyph, ellipsis_count) = if ell != 0 {
+        (glyph_for(font, ell, px, text_len, GlyphKind::Ink).0, 1)
     } else {
         let dot = font.lookup_glyph_index('.');
-        for _ in 0..3 {
-            ellipsis.push(glyph_for(font, dot, px, text_len, GlyphKind::Ink));
-        }
-    }
+        (glyph_for(font, dot, px, text_len, GlyphKind::Ink).0, 3)
+    };
     let lm = font.horizontal_line_metrics(px);
     let finite = |v: f32| if v.is_finite() { v } else { 0.0 };
     ShapedText {
@@ -147,7 +183,8 @@ pub(crate) fn shape(font_id: FontId, font: &fontdue::Font, text: &str, px: f32) 
         ascent: lm.map_or(px * 0.8, |m| finite(m.ascent)),
         descent: lm.map_or(-px * 0.2, |m| finite(m.descent)),
         line_gap: lm.map_or(0.0, |m| finite(m.line_gap)),
-        ellipsis,
+        ellipsis_glyph,
+        ellipsis_count,
         text_len,
     }
 }

@@ -41,7 +41,7 @@ pub struct Button {
     image: Option<Arc<diegetic::ImageData>>,
     image_size: Option<f32>,
     image_quality: ImageQuality,
-    theme: Theme,
+    theme: Arc<Theme>,
     enabled: bool,
     /// Accessible name replacing the text (e.g. for an image-only button).
     access_label: Option<String>,
@@ -54,7 +54,7 @@ pub struct Button {
 impl Button {
     /// A button labelled `text`, in the default (dark) theme.
     pub fn new(text: impl Into<String>) -> Self {
-        let theme = Theme::default();
+        let theme = Theme::shared_default();
         Self {
             label: CachedText::new(text, TextStyle::sized(theme.font_size)),
             image: None,
@@ -69,7 +69,9 @@ impl Button {
     }
 
     /// Builder: the theme.
-    pub fn with_theme(mut self, theme: Theme) -> Self {
+    /// A [`Theme`], or an `Arc<Theme>` shared with other widgets.
+    pub fn with_theme(mut self, theme: impl Into<Arc<Theme>>) -> Self {
+        let theme = theme.into();
         self.label.set_style(TextStyle::sized(theme.font_size));
         self.theme = theme;
         self

@@ -1,6 +1,8 @@
 //! `Checkbox` and `Toggle` (a switch): two-state controls with a text label.
 //! They share behaviour ([`TwoState`]) and differ in their indicator.
 
+use std::sync::Arc;
+
 use super::press::Press;
 use diegetic::glam::Vec2;
 use diegetic::render::{FillRule, LineCap, LineJoin, Path, PathBuilder, Stroke};
@@ -18,7 +20,7 @@ use super::visual::{self, Look};
 struct TwoState {
     label: CachedText,
     checked: bool,
-    theme: Theme,
+    theme: Arc<Theme>,
     enabled: bool,
     /// Accessible name replacing the text.
     access_label: Option<String>,
@@ -27,7 +29,7 @@ struct TwoState {
 
 impl TwoState {
     fn new(text: String) -> Self {
-        let theme = Theme::default();
+        let theme = Theme::shared_default();
         Self {
             label: CachedText::new(text, TextStyle::sized(theme.font_size)),
             checked: false,
@@ -38,7 +40,7 @@ impl TwoState {
         }
     }
 
-    fn set_theme(&mut self, theme: Theme) {
+    fn set_theme(&mut self, theme: Arc<Theme>) {
         self.label.set_style(TextStyle::sized(theme.font_size));
         self.theme = theme;
     }
@@ -137,8 +139,9 @@ macro_rules! two_state_api {
     ($ty:ident) => {
         impl $ty {
             /// Builder: the theme.
-            pub fn with_theme(mut self, theme: Theme) -> $ty {
-                self.0.set_theme(theme);
+            /// A [`Theme`], or an `Arc<Theme>` shared with other widgets.
+            pub fn with_theme(mut self, theme: impl Into<Arc<Theme>>) -> $ty {
+                self.0.set_theme(theme.into());
                 self
             }
 

@@ -70,7 +70,7 @@ pub struct CurvedLabel {
     text: String,
     path: Arc<dyn TextPath + Send + Sync>,
     options: PathTextOptions,
-    theme: Theme,
+    theme: Arc<Theme>,
     font_size: Option<f32>,
     color: Option<Color>,
     size: Option<Size>,
@@ -107,7 +107,7 @@ impl CurvedLabel {
             text: text.into(),
             path: Arc::new(path),
             options: PathTextOptions::default(),
-            theme: Theme::default(),
+            theme: Theme::shared_default(),
             font_size: None,
             color: None,
             size: None,
@@ -125,7 +125,9 @@ impl CurvedLabel {
     }
 
     /// Builder: the theme (font size and colours unless overridden).
-    pub fn with_theme(mut self, theme: Theme) -> Self {
+    /// A [`Theme`], or an `Arc<Theme>` shared with other widgets.
+    pub fn with_theme(mut self, theme: impl Into<Arc<Theme>>) -> Self {
+        let theme = theme.into();
         self.theme = theme;
         self
     }

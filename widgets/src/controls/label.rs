@@ -1,5 +1,7 @@
 //! `Label`: static text with wrapping, alignment, ellipsis, colour and size.
 
+use std::sync::Arc;
+
 use diegetic::render::{TextOverflow, TextWrap};
 use diegetic::{
     AccessCtx, BoxConstraints, CachedText, Color, LayoutCtx, PaintCtx, Size, TextAlign, TextStyle,
@@ -31,7 +33,7 @@ use super::visual;
 #[derive(Debug)]
 pub struct Label {
     text: CachedText,
-    theme: Theme,
+    theme: Arc<Theme>,
     size: Option<f32>,
     color: Option<Color>,
     align: TextAlign,
@@ -46,7 +48,7 @@ impl Label {
     pub fn new(text: impl Into<String>) -> Self {
         let mut l = Self {
             text: CachedText::new(text, TextStyle::default()),
-            theme: Theme::default(),
+            theme: Theme::shared_default(),
             size: None,
             color: None,
             align: TextAlign::Start,
@@ -60,7 +62,9 @@ impl Label {
     }
 
     /// Builder: the theme (body font size and text colour unless overridden).
-    pub fn with_theme(mut self, theme: Theme) -> Self {
+    /// A [`Theme`], or an `Arc<Theme>` shared with other widgets.
+    pub fn with_theme(mut self, theme: impl Into<Arc<Theme>>) -> Self {
+        let theme = theme.into();
         self.theme = theme;
         self.sync_style();
         self

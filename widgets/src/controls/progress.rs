@@ -1,5 +1,7 @@
 //! `ProgressBar`: how much of a task is done.
 
+use std::sync::Arc;
+
 use diegetic::render::TextAlign;
 use diegetic::{
     AccessCtx, AnimCtx, BoxConstraints, CachedText, LayoutCtx, PaintCtx, Rect, Size, TextStyle,
@@ -56,7 +58,7 @@ pub struct ProgressBar {
     /// Accessible name (what is progressing).
     access_label: Option<String>,
     caption: CachedText,
-    theme: Theme,
+    theme: Arc<Theme>,
     width: Option<f32>,
     /// Sweep phase in `0.0..1.0` while indeterminate; `None`: determinate.
     sweep: Option<f32>,
@@ -67,7 +69,7 @@ pub struct ProgressBar {
 impl ProgressBar {
     /// A bar at `progress` (clamped to `0.0..=1.0`; NaN is 0).
     pub fn new(progress: f32) -> Self {
-        let theme = Theme::default();
+        let theme = Theme::shared_default();
         let mut bar = Self {
             progress: 0.0,
             show_percentage: false,
@@ -122,7 +124,9 @@ impl ProgressBar {
     }
 
     /// Builder: the theme.
-    pub fn with_theme(mut self, theme: Theme) -> Self {
+    /// A [`Theme`], or an `Arc<Theme>` shared with other widgets.
+    pub fn with_theme(mut self, theme: impl Into<Arc<Theme>>) -> Self {
+        let theme = theme.into();
         self.caption.set_style(Self::caption_style(&theme));
         self.theme = theme;
         self

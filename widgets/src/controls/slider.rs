@@ -1,5 +1,7 @@
 //! `Slider`: a value in a range, dragged along a horizontal or vertical track.
 
+use std::sync::Arc;
+
 use std::ops::RangeInclusive;
 
 use diegetic::glam::Vec2;
@@ -60,7 +62,7 @@ pub struct Slider {
     value: f32,
     orientation: Orientation,
     length: Option<f32>,
-    theme: Theme,
+    theme: Arc<Theme>,
     enabled: bool,
     /// Accessible name (a slider shows no text of its own).
     access_label: Option<String>,
@@ -96,7 +98,7 @@ impl Slider {
             value: min,
             orientation: Orientation::Horizontal,
             length: None,
-            theme: Theme::default(),
+            theme: Theme::shared_default(),
             enabled: true,
             access_label: None,
             drag: None,
@@ -136,7 +138,9 @@ impl Slider {
     }
 
     /// Builder: the theme.
-    pub fn with_theme(mut self, theme: Theme) -> Self {
+    /// A [`Theme`], or an `Arc<Theme>` shared with other widgets.
+    pub fn with_theme(mut self, theme: impl Into<Arc<Theme>>) -> Self {
+        let theme = theme.into();
         self.theme = theme;
         self
     }

@@ -6,6 +6,8 @@
 //! dropdown closes the popup and emits `Selected` from its own id when it is
 //! told the popup closed.
 
+use std::sync::Arc;
+
 use std::any::Any;
 
 use diegetic::accesskit;
@@ -29,7 +31,7 @@ pub(crate) fn frame_inset(theme: &Theme) -> f32 {
 
 /// The popup root: frame, size, ListBox semantics.
 pub(crate) struct DropdownList {
-    theme: Theme,
+    theme: Arc<Theme>,
     labels: Vec<String>,
     max_visible: usize,
     max_height: f32,
@@ -45,7 +47,7 @@ pub(crate) struct DropdownList {
 
 /// What the dropdown passes to a new list.
 pub(crate) struct ListSpec {
-    pub theme: Theme,
+    pub theme: Arc<Theme>,
     pub labels: Vec<String>,
     pub max_visible: usize,
     /// Tallest the list may be, texels.
@@ -190,7 +192,7 @@ impl ItemLook {
 
 /// One choice in the list.
 pub(crate) struct DropdownItem {
-    theme: Theme,
+    theme: Arc<Theme>,
     index: usize,
     /// Items in the list (the accessible set size).
     count: usize,

@@ -7,6 +7,8 @@
 //! highlighted item is its state (what a screen reader would see as the
 //! active descendant).
 
+use std::sync::Arc;
+
 mod list;
 mod messages;
 
@@ -64,7 +66,7 @@ impl OpenList {
 pub struct Dropdown {
     items: Vec<String>,
     selected: Option<usize>,
-    theme: Theme,
+    theme: Arc<Theme>,
     max_visible: usize,
     placeholder: String,
     label: Option<String>,
@@ -80,7 +82,7 @@ impl Dropdown {
         I: IntoIterator<Item = S>,
         S: Into<String>,
     {
-        let theme = Theme::default();
+        let theme = Theme::shared_default();
         let style = TextStyle::sized(theme.font_size).with_wrap(TextWrap::None);
         let mut d = Self {
             items: items.into_iter().map(Into::into).collect(),
@@ -104,7 +106,9 @@ impl Dropdown {
     }
 
     /// Builder: the theme.
-    pub fn with_theme(mut self, theme: Theme) -> Self {
+    /// A [`Theme`], or an `Arc<Theme>` shared with other widgets.
+    pub fn with_theme(mut self, theme: impl Into<Arc<Theme>>) -> Self {
+        let theme = theme.into();
         let style = TextStyle::sized(theme.font_size).with_wrap(TextWrap::None);
         self.field_text.set_style(style);
         self.theme = theme;

@@ -2,6 +2,8 @@
 //! types (or sends a key) on press, repeats while held, and tells the
 //! keyboard so it can release a one-shot Shift or switch pages.
 
+use std::sync::Arc;
+
 use diegetic::{
     AccessCtx, AnimCtx, BoxConstraints, CachedText, EventCtx, Key, KeyEvent, LayoutCtx, PaintCtx,
     PointerButton, PointerEvent, PointerEventKind, PointerId, Size, TextStyle, Widget, WidgetId,
@@ -29,13 +31,13 @@ pub(crate) struct KeyCap {
     pub spoken: String,
     /// Highlighted (a locked Shift).
     pub lit: bool,
-    pub theme: Theme,
+    pub theme: Arc<Theme>,
     /// The pointer holding the key and the seconds it has been held.
     held: Option<(PointerId, f32, f32)>,
 }
 
 impl KeyCap {
-    pub(super) fn new(owner: WidgetId, slot: usize, theme: Theme) -> Self {
+    pub(super) fn new(owner: WidgetId, slot: usize, theme: Arc<Theme>) -> Self {
         let style = TextStyle::sized(theme.font_size);
         Self {
             owner,

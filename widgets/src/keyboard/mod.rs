@@ -1,6 +1,8 @@
 //! `VirtualKeyboard`: an on-surface keyboard for players without a physical
 //! one (VR), usable by rays, fingertips (poke) and dwell.
 
+use std::sync::Arc;
+
 mod key;
 mod layout;
 
@@ -45,7 +47,7 @@ pub enum ShiftState {
 /// height). Lengths in texels.
 #[derive(Debug)]
 pub struct VirtualKeyboard {
-    theme: Theme,
+    theme: Arc<Theme>,
     page: KeyboardPage,
     shift: ShiftState,
     keys: Vec<WidgetId>,
@@ -64,7 +66,7 @@ impl VirtualKeyboard {
     /// A keyboard on its letters page, Shift off, in the default theme.
     pub fn new() -> Self {
         Self {
-            theme: Theme::default(),
+            theme: Theme::shared_default(),
             page: KeyboardPage::Letters,
             shift: ShiftState::Off,
             keys: Vec::new(),
@@ -74,7 +76,9 @@ impl VirtualKeyboard {
     }
 
     /// The same keyboard in `theme`.
-    pub fn with_theme(mut self, theme: Theme) -> Self {
+    /// A [`Theme`], or an `Arc<Theme>` shared with other widgets.
+    pub fn with_theme(mut self, theme: impl Into<Arc<Theme>>) -> Self {
+        let theme = theme.into();
         self.theme = theme;
         self
     }

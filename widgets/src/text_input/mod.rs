@@ -5,6 +5,8 @@
 //! boundaries, so multi-byte UTF-8 is safe everywhere); this module adds
 //! input handling, layout and painting.
 
+use std::sync::Arc;
+
 mod caret;
 mod clipboard;
 mod editor;
@@ -49,7 +51,7 @@ const DEFAULT_WIDTH: f32 = 240.0;
 /// caret rect for the candidate window is `Ui::ime_cursor_area`.
 pub struct TextInput {
     editor: TextEditor,
-    theme: Theme,
+    theme: Arc<Theme>,
     placeholder: String,
     label: Option<String>,
     clipboard: Option<Box<dyn Clipboard>>,
@@ -100,7 +102,7 @@ impl TextInput {
 
     /// A field holding `text` (control characters dropped), caret at the end.
     pub fn with_text(text: &str) -> Self {
-        let theme = Theme::default();
+        let theme = Theme::shared_default();
         let style = style_for(&theme);
         let editor = TextEditor::new(text);
         Self {
@@ -120,7 +122,9 @@ impl TextInput {
     }
 
     /// Builder: the theme.
-    pub fn with_theme(mut self, theme: Theme) -> Self {
+    /// A [`Theme`], or an `Arc<Theme>` shared with other widgets.
+    pub fn with_theme(mut self, theme: impl Into<Arc<Theme>>) -> Self {
+        let theme = theme.into();
         let style = style_for(&theme);
         self.text.set_style(style);
         self.placeholder_text.set_style(style);
