@@ -1,6 +1,6 @@
 //! The generational arena holding every widget of one `Ui`.
 
-use super::node::{ChildIds, Node, NodeState};
+use super::node::{ChildIds, Node, NodeChildren, NodeState};
 use super::{TreeError, WidgetFlags, WidgetId};
 use crate::geom::Rect;
 use crate::render::CacheLimits;
@@ -389,7 +389,7 @@ impl Tree {
         let node = Node {
             widget: None,
             parent,
-            children: ChildIds::new(),
+            children: NodeChildren::new(),
             st: NodeState::default(),
         };
         let id = if let Some(index) = self.free.pop() {

@@ -11,13 +11,17 @@ use crate::widget::Widget;
 /// Child ids of one widget, in tree order.
 pub type ChildIds = SmallVec<[WidgetId; 4]>;
 
+/// How a node stores its child ids: room for two inline (no larger than a
+/// `Vec`), since most widgets are leaves or wrap a single child.
+pub(crate) type NodeChildren = SmallVec<[WidgetId; 2]>;
+
 /// One arena entry: the widget box plus the tree's bookkeeping for it.
 pub(crate) struct Node {
     /// `None` only while the widget is being called (taken out of its slot so
     /// the rest of the tree stays mutable from its contexts).
     pub widget: Option<Box<dyn Widget>>,
     pub parent: Option<WidgetId>,
-    pub children: ChildIds,
+    pub children: NodeChildren,
     pub st: NodeState,
 }
 

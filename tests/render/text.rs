@@ -154,6 +154,52 @@ fn cached_text_relayouts_only_on_change() {
     assert_eq!(c.shape_count(), 3);
 }
 
+/// A `CachedText` kept across width and style changes lays out exactly what
+/// a fresh layout of the same text gives, whichever widths and styles came
+/// before (kerned pairs, spaces, hard breaks, cut lines and ellipses).
+#[test]
+fn cached_text_matches_fresh_layouts_through_changes() {
+    let t = ts();
+    let texts = [
+        "AVATAR WAVE To",
+        "L00042",
+        "hello world, wrapped\nand broken  twice",
+        "",
+        "\n",
+    ];
+    let widths = [f32::INFINITY, 200.0, 40.0, 1.0, 75.5, f32::INFINITY, 0.0];
+    let base = TextStyle::sized(18.0);
+    let styles = [
+        base,
+        base.with_align(TextAlign::Center),
+        base.with_overflow(TextOverflow::Ellipsis)
+            .with_wrap(TextWrap::None),
+        base.with_max_lines(Some(1))
+            .with_overflow(TextOverflow::Ellipsis),
+        base.with_align(TextAlign::End).with_line_height(1.5),
+    ];
+    for text in texts {
+        let mut c = CachedText::new(text, base);
+        for (i, style) in styles.iter().enumerate() {
+            c.set_style(*style);
+            for (j, w) in widths.iter().enumerate() {
+                let w = *w;
+                let fresh = t.layout(text, style, w);
+                assert_eq!(c.layout(&t, w), &fresh, "{text:?} style {i} width {w}");
+                // Again, after a different width, from the cache's state.
+                let other = widths[(j + 3) % widths.len()];
+                c.layout(&t, other);
+                assert_eq!(c.layout(&t, w), &fresh, "{text:?} style {i} back to {w}");
+            }
+        }
+        assert_eq!(
+            c.shape_count(),
+            1,
+            "{text:?}: no style changed the font size"
+        );
+    }
+}
+
 #[test]
 fn odd_input_gives_finite_layouts() {
     let mut t = ts();

@@ -103,7 +103,7 @@ impl CachedText {
                 self.shapes += 1;
             }
             let laid = match &self.shaped {
-                Some(s) => layout::layout(s, &self.style, max_width),
+                Some(s) => text_system.layout_shaped(s, &self.style, max_width),
                 None => TextLayout::empty(),
             };
             self.layouts += 1;

@@ -7,7 +7,7 @@ use crate::geom::{Rect, Size};
 use crate::render::irect::to_i32;
 
 use super::FontId;
-use super::shape::{GlyphKind, ShapedGlyph, ShapedText};
+use super::shape::{Ellipsis, GlyphKind, ShapedGlyph, ShapedText};
 use super::style::{TextAlign, TextOverflow, TextStyle, TextWrap};
 
 /// Slack when comparing a line against the max width, so text laid out at
@@ -72,7 +72,8 @@ pub struct TextLayout {
     pub(crate) font: FontId,
     pub(crate) px: f32,
     pub(crate) glyphs: Vec<PositionedGlyph>,
-    pub(crate) lines: Vec<LineLayout>,
+    /// Most text is one line, kept inline.
+    pub(crate) lines: smallvec::SmallVec<[LineLayout; 1]>,
     pub(crate) size: Size,
     pub(crate) truncated: bool,
     pub(crate) ink: Option<[i32; 4]>,
@@ -85,7 +86,7 @@ impl TextLayout {
             font: FontId::DEFAULT,
             px: 0.0,
             glyphs: Vec::new(),
-            lines: Vec::new(),
+            lines: smallvec::SmallVec::new(),
             size: Size::ZERO,
             truncated: false,
             ink: None,
@@ -214,8 +215,14 @@ fn wrap_paragraph(
 }
 
 /// Lays out `shaped` for `style` within `max_width` texels (NaN or infinite:
-/// no limit; negative: zero).
-pub(crate) fn layout(shaped: &ShapedText, style: &TextStyle, max_width: f32) -> TextLayout {
+/// no limit; negative: zero). `ellipsis` is the font's at the shaped size,
+/// needed only when `style` ellipsizes (without it nothing is ellipsized).
+pub(crate) fn layout(
+    shaped: &ShapedText,
+    style: &TextStyle,
+    max_width: f32,
+    ellipsis: Option<&Ellipsis>,
+) -> TextLayout {
     let max_w = if max_width.is_nan() {
         f32::INFINITY
     } else {
@@ -223,7 +230,7 @@ pub(crate) fn layout(shaped: &ShapedText, style: &TextStyle, max_width: f32) -> 
     };
     let wrap = style.wrap == TextWrap::Word && max_w.is_finite();
     let max_lines = style.max_lines.map_or(usize::MAX, |m| m as usize);
-    let ellipsize = style.overflow == TextOverflow::Ellipsis;
+    let ellipsis = ellipsis.filter(|_| style.overflow == TextOverflow::Ellipsis);
 
     let mut spans: Vec<LineSpan> = Vec::new();
     let mut cut_by_max_lines = false;
@@ -246,8 +253,8 @@ pub(crate) fn layout(shaped: &ShapedText, style: &TextStyle, max_width: f32) -> 
         }
     }
 
-    let ell_w = ink_width(shaped.ellipsis());
-    if ellipsize {
+    if let Some(ellipsis) = ellipsis {
+        let ell_w = ink_width(ellipsis.glyphs());
         let last = spans.len().saturating_sub(1);
         for (i, span) in spans.iter_mut().enumerate() {
             let too_wide = span.width > max_w + WIDTH_EPSILON;
@@ -288,14 +295,15 @@ pub(crate) fn layout(shaped: &ShapedText, style: &TextStyle, max_width: f32) -> 
     let align_w = if max_w.is_finite() { max_w } else { content_w };
     let half_leading = (line_h - (shaped.ascent - shaped.descent)) * 0.5;
 
+    let ell_len = ellipsis.map_or(0, Ellipsis::len);
     // Exactly the glyphs pushed below: the layout is kept as long as the text
     // is shown.
     let placed: usize = spans
         .iter()
-        .map(|s| s.glyphs.len() + if s.ellipsis { shaped.ellipsis_len() } else { 0 })
+        .map(|s| s.glyphs.len() + if s.ellipsis { ell_len } else { 0 })
         .sum();
     let mut glyphs = Vec::with_capacity(placed.min(1 << 20));
-    let mut lines = Vec::with_capacity(spans.len());
+    let mut lines = smallvec::SmallVec::with_capacity(spans.len());
     let mut ink: Option<[i32; 4]> = None;
     for (i, span) in spans.iter().enumerate() {
         let top = i as f32 * line_h;
@@ -309,11 +317,10 @@ pub(crate) fn layout(shaped: &ShapedText, style: &TextStyle, max_width: f32) -> 
         let mut pen = x;
         let mut ink_y = (i32::MAX, i32::MIN);
         let src = shaped.glyphs.get(span.glyphs.clone()).unwrap_or(&[]);
-        let ell = shaped.ellipsis().take(if span.ellipsis {
-            shaped.ellipsis_len()
-        } else {
-            0
-        });
+        let ell = ellipsis
+            .filter(|_| span.ellipsis)
+            .into_iter()
+            .flat_map(Ellipsis::glyphs);
         for (k, gl) in src.iter().chain(ell).enumerate() {
             let kern = if k > 0 && k < src.len() { gl.kern } else { 0.0 };
             pen += kern;

@@ -190,9 +190,27 @@ impl TextSystem {
     /// or NaN: unbounded). Never panics; any input gives a finite layout.
     pub fn layout(&self, text: &str, style: &TextStyle, max_width: f32) -> TextLayout {
         match self.shape(text, style) {
-            Some(s) => layout::layout(&s, style, max_width),
+            Some(s) => self.layout_shaped(&s, style, max_width),
             None => TextLayout::empty(),
         }
+    }
+
+    /// Lays out `shaped` (shaped by this system) for `style` within
+    /// `max_width` texels; the ellipsis glyphs are looked up only when
+    /// `style` ellipsizes.
+    pub(crate) fn layout_shaped(
+        &self,
+        shaped: &ShapedText,
+        style: &TextStyle,
+        max_width: f32,
+    ) -> TextLayout {
+        let ellipsis = match style.overflow {
+            TextOverflow::Ellipsis => self
+                .resolve(shaped.font)
+                .map(|(_, f)| shape::ellipsis(f, shaped.px, shaped.text_len)),
+            TextOverflow::Clip => None,
+        };
+        layout::layout(shaped, style, max_width, ellipsis.as_ref())
     }
 
     /// Lays `text` along `path` (see [`on_path`]): shaped and kerned like

@@ -56,25 +56,46 @@ pub(crate) struct ShapedText {
     /// Font descent below the baseline, texels (negative).
     pub descent: f32,
     pub line_gap: f32,
-    /// The ellipsis glyph: "…", or "." when the font lacks it (then drawn
-    /// three times, see [`ShapedText::ellipsis`]).
-    ellipsis_glyph: ShapedGlyph,
-    /// How many times `ellipsis_glyph` is drawn: 1 or 3.
-    ellipsis_count: u8,
     /// Length of the source text in bytes.
     pub text_len: u32,
 }
 
-impl ShapedText {
-    /// The glyphs of the ellipsis ("…", or "..." if the font lacks it). The
-    /// dots are one glyph repeated, so one copy is stored.
-    pub(crate) fn ellipsis(&self) -> impl Iterator<Item = &ShapedGlyph> + Clone {
-        std::iter::repeat_n(&self.ellipsis_glyph, usize::from(self.ellipsis_count))
+/// The ellipsis of one font at one size: "…", or "..." when the font lacks
+/// it. Looked up when a layout ellipsizes rather than kept with every
+/// shaping; the three dots are one glyph repeated, stored once.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Ellipsis {
+    glyph: ShapedGlyph,
+    count: u8,
+}
+
+impl Ellipsis {
+    /// Its glyphs, in order.
+    pub(crate) fn glyphs(&self) -> impl Iterator<Item = &ShapedGlyph> + Clone {
+        std::iter::repeat_n(&self.glyph, usize::from(self.count))
     }
 
-    /// How many glyphs [`ShapedText::ellipsis`] yields.
-    pub(crate) fn ellipsis_len(&self) -> usize {
-        usize::from(self.ellipsis_count)
+    /// How many glyphs [`Ellipsis::glyphs`] yields.
+    pub(crate) fn len(&self) -> usize {
+        usize::from(self.count)
+    }
+}
+
+/// The ellipsis ending text of `text_len` bytes shaped with `font` at `px`
+/// texels (its glyphs' source byte is `text_len`).
+pub(crate) fn ellipsis(font: &fontdue::Font, px: f32, text_len: u32) -> Ellipsis {
+    let ell = font.lookup_glyph_index('…');
+    if ell != 0 {
+        Ellipsis {
+            glyph: glyph_for(font, ell, px, text_len, GlyphKind::Ink).0,
+            count: 1,
+        }
+    } else {
+        let dot = font.lookup_glyph_index('.');
+        Ellipsis {
+            glyph: glyph_for(font, dot, px, text_len, GlyphKind::Ink).0,
+            count: 3,
+        }
     }
 }
 
@@ -166,13 +187,6 @@ pub(crate) fn shape(
     glyphs.shrink_to_fit();
 
     let text_len = u32::try_from(text.len()).unwrap_or(u32::MAX);
-    let ell = font.lookup_glyph_index('…');
-    let (ellipsis_glyph, ellipsis_count) = if ell != 0 {
-        (glyph_for(font, ell, px, text_len, GlyphKind::Ink).0, 1)
-    } else {
-        let dot = font.lookup_glyph_index('.');
-        (glyph_for(font, dot, px, text_len, GlyphKind::Ink).0, 3)
-    };
     let lm = font.horizontal_line_metrics(px);
     let finite = |v: f32| if v.is_finite() { v } else { 0.0 };
     ShapedText {
@@ -183,8 +197,6 @@ pub(crate) fn shape(
         ascent: lm.map_or(px * 0.8, |m| finite(m.ascent)),
         descent: lm.map_or(-px * 0.2, |m| finite(m.descent)),
         line_gap: lm.map_or(0.0, |m| finite(m.line_gap)),
-        ellipsis_glyph,
-        ellipsis_count,
         text_len,
     }
 }

@@ -44,7 +44,7 @@ pub struct Button {
     theme: Arc<Theme>,
     enabled: bool,
     /// Accessible name replacing the text (e.g. for an image-only button).
-    access_label: Option<String>,
+    access_label: Option<Box<str>>,
     /// The pointer whose press may turn into a click.
     press: Press,
     /// Hover / press colour transition.
@@ -100,7 +100,7 @@ impl Button {
     /// Builder: the accessible name (what a screen reader announces), when
     /// the text is not enough (default: the text).
     pub fn with_label(mut self, label: &str) -> Self {
-        self.access_label = Some(label.to_owned());
+        self.access_label = Some(label.into());
         self
     }
 
