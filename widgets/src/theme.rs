@@ -107,7 +107,7 @@ impl Theme {
     /// The default theme ([`Theme::dark`]) shared by every widget built
     /// without `with_theme`: one allocation per process, not one copy per
     /// widget.
-    pub(crate) fn shared_default() -> Arc<Theme> {
+    pub(crate) fn shared_default() -> Arc<Self> {
         static DEFAULT: LazyLock<Arc<Theme>> = LazyLock::new(|| Arc::new(Theme::default()));
         Arc::clone(&DEFAULT)
     }
