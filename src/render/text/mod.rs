@@ -183,16 +183,34 @@ impl TextSystem {
 
     pub(crate) fn shape(&self, text: &str, style: &TextStyle) -> Option<ShapedText> {
         let (id, font) = self.resolve(style.font)?;
-        Some(shape::shape(id, font, text, style.effective_size()))
+        Some(shape::shape(id, font, text, style.effective_size(), None))
     }
 
     /// Lays out `text` in `style` within `max_width` texels (`f32::INFINITY`
     /// or NaN: unbounded). Never panics; any input gives a finite layout.
     pub fn layout(&self, text: &str, style: &TextStyle, max_width: f32) -> TextLayout {
         match self.shape(text, style) {
-            Some(s) => layout::layout(&s, style, max_width),
+            Some(s) => self.layout_shaped(&s, style, max_width),
             None => TextLayout::empty(),
         }
+    }
+
+    /// Lays out `shaped` (shaped by this system) for `style` within
+    /// `max_width` texels; the ellipsis glyphs are looked up only when
+    /// `style` ellipsizes.
+    pub(crate) fn layout_shaped(
+        &self,
+        shaped: &ShapedText,
+        style: &TextStyle,
+        max_width: f32,
+    ) -> TextLayout {
+        let ellipsis = match style.overflow {
+            TextOverflow::Ellipsis => self
+                .resolve(shaped.font)
+                .map(|(_, f)| shape::ellipsis(f, shaped.px, shaped.text_len)),
+            TextOverflow::Clip => None,
+        };
+        layout::layout(shaped, style, max_width, ellipsis.as_ref())
     }
 
     /// Lays `text` along `path` (see [`on_path`]): shaped and kerned like
@@ -206,10 +224,12 @@ impl TextSystem {
         path: &dyn TextPath,
         options: &PathTextOptions,
     ) -> PathTextLayout {
-        let Some(shaped) = self.shape(text, style) else {
+        let Some((id, font)) = self.resolve(style.font) else {
             return PathTextLayout::empty();
         };
-        on_path::layout(&shaped, self.x_height(style), path, options)
+        let mut outlines = Vec::new();
+        let shaped = shape::shape(id, font, text, style.effective_size(), Some(&mut outlines));
+        on_path::layout(&shaped, &outlines, self.x_height(style), path, options)
     }
 
     /// The x-height of `style`'s font in texels (the height of 'x'; half the

@@ -41,10 +41,10 @@ pub struct Button {
     image: Option<Arc<diegetic::ImageData>>,
     image_size: Option<f32>,
     image_quality: ImageQuality,
-    theme: Theme,
+    theme: Arc<Theme>,
     enabled: bool,
     /// Accessible name replacing the text (e.g. for an image-only button).
-    access_label: Option<String>,
+    access_label: Option<Box<str>>,
     /// The pointer whose press may turn into a click.
     press: Press,
     /// Hover / press colour transition.
@@ -54,7 +54,7 @@ pub struct Button {
 impl Button {
     /// A button labelled `text`, in the default (dark) theme.
     pub fn new(text: impl Into<String>) -> Self {
-        let theme = Theme::default();
+        let theme = Theme::shared_default();
         Self {
             label: CachedText::new(text, TextStyle::sized(theme.font_size)),
             image: None,
@@ -69,7 +69,9 @@ impl Button {
     }
 
     /// Builder: the theme.
-    pub fn with_theme(mut self, theme: Theme) -> Self {
+    /// A [`Theme`], or an `Arc<Theme>` shared with other widgets.
+    pub fn with_theme(mut self, theme: impl Into<Arc<Theme>>) -> Self {
+        let theme = theme.into();
         self.label.set_style(TextStyle::sized(theme.font_size));
         self.theme = theme;
         self
@@ -98,7 +100,7 @@ impl Button {
     /// Builder: the accessible name (what a screen reader announces), when
     /// the text is not enough (default: the text).
     pub fn with_label(mut self, label: &str) -> Self {
-        self.access_label = Some(label.to_owned());
+        self.access_label = Some(label.into());
         self
     }
 
