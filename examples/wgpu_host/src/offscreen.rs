@@ -50,7 +50,6 @@ pub(crate) fn texture(
         format,
         usage,
         view_formats: &[],
-        texture_binding_view_dimension: None,
     })
 }
 
@@ -141,9 +140,9 @@ pub(crate) fn draw_and_read(
         Ok(Err(e)) => return Err(HostError::Gpu(e.to_string())),
         Err(e) => return Err(HostError::Gpu(e.to_string())),
     }
-    let mapped = readback
-        .get_mapped_range(..)
-        .map_err(|e| HostError::Gpu(e.to_string()))?;
+    // Mapped successfully above (`map_async` reported Ok), so the range is
+    // readable.
+    let mapped = readback.get_mapped_range(..);
     let mut out = Vec::with_capacity(row as usize * out_height as usize);
     for line in mapped.chunks_exact(padded as usize) {
         out.extend_from_slice(&line[..row as usize]);
