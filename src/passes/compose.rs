@@ -1,6 +1,8 @@
 //! The compose pass: absolute rects, effective clips / visibility / enabled
-//! state, layers, the paint order, damage for moved widgets, and the hit index,
-//! rebuilt together from the tree whenever its geometry changed.
+//! state, layers, the paint order, damage for moved widgets, and the hit index.
+//! A structural change (`Tree::geometry_dirty`) rebuilds them together from
+//! the tree; when widgets only moved, resized or scrolled (`Tree::moved`),
+//! only their subtrees are walked again and the hit index is patched.
 
 use glam::Vec2;
 
@@ -189,6 +191,7 @@ pub(crate) fn paint_bounds_of(widget: Option<&dyn Widget>, rect: Rect, clip: Rec
     }
 }
 
+#[derive(Clone, Copy)]
 struct Visit {
     id: WidgetId,
     content_origin: Vec2,
@@ -199,16 +202,151 @@ struct Visit {
     force_clip: bool,
 }
 
-/// Paint order + hit index, rebuilt together whenever the tree's geometry changed.
+/// What a visited widget hands its children, and whether its own composed
+/// rects changed.
+struct Composed {
+    child: Visit,
+    changed: bool,
+}
+
+/// Paint order + hit index, kept up to date with the tree: rebuilt whole
+/// after a structural change, patched from the moved widgets otherwise.
 #[derive(Default)]
 pub(crate) struct Geometry {
     pub items: Vec<PaintSlot>,
     pub hit: HitIndex,
     stack: Vec<Visit>,
     kids: Vec<(i32, usize, WidgetId)>,
+    /// Scratch of the incremental walk: moved widgets by depth.
+    starts: Vec<(u32, WidgetId)>,
+    /// Scratch of the incremental walk: widgets whose rect or clip changed.
+    changed: Vec<WidgetId>,
 }
 
 impl Geometry {
+    /// The compose pass: an incremental walk from the widgets that moved
+    /// when the structure did not change (see [`Tree::moved`]), else a full
+    /// rebuild. Both give the same state, paint order, hit index, damage and
+    /// accessibility requests; debug builds check that after every pass.
+    pub(crate) fn compose(&mut self, tree: &mut Tree, state: &UiState) {
+        if tree.geometry_dirty || !self.recompose(tree, state) {
+            self.rebuild(tree, state);
+        }
+        #[cfg(debug_assertions)]
+        self.check(tree, state);
+    }
+
+    /// The visit that composes `id` from its parent's composed state, as the
+    /// full walk would reach it; `None` when the full walk does not reach it
+    /// (a detached widget).
+    fn visit_of(tree: &Tree, state: &UiState, canvas: Rect, id: WidgetId) -> Option<Visit> {
+        let Some(parent) = tree.parent(id) else {
+            if state.root == Some(id) {
+                return Some(Visit {
+                    id,
+                    content_origin: Vec2::ZERO,
+                    clip: canvas,
+                    visible: true,
+                    enabled: true,
+                    layer: 0,
+                    force_clip: false,
+                });
+            }
+            return state.popup_index(id).map(|i| Visit {
+                id,
+                content_origin: Vec2::ZERO,
+                clip: canvas,
+                visible: true,
+                enabled: true,
+                layer: layer_of(i),
+                force_clip: true,
+            });
+        };
+        let p = tree.state(parent)?;
+        let popup_root = tree.parent(parent).is_none() && state.popup_index(parent).is_some();
+        Some(Visit {
+            id,
+            content_origin: p.abs_rect.min - p.scroll_offset,
+            clip: if p.clip || popup_root {
+                p.clip_rect.intersect(&p.abs_rect)
+            } else {
+                p.clip_rect
+            },
+            visible: p.eff_visible,
+            enabled: p.eff_enabled,
+            layer: p.layer,
+            force_clip: false,
+        })
+    }
+
+    /// The incremental walk: every moved widget, shallowest first, is
+    /// composed again from its parent's state, then its children, and
+    /// theirs for as long as a widget's rect or clip changed (a widget's
+    /// children depend on nothing else of it that can change without a
+    /// structural change, and one whose scroll offset changed is itself
+    /// among the moved). The paint order cannot change, so it is kept; the
+    /// hit index is patched for the widgets whose rects changed. Returns
+    /// false, having changed nothing, when a moved widget was never
+    /// composed (the caller rebuilds).
+    fn recompose(&mut self, tree: &mut Tree, state: &UiState) -> bool {
+        let canvas = Rect::from_origin_size(Vec2::ZERO, state.canvas);
+        self.starts.clear();
+        for &id in &tree.moved {
+            if !tree.contains(id) {
+                continue;
+            }
+            let (mut depth, mut top) = (0u32, id);
+            while let Some(p) = tree.parent(top) {
+                depth = depth.saturating_add(1);
+                top = p;
+            }
+            if state.root != Some(top) && state.popup_index(top).is_none() {
+                // Detached: the full walk does not reach it either.
+                continue;
+            }
+            if !tree.state(id).is_some_and(|s| s.placed) {
+                return false;
+            }
+            self.starts.push((depth, id));
+        }
+        tree.moved.clear();
+        self.starts.sort_unstable_by_key(|&(d, id)| (d, id.index()));
+        self.starts.dedup();
+        self.changed.clear();
+        for k in 0..self.starts.len() {
+            let id = self.starts[k].1;
+            let Some(v) = Self::visit_of(tree, state, canvas, id) else {
+                continue;
+            };
+            let Some(c) = self.apply(tree, v) else {
+                continue;
+            };
+            self.push_children(tree, &c.child, false);
+            while let Some(v) = self.stack.pop() {
+                if let Some(c) = self.apply(tree, v)
+                    && c.changed
+                {
+                    self.push_children(tree, &c.child, false);
+                }
+            }
+        }
+        let mut patched = true;
+        for &id in &self.changed {
+            let Some(st) = tree.state(id) else {
+                continue;
+            };
+            let bounds = st.abs_rect.intersect(&st.clip_rect);
+            if !self.hit.patch(id, st.abs_rect, bounds, st.eff_enabled) {
+                patched = false;
+                break;
+            }
+        }
+        if !patched {
+            self.rebuild_hit(tree, canvas);
+        }
+        true
+    }
+
     /// Rebuilds everything from the tree. Allocation-free once the buffers have
     /// grown to the tree's size.
     pub(crate) fn rebuild(&mut self, tree: &mut Tree, state: &UiState) {
@@ -232,9 +370,26 @@ impl Geometry {
                 force_clip,
             });
             while let Some(v) = self.stack.pop() {
-                self.visit(tree, v);
+                let Some(c) = self.apply(tree, v) else {
+                    continue;
+                };
+                if c.child.visible {
+                    self.items.push(PaintSlot {
+                        id: v.id,
+                        layer: v.layer,
+                    });
+                }
+                self.push_children(tree, &c.child, true);
             }
         }
+        self.changed.clear();
+        self.rebuild_hit(tree, canvas);
+        tree.geometry_dirty = false;
+        tree.moved.clear();
+    }
+
+    /// The hit index from the paint order, front to back.
+    fn rebuild_hit(&mut self, tree: &Tree, canvas: Rect) {
         self.hit.clear();
         for item in self.items.iter().rev() {
             let Some(st) = tree.state(item.id) else {
@@ -251,13 +406,15 @@ impl Geometry {
             }
         }
         self.hit.build(canvas);
-        tree.geometry_dirty = false;
     }
 
-    fn visit(&mut self, tree: &mut Tree, v: Visit) {
-        let Some(node) = tree.get_mut(v.id) else {
-            return;
-        };
+    /// Composes one widget under `v`: its absolute rect, clip, effective
+    /// flags, layer and paint bounds; damage where it was and is when it
+    /// moved; an accessibility request when its rect or enabled state
+    /// changed. Returns what its children inherit (`child.id` is the widget
+    /// itself), or `None` for a stale id.
+    fn apply(&mut self, tree: &mut Tree, v: Visit) -> Option<Composed> {
+        let node = tree.get_mut(v.id)?;
         let st = &mut node.st;
         let rect = Rect::from_origin_size(v.content_origin + st.origin, st.size);
         let visible = v.visible && st.visible;
@@ -267,6 +424,7 @@ impl Geometry {
         let access_changed = st.placed && (st.abs_rect != rect || st.eff_enabled != enabled);
         let old_bounds = st.paint_bounds;
         let old_rect = st.abs_rect;
+        let changed = old_rect != rect || st.clip_rect != v.clip;
         let new_bounds = if visible {
             paint_bounds_of(node.widget.as_deref(), rect, v.clip)
         } else {
@@ -282,21 +440,19 @@ impl Geometry {
         // Also when only the rect changed: a widget larger than its clip can
         // move (or scroll) under an unchanged visible region.
         let moved = old_bounds != new_bounds || (!new_bounds.is_empty() && old_rect != rect);
-        let child_clip = if st.clip || v.force_clip {
-            v.clip.intersect(&rect)
-        } else {
-            v.clip
+        let child = Visit {
+            id: v.id,
+            content_origin: rect.min - st.scroll_offset,
+            clip: if st.clip || v.force_clip {
+                v.clip.intersect(&rect)
+            } else {
+                v.clip
+            },
+            visible,
+            enabled,
+            layer: v.layer,
+            force_clip: false,
         };
-        let child_origin = rect.min - st.scroll_offset;
-        if visible {
-            self.items.push(PaintSlot {
-                id: v.id,
-                layer: v.layer,
-            });
-        }
-        self.kids.clear();
-        self.kids
-            .extend(node.children.iter().enumerate().map(|(i, c)| (0, i, *c)));
         if access_changed {
             tree.mark(v.id, crate::tree::WidgetFlags::REQUEST_ACCESSIBILITY);
         }
@@ -310,23 +466,142 @@ impl Geometry {
                 tree.damage.push(new_bounds);
             }
         }
-        for k in &mut self.kids {
-            k.0 = tree.state(k.2).map_or(0, |s| s.z_index);
+        if changed {
+            self.changed.push(v.id);
         }
+        Some(Composed { child, changed })
+    }
+
+    /// Queues `parent.id`'s children under `parent` (what it hands them);
+    /// `ordered` pushes them so the stack pops them in paint order.
+    fn push_children(&mut self, tree: &Tree, parent: &Visit, ordered: bool) {
+        let children = tree.children(parent.id);
+        let visit = |child: WidgetId| Visit { id: child, ..*parent };
+        if !ordered {
+            self.stack.extend(children.iter().map(|&c| visit(c)));
+            return;
+        }
+        self.kids.clear();
+        self.kids.extend(
+            children
+                .iter()
+                .enumerate()
+                .map(|(i, c)| (tree.state(*c).map_or(0, |s| s.z_index), i, *c)),
+        );
         // Keys are unique (index breaks ties), so an unstable sort is exact
         // and does not allocate.
         self.kids.sort_unstable_by_key(|k| (k.0, k.1));
         // Push back to front reversed, so the stack pops them in paint order.
         for &(_, _, child) in self.kids.iter().rev() {
-            self.stack.push(Visit {
-                id: child,
-                content_origin: child_origin,
-                clip: child_clip,
-                visible,
-                enabled,
-                layer: v.layer,
-                force_clip: false,
-            });
+            self.stack.push(visit(child));
         }
+    }
+
+    /// The debug oracle: recomputes, without changing anything, what a full
+    /// rebuild gives — every reachable widget's rect, clip, effective flags,
+    /// layer and paint bounds, the paint order and the hit index — and
+    /// panics where the composed geometry differs. Paint bounds are skipped
+    /// for widgets that requested paint (the paint pass refreshes those).
+    #[cfg(debug_assertions)]
+    fn check(&self, tree: &Tree, state: &UiState) {
+        let canvas = Rect::from_origin_size(Vec2::ZERO, state.canvas);
+        let mut items = Vec::new();
+        let mut stack: Vec<Visit> = Vec::new();
+        let roots = state.root.map(|r| (r, 0u16, false)).into_iter().chain(
+            state
+                .popups
+                .iter()
+                .enumerate()
+                .map(|(i, p)| (p.root, layer_of(i), true)),
+        );
+        for (root, layer, force_clip) in roots {
+            stack.push(Visit {
+                id: root,
+                content_origin: Vec2::ZERO,
+                clip: canvas,
+                visible: true,
+                enabled: true,
+                layer,
+                force_clip,
+            });
+            while let Some(v) = stack.pop() {
+                let Some(node) = tree.get(v.id) else {
+                    continue;
+                };
+                let st = &node.st;
+                let rect = Rect::from_origin_size(v.content_origin + st.origin, st.size);
+                let visible = v.visible && st.visible;
+                let enabled = v.enabled && st.enabled;
+                let bounds = if visible {
+                    paint_bounds_of(node.widget.as_deref(), rect, v.clip)
+                } else {
+                    Rect::ZERO
+                };
+                assert!(
+                    st.abs_rect == rect
+                        && st.clip_rect == v.clip
+                        && st.eff_visible == visible
+                        && st.eff_enabled == enabled
+                        && st.layer == v.layer
+                        && st.placed
+                        && (st.paint_bounds == bounds || st.flags.request_paint()),
+                    "incremental compose differs from a full rebuild at {:?}: rect {:?} vs {rect:?}, \
+                     clip {:?} vs {:?}, paint bounds {:?} vs {bounds:?}",
+                    v.id,
+                    st.abs_rect,
+                    st.clip_rect,
+                    v.clip,
+                    st.paint_bounds
+                );
+                if visible {
+                    items.push(PaintSlot {
+                        id: v.id,
+                        layer: v.layer,
+                    });
+                }
+                let child = Visit {
+                    id: v.id,
+                    content_origin: rect.min - st.scroll_offset,
+                    clip: if st.clip || v.force_clip {
+                        v.clip.intersect(&rect)
+                    } else {
+                        v.clip
+                    },
+                    visible,
+                    enabled,
+                    layer: v.layer,
+                    force_clip: false,
+                };
+                let mut kids: Vec<(i32, usize, WidgetId)> = node
+                    .children
+                    .iter()
+                    .enumerate()
+                    .map(|(i, c)| (tree.state(*c).map_or(0, |s| s.z_index), i, *c))
+                    .collect();
+                kids.sort_unstable_by_key(|k| (k.0, k.1));
+                stack.extend(kids.iter().rev().map(|&(_, _, c)| Visit { id: c, ..child }));
+            }
+        }
+        assert!(items == self.items, "incremental compose changed the paint order");
+        let mut hit = HitIndex::default();
+        for item in items.iter().rev() {
+            let Some(st) = tree.state(item.id) else {
+                continue;
+            };
+            let bounds = st.abs_rect.intersect(&st.clip_rect);
+            if st.eff_enabled && !bounds.is_empty() {
+                hit.push(HitEntry {
+                    id: item.id,
+                    rect: st.abs_rect,
+                    bounds,
+                    layer: item.layer,
+                });
+            }
+        }
+        hit.build(canvas);
+        assert!(
+            self.hit.same_as(&hit),
+            "incrementally patched hit index differs from a fresh build"
+        );
     }
 }

@@ -37,24 +37,40 @@ fn trim<T>(v: &mut Vec<T>) {
 /// Entries covering more grid cells than this go to the `wide` list.
 const WIDE_CELLS: usize = 64;
 
+/// Whether an entry over the inclusive cell range `r` goes to the `wide` list.
+fn is_wide((x0, y0, x1, y1): (usize, usize, usize, usize)) -> bool {
+    (x1 - x0 + 1) * (y1 - y0 + 1) > WIDE_CELLS
+}
+
+/// Spare room each cell keeps past its entries, so that [`HitIndex::patch`]
+/// can move an entry into it without rebuilding the grid.
+fn cell_slack(count: u32) -> u32 {
+    2 + count / 8
+}
+
 /// The spatial index; entries are stored front to back (hit order).
 #[derive(Default)]
 pub(crate) struct HitIndex {
     entries: Vec<HitEntry>,
-    /// CSR layout: cell `c` holds `cell_items[cell_start[c]..cell_start[c + 1]]`.
+    /// Cell `c` holds `cell_items[cell_start[c]..cell_start[c] + cell_len[c]]`,
+    /// ascending (front to back); the room up to `cell_start[c + 1]` is spare.
     cell_start: Vec<u32>,
+    cell_len: Vec<u32>,
     cell_items: Vec<u32>,
     /// Entries covering more than [`WIDE_CELLS`] cells, ascending (front to
     /// back); not listed in any cell.
     wide: Vec<u32>,
-    /// Scratch for `build`, kept to avoid reallocating on every rebuild.
-    fill: Vec<u32>,
+    /// Widget slot index → its entry's index ([`NO_ENTRY`] for none).
+    entry_of: Vec<u32>,
     origin: Vec2,
     cell: Vec2,
     cols: usize,
     rows: usize,
     area: Rect,
 }
+
+/// `entry_of` for a widget without an entry.
+const NO_ENTRY: u32 = u32::MAX;
 
 impl HitIndex {
     pub(crate) fn clear(&mut self) {
@@ -87,56 +103,167 @@ impl HitIndex {
         self.rows = rows;
         self.cell = Vec2::new(w / cols as f32, h / rows as f32);
         let cells = cols * rows;
-        self.cell_start.clear();
-        self.cell_start.resize(cells + 1, 0);
+        self.cell_len.clear();
+        self.cell_len.resize(cells, 0);
         self.wide.clear();
         for i in 0..n {
-            let Some((x0, y0, x1, y1)) = self.cell_range(self.entries[i].bounds) else {
+            let Some(r) = self.cell_range(self.entries[i].bounds) else {
                 continue;
             };
-            if (x1 - x0 + 1) * (y1 - y0 + 1) > WIDE_CELLS {
+            if is_wide(r) {
                 self.wide.push(i as u32);
                 continue;
             }
+            let (x0, y0, x1, y1) = r;
             for y in y0..=y1 {
                 for x in x0..=x1 {
-                    self.cell_start[y * cols + x + 1] += 1;
+                    self.cell_len[y * cols + x] += 1;
                 }
             }
         }
+        self.cell_start.clear();
+        self.cell_start.resize(cells + 1, 0);
         for c in 0..cells {
-            self.cell_start[c + 1] += self.cell_start[c];
+            let count = self.cell_len[c];
+            self.cell_start[c + 1] = self.cell_start[c] + count + cell_slack(count);
         }
         self.cell_items.clear();
         self.cell_items.resize(self.cell_start[cells] as usize, 0);
-        // `fill` walks a copy of the starts so each cell receives its entries in
-        // push order, i.e. front to back.
-        let mut fill = std::mem::take(&mut self.fill);
-        fill.clear();
-        fill.extend_from_slice(&self.cell_start[..cells]);
+        // Filling in push order gives each cell its entries front to back.
+        self.cell_len.fill(0);
         for i in 0..n {
-            let Some((x0, y0, x1, y1)) = self.cell_range(self.entries[i].bounds) else {
+            let Some(r) = self.cell_range(self.entries[i].bounds) else {
                 continue;
             };
-            if (x1 - x0 + 1) * (y1 - y0 + 1) > WIDE_CELLS {
+            if is_wide(r) {
                 continue;
             }
+            let (x0, y0, x1, y1) = r;
             for y in y0..=y1 {
                 for x in x0..=x1 {
                     let c = y * cols + x;
-                    self.cell_items[fill[c] as usize] = i as u32;
-                    fill[c] += 1;
+                    self.cell_items[(self.cell_start[c] + self.cell_len[c]) as usize] = i as u32;
+                    self.cell_len[c] += 1;
                 }
             }
         }
-        self.fill = fill;
+        self.entry_of.clear();
+        let slots = self
+            .entries
+            .iter()
+            .map(|e| e.id.index() as usize + 1)
+            .max()
+            .unwrap_or(0);
+        self.entry_of.resize(slots, NO_ENTRY);
+        for (i, e) in self.entries.iter().enumerate() {
+            self.entry_of[e.id.index() as usize] = i as u32;
+        }
         // After a crowded frame the buffers would keep their peak size for
         // the UI's lifetime; release what is far above this build's need.
         trim(&mut self.entries);
         trim(&mut self.cell_start);
+        trim(&mut self.cell_len);
         trim(&mut self.cell_items);
         trim(&mut self.wide);
-        trim(&mut self.fill);
+        trim(&mut self.entry_of);
+    }
+
+    /// Brings the index up to date with one widget whose layout rect or
+    /// visible rect changed while the paint order did not (the compose
+    /// pass's incremental walk): `rect` is its new layout rect, `bounds` its
+    /// new visible rect, `enabled` its effective enabled state. Returns false
+    /// when the change needs [`HitIndex::build`] (the widget gains or loses
+    /// its entry, becomes or stops being wide, or a cell it enters is full);
+    /// the index must then be rebuilt before it is queried.
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "entry indices fit u32, as widget slots do"
+    )]
+    pub(crate) fn patch(&mut self, id: WidgetId, rect: Rect, bounds: Rect, enabled: bool) -> bool {
+        let listed = enabled && !bounds.is_empty();
+        let entry = self
+            .entry_of
+            .get(id.index() as usize)
+            .map(|&i| i as usize)
+            .filter(|&i| self.entries.get(i).is_some_and(|e| e.id == id));
+        let Some(i) = entry else {
+            return !listed;
+        };
+        if !listed {
+            return false;
+        }
+        let old = self.entries[i].bounds;
+        self.entries[i].rect = rect;
+        if old == bounds {
+            return true;
+        }
+        let (from, to) = (self.cell_range(old), self.cell_range(bounds));
+        if from.is_some_and(is_wide) || to.is_some_and(is_wide) {
+            return false;
+        }
+        if from != to {
+            let cols = self.cols;
+            let cells_of = |r: Option<(usize, usize, usize, usize)>| {
+                r.into_iter().flat_map(move |(x0, y0, x1, y1)| {
+                    (y0..=y1).flat_map(move |y| (x0..=x1).map(move |x| y * cols + x))
+                })
+            };
+            let inside = |r: Option<(usize, usize, usize, usize)>, c: usize| {
+                r.is_some_and(|(x0, y0, x1, y1)| (x0..=x1).contains(&(c % cols)) && (y0..=y1).contains(&(c / cols)))
+            };
+            // Room first, so a full cell leaves the index untouched.
+            let full = cells_of(to).any(|c| {
+                !inside(from, c) && self.cell_start[c] + self.cell_len[c] >= self.cell_start[c + 1]
+            });
+            if full {
+                return false;
+            }
+            let key = i as u32;
+            for c in cells_of(from) {
+                if inside(to, c) {
+                    continue;
+                }
+                let (a, len) = (self.cell_start[c] as usize, self.cell_len[c] as usize);
+                let list = &mut self.cell_items[a..a + len];
+                if let Ok(k) = list.binary_search(&key) {
+                    list[k..].rotate_left(1);
+                    self.cell_len[c] -= 1;
+                }
+            }
+            for c in cells_of(to) {
+                if inside(from, c) {
+                    continue;
+                }
+                let (a, len) = (self.cell_start[c] as usize, self.cell_len[c] as usize);
+                let list = &mut self.cell_items[a..=a + len];
+                let k = list[..len].binary_search(&key).unwrap_or_else(|k| k);
+                list[len] = key;
+                list[k..].rotate_right(1);
+                self.cell_len[c] += 1;
+            }
+        }
+        self.entries[i].bounds = bounds;
+        true
+    }
+
+    /// The entries of cell `c`, ascending.
+    fn cell_list(&self, c: usize) -> &[u32] {
+        let a = self.cell_start[c] as usize;
+        &self.cell_items[a..a + self.cell_len[c] as usize]
+    }
+
+    /// What the index answers from, for the compose pass's debug check that
+    /// an incrementally patched index equals a freshly built one: the
+    /// entries, every cell's list and the wide list.
+    #[cfg(debug_assertions)]
+    pub(crate) fn same_as(&self, other: &HitIndex) -> bool {
+        let key = |e: &HitEntry| (e.id, e.rect, e.bounds, e.layer);
+        self.entries.len() == other.entries.len()
+            && self.entries.iter().zip(&other.entries).all(|(a, b)| key(a) == key(b))
+            && self.cell_len.len() == other.cell_len.len()
+            && (0..self.cell_len.len()).all(|c| self.cell_list(c) == other.cell_list(c))
+            && self.wide == other.wide
+            && (self.cols, self.rows, self.area) == (other.cols, other.rows, other.area)
     }
 
     /// The inclusive cell range overlapping `r` (clamped to the grid); `None`
@@ -170,9 +297,7 @@ impl HitIndex {
             return &[];
         }
         let (cx, cy) = self.cell_of(p);
-        let c = cy * self.cols + cx;
-        let (a, b) = (self.cell_start[c] as usize, self.cell_start[c + 1] as usize);
-        &self.cell_items[a..b]
+        self.cell_list(cy * self.cols + cx)
     }
 
     fn accepts(tree: &Tree, e: &HitEntry, p: Vec2) -> bool {
@@ -260,10 +385,7 @@ impl HitIndex {
         let mut best: Option<(f32, u32)> = None;
         let cells = (y0..=y1).flat_map(|y| (x0..=x1).map(move |x| y * self.cols + x));
         let lists = cells
-            .map(|c| {
-                let (a, b) = (self.cell_start[c] as usize, self.cell_start[c + 1] as usize);
-                &self.cell_items[a..b]
-            })
+            .map(|c| self.cell_list(c))
             .chain(std::iter::once(self.wide.as_slice()));
         for &i in lists.flatten() {
             let e = &self.entries[i as usize];

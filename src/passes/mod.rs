@@ -114,13 +114,13 @@ impl UiCore {
         for _ in 0..MAX_SETTLE_ROUNDS {
             self.prune();
             self.layout_pass();
-            if !self.tree.geometry_dirty {
+            if !self.tree.needs_compose() {
                 return;
             }
             self.compose();
             self.update_status();
         }
-        if self.tree.geometry_dirty {
+        if self.tree.needs_compose() {
             self.note_limit(Limit::Settle);
             self.prune();
             self.layout_pass();
@@ -130,7 +130,7 @@ impl UiCore {
 
     /// The compose pass (see `passes::compose`).
     fn compose(&mut self) {
-        self.geo.rebuild(&mut self.tree, &self.st);
+        self.geo.compose(&mut self.tree, &self.st);
     }
 
     /// Counts a bounded loop running out of rounds; debug builds also say so

@@ -33,8 +33,14 @@ pub(crate) struct Tree {
     /// Texel rects whose pixels changed for reasons the renderer cannot see in
     /// the flags (moved, resized, hidden or removed widgets, closed popups).
     pub damage: DamageList,
-    /// The paint order / hit index no longer match the tree.
+    /// The tree's structure changed (insert, remove, reparent, reorder,
+    /// z-index, visibility, enabled, clip flag, popups, canvas): the compose
+    /// pass rebuilds the paint order and hit index from scratch.
     pub geometry_dirty: bool,
+    /// Widgets whose own origin, size, scroll offset or layout changed since
+    /// the last compose while the structure did not (see [`Tree::note_moved`]):
+    /// the compose pass re-walks only from these. Unordered, may repeat.
+    pub moved: Vec<WidgetId>,
     /// Widgets were removed since input state was last pruned of stale ids.
     pub removed_since_prune: bool,
     /// What handlers deferred to the mutate pass (messages, edits of widgets
@@ -72,6 +78,7 @@ impl Default for Tree {
             len: 0,
             damage: DamageList::default(),
             geometry_dirty: false,
+            moved: Vec::new(),
             removed_since_prune: false,
             deferred: std::collections::VecDeque::new(),
             access_names: std::collections::HashMap::new(),
@@ -232,6 +239,28 @@ impl Tree {
 
     pub(crate) fn state(&self, id: WidgetId) -> Option<&NodeState> {
         self.get(id).map(|n| &n.st)
+    }
+
+    /// Records that `id`'s origin, size or scroll offset changed, or that it
+    /// was laid out again (its paint bounds may follow its state), without a
+    /// structural change: the next compose re-walks from it. Past an eighth
+    /// of the tree (at least 64) the incremental walk would not pay, so the
+    /// whole geometry is marked for a rebuild instead.
+    pub(crate) fn note_moved(&mut self, id: WidgetId) {
+        if self.geometry_dirty {
+            return;
+        }
+        if self.moved.len() >= (self.len / 8).max(64) {
+            self.moved.clear();
+            self.geometry_dirty = true;
+            return;
+        }
+        self.moved.push(id);
+    }
+
+    /// Whether the compose pass has anything to do.
+    pub(crate) fn needs_compose(&self) -> bool {
+        self.geometry_dirty || !self.moved.is_empty()
     }
 
     pub(crate) fn parent(&self, id: WidgetId) -> Option<WidgetId> {

@@ -114,10 +114,16 @@ impl<'a> WidgetMut<'a> {
         if !offset.is_finite() {
             return;
         }
-        self.edit_state(
-            |st| std::mem::replace(&mut st.scroll_offset, offset) != offset,
-            WidgetFlags::REQUEST_PAINT,
-        );
+        let changed = self
+            .tree
+            .get_mut(self.id)
+            .is_some_and(|n| std::mem::replace(&mut n.st.scroll_offset, offset) != offset);
+        if changed {
+            // Only the children's rects move: the compose pass re-walks them
+            // from this widget.
+            self.tree.mark(self.id, WidgetFlags::REQUEST_PAINT);
+            self.tree.note_moved(self.id);
+        }
     }
 
     /// The name assistive technology announces for this widget (its

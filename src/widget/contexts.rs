@@ -101,7 +101,7 @@ impl LayoutCtx<'_> {
             && n.st.origin != origin
         {
             n.st.origin = origin;
-            self.tree.geometry_dirty = true;
+            self.tree.note_moved(child);
         }
     }
 

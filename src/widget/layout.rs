@@ -48,7 +48,7 @@ pub(crate) fn layout_widget(
             );
         }
     }
-    tree.geometry_dirty = true;
+    tree.note_moved(id);
     size
 }
 
