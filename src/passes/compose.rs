@@ -476,7 +476,10 @@ impl Geometry {
     /// `ordered` pushes them so the stack pops them in paint order.
     fn push_children(&mut self, tree: &Tree, parent: &Visit, ordered: bool) {
         let children = tree.children(parent.id);
-        let visit = |child: WidgetId| Visit { id: child, ..*parent };
+        let visit = |child: WidgetId| Visit {
+            id: child,
+            ..*parent
+        };
         if !ordered {
             self.stack.extend(children.iter().map(|&c| visit(c)));
             return;
@@ -582,7 +585,10 @@ impl Geometry {
                 stack.extend(kids.iter().rev().map(|&(_, _, c)| Visit { id: c, ..child }));
             }
         }
-        assert!(items == self.items, "incremental compose changed the paint order");
+        assert!(
+            items == self.items,
+            "incremental compose changed the paint order"
+        );
         let mut hit = HitIndex::default();
         for item in items.iter().rev() {
             let Some(st) = tree.state(item.id) else {

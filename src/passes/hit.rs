@@ -209,7 +209,9 @@ impl HitIndex {
                 })
             };
             let inside = |r: Option<(usize, usize, usize, usize)>, c: usize| {
-                r.is_some_and(|(x0, y0, x1, y1)| (x0..=x1).contains(&(c % cols)) && (y0..=y1).contains(&(c / cols)))
+                r.is_some_and(|(x0, y0, x1, y1)| {
+                    (x0..=x1).contains(&(c % cols)) && (y0..=y1).contains(&(c / cols))
+                })
             };
             // Room first, so a full cell leaves the index untouched.
             let full = cells_of(to).any(|c| {
@@ -259,7 +261,11 @@ impl HitIndex {
     pub(crate) fn same_as(&self, other: &HitIndex) -> bool {
         let key = |e: &HitEntry| (e.id, e.rect, e.bounds, e.layer);
         self.entries.len() == other.entries.len()
-            && self.entries.iter().zip(&other.entries).all(|(a, b)| key(a) == key(b))
+            && self
+                .entries
+                .iter()
+                .zip(&other.entries)
+                .all(|(a, b)| key(a) == key(b))
             && self.cell_len.len() == other.cell_len.len()
             && (0..self.cell_len.len()).all(|c| self.cell_list(c) == other.cell_list(c))
             && self.wide == other.wide

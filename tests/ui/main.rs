@@ -9,6 +9,7 @@ mod alloc_counter;
 mod common;
 
 mod anim;
+mod compose;
 mod golden;
 mod idle;
 mod layout_cache;
