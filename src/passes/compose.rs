@@ -191,6 +191,26 @@ pub(crate) fn paint_bounds_of(widget: Option<&dyn Widget>, rect: Rect, clip: Rec
     }
 }
 
+/// Where a composed widget can be hit: its rect ∩ its clip, empty when it is
+/// disabled.
+fn hit_bounds(st: &NodeState) -> Rect {
+    if st.eff_enabled {
+        st.abs_rect.intersect(&st.clip_rect)
+    } else {
+        Rect::ZERO
+    }
+}
+
+/// The hit index entry of a painted widget.
+fn hit_entry(item: &PaintSlot, st: &NodeState) -> HitEntry {
+    HitEntry {
+        id: item.id,
+        rect: st.abs_rect,
+        bounds: hit_bounds(st),
+        layer: item.layer,
+    }
+}
+
 #[derive(Clone, Copy)]
 struct Visit {
     id: WidgetId,
@@ -335,8 +355,10 @@ impl Geometry {
             let Some(st) = tree.state(id) else {
                 continue;
             };
-            let bounds = st.abs_rect.intersect(&st.clip_rect);
-            if !self.hit.patch(id, st.abs_rect, bounds, st.eff_enabled) {
+            if !st.eff_visible {
+                continue;
+            }
+            if !self.hit.patch(id, st.abs_rect, hit_bounds(st)) {
                 patched = false;
                 break;
             }
@@ -392,17 +414,8 @@ impl Geometry {
     fn rebuild_hit(&mut self, tree: &Tree, canvas: Rect) {
         self.hit.clear();
         for item in self.items.iter().rev() {
-            let Some(st) = tree.state(item.id) else {
-                continue;
-            };
-            let bounds = st.abs_rect.intersect(&st.clip_rect);
-            if st.eff_enabled && !bounds.is_empty() {
-                self.hit.push(HitEntry {
-                    id: item.id,
-                    rect: st.abs_rect,
-                    bounds,
-                    layer: item.layer,
-                });
+            if let Some(st) = tree.state(item.id) {
+                self.hit.push(hit_entry(item, st));
             }
         }
         self.hit.build(canvas);
@@ -591,17 +604,8 @@ impl Geometry {
         );
         let mut hit = HitIndex::default();
         for item in items.iter().rev() {
-            let Some(st) = tree.state(item.id) else {
-                continue;
-            };
-            let bounds = st.abs_rect.intersect(&st.clip_rect);
-            if st.eff_enabled && !bounds.is_empty() {
-                hit.push(HitEntry {
-                    id: item.id,
-                    rect: st.abs_rect,
-                    bounds,
-                    layer: item.layer,
-                });
+            if let Some(st) = tree.state(item.id) {
+                hit.push(hit_entry(item, st));
             }
         }
         hit.build(canvas);

@@ -1,7 +1,8 @@
 //! Hit testing: a uniform grid over the canvas whose cells list, front to back,
 //! every widget whose visible rect (rect ∩ ancestor clips) overlaps the cell.
 //!
-//! The grid is rebuilt after layout from the paint order, so a query only
+//! The grid is built from the paint order by the compose pass (and patched
+//! when widgets only moved; spare room in each cell makes that cheap), so a query only
 //! looks at one cell's short list and allocates nothing. Widgets covering
 //! many cells (full-canvas overlays, big panels) are kept in one separate
 //! front-to-back list that every query also reads, so thousands of
@@ -20,7 +21,10 @@ pub(crate) struct HitEntry {
     pub id: WidgetId,
     /// Layout rect, texels.
     pub rect: Rect,
-    /// `rect` ∩ effective clip: where the widget can be hit at all.
+    /// `rect` ∩ effective clip: where the widget can be hit at all; empty
+    /// for a disabled widget. Entries with empty bounds are in no cell: they
+    /// keep every visible widget's place in the order, so a widget that
+    /// scrolls out of its clip and back is patched rather than re-indexed.
     pub bounds: Rect,
     pub layer: u16,
 }
@@ -168,82 +172,86 @@ impl HitIndex {
         trim(&mut self.entry_of);
     }
 
-    /// Brings the index up to date with one widget whose layout rect or
-    /// visible rect changed while the paint order did not (the compose
-    /// pass's incremental walk): `rect` is its new layout rect, `bounds` its
-    /// new visible rect, `enabled` its effective enabled state. Returns false
-    /// when the change needs [`HitIndex::build`] (the widget gains or loses
-    /// its entry, becomes or stops being wide, or a cell it enters is full);
-    /// the index must then be rebuilt before it is queried.
+    /// Brings the index up to date with one visible widget whose layout
+    /// rect or visible rect changed while the paint order did not (the
+    /// compose pass's incremental walk): `rect` is its new layout rect,
+    /// `bounds` its new hit bounds (see [`HitEntry::bounds`]). Returns false
+    /// when a cell it enters is full (or it has no entry, which the compose
+    /// pass never asks): the index is then unchanged and must be rebuilt.
     #[expect(
         clippy::cast_possible_truncation,
         reason = "entry indices fit u32, as widget slots do"
     )]
-    pub(crate) fn patch(&mut self, id: WidgetId, rect: Rect, bounds: Rect, enabled: bool) -> bool {
-        let listed = enabled && !bounds.is_empty();
+    pub(crate) fn patch(&mut self, id: WidgetId, rect: Rect, bounds: Rect) -> bool {
         let entry = self
             .entry_of
             .get(id.index() as usize)
             .map(|&i| i as usize)
             .filter(|&i| self.entries.get(i).is_some_and(|e| e.id == id));
         let Some(i) = entry else {
-            return !listed;
-        };
-        if !listed {
             return false;
-        }
+        };
         let old = self.entries[i].bounds;
-        self.entries[i].rect = rect;
         if old == bounds {
+            self.entries[i].rect = rect;
             return true;
         }
-        let (from, to) = (self.cell_range(old), self.cell_range(bounds));
-        if from.is_some_and(is_wide) || to.is_some_and(is_wide) {
+        // Cell ranges, `None` for entries in no cell (nothing to hit, or wide).
+        let cells = |r: Option<(usize, usize, usize, usize)>| r.filter(|&r| !is_wide(r));
+        let (from_r, to_r) = (self.cell_range(old), self.cell_range(bounds));
+        let (from, to) = (cells(from_r), cells(to_r));
+        let cols = self.cols;
+        let cells_of = |r: Option<(usize, usize, usize, usize)>| {
+            r.into_iter().flat_map(move |(x0, y0, x1, y1)| {
+                (y0..=y1).flat_map(move |y| (x0..=x1).map(move |x| y * cols + x))
+            })
+        };
+        let inside = |r: Option<(usize, usize, usize, usize)>, c: usize| {
+            r.is_some_and(|(x0, y0, x1, y1)| {
+                (x0..=x1).contains(&(c % cols)) && (y0..=y1).contains(&(c / cols))
+            })
+        };
+        // Room first, so a full cell leaves the index untouched.
+        let full = cells_of(to).any(|c| {
+            !inside(from, c) && self.cell_start[c] + self.cell_len[c] >= self.cell_start[c + 1]
+        });
+        if full {
             return false;
         }
-        if from != to {
-            let cols = self.cols;
-            let cells_of = |r: Option<(usize, usize, usize, usize)>| {
-                r.into_iter().flat_map(move |(x0, y0, x1, y1)| {
-                    (y0..=y1).flat_map(move |y| (x0..=x1).map(move |x| y * cols + x))
-                })
-            };
-            let inside = |r: Option<(usize, usize, usize, usize)>, c: usize| {
-                r.is_some_and(|(x0, y0, x1, y1)| {
-                    (x0..=x1).contains(&(c % cols)) && (y0..=y1).contains(&(c / cols))
-                })
-            };
-            // Room first, so a full cell leaves the index untouched.
-            let full = cells_of(to).any(|c| {
-                !inside(from, c) && self.cell_start[c] + self.cell_len[c] >= self.cell_start[c + 1]
-            });
-            if full {
-                return false;
+        let key = i as u32;
+        for c in cells_of(from) {
+            if inside(to, c) {
+                continue;
             }
-            let key = i as u32;
-            for c in cells_of(from) {
-                if inside(to, c) {
-                    continue;
-                }
-                let (a, len) = (self.cell_start[c] as usize, self.cell_len[c] as usize);
-                let list = &mut self.cell_items[a..a + len];
-                if let Ok(k) = list.binary_search(&key) {
-                    list[k..].rotate_left(1);
-                    self.cell_len[c] -= 1;
-                }
-            }
-            for c in cells_of(to) {
-                if inside(from, c) {
-                    continue;
-                }
-                let (a, len) = (self.cell_start[c] as usize, self.cell_len[c] as usize);
-                let list = &mut self.cell_items[a..=a + len];
-                let k = list[..len].binary_search(&key).unwrap_or_else(|k| k);
-                list[len] = key;
-                list[k..].rotate_right(1);
-                self.cell_len[c] += 1;
+            let (a, len) = (self.cell_start[c] as usize, self.cell_len[c] as usize);
+            let list = &mut self.cell_items[a..a + len];
+            if let Ok(k) = list.binary_search(&key) {
+                list[k..].rotate_left(1);
+                self.cell_len[c] -= 1;
             }
         }
+        for c in cells_of(to) {
+            if inside(from, c) {
+                continue;
+            }
+            let (a, len) = (self.cell_start[c] as usize, self.cell_len[c] as usize);
+            let list = &mut self.cell_items[a..=a + len];
+            let k = list[..len].binary_search(&key).unwrap_or_else(|k| k);
+            list[len] = key;
+            list[k..].rotate_right(1);
+            self.cell_len[c] += 1;
+        }
+        let (was_wide, is_wide_now) = (from_r.is_some_and(is_wide), to_r.is_some_and(is_wide));
+        if was_wide != is_wide_now {
+            match self.wide.binary_search(&key) {
+                Ok(k) if !is_wide_now => {
+                    self.wide.remove(k);
+                }
+                Err(k) if is_wide_now => self.wide.insert(k, key),
+                _ => {}
+            }
+        }
+        self.entries[i].rect = rect;
         self.entries[i].bounds = bounds;
         true
     }

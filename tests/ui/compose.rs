@@ -56,6 +56,11 @@ struct Model {
 
 const ROOT: usize = 0;
 const POPUP: usize = 1;
+/// Nodes 2.. are a grid of small fillers under the root, enough for the hit
+/// index to have cells small enough that big widgets are kept apart as wide
+/// ones; the random nodes follow.
+const FILLERS: usize = 256;
+const FIRST_RANDOM: usize = 2 + FILLERS;
 
 fn probe(button: bool, size: Size) -> Probe {
     if button {
@@ -121,15 +126,29 @@ impl Model {
             .collect()
     }
 
-    /// The live node `pick` chooses, if any besides the two roots.
+    /// The live node `pick` chooses, if any besides the two roots: three
+    /// times in four one of the random ones when there are any, else any
+    /// (fillers included).
     fn pick_child(&self, pick: usize) -> Option<usize> {
         let alive: Vec<usize> = self.alive().into_iter().filter(|&i| i > POPUP).collect();
-        (!alive.is_empty()).then(|| alive[pick % alive.len()])
+        let random: Vec<usize> = alive
+            .iter()
+            .copied()
+            .filter(|&i| i >= FIRST_RANDOM)
+            .collect();
+        let from = if pick % 4 != 0 && !random.is_empty() {
+            random
+        } else {
+            alive
+        };
+        (!from.is_empty()).then(|| from[(pick / 4) % from.len()])
     }
 
     fn pick_any(&self, pick: usize) -> usize {
-        let alive = self.alive();
-        alive[pick % alive.len()]
+        match self.pick_child(pick) {
+            Some(i) if pick % 8 != 0 => i,
+            _ => [ROOT, POPUP][(pick / 8) % 2],
+        }
     }
 }
 
@@ -307,7 +326,7 @@ fn same_as_fresh(model: &Model, ui: &Ui, ids: &[Option<WidgetId>]) -> Result<(),
 
 proptest! {
     #![proptest_config(ProptestConfig {
-        cases: 256,
+        cases: 128,
         // Past failures are kept next to this file; by default proptest
         // would keep them in tests/proptest-regressions/, apart from it.
         failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
@@ -325,6 +344,11 @@ proptest! {
                 Node::new(None, Rect::new(0.0, 0.0, 40.0, 30.0), true),
             ],
         };
+        for k in 0..FILLERS {
+            let (x, y) = ((k % 16) as f32 * 6.25, (k / 16) as f32 * 6.25);
+            model.nodes.push(Node::new(Some(ROOT), Rect::new(x, y, 4.0, 4.0), k % 3 != 0));
+            model.nodes[ROOT].children.push(2 + k);
+        }
         for (pick, r, button) in start {
             let parent = model.pick_any(pick);
             let i = model.nodes.len();
