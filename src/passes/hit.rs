@@ -266,7 +266,7 @@ impl HitIndex {
     /// an incrementally patched index equals a freshly built one: the
     /// entries, every cell's list and the wide list.
     #[cfg(debug_assertions)]
-    pub(crate) fn same_as(&self, other: &HitIndex) -> bool {
+    pub(crate) fn same_as(&self, other: &Self) -> bool {
         let key = |e: &HitEntry| (e.id, e.rect, e.bounds, e.layer);
         self.entries.len() == other.entries.len()
             && self

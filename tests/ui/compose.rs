@@ -35,7 +35,7 @@ struct Node {
 
 impl Node {
     fn new(parent: Option<usize>, rect: Rect, button: bool) -> Self {
-        Node {
+        Self {
             parent,
             rect,
             children: Vec::new(),
@@ -136,7 +136,7 @@ impl Model {
             .copied()
             .filter(|&i| i >= FIRST_RANDOM)
             .collect();
-        let from = if pick % 4 != 0 && !random.is_empty() {
+        let from = if !pick.is_multiple_of(4) && !random.is_empty() {
             random
         } else {
             alive
@@ -146,7 +146,7 @@ impl Model {
 
     fn pick_any(&self, pick: usize) -> usize {
         match self.pick_child(pick) {
-            Some(i) if pick % 8 != 0 => i,
+            Some(i) if !pick.is_multiple_of(8) => i,
             _ => [ROOT, POPUP][(pick / 8) % 2],
         }
     }
