@@ -412,7 +412,7 @@ impl Geometry {
 
     /// The hit index from the paint order, front to back.
     fn rebuild_hit(&mut self, tree: &Tree, canvas: Rect) {
-        self.hit.clear();
+        self.hit.clear(self.items.len());
         for item in self.items.iter().rev() {
             if let Some(st) = tree.state(item.id) {
                 self.hit.push(hit_entry(item, st));
@@ -608,7 +608,7 @@ impl Geometry {
                 hit.push(hit_entry(item, st));
             }
         }
-        hit.build(canvas);
+        hit.build_like(&self.hit);
         assert!(
             self.hit.same_as(&hit),
             "incrementally patched hit index differs from a fresh build"

@@ -77,8 +77,12 @@ pub(crate) struct HitIndex {
 const NO_ENTRY: u32 = u32::MAX;
 
 impl HitIndex {
-    pub(crate) fn clear(&mut self) {
+    /// Empties the index for `n` pushes: room for exactly that many (the
+    /// index holds one entry per painted widget, and doubling the vector's
+    /// capacity would cost big trees tens of bytes per widget).
+    pub(crate) fn clear(&mut self, n: usize) {
         self.entries.clear();
+        self.entries.reserve_exact(n);
     }
 
     /// Adds a candidate; call in front-to-back order, then [`HitIndex::build`].
@@ -90,12 +94,17 @@ impl HitIndex {
     #[expect(
         clippy::cast_possible_truncation,
         clippy::cast_sign_loss,
-        reason = "grid sides: float → usize saturates (NaN → 0) and is clamped right after; entry indices fit u32, as widget slots do"
+        reason = "grid sides: float → usize saturates (NaN → 0) and is clamped right after"
     )]
     pub(crate) fn build(&mut self, area: Rect) {
         self.area = area;
         self.origin = area.min;
-        let n = self.entries.len();
+        // Entries with nothing to hit take no cell, so they do not size the grid.
+        let n = self
+            .entries
+            .iter()
+            .filter(|e| !e.bounds.intersect(&area).is_empty())
+            .count();
         // About one cell per widget keeps lists short without wasting memory.
         let side = ((n as f32).sqrt().ceil() as usize).clamp(1, 128);
         let (w, h) = (area.width().max(1.0), area.height().max(1.0));
@@ -106,7 +115,30 @@ impl HitIndex {
         self.cols = cols;
         self.rows = rows;
         self.cell = Vec2::new(w / cols as f32, h / rows as f32);
-        let cells = cols * rows;
+        self.fill_grid();
+    }
+
+    /// The grid `other` has, filled from this index's entries: what a patched
+    /// `other` must equal (its grid was sized by an earlier build).
+    #[cfg(debug_assertions)]
+    pub(crate) fn build_like(&mut self, other: &Self) {
+        self.area = other.area;
+        self.origin = other.origin;
+        self.cols = other.cols;
+        self.rows = other.rows;
+        self.cell = other.cell;
+        self.fill_grid();
+    }
+
+    /// Lists the entries in the cells of the grid already set up.
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "entry indices fit u32, as widget slots do"
+    )]
+    fn fill_grid(&mut self) {
+        let n = self.entries.len();
+        let cols = self.cols;
+        let cells = cols * self.rows;
         self.cell_len.clear();
         self.cell_len.resize(cells, 0);
         self.wide.clear();
