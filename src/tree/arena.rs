@@ -25,7 +25,8 @@ struct Slot {
 /// Structural edits keep three things right: the flags (a parent is asked to
 /// lay out again when its children change), the damage list (the last visible
 /// rect of removed widgets), and `geometry_dirty` (the paint order and hit index
-/// must be rebuilt).
+/// must be rebuilt). Edits that only move widgets list them in `moved` instead
+/// (the compose pass then walks from those alone).
 pub(crate) struct Tree {
     slots: Vec<Slot>,
     free: Vec<u32>,
