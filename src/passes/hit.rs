@@ -46,6 +46,13 @@ fn is_wide((x0, y0, x1, y1): (usize, usize, usize, usize)) -> bool {
     (x1 - x0 + 1) * (y1 - y0 + 1) > WIDE_CELLS
 }
 
+/// Where one cell's list starts in `HitIndex::cell_items`, and its length.
+#[derive(Clone, Copy, Default)]
+struct Span {
+    start: u32,
+    len: u32,
+}
+
 /// Spare room each cell keeps past its entries, so that [`HitIndex::patch`]
 /// can move an entry into it without rebuilding the grid.
 fn cell_slack(count: u32) -> u32 {
@@ -56,10 +63,10 @@ fn cell_slack(count: u32) -> u32 {
 #[derive(Default)]
 pub(crate) struct HitIndex {
     entries: Vec<HitEntry>,
-    /// Cell `c` holds `cell_items[cell_start[c]..cell_start[c] + cell_len[c]]`,
-    /// ascending (front to back); the room up to `cell_start[c + 1]` is spare.
-    cell_start: Vec<u32>,
-    cell_len: Vec<u32>,
+    /// Cell `c` holds `cell_items[cells[c].start..][..cells[c].len]`,
+    /// ascending (front to back); the room up to `cells[c + 1].start` is
+    /// spare. One more span than cells ends the last one.
+    cells: Vec<Span>,
     cell_items: Vec<u32>,
     /// Entries covering more than [`WIDE_CELLS`] cells, ascending (front to
     /// back); not listed in any cell.
@@ -139,8 +146,8 @@ impl HitIndex {
         let n = self.entries.len();
         let cols = self.cols;
         let cells = cols * self.rows;
-        self.cell_len.clear();
-        self.cell_len.resize(cells, 0);
+        self.cells.clear();
+        self.cells.resize(cells + 1, Span::default());
         self.wide.clear();
         for i in 0..n {
             let Some(r) = self.cell_range(self.entries[i].bounds) else {
@@ -153,20 +160,19 @@ impl HitIndex {
             let (x0, y0, x1, y1) = r;
             for y in y0..=y1 {
                 for x in x0..=x1 {
-                    self.cell_len[y * cols + x] += 1;
+                    self.cells[y * cols + x].len += 1;
                 }
             }
         }
-        self.cell_start.clear();
-        self.cell_start.resize(cells + 1, 0);
-        for c in 0..cells {
-            let count = self.cell_len[c];
-            self.cell_start[c + 1] = self.cell_start[c] + count + cell_slack(count);
+        let mut start = 0;
+        for span in &mut self.cells {
+            let count = span.len;
+            *span = Span { start, len: 0 };
+            start += count + cell_slack(count);
         }
         self.cell_items.clear();
-        self.cell_items.resize(self.cell_start[cells] as usize, 0);
+        self.cell_items.resize(self.cells[cells].start as usize, 0);
         // Filling in push order gives each cell its entries front to back.
-        self.cell_len.fill(0);
         for i in 0..n {
             let Some(r) = self.cell_range(self.entries[i].bounds) else {
                 continue;
@@ -178,8 +184,9 @@ impl HitIndex {
             for y in y0..=y1 {
                 for x in x0..=x1 {
                     let c = y * cols + x;
-                    self.cell_items[(self.cell_start[c] + self.cell_len[c]) as usize] = i as u32;
-                    self.cell_len[c] += 1;
+                    let span = &mut self.cells[c];
+                    self.cell_items[(span.start + span.len) as usize] = i as u32;
+                    span.len += 1;
                 }
             }
         }
@@ -197,8 +204,7 @@ impl HitIndex {
         // After a crowded frame the buffers would keep their peak size for
         // the UI's lifetime; release what is far above this build's need.
         trim(&mut self.entries);
-        trim(&mut self.cell_start);
-        trim(&mut self.cell_len);
+        trim(&mut self.cells);
         trim(&mut self.cell_items);
         trim(&mut self.wide);
         trim(&mut self.entry_of);
@@ -245,7 +251,7 @@ impl HitIndex {
         };
         // Room first, so a full cell leaves the index untouched.
         let full = cells_of(to).any(|c| {
-            !inside(from, c) && self.cell_start[c] + self.cell_len[c] >= self.cell_start[c + 1]
+            !inside(from, c) && self.cells[c].start + self.cells[c].len >= self.cells[c + 1].start
         });
         if full {
             return false;
@@ -255,23 +261,23 @@ impl HitIndex {
             if inside(to, c) {
                 continue;
             }
-            let (a, len) = (self.cell_start[c] as usize, self.cell_len[c] as usize);
+            let (a, len) = (self.cells[c].start as usize, self.cells[c].len as usize);
             let list = &mut self.cell_items[a..a + len];
             if let Ok(k) = list.binary_search(&key) {
                 list[k..].rotate_left(1);
-                self.cell_len[c] -= 1;
+                self.cells[c].len -= 1;
             }
         }
         for c in cells_of(to) {
             if inside(from, c) {
                 continue;
             }
-            let (a, len) = (self.cell_start[c] as usize, self.cell_len[c] as usize);
+            let (a, len) = (self.cells[c].start as usize, self.cells[c].len as usize);
             let list = &mut self.cell_items[a..=a + len];
             let k = list[..len].binary_search(&key).unwrap_or_else(|k| k);
             list[len] = key;
             list[k..].rotate_right(1);
-            self.cell_len[c] += 1;
+            self.cells[c].len += 1;
         }
         let (was_wide, is_wide_now) = (from_r.is_some_and(is_wide), to_r.is_some_and(is_wide));
         if was_wide != is_wide_now {
@@ -290,8 +296,8 @@ impl HitIndex {
 
     /// The entries of cell `c`, ascending.
     fn cell_list(&self, c: usize) -> &[u32] {
-        let a = self.cell_start[c] as usize;
-        &self.cell_items[a..a + self.cell_len[c] as usize]
+        let span = self.cells[c];
+        &self.cell_items[span.start as usize..][..span.len as usize]
     }
 
     /// What the index answers from, for the compose pass's debug check that
@@ -306,8 +312,9 @@ impl HitIndex {
                 .iter()
                 .zip(&other.entries)
                 .all(|(a, b)| key(a) == key(b))
-            && self.cell_len.len() == other.cell_len.len()
-            && (0..self.cell_len.len()).all(|c| self.cell_list(c) == other.cell_list(c))
+            && self.cells.len() == other.cells.len()
+            && (0..self.cells.len().saturating_sub(1))
+                .all(|c| self.cell_list(c) == other.cell_list(c))
             && self.wide == other.wide
             && (self.cols, self.rows, self.area) == (other.cols, other.rows, other.area)
     }
