@@ -46,7 +46,7 @@ impl Panel {
     ///   nearest surface point.
     /// - Touching ([`touch_distance`](PokeOptions::touch_distance)) or
     ///   through the surface, having come from the front: press
-    ///   ([`PointerButton::Primary`]), then drag at the surface point while
+    ///   ([`PointerButton::Primary`](crate::input::PointerButton::Primary)), then drag at the surface point while
     ///   it stays pressed — a fingertip that went through the panel still
     ///   reports the surface point, not one behind it.
     /// - Withdrawn past [`release_distance`](PokeOptions::release_distance)
