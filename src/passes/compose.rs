@@ -523,6 +523,7 @@ impl Geometry {
         let canvas = Rect::from_origin_size(Vec2::ZERO, state.canvas);
         let mut items = Vec::new();
         let mut stack: Vec<Visit> = Vec::new();
+        let mut kids: Vec<(i32, usize, WidgetId)> = Vec::new();
         let roots = state.root.map(|r| (r, 0u16, false)).into_iter().chain(
             state
                 .popups
@@ -588,12 +589,13 @@ impl Geometry {
                     layer: v.layer,
                     force_clip: false,
                 };
-                let mut kids: Vec<(i32, usize, WidgetId)> = node
-                    .children
-                    .iter()
-                    .enumerate()
-                    .map(|(i, c)| (tree.state(*c).map_or(0, |s| s.z_index), i, *c))
-                    .collect();
+                kids.clear();
+                kids.extend(
+                    node.children
+                        .iter()
+                        .enumerate()
+                        .map(|(i, c)| (tree.state(*c).map_or(0, |s| s.z_index), i, *c)),
+                );
                 kids.sort_unstable_by_key(|k| (k.0, k.1));
                 stack.extend(kids.iter().rev().map(|&(_, _, c)| Visit { id: c, ..child }));
             }

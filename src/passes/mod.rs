@@ -105,7 +105,8 @@ impl UiCore {
     /// 1. mutate: prune ids of widgets removed since the last pass;
     /// 2. layout of what asked (and popup placement);
     /// 3. compose, when anything moved, appeared, disappeared or changed
-    ///    flags (otherwise the update is done: nothing else can change);
+    ///    flags (otherwise the update is done: nothing else can change) —
+    ///    from the moved widgets only when the structure did not change;
     /// 4. update-status, whose handlers' requests go through the mutate
     ///    pass and may change the tree again — so 1–4 repeat, at most
     ///    [`MAX_SETTLE_ROUNDS`] times, then 1–3 run once more without
