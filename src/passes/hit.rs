@@ -1,7 +1,8 @@
 //! Hit testing: a uniform grid over the canvas whose cells list, front to back,
 //! every widget whose visible rect (rect ∩ ancestor clips) overlaps the cell.
 //!
-//! The grid is rebuilt after layout from the paint order, so a query only
+//! The grid is built from the paint order by the compose pass (and patched
+//! when widgets only moved; spare room in each cell makes that cheap), so a query only
 //! looks at one cell's short list and allocates nothing. Widgets covering
 //! many cells (full-canvas overlays, big panels) are kept in one separate
 //! front-to-back list that every query also reads, so thousands of
@@ -20,7 +21,10 @@ pub(crate) struct HitEntry {
     pub id: WidgetId,
     /// Layout rect, texels.
     pub rect: Rect,
-    /// `rect` ∩ effective clip: where the widget can be hit at all.
+    /// `rect` ∩ effective clip: where the widget can be hit at all; empty
+    /// for a disabled widget. Entries with empty bounds are in no cell: they
+    /// keep every visible widget's place in the order, so a widget that
+    /// scrolls out of its clip and back is patched rather than re-indexed.
     pub bounds: Rect,
     pub layer: u16,
 }
@@ -37,18 +41,38 @@ fn trim<T>(v: &mut Vec<T>) {
 /// Entries covering more grid cells than this go to the `wide` list.
 const WIDE_CELLS: usize = 64;
 
+/// Whether an entry over the inclusive cell range `r` goes to the `wide` list.
+fn is_wide((x0, y0, x1, y1): (usize, usize, usize, usize)) -> bool {
+    (x1 - x0 + 1) * (y1 - y0 + 1) > WIDE_CELLS
+}
+
+/// Where one cell's list starts in `HitIndex::cell_items`, and its length.
+#[derive(Clone, Copy, Default)]
+struct Span {
+    start: u32,
+    len: u32,
+}
+
+/// Spare room each cell keeps past its entries, so that [`HitIndex::patch`]
+/// can move an entry into it without rebuilding the grid.
+fn cell_slack(count: u32) -> u32 {
+    2 + count / 8
+}
+
 /// The spatial index; entries are stored front to back (hit order).
 #[derive(Default)]
 pub(crate) struct HitIndex {
     entries: Vec<HitEntry>,
-    /// CSR layout: cell `c` holds `cell_items[cell_start[c]..cell_start[c + 1]]`.
-    cell_start: Vec<u32>,
+    /// Cell `c` holds `cell_items[cells[c].start..][..cells[c].len]`,
+    /// ascending (front to back); the room up to `cells[c + 1].start` is
+    /// spare. One more span than cells ends the last one.
+    cells: Vec<Span>,
     cell_items: Vec<u32>,
     /// Entries covering more than [`WIDE_CELLS`] cells, ascending (front to
     /// back); not listed in any cell.
     wide: Vec<u32>,
-    /// Scratch for `build`, kept to avoid reallocating on every rebuild.
-    fill: Vec<u32>,
+    /// Widget slot index → its entry's index ([`NO_ENTRY`] for none).
+    entry_of: Vec<u32>,
     origin: Vec2,
     cell: Vec2,
     cols: usize,
@@ -56,9 +80,16 @@ pub(crate) struct HitIndex {
     area: Rect,
 }
 
+/// `entry_of` for a widget without an entry.
+const NO_ENTRY: u32 = u32::MAX;
+
 impl HitIndex {
-    pub(crate) fn clear(&mut self) {
+    /// Empties the index for `n` pushes: room for exactly that many (the
+    /// index holds one entry per painted widget, and doubling the vector's
+    /// capacity would cost big trees tens of bytes per widget).
+    pub(crate) fn clear(&mut self, n: usize) {
         self.entries.clear();
+        self.entries.reserve_exact(n);
     }
 
     /// Adds a candidate; call in front-to-back order, then [`HitIndex::build`].
@@ -70,12 +101,17 @@ impl HitIndex {
     #[expect(
         clippy::cast_possible_truncation,
         clippy::cast_sign_loss,
-        reason = "grid sides: float → usize saturates (NaN → 0) and is clamped right after; entry indices fit u32, as widget slots do"
+        reason = "grid sides: float → usize saturates (NaN → 0) and is clamped right after"
     )]
     pub(crate) fn build(&mut self, area: Rect) {
         self.area = area;
         self.origin = area.min;
-        let n = self.entries.len();
+        // Entries with nothing to hit take no cell, so they do not size the grid.
+        let n = self
+            .entries
+            .iter()
+            .filter(|e| !e.bounds.intersect(&area).is_empty())
+            .count();
         // About one cell per widget keeps lists short without wasting memory.
         let side = ((n as f32).sqrt().ceil() as usize).clamp(1, 128);
         let (w, h) = (area.width().max(1.0), area.height().max(1.0));
@@ -86,57 +122,201 @@ impl HitIndex {
         self.cols = cols;
         self.rows = rows;
         self.cell = Vec2::new(w / cols as f32, h / rows as f32);
-        let cells = cols * rows;
-        self.cell_start.clear();
-        self.cell_start.resize(cells + 1, 0);
+        self.fill_grid();
+    }
+
+    /// The grid `other` has, filled from this index's entries: what a patched
+    /// `other` must equal (its grid was sized by an earlier build).
+    #[cfg(debug_assertions)]
+    pub(crate) fn build_like(&mut self, other: &Self) {
+        self.area = other.area;
+        self.origin = other.origin;
+        self.cols = other.cols;
+        self.rows = other.rows;
+        self.cell = other.cell;
+        self.fill_grid();
+    }
+
+    /// Lists the entries in the cells of the grid already set up.
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "entry indices fit u32, as widget slots do"
+    )]
+    fn fill_grid(&mut self) {
+        let n = self.entries.len();
+        let cols = self.cols;
+        let cells = cols * self.rows;
+        self.cells.clear();
+        self.cells.resize(cells + 1, Span::default());
         self.wide.clear();
         for i in 0..n {
-            let Some((x0, y0, x1, y1)) = self.cell_range(self.entries[i].bounds) else {
+            let Some(r) = self.cell_range(self.entries[i].bounds) else {
                 continue;
             };
-            if (x1 - x0 + 1) * (y1 - y0 + 1) > WIDE_CELLS {
+            if is_wide(r) {
                 self.wide.push(i as u32);
                 continue;
             }
+            let (x0, y0, x1, y1) = r;
             for y in y0..=y1 {
                 for x in x0..=x1 {
-                    self.cell_start[y * cols + x + 1] += 1;
+                    self.cells[y * cols + x].len += 1;
                 }
             }
         }
-        for c in 0..cells {
-            self.cell_start[c + 1] += self.cell_start[c];
+        let mut start = 0;
+        for span in &mut self.cells {
+            let count = span.len;
+            *span = Span { start, len: 0 };
+            start += count + cell_slack(count);
         }
         self.cell_items.clear();
-        self.cell_items.resize(self.cell_start[cells] as usize, 0);
-        // `fill` walks a copy of the starts so each cell receives its entries in
-        // push order, i.e. front to back.
-        let mut fill = std::mem::take(&mut self.fill);
-        fill.clear();
-        fill.extend_from_slice(&self.cell_start[..cells]);
+        self.cell_items.resize(self.cells[cells].start as usize, 0);
+        // Filling in push order gives each cell its entries front to back.
         for i in 0..n {
-            let Some((x0, y0, x1, y1)) = self.cell_range(self.entries[i].bounds) else {
+            let Some(r) = self.cell_range(self.entries[i].bounds) else {
                 continue;
             };
-            if (x1 - x0 + 1) * (y1 - y0 + 1) > WIDE_CELLS {
+            if is_wide(r) {
                 continue;
             }
+            let (x0, y0, x1, y1) = r;
             for y in y0..=y1 {
                 for x in x0..=x1 {
                     let c = y * cols + x;
-                    self.cell_items[fill[c] as usize] = i as u32;
-                    fill[c] += 1;
+                    let span = &mut self.cells[c];
+                    self.cell_items[(span.start + span.len) as usize] = i as u32;
+                    span.len += 1;
                 }
             }
         }
-        self.fill = fill;
+        self.entry_of.clear();
+        let slots = self
+            .entries
+            .iter()
+            .map(|e| e.id.index() as usize + 1)
+            .max()
+            .unwrap_or(0);
+        self.entry_of.resize(slots, NO_ENTRY);
+        for (i, e) in self.entries.iter().enumerate() {
+            self.entry_of[e.id.index() as usize] = i as u32;
+        }
         // After a crowded frame the buffers would keep their peak size for
         // the UI's lifetime; release what is far above this build's need.
         trim(&mut self.entries);
-        trim(&mut self.cell_start);
+        trim(&mut self.cells);
         trim(&mut self.cell_items);
         trim(&mut self.wide);
-        trim(&mut self.fill);
+        trim(&mut self.entry_of);
+    }
+
+    /// Brings the index up to date with one visible widget whose layout
+    /// rect or visible rect changed while the paint order did not (the
+    /// compose pass's incremental walk): `rect` is its new layout rect,
+    /// `bounds` its new hit bounds (see [`HitEntry::bounds`]). Returns false
+    /// when a cell it enters is full (or it has no entry, which the compose
+    /// pass never asks): the index is then unchanged and must be rebuilt.
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "entry indices fit u32, as widget slots do"
+    )]
+    pub(crate) fn patch(&mut self, id: WidgetId, rect: Rect, bounds: Rect) -> bool {
+        let entry = self
+            .entry_of
+            .get(id.index() as usize)
+            .map(|&i| i as usize)
+            .filter(|&i| self.entries.get(i).is_some_and(|e| e.id == id));
+        let Some(i) = entry else {
+            return false;
+        };
+        let old = self.entries[i].bounds;
+        if old == bounds {
+            self.entries[i].rect = rect;
+            return true;
+        }
+        // Cell ranges, `None` for entries in no cell (nothing to hit, or wide).
+        let cells = |r: Option<(usize, usize, usize, usize)>| r.filter(|&r| !is_wide(r));
+        let (from_r, to_r) = (self.cell_range(old), self.cell_range(bounds));
+        let (from, to) = (cells(from_r), cells(to_r));
+        let cols = self.cols;
+        let cells_of = |r: Option<(usize, usize, usize, usize)>| {
+            r.into_iter().flat_map(move |(x0, y0, x1, y1)| {
+                (y0..=y1).flat_map(move |y| (x0..=x1).map(move |x| y * cols + x))
+            })
+        };
+        let inside = |r: Option<(usize, usize, usize, usize)>, c: usize| {
+            r.is_some_and(|(x0, y0, x1, y1)| {
+                (x0..=x1).contains(&(c % cols)) && (y0..=y1).contains(&(c / cols))
+            })
+        };
+        // Room first, so a full cell leaves the index untouched.
+        let full = cells_of(to).any(|c| {
+            !inside(from, c) && self.cells[c].start + self.cells[c].len >= self.cells[c + 1].start
+        });
+        if full {
+            return false;
+        }
+        let key = i as u32;
+        for c in cells_of(from) {
+            if inside(to, c) {
+                continue;
+            }
+            let (a, len) = (self.cells[c].start as usize, self.cells[c].len as usize);
+            let list = &mut self.cell_items[a..a + len];
+            if let Ok(k) = list.binary_search(&key) {
+                list[k..].rotate_left(1);
+                self.cells[c].len -= 1;
+            }
+        }
+        for c in cells_of(to) {
+            if inside(from, c) {
+                continue;
+            }
+            let (a, len) = (self.cells[c].start as usize, self.cells[c].len as usize);
+            let list = &mut self.cell_items[a..=a + len];
+            let k = list[..len].binary_search(&key).unwrap_or_else(|k| k);
+            list[len] = key;
+            list[k..].rotate_right(1);
+            self.cells[c].len += 1;
+        }
+        let (was_wide, is_wide_now) = (from_r.is_some_and(is_wide), to_r.is_some_and(is_wide));
+        if was_wide != is_wide_now {
+            match self.wide.binary_search(&key) {
+                Ok(k) if !is_wide_now => {
+                    self.wide.remove(k);
+                }
+                Err(k) if is_wide_now => self.wide.insert(k, key),
+                _ => {}
+            }
+        }
+        self.entries[i].rect = rect;
+        self.entries[i].bounds = bounds;
+        true
+    }
+
+    /// The entries of cell `c`, ascending.
+    fn cell_list(&self, c: usize) -> &[u32] {
+        let span = self.cells[c];
+        &self.cell_items[span.start as usize..][..span.len as usize]
+    }
+
+    /// What the index answers from, for the compose pass's debug check that
+    /// an incrementally patched index equals a freshly built one: the
+    /// entries, every cell's list and the wide list.
+    #[cfg(debug_assertions)]
+    pub(crate) fn same_as(&self, other: &Self) -> bool {
+        let key = |e: &HitEntry| (e.id, e.rect, e.bounds, e.layer);
+        self.entries.len() == other.entries.len()
+            && self
+                .entries
+                .iter()
+                .zip(&other.entries)
+                .all(|(a, b)| key(a) == key(b))
+            && self.cells.len() == other.cells.len()
+            && (0..self.cells.len().saturating_sub(1))
+                .all(|c| self.cell_list(c) == other.cell_list(c))
+            && self.wide == other.wide
+            && (self.cols, self.rows, self.area) == (other.cols, other.rows, other.area)
     }
 
     /// The inclusive cell range overlapping `r` (clamped to the grid); `None`
@@ -170,9 +350,7 @@ impl HitIndex {
             return &[];
         }
         let (cx, cy) = self.cell_of(p);
-        let c = cy * self.cols + cx;
-        let (a, b) = (self.cell_start[c] as usize, self.cell_start[c + 1] as usize);
-        &self.cell_items[a..b]
+        self.cell_list(cy * self.cols + cx)
     }
 
     fn accepts(tree: &Tree, e: &HitEntry, p: Vec2) -> bool {
@@ -260,10 +438,7 @@ impl HitIndex {
         let mut best: Option<(f32, u32)> = None;
         let cells = (y0..=y1).flat_map(|y| (x0..=x1).map(move |x| y * self.cols + x));
         let lists = cells
-            .map(|c| {
-                let (a, b) = (self.cell_start[c] as usize, self.cell_start[c + 1] as usize);
-                &self.cell_items[a..b]
-            })
+            .map(|c| self.cell_list(c))
             .chain(std::iter::once(self.wide.as_slice()));
         for &i in lists.flatten() {
             let e = &self.entries[i as usize];

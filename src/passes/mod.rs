@@ -105,7 +105,8 @@ impl UiCore {
     /// 1. mutate: prune ids of widgets removed since the last pass;
     /// 2. layout of what asked (and popup placement);
     /// 3. compose, when anything moved, appeared, disappeared or changed
-    ///    flags (otherwise the update is done: nothing else can change);
+    ///    flags (otherwise the update is done: nothing else can change) —
+    ///    from the moved widgets only when the structure did not change;
     /// 4. update-status, whose handlers' requests go through the mutate
     ///    pass and may change the tree again — so 1–4 repeat, at most
     ///    [`MAX_SETTLE_ROUNDS`] times, then 1–3 run once more without
@@ -114,13 +115,13 @@ impl UiCore {
         for _ in 0..MAX_SETTLE_ROUNDS {
             self.prune();
             self.layout_pass();
-            if !self.tree.geometry_dirty {
+            if !self.tree.needs_compose() {
                 return;
             }
             self.compose();
             self.update_status();
         }
-        if self.tree.geometry_dirty {
+        if self.tree.needs_compose() {
             self.note_limit(Limit::Settle);
             self.prune();
             self.layout_pass();
@@ -130,7 +131,7 @@ impl UiCore {
 
     /// The compose pass (see `passes::compose`).
     fn compose(&mut self) {
-        self.geo.rebuild(&mut self.tree, &self.st);
+        self.geo.compose(&mut self.tree, &self.st);
     }
 
     /// Counts a bounded loop running out of rounds; debug builds also say so
