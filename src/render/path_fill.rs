@@ -11,10 +11,11 @@
 //! - a large path is rasterized per [`TILE`]-sized tile of a grid fixed to the
 //!   canvas, and only for tiles that meet the visible region.
 //!
-//! The masks are kept in [`MaskScratch`] and reused, so steady-state painting
-//! allocates nothing here beyond tiny-skia's own per-fill edge lists.
+//! The masks, and the buffers a path is moved into the mask's frame in, are
+//! kept in [`MaskScratch`] and reused, so steady-state painting allocates
+//! nothing here (tiny-skia's own transform would clone the path each fill).
 
-use tiny_skia::{FillRule, Mask, Path, Transform};
+use tiny_skia::{FillRule, Mask, Path, PathBuilder, Transform};
 
 use super::irect::{IRect, offset, to_i32};
 
@@ -36,6 +37,8 @@ pub(crate) const LOCAL_MASK_MAX_BYTES: usize = LOCAL_MAX_SIDE as usize * 64;
 pub struct MaskScratch {
     local: Option<Mask>,
     tile: Option<Mask>,
+    /// Buffers of the last path moved into a mask's frame, for the next.
+    moved: Option<PathBuilder>,
 }
 
 impl std::fmt::Debug for MaskScratch {
@@ -61,7 +64,36 @@ impl MaskScratch {
         let size = |m: &Option<Mask>| m.as_ref().map_or(0, |m| m.data().len());
         size(&self.local) + size(&self.tile)
     }
+
+    /// Fills `path` mapped by `transform` into `mask` (antialiased). The
+    /// path is mapped here, into reused buffers, and filled untransformed:
+    /// the same points and bounds tiny-skia's own transform computes, so the
+    /// same coverage, without its clone of the path on every fill.
+    fn fill_into(
+        mask: &mut Mask,
+        moved: &mut Option<PathBuilder>,
+        path: &Path,
+        rule: FillRule,
+        transform: Transform,
+    ) {
+        let mut pb = moved.take().unwrap_or_default();
+        pb.clear();
+        pb.push_path(path);
+        let Some(mapped) = pb.finish().and_then(|p| p.transform(transform)) else {
+            return;
+        };
+        mask.fill_path(&mapped, rule, true, Transform::identity());
+        // Keep the buffers of ordinary paths only: one huge outline must not
+        // pin its memory for the UI's lifetime.
+        if mapped.len() <= MOVED_KEEP_POINTS {
+            *moved = Some(mapped.clear());
+        }
+    }
 }
+
+/// Paths of up to this many segments leave their buffers in [`MaskScratch`]
+/// (some tens of KiB of points and verbs).
+const MOVED_KEEP_POINTS: usize = 4096;
 
 fn clear_block(mask: &mut Mask, w: u32, h: u32) {
     let stride = mask.width() as usize;
@@ -154,10 +186,11 @@ pub(crate) fn fill_path_transformed(
             return;
         };
         clear_block(mask, w, h);
-        mask.fill_path(
+        MaskScratch::fill_into(
+            mask,
+            &mut masks.moved,
             path,
             rule,
-            true,
             transform.post_translate(-(fx as f32), -(fy as f32)),
         );
         blit_mask(mask, fx, fy, visible, blit);
@@ -181,10 +214,11 @@ pub(crate) fn fill_path_transformed(
                     continue;
                 }
                 mask.clear();
-                mask.fill_path(
+                MaskScratch::fill_into(
+                    mask,
+                    &mut masks.moved,
                     path,
                     rule,
-                    true,
                     transform.post_translate(-(ox as f32), -(oy as f32)),
                 );
                 blit_mask(mask, ox, oy, vis, blit);
