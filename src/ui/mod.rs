@@ -211,6 +211,13 @@ impl Ui {
         self.core.rect(id)
     }
 
+    /// The scroll offset of `id`'s content (children drawn moved by
+    /// `-offset`, e.g. a `ScrollView`'s), texels; `None` for a widget not in
+    /// the tree.
+    pub fn scroll_offset(&self, id: WidgetId) -> Option<Vec2> {
+        self.core.tree.state(id).map(|s| s.scroll_offset)
+    }
+
     /// The widget's effective clip (intersection of its ancestors' clips and
     /// the canvas), canvas texels, as of the last update; `None` like
     /// [`Ui::rect`].

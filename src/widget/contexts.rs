@@ -427,13 +427,6 @@ impl EventCtx<'_> {
         self.tree.state(id).filter(|s| s.placed).map(|s| s.abs_rect)
     }
 
-    /// The scroll offset of this widget's content, texels.
-    pub fn scroll_offset(&self) -> Vec2 {
-        self.tree
-            .state(self.id)
-            .map_or(Vec2::ZERO, |s| s.scroll_offset)
-    }
-
     /// Scrolls this widget's children to `offset` texels (no relayout; paint is
     /// requested). Non-finite offsets are ignored.
     pub fn set_scroll_offset(&mut self, offset: Vec2) {
@@ -624,6 +617,12 @@ macro_rules! widget_state_getters {
             /// Whether it or an ancestor is hidden (as of the last update).
             pub fn is_hidden(&self) -> bool {
                 self.node().is_some_and(|s| !s.eff_visible)
+            }
+            /// Its content's scroll offset (children are drawn moved by
+            /// `-offset`), texels: the one value the compose pass uses, set
+            /// by `set_scroll_offset` in layout or an event.
+            pub fn scroll_offset(&self) -> Vec2 {
+                self.node().map_or(Vec2::ZERO, |s| s.scroll_offset)
             }
         }
     )+};

@@ -113,7 +113,10 @@ pub struct ScrollView {
     pending: Option<Box<dyn Widget>>,
     content: Option<WidgetId>,
     bars: Bars,
-    offset: Vec2,
+    /// Offset set by `jump_to` or a glide step, applied at the next layout.
+    /// The current offset lives in the tree only (`cx.scroll_offset()`,
+    /// `Ui::scroll_offset`), where the compose pass reads it.
+    jump: Option<Vec2>,
     content_size: Size,
     viewport: Size,
     overflow: [bool; 2],
@@ -133,7 +136,7 @@ impl ScrollView {
             pending: Some(Box::new(content)),
             content: None,
             bars: Bars::default(),
-            offset: Vec2::ZERO,
+            jump: None,
             content_size: Size::ZERO,
             viewport: Size::ZERO,
             overflow: [false, false],
@@ -169,11 +172,6 @@ impl ScrollView {
     /// The content widget (after insertion).
     pub fn content(&self) -> Option<WidgetId> {
         self.content
-    }
-
-    /// The scroll offset as of the last layout or scroll, texels.
-    pub fn offset(&self) -> Vec2 {
-        self.offset
     }
 
     /// The largest offset per axis (content size minus viewport, ≥ 0), texels.
@@ -219,7 +217,7 @@ impl ScrollView {
     /// whatever the motion setting. Use through `WidgetMut::downcast_mut`.
     pub fn jump_to(&mut self, offset: Vec2) {
         if offset.is_finite() {
-            self.offset = offset;
+            self.jump = Some(offset);
             self.target = None;
             self.glide = None;
         }
@@ -267,10 +265,9 @@ impl ScrollView {
     fn apply_offset(&mut self, cx: &mut EventCtx<'_>, offset: Vec2) -> bool {
         self.glide = None;
         let o = self.clamp(offset);
-        if o == self.offset {
+        if o == cx.scroll_offset() {
             return false;
         }
-        self.offset = o;
         cx.set_scroll_offset(o);
         cx.request_layout();
         cx.request_accessibility();
@@ -299,24 +296,21 @@ impl ScrollView {
     }
 
     /// The thumb's length and start along `axis`, texels relative to the view.
-    fn thumb_span(&self, axis: usize, size: Size) -> (f32, f32) {
+    /// For a view of `size` scrolled to `offset`.
+    fn thumb_span(&self, axis: usize, size: Size, offset: Vec2) -> (f32, f32) {
         let track = self.track_rect(axis, size);
         let len = track.size().to_vec2()[axis];
         let content = self.content_size.to_vec2()[axis].max(1.0);
         let view = self.viewport.to_vec2()[axis];
         let thumb = (len * view / content).clamp(MIN_THUMB.min(len), len);
         let max = self.max_offset()[axis];
-        let t = if max > 0.0 {
-            self.offset[axis] / max
-        } else {
-            0.0
-        };
+        let t = if max > 0.0 { offset[axis] / max } else { 0.0 };
         (thumb, track.min[axis] + (len - thumb) * t)
     }
 
-    fn thumb_rect(&self, axis: usize, size: Size) -> Rect {
+    fn thumb_rect(&self, axis: usize, size: Size, offset: Vec2) -> Rect {
         let track = self.track_rect(axis, size);
-        let (len, start) = self.thumb_span(axis, size);
+        let (len, start) = self.thumb_span(axis, size, offset);
         let mut r = track;
         r.min[axis] = start;
         r.max[axis] = start + len;
@@ -328,7 +322,8 @@ impl ScrollView {
     fn offset_for_thumb(&self, axis: usize, size: Size, thumb_start: f32) -> f32 {
         let track = self.track_rect(axis, size);
         let len = track.size().to_vec2()[axis];
-        let (thumb, _) = self.thumb_span(axis, size);
+        // The thumb's length does not depend on the offset.
+        let (thumb, _) = self.thumb_span(axis, size, Vec2::ZERO);
         let room = len - thumb;
         if room <= 0.0 {
             return 0.0;
@@ -408,16 +403,17 @@ impl Widget for ScrollView {
         }
         self.viewport = viewport;
         self.content_size = content;
-        let mut offset = self.offset;
+        let current = cx.scroll_offset();
+        let mut offset = self.jump.take().unwrap_or(current);
         if let Some(t) = self.target.take() {
             if cx.motion().is_animated() {
                 let to = self.clamp(t);
-                if to != self.offset {
+                if to != current {
                     if self.glide.is_none() {
                         cx.request_anim_frame();
                     }
                     self.glide = Some(Glide {
-                        from: self.offset,
+                        from: current,
                         to,
                         elapsed: 0.0,
                     });
@@ -430,21 +426,21 @@ impl Widget for ScrollView {
         if let Some(r) = self.reveal.take() {
             offset = self.revealed(offset, r);
         }
-        self.offset = self.clamp(offset);
-        cx.set_scroll_offset(self.offset);
+        let offset = self.clamp(offset);
+        cx.set_scroll_offset(offset);
         if let Some(c) = self.content {
             cx.place_child(c, Vec2::ZERO);
         }
         for a in 0..2 {
             let (track, thumb) = if self.overflow[a] {
-                (self.track_rect(a, size), self.thumb_rect(a, size))
+                (self.track_rect(a, size), self.thumb_rect(a, size, offset))
             } else {
                 (Rect::ZERO, Rect::ZERO)
             };
             for (id, r) in [(self.bars.track[a], track), (self.bars.thumb[a], thumb)] {
                 if let Some(id) = id {
                     cx.layout_child(id, BoxConstraints::tight(r.size()));
-                    cx.place_child(id, self.offset + r.min);
+                    cx.place_child(id, offset + r.min);
                 }
             }
         }
@@ -454,8 +450,9 @@ impl Widget for ScrollView {
     fn on_pointer(&mut self, cx: &mut EventCtx<'_>, event: &PointerEvent) {
         let size = cx.size();
         let local = event.local;
+        let offset = cx.scroll_offset();
         match event.kind {
-            PointerEventKind::Scroll(delta) if self.apply_offset(cx, self.offset + delta) => {
+            PointerEventKind::Scroll(delta) if self.apply_offset(cx, offset + delta) => {
                 cx.set_handled();
             }
             PointerEventKind::Down(_) => {
@@ -463,7 +460,7 @@ impl Widget for ScrollView {
                     if !self.overflow[a] {
                         continue;
                     }
-                    let thumb = self.thumb_rect(a, size);
+                    let thumb = self.thumb_rect(a, size, offset);
                     if thumb.contains(local) {
                         self.drag = Drag::Thumb {
                             pointer: event.pointer,
@@ -475,7 +472,7 @@ impl Widget for ScrollView {
                     }
                     if self.track_rect(a, size).contains(local) {
                         // A press on the track pages towards the pointer.
-                        let mut o = self.offset;
+                        let mut o = offset;
                         let page = self.viewport.to_vec2()[a] * 0.9;
                         o[a] += if local[a] < thumb.min[a] { -page } else { page };
                         self.apply_offset(cx, o);
@@ -494,7 +491,7 @@ impl Widget for ScrollView {
                         self.drag = Drag::None;
                         return;
                     }
-                    let mut o = self.offset;
+                    let mut o = offset;
                     o[axis] = self.offset_for_thumb(axis, size, local[axis] - grab);
                     self.apply_offset(cx, o);
                     cx.set_handled();
@@ -523,7 +520,7 @@ impl Widget for ScrollView {
                         self.drag = Drag::Content {
                             pointer: event.pointer,
                             start_pos: event.position,
-                            start_offset: self.offset,
+                            start_offset: offset,
                         };
                         cx.set_handled();
                     }
@@ -550,11 +547,11 @@ impl Widget for ScrollView {
         let Some(mut g) = self.glide else { return };
         g.elapsed += dt;
         let done = !cx.motion().is_animated() || g.elapsed >= GLIDE_SECONDS;
-        self.offset = if done {
+        self.jump = Some(if done {
             g.to
         } else {
             g.from.lerp(g.to, ease_out(g.elapsed / GLIDE_SECONDS))
-        };
+        });
         self.glide = if done { None } else { Some(g) };
         // Layout clamps the offset, applies it and moves the bars.
         cx.request_layout();
@@ -570,8 +567,9 @@ impl Widget for ScrollView {
             if let Some(r) = cx.widget_rect(id)
                 && !is_bar
             {
-                let content_rect = r.translate(self.offset - cx.rect().min);
-                let o = self.revealed(self.offset, content_rect);
+                let offset = cx.scroll_offset();
+                let content_rect = r.translate(offset - cx.rect().min);
+                let o = self.revealed(offset, content_rect);
                 self.apply_offset(cx, o);
             }
         }
@@ -586,15 +584,16 @@ impl Widget for ScrollView {
         accesskit::Role::ScrollView
     }
 
-    fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut accesskit::Node) {
+    fn accessibility(&mut self, cx: &mut AccessCtx<'_>, node: &mut accesskit::Node) {
         let max = self.max_offset();
+        let offset = cx.scroll_offset();
         if self.axes[1] {
-            node.set_scroll_y(f64::from(self.offset.y));
+            node.set_scroll_y(f64::from(offset.y));
             node.set_scroll_y_min(0.0);
             node.set_scroll_y_max(f64::from(max.y));
         }
         if self.axes[0] {
-            node.set_scroll_x(f64::from(self.offset.x));
+            node.set_scroll_x(f64::from(offset.x));
             node.set_scroll_x_min(0.0);
             node.set_scroll_x_max(f64::from(max.x));
         }
@@ -603,8 +602,9 @@ impl Widget for ScrollView {
     // Reveals a descendant the way focusing it would (DescendantFocused).
     fn on_access_action(&mut self, cx: &mut EventCtx<'_>, action: &diegetic::AccessAction) {
         if let diegetic::AccessAction::ScrollIntoView { rect } = action {
-            let content_rect = rect.translate(self.offset - cx.rect().min);
-            let o = self.revealed(self.offset, content_rect);
+            let offset = cx.scroll_offset();
+            let content_rect = rect.translate(offset - cx.rect().min);
+            let o = self.revealed(offset, content_rect);
             if self.apply_offset(cx, o) {
                 cx.set_handled();
             }

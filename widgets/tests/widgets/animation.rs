@@ -307,7 +307,7 @@ fn scroll_to(h: &mut Harness, id: WidgetId, y: f32) {
 }
 
 fn offset(h: &Harness, id: WidgetId) -> f32 {
-    h.ui().widget::<ScrollView>(id).unwrap().offset().y
+    h.ui().scroll_offset(id).unwrap().y
 }
 
 #[test]

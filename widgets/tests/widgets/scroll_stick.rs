@@ -35,7 +35,7 @@ fn setup(focusable: bool) -> (Panel, WidgetId, Vec<WidgetId>) {
 }
 
 fn offset(p: &Panel, sv: WidgetId) -> f32 {
-    p.ui().widget::<ScrollView>(sv).unwrap().offset().y
+    p.ui().scroll_offset(sv).unwrap().y
 }
 
 #[test]

@@ -39,7 +39,7 @@ fn setup(n: usize, focusable: bool) -> (Harness, WidgetId, Vec<WidgetId>) {
 }
 
 fn offset(h: &Harness, sv: WidgetId) -> Vec2 {
-    h.ui().widget::<ScrollView>(sv).unwrap().offset()
+    h.ui().scroll_offset(sv).unwrap()
 }
 
 #[test]
