@@ -176,7 +176,7 @@ pub fn run() {
             .map(|r| rounds.time(r, 0) / BUDGET)
             .collect::<Vec<_>>(),
     )
-    .print("vr_frame_budget_fraction", 4);
+    .print("vr_frame_budget_fraction", 6);
     println!("vr_frame_allocs: {allocs:.2}");
     println!(
         "vr_frame_pointer_hits_per_frame: {:.2}",
