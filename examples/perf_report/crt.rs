@@ -4,7 +4,7 @@
 
 use std::cell::RefCell;
 
-use diegetic::effects::{CanvasRef, Crt, render_cpu};
+use diegetic::effects::{CanvasRef, Crt, render_cpu, render_cpu_parallel};
 use diegetic::{PixelRect, PointerId, PointerInput, Size};
 use diegetic_wgpu_host::{GpuCrt, HostError};
 
@@ -71,6 +71,30 @@ pub fn run() {
     rounds.ratio(0, 1).print("crt_cpu_ratio_vs_off", 2);
     // The full effect against filling a canvas of the same size.
     rounds.ratio(0, 2).print("crt_cpu_vs_fill", 1);
+
+    // The same full effect on every core (`render_cpu_parallel`), against
+    // one thread, interleaved.
+    let threads = std::thread::available_parallelism().map_or(1, usize::from);
+    let par = interleaved(
+        ROUNDS,
+        &mut [
+            &mut |round| render_s(&full, src, &mut out.borrow_mut(), round),
+            &mut |round| {
+                let frame = full.frame(0.5 + round as f32 * 0.1, Size::new(N as f32, N as f32));
+                let mut result = Ok(());
+                let secs = time(|| {
+                    result = render_cpu_parallel(&frame, src, &mut out.borrow_mut(), N, N, threads);
+                });
+                if let Err(e) = result {
+                    panic!("crt: the parallel CPU render failed: {e}");
+                }
+                secs
+            },
+        ],
+    );
+    println!("crt_cpu_threads: {threads}");
+    println!("crt_cpu_parallel_ms_1024: {:.2}", par.median(1) * 1e3);
+    par.ratio(0, 1).print("crt_cpu_threads_speedup", 2);
     gpu_upload();
 }
 

@@ -130,11 +130,80 @@ pub fn render_cpu(
     out_width: u32,
     out_height: u32,
 ) -> Result<(), CrtError> {
+    if !check(frame, canvas, out.len(), out_width, out_height)? {
+        return Ok(());
+    }
+    let u = CrtUniforms::new(frame, out_width, out_height);
+    render_rows(frame, &u, canvas, out, out_width, 0);
+    Ok(())
+}
+
+/// [`render_cpu`] on up to `threads` threads (std scoped threads, one band of
+/// whole rows each): the same bytes, as every output pixel depends only on
+/// its own coordinates. `threads` 0 or 1, or an output of one row, renders on
+/// the calling thread. Errors as [`render_cpu`].
+pub fn render_cpu_parallel(
+    frame: &CrtFrame,
+    canvas: CanvasRef<'_>,
+    out: &mut [u8],
+    out_width: u32,
+    out_height: u32,
+    threads: usize,
+) -> Result<(), CrtError> {
+    let threads = threads.clamp(1, out_height.max(1) as usize);
+    if threads == 1 {
+        return render_cpu(frame, canvas, out, out_width, out_height);
+    }
+    if !check(frame, canvas, out.len(), out_width, out_height)? {
+        return Ok(());
+    }
+    let u = CrtUniforms::new(frame, out_width, out_height);
+    let row_bytes = out_width as usize * 4;
+    // A few bands per thread, taken from a shared queue: a band that shades
+    // slower (more of the picture inside the tube) does not hold up the rest.
+    let band_rows = (out_height as usize).div_ceil(threads * 4);
+    let bands: Vec<(u32, &mut [u8])> = (0u32..)
+        .step_by(band_rows)
+        .zip(out.chunks_mut(band_rows * row_bytes))
+        .collect();
+    let queue = std::sync::Mutex::new(bands);
+    let work = || {
+        // A poisoned queue cannot happen (shading does not panic); it would
+        // only end this worker.
+        while let Some((first, rows)) = queue.lock().ok().and_then(|mut q| q.pop()) {
+            render_rows(frame, &u, canvas, rows, out_width, first);
+        }
+    };
+    std::thread::scope(|scope| {
+        for _ in 1..threads {
+            // Without more threads (the OS refused one) the calling thread
+            // renders what is left.
+            if std::thread::Builder::new()
+                .spawn_scoped(scope, work)
+                .is_err()
+            {
+                break;
+            }
+        }
+        work();
+    });
+    Ok(())
+}
+
+/// The errors of [`render_cpu`]: `Ok(false)` when there is nothing to
+/// render (a zero output size).
+fn check(
+    frame: &CrtFrame,
+    canvas: CanvasRef<'_>,
+    out_len: usize,
+    out_width: u32,
+    out_height: u32,
+) -> Result<bool, CrtError> {
     let expected = byte_len(out_width, out_height);
-    if out.len() != expected {
+    if out_len != expected {
         return Err(CrtError::BufferSize {
             expected,
-            actual: out.len(),
+            actual: out_len,
         });
     }
     let fc = frame.canvas_size();
@@ -149,23 +218,29 @@ pub fn render_cpu(
             canvas: (canvas.width, canvas.height),
         });
     }
-    if expected == 0 {
-        return Ok(());
-    }
-    let u = CrtUniforms::new(frame, out_width, out_height);
+    Ok(expected != 0)
+}
+
+/// Shades whole output rows into `rows`, the first being output row `first`.
+fn render_rows(
+    frame: &CrtFrame,
+    u: &CrtUniforms,
+    canvas: CanvasRef<'_>,
+    rows: &mut [u8],
+    out_width: u32,
+    first: u32,
+) {
     let grain_key = pcg(frame.seed ^ SALT_GRAIN);
-    let rows = out.chunks_exact_mut(out_width as usize * 4);
-    for (y, row) in (0u32..).zip(rows) {
-        let line = Line::new(frame, &u, y);
+    for (y, row) in (first..).zip(rows.chunks_exact_mut(out_width as usize * 4)) {
+        let line = Line::new(frame, u, y);
         for (x, px) in (0u32..).zip(row.chunks_exact_mut(4)) {
-            let rgb = shade(frame, &u, &line, canvas, grain_key, x, y);
+            let rgb = shade(frame, u, &line, canvas, grain_key, x, y);
             px[0] = quantise(rgb[0]);
             px[1] = quantise(rgb[1]);
             px[2] = quantise(rgb[2]);
             px[3] = 255;
         }
     }
-    Ok(())
 }
 
 /// Float colour `0..1` to a byte, round to nearest (what `Rgba8Unorm` stores).

@@ -9,7 +9,8 @@
 //!   truth for both the picture and input.
 //! - [`render_cpu`] is the CPU reference (premultiplied RGBA8 in and out); it
 //!   evaluates `warp` for every output pixel, so picture and input agree by
-//!   construction.
+//!   construction. [`render_cpu_parallel`] gives the same bytes on several
+//!   threads (bands of whole rows), for hosts without a GPU path.
 //! - [`CRT_WGSL`] is the same math as a WGSL shader, driven by [`CrtUniforms`].
 //!
 //! # Determinism
@@ -36,7 +37,7 @@ mod params;
 mod shader;
 mod warp;
 
-pub use cpu::{CanvasRef, render_cpu};
+pub use cpu::{CanvasRef, render_cpu, render_cpu_parallel};
 pub use error::CrtError;
 pub use frame::CrtFrame;
 pub use params::{Crt, Displacement, Freeze, Noise, StripeDirection, Stripes};

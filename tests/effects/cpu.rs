@@ -1,7 +1,9 @@
 //! The CPU reference: it shows, at every displayed pixel, the canvas at the
 //! warp of that pixel; it is deterministic and refuses bad buffers.
 
-use diegetic::effects::{CanvasRef, Crt, CrtError, Displacement, Noise, Stripes, render_cpu};
+use diegetic::effects::{
+    CanvasRef, Crt, CrtError, Displacement, Noise, Stripes, render_cpu, render_cpu_parallel,
+};
 use diegetic::glam::Vec2;
 use diegetic::testing::golden::Golden;
 use diegetic::{Canvas, Size};
@@ -169,6 +171,43 @@ fn bad_buffers_are_errors() {
         Err(CrtError::CanvasMismatch { .. })
     ));
     assert_eq!(render_cpu(&frame, canvas, &mut [], 0, 0), Ok(()));
+}
+
+#[test]
+fn the_parallel_render_gives_the_same_bytes_on_any_thread_count() {
+    let (w, h) = (96, 64);
+    let src = cells(w, h);
+    let canvas = CanvasRef::new(&src, w, h).expect("valid");
+    for (ow, oh) in [(120, 90), (33, 7), (5, 1)] {
+        let frame = Crt::broken_tv().frame(1.75, Size::new(w as f32, h as f32));
+        let serial = render(&Crt::broken_tv(), 1.75, &src, w, h, ow, oh);
+        for threads in [0, 1, 2, 3, 7, 64] {
+            let mut out = vec![7; (ow * oh * 4) as usize];
+            render_cpu_parallel(&frame, canvas, &mut out, ow, oh, threads).expect("valid output");
+            assert!(
+                out == serial,
+                "{ow}×{oh} on {threads} threads differs from the serial render"
+            );
+        }
+    }
+    // The same errors as the serial render.
+    let frame = Crt::subtle().frame(0.0, Size::new(w as f32, h as f32));
+    assert!(matches!(
+        render_cpu_parallel(&frame, canvas, &mut [0; 10], 4, 4, 4),
+        Err(CrtError::BufferSize {
+            expected: 64,
+            actual: 10
+        })
+    ));
+    let other = Crt::subtle().frame(0.0, Size::new(8.0, 8.0));
+    assert!(matches!(
+        render_cpu_parallel(&other, canvas, &mut [0; 64], 4, 4, 4),
+        Err(CrtError::CanvasMismatch { .. })
+    ));
+    assert_eq!(
+        render_cpu_parallel(&frame, canvas, &mut [], 0, 0, 4),
+        Ok(())
+    );
 }
 
 /// A small golden picture of the combined effect; bless with `DIEGETIC_BLESS=1`.
