@@ -727,3 +727,32 @@ mod props {
         }
     }
 }
+
+/// A fuzz finding: stretching text from an offset so far along a closed path
+/// that the measuring step is below the spacing of floats there never ended.
+#[test]
+fn stretch_from_a_far_offset_on_a_closed_path_ends_and_wraps() {
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let ts = TextSystem::new();
+        let c = Circle {
+            center: Vec2::new(100.0, 100.0),
+            r: 60.0,
+        };
+        let opts = PathTextOptions::default()
+            .with_method(PathMethod::Stretch)
+            .with_start_offset(StartOffset::Texels(3.0e8));
+        let l = ts.layout_on_path("far away", &style(), &c, &opts);
+        let wrapped = l
+            .glyphs()
+            .iter()
+            .all(|g| g.position.is_finite() && (0.0..=c.length()).contains(&g.distance));
+        // A send error only means the test already gave up waiting.
+        let _ = tx.send((l.glyphs().len(), wrapped));
+    });
+    let (count, wrapped) = rx
+        .recv_timeout(std::time::Duration::from_secs(20))
+        .expect("the layout ends");
+    assert_eq!(count, "far away".chars().count());
+    assert!(wrapped, "every glyph lies on the circle");
+}

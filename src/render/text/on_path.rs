@@ -416,8 +416,23 @@ impl Oriented<'_> {
         let step = self.step.max((b - a) / MAX_STEPS);
         while s < b {
             let ds = step.min(b - s);
+            let next = s + ds;
+            if next <= s {
+                // Far out (offsets of 1e8 texels) a step is below the
+                // spacing of floats there: adding it would never move `s`.
+                // The rest in equal pieces placed from `s`, as many as steps.
+                let rest = b - s;
+                let pieces = (rest / step).ceil().clamp(1.0, MAX_STEPS);
+                let piece = rest / pieces;
+                let mut i = 0.0;
+                while i < pieces {
+                    m += self.factor(s + piece * (i + 0.5)) * piece;
+                    i += 1.0;
+                }
+                break;
+            }
             m += self.factor(s + ds * 0.5) * ds;
-            s += ds;
+            s = next;
         }
         m
     }

@@ -21,6 +21,8 @@ use super::common::{SPECIAL_F32, any_f32};
 
 /// Longest text built, in chars (the "100k characters").
 const MAX_CHARS: usize = 100_000;
+/// Characters of the text laid out and drawn along a path (see `check_on_path`).
+const ON_PATH_CHARS: usize = 2_048;
 
 const PIECES: &[&str] = &[
     "word",
@@ -284,8 +286,19 @@ fn check_on_path(input: &Input, ts: &mut TextSystem, canvas: &mut Canvas, masks:
         letter_spacing: input.restyle.size,
         baseline_shift: input.origin.x,
     };
-    let l = ts.layout_on_path(&input.text, &input.style, &arc, &options);
-    assert!(l.glyphs().len() + l.hidden_glyphs() <= input.text.chars().count());
+    // The first ON_PATH_CHARS characters only: drawing costs a few mask
+    // tiles a glyph at the largest font size, so tens of thousands of
+    // glyphs (the text may hold 100,000 characters) take seconds under the
+    // fuzzer's instrumentation without reaching any code a shorter text
+    // does not.
+    let end = input
+        .text
+        .char_indices()
+        .nth(ON_PATH_CHARS)
+        .map_or(input.text.len(), |(i, _)| i);
+    let text = &input.text[..end];
+    let l = ts.layout_on_path(text, &input.style, &arc, &options);
+    assert!(l.glyphs().len() + l.hidden_glyphs() <= text.chars().count());
     for g in l.glyphs() {
         assert!(
             g.position.is_finite() && g.distance.is_finite() && g.advance.is_finite(),
@@ -296,7 +309,7 @@ fn check_on_path(input: &Input, ts: &mut TextSystem, canvas: &mut Canvas, masks:
             "on path: tangent {g:?}"
         );
         let b = g.byte as usize;
-        assert!(b <= input.text.len() && input.text.is_char_boundary(b));
+        assert!(b <= text.len() && text.is_char_boundary(b));
     }
     let ink = l.ink_bounds();
     assert!(
