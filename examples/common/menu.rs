@@ -1,6 +1,6 @@
 //! The game menu of the examples — title, three buttons, a resolution
 //! dropdown, a checkbox, a volume slider and a name field — shared by
-//! `tv_menu` (and its test), `crt_steps` and `perf_report` through `#[path]`.
+//! `tv_menu` (and its test), `crt_steps` and `perf_report` (`benches/`) through `#[path]`.
 
 use std::error::Error;
 

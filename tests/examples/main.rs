@@ -9,6 +9,5 @@
 #[path = "../../examples/common/view.rs"]
 mod view;
 
-mod custom_raycaster;
 mod tv_menu;
 mod vr_panel;

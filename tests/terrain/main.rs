@@ -1,5 +1,5 @@
 //! Terrain: height fields, roads bedded into them, editing, and the road
-//! blend shader.
+//! blend's CPU reference.
 //!
 //! One test binary per area (each module below used to be a binary of its
 //! own): fewer binaries to link when the library changes.
@@ -10,7 +10,3 @@ mod edit;
 mod heightfield;
 mod road;
 mod road_blend;
-
-// The naga checks shared with the other shipped shader.
-#[path = "../support/wgsl.rs"]
-mod wgsl;

@@ -1,13 +1,11 @@
-//! The road blend (eq. 12): the CPU reference's math, and the shipped WGSL,
-//! which parses, validates, translates to GLSL and SPIR-V and has the uniform
-//! layout of `RoadBlendUniforms`. (The GPU runs it against the CPU in
+//! The road blend (eq. 12): the CPU reference's math. (Its shipped WGSL is
+//! validated and translated in `examples/wgpu_host/tests/wgsl/road_blend.rs`,
+//! and the GPU runs it against the CPU in
 //! `examples/wgpu_host/tests/gpu_matches_cpu.rs`.)
 
 use diegetic::terrain::{
-    ROAD_BLEND_WGSL, Rgba8, RoadBlendUniforms, TerrainError, blend_cpu, edge_alpha, lerp_rgba8,
+    Rgba8, RoadBlendUniforms, TerrainError, blend_cpu, edge_alpha, lerp_rgba8,
 };
-
-use crate::wgsl;
 
 #[test]
 fn alpha_is_one_on_the_core_zero_at_the_edge_and_smooth_between() {
@@ -85,43 +83,4 @@ fn blend_cpu_tiles_detail_and_checks_sizes() {
         blend_cpu(img(&base, 4, 4), img(&[], 0, 0), &edge, &u, &mut out),
         Err(TerrainError::TooSmall { .. })
     ));
-}
-
-fn module() -> (naga::Module, naga::valid::ModuleInfo) {
-    wgsl::module("road_blend.wgsl", ROAD_BLEND_WGSL)
-}
-
-#[test]
-fn wgsl_validates_and_translates() {
-    let (module, info) = module();
-    for (stage, entry) in wgsl::ENTRY_POINTS {
-        wgsl::glsl(&module, &info, stage, entry);
-    }
-    wgsl::spirv(&module, &info);
-    // The reusable functions are there for hosts' own shaders.
-    for f in ["road_alpha", "road_blend"] {
-        assert!(
-            module
-                .functions
-                .iter()
-                .any(|(_, g)| g.name.as_deref() == Some(f)),
-            "{f}"
-        );
-    }
-}
-
-#[test]
-fn uniform_block_layout_matches_the_rust_struct() {
-    let (module, _) = module();
-    let (members, span) = wgsl::uniform_struct(&module, "RoadBlendUniforms");
-    assert_eq!(span as usize, RoadBlendUniforms::SIZE);
-    assert_eq!(
-        std::mem::size_of::<RoadBlendUniforms>(),
-        RoadBlendUniforms::SIZE
-    );
-    assert_eq!(members.len(), 1);
-    let u = RoadBlendUniforms::new(2.0);
-    let b = u.to_bytes();
-    assert_eq!(&b[0..4], &2.0f32.to_le_bytes());
-    assert_eq!(&b[4..8], &0.5f32.to_le_bytes());
 }

@@ -1,6 +1,6 @@
 //! Performance figures for diegetic, printed as `key: value` lines.
 //!
-//! `cargo run --release --example perf_report [-- SECTION]`; with no section,
+//! `cargo run --release -p diegetic-benches [-- SECTION]`; with no section,
 //! every section runs. Figures are ratios against baselines measured in the same
 //! run wherever possible, because absolute times drift on shared machines.
 
@@ -20,7 +20,7 @@ mod measure;
     dead_code,
     reason = "shared with other binaries; this one uses a subset"
 )]
-#[path = "../common/menu.rs"]
+#[path = "../../examples/common/menu.rs"]
 mod menu;
 mod raycast;
 mod render;

@@ -1,7 +1,7 @@
 //! Runs the `custom_raycaster` example: its parry3d-backed surface passes the
 //! conformance kit and a slider drag on it follows past both screen edges.
 
-#[path = "../../examples/custom_raycaster.rs"]
+#[path = "../src/main.rs"]
 #[allow(
     dead_code,
     reason = "shared with other binaries; this one uses a subset"

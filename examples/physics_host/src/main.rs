@@ -10,7 +10,7 @@
 //! - `locate`: a [`UvIndex`] built once from the UV and index buffers;
 //! - `diegetic::testing::check_raycaster` in the host's test suite.
 //!
-//! Run with `cargo run --example custom_raycaster`.
+//! Run with `cargo run -p diegetic-physics-host`.
 
 use diegetic::glam::{Quat, Vec2, Vec3};
 use diegetic::surface::{UvIndex, triangle_barycentric, triangle_hit};
