@@ -1,5 +1,5 @@
 //! A counting global allocator, shared by the allocation tests and the
-//! `perf_report` binary (`benches/`): include it with
+//! `perf_report` report (`benches/`): include it with
 //! `#[path = "support/alloc_counter.rs"] mod alloc_counter;` and it becomes the
 //! binary's `#[global_allocator]`.
 //!

@@ -4,11 +4,11 @@
 
 use std::hint::black_box;
 
-use crate::measure::{interleaved, spread_sample, time};
 use diegetic::glam::{Vec2, Vec3};
 use diegetic::spline::Spline;
 use diegetic::terrain::{HeightField, Road, RoadStyle, Terrain, TerrainEdit};
 use diegetic::{Ray, SurfaceRaycaster};
+use diegetic_benches::{interleaved, spread_sample, time};
 
 const ROUNDS: usize = 9;
 /// Interleaved rounds of the casts against the marcher.

@@ -7,12 +7,12 @@
 
 use std::hint::black_box;
 
-use crate::measure::{interleaved, median, time};
 use diegetic::glam::Vec2;
 use diegetic::render::{
     Canvas, Color, PaintScratch, PathSpacing, PathTextOptions, TextStyle, TextSystem,
 };
 use diegetic::spline::Spline;
+use diegetic_benches::{interleaved, median, time};
 
 const GLYPHS: usize = 200;
 /// Interleaved timing rounds.

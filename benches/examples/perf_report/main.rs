@@ -1,26 +1,26 @@
 //! Performance figures for diegetic, printed as `key: value` lines.
 //!
-//! `cargo run --release -p diegetic-benches [-- SECTION]`; with no section,
+//! `cargo run --release --example perf_report [-- SECTION]` (from the
+//! repository root: this crate is a default member of the workspace); with no section,
 //! every section runs. Figures are ratios against baselines measured in the same
 //! run wherever possible, because absolute times drift on shared machines.
 
 mod a11y;
 // The counting global allocator the allocation tests use too.
-#[path = "../../tests/support/alloc_counter.rs"]
+#[path = "../../../tests/support/alloc_counter.rs"]
 mod alloc_counter;
 mod crt;
 mod frame;
 mod hittest;
 // The hit tests' `Placed` widget (fixed child rects); the rest is unused here.
-#[path = "../../tests/support/hit_tree.rs"]
+#[path = "../../../tests/support/hit_tree.rs"]
 mod hit_tree;
 // The examples' game menu (the `crt` section's hover frame); only part of it is used here.
-mod measure;
 #[allow(
     dead_code,
     reason = "shared with other binaries; this one uses a subset"
 )]
-#[path = "../../examples/common/menu.rs"]
+#[path = "../../../examples/common/menu.rs"]
 mod menu;
 mod raycast;
 mod render;
@@ -79,7 +79,7 @@ const SECTIONS: &[Section] = &[
 fn main() -> ExitCode {
     let wanted: Vec<String> = std::env::args().skip(1).collect();
     let mut ran = 0;
-    println!("# timing: {}", measure::clock());
+    println!("# timing: {}", diegetic_benches::clock());
     for s in SECTIONS {
         if wanted.is_empty() || wanted.iter().any(|w| w == s.name) {
             println!("# section {}", s.name);

@@ -12,7 +12,7 @@ use diegetic::{
 };
 
 use crate::alloc_counter::allocations;
-use crate::measure::{interleaved, median, time};
+use diegetic_benches::{interleaved, median, time};
 
 const SIDE: u32 = 1024;
 const BG: Color = Color::rgb(20, 22, 28);

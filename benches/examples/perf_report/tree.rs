@@ -13,7 +13,7 @@ use diegetic::{Size, Ui, WidgetId};
 use diegetic_widgets::{Button, Column, Label, Row};
 
 use crate::alloc_counter::live_bytes;
-use crate::measure::{interleaved, time};
+use diegetic_benches::{interleaved, time};
 
 const ROWS: usize = 100;
 const PER_ROW: usize = 100;

@@ -20,7 +20,7 @@ use diegetic::{
 };
 
 use crate::alloc_counter::allocations;
-use crate::measure::{Spread, interleaved, time};
+use diegetic_benches::{Spread, interleaved, time};
 
 /// Frames a round (their mean is the round's figure).
 const FRAMES: usize = 120;

@@ -14,7 +14,7 @@ use diegetic::glam::Vec2;
 use diegetic::spline::{CubicBezier, Spline};
 
 use crate::alloc_counter::allocations;
-use crate::measure::{Rng, interleaved, median, spread_sample, time};
+use diegetic_benches::{Rng, interleaved, median, spread_sample, time};
 
 const SEGMENTS: usize = 1_000;
 const QUERIES: usize = 2_000;

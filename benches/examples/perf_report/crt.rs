@@ -8,7 +8,7 @@ use diegetic::effects::{CanvasRef, Crt, render_cpu, render_cpu_parallel};
 use diegetic::{PixelRect, PointerId, PointerInput, Size};
 use diegetic_wgpu_host::{GpuCrt, HostError};
 
-use crate::measure::{interleaved, time};
+use diegetic_benches::{interleaved, time};
 
 const N: u32 = 1024;
 /// Interleaved timing rounds.

@@ -1,4 +1,5 @@
-//! Timing and sampling helpers shared by the sections: one definition of
+//! The measuring harness of `perf_report` (`cargo run --release --example
+//! perf_report`, in `examples/perf_report/` of this crate): one definition of
 //! "interleaved rounds", of "median of rounds", of the spread printed next to
 //! every ratio, and of the seeded generator, so every figure is taken the
 //! same way.
@@ -9,6 +10,10 @@
 //! 10th and 90th percentile of those ratios (`<key>_p10`, `<key>_p90`). A
 //! slow spell on this shared machine then slows both sides of the rounds it
 //! falls in instead of one side of the whole figure.
+//!
+//! Times are seconds throughout.
+
+#![forbid(unsafe_code)]
 
 use std::time::Instant;
 
@@ -75,6 +80,7 @@ fn run_queue_wait_ns() -> Option<u64> {
 pub type Contender<'a> = &'a mut dyn FnMut(usize) -> f64;
 
 /// Per-round times of several contenders, taken by [`interleaved`].
+#[derive(Debug)]
 pub struct Rounds {
     /// `times[round][contender]`, seconds.
     times: Vec<Vec<f64>>,
@@ -83,8 +89,11 @@ pub struct Rounds {
 /// The median of a figure over the rounds, with its 10th and 90th percentile.
 #[derive(Clone, Copy, Debug)]
 pub struct Spread {
+    /// The median over the rounds.
     pub median: f64,
+    /// The 10th percentile.
     pub p10: f64,
+    /// The 90th percentile.
     pub p90: f64,
 }
 
@@ -165,7 +174,8 @@ pub fn spread_sample<T: Clone>(v: &[T], n: usize) -> Vec<T> {
 }
 
 /// A tiny deterministic xorshift generator (the same seed, the same inputs
-/// in every run, so runs compare).
+/// in every run, so runs compare). The field is the state; seed it non-zero.
+#[derive(Debug)]
 pub struct Rng(pub u64);
 
 impl Rng {

@@ -13,9 +13,9 @@ use parry3d::query::RayCast;
 use parry3d::shape::FeatureId;
 
 use crate::alloc_counter;
-use crate::measure::{Rng, interleaved, spread_sample, time};
+use diegetic_benches::{Rng, interleaved, spread_sample, time};
 
-#[path = "../../tests/support/point_triangle.rs"]
+#[path = "../../../tests/support/point_triangle.rs"]
 mod point_triangle;
 use point_triangle::point_triangle_distance;
 
@@ -29,14 +29,13 @@ const BRUTE_RAYS: usize = 60;
 /// Rays it is timed on every round; scaled per ray.
 const BRUTE_RAYS_PER_ROUND: usize = 4;
 
-impl Rng {
-    fn unit(&mut self) -> Vec3 {
-        loop {
-            let v = Vec3::new(self.f() * 2. - 1., self.f() * 2. - 1., self.f() * 2. - 1.);
-            let l = v.length();
-            if l > 0.1 && l <= 1.0 {
-                return v / l;
-            }
+/// A random unit vector, uniform over the sphere (rejection sampling).
+fn unit(rng: &mut Rng) -> Vec3 {
+    loop {
+        let v = Vec3::new(rng.f() * 2. - 1., rng.f() * 2. - 1., rng.f() * 2. - 1.);
+        let l = v.length();
+        if l > 0.1 && l <= 1.0 {
+            return v / l;
         }
     }
 }
@@ -109,8 +108,8 @@ pub fn run() {
     let mut rng = Rng(0x1234_5678_9abc_def1);
     let rays: Vec<Ray> = (0..RAYS)
         .map(|_| {
-            let o = rng.unit() * 4.0;
-            let target = rng.unit() * 1.6 * rng.f().sqrt();
+            let o = unit(&mut rng) * 4.0;
+            let target = unit(&mut rng) * 1.6 * rng.f().sqrt();
             Ray::new(o, target - o)
         })
         .collect();
@@ -301,10 +300,10 @@ fn project(surface: &MeshSurface, positions: &[Vec3], indices: &[u32]) {
     let points: Vec<Vec3> = (0..PROJECT_POINTS)
         .map(|k| {
             if k % 4 == 0 {
-                rng.unit() * (rng.f() * 2.0)
+                unit(&mut rng) * (rng.f() * 2.0)
             } else {
                 let v = positions[(rng.f() * positions.len() as f32) as usize % positions.len()];
-                v + rng.unit() * (rng.f() * 0.05)
+                v + unit(&mut rng) * (rng.f() * 0.05)
             }
         })
         .collect();

@@ -13,7 +13,7 @@ use diegetic::{Rect, Size, Ui, WidgetId};
 
 use crate::alloc_counter::allocations;
 use crate::hit_tree::Placed;
-use crate::measure::{interleaved, spread_sample, time};
+use diegetic_benches::{interleaved, spread_sample, time};
 
 const CANVAS: f32 = 1024.0;
 const QUERIES: usize = 10_000;

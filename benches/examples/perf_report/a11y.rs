@@ -14,7 +14,7 @@ use diegetic::{BoxConstraints, LayoutCtx, Size, Ui, Widget, WidgetId};
 use diegetic_widgets::{Button, Label};
 
 use crate::alloc_counter::allocations;
-use crate::measure::{interleaved, time};
+use diegetic_benches::{interleaved, time};
 
 const WIDGETS: usize = 5_000;
 const COLUMNS: usize = 50;
