@@ -1,7 +1,8 @@
 //! Rendering: the canvas (premultiplied RGBA8 texture), a painter in canvas
 //! texel coordinates, text over fontdue with a glyph cache (also laid along
 //! any [`TextPath`] and drawn from glyph outlines), damage tracking and
-//! partial repaint, and host upload helpers.
+//! partial repaint, and host upload helpers (with [`mips`], mip levels
+//! regenerated only inside the damage).
 //!
 //! This part never decides *what* changed: widgets report paint bounds, the
 //! UI turns them into a [`DirtyRegion`], and each damage rect is repainted
@@ -22,6 +23,7 @@ mod error;
 mod image;
 mod irect;
 mod limits;
+pub mod mips;
 mod painter;
 mod path_fill;
 mod png;

@@ -8,6 +8,7 @@ mod alloc_counter;
 
 mod alloc;
 mod golden;
+mod mips;
 mod partial;
 mod props;
 mod text;

@@ -6,7 +6,9 @@ use crate::block_on::block_on;
 use diegetic::PixelRect;
 
 use crate::HostError;
-use crate::offscreen::{FORMAT, draw_and_read, extent, fullscreen_pipeline, open_device};
+use crate::offscreen::{
+    FORMAT, draw_and_read, extent, fullscreen_pipeline, open_device, upload_rects,
+};
 
 /// The CRT effect on a wgpu device: the canvas texture, the pipeline and the
 /// uniform buffer. Output targets are created per call of [`render`](Self::render).
@@ -65,7 +67,7 @@ impl GpuCrt {
                 },
             ],
         });
-        let pipeline = fullscreen_pipeline(&device, &shader, &layout, "crt");
+        let pipeline = fullscreen_pipeline(&device, &shader, &layout, "crt", FORMAT);
         let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("crt uniforms"),
             size: CrtUniforms::SIZE as u64,
@@ -131,49 +133,14 @@ impl GpuCrt {
     /// clipped to the canvas; empty ones are skipped. Returns the texel bytes
     /// sent by this call.
     pub fn upload(&mut self, canvas: &[u8], damage: &[PixelRect]) -> Result<u64, HostError> {
-        let stride = self.width as usize * 4;
-        let expected = stride * self.height as usize;
-        if canvas.len() != expected {
-            return Err(HostError::CanvasSize {
-                expected,
-                actual: canvas.len(),
-            });
-        }
-        let mut sent = 0u64;
-        let whole = PixelRect::new(0, 0, self.width, self.height);
-        for rect in damage
-            .iter()
-            .map(|r| r.intersect(&whole))
-            .filter(|r| !r.is_empty())
-        {
-            // Hand wgpu exactly the bytes the rect spans, from its first texel
-            // to its last, so nothing outside the damage is read.
-            let start = rect.y as usize * stride + rect.x as usize * 4;
-            let end = start + (rect.height as usize - 1) * stride + rect.width as usize * 4;
-            let Some(bytes) = canvas.get(start..end) else {
-                continue;
-            };
-            self.queue.write_texture(
-                wgpu::TexelCopyTextureInfo {
-                    texture: &self.canvas,
-                    mip_level: 0,
-                    origin: wgpu::Origin3d {
-                        x: rect.x,
-                        y: rect.y,
-                        z: 0,
-                    },
-                    aspect: wgpu::TextureAspect::All,
-                },
-                bytes,
-                wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(stride as u32),
-                    rows_per_image: Some(rect.height),
-                },
-                extent(rect.width, rect.height),
-            );
-            sent += u64::from(rect.width) * u64::from(rect.height) * 4;
-        }
+        let sent = upload_rects(
+            &self.queue,
+            &self.canvas,
+            canvas,
+            self.width,
+            self.height,
+            damage,
+        )?;
         self.uploaded_bytes += sent;
         Ok(sent)
     }

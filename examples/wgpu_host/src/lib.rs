@@ -1,5 +1,6 @@
 //! A headless wgpu host for diegetic's CRT effect (and the road blend of
-//! `diegetic::terrain`, [`GpuRoadBlend`]).
+//! `diegetic::terrain`, [`GpuRoadBlend`], and the UI texture with a mip chain
+//! regenerated inside the damage, [`GpuMipTexture`]).
 //!
 //! It keeps the UI canvas in an `Rgba8Unorm` texture (premultiplied, no sRGB
 //! conversion), uploads **only the damage rectangles** of the canvas (the
@@ -30,9 +31,11 @@
 mod block_on;
 mod error;
 mod gpu;
+mod mips;
 mod offscreen;
 mod road;
 
 pub use error::HostError;
 pub use gpu::GpuCrt;
+pub use mips::{GpuMipTexture, MIP_FORMAT, MipUpdate};
 pub use road::GpuRoadBlend;

@@ -3,6 +3,8 @@
 
 use std::sync::mpsc;
 
+use diegetic::PixelRect;
+
 use crate::HostError;
 use crate::block_on::block_on;
 
@@ -73,16 +75,6 @@ pub(crate) fn draw_and_read(
         wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
     );
     let view = target.create_view(&wgpu::TextureViewDescriptor::default());
-    // Buffer rows must be multiples of COPY_BYTES_PER_ROW_ALIGNMENT (256).
-    let row = out_width * 4;
-    let padded =
-        row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-    let readback = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("offscreen readback"),
-        size: u64::from(padded) * u64::from(out_height),
-        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-        mapped_at_creation: false,
-    });
     let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
         label: Some("offscreen"),
     });
@@ -107,10 +99,37 @@ pub(crate) fn draw_and_read(
         pass.set_bind_group(0, bind_group, &[]);
         pass.draw(0..3, 0..1);
     }
+    queue.submit([encoder.finish()]);
+    read_texture(device, queue, &target, 0, out_width, out_height)
+}
+
+/// Reads `mip_level` (`width × height` texels of 4 bytes) of `texture` back:
+/// rows tightly packed, stride `width * 4`. The texture has `COPY_SRC`.
+pub(crate) fn read_texture(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    texture: &wgpu::Texture,
+    mip_level: u32,
+    width: u32,
+    height: u32,
+) -> Result<Vec<u8>, HostError> {
+    // Buffer rows must be multiples of COPY_BYTES_PER_ROW_ALIGNMENT (256).
+    let row = width * 4;
+    let padded =
+        row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+    let readback = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("readback"),
+        size: u64::from(padded) * u64::from(height),
+        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+        mapped_at_creation: false,
+    });
+    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+        label: Some("readback"),
+    });
     encoder.copy_texture_to_buffer(
         wgpu::TexelCopyTextureInfo {
-            texture: &target,
-            mip_level: 0,
+            texture,
+            mip_level,
             origin: wgpu::Origin3d::ZERO,
             aspect: wgpu::TextureAspect::All,
         },
@@ -119,10 +138,10 @@ pub(crate) fn draw_and_read(
             layout: wgpu::TexelCopyBufferLayout {
                 offset: 0,
                 bytes_per_row: Some(padded),
-                rows_per_image: Some(out_height),
+                rows_per_image: Some(height),
             },
         },
-        extent(out_width, out_height),
+        extent(width, height),
     );
     queue.submit([encoder.finish()]);
 
@@ -143,13 +162,71 @@ pub(crate) fn draw_and_read(
     // Mapped successfully above (`map_async` reported Ok), so the range is
     // readable.
     let mapped = readback.get_mapped_range(..);
-    let mut out = Vec::with_capacity(row as usize * out_height as usize);
+    let mut out = Vec::with_capacity(row as usize * height as usize);
     for line in mapped.chunks_exact(padded as usize) {
         out.extend_from_slice(&line[..row as usize]);
     }
     drop(mapped);
     readback.unmap();
     Ok(out)
+}
+
+/// Uploads the `damage` rects (texels, clipped to the `width × height`
+/// canvas; empty ones skipped) of `canvas` (premultiplied RGBA8, stride
+/// `width * 4`) into level 0 of `texture`, one `queue.write_texture` per
+/// rect. Returns the texel bytes sent.
+pub(crate) fn upload_rects(
+    queue: &wgpu::Queue,
+    texture: &wgpu::Texture,
+    canvas: &[u8],
+    width: u32,
+    height: u32,
+    damage: &[PixelRect],
+) -> Result<u64, HostError> {
+    let stride = width as usize * 4;
+    let expected = stride * height as usize;
+    if canvas.len() != expected {
+        return Err(HostError::CanvasSize {
+            expected,
+            actual: canvas.len(),
+        });
+    }
+    let mut sent = 0u64;
+    let whole = PixelRect::new(0, 0, width, height);
+    for rect in damage
+        .iter()
+        .map(|r| r.intersect(&whole))
+        .filter(|r| !r.is_empty())
+    {
+        // Hand wgpu exactly the bytes the rect spans, from its first texel
+        // to its last, so nothing outside the damage is read.
+        let start = rect.y as usize * stride + rect.x as usize * 4;
+        let end = start + (rect.height as usize - 1) * stride + rect.width as usize * 4;
+        let Some(bytes) = canvas.get(start..end) else {
+            continue;
+        };
+        queue.write_texture(
+            wgpu::TexelCopyTextureInfo {
+                texture,
+                mip_level: 0,
+                origin: wgpu::Origin3d {
+                    x: rect.x,
+                    y: rect.y,
+                    z: 0,
+                },
+                aspect: wgpu::TextureAspect::All,
+            },
+            bytes,
+            wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(width * 4),
+                rows_per_image: Some(rect.height),
+            },
+            extent(rect.width, rect.height),
+        );
+        sent += u64::from(rect.width) * u64::from(rect.height) * 4;
+    }
+    Ok(sent)
 }
 
 /// A whole-texture upload of `bytes` (tightly packed rows of `bytes_per_texel`).
@@ -186,14 +263,15 @@ pub(crate) fn extent(width: u32, height: u32) -> wgpu::Extent3d {
     }
 }
 
-/// The pipeline both shipped shaders use: a full-screen triangle from
-/// `vs_main` (no vertex buffers), `fs_main` writing [`FORMAT`] unblended,
+/// The pipeline every shader here uses: a full-screen triangle from
+/// `vs_main` (no vertex buffers), `fs_main` writing `format` unblended,
 /// over the one bind group `layout`.
 pub(crate) fn fullscreen_pipeline(
     device: &wgpu::Device,
     shader: &wgpu::ShaderModule,
     layout: &wgpu::BindGroupLayout,
     label: &str,
+    format: wgpu::TextureFormat,
 ) -> wgpu::RenderPipeline {
     let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
         label: Some(label),
@@ -217,7 +295,7 @@ pub(crate) fn fullscreen_pipeline(
             entry_point: Some("fs_main"),
             compilation_options: wgpu::PipelineCompilationOptions::default(),
             targets: &[Some(wgpu::ColorTargetState {
-                format: FORMAT,
+                format,
                 blend: None,
                 write_mask: wgpu::ColorWrites::ALL,
             })],

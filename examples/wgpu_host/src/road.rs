@@ -57,7 +57,7 @@ impl GpuRoadBlend {
                 tex_entry(3),
             ],
         });
-        let pipeline = fullscreen_pipeline(&device, &shader, &layout, "road blend");
+        let pipeline = fullscreen_pipeline(&device, &shader, &layout, "road blend", FORMAT);
         if let Some(e) = block_on(scope.pop()) {
             return Err(HostError::Gpu(e.to_string()));
         }
