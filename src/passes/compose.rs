@@ -220,6 +220,34 @@ struct Visit {
     enabled: bool,
     layer: u16,
     force_clip: bool,
+    /// Set under a widget whose scroll moves its pixels (see [`Shift`]).
+    shift: Option<Shift>,
+}
+
+/// A scroll the paint pass carries out by moving pixels: under the
+/// scrolled widget, content moves by `-delta` texels (whole texels), and a
+/// descendant that moved exactly so, with the same clipping inside
+/// `window`, needs no damage (its pixels move with the copy).
+#[derive(Clone, Copy)]
+struct Shift {
+    delta: Vec2,
+    /// The texels copied: inside the scrolled widget's opaque fill and its
+    /// children's clip, before and after the move.
+    window: Rect,
+}
+
+/// A scroll waiting for the paint pass to move its pixels
+/// ([`Widget::scrolls_by_copy`]): every texel of `inner` at `p` takes the
+/// value of `p + delta` where both are inside `inner`; the rest of `outer`
+/// is damaged.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct PendingShift {
+    /// Whole texels, x and y.
+    pub delta: (i32, i32),
+    /// Texels fully inside the scrolled widget's fill and its children's clip.
+    pub inner: crate::render::PixelRect,
+    /// Every texel the scrolled widget's subtree can paint.
+    pub outer: crate::render::PixelRect,
 }
 
 /// What a visited widget hands its children, and whether its own composed
@@ -241,6 +269,27 @@ pub(crate) struct Geometry {
     starts: Vec<(u32, WidgetId)>,
     /// Scratch of the incremental walk: widgets whose rect or clip changed.
     changed: Vec<WidgetId>,
+    /// Scratch of the incremental walk: widgets whose pixels a scroll copy
+    /// carries (see [`Shift`]), sorted before use.
+    shifted: Vec<WidgetId>,
+    /// Scrolls for the paint pass to carry out by moving pixels (at most one
+    /// between two renders; see [`PendingShift`]).
+    pub shifts: Vec<PendingShift>,
+}
+
+/// The texels lying wholly inside `rect`, clamped to a `width × height` canvas.
+fn inner_pixels(rect: Rect, width: u32, height: u32) -> crate::render::PixelRect {
+    let inner = Rect::from_min_max(rect.min.ceil(), rect.max.floor());
+    if inner.is_empty() {
+        return crate::render::PixelRect::default();
+    }
+    crate::render::PixelRect::from_rect_clamped(inner, width, height)
+}
+
+/// Whether `a` and `b` cover the same part of `window` (both nothing counts).
+fn same_within(a: Rect, b: Rect, window: Rect) -> bool {
+    let (a, b) = (a.intersect(&window), b.intersect(&window));
+    (a.is_empty() && b.is_empty()) || a == b
 }
 
 impl Geometry {
@@ -249,8 +298,26 @@ impl Geometry {
     /// rebuild. Both give the same state, paint order, hit index, damage and
     /// accessibility requests; debug builds check that after every pass.
     pub(crate) fn compose(&mut self, tree: &mut Tree, state: &UiState) {
+        // A scroll copy still waiting for the paint pass cannot be combined
+        // with this pass's changes (the canvas is older than both): its
+        // region is repainted instead.
+        for s in self.shifts.drain(..) {
+            tree.damage.push(s.outer.to_rect());
+        }
         if tree.geometry_dirty || !self.recompose(tree, state) {
             self.rebuild(tree, state);
+        }
+        // Every other scrolled widget is repainted: what it paints may
+        // depend on its scroll offset.
+        let copied = tree
+            .scrolled
+            .first()
+            .map(|s| s.0)
+            .filter(|_| !self.shifts.is_empty());
+        for (id, _) in std::mem::take(&mut tree.scrolled) {
+            if Some(id) != copied {
+                tree.mark(id, crate::tree::WidgetFlags::REQUEST_PAINT);
+            }
         }
         #[cfg(debug_assertions)]
         self.check(tree, state);
@@ -270,6 +337,7 @@ impl Geometry {
                     enabled: true,
                     layer: 0,
                     force_clip: false,
+                    shift: None,
                 });
             }
             return state.popup_index(id).map(|i| Visit {
@@ -280,6 +348,7 @@ impl Geometry {
                 enabled: true,
                 layer: layer_of(i),
                 force_clip: true,
+                shift: None,
             });
         };
         let p = tree.state(parent)?;
@@ -296,6 +365,7 @@ impl Geometry {
             enabled: p.eff_enabled,
             layer: p.layer,
             force_clip: false,
+            shift: None,
         })
     }
 
@@ -333,14 +403,36 @@ impl Geometry {
         self.starts.sort_unstable_by_key(|&(d, id)| (d, id.index()));
         self.starts.dedup();
         self.changed.clear();
+        self.shifted.clear();
+        // One scrolled widget at a time may have its pixels moved.
+        let scrolled = match tree.scrolled.as_slice() {
+            &[one] => Some(one),
+            _ => None,
+        };
         for k in 0..self.starts.len() {
             let id = self.starts[k].1;
             let Some(v) = Self::visit_of(tree, state, canvas, id) else {
                 continue;
             };
-            let Some(c) = self.apply(tree, v) else {
+            let Some(mut c) = self.apply(tree, v) else {
                 continue;
             };
+            if let Some((sid, old_offset)) = scrolled
+                && sid == id
+                && self.shifts.is_empty()
+            {
+                c.child.shift = self.begin_shift(tree, state, id, old_offset, &c);
+                if c.child.shift.is_some()
+                    && let Some(n) = tree.get_mut(id)
+                    && n.st.paint_for_layout
+                {
+                    // The paint request came with a relayout only (a scroll
+                    // view moving its bars), which does not change what it
+                    // paints (see `Widget::scrolls_by_copy`); any other
+                    // request repaints it whole.
+                    n.st.flags.remove(crate::tree::WidgetFlags::REQUEST_PAINT);
+                }
+            }
             self.push_children(tree, &c.child, false);
             while let Some(v) = self.stack.pop() {
                 if let Some(c) = self.apply(tree, v)
@@ -349,6 +441,9 @@ impl Geometry {
                     self.push_children(tree, &c.child, false);
                 }
             }
+        }
+        if let (Some((sid, _)), Some(shift)) = (scrolled, self.shifts.first()) {
+            self.damage_uncarried(tree, sid, shift.outer.to_rect());
         }
         let mut patched = true;
         for &id in &self.changed {
@@ -367,6 +462,80 @@ impl Geometry {
             self.rebuild_hit(tree, canvas);
         }
         true
+    }
+
+    /// Starts moving the pixels of `id`'s scroll from `old_offset` when it
+    /// can be done exactly (see [`Widget::scrolls_by_copy`]): whole texels,
+    /// less than the view, the widget itself unmoved and visible. Records
+    /// the [`PendingShift`] and returns what its children inherit.
+    fn begin_shift(
+        &mut self,
+        tree: &Tree,
+        state: &UiState,
+        id: WidgetId,
+        old_offset: Vec2,
+        c: &Composed,
+    ) -> Option<Shift> {
+        if c.changed || self.changed.contains(&id) {
+            return None;
+        }
+        let node = tree.get(id)?;
+        let st = &node.st;
+        if !st.eff_visible
+            || !st.clip
+            || !node.widget.as_deref().is_some_and(|w| w.scrolls_by_copy())
+        {
+            return None;
+        }
+        let delta = st.scroll_offset - old_offset;
+        if !delta.is_finite() || delta == Vec2::ZERO || delta.fract() != Vec2::ZERO {
+            return None;
+        }
+        let (w, h) = super::paint::pixel_size(state.canvas);
+        let inner = inner_pixels(c.child.clip.intersect(&st.paint_bounds), w, h);
+        let outer = crate::render::PixelRect::from_rect_clamped(c.child.clip, w, h);
+        let fits = |d: f32, side: u32| d.abs() < side as f32;
+        if inner.is_empty() || !fits(delta.x, inner.width) || !fits(delta.y, inner.height) {
+            return None;
+        }
+        #[expect(
+            clippy::cast_possible_truncation,
+            reason = "whole numbers smaller than a canvas side"
+        )]
+        let d = (delta.x as i32, delta.y as i32);
+        let inner_rect = inner.to_rect();
+        self.shifts.push(PendingShift {
+            delta: d,
+            inner,
+            outer,
+        });
+        Some(Shift {
+            delta,
+            window: inner_rect.intersect(&inner_rect.translate(-delta)),
+        })
+    }
+
+    /// Damages, within `outer`, every widget painted after the scrolled
+    /// widget `id` whose pixels the copy does not carry (scrollbars that
+    /// stay put, overlapping siblings, popups): the copy moves what lies
+    /// under them, and the paint pass also damages those rects moved by
+    /// the scroll.
+    fn damage_uncarried(&mut self, tree: &mut Tree, id: WidgetId, outer: Rect) {
+        self.shifted.sort_unstable();
+        let Some(pos) = self.items.iter().position(|s| s.id == id) else {
+            return;
+        };
+        for slot in &self.items[pos + 1..] {
+            if self.shifted.binary_search(&slot.id).is_ok() {
+                continue;
+            }
+            if let Some(st) = tree.state(slot.id) {
+                let b = st.paint_bounds.intersect(&outer);
+                if !b.is_empty() {
+                    tree.damage.push(b);
+                }
+            }
+        }
     }
 
     /// Rebuilds everything from the tree. Allocation-free once the buffers have
@@ -390,6 +559,7 @@ impl Geometry {
                 enabled: true,
                 layer,
                 force_clip,
+                shift: None,
             });
             while let Some(v) = self.stack.pop() {
                 let Some(c) = self.apply(tree, v) else {
@@ -443,6 +613,14 @@ impl Geometry {
         } else {
             Rect::ZERO
         };
+        // Moved with the scrolled content, clipped the same inside the
+        // copied window: the copy carries its pixels.
+        let carried = v.shift.is_some_and(|sh| {
+            st.placed
+                && st.eff_visible == visible
+                && rect == old_rect.translate(-sh.delta)
+                && same_within(new_bounds, old_bounds.translate(-sh.delta), sh.window)
+        });
         st.abs_rect = rect;
         st.clip_rect = v.clip;
         st.eff_visible = visible;
@@ -465,11 +643,14 @@ impl Geometry {
             enabled,
             layer: v.layer,
             force_clip: false,
+            shift: v.shift,
         };
         if access_changed {
             tree.mark(v.id, crate::tree::WidgetFlags::REQUEST_ACCESSIBILITY);
         }
-        if moved {
+        if carried {
+            self.shifted.push(v.id);
+        } else if moved {
             // Slint's rule: a geometry change damages both where the widget
             // was and where it is now.
             if !old_bounds.is_empty() {
@@ -540,6 +721,7 @@ impl Geometry {
                 enabled: true,
                 layer,
                 force_clip,
+                shift: None,
             });
             while let Some(v) = stack.pop() {
                 let Some(node) = tree.get(v.id) else {
@@ -588,6 +770,7 @@ impl Geometry {
                     enabled,
                     layer: v.layer,
                     force_clip: false,
+                    shift: None,
                 };
                 kids.clear();
                 kids.extend(

@@ -12,7 +12,11 @@
 //! - partial paint requests (`request_paint_rect`, e.g. a blinking caret):
 //!   that part of the widget, within its paint bounds;
 //! - the first frame, a canvas resize, a background change or
-//!   `Ui::request_full_repaint`: the whole canvas.
+//!   `Ui::request_full_repaint`: the whole canvas;
+//! - a scroll by copy (`Widget::scrolls_by_copy`, see the compose pass):
+//!   the pixels of the view are moved first, then the damage so far, that
+//!   damage where the copy put it, the strip that came into view and the
+//!   rest of the view's edge are repainted, rect by rect.
 //!
 //! Every painter is clipped to its widget's paint bounds, so nothing a widget
 //! draws can land outside the damage its changes produce: the incremental
@@ -45,7 +49,18 @@ pub(crate) struct Gfx {
     pub full: bool,
     /// The cache bounds set by the host (`Ui::set_cache_limits`).
     pub limits: crate::render::CacheLimits,
+    /// What a render after a scroll by copy repaints (reused): unlike
+    /// `dirty`, overlapping rects are kept apart rather than merged, so the
+    /// strip that came into view and a scrollbar across it do not become
+    /// their bounding box.
+    pub repaint: Vec<PixelRect>,
+    /// Texels the last render repainted (the scroll copy not counted).
+    pub repainted: u64,
 }
+
+/// Most rects a render after a scroll by copy repaints one by one; past it
+/// they are merged like any damage.
+const MAX_REPAINT_RECTS: usize = 24;
 
 impl Gfx {
     pub(crate) fn new() -> Self {
@@ -58,6 +73,8 @@ impl Gfx {
             background: DEFAULT_BACKGROUND,
             full: true,
             limits: crate::render::CacheLimits::DEFAULT,
+            repaint: Vec::new(),
+            repainted: 0,
         }
     }
 }
@@ -97,6 +114,11 @@ impl UiCore {
         if needs_paint {
             self.collect_paint_requests();
         }
+        let shift = self.geo.shifts.pop();
+        // Compose keeps at most one; any other is repainted whole.
+        for s in self.geo.shifts.drain(..) {
+            self.gfx.dirty.add_pixel_rect(s.outer);
+        }
         if self.gfx.full {
             self.gfx.full = false;
             self.tree.damage.clear();
@@ -106,6 +128,15 @@ impl UiCore {
                 self.gfx.dirty.add(r);
             }
         }
+        let whole = PixelRect::new(0, 0, w, h);
+        let moved = match shift {
+            Some(s) if !self.gfx.dirty.rects().contains(&whole) => self.move_scrolled(s),
+            Some(s) => {
+                self.gfx.dirty.add_pixel_rect(s.outer);
+                None
+            }
+            None => None,
+        };
         let Self {
             tree,
             st,
@@ -114,8 +145,13 @@ impl UiCore {
             text,
             ..
         } = self;
-        let whole = PixelRect::new(0, 0, w, h);
-        for &rect in gfx.dirty.rects() {
+        let rects = if moved.is_some() {
+            &gfx.repaint[..]
+        } else {
+            gfx.dirty.rects()
+        };
+        gfx.repainted = rects.iter().map(PixelRect::area).sum();
+        for &rect in rects {
             if rect == whole {
                 // In place instead of through a canvas-sized scratch buffer
                 // (same bytes, no copy).
@@ -139,7 +175,50 @@ impl UiCore {
         if needs_paint {
             self.tree.clear_paint_requests();
         }
+        if let Some(moved) = moved {
+            // The host uploads what moved as well as what was repainted.
+            self.gfx.dirty.add_pixel_rect(moved);
+            for i in 0..self.gfx.repaint.len() {
+                let r = self.gfx.repaint[i];
+                self.gfx.dirty.add_pixel_rect(r);
+            }
+        }
         self.gfx.dirty.rects()
+    }
+
+    /// Carries out a scroll by copy (see `Widget::scrolls_by_copy`): moves
+    /// the pixels of `s.inner` and lists in `gfx.repaint` what must be
+    /// repainted after it — the damage so far, that damage where the copy
+    /// put its pixels, the strip that came into view and the rest of
+    /// `s.outer`. Returns the texels the copy wrote, or `None` when the
+    /// repaint list would grow too long (then `gfx.dirty` holds the damage
+    /// and `s.outer` instead, and nothing moved).
+    fn move_scrolled(&mut self, s: super::compose::PendingShift) -> Option<PixelRect> {
+        let (dx, dy) = s.delta;
+        let gfx = &mut self.gfx;
+        gfx.repaint.clear();
+        gfx.repaint.extend_from_slice(gfx.dirty.rects());
+        let n = gfx.repaint.len();
+        for i in 0..n {
+            let r = gfx.repaint[i];
+            // What lay at `p + delta` now shows at `p`; where that is inside
+            // `r` it is repainted already.
+            let at = shift_rect(r, -dx, -dy).intersect(&s.inner);
+            gfx.repaint.extend(subtract(at, r));
+        }
+        let kept = shift_rect(s.inner, -dx, -dy).intersect(&s.inner);
+        for part in subtract(s.inner, kept)
+            .into_iter()
+            .chain(subtract(s.outer, s.inner))
+        {
+            gfx.repaint.push(part);
+        }
+        gfx.repaint.retain(|r| !r.is_empty());
+        if gfx.repaint.len() > MAX_REPAINT_RECTS {
+            gfx.dirty.add_pixel_rect(s.outer);
+            return None;
+        }
+        Some(gfx.canvas.move_pixels(s.inner, dx, dy))
     }
 
     /// The work of [`Ui::render_full_into`](crate::Ui::render_full_into).
@@ -167,6 +246,8 @@ impl UiCore {
             .chain(self.st.popups.iter().map(|p| p.root))
             .any(|r| self.tree.state(r).is_some_and(|s| s.flags.needs_paint()))
             || !self.tree.damage.is_empty()
+            || !self.tree.scrolled.is_empty()
+            || !self.geo.shifts.is_empty()
     }
 
     /// Refreshes the remembered paint bounds of every visible widget that
@@ -202,6 +283,35 @@ impl UiCore {
             self.gfx.dirty.add(abs.intersect(&st.paint_bounds));
         }
     }
+}
+
+/// `r` moved by `(dx, dy)` texels, cut at the canvas origin.
+fn shift_rect(r: PixelRect, dx: i32, dy: i32) -> PixelRect {
+    let x0 = i64::from(r.x) + i64::from(dx);
+    let y0 = i64::from(r.y) + i64::from(dy);
+    let x1 = x0 + i64::from(r.width);
+    let y1 = y0 + i64::from(r.height);
+    let c = |v: i64| u32::try_from(v.max(0)).unwrap_or(u32::MAX);
+    let (x0, y0, x1, y1) = (c(x0), c(y0), c(x1), c(y1));
+    PixelRect::new(x0, y0, x1.saturating_sub(x0), y1.saturating_sub(y0))
+}
+
+/// `a` minus `b`, as up to four disjoint rects (empty ones included).
+fn subtract(a: PixelRect, b: PixelRect) -> [PixelRect; 4] {
+    let b = b.intersect(&a);
+    if b.is_empty() {
+        return [
+            a,
+            PixelRect::default(),
+            PixelRect::default(),
+            PixelRect::default(),
+        ];
+    }
+    let top = PixelRect::new(a.x, a.y, a.width, b.y - a.y);
+    let bottom = PixelRect::new(a.x, b.bottom(), a.width, a.bottom() - b.bottom());
+    let left = PixelRect::new(a.x, b.y, b.x - a.x, b.height);
+    let right = PixelRect::new(b.right(), b.y, a.right() - b.right(), b.height);
+    [top, bottom, left, right]
 }
 
 /// Paints every item whose paint bounds meet the painter's clip, in order,

@@ -1,6 +1,7 @@
 //! The canvas: the UI's premultiplied RGBA8 texture, and a borrowed view of
 //! any pixel buffer a [`Painter`](super::Painter) can draw into.
 
+use super::damage::PixelRect;
 use super::{Color, RenderError};
 
 /// Largest canvas or image side in texels. tiny-skia's antialiased rasterizer
@@ -114,6 +115,47 @@ impl Canvas {
         for chunk in self.pixels_mut().chunks_exact_mut(4) {
             chunk.copy_from_slice(&px);
         }
+    }
+
+    /// Moves pixels inside `rect` (clamped to the canvas): every texel `p`
+    /// of `rect` with `p + (dx, dy)` also inside takes that texel's value;
+    /// the others keep theirs. Returns the texels written to (empty when the
+    /// move leaves nothing inside). A scroll by copy (see
+    /// [`Widget::scrolls_by_copy`](crate::Widget::scrolls_by_copy)).
+    pub(crate) fn move_pixels(&mut self, rect: PixelRect, dx: i32, dy: i32) -> PixelRect {
+        let rect = rect.intersect(&PixelRect::new(0, 0, self.width, self.height));
+        let shrink = |start: u32, len: u32, d: i32| -> (u32, u32) {
+            let len = len.saturating_sub(d.unsigned_abs());
+            let start = if d < 0 {
+                start + d.unsigned_abs()
+            } else {
+                start
+            };
+            (start, len)
+        };
+        let (x, w) = shrink(rect.x, rect.width, dx);
+        let (y, h) = shrink(rect.y, rect.height, dy);
+        let dst = PixelRect::new(x, y, w, h);
+        if dst.is_empty() {
+            return PixelRect::default();
+        }
+        let stride = self.stride();
+        let row = w as usize * 4;
+        let src_x = x.saturating_add_signed(dx) as usize * 4;
+        let pixels = self.pixels_mut();
+        let mut copy = |ty: u32| {
+            let sy = ty.saturating_add_signed(dy) as usize;
+            let from = sy * stride + src_x;
+            pixels.copy_within(from..from + row, ty as usize * stride + x as usize * 4);
+        };
+        // Rows are read before they are overwritten: from the top when the
+        // source lies below, from the bottom when it lies above.
+        if dy > 0 {
+            (y..y + h).for_each(&mut copy);
+        } else {
+            (y..y + h).rev().for_each(&mut copy);
+        }
+        dst
     }
 
     /// The underlying tiny-skia pixmap (`None` when zero-sized).

@@ -42,6 +42,12 @@ pub(crate) struct Tree {
     /// the last compose while the structure did not (see [`Tree::note_moved`]):
     /// the compose pass re-walks only from these. Unordered, may repeat.
     pub moved: Vec<WidgetId>,
+    /// Widgets whose scroll offset changed since the last compose, with the
+    /// offset they had then (the first change counts). The compose pass
+    /// decides from it whether a scroll moves pixels already drawn
+    /// (`Widget::scrolls_by_copy`) or repaints the widget. A side list: few
+    /// widgets scroll in any one frame.
+    pub scrolled: smallvec::SmallVec<[(WidgetId, glam::Vec2); 2]>,
     /// Widgets were removed since input state was last pruned of stale ids.
     pub removed_since_prune: bool,
     /// What handlers deferred to the mutate pass (messages, edits of widgets
@@ -80,6 +86,7 @@ impl Default for Tree {
             damage: DamageList::default(),
             geometry_dirty: false,
             moved: Vec::new(),
+            scrolled: smallvec::SmallVec::new(),
             removed_since_prune: false,
             deferred: std::collections::VecDeque::new(),
             access_names: std::collections::HashMap::new(),
@@ -307,6 +314,9 @@ impl Tree {
         let needs = WidgetFlags::needs_for(request);
         let Some(n) = self.get_mut(id) else { return };
         n.st.flags.insert(request | needs);
+        if request & WidgetFlags::REQUEST_PAINT != 0 {
+            n.st.paint_for_layout = false;
+        }
         // Always walk to the root: a pass may leave `needs_*` set on a child it
         // skipped, so stopping at the first flagged ancestor is not safe.
         let mut cur = n.parent;
@@ -314,6 +324,16 @@ impl Tree {
             let Some(pn) = self.get_mut(p) else { break };
             pn.st.flags.insert(needs);
             cur = pn.parent;
+        }
+    }
+
+    /// A widget's `request_layout`: layout and paint, remembering whether
+    /// the paint request came with it alone (`NodeState::paint_for_layout`).
+    pub(crate) fn mark_layout(&mut self, id: WidgetId) {
+        let had_paint = self.state(id).is_some_and(|s| s.flags.request_paint());
+        self.mark(id, WidgetFlags::REQUEST_LAYOUT | WidgetFlags::REQUEST_PAINT);
+        if let Some(n) = self.get_mut(id) {
+            n.st.paint_for_layout = !had_paint;
         }
     }
 
@@ -394,6 +414,9 @@ impl Tree {
         while let Some(c) = stack.pop() {
             if let Some(n) = self.get_mut(c) {
                 n.st.flags.insert(bits);
+                if bits & WidgetFlags::REQUEST_PAINT != 0 {
+                    n.st.paint_for_layout = false;
+                }
                 stack.extend(n.children.iter().copied());
             }
         }

@@ -114,14 +114,20 @@ impl<'a> WidgetMut<'a> {
         if !offset.is_finite() {
             return;
         }
-        let changed = self
+        let Some(old) = self
             .tree
             .get_mut(self.id)
-            .is_some_and(|n| std::mem::replace(&mut n.st.scroll_offset, offset) != offset);
-        if changed {
+            .map(|n| std::mem::replace(&mut n.st.scroll_offset, offset))
+        else {
+            return;
+        };
+        if old != offset {
             // Only the children's rects move: the compose pass re-walks them
-            // from this widget.
-            self.tree.mark(self.id, WidgetFlags::REQUEST_PAINT);
+            // from this widget, and asks for its repaint unless the scroll
+            // can move the pixels already drawn.
+            if !self.tree.scrolled.iter().any(|&(id, _)| id == self.id) {
+                self.tree.scrolled.push((self.id, old));
+            }
             self.tree.note_moved(self.id);
         }
     }

@@ -37,6 +37,10 @@ pub(crate) struct NodeState {
     pub clip: bool,
     /// Set by the widget itself (e.g. a dropdown while its list is open).
     pub active: bool,
+    /// The pending `REQUEST_PAINT` came only with a `request_layout` (see
+    /// `Tree::mark_layout`): a scroll by copy may drop it, as a relayout
+    /// does not change what such a widget paints.
+    pub paint_for_layout: bool,
     /// Orders this widget among its siblings (higher is in front); ties keep
     /// tree order.
     pub z_index: i32,
@@ -73,6 +77,7 @@ impl Default for NodeState {
             enabled: true,
             clip: false,
             active: false,
+            paint_for_layout: false,
             z_index: 0,
             origin: Vec2::ZERO,
             size: Size::ZERO,

@@ -259,8 +259,12 @@ impl Ui {
     /// hidden widgets, removed widgets and closed popups (clipped to their
     /// clips). Widgets that only requested paint are found through their
     /// flags. [`Ui::render`] consumes this itself; call it only when driving
-    /// your own renderer.
+    /// your own renderer (which does not move pixels: a pending scroll by
+    /// copy is returned as the damage of the whole view).
     pub fn drain_damage(&mut self) -> std::vec::Drain<'_, Rect> {
+        for s in self.core.geo.shifts.drain(..) {
+            self.core.tree.damage.push(s.outer.to_rect());
+        }
         self.core.tree.damage.drain(..)
     }
 

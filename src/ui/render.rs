@@ -99,8 +99,21 @@ impl Ui {
     /// A frame in which nothing changed returns an empty slice, writes no
     /// texel and allocates nothing. Takes the geometric damage that
     /// [`Ui::drain_damage`] would return.
+    ///
+    /// After a scroll by whole texels of a widget that
+    /// [scrolls by copy](crate::Widget::scrolls_by_copy) the pixels already
+    /// drawn are moved inside the canvas and only the strip that came into
+    /// view (and what did not move with the content) is repainted; the rects
+    /// returned then also cover the moved texels, which the host must upload.
     pub fn render(&mut self) -> &[PixelRect] {
         self.core.render()
+    }
+
+    /// Texels the last [`Ui::render`] repainted (rects that overlap count
+    /// twice), not counting those a scroll by copy moved. 0 after an idle
+    /// frame.
+    pub fn repainted_texels(&self) -> u64 {
+        self.core.gfx.repainted
     }
 
     /// [`Ui::render`], returning the repainted rects together with the

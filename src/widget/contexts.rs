@@ -556,10 +556,7 @@ macro_rules! state_change_requests {
             /// e.g. a label whose text changed or a scroll view moving its
             /// content.
             pub fn request_layout(&mut self) {
-                self.tree.mark(
-                    self.id,
-                    WidgetFlags::REQUEST_LAYOUT | WidgetFlags::REQUEST_PAINT,
-                );
+                self.tree.mark_layout(self.id);
             }
             /// Asks for this widget's accessibility node to be rebuilt.
             pub fn request_accessibility(&mut self) {

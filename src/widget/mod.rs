@@ -138,6 +138,25 @@ pub trait Widget: Any + Send {
         rect
     }
 
+    /// Whether scrolling this widget (`set_scroll_offset`) may move the
+    /// pixels already drawn inside it instead of repainting them: the canvas
+    /// region is copied by the scroll delta and only the strip that came into
+    /// view, and whatever did not move with the content (e.g. scrollbars),
+    /// is repainted. Only for whole-texel deltas; other scrolls repaint as
+    /// usual. Default `false`.
+    ///
+    /// Return `true` only if all of these hold, or the canvas will show
+    /// stale pixels: `paint` fills the whole rect with one **opaque** colour
+    /// and draws nothing else; [`paint_bounds`](Self::paint_bounds) contains
+    /// the rect; the widget clips its children
+    /// ([`LayoutCtx::set_clip`](crate::LayoutCtx::set_clip)); and what it
+    /// paints does not depend on its scroll offset or layout. (A relayout it
+    /// asks for while scrolling, e.g. to move scrollbars, does not prevent
+    /// the copy; a paint request does: the widget is then repainted whole.)
+    fn scrolls_by_copy(&self) -> bool {
+        false
+    }
+
     /// A pointer event. It goes to the target (the captured widget, or the one
     /// under the pointer) and bubbles to ancestors until one calls
     /// [`EventCtx::set_handled`].

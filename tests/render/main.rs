@@ -11,4 +11,5 @@ mod golden;
 mod mips;
 mod partial;
 mod props;
+mod scroll_copy;
 mod text;

@@ -1,7 +1,8 @@
 //! Partial repaint is exact.
 //!
 //! Random UI trees (text of several sizes, rounded and overlapping shapes that
-//! overflow their rects, images, clip containers with scrolling, z-indices,
+//! overflow their rects, images, clip containers with scrolling — some opaque
+//! viewports whose whole-texel scrolls move pixels instead of repainting —, z-indices,
 //! popups, text on arcs through `CurvedLabel`) and random sequences of changes (hover via pointer moves, presses,
 //! text edits, moves, resizes, insert / remove, visibility, enabled, z-index,
 //! reordering, scroll, popup open / close, canvas resize, background). After
@@ -32,6 +33,9 @@ enum Kind {
     Blob { outset: f32 },
     /// A scaled image.
     Picture { smooth: bool },
+    /// An opaque clipping viewport whose scrolls move its pixels
+    /// (`Widget::scrolls_by_copy`).
+    Viewport,
 }
 
 struct W {
@@ -99,8 +103,10 @@ impl Widget for W {
             cx.layout_child(c, BoxConstraints::tight(r.size()));
             cx.place_child(c, r.min);
         }
-        if let Kind::Panel { clip, .. } = self.kind {
-            cx.set_clip(clip);
+        match self.kind {
+            Kind::Panel { clip, .. } => cx.set_clip(clip),
+            Kind::Viewport => cx.set_clip(true),
+            _ => {}
         }
         let size = bc.constrain(self.size);
         if let Some(t) = &mut self.text {
@@ -150,6 +156,10 @@ impl Widget for W {
                 );
                 p.pop_clip();
             }
+            Kind::Viewport => {
+                cx.painter()
+                    .fill_rect(r, Color::rgb(self.hue, 70, 255 - self.hue));
+            }
             Kind::Picture { smooth } => {
                 let q = if *smooth {
                     ImageQuality::Bilinear
@@ -181,7 +191,11 @@ impl Widget for W {
     fn on_status(&mut self, _cx: &mut EventCtx<'_>, _status: &StatusChange) {}
 
     fn accepts_pointer(&self) -> bool {
-        !matches!(self.kind, Kind::Panel { .. })
+        !matches!(self.kind, Kind::Panel { .. } | Kind::Viewport)
+    }
+
+    fn scrolls_by_copy(&self) -> bool {
+        matches!(self.kind, Kind::Viewport)
     }
 }
 
@@ -249,7 +263,7 @@ fn op() -> impl Strategy<Value = Op> {
         1 => (any::<u8>(), any::<bool>()).prop_map(|(i, v)| Op::Enabled(i, v)),
         1 => (any::<u8>(), -2i8..3).prop_map(|(i, z)| Op::ZIndex(i, z)),
         1 => (any::<u8>(), any::<u8>(), any::<u8>()).prop_map(|(i, a, b)| Op::Reorder(i, a, b)),
-        1 => (any::<u8>(), -8i8..8, -8i8..8).prop_map(|(i, x, y)| Op::Scroll(i, x, y)),
+        4 => (any::<u8>(), -8i8..8, -8i8..8).prop_map(|(i, x, y)| Op::Scroll(i, x, y)),
         1 => (0u16..400, 0u16..320, 8u8..50, 8u8..40, any::<u8>())
             .prop_map(|(x, y, w, h, hue)| Op::OpenPopup(x, y, w, h, hue)),
         1 => Just(Op::ClosePopup),
@@ -382,6 +396,7 @@ impl World {
                     return;
                 }
                 let kind = match kind {
+                    0 if param % 3 == 2 => Kind::Viewport,
                     0 => Kind::Panel {
                         radius: f32::from(param % 12),
                         clip: param % 2 == 0,
@@ -404,9 +419,13 @@ impl World {
                     return;
                 };
                 let outer = Rect::new(f32::from(hue % 40), f32::from(hue % 30), 30.0, 20.0);
-                let clip = Kind::Panel {
-                    radius: 2.0,
-                    clip: true,
+                let clip = if hue % 2 == 1 {
+                    Kind::Viewport
+                } else {
+                    Kind::Panel {
+                        radius: 2.0,
+                        clip: true,
+                    }
                 };
                 let Some(a) = self.add(parent, outer, W::new(clip, hue, outer.size())) else {
                     return;
@@ -538,10 +557,28 @@ impl World {
                 }
             }
             Op::Scroll(i, x, y) => {
-                if let Some(id) = self.live(i)
+                // Half the scrolls go to an opaque viewport if there is one,
+                // so scroll copies are common.
+                let viewport = self.ids.iter().rev().copied().find(|&id| {
+                    self.ui.contains(id)
+                        && self
+                            .ui
+                            .widget::<W>(id)
+                            .is_some_and(|w| matches!(w.kind, Kind::Viewport))
+                });
+                let target = if i & 1 == 1 {
+                    viewport.or_else(|| self.live(i))
+                } else {
+                    self.live(i)
+                };
+                if let Some(id) = target
                     && let Ok(mut h) = self.ui.widget_mut(id)
                 {
-                    h.set_scroll_offset(Vec2::new(f32::from(x) * 1.5, f32::from(y)));
+                    // Whole and fractional texels, and past the 30 × 20
+                    // viewports `Nest` builds.
+                    let x = f32::from(x) * if i & 0x60 == 0x60 { 1.5 } else { 1.0 };
+                    let scale = if i & 0x90 == 0x90 { 9.0 } else { 1.0 };
+                    h.set_scroll_offset(Vec2::new(x, f32::from(y)) * scale);
                 }
             }
             Op::OpenPopup(x, y, w, h, hue) => {
@@ -643,6 +680,9 @@ proptest! {
         for op in &build {
             world.apply(op);
         }
+        // An opaque viewport over a picture larger than it, to scroll.
+        let seed = build.len() as u8;
+        world.apply(&Op::Nest(seed.wrapping_mul(37), 2 * seed + 1));
         for (step, op) in ops.iter().enumerate() {
             world.apply(op);
             check(&mut world, &previous, step + 1)?;

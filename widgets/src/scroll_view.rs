@@ -13,8 +13,8 @@ mod bar;
 use diegetic::accesskit;
 use diegetic::glam::Vec2;
 use diegetic::{
-    AccessCtx, AnimCtx, BoxConstraints, EventCtx, InsertCtx, LayoutCtx, PointerEvent,
-    PointerEventKind, PointerId, Rect, Size, StatusChange, Widget, WidgetId,
+    AccessCtx, AnimCtx, BoxConstraints, Color, EventCtx, InsertCtx, LayoutCtx, PaintCtx,
+    PointerEvent, PointerEventKind, PointerId, Rect, Size, StatusChange, Widget, WidgetId,
 };
 
 use crate::Theme;
@@ -125,6 +125,8 @@ pub struct ScrollView {
     /// Offset asked for by `scroll_to`, taken up at the next layout.
     target: Option<Vec2>,
     glide: Option<Glide>,
+    /// Filled under the content (`with_background`).
+    background: Option<Color>,
 }
 
 impl ScrollView {
@@ -144,6 +146,7 @@ impl ScrollView {
             drag: Drag::None,
             target: None,
             glide: None,
+            background: None,
         }
     }
 
@@ -160,6 +163,16 @@ impl ScrollView {
     /// horizontal axis, taller along a vertical one.
     pub fn with_axes(mut self, axes: ScrollAxes) -> Self {
         self.axes = axes.flags();
+        self
+    }
+
+    /// Builder: fill the view with `color` under its content (default: none,
+    /// what lies behind the view shows through). With an opaque colour a
+    /// scroll by whole texels moves the pixels already drawn and repaints
+    /// only the strip that came into view and the scrollbars
+    /// ([`Widget::scrolls_by_copy`]).
+    pub fn with_background(mut self, color: Color) -> Self {
+        self.background = Some(color);
         self
     }
 
@@ -360,6 +373,18 @@ impl ScrollView {
 }
 
 impl Widget for ScrollView {
+    fn paint(&mut self, cx: &mut PaintCtx<'_>) {
+        if let Some(color) = self.background {
+            let r = cx.rect();
+            cx.painter().fill_rect(r, color);
+        }
+    }
+
+    fn scrolls_by_copy(&self) -> bool {
+        // The fill is all it paints; opaque, it hides whatever is behind.
+        self.background.is_some_and(|c| c.a == 255)
+    }
+
     fn on_insert(&mut self, cx: &mut InsertCtx<'_>) {
         if let Some(w) = self.pending.take() {
             self.content = Some(cx.add_child_boxed(w));
@@ -374,33 +399,47 @@ impl Widget for ScrollView {
 
     fn layout(&mut self, cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
         cx.set_clip(true);
-        let mut content = self.layout_content(cx, bc.max);
         let pick = |max: f32, c: f32| if max.is_finite() { max } else { c };
+        let gutter = |on: bool| if on { SCROLLBAR_GUTTER } else { 0.0 };
+        // Gutters only when there is something to scroll. Start from the
+        // last layout's: a scroll or a relayout of an unchanged view then
+        // lays the content out once, under the constraints its cache holds
+        // (and the pixels it drew can stay). A vertical bar narrows the
+        // content, which may then need a horizontal one (and the other way
+        // round): a few rounds at most.
+        let mut over = self.overflow;
+        let mut content;
+        let mut viewport;
+        let mut rounds = 0;
+        loop {
+            let avail = Size::new(
+                (bc.max.width - gutter(over[1])).max(0.0),
+                (bc.max.height - gutter(over[0])).max(0.0),
+            );
+            content = self.layout_content(cx, avail);
+            let size = bc.constrain(Size::new(
+                pick(bc.max.width, content.width),
+                pick(bc.max.height, content.height),
+            ));
+            viewport = Size::new(
+                (size.width - gutter(over[1])).max(0.0),
+                (size.height - gutter(over[0])).max(0.0),
+            );
+            let now = [
+                self.axes[0] && content.width > viewport.width + 0.5,
+                self.axes[1] && content.height > viewport.height + 0.5,
+            ];
+            rounds += 1;
+            if now == over || rounds == 3 {
+                break;
+            }
+            over = now;
+        }
+        self.overflow = over;
         let size = bc.constrain(Size::new(
             pick(bc.max.width, content.width),
             pick(bc.max.height, content.height),
         ));
-        // Gutters only when there is something to scroll; two rounds because
-        // a vertical bar narrows the content, which may then need a
-        // horizontal one (and the other way round).
-        self.overflow = [false, false];
-        let mut viewport = size;
-        for _ in 0..2 {
-            let over = [
-                self.axes[0] && content.width > viewport.width + 0.5,
-                self.axes[1] && content.height > viewport.height + 0.5,
-            ];
-            if over == self.overflow {
-                break;
-            }
-            self.overflow = over;
-            viewport = Size::new(
-                size.width - if over[1] { SCROLLBAR_GUTTER } else { 0.0 },
-                size.height - if over[0] { SCROLLBAR_GUTTER } else { 0.0 },
-            );
-            viewport = Size::new(viewport.width.max(0.0), viewport.height.max(0.0));
-            content = self.layout_content(cx, viewport);
-        }
         self.viewport = viewport;
         self.content_size = content;
         let current = cx.scroll_offset();

@@ -25,6 +25,7 @@ mod menu;
 mod raycast;
 mod render;
 mod road;
+mod scroll;
 mod spline;
 mod text_path;
 mod tree;
@@ -65,6 +66,10 @@ const SECTIONS: &[Section] = &[
     Section {
         name: "frame",
         run: frame::run,
+    },
+    Section {
+        name: "scroll",
+        run: scroll::run,
     },
     Section {
         name: "spline",

@@ -1,5 +1,6 @@
 //! Checker `events`: random event sequences over four pointers and the
-//! keyboard over scripted widgets and `CurvedLabel`s, mixed with tree mutations (insert, remove — also of the hovered,
+//! keyboard over scripted widgets (some opaque viewports scrolled by the wheel,
+//! by copy) and `CurvedLabel`s, mixed with tree mutations (insert, remove — also of the hovered,
 //! captured, focused widget and of popup roots and owners —, reparent,
 //! reorder, hide, disable, canvas resize, root replacement). Widgets react
 //! from a decoded script: they handle, emit, capture / release, take / resign
@@ -108,6 +109,10 @@ fn full(shared: &SharedRef) -> bool {
 struct Scripted {
     tag: usize,
     cols: u32,
+    /// An opaque viewport that scrolls its children by the wheel and
+    /// scrolls by copy (`Widget::scrolls_by_copy`): derived from the tag, so
+    /// the corpus decodes as before.
+    viewport: bool,
     accepts_pointer: bool,
     accepts_focus: bool,
     shared: SharedRef,
@@ -121,6 +126,7 @@ impl Scripted {
         Self {
             tag,
             cols: 1 + (tag as u32 * 7 + 3) % 3,
+            viewport: tag % 6 == 3,
             accepts_pointer: !tag.is_multiple_of(5),
             accepts_focus: tag % 3 != 1,
             shared: shared.clone(),
@@ -195,6 +201,9 @@ impl Scripted {
 
 impl Widget for Scripted {
     fn layout(&mut self, cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
+        if self.viewport {
+            cx.set_clip(true);
+        }
         let size = bc.constrain(Size::new(60.0, 40.0));
         let cols = self.cols;
         let cell = Size::new(size.width / cols as f32, size.height / cols as f32);
@@ -218,6 +227,13 @@ impl Widget for Scripted {
             | u8::from(cx.is_focused()) << 2
             | u8::from(cx.is_active()) << 3;
         let t = self.tag as u8;
+        if self.viewport {
+            // All a scroll-by-copy widget may paint: one opaque fill (its
+            // colour follows the state, through paint requests).
+            let color = Color::rgb(t.wrapping_mul(37), state.wrapping_mul(31), 200);
+            cx.painter().fill_rect(rect, color);
+            return;
+        }
         let color = Color::rgba(
             t.wrapping_mul(37),
             state.wrapping_mul(31),
@@ -238,7 +254,21 @@ impl Widget for Scripted {
             PointerEventKind::Up(_) => Trigger::Up,
             PointerEventKind::Click(_) => Trigger::Click,
             PointerEventKind::Move => Trigger::Move,
-            PointerEventKind::Scroll(_) => Trigger::Scroll,
+            PointerEventKind::Scroll(delta) => {
+                if self.viewport {
+                    // Whole texels from most viewports (a scroll by copy),
+                    // fractions from some; relaid out like a scroll view.
+                    let step = delta / 16.0;
+                    let step = if self.tag % 12 == 3 {
+                        step
+                    } else {
+                        step.trunc()
+                    };
+                    cx.set_scroll_offset(cx.scroll_offset() + step);
+                    cx.request_layout();
+                }
+                Trigger::Scroll
+            }
             PointerEventKind::Cancel => Trigger::Cancel,
             // Kinds added later are not triggers (the corpus predates them).
             _ => return,
@@ -277,6 +307,10 @@ impl Widget for Scripted {
 
     fn accepts_focus(&self) -> bool {
         self.accepts_focus
+    }
+
+    fn scrolls_by_copy(&self) -> bool {
+        self.viewport
     }
 }
 
