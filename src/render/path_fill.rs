@@ -39,6 +39,28 @@ pub struct MaskScratch {
     tile: Option<Mask>,
     /// Buffers of the last path moved into a mask's frame, for the next.
     moved: Option<PathBuilder>,
+    /// The coverage of the last few small paths, by their path in the mask's
+    /// frame: filling one again (a widget repainted, or moved by whole
+    /// texels) reuses it instead of rasterizing, which is also what keeps a
+    /// steady frame free of tiny-skia's allocations.
+    held: [Option<Held>; HELD_PATHS],
+    /// The entry the next new path replaces.
+    next_held: usize,
+}
+
+/// Small paths whose coverage [`MaskScratch`] keeps.
+const HELD_PATHS: usize = 4;
+/// Largest coverage kept per path, texels (4 KiB each).
+const HELD_MAX_AREA: u32 = 64 * 64;
+
+/// The coverage of one path, filled in a local mask's frame.
+struct Held {
+    path: Path,
+    rule: FillRule,
+    width: u32,
+    height: u32,
+    /// `width × height` coverage bytes, row by row.
+    coverage: Vec<u8>,
 }
 
 impl std::fmt::Debug for MaskScratch {
@@ -62,7 +84,13 @@ impl MaskScratch {
     /// Bytes held by the masks (at most 256 KiB + 16 KiB).
     pub fn bytes(&self) -> usize {
         let size = |m: &Option<Mask>| m.as_ref().map_or(0, |m| m.data().len());
-        size(&self.local) + size(&self.tile)
+        let held: usize = self
+            .held
+            .iter()
+            .flatten()
+            .map(|h| h.coverage.capacity())
+            .sum();
+        size(&self.local) + size(&self.tile) + held
     }
 
     /// Fills `path` mapped by `transform` into `mask` (antialiased). The
@@ -76,10 +104,7 @@ impl MaskScratch {
         rule: FillRule,
         transform: Transform,
     ) {
-        let mut pb = moved.take().unwrap_or_default();
-        pb.clear();
-        pb.push_path(path);
-        let Some(mapped) = pb.finish().and_then(|p| p.transform(transform)) else {
+        let Some(mapped) = Self::map_into(moved, path, transform) else {
             return;
         };
         mask.fill_path(&mapped, rule, true, Transform::identity());
@@ -87,6 +112,27 @@ impl MaskScratch {
         // pin its memory for the UI's lifetime.
         if mapped.len() <= MOVED_KEEP_POINTS {
             *moved = Some(mapped.clear());
+        }
+    }
+
+    /// `path` mapped by `transform`, built in the buffers of `moved`.
+    fn map_into(
+        moved: &mut Option<PathBuilder>,
+        path: &Path,
+        transform: Transform,
+    ) -> Option<Path> {
+        let mut pb = moved.take().unwrap_or_default();
+        pb.clear();
+        pb.push_path(path);
+        pb.finish().and_then(|p| p.transform(transform))
+    }
+
+    /// Keeps `path`'s buffers for the next path moved into a mask's frame,
+    /// unless it is huge: one huge outline must not pin its memory for the
+    /// UI's lifetime.
+    fn recycle(moved: &mut Option<PathBuilder>, path: Path) {
+        if path.len() <= MOVED_KEEP_POINTS {
+            *moved = Some(path.clear());
         }
     }
 }
@@ -182,17 +228,48 @@ pub(crate) fn fill_path_transformed(
             }
             masks.local = Mask::new(nw, nh);
         }
+        let to_mask = transform.post_translate(-(fx as f32), -(fy as f32));
+        let Some(mapped) = MaskScratch::map_into(&mut masks.moved, path, to_mask) else {
+            return;
+        };
+        let hit = masks
+            .held
+            .iter()
+            .flatten()
+            .find(|e| e.path == mapped && e.rule == rule && (e.width, e.height) == (w, h));
+        if let Some(e) = hit {
+            blit_coverage(&e.coverage, w as usize, fx, fy, visible, blit);
+            MaskScratch::recycle(&mut masks.moved, mapped);
+            return;
+        }
         let Some(mask) = masks.local.as_mut() else {
             return;
         };
         clear_block(mask, w, h);
-        MaskScratch::fill_into(
-            mask,
-            &mut masks.moved,
-            path,
-            rule,
-            transform.post_translate(-(fx as f32), -(fy as f32)),
-        );
+        mask.fill_path(&mapped, rule, true, Transform::identity());
+        if w * h <= HELD_MAX_AREA && mapped.len() <= MOVED_KEEP_POINTS {
+            let slot = &mut masks.held[masks.next_held];
+            masks.next_held = (masks.next_held + 1) % HELD_PATHS;
+            let mut coverage = Vec::new();
+            if let Some(old) = slot.take() {
+                MaskScratch::recycle(&mut masks.moved, old.path);
+                coverage = old.coverage;
+            }
+            coverage.clear();
+            let stride = mask.width() as usize;
+            for row in mask.data().chunks(stride).take(h as usize) {
+                coverage.extend_from_slice(&row[..w as usize]);
+            }
+            *slot = Some(Held {
+                path: mapped,
+                rule,
+                width: w,
+                height: h,
+                coverage,
+            });
+        } else {
+            MaskScratch::recycle(&mut masks.moved, mapped);
+        }
         blit_mask(mask, fx, fy, visible, blit);
     } else {
         if masks.tile.is_none() {
@@ -228,8 +305,19 @@ pub(crate) fn fill_path_transformed(
 }
 
 fn blit_mask(mask: &Mask, ox: i32, oy: i32, vis: IRect, blit: &mut dyn FnMut(i32, i32, &[u8])) {
-    let stride = mask.width() as usize;
-    let data = mask.data();
+    blit_coverage(mask.data(), mask.width() as usize, ox, oy, vis, blit);
+}
+
+/// Calls `blit` for the rows of `vis` of coverage `data` (rows of `stride`
+/// bytes) placed at `(ox, oy)`.
+fn blit_coverage(
+    data: &[u8],
+    stride: usize,
+    ox: i32,
+    oy: i32,
+    vis: IRect,
+    blit: &mut dyn FnMut(i32, i32, &[u8]),
+) {
     for y in vis.y0..vis.y1 {
         // `vis` lies inside the mask placed at `(ox, oy)`.
         let row = offset(oy, y) * stride;

@@ -313,3 +313,50 @@ fn dirty_region_basics() {
     d.clear();
     assert!(d.is_empty());
 }
+
+/// Filled again from the mask scratch's kept coverage, a path gives the bytes
+/// of its first fill: six small paths (more than the scratch keeps) at
+/// whole-texel and fractional offsets, filled over and over through one
+/// scratch, against each filled alone through a fresh one.
+#[test]
+fn paths_filled_again_match_a_first_fill() {
+    let mut ts = text_system();
+    let star = |dx: f32, dy: f32, k: usize| {
+        let mut pb = PathBuilder::new();
+        let r = 6.0 + k as f32;
+        for i in 0..7 {
+            let a = i as f32 * std::f32::consts::TAU * 3.0 / 7.0;
+            let (x, y) = (20.0 + dx + r * a.cos(), 20.0 + dy + r * a.sin());
+            if i == 0 {
+                pb.move_to(x, y);
+            } else {
+                pb.line_to(x, y);
+            }
+        }
+        pb.close();
+        pb.finish().expect("a star")
+    };
+    let mut paint = |masks: &mut MaskScratch, path: &diegetic::render::Path| {
+        let mut buf = vec![0u8; 48 * 48 * 4];
+        {
+            let target = PixelsMut::new(&mut buf, 48, 48).expect("target");
+            let mut p = Painter::new(target, IVec2::ZERO, &mut ts, masks);
+            p.fill_path(path, FillRule::EvenOdd, Color::rgba(200, 120, 40, 230));
+        }
+        buf
+    };
+    let mut kept = MaskScratch::new();
+    for round in 0..3 {
+        for k in 0..6 {
+            for (dx, dy) in [(0.0, 0.0), (3.0, 1.0), (0.1, 0.1), (0.25, 0.5), (3.0, 1.0)] {
+                let path = star(dx, dy, k);
+                let again = paint(&mut kept, &path);
+                let first = paint(&mut MaskScratch::new(), &path);
+                assert!(
+                    again == first,
+                    "round {round}, path {k} at ({dx}, {dy}): a repeated fill differs"
+                );
+            }
+        }
+    }
+}
