@@ -220,8 +220,8 @@ struct Visit {
     enabled: bool,
     layer: u16,
     force_clip: bool,
-    /// Set under a widget whose scroll moves its pixels (see [`Shift`]).
-    shift: Option<Shift>,
+    /// Under the widget whose scroll moves its pixels (`Geometry::shift`).
+    shifted: bool,
 }
 
 /// A scroll the paint pass carries out by moving pixels: under the
@@ -275,6 +275,9 @@ pub(crate) struct Geometry {
     /// Scrolls for the paint pass to carry out by moving pixels (at most one
     /// between two renders; see [`PendingShift`]).
     pub shifts: Vec<PendingShift>,
+    /// The scroll being carried by this walk (visits under it are marked
+    /// `shifted`): kept here rather than in every visit, which stay small.
+    shift: Option<Shift>,
 }
 
 /// The texels lying wholly inside `rect`, clamped to a `width × height` canvas.
@@ -337,7 +340,7 @@ impl Geometry {
                     enabled: true,
                     layer: 0,
                     force_clip: false,
-                    shift: None,
+                    shifted: false,
                 });
             }
             return state.popup_index(id).map(|i| Visit {
@@ -348,7 +351,7 @@ impl Geometry {
                 enabled: true,
                 layer: layer_of(i),
                 force_clip: true,
-                shift: None,
+                shifted: false,
             });
         };
         let p = tree.state(parent)?;
@@ -365,7 +368,7 @@ impl Geometry {
             enabled: p.eff_enabled,
             layer: p.layer,
             force_clip: false,
-            shift: None,
+            shifted: false,
         })
     }
 
@@ -404,6 +407,7 @@ impl Geometry {
         self.starts.dedup();
         self.changed.clear();
         self.shifted.clear();
+        self.shift = None;
         // One scrolled widget at a time may have its pixels moved.
         let scrolled = match tree.scrolled.as_slice() {
             &[one] => Some(one),
@@ -421,8 +425,9 @@ impl Geometry {
                 && sid == id
                 && self.shifts.is_empty()
             {
-                c.child.shift = self.begin_shift(tree, state, id, old_offset, &c);
-                if c.child.shift.is_some()
+                self.shift = self.begin_shift(tree, state, id, old_offset, &c);
+                c.child.shifted = self.shift.is_some();
+                if c.child.shifted
                     && let Some(n) = tree.get_mut(id)
                     && n.st.paint_for_layout
                 {
@@ -559,7 +564,7 @@ impl Geometry {
                 enabled: true,
                 layer,
                 force_clip,
-                shift: None,
+                shifted: false,
             });
             while let Some(v) = self.stack.pop() {
                 let Some(c) = self.apply(tree, v) else {
@@ -615,12 +620,13 @@ impl Geometry {
         };
         // Moved with the scrolled content, clipped the same inside the
         // copied window: the copy carries its pixels.
-        let carried = v.shift.is_some_and(|sh| {
-            st.placed
-                && st.eff_visible == visible
-                && rect == old_rect.translate(-sh.delta)
-                && same_within(new_bounds, old_bounds.translate(-sh.delta), sh.window)
-        });
+        let carried = v.shifted
+            && self.shift.is_some_and(|sh| {
+                st.placed
+                    && st.eff_visible == visible
+                    && rect == old_rect.translate(-sh.delta)
+                    && same_within(new_bounds, old_bounds.translate(-sh.delta), sh.window)
+            });
         st.abs_rect = rect;
         st.clip_rect = v.clip;
         st.eff_visible = visible;
@@ -643,7 +649,7 @@ impl Geometry {
             enabled,
             layer: v.layer,
             force_clip: false,
-            shift: v.shift,
+            shifted: v.shifted,
         };
         if access_changed {
             tree.mark(v.id, crate::tree::WidgetFlags::REQUEST_ACCESSIBILITY);
@@ -721,7 +727,7 @@ impl Geometry {
                 enabled: true,
                 layer,
                 force_clip,
-                shift: None,
+                shifted: false,
             });
             while let Some(v) = stack.pop() {
                 let Some(node) = tree.get(v.id) else {
@@ -770,7 +776,7 @@ impl Geometry {
                     enabled,
                     layer: v.layer,
                     force_clip: false,
-                    shift: None,
+                    shifted: false,
                 };
                 kids.clear();
                 kids.extend(
