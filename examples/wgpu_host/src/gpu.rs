@@ -7,7 +7,7 @@ use diegetic::PixelRect;
 
 use crate::HostError;
 use crate::offscreen::{
-    FORMAT, draw_and_read, extent, fullscreen_pipeline, open_device, upload_rects,
+    FORMAT, draw_and_read, extent, fullscreen_pipeline, open_device, texture_entry, upload_rects,
 };
 
 /// The CRT effect on a wgpu device: the canvas texture, the pipeline and the
@@ -55,16 +55,7 @@ impl GpuCrt {
                     },
                     count: None,
                 },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                        multisampled: false,
-                    },
-                    count: None,
-                },
+                texture_entry(1),
             ],
         });
         let pipeline = fullscreen_pipeline(&device, &shader, &layout, "crt", FORMAT);

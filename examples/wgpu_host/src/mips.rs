@@ -8,7 +8,9 @@ use diegetic::render::mips::{mip_level_count, mip_rect, mip_size};
 
 use crate::HostError;
 use crate::block_on::block_on;
-use crate::offscreen::{extent, fullscreen_pipeline, open_device, read_texture, upload_rects};
+use crate::offscreen::{
+    extent, fullscreen_pipeline, open_device, read_texture, texture_entry, upload_rects,
+};
 
 /// The format of the mip texture: sampling decodes to linear light, so the
 /// sampler filters (and `mips.wgsl` averages) in light.
@@ -80,16 +82,7 @@ impl GpuMipTexture {
         });
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("mips"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Texture {
-                    sample_type: wgpu::TextureSampleType::Float { filterable: false },
-                    view_dimension: wgpu::TextureViewDimension::D2,
-                    multisampled: false,
-                },
-                count: None,
-            }],
+            entries: &[texture_entry(0)],
         });
         let pipeline = fullscreen_pipeline(device, &shader, &layout, "mips", MIP_FORMAT);
         let level_view = |level: u32| {

@@ -34,6 +34,22 @@ pub(crate) fn open_device(
     Ok((adapter.get_info(), device, queue))
 }
 
+/// The layout entry of an unfiltered 2D float texture at `binding`, read by
+/// the fragment shader (`textureLoad`): every shader here reads its
+/// textures so.
+pub(crate) fn texture_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::FRAGMENT,
+        ty: wgpu::BindingType::Texture {
+            sample_type: wgpu::TextureSampleType::Float { filterable: false },
+            view_dimension: wgpu::TextureViewDimension::D2,
+            multisampled: false,
+        },
+        count: None,
+    }
+}
+
 /// A `width × height` 2D texture of `format` with `usage`.
 pub(crate) fn texture(
     device: &wgpu::Device,

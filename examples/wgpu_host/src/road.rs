@@ -5,7 +5,7 @@ use diegetic::terrain::{ROAD_BLEND_WGSL, Rgba8, RoadBlendUniforms};
 use crate::HostError;
 use crate::block_on::block_on;
 use crate::offscreen::{
-    FORMAT, draw_and_read, fullscreen_pipeline, open_device, texture, write_whole,
+    FORMAT, draw_and_read, fullscreen_pipeline, open_device, texture, texture_entry, write_whole,
 };
 
 /// The road blend `Lerp(base, detail, alpha)` (eq. 12) on a wgpu device:
@@ -29,16 +29,6 @@ impl GpuRoadBlend {
             label: Some("road_blend.wgsl"),
             source: wgpu::ShaderSource::Wgsl(ROAD_BLEND_WGSL.into()),
         });
-        let tex_entry = |binding| wgpu::BindGroupLayoutEntry {
-            binding,
-            visibility: wgpu::ShaderStages::FRAGMENT,
-            ty: wgpu::BindingType::Texture {
-                sample_type: wgpu::TextureSampleType::Float { filterable: false },
-                view_dimension: wgpu::TextureViewDimension::D2,
-                multisampled: false,
-            },
-            count: None,
-        };
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("road blend"),
             entries: &[
@@ -52,9 +42,9 @@ impl GpuRoadBlend {
                     },
                     count: None,
                 },
-                tex_entry(1),
-                tex_entry(2),
-                tex_entry(3),
+                texture_entry(1),
+                texture_entry(2),
+                texture_entry(3),
             ],
         });
         let pipeline = fullscreen_pipeline(&device, &shader, &layout, "road blend", FORMAT);
