@@ -496,7 +496,7 @@ impl Geometry {
         if !delta.is_finite() || delta == Vec2::ZERO || delta.fract() != Vec2::ZERO {
             return None;
         }
-        let (w, h) = super::paint::pixel_size(state.canvas);
+        let (w, h) = crate::render::canvas_pixel_size(state.canvas);
         let inner = inner_pixels(c.child.clip.intersect(&st.paint_bounds), w, h);
         let outer = crate::render::PixelRect::from_rect_clamped(c.child.clip, w, h);
         let fits = |d: f32, side: u32| d.abs() < side as f32;

@@ -25,11 +25,10 @@
 
 use super::UiCore;
 use super::compose::{PaintSlot, paint_bounds_of};
-use crate::geom::Size;
 use crate::input::state::UiState;
 use crate::render::{
-    Canvas, Color, DirtyRegion, MAX_CANVAS_SIDE, MaskScratch, PaintScratch, Painter, PixelRect,
-    TextSystem,
+    Canvas, Color, DirtyRegion, MaskScratch, PaintScratch, Painter, PixelRect, TextSystem,
+    canvas_pixel_size,
 };
 use crate::tree::Tree;
 use crate::tree::WidgetId;
@@ -79,32 +78,14 @@ impl Gfx {
     }
 }
 
-/// The canvas size in whole texels for a UI canvas of `size` texels: rounded
-/// up, at most [`MAX_CANVAS_SIDE`].
-pub(crate) fn pixel_size(size: Size) -> (u32, u32) {
-    #[expect(
-        clippy::cast_possible_truncation,
-        clippy::cast_sign_loss,
-        reason = "finite and positive here; float → u32 saturates and is capped right after"
-    )]
-    let f = |v: f32| {
-        if v.is_finite() && v > 0.0 {
-            (v.ceil() as u32).min(MAX_CANVAS_SIDE)
-        } else {
-            0
-        }
-    };
-    (f(size.width), f(size.height))
-}
-
 impl UiCore {
     /// The work of [`Ui::render`](crate::Ui::render).
     pub(crate) fn render(&mut self) -> &[PixelRect] {
         self.update();
         self.gfx.dirty.clear();
-        let (w, h) = pixel_size(self.st.canvas);
+        let (w, h) = canvas_pixel_size(self.st.canvas);
         if (w, h) != (self.gfx.canvas.width(), self.gfx.canvas.height()) {
-            // `pixel_size` never exceeds the limit, so this cannot fail; on a
+            // `canvas_pixel_size` never exceeds the limit, so this cannot fail; on a
             // zero-sized canvas it empties it.
             let _ = self.gfx.canvas.resize(w, h);
             self.gfx.full = true;
@@ -224,7 +205,7 @@ impl UiCore {
     /// The work of [`Ui::render_full_into`](crate::Ui::render_full_into).
     pub(crate) fn render_full_into(&mut self, target: &mut Canvas) {
         self.update();
-        let (w, h) = pixel_size(self.st.canvas);
+        let (w, h) = canvas_pixel_size(self.st.canvas);
         let _ = target.resize(w, h);
         let Self {
             tree,

@@ -3,6 +3,7 @@
 
 use super::damage::PixelRect;
 use super::{Color, RenderError};
+use crate::geom::Size;
 
 /// Largest canvas or image side in texels. tiny-skia's antialiased rasterizer
 /// and our `u32` byte offsets stay well inside their limits below this.
@@ -218,6 +219,24 @@ impl<'a> PixelsMut<'a> {
     pub fn height(&self) -> u32 {
         self.height
     }
+}
+
+/// The canvas size in whole texels for a UI canvas of `size` texels: rounded
+/// up, at most [`MAX_CANVAS_SIDE`].
+pub(crate) fn canvas_pixel_size(size: Size) -> (u32, u32) {
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "finite and positive here; float → u32 saturates and is capped right after"
+    )]
+    let f = |v: f32| {
+        if v.is_finite() && v > 0.0 {
+            (v.ceil() as u32).min(MAX_CANVAS_SIDE)
+        } else {
+            0
+        }
+    };
+    (f(size.width), f(size.height))
 }
 
 #[cfg(test)]

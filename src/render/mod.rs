@@ -32,6 +32,7 @@ mod shape;
 pub mod text;
 pub mod upload;
 
+pub(crate) use canvas::canvas_pixel_size;
 pub use canvas::{Canvas, MAX_CANVAS_SIDE, PixelsMut};
 pub use color::{Color, ParseColorError};
 pub use damage::{DirtyRegion, PixelRect};
