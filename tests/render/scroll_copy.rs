@@ -86,3 +86,77 @@ fn without_an_opaque_background_the_view_is_repainted() {
     );
     assert_matches_full_repaint(&mut ui, "translucent view");
 }
+
+/// A grid of buttons scrolled both ways, and a scroll view inside another,
+/// the inner and the outer scrolled in turn and in the same frame: every
+/// frame equals a full repaint.
+#[test]
+fn two_axis_and_nested_views_stay_exact() {
+    use diegetic_widgets::{Button, Grid, ScrollAxes};
+    let mut ui = Ui::new(Size::new(W as f32, H as f32));
+    let mut grid = Grid::new(8);
+    for i in 0..96 {
+        grid = grid.with_child(Button::new(format!("B{i}")));
+    }
+    let inner = ScrollView::new(grid)
+        .with_axes(ScrollAxes::Both)
+        .with_background(Color::rgb(40, 30, 20));
+    let mut column = Column::new().gap(6.0);
+    for i in 0..4 {
+        column = column.with_child(Label::new(format!("Above {i}")));
+    }
+    column = column.with_child(diegetic_widgets::SizedBox::new(200.0, 160.0).with_child(inner));
+    for i in 0..30 {
+        column = column.with_child(Label::new(format!("Below {i}")));
+    }
+    ui.set_root(ScrollView::new(column).with_background(Color::rgb(10, 12, 16)));
+    ui.render();
+    let at = |ui: &mut Ui, p: Vec2, d: Vec2| {
+        ui.pointer_event(PointerId::MOUSE, PointerInput::Scroll(d), p);
+    };
+    let outer_spot = Vec2::new(20.0, 10.0);
+    for (n, d) in [
+        Vec2::new(0.0, 30.0),
+        Vec2::new(0.0, 12.0),
+        Vec2::new(0.0, -5.5),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        at(&mut ui, outer_spot, d);
+        ui.render();
+        assert_matches_full_repaint(&mut ui, &format!("outer scroll {n}"));
+    }
+    // Wherever the inner view now is, scroll over its middle.
+    let Some(inner_rect) = ui
+        .paint_order()
+        .iter()
+        .filter(|item| ui.widget::<ScrollView>(item.id()).is_some())
+        .map(|item| item.rect())
+        .nth(1)
+    else {
+        panic!("the inner scroll view is painted");
+    };
+    let inner_spot = inner_rect.center();
+    assert!(
+        inner_spot.y < H as f32 - 10.0,
+        "the inner view is in sight: {inner_rect:?}"
+    );
+    for (n, d) in [
+        Vec2::new(7.0, 9.0),
+        Vec2::new(-3.0, 20.0),
+        Vec2::new(2.5, -4.0),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        at(&mut ui, inner_spot, d);
+        ui.render();
+        assert_matches_full_repaint(&mut ui, &format!("inner scroll {n}"));
+    }
+    // Both in one frame: no copy can serve both, the frame is still exact.
+    at(&mut ui, inner_spot, Vec2::new(0.0, 6.0));
+    at(&mut ui, outer_spot, Vec2::new(0.0, 8.0));
+    ui.render();
+    assert_matches_full_repaint(&mut ui, "inner and outer in one frame");
+}
