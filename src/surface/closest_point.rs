@@ -24,6 +24,34 @@ pub(crate) fn closest_on_triangle_f64(p: DVec3, a: DVec3, b: DVec3, c: DVec3) ->
     if a == b || b == c || c == a {
         return nearest_edge(p, a, b, c);
     }
+    let w = by_regions(p, a, b, c);
+    // On a sliver (a needle 1e-10 wide and thousands long) the region tests
+    // subtract products ~L⁴ to get areas ~(width·L)²: even in f64 the face
+    // weights can be off by a part in 10⁵ of the length. Its edges are then
+    // never more than its width from the face: keep whichever is nearer.
+    let (ab, ac) = (b - a, c - a);
+    let longest2 = ab
+        .length_squared()
+        .max(ac.length_squared())
+        .max((c - b).length_squared());
+    if ab.cross(ac).length_squared() <= SLIVER * longest2 * longest2 {
+        let e = nearest_edge(p, a, b, c);
+        let at = |w: DVec3| (a * w.x + b * w.y + c * w.z).distance_squared(p);
+        if at(e) < at(w) {
+            return e;
+        }
+    }
+    w
+}
+
+/// A triangle whose doubled area squared is below this share of its longest
+/// edge's fourth power (width under 1e-4 of its length) is a sliver for
+/// [`closest_on_triangle_f64`].
+const SLIVER: f64 = 1e-8;
+
+/// Ericson's region tests (see the module docs), for a triangle with three
+/// distinct corners.
+fn by_regions(p: DVec3, a: DVec3, b: DVec3, c: DVec3) -> DVec3 {
     let ab = b - a;
     let ac = c - a;
     let ap = p - a;
@@ -104,6 +132,25 @@ fn nearest_edge(p: DVec3, a: DVec3, b: DVec3, c: DVec3) -> DVec3 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A fuzz finding: a needle 1e-10 wide and 3437 long, a point on it a
+    /// tenth of the way along. The region tests alone put the nearest point
+    /// 0.07 away from it.
+    #[test]
+    fn a_point_on_a_needle_is_found_on_it() {
+        let a = DVec3::new(2.9e-10, 4.4e-10, 3.0e-11);
+        let b = DVec3::new(2.85e-10, 4.3e-10, 3_436.861_816_406_25);
+        let c = DVec3::new(3.0e-10, 3.6e-10, 5.5e-11);
+        let p = DVec3::new(3.0e-10, 4.0e-10, 331.278_35);
+        let w = closest_on_triangle_f64(p, a, b, c);
+        let q = a * w.x + b * w.y + c * w.z;
+        assert!(
+            q.distance(p) < 1e-6,
+            "nearest point {q} is {} away",
+            q.distance(p)
+        );
+        assert!((w.x + w.y + w.z - 1.0).abs() < 1e-12 && w.min_element() >= 0.0);
+    }
 
     /// Against dense sampling of the triangle.
     #[test]
