@@ -18,40 +18,13 @@ pub(crate) fn closest_on_triangle(p: Vec3, a: Vec3, b: Vec3, c: Vec3) -> Vec3 {
 }
 
 /// [`closest_on_triangle`] on f64 points.
+#[inline]
 pub(crate) fn closest_on_triangle_f64(p: DVec3, a: DVec3, b: DVec3, c: DVec3) -> DVec3 {
     // A zero-length edge turns the region tests' products to 0 = 0 and
     // would end at a vertex: the triangle is a segment, measure its edges.
     if a == b || b == c || c == a {
         return nearest_edge(p, a, b, c);
     }
-    let w = by_regions(p, a, b, c);
-    // On a sliver (a needle 1e-10 wide and thousands long) the region tests
-    // subtract products ~L⁴ to get areas ~(width·L)²: even in f64 the face
-    // weights can be off by a part in 10⁵ of the length. Its edges are then
-    // never more than its width from the face: keep whichever is nearer.
-    let (ab, ac) = (b - a, c - a);
-    let longest2 = ab
-        .length_squared()
-        .max(ac.length_squared())
-        .max((c - b).length_squared());
-    if ab.cross(ac).length_squared() <= SLIVER * longest2 * longest2 {
-        let e = nearest_edge(p, a, b, c);
-        let at = |w: DVec3| (a * w.x + b * w.y + c * w.z).distance_squared(p);
-        if at(e) < at(w) {
-            return e;
-        }
-    }
-    w
-}
-
-/// A triangle whose doubled area squared is below this share of its longest
-/// edge's fourth power (width under 1e-4 of its length) is a sliver for
-/// [`closest_on_triangle_f64`].
-const SLIVER: f64 = 1e-8;
-
-/// Ericson's region tests (see the module docs), for a triangle with three
-/// distinct corners.
-fn by_regions(p: DVec3, a: DVec3, b: DVec3, c: DVec3) -> DVec3 {
     let ab = b - a;
     let ac = c - a;
     let ap = p - a;
@@ -96,6 +69,33 @@ fn by_regions(p: DVec3, a: DVec3, b: DVec3, c: DVec3) -> DVec3 {
     let w = vc / sum;
     DVec3::new(1.0 - v - w, v, w)
 }
+
+/// [`closest_on_triangle_f64`] for a sliver ([`is_sliver`]): a needle
+/// 1e-10 wide and thousands long makes the region tests subtract products
+/// ~L⁴ to get areas ~(width·L)², so even in f64 the face weights can be off
+/// by a part in 10⁵ of the length. Its edges are never more than its width
+/// from the face: whichever of the two answers is nearer is kept.
+pub(crate) fn closest_on_sliver_f64(p: DVec3, a: DVec3, b: DVec3, c: DVec3) -> DVec3 {
+    let w = closest_on_triangle_f64(p, a, b, c);
+    let e = nearest_edge(p, a, b, c);
+    let at = |w: DVec3| (a * w.x + b * w.y + c * w.z).distance_squared(p);
+    if at(e) < at(w) { e } else { w }
+}
+
+/// Whether triangle `a, b, c` is a sliver: its doubled area squared is
+/// below [`SLIVER`] of its longest edge's fourth power (a width under 1e-4
+/// of its length).
+pub(crate) fn is_sliver(a: DVec3, b: DVec3, c: DVec3) -> bool {
+    let (ab, ac) = (b - a, c - a);
+    let longest2 = ab
+        .length_squared()
+        .max(ac.length_squared())
+        .max((c - b).length_squared());
+    ab.cross(ac).length_squared() <= SLIVER * longest2 * longest2
+}
+
+/// See [`is_sliver`].
+const SLIVER: f64 = 1e-8;
 
 /// `n / d` clamped to `0..=1` (0 for a zero or non-finite quotient).
 fn ratio(n: f64, d: f64) -> f64 {
@@ -142,7 +142,8 @@ mod tests {
         let b = DVec3::new(2.85e-10, 4.3e-10, 3_436.861_816_406_25);
         let c = DVec3::new(3.0e-10, 3.6e-10, 5.5e-11);
         let p = DVec3::new(3.0e-10, 4.0e-10, 331.278_35);
-        let w = closest_on_triangle_f64(p, a, b, c);
+        assert!(is_sliver(a, b, c));
+        let w = closest_on_sliver_f64(p, a, b, c);
         let q = a * w.x + b * w.y + c * w.z;
         assert!(
             q.distance(p) < 1e-6,

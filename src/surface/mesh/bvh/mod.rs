@@ -54,6 +54,9 @@ pub(crate) struct MeshBvh {
     nodes: Vec<Node4>,
     /// Triangles in leaf order: a leaf is a range.
     tris: Vec<RtTri>,
+    /// Which of `tris` are slivers (`closest_point::is_sliver`), one bit
+    /// each: `project` measures those on their edges too.
+    slivers: Vec<u64>,
 }
 
 /// The closest hit: the triangle's index, corners (mesh space) and UVs, and
@@ -92,6 +95,7 @@ impl MeshBvh {
             root: Child::NONE,
             nodes: Vec::new(),
             tris: Vec::new(),
+            slivers: Vec::new(),
         };
         if records.is_empty() {
             return empty;
@@ -142,12 +146,26 @@ impl MeshBvh {
         else {
             return empty;
         };
+        let mut slivers = vec![0u64; tris.len().div_ceil(64)];
+        for (i, t) in tris.iter().enumerate() {
+            let [a, b, c] = t.corners().map(|v| v.as_dvec3());
+            if closest_point::is_sliver(a, b, c) {
+                slivers[i / 64] |= 1 << (i % 64);
+            }
+        }
         Self {
             root_box: Some(root_box),
             root,
             nodes,
             tris,
+            slivers,
         }
+    }
+
+    fn is_sliver(&self, i: usize) -> bool {
+        self.slivers
+            .get(i / 64)
+            .is_some_and(|w| w & (1 << (i % 64)) != 0)
     }
 
     /// Closest hit of a mesh-space ray with finite `origin` and unit `dir`,
@@ -287,7 +305,11 @@ impl MeshBvh {
                 let [a, b, c] = tri.corners().map(|v| v.as_dvec3());
                 let (wa, wb, wc) = (metric(a - qd), metric(b - qd), metric(c - qd));
                 // Nearest to the origin of the measured (placed) triangle.
-                let w = closest_point::closest_on_triangle_f64(DVec3::ZERO, wa, wb, wc);
+                let w = if self.is_sliver(first + k) {
+                    closest_point::closest_on_sliver_f64(DVec3::ZERO, wa, wb, wc)
+                } else {
+                    closest_point::closest_on_triangle_f64(DVec3::ZERO, wa, wb, wc)
+                };
                 let d = (wa * w.x + wb * w.y + wc * w.z).length() as f32;
                 if d < *best_d || (best.is_none() && d <= *best_d) {
                     *best_d = d;
