@@ -70,13 +70,16 @@ pub(crate) fn closest_on_triangle_f64(p: DVec3, a: DVec3, b: DVec3, c: DVec3) ->
     DVec3::new(1.0 - v - w, v, w)
 }
 
-/// [`closest_on_triangle_f64`] for a sliver ([`is_sliver`]): a needle
+/// The weights `w` that [`closest_on_triangle_f64`] gave for a sliver
+/// ([`is_sliver`]), or its nearest edge's where that is nearer: a needle
 /// 1e-10 wide and thousands long makes the region tests subtract products
 /// ~L⁴ to get areas ~(width·L)², so even in f64 the face weights can be off
-/// by a part in 10⁵ of the length. Its edges are never more than its width
-/// from the face: whichever of the two answers is nearer is kept.
-pub(crate) fn closest_on_sliver_f64(p: DVec3, a: DVec3, b: DVec3, c: DVec3) -> DVec3 {
-    let w = closest_on_triangle_f64(p, a, b, c);
+/// by a part in 10⁵ of the length, while its edges are never more than its
+/// width from the face. Out of line: slivers are rare, and the loop that
+/// measures every other triangle stays small.
+#[cold]
+#[inline(never)]
+pub(crate) fn refine_on_sliver(w: DVec3, p: DVec3, a: DVec3, b: DVec3, c: DVec3) -> DVec3 {
     let e = nearest_edge(p, a, b, c);
     let at = |w: DVec3| (a * w.x + b * w.y + c * w.z).distance_squared(p);
     if at(e) < at(w) { e } else { w }
@@ -143,7 +146,7 @@ mod tests {
         let c = DVec3::new(3.0e-10, 3.6e-10, 5.5e-11);
         let p = DVec3::new(3.0e-10, 4.0e-10, 331.278_35);
         assert!(is_sliver(a, b, c));
-        let w = closest_on_sliver_f64(p, a, b, c);
+        let w = refine_on_sliver(closest_on_triangle_f64(p, a, b, c), p, a, b, c);
         let q = a * w.x + b * w.y + c * w.z;
         assert!(
             q.distance(p) < 1e-6,

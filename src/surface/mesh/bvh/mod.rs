@@ -305,11 +305,10 @@ impl MeshBvh {
                 let [a, b, c] = tri.corners().map(|v| v.as_dvec3());
                 let (wa, wb, wc) = (metric(a - qd), metric(b - qd), metric(c - qd));
                 // Nearest to the origin of the measured (placed) triangle.
-                let w = if self.is_sliver(first + k) {
-                    closest_point::closest_on_sliver_f64(DVec3::ZERO, wa, wb, wc)
-                } else {
-                    closest_point::closest_on_triangle_f64(DVec3::ZERO, wa, wb, wc)
-                };
+                let mut w = closest_point::closest_on_triangle_f64(DVec3::ZERO, wa, wb, wc);
+                if self.is_sliver(first + k) {
+                    w = closest_point::refine_on_sliver(w, DVec3::ZERO, wa, wb, wc);
+                }
                 let d = (wa * w.x + wb * w.y + wc * w.z).length() as f32;
                 if d < *best_d || (best.is_none() && d <= *best_d) {
                     *best_d = d;
