@@ -224,6 +224,28 @@ struct Visit {
     shifted: bool,
 }
 
+impl Visit {
+    /// What the widget visited, now composed at `rect` with the effective
+    /// flags `visible` and `enabled`, hands its children (their `id` is
+    /// the widget's own until each child's is filled in).
+    fn for_children(&self, st: &NodeState, rect: Rect, visible: bool, enabled: bool) -> Self {
+        Self {
+            id: self.id,
+            content_origin: rect.min - st.scroll_offset,
+            clip: if st.clip || self.force_clip {
+                self.clip.intersect(&rect)
+            } else {
+                self.clip
+            },
+            visible,
+            enabled,
+            layer: self.layer,
+            force_clip: false,
+            shifted: self.shifted,
+        }
+    }
+}
+
 /// A scroll the paint pass carries out by moving pixels: under the
 /// scrolled widget, content moves by `-delta` texels (whole texels), and a
 /// descendant that moved exactly so, with the same clipping inside
@@ -272,9 +294,10 @@ pub(crate) struct Geometry {
     /// Scratch of the incremental walk: widgets whose pixels a scroll copy
     /// carries (see [`Shift`]), sorted before use.
     shifted: Vec<WidgetId>,
-    /// Scrolls for the paint pass to carry out by moving pixels (at most one
-    /// between two renders; see [`PendingShift`]).
-    pub shifts: Vec<PendingShift>,
+    /// The scroll for the paint pass to carry out by moving pixels (see
+    /// [`PendingShift`]): set by one compose, taken by the next render (or,
+    /// as plain damage, by the next compose).
+    pub pending_shift: Option<PendingShift>,
     /// The scroll being carried by this walk (visits under it are marked
     /// `shifted`): kept here rather than in every visit, which stay small.
     shift: Option<Shift>,
@@ -304,7 +327,7 @@ impl Geometry {
         // A scroll copy still waiting for the paint pass cannot be combined
         // with this pass's changes (the canvas is older than both): its
         // region is repainted instead.
-        for s in self.shifts.drain(..) {
+        if let Some(s) = self.pending_shift.take() {
             tree.damage.push(s.outer.to_rect());
         }
         if tree.geometry_dirty || !self.recompose(tree, state) {
@@ -316,7 +339,7 @@ impl Geometry {
             .scrolled
             .first()
             .map(|s| s.0)
-            .filter(|_| !self.shifts.is_empty());
+            .filter(|_| self.pending_shift.is_some());
         for (id, _) in std::mem::take(&mut tree.scrolled) {
             if Some(id) != copied {
                 tree.mark(id, crate::tree::WidgetFlags::REQUEST_PAINT);
@@ -423,7 +446,7 @@ impl Geometry {
             };
             if let Some((sid, old_offset)) = scrolled
                 && sid == id
-                && self.shifts.is_empty()
+                && self.pending_shift.is_none()
             {
                 self.shift = self.begin_shift(tree, state, id, old_offset, &c);
                 c.child.shifted = self.shift.is_some();
@@ -447,7 +470,7 @@ impl Geometry {
                 }
             }
         }
-        if let (Some((sid, _)), Some(shift)) = (scrolled, self.shifts.first()) {
+        if let (Some((sid, _)), Some(shift)) = (scrolled, self.pending_shift) {
             self.damage_uncarried(tree, sid, shift.outer.to_rect());
         }
         let mut patched = true;
@@ -509,7 +532,7 @@ impl Geometry {
         )]
         let d = (delta.x as i32, delta.y as i32);
         let inner_rect = inner.to_rect();
-        self.shifts.push(PendingShift {
+        self.pending_shift = Some(PendingShift {
             delta: d,
             inner,
             outer,
@@ -637,20 +660,7 @@ impl Geometry {
         // Also when only the rect changed: a widget larger than its clip can
         // move (or scroll) under an unchanged visible region.
         let moved = old_bounds != new_bounds || (!new_bounds.is_empty() && old_rect != rect);
-        let child = Visit {
-            id: v.id,
-            content_origin: rect.min - st.scroll_offset,
-            clip: if st.clip || v.force_clip {
-                v.clip.intersect(&rect)
-            } else {
-                v.clip
-            },
-            visible,
-            enabled,
-            layer: v.layer,
-            force_clip: false,
-            shifted: v.shifted,
-        };
+        let child = v.for_children(st, rect, visible, enabled);
         if access_changed {
             tree.mark(v.id, crate::tree::WidgetFlags::REQUEST_ACCESSIBILITY);
         }
@@ -764,20 +774,7 @@ impl Geometry {
                         layer: v.layer,
                     });
                 }
-                let child = Visit {
-                    id: v.id,
-                    content_origin: rect.min - st.scroll_offset,
-                    clip: if st.clip || v.force_clip {
-                        v.clip.intersect(&rect)
-                    } else {
-                        v.clip
-                    },
-                    visible,
-                    enabled,
-                    layer: v.layer,
-                    force_clip: false,
-                    shifted: false,
-                };
+                let child = v.for_children(st, rect, visible, enabled);
                 kids.clear();
                 kids.extend(
                     node.children

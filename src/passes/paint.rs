@@ -95,11 +95,7 @@ impl UiCore {
         if needs_paint {
             self.collect_paint_requests();
         }
-        let shift = self.geo.shifts.pop();
-        // Compose keeps at most one; any other is repainted whole.
-        for s in self.geo.shifts.drain(..) {
-            self.gfx.dirty.add_pixel_rect(s.outer);
-        }
+        let shift = self.geo.pending_shift.take();
         if self.gfx.full {
             self.gfx.full = false;
             self.tree.damage.clear();
@@ -228,7 +224,7 @@ impl UiCore {
             .any(|r| self.tree.state(r).is_some_and(|s| s.flags.needs_paint()))
             || !self.tree.damage.is_empty()
             || !self.tree.scrolled.is_empty()
-            || !self.geo.shifts.is_empty()
+            || self.geo.pending_shift.is_some()
     }
 
     /// Refreshes the remembered paint bounds of every visible widget that

@@ -262,7 +262,7 @@ impl Ui {
     /// your own renderer (which does not move pixels: a pending scroll by
     /// copy is returned as the damage of the whole view).
     pub fn drain_damage(&mut self) -> std::vec::Drain<'_, Rect> {
-        for s in self.core.geo.shifts.drain(..) {
+        if let Some(s) = self.core.geo.pending_shift.take() {
             self.core.tree.damage.push(s.outer.to_rect());
         }
         self.core.tree.damage.drain(..)

@@ -409,6 +409,7 @@ impl Widget for ScrollView {
         // round): a few rounds at most.
         let mut over = self.overflow;
         let mut content;
+        let mut size;
         let mut viewport;
         let mut rounds = 0;
         loop {
@@ -417,7 +418,7 @@ impl Widget for ScrollView {
                 (bc.max.height - gutter(over[0])).max(0.0),
             );
             content = self.layout_content(cx, avail);
-            let size = bc.constrain(Size::new(
+            size = bc.constrain(Size::new(
                 pick(bc.max.width, content.width),
                 pick(bc.max.height, content.height),
             ));
@@ -436,10 +437,6 @@ impl Widget for ScrollView {
             over = now;
         }
         self.overflow = over;
-        let size = bc.constrain(Size::new(
-            pick(bc.max.width, content.width),
-            pick(bc.max.height, content.height),
-        ));
         self.viewport = viewport;
         self.content_size = content;
         let current = cx.scroll_offset();

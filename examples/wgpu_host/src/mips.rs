@@ -138,6 +138,10 @@ impl GpuMipTexture {
     pub fn update(&mut self, canvas: &[u8], damage: &[PixelRect]) -> Result<MipUpdate, HostError> {
         let (w, h) = (self.width, self.height);
         let uploaded_bytes = upload_rects(&self.queue, &self.texture, canvas, w, h, damage)?;
+        if damage.is_empty() {
+            // An idle frame records no pass and submits nothing.
+            return Ok(MipUpdate::default());
+        }
         let mut regenerated_texels = 0;
         let mut encoder = self
             .device
@@ -146,12 +150,13 @@ impl GpuMipTexture {
             });
         for (i, (target, source)) in self.targets.iter().zip(&self.sources).enumerate() {
             let level = u32::try_from(i + 1).unwrap_or(u32::MAX);
-            let rects: Vec<PixelRect> = damage
-                .iter()
-                .map(|r| mip_rect(*r, level, w, h))
-                .filter(|r| !r.is_empty())
-                .collect();
-            if rects.is_empty() {
+            let rects = || {
+                damage
+                    .iter()
+                    .map(move |r| mip_rect(*r, level, w, h))
+                    .filter(|r| !r.is_empty())
+            };
+            if rects().next().is_none() {
                 break;
             }
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
@@ -173,7 +178,7 @@ impl GpuMipTexture {
             });
             pass.set_pipeline(&self.pipeline);
             pass.set_bind_group(0, source, &[]);
-            for r in rects {
+            for r in rects() {
                 pass.set_scissor_rect(r.x, r.y, r.width, r.height);
                 pass.draw(0..3, 0..1);
                 regenerated_texels += r.area();
