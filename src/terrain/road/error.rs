@@ -23,8 +23,8 @@ pub enum RoadError {
     /// The terrain returned a NaN or infinite height under the road.
     NonFiniteTerrain,
     /// The road mesh would exceed [`MAX_ROAD_VERTICES`](super::MAX_ROAD_VERTICES),
-    /// or its texture coordinate v would overflow f32 (terrain heights near
-    /// the f32 limit).
+    /// or its texture coordinate v or its heights (terrain plus
+    /// [`lift`](super::RoadStyle::lift)) would overflow f32.
     TooLarge,
     /// The mesh could not be turned into a ray-castable surface.
     Mesh(MeshError),

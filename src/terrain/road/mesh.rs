@@ -220,12 +220,20 @@ impl Road {
             if !y.is_finite() {
                 return Err(RoadError::NonFiniteTerrain);
             }
-            positions.push(Vec3::new(p.x, y + lift, p.y));
+            // A finite lift (say 3e38) can still carry the surface past f32.
+            let y = y + lift;
+            if !y.is_finite() {
+                return Err(RoadError::TooLarge);
+            }
+            positions.push(Vec3::new(p.x, y, p.y));
         }
         let centre_y = match self.style.banking {
             Banking::FollowTerrain => terrain.height(row.centre.x, row.centre.y),
             Banking::Level => level,
         } + lift;
+        if !centre_y.is_finite() {
+            return Err(RoadError::TooLarge);
+        }
         Ok(Section {
             row,
             positions,
