@@ -366,7 +366,59 @@ impl FontData {
 
 /// Parses font bytes. fontdue parses untrusted tables; a malformed font must
 /// be an error, not a crash.
+/// Most code points the format 12 / 13 groups of a font's `cmap` may cover
+/// together: every Unicode scalar value a few times over. fontdue visits
+/// each mapped code point once while parsing, and one crafted group can
+/// span 2³² of them (a fuzz finding: minutes per font).
+const MAX_CMAP_CODE_POINTS: u64 = 4 * 0x11_0000;
+
+/// Code points covered by the format 12 and 13 groups of the first face's
+/// `cmap` (read from the raw table; 0 when it is missing or cut short).
+fn cmap_code_points(bytes: &[u8]) -> u64 {
+    let Ok(face) = ttf_parser::RawFace::parse(bytes, 0) else {
+        return 0;
+    };
+    let Some(cmap) = face.table(ttf_parser::Tag::from_bytes(b"cmap")) else {
+        return 0;
+    };
+    let u16_at = |d: &[u8], at: usize| d.get(at..at + 2).map(|b| u16::from_be_bytes([b[0], b[1]]));
+    let u32_at = |d: &[u8], at: usize| {
+        d.get(at..at + 4)
+            .map(|b| u32::from_be_bytes([b[0], b[1], b[2], b[3]]))
+    };
+    let tables = u16_at(cmap, 2).unwrap_or(0);
+    let mut total = 0u64;
+    for t in 0..usize::from(tables) {
+        let Some(offset) = u32_at(cmap, 4 + t * 8 + 4) else {
+            break;
+        };
+        let Some(sub) = usize::try_from(offset).ok().and_then(|o| cmap.get(o..)) else {
+            continue;
+        };
+        if !matches!(u16_at(sub, 0), Some(12 | 13)) {
+            continue;
+        }
+        let groups = u32_at(sub, 12).unwrap_or(0);
+        for g in 0..groups as usize {
+            let (Some(start), Some(end)) = (u32_at(sub, 16 + g * 12), u32_at(sub, 20 + g * 12))
+            else {
+                break;
+            };
+            total += u64::from(end.saturating_sub(start)) + 1;
+            if total > MAX_CMAP_CODE_POINTS {
+                return total;
+            }
+        }
+    }
+    total
+}
+
 fn parse_font(bytes: &[u8]) -> Result<Arc<fontdue::Font>, FontError> {
+    if cmap_code_points(bytes) > MAX_CMAP_CODE_POINTS {
+        return Err(FontError::Invalid(
+            "cmap maps more code points than Unicode has",
+        ));
+    }
     let settings = fontdue::FontSettings::default();
     let parsed = std::panic::catch_unwind(|| fontdue::Font::from_bytes(bytes, settings))
         .map_err(|_| FontError::Invalid("font parser failed"))?;
