@@ -187,7 +187,9 @@ impl HeightField {
         SurfacePoint {
             position: Vec3::new(x, self.height(x, z), z),
             normal: self.normal(x, z),
-            uv: Vec2::new((x - origin.x) / e.x, (z - origin.y) / e.y),
+            // Clamped: on a field narrower than f32 resolves at its
+            // coordinates, `x` and `z` round by a good part of the extent.
+            uv: Vec2::new((x - origin.x) / e.x, (z - origin.y) / e.y).clamp(Vec2::ZERO, Vec2::ONE),
             dpdu: Vec3::new(e.x, e.x * g.x, 0.0),
             dpdv: Vec3::new(0.0, e.y * g.y, e.y),
             triangle: None,
