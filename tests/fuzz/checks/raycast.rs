@@ -293,7 +293,9 @@ fn project_check(mesh: &MeshSurface, tris: &[[Vec3; 3]], input: &Input, q: Vec3)
         .iter()
         .filter(|t| !is_degenerate(t[0], t[1], t[2]))
         .map(|t| {
-            let [a, b, c] = t.map(|p| model.transform_point3(p).as_dvec3());
+            // In f64, as the library measures: rounding a far corner to
+            // f32 tilts a needle's plane by more than the tolerance.
+            let [a, b, c] = t.map(|p| model.as_dmat4().transform_point3(p.as_dvec3()));
             point_triangle_distance(q.as_dvec3(), a, b, c)
         })
         .fold(f64::INFINITY, f64::min);
