@@ -1,7 +1,7 @@
 //! The CPU reference: the effect applied to a premultiplied RGBA8 canvas.
 //!
 //! Per output pixel it calls the same [`CrtFrame::warp`] that input uses, then
-//! samples, shades and quantises exactly like `crt.wgsl` (same `f32`
+//! samples, shades and quantises exactly like the shader (`crt_math.wgsl` + `crt_fullscreen.wgsl`) (same `f32`
 //! operations in the same order), so GPU output matches within rounding.
 
 use super::error::CrtError;
@@ -63,7 +63,7 @@ impl<'a> CanvasRef<'a> {
     }
 
     /// Manual bilinear filter at canvas UV `uv`, on texel centres, clamp to
-    /// edge — the definition `sample_canvas` in `crt.wgsl` follows.
+    /// edge — the definition `sample_canvas` in `crt_fullscreen.wgsl` follows.
     #[expect(
         clippy::cast_possible_truncation,
         reason = "the warp returns only on-picture UVs (0..=1), so the texel coordinates lie within -1..=side; float → i32 saturates regardless"
@@ -282,7 +282,7 @@ impl Line {
     }
 }
 
-/// The colour of output pixel `(x, y)`: keep in sync with `fs_main` in `crt.wgsl`.
+/// The colour of output pixel `(x, y)`: keep in sync with `fs_main` in `crt_fullscreen.wgsl` and `crt_shade` in `crt_math.wgsl`.
 fn shade(
     frame: &CrtFrame,
     u: &CrtUniforms,

@@ -41,7 +41,7 @@ pub use cpu::{CanvasRef, render_cpu, render_cpu_parallel};
 pub use error::CrtError;
 pub use frame::CrtFrame;
 pub use params::{Crt, Displacement, Freeze, Noise, StripeDirection, Stripes};
-pub use shader::{CRT_WGSL, CrtUniforms};
+pub use shader::{CRT_WGSL, CRT_WGSL_MATH, CrtUniforms};
 
 use crate::geom::Size;
 use glam::Vec2;

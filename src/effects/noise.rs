@@ -1,4 +1,4 @@
-//! Deterministic integer hashes shared bit-for-bit with `crt.wgsl`.
+//! Deterministic integer hashes shared bit-for-bit with `crt_math.wgsl`.
 //!
 //! Only wrapping `u32` multiplies, adds, xors and shifts are used, so Rust and
 //! WGSL (whose `u32` arithmetic wraps) produce identical values on every device.

@@ -13,7 +13,21 @@ use super::frame::CrtFrame;
 /// `textureLoad` and filters bilinearly itself, like the CPU reference. Render
 /// into an `Rgba8Unorm` target whose size is the output size in the uniforms;
 /// draw 3 vertices, no vertex buffers.
-pub const CRT_WGSL: &str = include_str!("crt.wgsl");
+pub const CRT_WGSL: &str = concat!(
+    include_str!("crt_math.wgsl"),
+    include_str!("crt_fullscreen.wgsl")
+);
+
+/// The CRT math of [`CRT_WGSL`] without bindings or entry points, for a
+/// shader of your own that shows the effect on a mesh (the windowed host's
+/// screen shader, a game engine's material): prepend it to your source,
+/// declare `var<uniform> u: CrtUniforms;` (filled from [`CrtUniforms`]),
+/// then per fragment call `warp(d)` with the displayed UV `d` (0..1, top-left
+/// origin), sample the canvas at the returned `source` UV when `inside` (with
+/// a sampler and mips if you like), and `crt_shade(w, d, cell, colour)` with
+/// the grain cell `cell` (in the fullscreen pass: the output pixel).
+/// One source of truth: [`CRT_WGSL`] is this plus its fullscreen pass.
+pub const CRT_WGSL_MATH: &str = include_str!("crt_math.wgsl");
 
 /// The shader's uniform block, laid out as WGSL's `struct CrtUniforms`
 /// (every member a 16-byte `vec4`, so no hidden padding anywhere).

@@ -60,7 +60,7 @@ impl CrtFrame {
     }
 
     /// The full warp with its intermediate points; `None` on the black border.
-    /// Keep the operation order in sync with `fn warp` in `crt.wgsl`.
+    /// Keep the operation order in sync with `fn warp` in `crt_math.wgsl`.
     pub(crate) fn warp_parts(&self, d: Vec2) -> Option<Warped> {
         self.warp_parts_shifted(d, self.band_shift(d.y))
     }

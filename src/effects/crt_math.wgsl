@@ -1,9 +1,11 @@
-// diegetic CRT effect. Same math, same f32 operation order as the CPU reference
-// (src/effects/warp.rs, frame.rs, cpu.rs, noise.rs): keep them in sync.
+// diegetic CRT effect, the math without bindings. Same math, same f32
+// operation order as the CPU reference (src/effects/warp.rs, frame.rs, cpu.rs,
+// noise.rs): keep them in sync.
 //
-// Bindings: @group(0) @binding(0) uniforms (CrtUniforms, 112 bytes),
-//           @group(0) @binding(1) canvas texture, Rgba8Unorm, premultiplied.
-// Target:   Rgba8Unorm of the output size; draw 3 vertices, no vertex buffers.
+// A shader that includes this declares `var<uniform> u: CrtUniforms` and
+// calls `warp` (displayed UV -> canvas UV), samples the canvas at
+// `source` its own way, then `crt_shade`. `crt_fullscreen.wgsl` is the
+// shipped fullscreen pass; a mesh shader can be another includer.
 
 struct CrtUniforms {
     // canvas width, height (texels), 1/width, 1/height
@@ -22,25 +24,8 @@ struct CrtUniforms {
     counters: vec4<u32>,
 };
 
-@group(0) @binding(0) var<uniform> u: CrtUniforms;
-@group(0) @binding(1) var canvas: texture_2d<f32>;
-
 const SALT_GRAIN: u32 = 0x9e3779b9u;
 const SALT_BANDS: u32 = 0x85ebca6bu;
-
-struct VsOut {
-    @builtin(position) position: vec4<f32>,
-};
-
-// Fullscreen triangle: (-1,-1), (3,-1), (-1,3).
-@vertex
-fn vs_main(@builtin(vertex_index) i: u32) -> VsOut {
-    let x = f32(i32(i & 1u) * 4 - 1);
-    let y = f32(i32(i >> 1u) * 4 - 1);
-    var out: VsOut;
-    out.position = vec4<f32>(x, y, 0.0, 1.0);
-    return out;
-}
 
 fn pcg(v: u32) -> u32 {
     let state = v * 747796405u + 2891336453u;
@@ -116,46 +101,14 @@ fn warp(d: vec2<f32>) -> Warped {
     return w;
 }
 
-fn texel(x: i32, y: i32) -> vec3<f32> {
-    let size = vec2<i32>(textureDimensions(canvas));
-    let p = vec2<i32>(clamp(x, 0, size.x - 1), clamp(y, 0, size.y - 1));
-    return textureLoad(canvas, p, 0).rgb;
-}
-
-fn lerp3(a: vec3<f32>, b: vec3<f32>, t: f32) -> vec3<f32> {
-    return a + (b - a) * t;
-}
-
-// Manual bilinear on texel centres, clamp to edge (no sampler).
-fn sample_canvas(uv: vec2<f32>) -> vec3<f32> {
-    let px = uv.x * u.canvas.x - 0.5;
-    let py = uv.y * u.canvas.y - 0.5;
-    let fx = floor(px);
-    let fy = floor(py);
-    let tx = px - fx;
-    let ty = py - fy;
-    let x0 = i32(fx);
-    let y0 = i32(fy);
-    let top = lerp3(texel(x0, y0), texel(x0 + 1, y0), tx);
-    let bottom = lerp3(texel(x0, y0 + 1), texel(x0 + 1, y0 + 1), tx);
-    return lerp3(top, bottom, ty);
-}
-
-@fragment
-fn fs_main(in: VsOut) -> @location(0) vec4<f32> {
-    // position.xy is the pixel centre (x + 0.5, y + 0.5).
-    let x = u32(in.position.x);
-    let y = u32(in.position.y);
-    let dx = (f32(x) + 0.5) * u.output.x;
-    let dy = (f32(y) + 0.5) * u.output.y;
-    let w = warp(vec2<f32>(dx, dy));
-    if (!w.inside) {
-        return vec4<f32>(0.0, 0.0, 0.0, 1.0);
-    }
+// Everything after the canvas sample: rim mask, stripes, grain,
+// interference bar, vignette. `w` from `warp(d)` (inside), `d` the displayed
+// UV, `px` the grain cell (the output pixel in the fullscreen pass), `col`
+// the canvas sampled at `w.source` (premultiplied RGB).
+fn crt_shade(w: Warped, d: vec2<f32>, px: vec2<u32>, col: vec3<f32>) -> vec4<f32> {
     let sharp = u.output.z;
     let mask = clamp(edge_distance(w.curved.x, w.curved.y) * sharp, 0.0, 1.0)
         * clamp(edge_distance(w.displaced.x, w.displaced.y) * sharp, 0.0, 1.0);
-    let col = sample_canvas(w.source);
 
     var along = w.curved.y;
     if (u.stripes.w > 0.5) {
@@ -165,9 +118,9 @@ fn fs_main(in: VsOut) -> @location(0) vec4<f32> {
     f = f - floor(f);
     let stripe = 1.0 - u.stripes.y * (1.0 - 4.0 * f * (1.0 - f));
 
-    let n = unit_f32(hash3(x, y, u.counters.y ^ pcg(u.counters.x ^ SALT_GRAIN)));
+    let n = unit_f32(hash3(px.x, px.y, u.counters.y ^ pcg(u.counters.x ^ SALT_GRAIN)));
 
-    var t = dy - u.noise.z;
+    var t = d.y - u.noise.z;
     t = t - floor(t);
     var bar = 4.0 * t * (1.0 - t);
     bar = bar * bar;
