@@ -22,6 +22,7 @@ pub const RESOLUTIONS: [&str; 5] = [
 ];
 
 /// Ids of the widgets the script aims at.
+#[derive(Clone, Copy, Debug)]
 pub struct Menu {
     /// "New game" button.
     pub new_game: WidgetId,

@@ -13,6 +13,7 @@ pub const SCREEN_H: f32 = 0.48;
 pub const BULGE: f32 = 0.05;
 
 /// Everything but the screen, for the picture only (the panel owns the screen).
+#[derive(Debug)]
 pub struct Cabinet {
     /// Matte quads of the cabinet and the table.
     pub quads: Vec<(QuadSurface, Vec3)>,

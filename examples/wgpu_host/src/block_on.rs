@@ -5,8 +5,9 @@ use std::future::Future;
 use std::pin::pin;
 use std::task::{Context, Poll, Waker};
 
-/// Polls `fut` to completion on this thread.
-pub(crate) fn block_on<F: Future>(fut: F) -> F::Output {
+/// Polls `fut` to completion on this thread (wgpu futures on native
+/// backends: error scopes, adapter and device requests).
+pub fn block_on<F: Future>(fut: F) -> F::Output {
     let mut fut = pin!(fut);
     let mut cx = Context::from_waker(Waker::noop());
     loop {

@@ -35,7 +35,9 @@ mod mips;
 mod offscreen;
 mod road;
 
+pub use block_on::block_on;
 pub use error::HostError;
 pub use gpu::GpuCrt;
 pub use mips::{GpuMipTexture, MIP_FORMAT, MipUpdate};
+pub use offscreen::read_texture;
 pub use road::GpuRoadBlend;

@@ -120,8 +120,9 @@ pub(crate) fn draw_and_read(
 }
 
 /// Reads `mip_level` (`width × height` texels of 4 bytes) of `texture` back:
-/// rows tightly packed, stride `width * 4`. The texture has `COPY_SRC`.
-pub(crate) fn read_texture(
+/// rows tightly packed, stride `width * 4`. The texture needs `COPY_SRC`
+/// usage. Waits for the GPU.
+pub fn read_texture(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
     texture: &wgpu::Texture,
