@@ -219,7 +219,16 @@ impl Host {
             return (None, true);
         };
         self.next_command += 1;
-        script::apply(&mut self.app, &command);
+        match &command {
+            // The window system answers with a Resized event, which resizes
+            // the app and the renderer.
+            Command::Resize(w, h) => {
+                if let Some(window) = &self.window {
+                    let _ = window.request_inner_size(PhysicalSize::new(*w, *h));
+                }
+            }
+            _ => script::apply(&mut self.app, &command),
+        }
         self.hold = script::frames_of(&command, 60.0).saturating_sub(1);
         match command {
             Command::Shot(path) => (Some(path), false),

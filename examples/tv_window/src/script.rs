@@ -14,6 +14,7 @@
 //! wait 3              render 3 frames without input
 //! idle 1.0            render one second of frames without input
 //! shot out/list.png   write the frame to a PNG
+//! resize 640 480      ask for a new window size, pixels
 //! ```
 
 use std::fmt;
@@ -47,6 +48,9 @@ pub enum Command {
     Idle(f32),
     /// Write the current frame as a PNG.
     Shot(PathBuf),
+    /// Ask for a new window size, pixels (the window host resizes when the
+    /// window system answers; headless, at once).
+    Resize(u32, u32),
 }
 
 /// A line the parser could not read.
@@ -140,6 +144,13 @@ pub fn parse(text: &str) -> Result<Vec<Command>, ScriptError> {
                 Command::Idle(s)
             }
             "shot" if !rest.is_empty() => Command::Shot(PathBuf::from(rest)),
+            "resize" => {
+                let p = point()?;
+                if !(p.x >= 1.0 && p.y >= 1.0 && p.x <= 8192.0 && p.y <= 8192.0) {
+                    return Err(err("expected a size from 1 to 8192"));
+                }
+                Command::Resize(p.x as u32, p.y as u32)
+            }
             _ => return Err(err("unknown command")),
         });
     }
@@ -156,7 +167,8 @@ pub fn frames_of(command: &Command, fps: f32) -> u32 {
 }
 
 /// Applies the input of `command` to `app` (`wait`, `idle` and `shot` have
-/// none: the caller renders frames and writes the picture).
+/// none: the caller renders frames and writes the picture; a window host
+/// also asks its window for a `resize`).
 pub fn apply(app: &mut TvApp, command: &Command) {
     match command {
         Command::Move(p) => app.cursor_moved(*p),
@@ -173,6 +185,7 @@ pub fn apply(app: &mut TvApp, command: &Command) {
             app.key(*k, false, false);
         }
         Command::Text(t) => app.text(t),
+        Command::Resize(w, h) => app.resize(*w, *h),
         Command::Wait(_) | Command::Idle(_) | Command::Shot(_) => {}
     }
 }
@@ -268,6 +281,7 @@ pub fn to_text(commands: &[Command]) -> String {
             Command::Wait(n) => format!("wait {n}"),
             Command::Idle(s) => format!("idle {s}"),
             Command::Shot(p) => format!("shot {}", p.display()),
+            Command::Resize(w, h) => format!("resize {w} {h}"),
         };
         s.push_str(&line);
         s.push('\n');

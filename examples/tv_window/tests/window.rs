@@ -216,7 +216,13 @@ fn mean_difference(app: &TvApp, shot: &tiny_skia::Pixmap, region: Rect) -> f32 {
 
 #[test]
 fn the_window_host_replays_the_tour_and_shows_what_the_cpu_reference_shows() {
-    let Some(run) = run_window(|shot| tour(SIZE.0, SIZE.1, Some(shot)).expect("tour")) else {
+    // The tour, then a window resize: the last frame has the new size.
+    let resized = (640, 480);
+    let Some(run) = run_window(|shot| {
+        let mut c = tour(SIZE.0, SIZE.1, Some(shot)).expect("tour");
+        c.extend([Command::Resize(resized.0, resized.1), Command::Wait(5)]);
+        c
+    }) else {
         return;
     };
     let context = || format!("stdout:\n{}\nstderr:\n{}", run.stdout, run.stderr);
