@@ -49,8 +49,8 @@ pub use text::{
     StartOffset, TextAnchor, TextPath,
 };
 pub use text::{
-    CachedText, FontError, FontId, TextAlign, TextLayout, TextOverflow, TextStyle, TextSystem,
-    TextWrap,
+    CachedText, FontError, FontId, TextAlign, TextDirection, TextLayout, TextOverflow, TextStyle,
+    TextSystem, TextWrap,
 };
 
 /// tiny-skia path types accepted by [`Painter::fill_path`] / [`Painter::stroke_path`].

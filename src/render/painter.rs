@@ -414,7 +414,7 @@ impl<'a> Painter<'a> {
             return;
         }
         let src = color.premultiplied();
-        let (font, px) = (layout.font(), layout.font_size());
+        let px = layout.font_size();
         let stride = self.width as usize * 4;
         for line in layout.lines() {
             let (t, b) = (
@@ -443,7 +443,7 @@ impl<'a> Painter<'a> {
                 if vis.is_empty() {
                     continue;
                 }
-                let Some(raster) = self.text.raster(font, g.glyph, px) else {
+                let Some(raster) = self.text.raster(g.font, g.glyph, px) else {
                     continue;
                 };
                 // The raster's own placement is authoritative for its buffer.
@@ -483,10 +483,6 @@ impl<'a> Painter<'a> {
         if color.a == 0 || self.clip.is_empty() || !origin.is_finite() {
             return;
         }
-        let Some(upem) = self.text.units_per_em(layout.font()) else {
-            return;
-        };
-        let scale = layout.font_size() / upem;
         let src = color.premultiplied();
         let (clip, target) = (self.clip, self.origin);
         let stride = self.width as usize * 4;
@@ -501,7 +497,12 @@ impl<'a> Painter<'a> {
             if !finite_rect(&bounds) || IRect::round_out(&bounds).intersect(&clip).is_empty() {
                 continue;
             }
-            let Some(outline) = self.text.outline(layout.font(), g.glyph) else {
+            // Each glyph in its own font's units (fallback fonts differ).
+            let Some(upem) = self.text.units_per_em(g.font) else {
+                continue;
+            };
+            let scale = layout.font_size() / upem;
+            let Some(outline) = self.text.outline(g.font, g.glyph) else {
                 continue;
             };
             // Font units (y up) -> baseline frame (x along the tangent,

@@ -314,24 +314,30 @@ fn a_text_block_keeps_one_layout_whatever_it_showed() {
     let ts = TextSystem::new();
     let mut text = CachedText::new("", TextStyle::sized(16.0));
     let long: String = MIXED.repeat(3);
-    // Warm up with the longest text and widest layout it will show.
+    let churn = |text: &mut CachedText| {
+        for i in 0..500 {
+            let n = long
+                .char_indices()
+                .nth(i % 140)
+                .map_or(long.len(), |(b, _)| b);
+            text.set_text(&long[..n]);
+            text.layout(&ts, 60.0 + (i % 9) as f32 * 20.0);
+        }
+        text.set_text(&long);
+        text.layout(&ts, 120.0);
+    };
+    // Warm up with the longest text and widest layout it will show, and
+    // once through every prefix: the shaper's per-font plan cache (one plan
+    // per script and direction met, shared by all text) fills then.
     text.set_text(&long);
     text.layout(&ts, 120.0);
+    churn(&mut text);
     let before = heap_counter::live_bytes();
-    for i in 0..500 {
-        let n = long
-            .char_indices()
-            .nth(i % 140)
-            .map_or(long.len(), |(b, _)| b);
-        text.set_text(&long[..n]);
-        text.layout(&ts, 60.0 + (i % 9) as f32 * 20.0);
-    }
-    text.set_text(&long);
-    text.layout(&ts, 120.0);
+    churn(&mut text);
     let grown = heap_counter::live_bytes() - before;
     // One shaping and one layout, whatever came before.
     assert!(grown <= 0, "the text block grew by {grown} bytes");
-    assert_eq!(text.layout_count(), 502);
+    assert_eq!(text.layout_count(), 1003);
 }
 
 #[test]

@@ -11,5 +11,6 @@ mod golden;
 mod mips;
 mod partial;
 mod props;
+mod scripts;
 mod scroll_copy;
 mod text;

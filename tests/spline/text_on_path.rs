@@ -152,10 +152,12 @@ fn kerning_is_kept_along_the_path() {
     };
     let opts = PathTextOptions::default().with_spacing(PathSpacing::Exact);
     let l = ts.layout_on_path("AVA", &style(), &line, &opts);
-    let av = ts.layout("AV", &style(), f32::INFINITY);
+    let av = ts.layout("AVA", &style(), f32::INFINITY);
     let (a, v) = (av.glyphs()[0], av.glyphs()[1]);
-    // DejaVu Sans kerns "AV" tighter than the sum of the advances.
-    assert!(v.pen_x < a.advance - 0.5);
+    // DejaVu Sans kerns "AV" tighter than the sum of the advances (the
+    // shaper folds the kerning into the A's advance, as HarfBuzz does).
+    let nominal = ts.layout("A", &style(), f32::INFINITY).glyphs()[0].advance;
+    assert!(v.pen_x < nominal - 0.5);
     let gap = l.glyphs()[1].position.x - l.glyphs()[0].position.x;
     assert!((gap - (v.pen_x + v.advance / 2.0 - a.advance / 2.0)).abs() < 1e-3);
 }

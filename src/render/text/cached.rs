@@ -20,7 +20,7 @@ pub struct CachedText {
     /// Non-empty while the shaped glyphs are folded into the layout: when
     /// the layout shows every shaped glyph unchanged (no line cut, no
     /// ellipsis), its glyphs already hold all of a shaped glyph but the
-    /// kerning and kind, so only those stay here and `shaped.glyphs` is
+    /// kind, level and break opportunity, so only those stay here and `shaped.glyphs` is
     /// empty — one copy of each glyph instead of two. A re-wrap rebuilds
     /// the shaped glyphs from both first (no re-shaping).
     folded: Box<[GlyphRest]>,
@@ -32,8 +32,9 @@ pub struct CachedText {
 /// What a shaped glyph has that its laid-out twin does not.
 #[derive(Clone, Copy, Debug)]
 struct GlyphRest {
-    kern: f32,
     kind: GlyphKind,
+    level: u8,
+    break_before: bool,
 }
 
 impl CachedText {
@@ -126,6 +127,7 @@ impl CachedText {
         };
         let same = |s: &ShapedGlyph, p: &layout::PositionedGlyph| {
             s.glyph == p.glyph
+                && s.font == p.font
                 && s.byte == p.byte
                 && s.advance.to_bits() == p.advance.to_bits()
                 && (s.left, s.top, s.width, s.height) == (p.left, p.top, p.width, p.height)
@@ -144,8 +146,9 @@ impl CachedText {
             .glyphs
             .iter()
             .map(|g| GlyphRest {
-                kern: g.kern,
                 kind: g.kind,
+                level: g.level,
+                break_before: g.break_before,
             })
             .collect();
         shaped.glyphs = Vec::new();
@@ -166,9 +169,11 @@ impl CachedText {
                     .map(|(p, r)| ShapedGlyph {
                         byte: p.byte,
                         glyph: p.glyph,
+                        font: p.font,
                         advance: p.advance,
-                        kern: r.kern,
                         kind: r.kind,
+                        level: r.level,
+                        break_before: r.break_before,
                         left: p.left,
                         top: p.top,
                         width: p.width,

@@ -3,6 +3,8 @@
 
 use std::ops::Range;
 
+use smallvec::SmallVec;
+
 use crate::geom::{Rect, Size};
 use crate::render::irect::to_i32;
 
@@ -21,6 +23,8 @@ const WIDTH_EPSILON: f32 = 1e-3;
 pub struct PositionedGlyph {
     /// Glyph index in the font.
     pub glyph: u16,
+    /// The font the glyph is from (the style's, or a fallback font).
+    pub font: FontId,
     /// Byte offset of the source character (the text length for ellipsis glyphs).
     pub byte: u32,
     /// Pen origin on the baseline, whole texels.
@@ -142,20 +146,65 @@ struct LineSpan {
     glyphs: Range<usize>,
     width: f32,
     ellipsis: bool,
+    /// The paragraph's base direction is right-to-left.
+    rtl: bool,
 }
 
-/// Width of `g` as one line (kerning inside, none before the first glyph),
-/// without trailing spaces.
+/// Width of `g` as one line, without trailing spaces.
 fn ink_width<'a>(g: impl IntoIterator<Item = &'a ShapedGlyph>) -> f32 {
     let mut w = 0.0;
     let mut ink = 0.0;
-    for (i, gl) in g.into_iter().enumerate() {
-        w += if i > 0 { gl.kern } else { 0.0 } + gl.advance;
+    for gl in g {
+        w += gl.advance;
         if gl.kind == GlyphKind::Ink {
             ink = w;
         }
     }
     ink
+}
+
+/// The visual order (left to right) of one line's glyphs `g` (logical
+/// order) in a paragraph of base direction `rtl`: UAX #9 L1 (trailing
+/// spaces take the paragraph's level) and L2 (from the highest level down
+/// to the lowest odd one, every run at that level or above is reversed).
+/// `None` when the line is all left-to-right (the order is the identity).
+pub(crate) fn visual_order(g: &[ShapedGlyph], rtl: bool) -> Option<Vec<usize>> {
+    let base = u8::from(rtl);
+    if g.iter().all(|gl| gl.level == 0) && !rtl {
+        return None;
+    }
+    let mut levels: Vec<u8> = g.iter().map(|gl| gl.level).collect();
+    for (l, gl) in levels.iter_mut().zip(g).rev() {
+        if gl.kind != GlyphKind::Space {
+            break;
+        }
+        *l = base;
+    }
+    let mut order: Vec<usize> = (0..g.len()).collect();
+    let max = levels.iter().copied().max().unwrap_or(0);
+    let min_odd = levels
+        .iter()
+        .copied()
+        .filter(|l| l % 2 == 1)
+        .min()
+        .unwrap_or(max + 1);
+    let mut level = max;
+    while level >= min_odd && level > 0 {
+        let mut i = 0;
+        while i < order.len() {
+            if levels[order[i]] >= level {
+                let start = i;
+                while i < order.len() && levels[order[i]] >= level {
+                    i += 1;
+                }
+                order[start..i].reverse();
+            } else {
+                i += 1;
+            }
+        }
+        level -= 1;
+    }
+    Some(order)
 }
 
 /// Breaks one paragraph (`g`, absolute glyph indices from `base`) into lines.
@@ -181,12 +230,15 @@ fn wrap_paragraph(
         let mut j = start;
         while j < n {
             let gl = &g[j];
-            let add = if j > start { gl.kern } else { 0.0 } + gl.advance;
+            let add = gl.advance;
             if gl.kind == GlyphKind::Space {
                 w += add;
                 brk = Some((j + 1, ink_w));
                 j += 1;
                 continue;
+            }
+            if gl.break_before && j > start {
+                brk = Some((j, ink_w));
             }
             if wrap && j > start && w + add > max_w + WIDTH_EPSILON {
                 match brk {
@@ -195,8 +247,14 @@ fn wrap_paragraph(
                         line_w = Some(bw);
                     }
                     None => {
-                        end = j;
-                        line_w = Some(ink_w);
+                        // No break opportunity: cut, but never inside a
+                        // cluster (a base and its marks, a ligature).
+                        let mut cut = j;
+                        while cut > start + 1 && g[cut].byte == g[cut - 1].byte {
+                            cut -= 1;
+                        }
+                        end = cut;
+                        line_w = Some(ink_width(&g[start..cut]));
                     }
                 }
                 break;
@@ -235,8 +293,9 @@ pub(crate) fn layout(
     let mut spans: Vec<LineSpan> = Vec::new();
     let mut cut_by_max_lines = false;
     for para in &shaped.paragraphs {
-        let g = shaped.glyphs.get(para.clone()).unwrap_or(&[]);
-        let cont = wrap_paragraph(g, para.start, max_w, wrap, &mut |r, w| {
+        let g = shaped.glyphs.get(para.glyphs.clone()).unwrap_or(&[]);
+        let rtl = para.rtl;
+        let cont = wrap_paragraph(g, para.glyphs.start, max_w, wrap, &mut |r, w| {
             if spans.len() >= max_lines {
                 cut_by_max_lines = true;
                 return false;
@@ -245,6 +304,7 @@ pub(crate) fn layout(
                 glyphs: r,
                 width: w,
                 ellipsis: false,
+                rtl,
             });
             true
         });
@@ -269,7 +329,7 @@ pub(crate) fn layout(
             let mut keep = 0;
             let mut keep_w = 0.0f32;
             for (k, gl) in g.iter().enumerate() {
-                w += if k > 0 { gl.kern } else { 0.0 } + gl.advance;
+                w += gl.advance;
                 if w > budget + WIDTH_EPSILON {
                     break;
                 }
@@ -308,25 +368,45 @@ pub(crate) fn layout(
     for (i, span) in spans.iter().enumerate() {
         let top = i as f32 * line_h;
         let baseline = to_i32((top + half_leading + shaped.ascent).round());
-        let x = match style.align {
-            TextAlign::Start => 0.0,
-            TextAlign::Center => ((align_w - span.width) * 0.5).round(),
-            TextAlign::End => (align_w - span.width).round(),
+        // Start and End follow the paragraph's direction.
+        let x = match (style.align, span.rtl) {
+            (TextAlign::Start, false) | (TextAlign::End, true) => 0.0,
+            (TextAlign::Center, _) => ((align_w - span.width) * 0.5).round(),
+            (TextAlign::End, false) | (TextAlign::Start, true) => (align_w - span.width).round(),
         };
         let first = glyphs.len();
-        let mut pen = x;
         let mut ink_y = (i32::MAX, i32::MIN);
         let src = shaped.glyphs.get(span.glyphs.clone()).unwrap_or(&[]);
-        let ell = ellipsis
+        let order = visual_order(src, span.rtl);
+        let visual = |k: usize| match &order {
+            Some(o) => o.get(k).and_then(|&i| src.get(i)),
+            None => src.get(k),
+        };
+        let ell: SmallVec<[&ShapedGlyph; 3]> = ellipsis
             .filter(|_| span.ellipsis)
             .into_iter()
-            .flat_map(Ellipsis::glyphs);
-        for (k, gl) in src.iter().chain(ell).enumerate() {
-            let kern = if k > 0 && k < src.len() { gl.kern } else { 0.0 };
-            pen += kern;
+            .flat_map(Ellipsis::glyphs)
+            .collect();
+        let line_glyphs = (0..src.len()).filter_map(visual);
+        // A right-to-left line ends on the left: its ellipsis comes first,
+        // and the trailing spaces (visually first too) hang left of `x`.
+        let mut pen = x;
+        let seq: SmallVec<[&ShapedGlyph; 64]> = if span.rtl {
+            let full: f32 = src.iter().map(|g| g.advance).sum::<f32>()
+                + ell.iter().map(|g| g.advance).sum::<f32>();
+            let hang = full - span.width;
+            if hang.is_finite() && hang > 0.0 {
+                pen -= hang;
+            }
+            ell.iter().copied().chain(line_glyphs).collect()
+        } else {
+            line_glyphs.chain(ell.iter().copied()).collect()
+        };
+        for gl in seq {
             let gx = to_i32(pen.round());
             let pg = PositionedGlyph {
                 glyph: gl.glyph,
+                font: gl.font,
                 byte: gl.byte,
                 x: gx,
                 baseline,

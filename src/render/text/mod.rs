@@ -32,6 +32,7 @@ pub use on_path::{
     PathGlyph, PathMethod, PathSide, PathSpacing, PathTextLayout, PathTextOptions, StartOffset,
     TextAnchor, TextPath,
 };
+pub use shape::TextDirection;
 pub use style::{TextAlign, TextOverflow, TextStyle, TextWrap};
 
 use crate::geom::Size;
@@ -39,7 +40,8 @@ use crate::render::CacheLimits;
 pub(crate) use glyph_cache::RasterGlyph;
 use glyph_cache::{GlyphCache, GlyphKey};
 use outline::OutlineCache;
-use shape::ShapedText;
+use shape::{ChainFont, ShapedText};
+use smallvec::SmallVec;
 
 /// Largest font size in texels; larger sizes are clamped (a glyph bitmap at
 /// this size is at most a few hundred KiB).
@@ -80,9 +82,14 @@ pub struct TextSystem {
     /// Shared so the embedded fonts are parsed once per process, not per UI
     /// (parsing DejaVu Sans takes tens of milliseconds).
     fonts: Vec<Arc<fontdue::Font>>,
+    /// The same fonts for harfrust (same index as `fonts`; a clone shares
+    /// the parsed tables).
+    shapers: Vec<harfrust::Font>,
     /// The bytes of each font (same index as `fonts`): fontdue keeps no
     /// outlines, and glyphs drawn at an angle are filled from them.
     font_data: Vec<FontData>,
+    /// Fonts tried, in order, for characters the style's font lacks.
+    fallbacks: Vec<FontId>,
     cache: GlyphCache,
     outlines: OutlineCache,
     #[cfg(feature = "default-font")]
@@ -93,6 +100,7 @@ impl fmt::Debug for TextSystem {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.debug_struct("TextSystem")
             .field("fonts", &self.fonts.len())
+            .field("fallbacks", &self.fallbacks)
             .field("cached_glyphs", &self.cache.len())
             .field("rasterizations", &self.cache.rasterizations())
             .field("cached_outlines", &self.outlines.len())
@@ -114,10 +122,12 @@ impl TextSystem {
         let mut ts = Self::without_fonts();
         #[cfg(feature = "default-font")]
         {
-            static REGULAR: OnceLock<Option<Arc<fontdue::Font>>> = OnceLock::new();
+            static REGULAR: OnceLock<Option<Parsed>> = OnceLock::new();
             // The embedded font is known-good; failure would only mean a broken build.
-            if let Some(f) = REGULAR.get_or_init(|| parse_font(dejavu::sans::regular()).ok()) {
-                ts.push_font(Arc::clone(f), FontData::Static(dejavu::sans::regular()));
+            if let Some(f) =
+                REGULAR.get_or_init(|| parse_font(FontData::Static(dejavu::sans::regular())).ok())
+            {
+                ts.push_font(f.clone());
             }
         }
         ts
@@ -127,7 +137,9 @@ impl TextSystem {
     pub fn without_fonts() -> Self {
         Self {
             fonts: Vec::new(),
+            shapers: Vec::new(),
             font_data: Vec::new(),
+            fallbacks: Vec::new(),
             cache: GlyphCache::default(),
             outlines: OutlineCache::default(),
             #[cfg(feature = "default-font")]
@@ -137,15 +149,37 @@ impl TextSystem {
 
     /// Loads a TrueType / OpenType font from bytes.
     pub fn add_font(&mut self, bytes: &[u8]) -> Result<FontId, FontError> {
-        let font = parse_font(bytes)?;
-        Ok(self.push_font(font, FontData::Shared(Arc::from(bytes))))
+        let font = parse_font(FontData::Shared(Arc::new(bytes.to_vec())))?;
+        Ok(self.push_font(font))
     }
 
-    fn push_font(&mut self, font: Arc<fontdue::Font>, data: FontData) -> FontId {
+    /// Loads a font and appends it to the fallback chain: characters that a
+    /// style's font lacks (a script, symbols, emoji) are shaped with the
+    /// first fallback font that has them, in the order they were added.
+    pub fn add_fallback_font(&mut self, bytes: &[u8]) -> Result<FontId, FontError> {
+        let id = self.add_font(bytes)?;
+        self.fallbacks.push(id);
+        Ok(id)
+    }
+
+    /// Sets the fallback chain (fonts already loaded; unknown ids are
+    /// skipped when shaping). See [`TextSystem::add_fallback_font`].
+    pub fn set_fallback_fonts(&mut self, fonts: &[FontId]) {
+        self.fallbacks.clear();
+        self.fallbacks.extend_from_slice(fonts);
+    }
+
+    /// The fallback chain, in order.
+    pub fn fallback_fonts(&self) -> &[FontId] {
+        &self.fallbacks
+    }
+
+    fn push_font(&mut self, font: Parsed) -> FontId {
         // Saturates only past four billion fonts, which do not fit in memory.
         let id = FontId(u32::try_from(self.fonts.len()).unwrap_or(u32::MAX));
-        self.fonts.push(font);
-        self.font_data.push(data);
+        self.fonts.push(font.raster);
+        self.shapers.push(font.shaper);
+        self.font_data.push(font.data);
         id
     }
 
@@ -155,11 +189,11 @@ impl TextSystem {
         if let Some(id) = self.bold {
             return Ok(id);
         }
-        static BOLD: OnceLock<Result<Arc<fontdue::Font>, FontError>> = OnceLock::new();
+        static BOLD: OnceLock<Result<Parsed, FontError>> = OnceLock::new();
         let font = BOLD
-            .get_or_init(|| parse_font(dejavu::sans::bold()))
+            .get_or_init(|| parse_font(FontData::Static(dejavu::sans::bold())))
             .clone()?;
-        let id = self.push_font(font, FontData::Static(dejavu::sans::bold()));
+        let id = self.push_font(font);
         self.bold = Some(id);
         Ok(id)
     }
@@ -181,9 +215,36 @@ impl TextSystem {
         }
     }
 
+    /// The style's font (or the default) then the fallbacks, each once.
+    fn chain(&self, font: FontId) -> SmallVec<[ChainFont<'_>; 4]> {
+        let mut chain = SmallVec::new();
+        let Some((id, _)) = self.resolve(font) else {
+            return chain;
+        };
+        for f in std::iter::once(id).chain(self.fallbacks.iter().copied()) {
+            let i = f.0 as usize;
+            if chain.iter().any(|c: &ChainFont<'_>| c.id == f) {
+                continue;
+            }
+            if let (Some(raster), Some(shaper)) = (self.fonts.get(i), self.shapers.get(i)) {
+                chain.push(ChainFont {
+                    id: f,
+                    raster,
+                    shaper,
+                });
+            }
+        }
+        chain
+    }
+
     pub(crate) fn shape(&self, text: &str, style: &TextStyle) -> Option<ShapedText> {
-        let (id, font) = self.resolve(style.font)?;
-        Some(shape::shape(id, font, text, style.effective_size(), None))
+        shape::Shaper::default().shape(
+            &self.chain(style.font),
+            text,
+            style.effective_size(),
+            style.direction,
+            None,
+        )
     }
 
     /// Lays out `text` in `style` within `max_width` texels (`f32::INFINITY`
@@ -207,7 +268,7 @@ impl TextSystem {
         let ellipsis = match style.overflow {
             TextOverflow::Ellipsis => self
                 .resolve(shaped.font)
-                .map(|(_, f)| shape::ellipsis(f, shaped.px, shaped.text_len)),
+                .map(|(id, f)| shape::ellipsis(id, f, shaped.px, shaped.text_len)),
             TextOverflow::Clip => None,
         };
         layout::layout(shaped, style, max_width, ellipsis.as_ref())
@@ -224,11 +285,16 @@ impl TextSystem {
         path: &dyn TextPath,
         options: &PathTextOptions,
     ) -> PathTextLayout {
-        let Some((id, font)) = self.resolve(style.font) else {
+        let mut outlines = Vec::new();
+        let Some(shaped) = shape::Shaper::default().shape(
+            &self.chain(style.font),
+            text,
+            style.effective_size(),
+            style.direction,
+            Some(&mut outlines),
+        ) else {
             return PathTextLayout::empty();
         };
-        let mut outlines = Vec::new();
-        let shaped = shape::shape(id, font, text, style.effective_size(), Some(&mut outlines));
         on_path::layout(&shaped, &outlines, self.x_height(style), path, options)
     }
 
@@ -351,8 +417,9 @@ enum FontData {
         allow(dead_code, reason = "only the default fonts are embedded")
     )]
     Static(&'static [u8]),
-    /// Copied from [`TextSystem::add_font`]'s argument.
-    Shared(Arc<[u8]>),
+    /// Copied from [`TextSystem::add_font`]'s argument (a `Vec` so harfrust
+    /// can share it without another copy).
+    Shared(Arc<Vec<u8>>),
 }
 
 impl FontData {
@@ -362,6 +429,25 @@ impl FontData {
             Self::Shared(b) => b,
         }
     }
+
+    /// The same bytes for harfrust, shared (no copy).
+    fn blob(&self) -> harfrust::font::Blob {
+        match self {
+            Self::Static(b) => harfrust::font::Blob::from(*b),
+            Self::Shared(b) => {
+                let shared: Arc<dyn AsRef<[u8]> + Send + Sync> = b.clone();
+                harfrust::font::Blob::from(shared)
+            }
+        }
+    }
+}
+
+/// A font parsed for rasterizing and for shaping, with its bytes.
+#[derive(Clone)]
+struct Parsed {
+    raster: Arc<fontdue::Font>,
+    shaper: harfrust::Font,
+    data: FontData,
 }
 
 /// Parses font bytes. fontdue parses untrusted tables; a malformed font must
@@ -413,7 +499,8 @@ fn cmap_code_points(bytes: &[u8]) -> u64 {
     total
 }
 
-fn parse_font(bytes: &[u8]) -> Result<Arc<fontdue::Font>, FontError> {
+fn parse_font(data: FontData) -> Result<Parsed, FontError> {
+    let bytes = data.bytes();
     if cmap_code_points(bytes) > MAX_CMAP_CODE_POINTS {
         return Err(FontError::Invalid(
             "cmap maps more code points than Unicode has",
@@ -426,5 +513,13 @@ fn parse_font(bytes: &[u8]) -> Result<Arc<fontdue::Font>, FontError> {
     if font.glyph_count() == 0 {
         return Err(FontError::NoGlyphs);
     }
-    Ok(Arc::new(font))
+    let shaper = std::panic::catch_unwind(|| harfrust::Font::new(data.blob(), 0))
+        .ok()
+        .flatten()
+        .ok_or(FontError::Invalid("the shaper rejected the font"))?;
+    Ok(Parsed {
+        raster: Arc::new(font),
+        shaper,
+        data,
+    })
 }

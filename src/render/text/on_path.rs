@@ -20,7 +20,7 @@ use glam::Vec2;
 use crate::geom::Rect;
 
 use super::FontId;
-use super::shape::{OutlineBox, ShapedText};
+use super::shape::{OutlineBox, ShapedGlyph, ShapedText};
 
 /// A curve text can follow, parameterised by arc length.
 ///
@@ -184,6 +184,8 @@ impl PathTextOptions {
 pub struct PathGlyph {
     /// Glyph index in the font.
     pub glyph: u16,
+    /// The font the glyph is from (the style's, or a fallback font).
+    pub font: FontId,
     /// Byte offset of the source character.
     pub byte: u32,
     /// The mid-baseline point: the centre of the glyph's advance on its
@@ -515,6 +517,26 @@ pub(crate) fn layout(
     path: &dyn TextPath,
     options: &PathTextOptions,
 ) -> PathTextLayout {
+    // Bidi text goes along the path in visual order (the one line of
+    // `super::layout`'s reordering; '\n' does not break here).
+    let rtl = shaped.paragraphs.first().is_some_and(|p| p.rtl);
+    let reordered: Option<(Vec<ShapedGlyph>, Vec<OutlineBox>)> =
+        super::layout::visual_order(&shaped.glyphs, rtl).map(|order| {
+            (
+                order
+                    .iter()
+                    .filter_map(|&i| shaped.glyphs.get(i).copied())
+                    .collect(),
+                order
+                    .iter()
+                    .filter_map(|&i| outlines.get(i).copied())
+                    .collect(),
+            )
+        });
+    let (src_glyphs, src_outlines): (&[ShapedGlyph], &[OutlineBox]) = match &reordered {
+        Some((g, o)) => (g, o),
+        None => (&shaped.glyphs, outlines),
+    };
     let len = path.length();
     let mut out = PathTextLayout {
         font: shaped.font,
@@ -524,7 +546,7 @@ pub(crate) fn layout(
         path_length: if len.is_finite() { len.max(0.0) } else { 0.0 },
         ..PathTextLayout::empty()
     };
-    if !(len.is_finite() && len > 0.0) || shaped.glyphs.is_empty() {
+    if !(len.is_finite() && len > 0.0) || src_glyphs.is_empty() {
         return out;
     }
     let closed = path.is_closed();
@@ -551,11 +573,11 @@ pub(crate) fn layout(
     }
 
     // Pen positions of the straight, kerned text (the same sums as `layout`).
-    let mut starts = Vec::with_capacity(shaped.glyphs.len());
+    let mut starts = Vec::with_capacity(src_glyphs.len());
     let mut pen = 0.0f32;
-    for (i, g) in shaped.glyphs.iter().enumerate() {
+    for (i, g) in src_glyphs.iter().enumerate() {
         if i > 0 {
-            pen += g.kern + spacing;
+            pen += spacing;
         }
         starts.push(pen);
         pen += g.advance;
@@ -600,7 +622,8 @@ pub(crate) fn layout(
     // (`place`); when that pushed glyphs on, a centred or end-anchored text
     // is moved back by the extra length so its anchor stays put.
     let separate = options.spacing == PathSpacing::Auto && options.method == PathMethod::Align;
-    let place_at = |s0: f32| place(&view, shaped, outlines, &starts, scale, s0, shift, separate);
+    let run = (src_glyphs, src_outlines, shaped.px);
+    let place_at = |s0: f32| place(&view, run, &starts, scale, s0, shift, separate);
     let (mut glyphs, mut hidden, extra, mut last) = place_at(s_start);
     let mut s_start = s_start;
     let back = match options.anchor {
@@ -622,14 +645,9 @@ pub(crate) fn layout(
 /// Places the glyphs from `s_start`: returns them, the number hidden, the
 /// arc length added to keep ink boxes apart (when `separate`), and the last
 /// glyph's (text position, arc length) of its mid point.
-#[expect(
-    clippy::too_many_arguments,
-    reason = "one placement run over the layout's shared inputs"
-)]
 fn place(
     view: &Oriented<'_>,
-    shaped: &ShapedText,
-    outlines: &[OutlineBox],
+    (src, outlines, px): (&[ShapedGlyph], &[OutlineBox], f32),
     starts: &[f32],
     scale: f32,
     s_start: f32,
@@ -637,11 +655,11 @@ fn place(
     separate: bool,
 ) -> (Vec<PathGlyph>, usize, f32, (f32, f32)) {
     let (len, closed) = (view.len, view.closed);
-    let mut glyphs: Vec<PathGlyph> = Vec::with_capacity(shaped.glyphs.len());
+    let mut glyphs: Vec<PathGlyph> = Vec::with_capacity(src.len());
     let mut hidden = 0;
     let mut extra = 0.0f32;
     // First nudge and limit for separating ink boxes: at most one em.
-    let max_push = shaped.px.max(0.01);
+    let max_push = px.max(0.01);
     let nudge = max_push / 32.0;
     // The previous inked glyph: its placed box and where its ink ends in
     // the straight text.
@@ -649,7 +667,7 @@ fn place(
     // Walk forward glyph by glyph (mid points are increasing unless letter
     // spacing is negative, which `walk` handles backwards).
     let mut at = (0.0f32, s_start);
-    for ((g, &x), &outline) in shaped.glyphs.iter().zip(starts).zip(outlines) {
+    for ((g, &x), &outline) in src.iter().zip(starts).zip(outlines) {
         let mid = (x + g.advance * 0.5) * scale;
         let mut s = view.walk(at.1, mid - at.0);
         let make = |s: f32| -> Option<PathGlyph> {
@@ -664,6 +682,7 @@ fn place(
             }
             Some(PathGlyph {
                 glyph: g.glyph,
+                font: g.font,
                 byte: g.byte,
                 position,
                 tangent: t,

@@ -1,12 +1,21 @@
-//! Shaping: text → glyph ids, advances and kerning for one font and size.
+//! Shaping: text → glyph ids, advances and placements, for a chain of fonts
+//! at one size, in every script.
 //!
-//! This is the seam where a real shaper (rustybuzz, swash) would plug in: the
-//! rest of the text stack (wrapping, alignment, drawing) only consumes
-//! [`ShapedText`]. The built-in shaper maps one `char` to one glyph through the
-//! font's cmap and applies the font's `kern` table pairwise, which fontdue's own
-//! `Layout` does not do.
+//! Each paragraph (split at `'\n'`) is resolved into bidirectional levels
+//! (UAX #9, `unicode-bidi`), itemized into runs of one level, one script and
+//! one font (the first font of the chain that has the character: fallback),
+//! and every run is shaped by harfrust (the HarfBuzz port: the font's GSUB
+//! and GPOS give joining forms, conjuncts, marks, ligatures and kerning).
+//! Glyphs are kept in **logical order** with their level, so line breaking
+//! works on the text's order and each line is put in visual order when it is
+//! laid out ([`super::layout`]). Break opportunities come from UAX #14
+//! (`unicode-linebreak`); Thai, Lao, Khmer and Myanmar, which UAX #14 leaves
+//! to a dictionary, may break between any two clusters (see
+//! [`complex_context`]). fontdue rasterizes the glyphs by id.
 
 use std::ops::Range;
+
+use smallvec::SmallVec;
 
 use super::FontId;
 
@@ -15,21 +24,28 @@ use super::FontId;
 pub(crate) enum GlyphKind {
     /// Visible (or potentially visible) glyph.
     Ink,
-    /// A break opportunity: space or tab.
+    /// A break opportunity after it: space or tab.
     Space,
 }
 
 /// One glyph of shaped text. Units are texels at the shaped size.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct ShapedGlyph {
-    /// Byte offset of the source character in the text.
+    /// Byte offset of the glyph's cluster (its first character) in the text.
     pub byte: u32,
     pub glyph: u16,
+    /// The font the glyph is from (the chain's first that had the text).
+    pub font: FontId,
+    /// Advance, kerning included (GPOS or `kern`).
     pub advance: f32,
-    /// Kerning against the previous glyph of the paragraph (added before this glyph).
-    pub kern: f32,
     pub kind: GlyphKind,
-    /// Bitmap placement relative to the pen origin on the baseline, y down.
+    /// Bidi embedding level (odd: right-to-left).
+    pub level: u8,
+    /// A line may break before this glyph (UAX #14; always false inside a
+    /// cluster and for the glyph after a space, which breaks after itself).
+    pub break_before: bool,
+    /// Bitmap placement relative to the pen origin on the baseline, y down,
+    /// the shaper's offset (marks) included.
     pub left: i32,
     pub top: i32,
     pub width: u32,
@@ -42,22 +58,51 @@ pub(crate) struct ShapedGlyph {
 /// the shaping on request rather than kept in every [`ShapedGlyph`].
 pub(crate) type OutlineBox = (f32, f32, f32, f32);
 
-/// Text shaped with one font at one size, split into paragraphs at `'\n'`.
+/// One paragraph of shaped text: its glyphs and its direction.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub(crate) struct Paragraph {
+    pub glyphs: Range<usize>,
+    /// Right-to-left base direction (then [`TextAlign::Start`](super::TextAlign::Start) is the right).
+    pub rtl: bool,
+}
+
+/// Text shaped at one size, split into paragraphs at `'\n'`.
 #[derive(Clone, Debug)]
 pub(crate) struct ShapedText {
+    /// The primary font (the style's; glyphs name their own).
     pub font: FontId,
     pub px: f32,
     pub glyphs: Vec<ShapedGlyph>,
-    /// Glyph ranges of the paragraphs; at least one (possibly empty). Most
-    /// text is one paragraph, kept inline.
-    pub paragraphs: smallvec::SmallVec<[Range<usize>; 1]>,
-    /// Font ascent above the baseline, texels (positive).
+    /// At least one (possibly empty). Most text is one paragraph, kept inline.
+    pub paragraphs: SmallVec<[Paragraph; 1]>,
+    /// Primary font ascent above the baseline, texels (positive).
     pub ascent: f32,
-    /// Font descent below the baseline, texels (negative).
+    /// Primary font descent below the baseline, texels (negative).
     pub descent: f32,
     pub line_gap: f32,
     /// Length of the source text in bytes.
     pub text_len: u32,
+}
+
+/// Base direction of a paragraph.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum TextDirection {
+    /// From the first strong character (UAX #9 P2–P3); left-to-right when
+    /// there is none.
+    #[default]
+    Auto,
+    /// Left-to-right (English, Hindi, Chinese…).
+    Ltr,
+    /// Right-to-left (Arabic, Hebrew…).
+    Rtl,
+}
+
+/// A font of the fallback chain, as the shaper needs it.
+#[derive(Clone, Copy)]
+pub(crate) struct ChainFont<'a> {
+    pub id: FontId,
+    pub raster: &'a fontdue::Font,
+    pub shaper: &'a harfrust::Font,
 }
 
 /// The ellipsis of one font at one size: "…", or "..." when the font lacks
@@ -83,41 +128,36 @@ impl Ellipsis {
 
 /// The ellipsis ending text of `text_len` bytes shaped with `font` at `px`
 /// texels (its glyphs' source byte is `text_len`).
-pub(crate) fn ellipsis(font: &fontdue::Font, px: f32, text_len: u32) -> Ellipsis {
+pub(crate) fn ellipsis(id: FontId, font: &fontdue::Font, px: f32, text_len: u32) -> Ellipsis {
     let ell = font.lookup_glyph_index('…');
-    if ell != 0 {
-        Ellipsis {
-            glyph: glyph_for(font, ell, px, text_len, GlyphKind::Ink).0,
-            count: 1,
-        }
+    let (index, count) = if ell != 0 {
+        (ell, 1)
     } else {
-        let dot = font.lookup_glyph_index('.');
-        Ellipsis {
-            glyph: glyph_for(font, dot, px, text_len, GlyphKind::Ink).0,
-            count: 3,
-        }
-    }
+        (font.lookup_glyph_index('.'), 3)
+    };
+    let (mut glyph, _) = glyph_for(font, index, px);
+    glyph.byte = text_len;
+    glyph.font = id;
+    Ellipsis { glyph, count }
 }
 
-fn glyph_for(
-    font: &fontdue::Font,
-    index: u16,
-    px: f32,
-    byte: u32,
-    kind: GlyphKind,
-) -> (ShapedGlyph, OutlineBox) {
+/// The metrics of glyph `index` at `px` texels (an ink glyph at byte 0 of
+/// font 0, level 0: the caller fills those in) and its outline box.
+fn glyph_for(font: &fontdue::Font, index: u16, px: f32) -> (ShapedGlyph, OutlineBox) {
     let m = font.metrics_indexed(index, px);
     let height = u32::try_from(m.height).unwrap_or(u32::MAX);
     let glyph = ShapedGlyph {
-        byte,
+        byte: 0,
         glyph: index,
+        font: FontId::DEFAULT,
         advance: if m.advance_width.is_finite() {
             m.advance_width
         } else {
             0.0
         },
-        kern: 0.0,
-        kind,
+        kind: GlyphKind::Ink,
+        level: 0,
+        break_before: false,
         left: m.xmin,
         top: -(m
             .ymin
@@ -135,68 +175,312 @@ fn glyph_for(
     (glyph, outline)
 }
 
-/// Shapes `text` with `font` at `px` texels (already sanitised, `0..=MAX_FONT_PX`).
-/// With `outlines`, also pushes each glyph's [`OutlineBox`] there, one per
-/// glyph of the result, in order.
-pub(crate) fn shape(
-    font_id: FontId,
-    font: &fontdue::Font,
-    text: &str,
-    px: f32,
-    mut outlines: Option<&mut Vec<OutlineBox>>,
-) -> ShapedText {
-    // One glyph per byte at most; kept to fit below, since widgets keep
-    // their shaping for as long as they show the text.
-    let mut glyphs = Vec::with_capacity(text.len());
-    let mut paragraphs = smallvec::SmallVec::new();
-    let mut para_start = 0;
-    let mut prev: Option<u16> = None;
-    let space = font.lookup_glyph_index(' ');
-    for (byte, ch) in text.char_indices() {
-        // Offsets past 4 GiB saturate, like `text_len`.
-        let byte = u32::try_from(byte).unwrap_or(u32::MAX);
-        if ch == '\n' {
-            paragraphs.push(para_start..glyphs.len());
-            para_start = glyphs.len();
-            prev = None;
-            continue;
-        }
-        let (index, kind) = match ch {
-            ' ' | '\t' | '\u{a0}' => (space, GlyphKind::Space),
-            // Other control characters have no glyph and no advance.
-            c if c.is_control() => continue,
-            c => (font.lookup_glyph_index(c), GlyphKind::Ink),
-        };
-        let (mut g, outline) = glyph_for(font, index, px, byte, kind);
-        if let Some(o) = outlines.as_deref_mut() {
-            o.push(outline);
-        }
-        if ch == '\u{a0}' {
-            g.kind = GlyphKind::Ink; // no-break space: never a break opportunity
-        }
-        if let Some(p) = prev {
-            g.kern = font
-                .horizontal_kern_indexed(p, index, px)
-                .filter(|k| k.is_finite())
-                .unwrap_or(0.0);
-        }
-        prev = Some(index);
-        glyphs.push(g);
-    }
-    paragraphs.push(para_start..glyphs.len());
-    glyphs.shrink_to_fit();
+/// Whether `c` belongs to the scripts UAX #14 leaves to a dictionary
+/// (class SA: Thai, Lao, Khmer, Myanmar, Tai Tham…). No dictionary ships
+/// here (ICU's Thai one alone is ~0.5 MB): such text may break between any
+/// two clusters, which keeps a Thai label inside its width at the cost of
+/// breaks inside words. Menus are short; a paragraph of Thai prose would
+/// want the dictionary.
+fn complex_context(c: char) -> bool {
+    u32::from(c) >= 0x0E00
+        && unicode_linebreak::break_property(u32::from(c))
+            == unicode_linebreak::BreakClass::ComplexContext
+}
 
-    let text_len = u32::try_from(text.len()).unwrap_or(u32::MAX);
-    let lm = font.horizontal_line_metrics(px);
-    let finite = |v: f32| if v.is_finite() { v } else { 0.0 };
-    ShapedText {
-        font: font_id,
-        px,
-        glyphs,
-        paragraphs,
-        ascent: lm.map_or(px * 0.8, |m| finite(m.ascent)),
-        descent: lm.map_or(-px * 0.2, |m| finite(m.descent)),
-        line_gap: lm.map_or(0.0, |m| finite(m.line_gap)),
-        text_len,
+/// Whether a paragraph needs the bidi algorithm: any right-to-left letter
+/// or explicit direction control (everything below U+0590 is neither).
+fn needs_bidi(text: &str) -> bool {
+    use unicode_bidi::BidiClass::{AL, FSI, LRE, LRI, LRO, PDF, PDI, R, RLE, RLI, RLO};
+    text.chars().any(|c| {
+        c >= '\u{590}'
+            && matches!(
+                unicode_bidi::bidi_class(c),
+                R | AL | RLE | RLO | RLI | LRE | LRO | LRI | FSI | PDF | PDI
+            )
+    })
+}
+
+/// Characters that take their neighbour's script and font: marks, joiners,
+/// variation selectors (script Inherited), and Common ones (spaces,
+/// punctuation, digits) when the current font has them.
+fn script_of(c: char) -> Option<harfrust::Script> {
+    let s = harfrust::unicode::script(u32::from(c));
+    (s != harfrust::Script::COMMON
+        && s != harfrust::Script::INHERITED
+        && s != harfrust::Script::UNKNOWN)
+        .then_some(s)
+}
+
+/// Reusable shaping state (harfrust's buffer), one per shaping call site.
+#[derive(Default)]
+pub(crate) struct Shaper {
+    buffer: harfrust::Buffer,
+}
+
+impl std::fmt::Debug for Shaper {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("Shaper")
+    }
+}
+
+/// A run to shape: a byte range of the paragraph, its level, script, font.
+struct Run {
+    bytes: Range<usize>,
+    level: u8,
+    script: Option<harfrust::Script>,
+    font: usize,
+}
+
+/// Splits `para` into runs of one level, script and font. `levels` is one
+/// per byte (empty: all 0).
+fn itemize(para: &str, levels: &[u8], chain: &[ChainFont<'_>], runs: &mut Vec<Run>) {
+    runs.clear();
+    let covers = |f: usize, c: char| {
+        chain
+            .get(f)
+            .is_some_and(|cf| cf.raster.lookup_glyph_index(c) != 0)
+    };
+    for (i, c) in para.char_indices() {
+        let level = levels.get(i).copied().unwrap_or(0);
+        let script = script_of(c);
+        let follows = harfrust::unicode::script(u32::from(c)) == harfrust::Script::INHERITED
+            || matches!(c, '\u{200c}' | '\u{200d}' | '\u{fe00}'..='\u{fe0f}');
+        if let Some(run) = runs.last_mut().filter(|r| r.level == level) {
+            let same_script = match (script, run.script) {
+                (None, _) => true,
+                (Some(s), Some(r)) => s == r,
+                (Some(_), None) => true,
+            };
+            // Marks stay with their base; others stay in the run when its
+            // font has them (a space between Arabic words is Arabic).
+            if same_script && (follows || covers(run.font, c)) {
+                if run.script.is_none() {
+                    run.script = script;
+                }
+                run.bytes.end = i + c.len_utf8();
+                continue;
+            }
+        }
+        let font = (0..chain.len()).find(|&f| covers(f, c)).unwrap_or(0);
+        runs.push(Run {
+            bytes: i..i + c.len_utf8(),
+            level,
+            script,
+            font,
+        });
+    }
+}
+
+impl Shaper {
+    /// Shapes `text` with the fonts of `chain` (the first is the style's) at
+    /// `px` texels (already sanitised, `0..=MAX_FONT_PX`). With `outlines`,
+    /// also pushes each glyph's [`OutlineBox`] there, one per glyph, in order.
+    pub(crate) fn shape(
+        &mut self,
+        chain: &[ChainFont<'_>],
+        text: &str,
+        px: f32,
+        direction: TextDirection,
+        mut outlines: Option<&mut Vec<OutlineBox>>,
+    ) -> Option<ShapedText> {
+        let primary = *chain.first()?;
+        let mut glyphs = Vec::with_capacity(text.len());
+        let mut paragraphs = SmallVec::new();
+        let mut runs = Vec::new();
+        let mut levels: Vec<u8> = Vec::new();
+        let mut para_start = 0usize;
+        for para in text.split('\n') {
+            let first_glyph = glyphs.len();
+            let rtl = if needs_bidi(para) || direction == TextDirection::Rtl {
+                let default = match direction {
+                    TextDirection::Auto => None,
+                    TextDirection::Ltr => Some(unicode_bidi::Level::ltr()),
+                    TextDirection::Rtl => Some(unicode_bidi::Level::rtl()),
+                };
+                let info = unicode_bidi::ParagraphBidiInfo::new(para, default);
+                levels.clear();
+                levels.extend(info.levels.iter().map(unicode_bidi::Level::number));
+                info.paragraph_level.is_rtl()
+            } else {
+                levels.clear();
+                false
+            };
+            itemize(para, &levels, chain, &mut runs);
+            for run in &runs {
+                self.shape_run(
+                    chain,
+                    para,
+                    para_start,
+                    run,
+                    px,
+                    &mut glyphs,
+                    outlines.as_deref_mut(),
+                );
+            }
+            mark_breaks(para, para_start, &mut glyphs[first_glyph..]);
+            paragraphs.push(Paragraph {
+                glyphs: first_glyph..glyphs.len(),
+                rtl,
+            });
+            para_start += para.len() + 1;
+        }
+        glyphs.shrink_to_fit();
+        let text_len = u32::try_from(text.len()).unwrap_or(u32::MAX);
+        let lm = primary.raster.horizontal_line_metrics(px);
+        let finite = |v: f32| if v.is_finite() { v } else { 0.0 };
+        Some(ShapedText {
+            font: primary.id,
+            px,
+            glyphs,
+            paragraphs,
+            ascent: lm.map_or(px * 0.8, |m| finite(m.ascent)),
+            descent: lm.map_or(-px * 0.2, |m| finite(m.descent)),
+            line_gap: lm.map_or(0.0, |m| finite(m.line_gap)),
+            text_len,
+        })
+    }
+
+    /// Shapes one run and appends its glyphs in logical order.
+    #[expect(
+        clippy::too_many_arguments,
+        reason = "one run's inputs, called from one place"
+    )]
+    fn shape_run(
+        &mut self,
+        chain: &[ChainFont<'_>],
+        para: &str,
+        para_start: usize,
+        run: &Run,
+        px: f32,
+        glyphs: &mut Vec<ShapedGlyph>,
+        mut outlines: Option<&mut Vec<OutlineBox>>,
+    ) {
+        let Some(cf) = chain.get(run.font).or(chain.first()) else {
+            return;
+        };
+        let Some(run_text) = para.get(run.bytes.clone()) else {
+            return;
+        };
+        let buffer = &mut self.buffer;
+        buffer.clear();
+        buffer.push_str(run_text);
+        let rtl = run.level % 2 == 1;
+        buffer.set_direction(if rtl {
+            harfrust::Direction::RightToLeft
+        } else {
+            harfrust::Direction::LeftToRight
+        });
+        if run.script.is_some() {
+            buffer.set_script(run.script);
+        }
+        buffer.guess_segment_properties();
+        let shaper = harfrust::ShaperFont::new(cf.shaper);
+        let upem = f32::from(cf.shaper.units_per_em().max(1));
+        let scale = px / upem;
+        // A font harfrust cannot shape with: its glyphs by cmap alone.
+        let shaped = harfrust::shape(&shaper, buffer, harfrust::ShapeOptions::new())
+            .ok()
+            .map(|()| &*buffer);
+        let start = glyphs.len();
+        let run_base = para_start + run.bytes.start;
+        match shaped {
+            Some(b) => {
+                let space = cf.raster.lookup_glyph_index(' ');
+                for (info, pos) in b.glyph_infos().iter().zip(b.glyph_positions()) {
+                    let local = info.cluster as usize;
+                    let ch = run_text.get(local..).and_then(|s| s.chars().next());
+                    let (index, kind) = match ch {
+                        Some(' ' | '\t') => (space, GlyphKind::Space),
+                        // Other control characters have no glyph and no advance.
+                        Some(c) if c.is_control() => continue,
+                        _ => (u16::try_from(info.glyph_id).unwrap_or(0), GlyphKind::Ink),
+                    };
+                    let (mut g, outline) = glyph_for(cf.raster, index, px);
+                    if kind == GlyphKind::Ink || ch == Some(' ') {
+                        let adv = pos.x_advance as f32 * scale;
+                        g.advance = if adv.is_finite() { adv } else { 0.0 };
+                    }
+                    let (dx, dy) = (pos.x_offset as f32 * scale, -(pos.y_offset as f32) * scale);
+                    let (dx, dy) = (
+                        if dx.is_finite() { dx } else { 0.0 },
+                        if dy.is_finite() { dy } else { 0.0 },
+                    );
+                    // Offsets move the bitmap: the pen is snapped to whole
+                    // texels anyway.
+                    g.left = g
+                        .left
+                        .saturating_add(crate::render::irect::to_i32(dx.round()));
+                    g.top = g
+                        .top
+                        .saturating_add(crate::render::irect::to_i32(dy.round()));
+                    g.byte = u32::try_from(run_base + local).unwrap_or(u32::MAX);
+                    g.font = cf.id;
+                    g.kind = kind;
+                    g.level = run.level;
+                    glyphs.push(g);
+                    if let Some(o) = outlines.as_deref_mut() {
+                        o.push((outline.0 + dx, outline.1 + dy, outline.2, outline.3));
+                    }
+                }
+            }
+            None => {
+                for (i, c) in run_text.char_indices() {
+                    let (index, kind) = match c {
+                        ' ' | '\t' => (cf.raster.lookup_glyph_index(' '), GlyphKind::Space),
+                        c if c.is_control() => continue,
+                        c => (cf.raster.lookup_glyph_index(c), GlyphKind::Ink),
+                    };
+                    let (mut g, outline) = glyph_for(cf.raster, index, px);
+                    g.byte = u32::try_from(run_base + i).unwrap_or(u32::MAX);
+                    g.font = cf.id;
+                    g.kind = kind;
+                    g.level = run.level;
+                    glyphs.push(g);
+                    if let Some(o) = outlines.as_deref_mut() {
+                        o.push(outline);
+                    }
+                }
+            }
+        }
+        // harfrust gives a right-to-left run in visual order: keep logical.
+        if rtl && shaped.is_some() {
+            glyphs[start..].reverse();
+            if let Some(o) = outlines {
+                let n = o.len();
+                o[n - (glyphs.len() - start)..].reverse();
+            }
+        }
+    }
+}
+
+/// Sets `break_before` on the glyphs of one paragraph (logical order; bytes
+/// absolute, the paragraph starting at `para_start`): UAX #14's allowed
+/// breaks, except right after a space (the space breaks after itself), and
+/// every cluster start of a [`complex_context`] character.
+fn mark_breaks(para: &str, para_start: usize, glyphs: &mut [ShapedGlyph]) {
+    if glyphs.is_empty() {
+        return;
+    }
+    let mut allowed: SmallVec<[usize; 16]> = SmallVec::new();
+    for (at, op) in unicode_linebreak::linebreaks(para) {
+        if op == unicode_linebreak::BreakOpportunity::Allowed && at < para.len() {
+            allowed.push(para_start + at);
+        }
+    }
+    let complex = para.chars().any(complex_context);
+    let mut prev_byte = u32::MAX;
+    let mut prev_space = true;
+    for g in glyphs.iter_mut() {
+        let cluster_start = g.byte != prev_byte;
+        let b = g.byte as usize;
+        let ch = para
+            .get(b.saturating_sub(para_start)..)
+            .and_then(|s| s.chars().next());
+        g.break_before = cluster_start
+            && !prev_space
+            && g.kind == GlyphKind::Ink
+            && (allowed.binary_search(&b).is_ok() || (complex && ch.is_some_and(complex_context)));
+        prev_space = g.kind == GlyphKind::Space;
+        prev_byte = g.byte;
     }
 }

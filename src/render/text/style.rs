@@ -1,16 +1,19 @@
 //! How a block of text is laid out: font, size, alignment, wrapping, truncation.
 
 use super::FontId;
+use super::shape::TextDirection;
 
 /// Horizontal alignment of each line inside the layout width.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum TextAlign {
-    /// Lines start at the left edge (x = 0).
+    /// Lines start where the paragraph's direction starts: the left edge
+    /// (x = 0) for left-to-right text, the right edge for right-to-left.
     #[default]
     Start,
     /// Lines are centred (offsets rounded to whole texels).
     Center,
-    /// Lines end at the right edge of the width.
+    /// Lines end where the paragraph's direction ends: the right edge of
+    /// the width for left-to-right text, the left edge for right-to-left.
     End,
 }
 
@@ -54,6 +57,10 @@ pub struct TextStyle {
     pub max_lines: Option<u32>,
     /// Truncation behaviour when text does not fit the width or `max_lines`.
     pub overflow: TextOverflow,
+    /// Base direction of each paragraph (default [`TextDirection::Auto`]:
+    /// from its first strong character). [`TextAlign::Start`] and
+    /// [`TextAlign::End`] follow it.
+    pub direction: TextDirection,
 }
 
 impl Default for TextStyle {
@@ -66,6 +73,7 @@ impl Default for TextStyle {
             wrap: TextWrap::Word,
             max_lines: None,
             overflow: TextOverflow::Clip,
+            direction: TextDirection::Auto,
         }
     }
 }
@@ -109,6 +117,12 @@ impl TextStyle {
         self
     }
 
+    /// Builder: the paragraphs' base direction.
+    pub fn with_direction(mut self, direction: TextDirection) -> Self {
+        self.direction = direction;
+        self
+    }
+
     /// Builder: line height factor.
     pub fn with_line_height(mut self, line_height: f32) -> Self {
         self.line_height = line_height;
@@ -136,6 +150,7 @@ impl TextStyle {
     /// opposed to only re-wrapping.
     pub(crate) fn shaping_differs(&self, other: &Self) -> bool {
         self.font != other.font
+            || self.direction != other.direction
             || self.effective_size().to_bits() != other.effective_size().to_bits()
     }
 

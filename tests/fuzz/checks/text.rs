@@ -101,6 +101,9 @@ fn text_style(u: &mut Unstructured<'_>) -> Result<TextStyle> {
         } else {
             TextOverflow::Ellipsis
         },
+        // Not decoded (old corpus inputs keep their meaning): `check` lays
+        // the text out in every direction, and a right-to-left twin of it.
+        direction: diegetic::TextDirection::Auto,
     })
 }
 
