@@ -304,6 +304,12 @@ const WORDS: &[&str] = &[
     "Volume 11",
     "ÿé",
     "",
+    // Shaped and bidirectional: joined Arabic, Hebrew with a number,
+    // Latin ligatures, combining marks.
+    "ابدأ اللعبة",
+    "שלב 12 מתוך",
+    "fine office",
+    "e\u{301}a\u{308}",
 ];
 
 /// Test-side model: which widgets exist (ids may go stale through removals).

@@ -15,7 +15,9 @@ use diegetic::render::{
     ArcPath, PathMethod, PathSide, PathSpacing, PathTextOptions, StartOffset, TextAnchor,
     TextOverflow, TextWrap,
 };
-use diegetic::{CachedText, Canvas, Color, FontId, Painter, TextAlign, TextStyle, TextSystem};
+use diegetic::{
+    CachedText, Canvas, Color, FontId, Painter, TextAlign, TextDirection, TextStyle, TextSystem,
+};
 
 use super::common::{SPECIAL_F32, any_f32};
 
@@ -103,7 +105,7 @@ fn text_style(u: &mut Unstructured<'_>) -> Result<TextStyle> {
         },
         // Not decoded (old corpus inputs keep their meaning): `check` lays
         // the text out in every direction, and a right-to-left twin of it.
-        direction: diegetic::TextDirection::Auto,
+        direction: TextDirection::Auto,
     })
 }
 
@@ -238,6 +240,55 @@ pub fn check(data: &[u8]) {
         }
         check_input(&input, &mut ts);
     });
+    // The same text in both forced directions, and through a fallback chain
+    // (Arabic, Devanagari, CJK subsets after the default font): bidi
+    // reordering, run itemization by font and script, every shaper path.
+    thread_local! {
+        static FALLBACK: std::cell::RefCell<TextSystem> = std::cell::RefCell::new({
+            let mut ts = TextSystem::new();
+            for font in [
+                &include_bytes!("../../fonts/NotoSansArabic-subset.ttf")[..],
+                &include_bytes!("../../fonts/NotoSansDevanagari-subset.ttf")[..],
+                &include_bytes!("../../fonts/DroidSansFallback-subset.ttf")[..],
+            ] {
+                // The committed fonts load; a failure would show as boxes.
+                let _ = ts.add_fallback_font(font);
+            }
+            ts
+        });
+    }
+    FALLBACK.with(|ts| {
+        let mut ts = ts.borrow_mut();
+        if ts.cached_glyphs() > 4096 {
+            ts.clear_glyph_cache();
+        }
+        check_directions(&input, &mut ts);
+    });
+}
+
+/// Layouts of `input` with each base direction: finite, byte-valid, equal
+/// to the cached block's, drawable.
+fn check_directions(input: &Input, ts: &mut TextSystem) {
+    let mut canvas = Canvas::new(64, 32).expect("small canvas");
+    let mut masks = MaskScratch::default();
+    let w = input.widths[0];
+    // The first 2,000 characters: the 100,000-character case is the main
+    // check's; here it would only repeat the same runs.
+    let end = input
+        .text
+        .char_indices()
+        .nth(2000)
+        .map_or(input.text.len(), |(i, _)| i);
+    let text = &input.text[..end];
+    for dir in [TextDirection::Auto, TextDirection::Rtl, TextDirection::Ltr] {
+        let style = input.style.with_direction(dir);
+        let layout = ts.layout(text, &style, w);
+        check_layout(text, &layout, "direction");
+        let mut cached = CachedText::new(text, style);
+        assert_eq!(cached.layout(ts, w).size(), layout.size(), "cached {dir:?}");
+        let mut painter = Painter::new(canvas.as_pixels_mut(), IVec2::ZERO, ts, &mut masks);
+        painter.draw_text(&layout, input.origin, Color::WHITE);
+    }
 }
 
 fn check_input(input: &Input, ts: &mut TextSystem) {
