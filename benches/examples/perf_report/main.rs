@@ -28,6 +28,7 @@ mod road;
 mod scroll;
 mod spline;
 mod text_path;
+mod text_shape;
 mod tree;
 
 use std::process::ExitCode;

@@ -240,4 +240,5 @@ pub fn run() {
     );
     println!("fill_ms: {:.3}", fill / 1e6);
     println!("widgets: {}", ui.len());
+    crate::text_shape::run();
 }

@@ -90,6 +90,7 @@ pub struct TextSystem {
     font_data: Vec<FontData>,
     /// Fonts tried, in order, for characters the style's font lacks.
     fallbacks: Vec<FontId>,
+    plans: shape::PlanCache,
     cache: GlyphCache,
     outlines: OutlineCache,
     #[cfg(feature = "default-font")]
@@ -140,6 +141,7 @@ impl TextSystem {
             shapers: Vec::new(),
             font_data: Vec::new(),
             fallbacks: Vec::new(),
+            plans: shape::PlanCache::default(),
             cache: GlyphCache::default(),
             outlines: OutlineCache::default(),
             #[cfg(feature = "default-font")]
@@ -238,7 +240,7 @@ impl TextSystem {
     }
 
     pub(crate) fn shape(&self, text: &str, style: &TextStyle) -> Option<ShapedText> {
-        shape::Shaper::default().shape(
+        shape::Shaper::new(&self.plans).shape(
             &self.chain(style.font),
             text,
             style.effective_size(),
@@ -286,7 +288,7 @@ impl TextSystem {
         options: &PathTextOptions,
     ) -> PathTextLayout {
         let mut outlines = Vec::new();
-        let Some(shaped) = shape::Shaper::default().shape(
+        let Some(shaped) = shape::Shaper::new(&self.plans).shape(
             &self.chain(style.font),
             text,
             style.effective_size(),

@@ -211,13 +211,75 @@ fn script_of(c: char) -> Option<harfrust::Script> {
         .then_some(s)
 }
 
-/// Reusable shaping state (harfrust's buffer), one per shaping call site.
+/// Compiled shaping plans (the font's GSUB / GPOS lookups chosen for one
+/// script and direction), shared by all text of a [`TextSystem`](super::TextSystem):
+/// compiling one costs more than shaping a menu label, and a UI meets a
+/// handful of (font, script, direction) triples. Bounded: past
+/// [`PlanCache::MAX`] plans it starts over.
 #[derive(Default)]
-pub(crate) struct Shaper {
-    buffer: harfrust::Buffer,
+pub(crate) struct PlanCache {
+    plans: std::sync::Mutex<Vec<PlanEntry>>,
 }
 
-impl std::fmt::Debug for Shaper {
+/// A plan and what it was compiled for.
+type PlanEntry = (
+    FontId,
+    harfrust::Direction,
+    Option<harfrust::Script>,
+    std::sync::Arc<harfrust::ShapePlan>,
+);
+
+impl std::fmt::Debug for PlanCache {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let n = self.plans.lock().map_or(0, |p| p.len());
+        write!(f, "PlanCache({n} plans)")
+    }
+}
+
+impl PlanCache {
+    /// Most plans kept.
+    pub(crate) const MAX: usize = 64;
+
+    fn get(
+        &self,
+        font: &ChainFont<'_>,
+        direction: harfrust::Direction,
+        script: Option<harfrust::Script>,
+    ) -> std::sync::Arc<harfrust::ShapePlan> {
+        // A poisoned lock only means another thread panicked mid-insert:
+        // the plans in it are whole (pushed after being built).
+        let mut plans = self
+            .plans
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        if let Some((.., plan)) = plans
+            .iter()
+            .find(|(f, d, s, _)| *f == font.id && *d == direction && *s == script)
+        {
+            return std::sync::Arc::clone(plan);
+        }
+        let plan = std::sync::Arc::new(harfrust::ShapePlan::new(
+            font.shaper,
+            direction,
+            script,
+            None,
+            &[],
+        ));
+        if plans.len() >= Self::MAX {
+            plans.clear();
+        }
+        plans.push((font.id, direction, script, std::sync::Arc::clone(&plan)));
+        plan
+    }
+}
+
+/// Reusable shaping state (harfrust's buffer), one per shaping call site.
+pub(crate) struct Shaper<'p> {
+    buffer: harfrust::Buffer,
+    plans: &'p PlanCache,
+}
+
+impl std::fmt::Debug for Shaper<'_> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str("Shaper")
     }
@@ -271,7 +333,15 @@ fn itemize(para: &str, levels: &[u8], chain: &[ChainFont<'_>], runs: &mut Vec<Ru
     }
 }
 
-impl Shaper {
+impl<'p> Shaper<'p> {
+    /// A shaper drawing its plans from `plans`.
+    pub(crate) fn new(plans: &'p PlanCache) -> Self {
+        Self {
+            buffer: harfrust::Buffer::new(),
+            plans,
+        }
+    }
+
     /// Shapes `text` with the fonts of `chain` (the first is the style's) at
     /// `px` texels (already sanitised, `0..=MAX_FONT_PX`). With `outlines`,
     /// also pushes each glyph's [`OutlineBox`] there, one per glyph, in order.
@@ -374,13 +444,19 @@ impl Shaper {
             buffer.set_script(run.script);
         }
         buffer.guess_segment_properties();
+        let plan = self.plans.get(cf, buffer.direction(), buffer.script());
+        let buffer = &mut self.buffer;
         let shaper = harfrust::ShaperFont::new(cf.shaper);
         let upem = f32::from(cf.shaper.units_per_em().max(1));
         let scale = px / upem;
         // A font harfrust cannot shape with: its glyphs by cmap alone.
-        let shaped = harfrust::shape(&shaper, buffer, harfrust::ShapeOptions::new())
-            .ok()
-            .map(|()| &*buffer);
+        let shaped = harfrust::shape(
+            &shaper,
+            buffer,
+            harfrust::ShapeOptions::new().plan(Some(&plan)),
+        )
+        .ok()
+        .map(|()| &*buffer);
         let start = glyphs.len();
         let run_base = para_start + run.bytes.start;
         match shaped {
