@@ -6,4 +6,5 @@
 
 mod cpu;
 mod input;
+mod oracle;
 mod warp;
