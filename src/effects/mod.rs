@@ -32,6 +32,7 @@
 mod cpu;
 mod error;
 mod frame;
+mod kernel;
 pub mod noise;
 mod params;
 mod shader;
