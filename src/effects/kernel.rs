@@ -38,24 +38,28 @@ const UNORM: [f32; 256] = {
     t
 };
 
+/// 2²³: from here on every `f32` is an integer.
+const TWO23: f32 = 8_388_608.0;
+
 /// `x.floor()`, bit for bit (checked for every `f32`, signed zeros and NaN
-/// included): truncation through `i32` is exact below 2²³, where it is
-/// corrected by one for negative non-integers; from 2²³ on every `f32` is an
-/// integer already (and NaN / infinities stay as they are). The sign is
-/// copied so `-0.0` stays `-0.0`.
-#[expect(
-    clippy::cast_possible_truncation,
-    reason = "only used where |x| < 2^23, where the conversion to i32 is exact truncation"
-)]
+/// included), without a float → int conversion (Rust's saturating `as`
+/// does not vectorise on SSE2): below 2²³ adding and taking away 2²³ rounds
+/// to an integer, corrected by one where that rounded up; from 2²³ on every
+/// `f32` is an integer already (and NaN / infinities stay as they are). The
+/// sign is copied so `-0.0` and `-0.3` keep it.
 #[inline(always)]
 fn floor(x: f32) -> f32 {
-    let t = (x as i32) as f32;
-    let t = if t > x { t - 1.0 } else { t };
-    if x.abs() < 8_388_608.0 {
-        t.copysign(x)
-    } else {
-        x
-    }
+    let m = TWO23.copysign(x);
+    let r = (x + m) - m;
+    let r = if r > x { r - 1.0 } else { r };
+    if x.abs() < TWO23 { r.copysign(x) } else { x }
+}
+
+/// An integer-valued `f` in `0..2²³` as that integer, from its bits: adding
+/// 2²³ puts the integer in the low mantissa bits.
+#[inline(always)]
+fn small_int(f: f32) -> u32 {
+    (f + TWO23).to_bits() - 0x4b00_0000
 }
 
 /// `x.clamp(lo, hi)` (NaN stays NaN) without its `lo <= hi` assertion,
@@ -73,26 +77,19 @@ fn lerp(a: f32, b: f32, t: f32) -> f32 {
 }
 
 /// Float colour `0..1` to a byte, round to nearest (what `Rgba8Unorm`
-/// stores). Through `i32`: the clamped value lies in `0.5..=255.5` (NaN
-/// converts to 0 either way), so this is the same byte as `as u8`.
+/// stores): `(c.clamp(0.0, 1.0) * 255.0 + 0.5) as u8`, the same byte for
+/// every `f32` (checked exhaustively; NaN gives 0 as `as` does), written with
+/// selects, [`floor`] and [`small_int`] so a loop of it vectorises.
 #[expect(
     clippy::cast_possible_truncation,
-    clippy::cast_sign_loss,
-    reason = "clamped to 0..=1 first (NaN saturates to 0), so this rounds into 0..=255"
+    reason = "the value is an integer in 0..=255 by then"
 )]
 #[inline(always)]
 fn quantise(c: f32) -> u8 {
-    (clamp(c, 0.0, 1.0) * 255.0 + 0.5) as i32 as u8
-}
-
-/// Texel index along an axis of `side` texels, clamped to the edge.
-#[expect(
-    clippy::cast_sign_loss,
-    reason = "negative values are mapped to 0 before the conversion"
-)]
-#[inline(always)]
-fn clamp_index(i: i32, last: u32) -> u32 {
-    if i < 0 { 0 } else { (i as u32).min(last) }
+    // `!(c >= 0)` also catches NaN.
+    let c = if c >= 0.0 { c } else { 0.0 };
+    let c = if c > 1.0 { 1.0 } else { c };
+    small_int(floor(c * 255.0 + 0.5)) as u8
 }
 
 /// Everything of the frame the pixels read, once a render.
@@ -107,6 +104,9 @@ pub(super) struct Kernel<'a> {
     /// pixel centre's displayed U, and `qx * qx`.
     qx: Vec<Lanes>,
     qx2: Vec<Lanes>,
+    /// Both canvas sides are at most 2²³ texels, so texel indices convert
+    /// with [`small_int`].
+    small_canvas: bool,
 }
 
 impl<'a> Kernel<'a> {
@@ -138,6 +138,7 @@ impl<'a> Kernel<'a> {
             grain_frame: pcg(frame.noise_frame ^ grain_key),
             qx,
             qx2,
+            small_canvas: canvas.width() <= 1 << 23 && canvas.height() <= 1 << 23,
         }
     }
 
@@ -176,15 +177,45 @@ impl<'a> Kernel<'a> {
             glow: u.noise[1] * bar,
             grain_row: pcg(y ^ self.grain_frame),
         };
-        let mut bytes = [0u8; LANES * 4];
-        for (c, (px, (qx, qx2))) in row
-            .chunks_mut(LANES * 4)
-            .zip(self.qx.iter().zip(&self.qx2))
-            .enumerate()
-        {
-            self.chunk(&line, qx, qx2, (c * LANES) as u32, &mut bytes);
-            px.copy_from_slice(&bytes[..px.len()]);
+        let full = row.len() / (LANES * 4);
+        let mut chunks = row.chunks_exact_mut(LANES * 4);
+        let mut columns = self.qx.iter().zip(&self.qx2);
+        for (c, (px, (qx, qx2))) in chunks.by_ref().zip(columns.by_ref()).enumerate() {
+            // Fixed-size: written in place, no call to memcpy.
+            if let Ok(px) = <&mut [u8; LANES * 4]>::try_from(px) {
+                if self.small_canvas {
+                    self.chunk::<true>(&line, qx, qx2, (c * LANES) as u32, px);
+                } else {
+                    self.chunk::<false>(&line, qx, qx2, (c * LANES) as u32, px);
+                }
+            }
         }
+        // The last, partial chunk: shaded whole (the column tables are
+        // padded), the pixels past the edge dropped.
+        let rest = chunks.into_remainder();
+        if let Some((qx, qx2)) = columns.next() {
+            let mut bytes = [0u8; LANES * 4];
+            let x0 = (full * LANES) as u32;
+            if self.small_canvas {
+                self.chunk::<true>(&line, qx, qx2, x0, &mut bytes);
+            } else {
+                self.chunk::<false>(&line, qx, qx2, x0, &mut bytes);
+            }
+            rest.copy_from_slice(&bytes[..rest.len()]);
+        }
+    }
+
+    /// The integer-valued `f` clamped to `0..=last` as an index (NaN → 0).
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "clamped to 0..=last, an index of the canvas, first"
+    )]
+    #[inline(always)]
+    fn index<const SMALL: bool>(f: f32, last: f32) -> u32 {
+        let f = if f >= 0.0 { f } else { 0.0 };
+        let f = if f > last { last } else { f };
+        if SMALL { small_int(f) } else { f as u32 }
     }
 
     /// Shades the `LANES` pixels of row `line` from column `x0` into `out`.
@@ -193,7 +224,14 @@ impl<'a> Kernel<'a> {
         reason = "float → i32 saturates; the texel coordinates of on-picture pixels lie within -1..=side"
     )]
     #[inline(always)]
-    fn chunk(&self, line: &Row, qx: &Lanes, qx2: &Lanes, x0: u32, out: &mut [u8; LANES * 4]) {
+    fn chunk<const SMALL: bool>(
+        &self,
+        line: &Row,
+        qx: &Lanes,
+        qx2: &Lanes,
+        x0: u32,
+        out: &mut [u8; LANES * 4],
+    ) {
         let u = &self.u;
         let k = u.warp[0];
 
@@ -207,8 +245,7 @@ impl<'a> Kernel<'a> {
             cx[l] = qx[l] * s * 0.5 + 0.5;
             cy[l] = line.qy * s * 0.5 + 0.5;
             dxs[l] = cx[l] + line.shift;
-            inside[l] =
-                (edge_distance(cx[l], cy[l]) > 0.0) & (edge_distance(dxs[l], cy[l]) > 0.0);
+            inside[l] = (edge_distance(cx[l], cy[l]) > 0.0) & (edge_distance(dxs[l], cy[l]) > 0.0);
         }
         if !inside.iter().any(|&i| i) {
             // All on the tube's black border.
@@ -240,6 +277,7 @@ impl<'a> Kernel<'a> {
         let mut ty = [0.0; LANES];
         let mut ix = [[0u32; LANES]; 2];
         let mut iy = [[0u32; LANES]; 2];
+        let (lastx, lasty) = ((w - 1) as f32, (h - 1) as f32);
         for l in 0..LANES {
             let px = sx[l] * wf - 0.5;
             let py = sy[l] * hf - 0.5;
@@ -247,34 +285,35 @@ impl<'a> Kernel<'a> {
             let fy = floor(py);
             tx[l] = px - fx;
             ty[l] = py - fy;
-            let x0 = fx as i32;
-            let y0 = fy as i32;
-            ix[0][l] = clamp_index(x0, w - 1);
-            ix[1][l] = clamp_index(x0.wrapping_add(1), w - 1);
-            iy[0][l] = clamp_index(y0, h - 1);
-            iy[1][l] = clamp_index(y0.wrapping_add(1), h - 1);
+            // Clamp to edge in float: the same texels as clamping `fx as
+            // i32` and `fx as i32 + 1` wherever the pixel is on the picture
+            // (there `fx` lies within -1..=side); off it, any texel does, the
+            // colour is dropped. NaN clamps to 0.
+            ix[0][l] = Self::index::<SMALL>(fx, lastx);
+            ix[1][l] = Self::index::<SMALL>(fx + 1.0, lastx);
+            iy[0][l] = Self::index::<SMALL>(fy, lasty);
+            iy[1][l] = Self::index::<SMALL>(fy + 1.0, lasty);
         }
+        // The gather is scalar (no gather instructions on the baseline
+        // target); the filter after it is not.
         let pixels = self.canvas.pixels();
-        let mut col = [[0.0f32; LANES]; 3];
+        // Corner texels (00, 10, 01, 11) × channel × lane.
+        let mut texels = [[[0.0f32; LANES]; 3]; 4];
         for l in 0..LANES {
-            let texel = |x: u32, y: u32| -> [f32; 3] {
-                let i = (y as usize * w as usize + x as usize) * 4;
-                match pixels.get(i..i + 3) {
-                    Some(p) => [
-                        UNORM[usize::from(p[0])],
-                        UNORM[usize::from(p[1])],
-                        UNORM[usize::from(p[2])],
-                    ],
-                    None => [0.0; 3],
+            for (corner, (cx, cy)) in [(0, 0), (1, 0), (0, 1), (1, 1)].into_iter().enumerate() {
+                let i = (iy[cy][l] as usize * w as usize + ix[cx][l] as usize) * 4;
+                if let Some(p) = pixels.get(i..i + 3) {
+                    for c in 0..3 {
+                        texels[corner][c][l] = UNORM[usize::from(p[c])];
+                    }
                 }
-            };
-            let c00 = texel(ix[0][l], iy[0][l]);
-            let c10 = texel(ix[1][l], iy[0][l]);
-            let c01 = texel(ix[0][l], iy[1][l]);
-            let c11 = texel(ix[1][l], iy[1][l]);
-            for c in 0..3 {
-                let top = lerp(c00[c], c10[c], tx[l]);
-                let bottom = lerp(c01[c], c11[c], tx[l]);
+            }
+        }
+        let mut col = [[0.0f32; LANES]; 3];
+        for c in 0..3 {
+            for l in 0..LANES {
+                let top = lerp(texels[0][c][l], texels[1][c][l], tx[l]);
+                let bottom = lerp(texels[2][c][l], texels[3][c][l], tx[l]);
                 col[c][l] = lerp(top, bottom, ty[l]);
             }
         }
@@ -313,11 +352,17 @@ impl<'a> Kernel<'a> {
                 c[l] = if inside[l] { v * fade[l] } else { 0.0 };
             }
         }
-        for (l, p) in out.chunks_exact_mut(4).enumerate() {
-            p[0] = quantise(col[0][l]);
-            p[1] = quantise(col[1][l]);
-            p[2] = quantise(col[2][l]);
-            p[3] = 255;
+        // Whole pixels as words, then stored as bytes (little-endian RGBA):
+        // one vector store instead of 32 byte stores.
+        let mut words = [0u32; LANES];
+        for (l, word) in words.iter_mut().enumerate() {
+            *word = u32::from(quantise(col[0][l]))
+                | u32::from(quantise(col[1][l])) << 8
+                | u32::from(quantise(col[2][l])) << 16
+                | 0xff00_0000;
+        }
+        for (p, word) in out.chunks_exact_mut(4).zip(words) {
+            p.copy_from_slice(&word.to_le_bytes());
         }
     }
 }
@@ -341,8 +386,18 @@ fn unit(h: u32) -> f32 {
     (h >> 8) as f32 * (1.0 / 16_777_216.0)
 }
 
-/// `noise::pcg`, the same value.
+/// `noise::pcg`, the same value, written so a loop of it vectorises: the
+/// shift by a data-dependent 4..=19 bits (which SSE2 has no instruction for)
+/// is a shift by 4 and four conditional shifts by 1, 2, 4 and 8 bits.
 #[inline(always)]
 fn pcg_lane(v: u32) -> u32 {
-    pcg(v)
+    let state = v.wrapping_mul(747_796_405).wrapping_add(2_891_336_453);
+    let top = state >> 28;
+    let mut x = state >> 4;
+    x = if top & 1 != 0 { x >> 1 } else { x };
+    x = if top & 2 != 0 { x >> 2 } else { x };
+    x = if top & 4 != 0 { x >> 4 } else { x };
+    x = if top & 8 != 0 { x >> 8 } else { x };
+    let word = (x ^ state).wrapping_mul(277_803_737);
+    (word >> 22) ^ word
 }

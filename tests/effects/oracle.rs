@@ -162,7 +162,11 @@ pub fn render(u: &CrtUniforms, canvas: &[u8], cw: u32, ch: u32, ow: u32, oh: u32
                         * (edge_distance(w.displaced.0, w.displaced.1) * sharp).clamp(0.0, 1.0);
                     let mut col = bilinear(canvas, cw, ch, w.source.0, w.source.1);
                     let [count, intensity, phase, vertical] = u.stripes;
-                    let along = if vertical > 0.5 { w.curved.0 } else { w.curved.1 };
+                    let along = if vertical > 0.5 {
+                        w.curved.0
+                    } else {
+                        w.curved.1
+                    };
                     let mut f = along * count + phase;
                     f -= f.floor();
                     let stripe = 1.0 - intensity * (1.0 - 4.0 * f * (1.0 - f));
@@ -211,16 +215,25 @@ fn param(lo: f32, hi: f32) -> impl Strategy<Value = f32> {
 }
 
 fn crt() -> impl Strategy<Value = Crt> {
-    let noise = (param(0.0, 1.0), param(0.0, 60.0), param(0.0, 1.0), param(-2.0, 2.0)).prop_map(
-        |(amount, rate, interference, roll_speed)| Noise {
+    let noise = (
+        param(0.0, 1.0),
+        param(0.0, 60.0),
+        param(0.0, 1.0),
+        param(-2.0, 2.0),
+    )
+        .prop_map(|(amount, rate, interference, roll_speed)| Noise {
             amount,
             rate,
             interference,
             roll_speed,
-        },
-    );
-    let stripes = (param(0.0, 400.0), any::<bool>(), param(0.0, 1.0), param(-5.0, 5.0)).prop_map(
-        |(count, vertical, intensity, speed)| Stripes {
+        });
+    let stripes = (
+        param(0.0, 400.0),
+        any::<bool>(),
+        param(0.0, 1.0),
+        param(-5.0, 5.0),
+    )
+        .prop_map(|(count, vertical, intensity, speed)| Stripes {
             count,
             direction: if vertical {
                 StripeDirection::Vertical
@@ -229,9 +242,13 @@ fn crt() -> impl Strategy<Value = Crt> {
             },
             intensity,
             speed,
-        },
-    );
-    let displacement = (param(0.0, 0.5), param(0.0, 20.0), param(0.0, 0.5), param(0.0, 1.0))
+        });
+    let displacement = (
+        param(0.0, 0.5),
+        param(0.0, 20.0),
+        param(0.0, 0.5),
+        param(0.0, 1.0),
+    )
         .prop_map(|(amplitude, rate, band_height, probability)| Displacement {
             amplitude,
             rate,
@@ -288,7 +305,12 @@ fn case() -> impl Strategy<Value = (u32, u32, Vec<u8>, u32, u32)> {
 
 /// Every byte from the library's render and the oracle's, the first
 /// difference reported.
-fn compare(crt: &Crt, t: f32, case: &(u32, u32, Vec<u8>, u32, u32), threads: usize) -> Result<(), String> {
+fn compare(
+    crt: &Crt,
+    t: f32,
+    case: &(u32, u32, Vec<u8>, u32, u32),
+    threads: usize,
+) -> Result<(), String> {
     let (w, h, src, ow, oh) = case;
     let (w, h, ow, oh) = (*w, *h, *ow, *oh);
     let canvas = CanvasRef::new(src, w, h).map_err(|e| e.to_string())?;
