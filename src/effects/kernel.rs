@@ -336,7 +336,11 @@ impl<'a> Kernel<'a> {
             stripe[l] = 1.0 - intensity * (1.0 - 4.0 * f * (1.0 - f));
             let e = 16.0 * cx[l] * (1.0 - cx[l]) * cy[l] * (1.0 - cy[l]);
             let vig = 1.0 - vignette * (1.0 - e);
-            fade[l] = vig * mask;
+            // Off the picture the colour is black: a zero fade makes the
+            // result ±0 or NaN (from whatever the lane computed), and
+            // `quantise` turns each into 0. A select on a `bool` array
+            // here kept the loop below scalar.
+            fade[l] = if inside[l] { vig * mask } else { 0.0 };
         }
         // Grain: `hash3(x, y, noise_frame ^ grain_key)`, of which only the
         // outer `pcg` depends on the column.
@@ -349,7 +353,7 @@ impl<'a> Kernel<'a> {
                 let mut v = c[l] * stripe[l];
                 v += (n[l] - v) * amount;
                 v += glow;
-                c[l] = if inside[l] { v * fade[l] } else { 0.0 };
+                c[l] = v * fade[l];
             }
         }
         // Whole pixels as words, then stored as bytes (little-endian RGBA):
