@@ -23,6 +23,8 @@ use super::warp::edge_distance;
 
 /// Output pixels shaded together: two SSE registers of `f32`.
 pub(super) const LANES: usize = 8;
+/// [`LANES`] as a column count.
+const LANES_U32: u32 = 8;
 type Lanes = [f32; LANES];
 
 /// `b / 255` for every byte `b`: the same correctly rounded quotients as
@@ -124,7 +126,7 @@ impl<'a> Kernel<'a> {
             for (l, (q, q2)) in (0u32..).zip(q.iter_mut().zip(q2.iter_mut())) {
                 // The columns past the output's right edge (padding) are
                 // shaded and thrown away; any finite value does.
-                let x = c.wrapping_mul(LANES as u32).wrapping_add(l);
+                let x = c.wrapping_mul(LANES_U32).wrapping_add(l);
                 let dx = (x as f32 + 0.5) * u.output[0];
                 *q = dx * 2.0 - 1.0;
                 *q2 = *q * *q;
@@ -219,10 +221,6 @@ impl<'a> Kernel<'a> {
     }
 
     /// Shades the `LANES` pixels of row `line` from column `x0` into `out`.
-    #[expect(
-        clippy::cast_possible_truncation,
-        reason = "float → i32 saturates; the texel coordinates of on-picture pixels lie within -1..=side"
-    )]
     #[inline(always)]
     fn chunk<const SMALL: bool>(
         &self,
@@ -345,7 +343,7 @@ impl<'a> Kernel<'a> {
         // Grain: `hash3(x, y, noise_frame ^ grain_key)`, of which only the
         // outer `pcg` depends on the column.
         for (l, n) in (0u32..).zip(n.iter_mut()) {
-            *n = unit(pcg_lane((x0 + l) ^ line.grain_row));
+            *n = unit(pcg_lane(x0.wrapping_add(l) ^ line.grain_row));
         }
         for c in &mut col {
             for l in 0..LANES {

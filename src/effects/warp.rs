@@ -66,8 +66,9 @@ impl CrtFrame {
     }
 
     /// [`Self::warp_parts`] with the displacement band's shift at `d.y`
-    /// given (`shift == self.band_shift(d.y)`): the same for a whole output
-    /// row, so the CPU reference takes it once a row.
+    /// given (`shift == self.band_shift(d.y)`). The CPU reference's row
+    /// kernel (`kernel.rs`) computes the same, eight pixels at a time, with
+    /// the shift taken once a row: keep the operation order of both in sync.
     pub(crate) fn warp_parts_shifted(&self, d: Vec2, shift: f32) -> Option<Warped> {
         if !d.is_finite() {
             return None;
