@@ -128,6 +128,7 @@ impl CachedText {
         let same = |s: &ShapedGlyph, p: &layout::PositionedGlyph| {
             s.glyph == p.glyph
                 && s.font == p.font
+                && (s.level % 2 == 1) == p.rtl
                 && s.byte == p.byte
                 && s.advance.to_bits() == p.advance.to_bits()
                 && (s.left, s.top, s.width, s.height) == (p.left, p.top, p.width, p.height)

@@ -25,6 +25,9 @@ pub struct PositionedGlyph {
     pub glyph: u16,
     /// The font the glyph is from (the style's, or a fallback font).
     pub font: FontId,
+    /// The glyph is in a right-to-left run (odd bidi level): the text
+    /// before it is on its right, a caret before it sits at its right edge.
+    pub rtl: bool,
     /// Byte offset of the source character (the text length for ellipsis glyphs).
     pub byte: u32,
     /// Pen origin on the baseline, whole texels.
@@ -64,6 +67,9 @@ pub struct LineLayout {
     pub width: f32,
     /// Vertical extent of the glyph bitmaps `(top, bottom)`, whole texels.
     pub ink_y: (i32, i32),
+    /// The paragraph's base direction is right-to-left (its text starts at
+    /// the right).
+    pub rtl: bool,
 }
 
 /// Text laid out for one font, size, style and maximum width.
@@ -407,6 +413,7 @@ pub(crate) fn layout(
             let pg = PositionedGlyph {
                 glyph: gl.glyph,
                 font: gl.font,
+                rtl: gl.level % 2 == 1,
                 byte: gl.byte,
                 x: gx,
                 baseline,
@@ -455,6 +462,7 @@ pub(crate) fn layout(
             x,
             width: span.width,
             ink_y,
+            rtl: span.rtl,
         });
     }
     let truncated = cut_by_max_lines || spans.iter().any(|s| s.ellipsis);

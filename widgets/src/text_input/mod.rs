@@ -490,13 +490,20 @@ impl Widget for TextInput {
         let m = event.modifiers;
         let (word, extend) = (m.ctrl, m.shift);
         let e = &mut self.editor;
+        // Arrows move through the text in reading order: in a
+        // right-to-left field, Left goes on to the next character.
+        let rtl = self
+            .text
+            .current_layout()
+            .and_then(|l| l.lines().first())
+            .is_some_and(|l| l.rtl);
         let text_changed = match event.key {
-            Key::ArrowLeft => {
-                e.move_left(word, extend);
+            Key::ArrowLeft | Key::ArrowRight if (event.key == Key::ArrowRight) != rtl => {
+                e.move_right(word, extend);
                 false
             }
-            Key::ArrowRight => {
-                e.move_right(word, extend);
+            Key::ArrowLeft | Key::ArrowRight => {
+                e.move_left(word, extend);
                 false
             }
             Key::Home => {

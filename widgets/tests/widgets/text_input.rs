@@ -375,3 +375,63 @@ fn double_click_selects_a_word_and_triple_click_the_line() {
     click(&mut h);
     assert_eq!(field(&h), "");
 }
+
+/// The caret and pointer mapping in shaped, bidirectional text: Hebrew
+/// reads from the right, so the caret after typing is at the left end; Left
+/// moves on through the text; a click on the right half of the first
+/// letter puts the caret before it; Backspace deletes one grapheme (a base
+/// with its combining mark).
+#[test]
+fn hebrew_and_combining_marks_edit_in_reading_order() {
+    use diegetic_widgets::text_input::{byte_at_x, caret_x};
+    let (mut h, id) = setup(TextInput::new());
+    h.type_text("שלום");
+    let field = ti(&h, id);
+    let layout = h.ui().text().layout(
+        field.text(),
+        &diegetic::TextStyle::sized(16.0),
+        f32::INFINITY,
+    );
+    let end = caret_x(&layout, field.text().len());
+    let start = caret_x(&layout, 0);
+    assert!(
+        end < start,
+        "the end of Hebrew text is on the left: {end} vs {start}"
+    );
+    // Each character boundary is left of the one before it.
+    let xs: Vec<f32> = (0..=4).map(|i| caret_x(&layout, i * 2)).collect();
+    assert!(xs.windows(2).all(|w| w[1] < w[0]), "{xs:?}");
+    // The first letter (rightmost): its right half is before it.
+    let first = layout.glyphs().iter().find(|g| g.byte == 0).unwrap();
+    assert!(first.rtl);
+    assert_eq!(byte_at_x(&layout, 8, first.pen_x + first.advance * 0.9), 0);
+    assert_eq!(byte_at_x(&layout, 8, first.pen_x + first.advance * 0.1), 2);
+    // Home, then Left (reading order: forward) twice, then a typed letter
+    // lands after the second Hebrew letter.
+    h.key(Key::Home);
+    h.key(Key::ArrowLeft);
+    h.key(Key::ArrowLeft);
+    h.type_text("x");
+    assert_eq!(ti(&h, id).text(), "שלxום");
+    // A base with a combining acute is one grapheme for Backspace.
+    let (mut h, id) = setup(TextInput::new());
+    h.type_text("ae\u{301}");
+    h.key(Key::Backspace);
+    assert_eq!(ti(&h, id).text(), "a");
+}
+
+/// A ligature ("fi" in DejaVu Sans is one glyph) still takes a caret
+/// between its letters: the cluster's width is shared by its characters.
+#[test]
+fn a_caret_between_the_letters_of_a_ligature() {
+    use diegetic_widgets::text_input::caret_x;
+    let ts = diegetic::TextSystem::new();
+    let layout = ts.layout("fi", &diegetic::TextStyle::sized(32.0), f32::INFINITY);
+    assert_eq!(layout.glyphs().len(), 1, "one ligature glyph");
+    let (a, b, c) = (
+        caret_x(&layout, 0),
+        caret_x(&layout, 1),
+        caret_x(&layout, 2),
+    );
+    assert!(a < b && b < c, "{a} {b} {c}");
+}
