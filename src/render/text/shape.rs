@@ -459,6 +459,23 @@ impl<'p> Shaper<'p> {
         .map(|()| &*buffer);
         let start = glyphs.len();
         let run_base = para_start + run.bytes.start;
+        // Every glyph of the run: its source byte (`local` to the run),
+        // font, kind and level, and its outline box when asked for.
+        let push = |glyphs: &mut Vec<ShapedGlyph>,
+                    outlines: Option<&mut Vec<OutlineBox>>,
+                    mut g: ShapedGlyph,
+                    outline: OutlineBox,
+                    local: usize,
+                    kind: GlyphKind| {
+            g.byte = u32::try_from(run_base + local).unwrap_or(u32::MAX);
+            g.font = cf.id;
+            g.kind = kind;
+            g.level = run.level;
+            glyphs.push(g);
+            if let Some(o) = outlines {
+                o.push(outline);
+            }
+        };
         match shaped {
             Some(b) => {
                 let space = cf.raster.lookup_glyph_index(' ');
@@ -489,14 +506,8 @@ impl<'p> Shaper<'p> {
                     g.top = g
                         .top
                         .saturating_add(crate::render::irect::to_i32(dy.round()));
-                    g.byte = u32::try_from(run_base + local).unwrap_or(u32::MAX);
-                    g.font = cf.id;
-                    g.kind = kind;
-                    g.level = run.level;
-                    glyphs.push(g);
-                    if let Some(o) = outlines.as_deref_mut() {
-                        o.push((outline.0 + dx, outline.1 + dy, outline.2, outline.3));
-                    }
+                    let outline = (outline.0 + dx, outline.1 + dy, outline.2, outline.3);
+                    push(glyphs, outlines.as_deref_mut(), g, outline, local, kind);
                 }
             }
             None => {
@@ -506,15 +517,8 @@ impl<'p> Shaper<'p> {
                         c if c.is_control() => continue,
                         c => (cf.raster.lookup_glyph_index(c), GlyphKind::Ink),
                     };
-                    let (mut g, outline) = glyph_for(cf.raster, index, px);
-                    g.byte = u32::try_from(run_base + i).unwrap_or(u32::MAX);
-                    g.font = cf.id;
-                    g.kind = kind;
-                    g.level = run.level;
-                    glyphs.push(g);
-                    if let Some(o) = outlines.as_deref_mut() {
-                        o.push(outline);
-                    }
+                    let (g, outline) = glyph_for(cf.raster, index, px);
+                    push(glyphs, outlines.as_deref_mut(), g, outline, i, kind);
                 }
             }
         }
