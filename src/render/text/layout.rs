@@ -188,12 +188,9 @@ pub(crate) fn visual_order(g: &[ShapedGlyph], rtl: bool) -> Option<Vec<usize>> {
     }
     let mut order: Vec<usize> = (0..g.len()).collect();
     let max = levels.iter().copied().max().unwrap_or(0);
-    let min_odd = levels
-        .iter()
-        .copied()
-        .filter(|l| l % 2 == 1)
-        .min()
-        .unwrap_or(max + 1);
+    // The lowest odd level at or above the line's lowest (L2 counts levels
+    // that do not occur too).
+    let min_odd = levels.iter().copied().min().unwrap_or(0) | 1;
     let mut level = max;
     while level >= min_odd && level > 0 {
         let mut i = 0;
@@ -482,5 +479,50 @@ pub(crate) fn layout(
         ),
         truncated,
         ink,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// [`visual_order`] against unicode-bidi's own L2 reordering over
+    /// random level sequences (no trailing spaces, so L1 does not apply).
+    #[test]
+    fn visual_order_matches_unicode_bidi() {
+        let glyph = |level: u8| ShapedGlyph {
+            byte: 0,
+            glyph: 0,
+            font: FontId::DEFAULT,
+            advance: 1.0,
+            kind: GlyphKind::Ink,
+            level,
+            break_before: false,
+            left: 0,
+            top: 0,
+            width: 0,
+            height: 0,
+        };
+        let mut seed = 0x9e37_79b9_u32;
+        let mut next = |n: u32| {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            seed % n
+        };
+        for _ in 0..3000 {
+            let len = next(24) as usize;
+            let rtl = next(2) == 1;
+            let levels: Vec<u8> = (0..len).map(|_| next(6) as u8).collect();
+            let g: Vec<ShapedGlyph> = levels.iter().map(|&l| glyph(l)).collect();
+            let want = unicode_bidi::BidiInfo::reorder_visual(
+                &levels
+                    .iter()
+                    .map(|&l| unicode_bidi::Level::new(l).expect("level"))
+                    .collect::<Vec<_>>(),
+            );
+            let got = visual_order(&g, rtl).unwrap_or_else(|| (0..len).collect());
+            assert_eq!(got, want, "levels {levels:?}");
+        }
     }
 }
