@@ -513,7 +513,9 @@ mod tests {
         for _ in 0..3000 {
             let len = next(24) as usize;
             let rtl = next(2) == 1;
-            let levels: Vec<u8> = (0..len).map(|_| next(6) as u8).collect();
+            let levels: Vec<u8> = (0..len)
+                .map(|_| u8::try_from(next(6)).unwrap_or(0))
+                .collect();
             let g: Vec<ShapedGlyph> = levels.iter().map(|&l| glyph(l)).collect();
             let want = unicode_bidi::BidiInfo::reorder_visual(
                 &levels

@@ -122,3 +122,25 @@ pub fn byte_at_x(layout: &TextLayout, text_len: usize, x: f32) -> usize {
         .unwrap_or(0);
     c + at
 }
+
+/// The visual spans `(left, right)` (texels from the layout's left edge) of
+/// the text in `bytes`: one per run of neighbouring selected glyphs, so a
+/// selection across a change of direction is as many boxes as it shows.
+/// Clusters are selected whole when their first byte is in `bytes`.
+pub fn selection_spans(layout: &TextLayout, bytes: std::ops::Range<usize>) -> Vec<(f32, f32)> {
+    let mut spans: Vec<(f32, f32)> = Vec::new();
+    let mut open = false;
+    for g in layout.glyphs() {
+        if bytes.contains(&(g.byte as usize)) {
+            let (l, r) = (g.pen_x, g.pen_x + g.advance);
+            match spans.last_mut() {
+                Some(last) if open => *last = (last.0.min(l), last.1.max(r)),
+                _ => spans.push((l, r)),
+            }
+            open = true;
+        } else {
+            open = false;
+        }
+    }
+    spans
+}

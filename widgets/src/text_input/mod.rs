@@ -11,7 +11,7 @@ mod caret;
 mod clipboard;
 mod editor;
 
-pub use caret::{byte_at_x, caret_x};
+pub use caret::{byte_at_x, caret_x, selection_spans};
 pub use clipboard::{Clipboard, MemoryClipboard};
 pub use editor::TextEditor;
 
@@ -400,20 +400,22 @@ impl Widget for TextInput {
             let sel = self.editor.selection();
             if let Some(pre) = &self.preedit {
                 // The composition, underlined where it sits.
-                let x0 = caret_x(l, sel.start);
-                let x1 = caret_x(l, sel.start + pre.text.len());
                 let y = origin.y + l.size().height - 2.0;
-                p.fill_rect(Rect::new(origin.x + x0, y, (x1 - x0).max(1.0), 2.0), t.text);
+                for (x0, x1) in selection_spans(l, sel.start..sel.start + pre.text.len()) {
+                    p.fill_rect(Rect::new(origin.x + x0, y, (x1 - x0).max(1.0), 2.0), t.text);
+                }
             } else if !sel.is_empty() {
-                let x0 = caret_x(l, sel.start);
-                let x1 = caret_x(l, sel.end);
                 let h = l.size().height;
                 let color = if focused {
                     t.accent.with_opacity(0.35)
                 } else {
                     t.text_dim.with_opacity(0.3)
                 };
-                p.fill_rect(Rect::new(origin.x + x0, origin.y, x1 - x0, h), color);
+                // One box per visual run: a selection across English and
+                // Hebrew shows where its letters are.
+                for (x0, x1) in selection_spans(l, sel.clone()) {
+                    p.fill_rect(Rect::new(origin.x + x0, origin.y, x1 - x0, h), color);
+                }
             }
             let color = if disabled { t.disabled } else { t.text };
             p.draw_text(l, origin, color);

@@ -435,3 +435,36 @@ fn a_caret_between_the_letters_of_a_ligature() {
     );
     assert!(a < b && b < c, "{a} {b} {c}");
 }
+
+/// A selection from English into Hebrew is two boxes: "b " on the left of
+/// the Hebrew word, "ש" at its right end, nothing over the rest.
+#[test]
+fn a_selection_across_directions_is_one_box_per_visual_run() {
+    use diegetic_widgets::text_input::selection_spans;
+    let ts = diegetic::TextSystem::new();
+    let text = "ab שלום cd";
+    let l = ts.layout(text, &diegetic::TextStyle::sized(16.0), f32::INFINITY);
+    let shin = text.find('ש').unwrap();
+    let spans = selection_spans(&l, 1..shin + 'ש'.len_utf8());
+    assert_eq!(spans.len(), 2, "{spans:?}");
+    let x = |byte: usize| {
+        l.glyphs()
+            .iter()
+            .find(|g| g.byte as usize == byte)
+            .unwrap()
+            .pen_x
+    };
+    assert!(
+        spans[0].0 <= x(1) && x(1) < spans[0].1,
+        "b in the first box"
+    );
+    assert!(
+        spans[1].0 <= x(shin) && x(shin) < spans[1].1,
+        "ש in the second"
+    );
+    // The letters between (לום) are not covered.
+    let lamed = text.find('ל').unwrap();
+    assert!(!spans.iter().any(|s| s.0 <= x(lamed) && x(lamed) < s.1));
+    // Everything selected is one box.
+    assert_eq!(selection_spans(&l, 0..text.len()).len(), 1);
+}
