@@ -461,14 +461,34 @@ struct Parsed {
 const MAX_CMAP_CODE_POINTS: u64 = 4 * 0x11_0000;
 
 /// Code points covered by the format 12 and 13 groups of the first face's
-/// `cmap` (read from the raw table; 0 when it is missing or cut short).
+/// `cmap` tables (read from the raw tables; 0 when missing or cut short).
+/// Every table record tagged `cmap` counts: a crafted directory may list
+/// several, and fontdue's parser need not pick the one a binary search
+/// finds (a fuzz timeout: 67 s for one font).
 fn cmap_code_points(bytes: &[u8]) -> u64 {
     let Ok(face) = ttf_parser::RawFace::parse(bytes, 0) else {
         return 0;
     };
-    let Some(cmap) = face.table(ttf_parser::Tag::from_bytes(b"cmap")) else {
-        return 0;
-    };
+    let tag = ttf_parser::Tag::from_bytes(b"cmap");
+    let mut total = 0u64;
+    for record in face.table_records {
+        if record.tag != tag {
+            continue;
+        }
+        let (start, len) = (record.offset as usize, record.length as usize);
+        let Some(cmap) = face.data.get(start..start.saturating_add(len)) else {
+            continue;
+        };
+        total = total.saturating_add(cmap_table_code_points(cmap));
+        if total > MAX_CMAP_CODE_POINTS {
+            return total;
+        }
+    }
+    total
+}
+
+/// [`cmap_code_points`] of one `cmap` table.
+fn cmap_table_code_points(cmap: &[u8]) -> u64 {
     let u16_at = |d: &[u8], at: usize| d.get(at..at + 2).map(|b| u16::from_be_bytes([b[0], b[1]]));
     let u32_at = |d: &[u8], at: usize| {
         d.get(at..at + 4)
