@@ -19,6 +19,9 @@ const ARABIC: &[u8] = include_bytes!("../fonts/NotoSansArabic-subset.ttf");
 const HEBREW: &[u8] = include_bytes!("../fonts/NotoSansHebrew-subset.ttf");
 const DEVANAGARI: &[u8] = include_bytes!("../fonts/NotoSansDevanagari-subset.ttf");
 const THAI: &[u8] = include_bytes!("../fonts/NotoSansThai-subset.ttf");
+/// DejaVu Sans cut to A, V, T and space, with one GPOS kerning feature that
+/// pairs the space with A (see `tests/fonts/LICENSE-SpaceKernTest.txt`).
+const SPACE_KERN: &[u8] = include_bytes!("../fonts/SpaceKernTest.ttf");
 const CJK: &[u8] = include_bytes!("../fonts/DroidSansFallback-subset.ttf");
 
 fn golden(name: &str) -> std::path::PathBuf {
@@ -363,4 +366,26 @@ fn golden_arabic_menu() {
     }
     ui.render();
     assert_golden(ui.canvas(), golden("arabic_menu"));
+}
+
+/// English words are shaped one by one and cached only in fonts whose
+/// lookups never see the space; in a font that kerns the space against A,
+/// text is shaped whole, so the pair still applies — laid out twice (the
+/// second time any word cache would answer), and matching HarfBuzz 6.0.0
+/// (`hb-shape SpaceKernTest.ttf`).
+#[test]
+fn a_font_that_kerns_the_space_is_shaped_whole() {
+    let mut ts = TextSystem::without_fonts();
+    let font = ts.add_font(SPACE_KERN).expect("the test font loads");
+    for _ in 0..2 {
+        // HarfBuzz: "T A" = [3=0+1251|1=1+251|2=2+1401], "AV A" with A-V -80.
+        assert_eq!(
+            shaped(&ts, font, "T A", 100.0, 2048.0),
+            [(3, 0, 1251.0), (1, 1, 251.0), (2, 2, 1401.0)]
+        );
+        assert_eq!(
+            shaped(&ts, font, "T T", 100.0, 2048.0),
+            [(3, 0, 1251.0), (1, 1, 651.0), (3, 2, 1251.0)]
+        );
+    }
 }

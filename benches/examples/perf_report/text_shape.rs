@@ -3,6 +3,12 @@
 //! before shaping — one glyph per character from the cmap, fontdue's
 //! metrics and `kern` pairs, greedy wrapping at spaces — on the same
 //! strings, font and width, interleaved.
+//!
+//! `text_shaped_vs_unshaped_layout` relays out a menu's strings, whose
+//! words the text system has shaped before (its word cache answers, as in a
+//! running game); `_new_words` gives every word of every layout a suffix
+//! never seen before, so each word is shaped by harfrust (the cache's miss
+//! path, as for a score counter's first values).
 
 use std::hint::black_box;
 
@@ -86,6 +92,7 @@ pub fn run() {
             },
         ],
     );
+    let fresh = new_words(&ts, &style, &font);
     println!(
         "text_shape_us_per_100_glyphs: {:.2}",
         rounds.median(0) * 1e6 * 100.0 / glyphs as f64
@@ -97,4 +104,61 @@ pub fn run() {
     rounds
         .ratio(0, 1)
         .print("text_shaped_vs_unshaped_layout", 2);
+    fresh
+        .ratio(0, 1)
+        .print("text_shaped_vs_unshaped_layout_new_words", 2);
+}
+
+/// The texts with every word made new: a three-letter suffix from a counter
+/// that never repeats within the run (17,576 values). Each call of a
+/// contender (the warm-up, and both runs of every turn) takes the next
+/// sets, so the word cache never answers. Returns the rounds: shaped, then
+/// unshaped.
+fn new_words(ts: &TextSystem, style: &TextStyle, font: &fontdue::Font) -> diegetic_benches::Rounds {
+    let calls = 2 * ROUNDS + 4;
+    let sets: Vec<[String; 8]> = (1..=calls * REPEAT)
+        .map(|n| {
+            let suffix: String = [n / 676, n / 26, n]
+                .iter()
+                .map(|&v| char::from(b'a' + u8::try_from(v % 26).unwrap_or(0)))
+                .collect();
+            TEXTS.map(|t| {
+                t.split(' ')
+                    .map(|w| format!("{w}{suffix}"))
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            })
+        })
+        .collect();
+    let (mut shaped_call, mut unshaped_call) = (0usize, 0usize);
+    let batch = |call: &mut usize| {
+        let at = (*call % calls) * REPEAT;
+        *call += 1;
+        &sets[at..at + REPEAT]
+    };
+    interleaved(
+        ROUNDS,
+        &mut [
+            &mut |_| {
+                let batch = batch(&mut shaped_call);
+                time(|| {
+                    for set in batch {
+                        for t in set {
+                            black_box(ts.layout(black_box(t), style, WIDTH));
+                        }
+                    }
+                }) / REPEAT as f64
+            },
+            &mut |_| {
+                let batch = batch(&mut unshaped_call);
+                time(|| {
+                    for set in batch {
+                        for t in set {
+                            black_box(unshaped_layout(font, black_box(t), PX, WIDTH));
+                        }
+                    }
+                }) / REPEAT as f64
+            },
+        ],
+    )
 }

@@ -20,7 +20,9 @@ pub mod layout;
 pub mod on_path;
 mod outline;
 pub(crate) mod shape;
+mod space_context;
 mod style;
+mod word_cache;
 
 use std::fmt;
 use std::sync::{Arc, OnceLock};
@@ -90,7 +92,11 @@ pub struct TextSystem {
     font_data: Vec<FontData>,
     /// Fonts tried, in order, for characters the style's font lacks.
     fallbacks: Vec<FontId>,
+    /// Per font (same index as `fonts`): no layout lookup sees its space
+    /// glyph, so its ASCII words may be shaped and cached one by one.
+    inert_space: Vec<bool>,
     plans: shape::PlanCache,
+    words: word_cache::WordCache,
     cache: GlyphCache,
     outlines: OutlineCache,
     #[cfg(feature = "default-font")]
@@ -141,7 +147,9 @@ impl TextSystem {
             shapers: Vec::new(),
             font_data: Vec::new(),
             fallbacks: Vec::new(),
+            inert_space: Vec::new(),
             plans: shape::PlanCache::default(),
+            words: word_cache::WordCache::default(),
             cache: GlyphCache::default(),
             outlines: OutlineCache::default(),
             #[cfg(feature = "default-font")]
@@ -182,6 +190,7 @@ impl TextSystem {
         self.fonts.push(font.raster);
         self.shapers.push(font.shaper);
         self.font_data.push(font.data);
+        self.inert_space.push(font.inert_space);
         id
     }
 
@@ -233,6 +242,7 @@ impl TextSystem {
                     id: f,
                     raster,
                     shaper,
+                    inert_space: self.inert_space.get(i).copied().unwrap_or(false),
                 });
             }
         }
@@ -240,7 +250,7 @@ impl TextSystem {
     }
 
     pub(crate) fn shape(&self, text: &str, style: &TextStyle) -> Option<ShapedText> {
-        shape::Shaper::new(&self.plans).shape(
+        shape::Shaper::new(&self.plans, Some(&self.words)).shape(
             &self.chain(style.font),
             text,
             style.effective_size(),
@@ -288,7 +298,7 @@ impl TextSystem {
         options: &PathTextOptions,
     ) -> PathTextLayout {
         let mut outlines = Vec::new();
-        let Some(shaped) = shape::Shaper::new(&self.plans).shape(
+        let Some(shaped) = shape::Shaper::new(&self.plans, Some(&self.words)).shape(
             &self.chain(style.font),
             text,
             style.effective_size(),
@@ -450,6 +460,8 @@ struct Parsed {
     raster: Arc<fontdue::Font>,
     shaper: harfrust::Font,
     data: FontData,
+    /// See [`TextSystem::inert_space`].
+    inert_space: bool,
 }
 
 /// Parses font bytes. fontdue parses untrusted tables; a malformed font must
@@ -539,9 +551,12 @@ fn parse_font(data: FontData) -> Result<Parsed, FontError> {
         .ok()
         .flatten()
         .ok_or(FontError::Invalid("the shaper rejected the font"))?;
+    let space = harfrust::ShaperFont::new(&shaper).nominal_glyph(u32::from(' '));
+    let inert_space = space.is_some_and(|g| space_context::space_is_inert(bytes, g.to_u32()));
     Ok(Parsed {
         raster: Arc::new(font),
         shaper,
         data,
+        inert_space,
     })
 }

@@ -17,6 +17,8 @@ use std::ops::Range;
 
 use smallvec::SmallVec;
 
+use super::word_cache::{CachedGlyph, WordCache, WordKey};
+
 use super::FontId;
 
 /// What a shaped glyph is, for line breaking and drawing.
@@ -103,6 +105,9 @@ pub(crate) struct ChainFont<'a> {
     pub id: FontId,
     pub raster: &'a fontdue::Font,
     pub shaper: &'a harfrust::Font,
+    /// No lookup of the font sees the space glyph (`space_context`): its
+    /// ASCII runs may be shaped word by word.
+    pub inert_space: bool,
 }
 
 /// The ellipsis of one font at one size: "…", or "..." when the font lacks
@@ -200,11 +205,25 @@ fn needs_bidi(text: &str) -> bool {
     })
 }
 
-/// Characters that take their neighbour's script and font: marks, joiners,
-/// variation selectors (script Inherited), and Common ones (spaces,
-/// punctuation, digits) when the current font has them.
-fn script_of(c: char) -> Option<harfrust::Script> {
-    let s = harfrust::unicode::script(u32::from(c));
+/// The Unicode script of `c`; ASCII without the table (letters are Latin,
+/// the rest Common, as Scripts.txt says).
+fn char_script(c: char) -> harfrust::Script {
+    if c.is_ascii() {
+        if c.is_ascii_alphabetic() {
+            harfrust::Script::LATIN
+        } else {
+            harfrust::Script::COMMON
+        }
+    } else {
+        harfrust::unicode::script(u32::from(c))
+    }
+}
+
+/// The script a run takes from a character of script `s`: none for those
+/// that take their neighbour's script and font — marks, joiners, variation
+/// selectors (script Inherited), and Common ones (spaces, punctuation,
+/// digits) when the current font has them.
+fn script_of_class(s: harfrust::Script) -> Option<harfrust::Script> {
     (s != harfrust::Script::COMMON
         && s != harfrust::Script::INHERITED
         && s != harfrust::Script::UNKNOWN)
@@ -277,6 +296,12 @@ impl PlanCache {
 pub(crate) struct Shaper<'p> {
     buffer: harfrust::Buffer,
     plans: &'p PlanCache,
+    /// Where words are cached; `None` shapes every run whole.
+    words: Option<&'p WordCache>,
+    /// The glyphs of the piece being shaped (reused).
+    piece: Vec<CachedGlyph>,
+    /// One word's glyphs on their way into the cache (reused).
+    word_glyphs: Vec<CachedGlyph>,
 }
 
 impl std::fmt::Debug for Shaper<'_> {
@@ -304,8 +329,9 @@ fn itemize(para: &str, levels: &[u8], chain: &[ChainFont<'_>], runs: &mut Vec<Ru
     };
     for (i, c) in para.char_indices() {
         let level = levels.get(i).copied().unwrap_or(0);
-        let script = script_of(c);
-        let follows = harfrust::unicode::script(u32::from(c)) == harfrust::Script::INHERITED
+        let class = char_script(c);
+        let script = script_of_class(class);
+        let follows = class == harfrust::Script::INHERITED
             || matches!(c, '\u{200c}' | '\u{200d}' | '\u{fe00}'..='\u{fe0f}');
         if let Some(run) = runs.last_mut().filter(|r| r.level == level) {
             let same_script = match (script, run.script) {
@@ -334,11 +360,15 @@ fn itemize(para: &str, levels: &[u8], chain: &[ChainFont<'_>], runs: &mut Vec<Ru
 }
 
 impl<'p> Shaper<'p> {
-    /// A shaper drawing its plans from `plans`.
-    pub(crate) fn new(plans: &'p PlanCache) -> Self {
+    /// A shaper drawing its plans from `plans` and its words from `words`
+    /// (`None`: no word cache).
+    pub(crate) fn new(plans: &'p PlanCache, words: Option<&'p WordCache>) -> Self {
         Self {
             buffer: harfrust::Buffer::new(),
             plans,
+            words,
+            piece: Vec::new(),
+            word_glyphs: Vec::new(),
         }
     }
 
@@ -410,7 +440,9 @@ impl<'p> Shaper<'p> {
         })
     }
 
-    /// Shapes one run and appends its glyphs in logical order.
+    /// Shapes one run and appends its glyphs in logical order: word by word
+    /// through the word cache when the run qualifies (see `word_cache`),
+    /// else whole.
     #[expect(
         clippy::too_many_arguments,
         reason = "one run's inputs, called from one place"
@@ -431,17 +463,104 @@ impl<'p> Shaper<'p> {
         let Some(run_text) = para.get(run.bytes.clone()) else {
             return;
         };
+        let rtl = run.level % 2 == 1;
+        let run_base = para_start + run.bytes.start;
+        let mut emit = |piece: &[CachedGlyph], offset: usize| {
+            for c in piece {
+                let mut g = c.glyph;
+                let local = offset + c.local as usize;
+                g.byte = u32::try_from(run_base + local).unwrap_or(u32::MAX);
+                g.font = cf.id;
+                g.level = run.level;
+                glyphs.push(g);
+                if let Some(o) = outlines.as_deref_mut() {
+                    o.push(c.outline);
+                }
+            }
+        };
+        let mut piece = std::mem::take(&mut self.piece);
+        let cached = self.words.filter(|_| {
+            cf.inert_space && !rtl && run_text.bytes().all(|b| (0x20..0x7f).contains(&b))
+        });
+        if let Some(words) = cached {
+            let key = WordKey {
+                font: cf.id,
+                script: run.script,
+                px_bits: px.to_bits(),
+            };
+            let mut words = words.lock();
+            let mut hits: SmallVec<[(usize, &[CachedGlyph]); 16]> = SmallVec::new();
+            let all_hit = words_and_spaces(run_text).all(|(offset, word)| {
+                words.get(key, word).is_some_and(|g| {
+                    hits.push((offset, g));
+                    true
+                })
+            });
+            if all_hit {
+                for (offset, glyphs) in hits {
+                    emit(glyphs, offset);
+                }
+            } else {
+                drop(hits);
+                // Shaped whole once (the same glyphs as word by word, and
+                // one harfrust call), then kept word by word.
+                piece.clear();
+                self.shape_piece(cf, run_text, run.script, false, px, &mut piece);
+                emit(&piece, 0);
+                let mut word_glyphs = std::mem::take(&mut self.word_glyphs);
+                let mut i = 0;
+                for (offset, word) in words_and_spaces(run_text) {
+                    let end = offset + word.len();
+                    let n = piece[i..]
+                        .iter()
+                        .take_while(|g| (g.local as usize) < end)
+                        .count();
+                    if words.get(key, word).is_none() {
+                        word_glyphs.clear();
+                        word_glyphs.extend(piece[i..i + n].iter().map(|g| {
+                            CachedGlyph {
+                                local: g
+                                    .local
+                                    .saturating_sub(u32::try_from(offset).unwrap_or(u32::MAX)),
+                                ..*g
+                            }
+                        }));
+                        words.insert(key, word, &word_glyphs);
+                    }
+                    i += n;
+                }
+                self.word_glyphs = word_glyphs;
+            }
+        } else {
+            piece.clear();
+            self.shape_piece(cf, run_text, run.script, rtl, px, &mut piece);
+            emit(&piece, 0);
+        }
+        self.piece = piece;
+    }
+
+    /// Shapes `text` (one run's text or one word of it) with `cf` and
+    /// appends its glyphs to `out` in logical order, bytes local to `text`.
+    fn shape_piece(
+        &mut self,
+        cf: &ChainFont<'_>,
+        text: &str,
+        script: Option<harfrust::Script>,
+        rtl: bool,
+        px: f32,
+        out: &mut Vec<CachedGlyph>,
+    ) {
+        let start = out.len();
         let buffer = &mut self.buffer;
         buffer.clear();
-        buffer.push_str(run_text);
-        let rtl = run.level % 2 == 1;
+        buffer.push_str(text);
         buffer.set_direction(if rtl {
             harfrust::Direction::RightToLeft
         } else {
             harfrust::Direction::LeftToRight
         });
-        if run.script.is_some() {
-            buffer.set_script(run.script);
+        if script.is_some() {
+            buffer.set_script(script);
         }
         buffer.guess_segment_properties();
         let plan = self.plans.get(cf, buffer.direction(), buffer.script());
@@ -457,31 +576,21 @@ impl<'p> Shaper<'p> {
         )
         .ok()
         .map(|()| &*buffer);
-        let start = glyphs.len();
-        let run_base = para_start + run.bytes.start;
-        // Every glyph of the run: its source byte (`local` to the run),
-        // font, kind and level, and its outline box when asked for.
-        let push = |glyphs: &mut Vec<ShapedGlyph>,
-                    outlines: Option<&mut Vec<OutlineBox>>,
-                    mut g: ShapedGlyph,
-                    outline: OutlineBox,
-                    local: usize,
-                    kind: GlyphKind| {
-            g.byte = u32::try_from(run_base + local).unwrap_or(u32::MAX);
-            g.font = cf.id;
-            g.kind = kind;
-            g.level = run.level;
-            glyphs.push(g);
-            if let Some(o) = outlines {
-                o.push(outline);
-            }
-        };
+        let mut push =
+            |mut glyph: ShapedGlyph, outline: OutlineBox, local: usize, kind: GlyphKind| {
+                glyph.kind = kind;
+                out.push(CachedGlyph {
+                    local: u32::try_from(local).unwrap_or(u32::MAX),
+                    glyph,
+                    outline,
+                });
+            };
         match shaped {
             Some(b) => {
                 let space = cf.raster.lookup_glyph_index(' ');
                 for (info, pos) in b.glyph_infos().iter().zip(b.glyph_positions()) {
                     let local = info.cluster as usize;
-                    let ch = run_text.get(local..).and_then(|s| s.chars().next());
+                    let ch = text.get(local..).and_then(|s| s.chars().next());
                     let (index, kind) = match ch {
                         Some(' ' | '\t') => (space, GlyphKind::Space),
                         // Other control characters have no glyph and no advance.
@@ -507,30 +616,43 @@ impl<'p> Shaper<'p> {
                         .top
                         .saturating_add(crate::render::irect::to_i32(dy.round()));
                     let outline = (outline.0 + dx, outline.1 + dy, outline.2, outline.3);
-                    push(glyphs, outlines.as_deref_mut(), g, outline, local, kind);
+                    push(g, outline, local, kind);
                 }
             }
             None => {
-                for (i, c) in run_text.char_indices() {
+                for (i, c) in text.char_indices() {
                     let (index, kind) = match c {
                         ' ' | '\t' => (cf.raster.lookup_glyph_index(' '), GlyphKind::Space),
                         c if c.is_control() => continue,
                         c => (cf.raster.lookup_glyph_index(c), GlyphKind::Ink),
                     };
                     let (g, outline) = glyph_for(cf.raster, index, px);
-                    push(glyphs, outlines.as_deref_mut(), g, outline, i, kind);
+                    push(g, outline, i, kind);
                 }
             }
         }
         // harfrust gives a right-to-left run in visual order: keep logical.
         if rtl && shaped.is_some() {
-            glyphs[start..].reverse();
-            if let Some(o) = outlines {
-                let n = o.len();
-                o[n - (glyphs.len() - start)..].reverse();
-            }
+            out[start..].reverse();
         }
     }
+}
+
+/// The words of `text` (maximal runs without a space) and each of its
+/// spaces on its own, with their byte offsets, in order.
+fn words_and_spaces(text: &str) -> impl Iterator<Item = (usize, &str)> {
+    let mut at = 0;
+    std::iter::from_fn(move || {
+        let rest = text.get(at..).filter(|r| !r.is_empty())?;
+        let len = if rest.starts_with(' ') {
+            1
+        } else {
+            rest.find(' ').unwrap_or(rest.len())
+        };
+        let piece = (at, rest.get(..len)?);
+        at += len;
+        Some(piece)
+    })
 }
 
 /// Sets `break_before` on the glyphs of one paragraph (logical order; bytes
@@ -562,5 +684,110 @@ fn mark_breaks(para: &str, para_start: usize, glyphs: &mut [ShapedGlyph]) {
             && (allowed.binary_search(&b).is_ok() || (complex && ch.is_some_and(complex_context)));
         prev_space = g.kind == GlyphKind::Space;
         prev_byte = g.byte;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::word_cache::WordCache;
+    use super::super::{FontId, TextSystem};
+    use super::{PlanCache, Shaper, TextDirection, char_script, words_and_spaces};
+    use proptest::prelude::*;
+
+    /// Words where DejaVu's GSUB / GPOS act (ligatures, kerning, digits and
+    /// punctuation of class Common) plus any printable ASCII.
+    fn ascii_text() -> impl Strategy<Value = String> {
+        let word = prop_oneof![
+            Just("office".to_owned()),
+            Just("affinity".to_owned()),
+            Just("AVAWAY".to_owned()),
+            Just("To".to_owned()),
+            Just("LT".to_owned()),
+            Just("1920".to_owned()),
+            Just("--".to_owned()),
+            Just("f".to_owned()),
+            "[ -~]{1,8}",
+        ];
+        prop::collection::vec((word, 0usize..3), 1..10).prop_map(|parts| {
+            let mut text = String::new();
+            for (w, spaces) in parts {
+                text.push_str(&w);
+                text.push_str(&" "[..spaces.min(1)]);
+                if spaces == 2 {
+                    text.push_str("  ");
+                }
+            }
+            text
+        })
+    }
+
+    proptest! {
+        /// Shaped word by word through the cache (cold, then warm) is the
+        /// same, glyph for glyph and bit for bit, as each run shaped whole.
+        #[test]
+        fn word_cache_shapes_like_whole_runs(text in ascii_text(), px in 1.0f32..60.0) {
+            let ts = TextSystem::new();
+            let chain = ts.chain(FontId::DEFAULT);
+            prop_assert!(chain[0].inert_space, "DejaVu Sans qualifies for the word cache");
+            let plans = PlanCache::default();
+            let words = WordCache::default();
+            let mut outlines = (Vec::new(), Vec::new(), Vec::new());
+            let whole = Shaper::new(&plans, None)
+                .shape(&chain, &text, px, TextDirection::Auto, Some(&mut outlines.0));
+            let cold = Shaper::new(&plans, Some(&words))
+                .shape(&chain, &text, px, TextDirection::Auto, Some(&mut outlines.1));
+            let warm = Shaper::new(&plans, Some(&words))
+                .shape(&chain, &text, px, TextDirection::Auto, Some(&mut outlines.2));
+            prop_assert!(words.lock().glyph_count() > 0, "the cache was used");
+            let whole = format!("{whole:?}");
+            prop_assert_eq!(&whole, &format!("{cold:?}"));
+            prop_assert_eq!(&whole, &format!("{warm:?}"));
+            prop_assert_eq!(format!("{:?}", outlines.0), format!("{:?}", outlines.1));
+            prop_assert_eq!(format!("{:?}", outlines.0), format!("{:?}", outlines.2));
+            // The same words in another order: every one answered by the
+            // cache, from where it was kept.
+            let mut parts: Vec<&str> = text.split(' ').collect();
+            parts.reverse();
+            let other = parts.join(" ");
+            let mut o = (Vec::new(), Vec::new());
+            let whole = Shaper::new(&plans, None)
+                .shape(&chain, &other, px, TextDirection::Auto, Some(&mut o.0));
+            let cached = Shaper::new(&plans, Some(&words))
+                .shape(&chain, &other, px, TextDirection::Auto, Some(&mut o.1));
+            prop_assert_eq!(format!("{whole:?}"), format!("{cached:?}"));
+            prop_assert_eq!(format!("{:?}", o.0), format!("{:?}", o.1));
+        }
+    }
+
+    #[test]
+    fn ascii_scripts_match_the_table() {
+        for c in (0u8..128).map(char::from) {
+            assert_eq!(
+                char_script(c),
+                harfrust::unicode::script(u32::from(c)),
+                "{c:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn words_and_spaces_split_at_every_space() {
+        let parts: Vec<_> = words_and_spaces("  New game  now ").collect();
+        assert_eq!(
+            parts,
+            [
+                (0, " "),
+                (1, " "),
+                (2, "New"),
+                (5, " "),
+                (6, "game"),
+                (10, " "),
+                (11, " "),
+                (12, "now"),
+                (15, " ")
+            ]
+        );
+        assert_eq!(words_and_spaces("").count(), 0);
+        assert_eq!(words_and_spaces("one").collect::<Vec<_>>(), [(0, "one")]);
     }
 }
