@@ -27,8 +27,8 @@ use super::UiCore;
 use super::compose::{PaintSlot, paint_bounds_of};
 use crate::input::state::UiState;
 use crate::render::{
-    Canvas, Color, DirtyRegion, MaskScratch, PaintScratch, Painter, PixelRect, TextSystem,
-    canvas_pixel_size,
+    Canvas, Color, DirtyRegion, MaskScratch, PaintScratch, Painter, PixelRect, TexelMove,
+    TextSystem, canvas_pixel_size,
 };
 use crate::tree::Tree;
 use crate::tree::WidgetId;
@@ -55,6 +55,9 @@ pub(crate) struct Gfx {
     pub repaint: Vec<PixelRect>,
     /// Texels the last render repainted (the scroll copy not counted).
     pub repainted: u64,
+    /// What the last render moved (a scroll by copy); `repaint` then holds
+    /// what it repainted.
+    pub last_move: Option<TexelMove>,
 }
 
 /// Most rects a render after a scroll by copy repaints one by one; past it
@@ -74,6 +77,7 @@ impl Gfx {
             limits: crate::render::CacheLimits::DEFAULT,
             repaint: Vec::new(),
             repainted: 0,
+            last_move: None,
         }
     }
 }
@@ -152,9 +156,11 @@ impl UiCore {
         if needs_paint {
             self.tree.clear_paint_requests();
         }
+        self.gfx.last_move = moved.filter(|m| !m.dst.is_empty());
         if let Some(moved) = moved {
-            // The host uploads what moved as well as what was repainted.
-            self.gfx.dirty.add_pixel_rect(moved);
+            // The host uploads what moved as well as what was repainted
+            // (or makes the move itself: `Damage::moved`).
+            self.gfx.dirty.add_pixel_rect(moved.dst);
             for i in 0..self.gfx.repaint.len() {
                 let r = self.gfx.repaint[i];
                 self.gfx.dirty.add_pixel_rect(r);
@@ -170,7 +176,7 @@ impl UiCore {
     /// `s.outer`. Returns the texels the copy wrote, or `None` when the
     /// repaint list would grow too long (then `gfx.dirty` holds the damage
     /// and `s.outer` instead, and nothing moved).
-    fn move_scrolled(&mut self, s: super::compose::PendingShift) -> Option<PixelRect> {
+    fn move_scrolled(&mut self, s: super::compose::PendingShift) -> Option<TexelMove> {
         let (dx, dy) = s.delta;
         let gfx = &mut self.gfx;
         gfx.repaint.clear();
@@ -195,7 +201,12 @@ impl UiCore {
             gfx.dirty.add_pixel_rect(s.outer);
             return None;
         }
-        Some(gfx.canvas.move_pixels(s.inner, dx, dy))
+        let dst = gfx.canvas.move_pixels(s.inner, dx, dy);
+        Some(TexelMove {
+            dst,
+            src_x: dst.x.saturating_add_signed(dx),
+            src_y: dst.y.saturating_add_signed(dy),
+        })
     }
 
     /// The work of [`Ui::render_full_into`](crate::Ui::render_full_into).

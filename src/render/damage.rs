@@ -260,3 +260,28 @@ impl DirtyRegion {
             .fold(PixelRect::default(), |a, r| a.union(r))
     }
 }
+
+/// Texels a render moved inside the canvas (a scroll by copy, see
+/// [`Widget::scrolls_by_copy`](crate::Widget::scrolls_by_copy)): each texel
+/// of `dst` took the value the texel `(src_x, src_y)` texels further on had
+/// before (`dst` shifted to `(src_x, src_y)` is the source, inside the
+/// canvas; the two may overlap). A host whose texture still holds the
+/// previous frame can make the same move on the GPU (copy through a scratch
+/// texture where they overlap) and then upload only
+/// [`Damage::repainted`](crate::render::Damage::repainted).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TexelMove {
+    /// Where the moved texels are now, texels.
+    pub dst: PixelRect,
+    /// Left column of where they were, texels.
+    pub src_x: u32,
+    /// Top row of where they were, texels.
+    pub src_y: u32,
+}
+
+impl TexelMove {
+    /// Where the moved texels were, texels (same size as `dst`).
+    pub fn src(&self) -> PixelRect {
+        PixelRect::new(self.src_x, self.src_y, self.dst.width, self.dst.height)
+    }
+}

@@ -2,7 +2,7 @@
 //! ready for a partial texture upload.
 
 use super::canvas::Canvas;
-use super::damage::PixelRect;
+use super::damage::{PixelRect, TexelMove};
 use super::upload::{self, StridedRect};
 
 /// The result of a render ([`Panel::render`](crate::Panel::render),
@@ -16,11 +16,38 @@ use super::upload::{self, StridedRect};
 pub struct Damage<'a> {
     canvas: &'a Canvas,
     rects: &'a [PixelRect],
+    moved: Option<TexelMove>,
+    repainted: &'a [PixelRect],
 }
 
 impl<'a> Damage<'a> {
-    pub(crate) fn new(canvas: &'a Canvas, rects: &'a [PixelRect]) -> Self {
-        Damage { canvas, rects }
+    pub(crate) fn new(
+        canvas: &'a Canvas,
+        rects: &'a [PixelRect],
+        moved: Option<TexelMove>,
+        repainted: &'a [PixelRect],
+    ) -> Self {
+        Damage {
+            canvas,
+            rects,
+            moved,
+            repainted,
+        }
+    }
+
+    /// The texels this render moved inside the canvas (a scroll by copy),
+    /// if any. [`Damage::rects`] covers them too; a host that makes the move
+    /// in its texture first needs to upload only [`Damage::repainted`].
+    pub fn moved(&self) -> Option<TexelMove> {
+        self.moved
+    }
+
+    /// What changed other than by [`Damage::moved`], texels (inside the
+    /// canvas; rects may overlap). With no move it is [`Damage::rects`].
+    /// Texture = previous frame, then the move, then these rects from the
+    /// canvas = the canvas.
+    pub fn repainted(&self) -> &'a [PixelRect] {
+        self.repainted
     }
 
     /// The repainted rects, texels.

@@ -120,7 +120,13 @@ impl Ui {
     /// canvas, for a host that uploads them (see [`Damage`]).
     pub fn render_damage(&mut self) -> Damage<'_> {
         self.render();
-        Damage::new(&self.core.gfx.canvas, self.core.gfx.dirty.rects())
+        let gfx = &self.core.gfx;
+        let repainted = if gfx.last_move.is_some() {
+            &gfx.repaint[..]
+        } else {
+            gfx.dirty.rects()
+        };
+        Damage::new(&gfx.canvas, gfx.dirty.rects(), gfx.last_move, repainted)
     }
 
     /// Paints the current state from scratch into `target` (resized to the

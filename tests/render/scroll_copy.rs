@@ -160,3 +160,86 @@ fn two_axis_and_nested_views_stay_exact() {
     ui.render();
     assert_matches_full_repaint(&mut ui, "inner and outer in one frame");
 }
+
+/// A texture updated the way a GPU host does it: the move from
+/// `Damage::moved`, made on the previous frame's texels, then the
+/// `Damage::repainted` rects copied from the canvas.
+fn apply_move_then_repainted(texture: &mut [u8], ui: &mut Ui) -> (bool, u64) {
+    let damage = ui.render_damage();
+    let canvas = damage.canvas();
+    let stride = canvas.stride();
+    let moved = damage.moved();
+    if let Some(m) = moved {
+        let row = m.dst.width as usize * 4;
+        let rows: Vec<Vec<u8>> = (0..m.dst.height as usize)
+            .map(|y| {
+                let at = (m.src_y as usize + y) * stride + m.src_x as usize * 4;
+                texture[at..at + row].to_vec()
+            })
+            .collect();
+        for (y, r) in rows.iter().enumerate() {
+            let at = (m.dst.y as usize + y) * stride + m.dst.x as usize * 4;
+            texture[at..at + row].copy_from_slice(r);
+        }
+    }
+    let mut uploaded = 0;
+    for r in damage.repainted() {
+        uploaded += r.area();
+        for y in r.y as usize..(r.y + r.height) as usize {
+            let at = y * stride + r.x as usize * 4;
+            let len = r.width as usize * 4;
+            texture[at..at + len].copy_from_slice(&canvas.pixels()[at..at + len]);
+        }
+    }
+    (moved.is_some(), uploaded)
+}
+
+#[test]
+fn a_host_that_makes_the_move_uploads_only_the_strip() {
+    let mut ui = list_ui();
+    let mut texture = ui.canvas().pixels().to_vec();
+    ui.pointer_event(
+        PointerId::MOUSE,
+        PointerInput::Scroll(Vec2::new(0.0, 10.0)),
+        Vec2::new(W as f32 / 2.0, H as f32 / 2.0),
+    );
+    let (moved, uploaded) = apply_move_then_repainted(&mut texture, &mut ui);
+    assert!(moved, "a whole-texel scroll is reported as a move");
+    assert!(
+        texture == ui.canvas().pixels(),
+        "move + repainted = the canvas"
+    );
+    let canvas = u64::from(W * H);
+    assert!(
+        uploaded < canvas / 8,
+        "only the strip and the scrollbar are uploaded ({uploaded} of {canvas})"
+    );
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig {
+        cases: 48,
+        failure_persistence: Some(Box::new(
+            proptest::test_runner::FileFailurePersistence::WithSource("proptest-regressions"),
+        )),
+        ..proptest::prelude::ProptestConfig::default()
+    })]
+    /// Any sequence of scrolls (whole, fractional, larger than the view,
+    /// both ways): the previous frame's texture, moved as `Damage::moved`
+    /// says and given the `Damage::repainted` rects, is the canvas.
+    #[test]
+    fn move_then_repainted_rebuilds_the_canvas(steps in proptest::collection::vec(-400.0f32..400.0, 1..8)) {
+        let mut ui = list_ui();
+        let mut texture = ui.canvas().pixels().to_vec();
+        for (n, dy) in steps.into_iter().enumerate() {
+            let dy = if n % 3 == 0 { dy.round() } else { dy };
+            ui.pointer_event(
+                PointerId::MOUSE,
+                PointerInput::Scroll(Vec2::new(0.0, dy)),
+                Vec2::new(W as f32 / 2.0, H as f32 / 2.0),
+            );
+            apply_move_then_repainted(&mut texture, &mut ui);
+            proptest::prop_assert!(texture == ui.canvas().pixels(), "after step {} ({})", n, dy);
+        }
+    }
+}

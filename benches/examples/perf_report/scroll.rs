@@ -64,6 +64,17 @@ fn measure(buttons: bool, suffix: &str) {
     }
     let uploaded = scroll(&mut ui, STEP);
     let repainted = ui.repainted_texels();
+    // What a host that makes `Damage::moved` on the GPU uploads: the
+    // repainted rects only (same step once more, the other way).
+    let centre = Vec2::splat(SIDE as f32 / 2.0);
+    ui.pointer_event(
+        PointerId::MOUSE,
+        PointerInput::Scroll(Vec2::new(0.0, -STEP)),
+        centre,
+    );
+    let damage = ui.render_damage();
+    let moved = damage.moved().is_some();
+    let after_move: u64 = damage.repainted().iter().map(PixelRect::area).sum();
     println!(
         "scroll_repaint_pixel_fraction{suffix}: {:.4}",
         repainted as f64 / canvas
@@ -71,6 +82,11 @@ fn measure(buttons: bool, suffix: &str) {
     println!(
         "scroll_upload_pixel_fraction{suffix}: {:.4}",
         uploaded as f64 / canvas
+    );
+    println!(
+        "scroll_upload_after_gpu_move_pixel_fraction{suffix}: {:.4}{}",
+        after_move as f64 / canvas,
+        if moved { "" } else { " (no move reported)" }
     );
 
     let ui = RefCell::new(ui);

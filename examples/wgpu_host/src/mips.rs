@@ -5,6 +5,7 @@
 
 use diegetic::PixelRect;
 use diegetic::render::mips::{mip_level_count, mip_rect, mip_size};
+use diegetic::render::{Damage, TexelMove};
 
 use crate::HostError;
 use crate::block_on::block_on;
@@ -23,6 +24,9 @@ pub struct MipUpdate {
     pub uploaded_bytes: u64,
     /// Texels recomputed over the levels below level 0.
     pub regenerated_texels: u64,
+    /// Texels of level 0 moved on the GPU ([`Damage::moved`]) instead of
+    /// uploaded.
+    pub moved_texels: u64,
 }
 
 /// A `width × height` UI texture with its mip chain on a wgpu device: bind
@@ -40,6 +44,9 @@ pub struct GpuMipTexture {
     sources: Vec<wgpu::BindGroup>,
     width: u32,
     height: u32,
+    /// Level 0's size, made on the first move: moved texels pass through it
+    /// (a copy within one texture may not overlap itself).
+    scratch: Option<wgpu::Texture>,
 }
 
 impl GpuMipTexture {
@@ -118,6 +125,7 @@ impl GpuMipTexture {
             sources,
             width,
             height,
+            scratch: None,
         })
     }
 
@@ -138,9 +146,95 @@ impl GpuMipTexture {
     pub fn update(&mut self, canvas: &[u8], damage: &[PixelRect]) -> Result<MipUpdate, HostError> {
         let (w, h) = (self.width, self.height);
         let uploaded_bytes = upload_rects(&self.queue, &self.texture, canvas, w, h, damage)?;
+        let regenerated_texels = self.regenerate(damage);
+        Ok(MipUpdate {
+            uploaded_bytes,
+            regenerated_texels,
+            moved_texels: 0,
+        })
+    }
+
+    /// [`update`](Self::update) from a render's [`Damage`]: when the render
+    /// moved texels (a scroll by copy), the texture makes the same move on
+    /// the GPU and only [`Damage::repainted`] is uploaded (a scrolled list
+    /// sends its new strip, not the whole view); the mips are regenerated
+    /// over everything that changed.
+    pub fn update_damage(&mut self, damage: &Damage<'_>) -> Result<MipUpdate, HostError> {
+        let canvas = damage.canvas().pixels();
+        let Some(moved) = damage.moved().filter(|m| self.fits(m)) else {
+            return self.update(canvas, damage.rects());
+        };
+        let (w, h) = (self.width, self.height);
+        if canvas.len() != w as usize * 4 * h as usize {
+            return Err(HostError::CanvasSize {
+                expected: w as usize * 4 * h as usize,
+                actual: canvas.len(),
+            });
+        }
+        let scratch = self.scratch.get_or_insert_with(|| {
+            self.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("ui texture move scratch"),
+                size: extent(w, h),
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: MIP_FORMAT,
+                usage: wgpu::TextureUsages::COPY_SRC | wgpu::TextureUsages::COPY_DST,
+                view_formats: &[],
+            })
+        });
+        fn at(texture: &wgpu::Texture, x: u32, y: u32) -> wgpu::TexelCopyTextureInfo<'_> {
+            wgpu::TexelCopyTextureInfo {
+                texture,
+                mip_level: 0,
+                origin: wgpu::Origin3d { x, y, z: 0 },
+                aspect: wgpu::TextureAspect::All,
+            }
+        }
+        let size = extent(moved.dst.width, moved.dst.height);
+        let mut encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("ui texture move"),
+            });
+        encoder.copy_texture_to_texture(
+            at(&self.texture, moved.src_x, moved.src_y),
+            at(scratch, 0, 0),
+            size,
+        );
+        encoder.copy_texture_to_texture(
+            at(scratch, 0, 0),
+            at(&self.texture, moved.dst.x, moved.dst.y),
+            size,
+        );
+        // Submitted before the uploads are queued: writes run ahead of the
+        // next submission, so the repainted rects land on the moved texels.
+        self.queue.submit([encoder.finish()]);
+        let uploaded_bytes =
+            upload_rects(&self.queue, &self.texture, canvas, w, h, damage.repainted())?;
+        let regenerated_texels = self.regenerate(damage.rects());
+        Ok(MipUpdate {
+            uploaded_bytes,
+            regenerated_texels,
+            moved_texels: moved.dst.area(),
+        })
+    }
+
+    /// Whether `m` lies inside level 0 (a render's moves always do).
+    fn fits(&self, m: &TexelMove) -> bool {
+        let whole = PixelRect::new(0, 0, self.width, self.height);
+        !m.dst.is_empty()
+            && m.dst.intersect(&whole) == m.dst
+            && m.src().intersect(&whole) == m.src()
+    }
+
+    /// Regenerates every level below 0 inside `damage` (level-0 texels),
+    /// level after level; the texels recomputed.
+    fn regenerate(&mut self, damage: &[PixelRect]) -> u64 {
+        let (w, h) = (self.width, self.height);
         if damage.is_empty() {
             // An idle frame records no pass and submits nothing.
-            return Ok(MipUpdate::default());
+            return 0;
         }
         let mut regenerated_texels = 0;
         let mut encoder = self
@@ -185,10 +279,7 @@ impl GpuMipTexture {
             }
         }
         self.queue.submit([encoder.finish()]);
-        Ok(MipUpdate {
-            uploaded_bytes,
-            regenerated_texels,
-        })
+        regenerated_texels
     }
 
     /// Reads `level` back (premultiplied RGBA8, sRGB-encoded colour, stride

@@ -14,6 +14,10 @@ use diegetic::render::mips::{MipChain, mip_size};
 use diegetic::{Canvas, PixelRect};
 use diegetic_wgpu_host::{GpuMipTexture, MipUpdate};
 
+use diegetic::glam::Vec2;
+use diegetic::{Color, PointerId, PointerInput, Size, Ui};
+use diegetic_widgets::{Column, Label, ScrollView};
+
 /// Largest allowed difference per channel, in 1/255 steps (the sRGB
 /// encoder of the target may round a mean that falls between two bytes
 /// either way).
@@ -127,6 +131,7 @@ fn partial_mip_updates_match_a_full_cpu_regeneration() {
             MipUpdate {
                 uploaded_bytes: inside.area() * 4,
                 regenerated_texels: cpu_texels,
+                moved_texels: 0,
             },
             "step {n}: only the damage is uploaded and regenerated"
         );
@@ -137,5 +142,74 @@ fn partial_mip_updates_match_a_full_cpu_regeneration() {
     assert_eq!(
         gpu.update(canvas.pixels(), &[]).expect("idle"),
         MipUpdate::default()
+    );
+}
+
+/// A list scrolled by whole and fractional steps, larger than the view and
+/// back: `update_damage` moves level 0 on the GPU and uploads only what was
+/// repainted, and level 0 is then the canvas byte for byte, every level the
+/// downsample of the one above.
+#[test]
+fn a_scrolled_list_moves_on_the_gpu_and_uploads_only_its_strip() {
+    let Some(mut gpu) =
+        support::gpu_or_skip(GpuMipTexture::new(W, H), "scroll moves on the GPU", |g| {
+            format!("{} levels", g.level_count())
+        })
+    else {
+        return;
+    };
+    let mut ui = Ui::new(Size::new(W as f32, H as f32));
+    let mut column = Column::new().gap(2.0);
+    for i in 0..80 {
+        column = column.with_child(Label::new(format!("Row {i} of a list that scrolls")));
+    }
+    ui.set_root(ScrollView::new(column).with_background(Color::rgb(20, 24, 32)));
+    let first = gpu
+        .update_damage(&ui.render_damage())
+        .expect("first upload");
+    assert_eq!(first.uploaded_bytes, u64::from(W * H * 4));
+    let mut moves = 0;
+    for (n, dy) in [10.0, 10.0, -7.0, 3.5, 3.5, 250.0, -40.0, 1.0]
+        .into_iter()
+        .enumerate()
+    {
+        ui.pointer_event(
+            PointerId::MOUSE,
+            PointerInput::Scroll(Vec2::new(0.0, dy)),
+            Vec2::new(W as f32 / 2.0, H as f32 / 2.0),
+        );
+        let damage = ui.render_damage();
+        let canvas = canvas_of(damage.canvas().pixels(), W, H);
+        let done = gpu.update_damage(&damage).expect("update");
+        if let Some(m) = damage.moved() {
+            moves += 1;
+            assert_eq!(
+                done.moved_texels,
+                m.dst.area(),
+                "step {n}: the move is made on the GPU"
+            );
+            let repainted: u64 = damage.repainted().iter().map(|r| r.area() * 4).sum();
+            assert_eq!(
+                done.uploaded_bytes, repainted,
+                "step {n}: only the repainted rects go up"
+            );
+            // The rows that came into view and the scrollbar's column.
+            let rows = u64::from(dy.abs().ceil() as u32 + 1);
+            let bound = (rows * u64::from(W) + 10 * u64::from(H)) * 4;
+            assert!(
+                done.uploaded_bytes <= bound,
+                "step {n}: {} bytes uploaded for a scroll of {dy} (at most {bound})",
+                done.uploaded_bytes
+            );
+        }
+        assert!(
+            level(&gpu, 0) == canvas.pixels(),
+            "step {n} (dy {dy}): level 0 is the canvas"
+        );
+        assert_levels_match(&gpu, &canvas, &format!("scroll step {n}"));
+    }
+    assert!(
+        moves >= 4,
+        "whole-texel steps scroll by copy ({moves} moves)"
     );
 }
