@@ -27,15 +27,21 @@ use bevy::render::view::screenshot::{Screenshot, ScreenshotCaptured, save_to_dis
 use bevy::window::{ExitCondition, WindowResolution};
 use diegetic::{Action, Crt, Panel, PointerId};
 use diegetic_bevy::{
-    DiegeticAction, DiegeticPanel, DiegeticPlugin, DiegeticPointer, DiegeticUploadStats,
-    PanelLook, PanelSurface, convert,
+    DiegeticAction, DiegeticPanel, DiegeticPlugin, DiegeticPointer, DiegeticUploadStats, PanelLook,
+    PanelSurface, convert,
 };
 
 #[path = "../../common/menu.rs"]
-#[allow(dead_code, reason = "shared with other examples; not every item is used here")]
+#[allow(
+    dead_code,
+    reason = "shared with other examples; not every item is used here"
+)]
 mod menu;
 #[path = "../../tv_menu/scene.rs"]
-#[allow(dead_code, reason = "shared with other examples; not every item is used here")]
+#[allow(
+    dead_code,
+    reason = "shared with other examples; not every item is used here"
+)]
 mod scene;
 
 /// Command-line options.

@@ -67,21 +67,24 @@ pub fn mesh_from_triangles(
             }
         }
     }
-    Mesh::new(PrimitiveTopology::TriangleList, RenderAssetUsages::default())
-        .with_inserted_attribute(
-            Mesh::ATTRIBUTE_POSITION,
-            positions.iter().map(|p| p.to_array()).collect::<Vec<_>>(),
-        )
-        .with_inserted_attribute(
-            Mesh::ATTRIBUTE_NORMAL,
-            normals
-                .iter()
-                .map(|n| n.normalize_or(dg::Vec3::Z).to_array())
-                .collect::<Vec<_>>(),
-        )
-        .with_inserted_attribute(
-            Mesh::ATTRIBUTE_UV_0,
-            uvs.iter().map(|t| t.to_array()).collect::<Vec<_>>(),
-        )
-        .with_inserted_indices(Indices::U32(indices.to_vec()))
+    Mesh::new(
+        PrimitiveTopology::TriangleList,
+        RenderAssetUsages::default(),
+    )
+    .with_inserted_attribute(
+        Mesh::ATTRIBUTE_POSITION,
+        positions.iter().map(|p| p.to_array()).collect::<Vec<_>>(),
+    )
+    .with_inserted_attribute(
+        Mesh::ATTRIBUTE_NORMAL,
+        normals
+            .iter()
+            .map(|n| n.normalize_or(dg::Vec3::Z).to_array())
+            .collect::<Vec<_>>(),
+    )
+    .with_inserted_attribute(
+        Mesh::ATTRIBUTE_UV_0,
+        uvs.iter().map(|t| t.to_array()).collect::<Vec<_>>(),
+    )
+    .with_inserted_indices(Indices::U32(indices.to_vec()))
 }

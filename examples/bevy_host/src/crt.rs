@@ -112,9 +112,15 @@ pub(crate) fn build(app: &mut App) {
 
 /// Writes `panel`'s current uniforms into the material when they changed
 /// (a write marks the asset changed, which rebuilds its bind group).
-pub(crate) fn refresh(materials: &mut Assets<CrtMaterial>, handle: &Handle<CrtMaterial>, panel: &Panel) {
+pub(crate) fn refresh(
+    materials: &mut Assets<CrtMaterial>,
+    handle: &Handle<CrtMaterial>,
+    panel: &Panel,
+) {
     let uniforms = uniforms_of(panel);
-    if materials.get(handle).is_some_and(|m| m.uniforms != uniforms)
+    if materials
+        .get(handle)
+        .is_some_and(|m| m.uniforms != uniforms)
         && let Some(mut m) = materials.get_mut(handle)
     {
         m.uniforms = uniforms;

@@ -14,6 +14,7 @@
 //!   ([`PanelSurface::Own`]) compete by the distance of their own cast.
 //!   The panel the pointer hovered before gets a `Leave` when it changes.
 
+use bevy::camera::RenderTarget;
 use bevy::ecs::system::SystemParam;
 use bevy::input::ButtonState;
 use bevy::input::keyboard::{Key as BevyKey, KeyboardInput};
@@ -21,11 +22,8 @@ use bevy::input::mouse::{MouseScrollUnit, MouseWheel};
 use bevy::picking::mesh_picking::ray_cast::{MeshRayCast, MeshRayCastSettings, RayCastVisibility};
 use bevy::platform::collections::HashMap;
 use bevy::prelude::*;
-use bevy::camera::RenderTarget;
 use bevy::window::{PrimaryWindow, WindowRef};
-use diegetic::{
-    Key, KeyEvent, Modifiers, PointerButton, PointerId, PointerInput, PointerOutcome,
-};
+use diegetic::{Key, KeyEvent, Modifiers, PointerButton, PointerId, PointerInput, PointerOutcome};
 
 use crate::{DiegeticPanel, PanelSurface, convert};
 
@@ -369,10 +367,7 @@ fn free_target(router: &mut Router, ray: Ray3d, world_ray: &diegetic::Ray) -> Op
         .cast_ray(ray, &settings)
         .first()
         .map(|(e, h)| (*e, h.distance, h.triangle_index, h.barycentric_coords));
-    let nearest_own = own
-        .iter()
-        .copied()
-        .min_by(|a, b| a.1.total_cmp(&b.1));
+    let nearest_own = own.iter().copied().min_by(|a, b| a.1.total_cmp(&b.1));
     match (nearest_mesh, nearest_own) {
         (Some((_, dm, _, _)), Some((e, d))) if d < dm => Some(Target::Ray(e)),
         (None, Some((e, _))) => Some(Target::Ray(e)),

@@ -42,7 +42,7 @@
 //!    [`GlobalTransform`]; the effect time from [`Time`].
 //! 3. **Input** — the mouse (window cursor → camera ray, [`DiegeticMouse`])
 //!    and every [`DiegeticPointer`] (XR hands, lasers) are cast with Bevy's
-//!    [`MeshRayCast`](bevy::picking::mesh_picking::ray_cast::MeshRayCast);
+//!    [`MeshRayCast`];
 //!    the nearest hit's triangle and barycentrics go to
 //!    [`Panel::pointer_hit`]. A pressed or captured pointer stays with its
 //!    panel: when its ray leaves the mesh, [`Panel::pointer_ray`] continues
@@ -84,7 +84,9 @@ use bevy::prelude::*;
 use bevy::render::RenderApp;
 use bevy::render::render_resource::{Extent3d, TextureDimension, TextureFormat};
 use bevy::transform::TransformSystems;
-use diegetic::{Action, Panel, PixelRect, SurfaceHit, SurfacePoint, SurfaceRaycaster, Ui, WidgetId};
+use diegetic::{
+    Action, Panel, PixelRect, SurfaceHit, SurfacePoint, SurfaceRaycaster, Ui, WidgetId,
+};
 
 pub use crt::{CRT_SHADER, CrtMaterial, CrtUniformBlock, crt_shader_source};
 pub use input::{DiegeticFocus, DiegeticMouse, DiegeticPointer, DiegeticPointerEvent, key_of};
@@ -312,7 +314,7 @@ impl DiegeticPanel {
     }
 }
 
-/// A [`UiAction`](diegetic::Action) a panel's widget emitted, for game systems
+/// An [`Action`] a panel's widget emitted, for game systems
 /// (`MessageReader<DiegeticAction>`).
 #[derive(Message, Clone, Debug, PartialEq)]
 pub struct DiegeticAction {
@@ -363,10 +365,7 @@ fn panel_image((w, h): (u32, u32)) -> Image {
 }
 
 /// Builds the surface of a [`PanelSurface::FromMesh`] panel from `mesh`.
-fn mesh_surface(
-    entity: Entity,
-    mesh: &Mesh,
-) -> Option<Arc<BevyMeshSurface>> {
+fn mesh_surface(entity: Entity, mesh: &Mesh) -> Option<Arc<BevyMeshSurface>> {
     match BevyMeshSurface::from_mesh(mesh) {
         Ok(s) => Some(Arc::new(s)),
         Err(e) => {
@@ -376,18 +375,9 @@ fn mesh_surface(
     }
 }
 
-#[expect(
-    clippy::type_complexity,
-    reason = "one query over the optional parts a panel entity may have"
-)]
 fn attach_panels(
     mut commands: Commands,
-    mut panels: Query<(
-        Entity,
-        &mut DiegeticPanel,
-        Option<&Mesh3d>,
-        Option<&Aabb>,
-    )>,
+    mut panels: Query<(Entity, &mut DiegeticPanel, Option<&Mesh3d>, Option<&Aabb>)>,
     meshes: Res<Assets<Mesh>>,
     mut mesh_events: MessageReader<AssetEvent<Mesh>>,
     mut images: ResMut<Assets<Image>>,
@@ -435,7 +425,7 @@ fn attach_panels(
         // Bevy's ray cast culls by Aabb; without the camera's visibility
         // systems (headless) nothing would compute it.
         if aabb.is_none()
-            && let Some(b) = mesh.and_then(|m| bevy::camera::primitives::MeshAabb::compute_aabb(m))
+            && let Some(b) = mesh.and_then(bevy::camera::primitives::MeshAabb::compute_aabb)
         {
             commands.entity(entity).try_insert(b);
         }
@@ -496,7 +486,11 @@ fn sync_panels(time: Res<Time>, mut panels: Query<(Entity, &mut DiegeticPanel, &
 )]
 fn step_panels(
     time: Res<Time>,
-    mut panels: Query<(Entity, &mut DiegeticPanel, Option<&MeshMaterial3d<CrtMaterial>>)>,
+    mut panels: Query<(
+        Entity,
+        &mut DiegeticPanel,
+        Option<&MeshMaterial3d<CrtMaterial>>,
+    )>,
     mut actions: MessageWriter<DiegeticAction>,
     mut images: ResMut<Assets<Image>>,
     mut pending: Option<ResMut<upload::PendingUploads>>,

@@ -88,8 +88,7 @@ impl BevyMeshSurface {
             Some(Indices::U16(i)) => i.iter().map(|&i| u32::from(i)).collect(),
             Some(Indices::U32(i)) => i.clone(),
             None => {
-                let n = u32::try_from(positions.len() - positions.len() % 3)
-                    .map_err(|_| {
+                let n = u32::try_from(positions.len() - positions.len() % 3).map_err(|_| {
                     MeshConversionError::Mesh(MeshError::TooManyTriangles {
                         count: positions.len() / 3,
                     })

@@ -116,7 +116,11 @@ struct RenderUploads {
 
 pub(crate) fn build(app: &mut App) {
     app.init_resource::<PendingUploads>();
-    let written = app.world().resource::<DiegeticUploadStats>().written.clone();
+    let written = app
+        .world()
+        .resource::<DiegeticUploadStats>()
+        .written
+        .clone();
     let Some(render_app) = app.get_sub_app_mut(RenderApp) else {
         return;
     };

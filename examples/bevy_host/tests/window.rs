@@ -35,7 +35,14 @@ fn start_xvfb() -> Option<Xvfb> {
         }
         let display = format!(":{n}");
         let child = Command::new("Xvfb")
-            .args([display.as_str(), "-screen", "0", "1024x768x24", "-nolisten", "tcp"])
+            .args([
+                display.as_str(),
+                "-screen",
+                "0",
+                "1024x768x24",
+                "-nolisten",
+                "tcp",
+            ])
             .stdout(Stdio::null())
             .stderr(Stdio::null())
             .spawn()
@@ -89,7 +96,10 @@ fn bevy_tv_renders_the_menu_in_a_window() {
         (Some(x), _) => x.display.clone(),
         (None, Ok(d)) if !d.is_empty() => d,
         _ => {
-            assert!(!required(), "no Xvfb and no DISPLAY, but DIEGETIC_REQUIRE_GPU=1");
+            assert!(
+                !required(),
+                "no Xvfb and no DISPLAY, but DIEGETIC_REQUIRE_GPU=1"
+            );
             eprintln!("skipped: no Xvfb and no DISPLAY");
             return;
         }
@@ -100,7 +110,14 @@ fn bevy_tv_renders_the_menu_in_a_window() {
     // Pipelines compile in the background: on lavapipe in a debug build the
     // scene appears after about a hundred frames.
     let mut child = Command::new(example())
-        .args(["--size", "640x480", "--frames", "150", "--hover", "--screenshot"])
+        .args([
+            "--size",
+            "640x480",
+            "--frames",
+            "150",
+            "--hover",
+            "--screenshot",
+        ])
         .arg(&shot)
         .env("DISPLAY", &display)
         .env_remove("WAYLAND_DISPLAY")
@@ -137,7 +154,10 @@ fn bevy_tv_renders_the_menu_in_a_window() {
         eprintln!("skipped: no GPU adapter\n{stderr}");
         return;
     }
-    assert!(status.success(), "bevy_tv failed: {status}\n{stdout}\n{stderr}");
+    assert!(
+        status.success(),
+        "bevy_tv failed: {status}\n{stdout}\n{stderr}"
+    );
 
     // The last frame line: every queued byte was written to the texture,
     // and the idle frames at the end queued nothing.
@@ -175,6 +195,10 @@ fn bevy_tv_renders_the_menu_in_a_window() {
             g > 100 && g > r.saturating_add(30) && g > b
         })
         .count();
-    assert!(greenish > 200, "no menu text on the screen ({greenish} green pixels): {}", shot.display());
+    assert!(
+        greenish > 200,
+        "no menu text on the screen ({greenish} green pixels): {}",
+        shot.display()
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
