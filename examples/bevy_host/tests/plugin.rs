@@ -17,7 +17,7 @@ use diegetic_bevy::{
     DiegeticAction, DiegeticPanel, DiegeticPlugin, DiegeticPointer, DiegeticPointerEvent,
     DiegeticUploadStats, convert,
 };
-use diegetic_widgets::{Button, Column, CrossAxisAlignment, Slider};
+use diegetic_widgets::{Button, Column, CrossAxisAlignment, Slider, TextInput};
 
 /// Canvas size, texels.
 const CANVAS: (f32, f32) = (320.0, 240.0);
@@ -64,6 +64,7 @@ struct Widgets {
     quit: WidgetId,
     left: WidgetId,
     right: WidgetId,
+    name: WidgetId,
 }
 
 fn ui() -> (Ui, Widgets) {
@@ -82,6 +83,7 @@ fn ui() -> (Ui, Widgets) {
     let right = ui
         .add_child(root, Slider::new(0.0..=1.0).with_value(0.5))
         .expect("right");
+    let name = ui.add_child(root, TextInput::new()).expect("name");
     (
         ui,
         Widgets {
@@ -89,6 +91,7 @@ fn ui() -> (Ui, Widgets) {
             quit,
             left,
             right,
+            name,
         },
     )
 }
@@ -117,7 +120,7 @@ struct World {
     widgets: Widgets,
 }
 
-fn world(transform: Transform) -> World {
+fn app() -> App {
     let mut app = App::new();
     app.add_plugins((
         MinimalPlugins,
@@ -134,6 +137,17 @@ fn world(transform: Transform) -> World {
     // the outcomes are read in Last, in the frame that made them.
     .add_systems(Update, collect)
     .add_systems(Last, outcomes);
+    app
+}
+
+fn world(transform: Transform) -> World {
+    world_with(transform, |panel| panel)
+}
+
+/// A world whose panel is made by `make` from the test UI's panel (on the
+/// mesh, no effect).
+fn world_with(transform: Transform, make: impl FnOnce(DiegeticPanel) -> DiegeticPanel) -> World {
+    let mut app = app();
     let screen = Screen::new();
     let mesh = app
         .world_mut()
@@ -142,7 +156,7 @@ fn world(transform: Transform) -> World {
     let (ui, widgets) = ui();
     let panel = app
         .world_mut()
-        .spawn((Mesh3d(mesh), DiegeticPanel::from_ui(ui), transform))
+        .spawn((Mesh3d(mesh), make(DiegeticPanel::from_ui(ui)), transform))
         .id();
     // Attach (surface, texture) and lay out.
     app.update();
@@ -416,4 +430,218 @@ fn an_idle_frame_uploads_nothing() {
         assert_eq!(s.rects_last_frame, 0, "{s:?}");
     }
     assert_eq!(w.stats().queued_total, hover.queued_total);
+}
+
+/// The first text a panel's widget `id` reported in a `TextChanged`.
+fn texts(w: &World, id: WidgetId) -> Vec<String> {
+    w.seen()
+        .iter()
+        .filter(|a| a.widget == id)
+        .filter_map(|a| match &a.action {
+            Action::TextChanged(t) => Some(t.clone()),
+            _ => None,
+        })
+        .collect()
+}
+
+#[test]
+fn keys_and_text_go_to_the_clicked_panel() {
+    use bevy::input::ButtonState;
+    use bevy::input::keyboard::{Key, KeyboardInput};
+    let mut w = world(Transform::IDENTITY);
+    let hand = w.pointer(PointerId::RIGHT_HAND);
+    let field = w.center(w.widgets.name);
+    w.click(hand, field);
+    assert_eq!(
+        w.app.world().resource::<diegetic_bevy::DiegeticFocus>().0,
+        Some(w.panel)
+    );
+    let key = |logical_key: Key, key_code: KeyCode, text: Option<&str>, state| KeyboardInput {
+        key_code,
+        logical_key,
+        state,
+        text: text.map(Into::into),
+        repeat: false,
+        window: Entity::PLACEHOLDER,
+    };
+    for (k, code, t) in [
+        (Key::Character("h".into()), KeyCode::KeyH, Some("h")),
+        (Key::Character("i".into()), KeyCode::KeyI, Some("i")),
+        (Key::Backspace, KeyCode::Backspace, None),
+        (Key::Character("o".into()), KeyCode::KeyO, Some("o")),
+    ] {
+        w.app
+            .world_mut()
+            .write_message(key(k.clone(), code, t, ButtonState::Pressed));
+        w.app
+            .world_mut()
+            .write_message(key(k, code, None, ButtonState::Released));
+        w.frame();
+    }
+    w.frame();
+    assert_eq!(
+        texts(&w, w.widgets.name),
+        ["h", "hi", "h", "ho"].map(String::from)
+    );
+    // Without focus, keys go nowhere.
+    w.app
+        .world_mut()
+        .resource_mut::<diegetic_bevy::DiegeticFocus>()
+        .0 = None;
+    w.app.world_mut().write_message(key(
+        Key::Character("x".into()),
+        KeyCode::KeyX,
+        Some("x"),
+        ButtonState::Pressed,
+    ));
+    w.frame();
+    w.frame();
+    assert_eq!(texts(&w, w.widgets.name).len(), 4);
+}
+
+#[test]
+fn the_crt_warp_is_in_the_input_path() {
+    let crt = diegetic::Crt {
+        curvature: 0.3,
+        ..diegetic::Crt::off()
+    };
+    let mut w = world_with(Transform::IDENTITY, |p| {
+        let mut p = p.with_look(diegetic_bevy::PanelLook::Crt);
+        p.panel_mut().set_effect(Some(crt));
+        p
+    });
+    let hand = w.pointer(PointerId::RIGHT_HAND);
+    // Near the left end of PLAY, where the barrel warp moves the picture
+    // by a few texels: aim where the eye sees that texel, not where the
+    // unwarped canvas has it.
+    let rect = w.panel().panel().ui().rect(w.widgets.play).expect("placed");
+    let texel = diegetic::glam::Vec2::new(rect.min.x + 6.0, rect.center().y);
+    let seen = w
+        .panel()
+        .panel()
+        .texel_to_world(texel)
+        .map(|p| convert::bevy_vec3(p.position))
+        .expect("on the screen");
+    let unwarped = w.world_point(texel);
+    // A texel is 2 / 320 world units wide.
+    assert!(
+        (seen - unwarped).length() > 2.0 * 2.0 / CANVAS.0,
+        "the warp moves it: {seen} vs {unwarped}"
+    );
+    w.aim_at(hand, seen);
+    w.frame();
+    let out = w.outcomes().first().expect("outcome").outcome;
+    let got = out.texel.expect("texel");
+    assert!(
+        (got - texel).length() < 0.05,
+        "landed at {got}, aimed at {texel}"
+    );
+    w.press(hand, true);
+    w.frame();
+    w.press(hand, false);
+    w.frame();
+    w.frame();
+    assert!(
+        w.seen()
+            .iter()
+            .any(|a| a.widget == w.widgets.play && a.action == Action::Clicked)
+    );
+}
+
+#[test]
+fn an_own_surface_panel_is_hit_through_its_analytic_surface() {
+    let mut app = app();
+    let cap = SphereCapSurface::from_bulge(2.0, 1.5, 0.25).expect("cap");
+    // A coarse drawn mesh: the analytic cap, not these triangles, is hit.
+    let (p, uv, i) = cap.tessellate(4);
+    let mesh = app
+        .world_mut()
+        .resource_mut::<Assets<Mesh>>()
+        .add(convert::mesh_from_triangles(&p, &uv, &i));
+    let (ui, widgets) = ui();
+    let panel = diegetic::Panel::new(ui, cap);
+    let entity = app
+        .world_mut()
+        .spawn((
+            Mesh3d(mesh),
+            DiegeticPanel::new(panel).with_surface(diegetic_bevy::PanelSurface::Own),
+            Transform::from_xyz(0.5, 0.0, -1.0),
+        ))
+        .id();
+    app.update();
+    app.update();
+    let (target, texel) = {
+        let dp = app.world().get::<DiegeticPanel>(entity).expect("panel");
+        let panel = dp.panel();
+        let texel = panel.ui().rect(widgets.play).expect("placed").center();
+        let p = panel.texel_to_world(texel).expect("on the cap").position;
+        (convert::bevy_vec3(p), texel)
+    };
+    let origin = target + Vec3::new(0.2, 0.1, 2.0);
+    app.world_mut()
+        .spawn(DiegeticPointer::new(PointerId::GAZE).with_ray(origin, target - origin));
+    app.update();
+    let out = app
+        .world()
+        .resource::<Outcomes>()
+        .0
+        .first()
+        .expect("outcome")
+        .outcome;
+    let got = out.texel.expect("texel");
+    assert!(
+        (got - texel).length() < 1e-2,
+        "landed at {got}, aimed at {texel}"
+    );
+    assert_eq!(out.hovered, Some(widgets.play));
+}
+
+#[test]
+fn the_readme_lines_work_on_a_bevy_rectangle() {
+    let mut app = app();
+    let mut ui = Ui::new(Size::new(256.0, 128.0));
+    let play = ui.set_root(Button::new("PLAY"));
+    let mesh = app
+        .world_mut()
+        .resource_mut::<Assets<Mesh>>()
+        .add(Rectangle::new(2.0, 1.0));
+    let entity = app
+        .world_mut()
+        .spawn((Mesh3d(mesh), DiegeticPanel::from_ui(ui)))
+        .id();
+    app.update();
+    let hand = app
+        .world_mut()
+        .spawn(
+            DiegeticPointer::new(PointerId::RIGHT_HAND)
+                .with_ray(Vec3::new(0.5, 0.25, 3.0), Vec3::NEG_Z),
+        )
+        .id();
+    app.update();
+    // Bevy's rectangle has UV (0, 0) at its top-left, as the panel assumes.
+    let out = app
+        .world()
+        .resource::<Outcomes>()
+        .0
+        .first()
+        .expect("outcome")
+        .outcome;
+    assert_eq!(out.texel, Some(diegetic::glam::Vec2::new(192.0, 32.0)));
+    for pressed in [true, false] {
+        app.world_mut()
+            .get_mut::<DiegeticPointer>(hand)
+            .expect("pointer")
+            .pressed = pressed;
+        app.update();
+    }
+    app.update();
+    let seen = &app.world().resource::<Seen>().0;
+    assert_eq!(
+        seen.as_slice(),
+        [DiegeticAction {
+            entity,
+            widget: play,
+            action: Action::Clicked
+        }]
+    );
 }
