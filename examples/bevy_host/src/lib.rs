@@ -80,10 +80,12 @@ use std::sync::{Arc, Mutex, MutexGuard, PoisonError};
 
 use bevy::asset::RenderAssetUsages;
 use bevy::camera::primitives::Aabb;
+use bevy::image::{ImageSampler, ImageSamplerDescriptor};
 use bevy::prelude::*;
 use bevy::render::RenderApp;
 use bevy::render::render_resource::{Extent3d, TextureDimension, TextureFormat};
 use bevy::transform::TransformSystems;
+use diegetic::render::mips::{MipChain, mip_level_count, mip_rect, mip_size};
 use diegetic::{
     Action, Panel, PixelRect, SurfaceHit, SurfacePoint, SurfaceRaycaster, Ui, WidgetId,
 };
@@ -196,6 +198,8 @@ pub enum PanelLook {
 #[derive(Component)]
 #[require(Transform, Visibility)]
 pub struct DiegeticPanel {
+    /// Whether the texture has a mip chain.
+    mipmaps: bool,
     /// A component must be `Sync`; a `Panel` is `Send` only (its widgets are
     /// `dyn Widget`, not `Sync`). The plugin's systems reach it through
     /// `&mut` ([`Mutex::get_mut`], no locking); only shared access locks.
@@ -218,6 +222,9 @@ struct Attached {
     picked: Option<Arc<BevyMeshSurface>>,
     /// The whole canvas must be uploaded (new or resized texture).
     full_upload: bool,
+    /// The CPU mip chain, regenerated inside the damage and uploaded with
+    /// it (`None` without mipmaps, or before the first frame).
+    mips: Option<MipChain>,
 }
 
 impl std::fmt::Debug for DiegeticPanel {
@@ -237,6 +244,7 @@ impl DiegeticPanel {
     /// The panel's UV rectangle, UV origin and effect are kept.
     pub fn new(panel: Panel) -> Self {
         Self {
+            mipmaps: true,
             panel: Mutex::new(panel),
             surface: PanelSurface::FromMesh,
             look: PanelLook::Unlit,
@@ -253,6 +261,16 @@ impl DiegeticPanel {
     /// Hit-tests the panel's own surface instead of the mesh.
     pub fn with_surface(mut self, surface: PanelSurface) -> Self {
         self.surface = surface;
+        self
+    }
+
+    /// Whether the texture gets a full mip chain (default `true`), kept up
+    /// to date inside the damage on the CPU
+    /// ([`MipChain`]) and uploaded with it: a panel
+    /// seen from afar or at a grazing angle does not shimmer. Costs a third
+    /// more texture memory and upload bytes.
+    pub fn with_mipmaps(mut self, mipmaps: bool) -> Self {
+        self.mipmaps = mipmaps;
         self
     }
 
@@ -350,18 +368,29 @@ impl SurfaceRaycaster for Shared {
 }
 
 /// An uninitialised sRGB RGBA8 texture of `size` texels (at least 1 × 1,
-/// wgpu refuses empty textures): its texels arrive as damage uploads.
-fn panel_image((w, h): (u32, u32)) -> Image {
-    Image::new_uninit(
+/// wgpu refuses empty textures), with a full mip chain when `mipmaps`: its
+/// texels arrive as damage uploads.
+fn panel_image((w, h): (u32, u32), mipmaps: bool) -> Image {
+    let (w, h) = (w.max(1), h.max(1));
+    let mut image = Image::new_uninit(
         Extent3d {
-            width: w.max(1),
-            height: h.max(1),
+            width: w,
+            height: h,
             depth_or_array_layers: 1,
         },
         TextureDimension::D2,
         TextureFormat::Rgba8UnormSrgb,
         RenderAssetUsages::default(),
-    )
+    );
+    if mipmaps {
+        image.texture_descriptor.mip_level_count = mip_level_count(w, h);
+        // Trilinear and anisotropic, as the windowed host samples its mips.
+        image.sampler = ImageSampler::Descriptor(ImageSamplerDescriptor {
+            anisotropy_clamp: 16,
+            ..ImageSamplerDescriptor::linear()
+        });
+    }
+    image
 }
 
 /// Builds the surface of a [`PanelSurface::FromMesh`] panel from `mesh`.
@@ -430,7 +459,7 @@ fn attach_panels(
             commands.entity(entity).try_insert(b);
         }
         let size = dp.panel_mut().texture_size();
-        let image = images.add(panel_image(size));
+        let image = images.add(panel_image(size, dp.mipmaps));
         match dp.look {
             PanelLook::Unlit => {
                 if let Some(materials) = standard.as_deref_mut() {
@@ -457,6 +486,7 @@ fn attach_panels(
             mesh: mesh_id,
             picked,
             full_upload: true,
+            mips: None,
         });
     }
 }
@@ -512,7 +542,10 @@ fn step_panels(
         if size != attached.size {
             // The canvas was resized: a new texture under the same handle
             // (materials keep pointing at it), filled by a full upload.
-            if images.insert(&attached.image, panel_image(size)).is_err() {
+            if images
+                .insert(&attached.image, panel_image(size, dp.mipmaps))
+                .is_err()
+            {
                 warn!("diegetic: could not replace the texture of {entity}");
             }
             attached.size = size;
@@ -532,10 +565,52 @@ fn step_panels(
                 p.push(upload::Upload {
                     image: attached.image.id(),
                     size,
+                    mip_level: 0,
                     rect,
                     bytes: scratch.clone(),
                     frames_waiting: 0,
                 });
+            }
+        }
+        if dp.mipmaps && !rects.is_empty() {
+            let canvas = damage.canvas();
+            let chain = match attached.mips.as_mut() {
+                Some(chain) if !full && chain.size() == size => {
+                    chain.update(canvas, rects);
+                    chain
+                }
+                _ => attached.mips.insert(MipChain::new(canvas)),
+            };
+            for level in 1..chain.level_count() {
+                let Some(bytes) = chain.level(level) else {
+                    continue;
+                };
+                let stride = mip_size(size.0, size.1, level).0 as usize * 4;
+                for &r in rects {
+                    let r = mip_rect(r, level, size.0, size.1);
+                    if r.is_empty() {
+                        continue;
+                    }
+                    let row = r.width as usize * 4;
+                    scratch.clear();
+                    for y in r.y..r.bottom() {
+                        let at = y as usize * stride + r.x as usize * 4;
+                        if let Some(src) = bytes.get(at..at + row) {
+                            scratch.extend_from_slice(src);
+                        }
+                    }
+                    frame.add(scratch.len());
+                    if let Some(p) = pending.as_deref_mut() {
+                        p.push(upload::Upload {
+                            image: attached.image.id(),
+                            size,
+                            mip_level: level,
+                            rect: r,
+                            bytes: scratch.clone(),
+                            frames_waiting: 0,
+                        });
+                    }
+                }
             }
         }
         for e in panel.ui_mut().drain_actions() {

@@ -21,9 +21,12 @@ use diegetic::PixelRect;
 #[derive(Debug, Clone)]
 pub(crate) struct Upload {
     pub image: AssetId<Image>,
-    /// The texture size the rect belongs to, texels: a rect queued before a
-    /// resize is dropped rather than written into the new texture.
+    /// The texture size (level 0) the rect belongs to, texels: a rect queued
+    /// before a resize is dropped rather than written into the new texture.
     pub size: (u32, u32),
+    /// The mip level written (0: the canvas itself).
+    pub mip_level: u32,
+    /// Texels of that level.
     pub rect: PixelRect,
     pub bytes: Vec<u8>,
     /// Render frames this upload waited for its `GpuImage`.
@@ -159,9 +162,11 @@ fn write_uploads(
             return u.frames_waiting < MAX_FRAMES_WAITING;
         };
         let extent = gpu.texture_descriptor.size;
+        let (lw, lh) = diegetic::render::mips::mip_size(extent.width, extent.height, u.mip_level);
         if (extent.width, extent.height) != (u.size.0.max(1), u.size.1.max(1))
-            || u.rect.right() > extent.width
-            || u.rect.bottom() > extent.height
+            || u.mip_level >= gpu.texture_descriptor.mip_level_count
+            || u.rect.right() > lw
+            || u.rect.bottom() > lh
         {
             // Queued for a texture that has since been resized away.
             return false;
@@ -169,7 +174,7 @@ fn write_uploads(
         queue.write_texture(
             TexelCopyTextureInfo {
                 texture: &gpu.texture,
-                mip_level: 0,
+                mip_level: u.mip_level,
                 origin: Origin3d {
                     x: u.rect.x,
                     y: u.rect.y,

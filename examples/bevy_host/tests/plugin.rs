@@ -409,9 +409,17 @@ fn two_pointers_drag_two_sliders_at_once() {
 fn an_idle_frame_uploads_nothing() {
     let mut w = world(Transform::IDENTITY);
     let s = w.stats();
-    // The first frame uploaded the whole canvas, once.
+    // The first frame uploaded the whole canvas and its mip chain, once.
     let whole = (CANVAS.0 * CANVAS.1 * 4.0) as u64;
-    assert!(s.queued_total >= whole, "{s:?}");
+    let (cw, ch) = (CANVAS.0 as u32, CANVAS.1 as u32);
+    let chain: u64 = (0..diegetic::render::mips::mip_level_count(cw, ch))
+        .map(|l| {
+            let (w, h) = diegetic::render::mips::mip_size(cw, ch, l);
+            u64::from(w * h * 4)
+        })
+        .sum();
+    assert_eq!(s.queued_total, chain, "{s:?}");
+    assert_eq!(s.frames_with_uploads, 1, "{s:?}");
     // A pointer resting on a button: its hover repaints once, then nothing.
     let hand = w.pointer(PointerId::RIGHT_HAND);
     let p = w.world_point(w.center(w.widgets.play));
