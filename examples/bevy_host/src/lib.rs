@@ -48,7 +48,7 @@
 //!    panel: when its ray leaves the mesh, [`Panel::pointer_ray`] continues
 //!    the drag past the edge. Keys and text go to the focused panel
 //!    ([`DiegeticFocus`]).
-//! 4. **Step** — [`Ui::advance`](diegetic::Ui::advance), update, render; the
+//! 4. **Step** — [`Panel::advance`] (animation, dwell), update, render; the
 //!    damage rects' bytes are handed to the render world, which writes
 //!    **only those rects** into the image's GPU texture with
 //!    `RenderQueue::write_texture` ([`DiegeticUploadStats`] counts them);
@@ -100,8 +100,9 @@ pub use upload::DiegeticUploadStats;
 /// [`DiegeticFocus`] and [`DiegeticMouse`] resources and, when the app
 /// renders, the [`CrtMaterial`] and the render-world upload.
 ///
-/// Needs `Assets<Mesh>` and `Assets<Image>` (`MeshPlugin`, `ImagePlugin`,
-/// part of `DefaultPlugins`) and a [`Time`]. Without a render app (headless
+/// Needs `Assets<Mesh>` and `Assets<Image>` (`MeshPlugin`, `ImagePlugin`),
+/// a [`Time`], and visibility propagation (`VisibilityPlugin`: a free
+/// pointer only meets visible meshes), all part of `DefaultPlugins`. Without a render app (headless
 /// tests) everything but the GPU upload runs, and the stats count the bytes
 /// that would be uploaded.
 #[derive(Debug, Default, Clone, Copy)]
@@ -536,7 +537,9 @@ fn step_panels(
             continue;
         };
         let panel = dp.panel.get_mut().unwrap_or_else(PoisonError::into_inner);
-        panel.ui_mut().advance(dt);
+        // Animation, and the dwell timers and thumbstick scrolling of the
+        // pointers (their clicks reach the Ui, and come out as actions).
+        panel.advance(dt);
         panel.update();
         let size = panel.texture_size();
         if size != attached.size {

@@ -653,3 +653,17 @@ fn the_readme_lines_work_on_a_bevy_rectangle() {
         }]
     );
 }
+
+#[test]
+fn the_crt_material_runs_the_shipped_math_unforked() {
+    let source = diegetic_bevy::crt_shader_source();
+    assert!(source.contains(diegetic::effects::CRT_WGSL_MATH));
+    // The material declares only its bindings and entry point around it.
+    assert_eq!(source.matches("fn warp(").count(), 1);
+    assert_eq!(source.matches("struct CrtUniforms").count(), 1);
+    // The uniform block has the size of the WGSL struct.
+    assert_eq!(
+        std::mem::size_of::<diegetic_bevy::CrtUniformBlock>(),
+        diegetic::effects::CrtUniforms::SIZE
+    );
+}
