@@ -667,3 +667,47 @@ fn the_crt_material_runs_the_shipped_math_unforked() {
         diegetic::effects::CrtUniforms::SIZE
     );
 }
+
+#[test]
+fn an_occluder_blocks_a_free_pointer_but_not_a_drag() {
+    let mut w = world(Transform::IDENTITY);
+    let hand = w.pointer(PointerId::RIGHT_HAND);
+    let start = w.center(w.widgets.left);
+    let p = w.world_point(start);
+    w.aim_at(hand, p);
+    w.frame();
+    assert_eq!(w.outcomes().len(), 1, "hovering the slider");
+    // A wall (no panel) between the pointer and the screen.
+    let wall = w
+        .app
+        .world_mut()
+        .resource_mut::<Assets<Mesh>>()
+        .add(Rectangle::new(10.0, 10.0));
+    let wall = w
+        .app
+        .world_mut()
+        .spawn((Mesh3d(wall), Transform::from_xyz(0.0, 0.0, 1.0)))
+        .id();
+    w.frame();
+    w.frame();
+    assert!(w.outcomes().is_empty(), "the wall takes the ray");
+    assert_eq!(w.panel().panel().ui().hovered(PointerId::RIGHT_HAND), None);
+    // Without the wall, press; with it back, the drag still reaches the slider.
+    w.app
+        .world_mut()
+        .entity_mut(wall)
+        .insert(Visibility::Hidden);
+    w.frame();
+    w.press(hand, true);
+    w.frame();
+    w.app
+        .world_mut()
+        .entity_mut(wall)
+        .insert(Visibility::Visible);
+    let end = w.world_point(diegetic::glam::Vec2::new(CANVAS.0 - 25.0, start.y));
+    w.aim_at(hand, end);
+    w.frame();
+    let out = w.outcomes().first().expect("the drag goes on").outcome;
+    assert_eq!(out.contact, Contact::Canvas);
+    assert!(w.slider(w.widgets.left) > 0.9);
+}
