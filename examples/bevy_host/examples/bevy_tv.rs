@@ -23,6 +23,7 @@ use std::process::ExitCode;
 use bevy::core_pipeline::tonemapping::Tonemapping;
 use bevy::input::mouse::{AccumulatedMouseMotion, AccumulatedMouseScroll, MouseScrollUnit};
 use bevy::prelude::*;
+use bevy::render::RenderPlugin;
 use bevy::render::view::screenshot::{Screenshot, ScreenshotCaptured, save_to_disk};
 use bevy::window::{ExitCondition, WindowResolution};
 use diegetic::{Action, Crt, Panel, PointerId};
@@ -145,16 +146,27 @@ struct FrameCounter(u32);
 fn run() -> Result<(), Box<dyn Error>> {
     let options = parse_args()?;
     let (w, h) = options.size;
+    // Scripted runs compile pipelines before drawing with them, so frame N
+    // shows the whole scene on any machine (asynchronously, lavapipe in a
+    // debug build needs about a hundred frames before anything appears).
+    let sync_pipelines = options.frames.is_some();
     let exit = App::new()
-        .add_plugins(DefaultPlugins.set(WindowPlugin {
-            primary_window: Some(Window {
-                title: "diegetic · bevy_tv".into(),
-                resolution: WindowResolution::new(w, h),
-                ..default()
-            }),
-            exit_condition: ExitCondition::OnPrimaryClosed,
-            ..default()
-        }))
+        .add_plugins(
+            DefaultPlugins
+                .set(WindowPlugin {
+                    primary_window: Some(Window {
+                        title: "diegetic · bevy_tv".into(),
+                        resolution: WindowResolution::new(w, h),
+                        ..default()
+                    }),
+                    exit_condition: ExitCondition::OnPrimaryClosed,
+                    ..default()
+                })
+                .set(RenderPlugin {
+                    synchronous_pipeline_compilation: sync_pipelines,
+                    ..default()
+                }),
+        )
         .add_plugins(DiegeticPlugin)
         .insert_resource(ClearColor(Color::srgb(0.05, 0.05, 0.06)))
         .insert_resource(options)

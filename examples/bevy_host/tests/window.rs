@@ -107,8 +107,8 @@ fn bevy_tv_renders_the_menu_in_a_window() {
     let dir = std::env::temp_dir().join(format!("diegetic-bevy-tv-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     let shot = dir.join("bevy_tv.png");
-    // Pipelines compile in the background: on lavapipe in a debug build the
-    // scene appears after about a hundred frames.
+    // Scripted, the example compiles its pipelines before drawing: the
+    // scene is complete from the first frames.
     let mut child = Command::new(example())
         .args([
             "--size",
