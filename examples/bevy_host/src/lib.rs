@@ -102,9 +102,9 @@ pub use upload::DiegeticUploadStats;
 ///
 /// Needs `Assets<Mesh>` and `Assets<Image>` (`MeshPlugin`, `ImagePlugin`),
 /// a [`Time`], and visibility propagation (`VisibilityPlugin`: a free
-/// pointer only meets visible meshes), all part of `DefaultPlugins`. Without a render app (headless
-/// tests) everything but the GPU upload runs, and the stats count the bytes
-/// that would be uploaded.
+/// pointer only meets visible meshes), all part of `DefaultPlugins`.
+/// Without a render app (headless tests) everything but the GPU upload
+/// runs, and the stats count the bytes that would be uploaded.
 #[derive(Debug, Default, Clone, Copy)]
 pub struct DiegeticPlugin;
 
@@ -399,7 +399,8 @@ fn mesh_surface(entity: Entity, mesh: &Mesh) -> Option<Arc<BevyMeshSurface>> {
     match BevyMeshSurface::from_mesh(mesh) {
         Ok(s) => Some(Arc::new(s)),
         Err(e) => {
-            warn!("diegetic: the mesh of {entity} cannot carry a panel: {e}");
+            // Attaching retries every frame: say it once, not 60 times a second.
+            warn_once!("diegetic: the mesh of {entity} cannot carry a panel: {e}");
             None
         }
     }
@@ -452,8 +453,9 @@ fn attach_panels(
             }
             PanelSurface::Own => (None, None),
         };
-        // Bevy's ray cast culls by Aabb; without the camera's visibility
-        // systems (headless) nothing would compute it.
+        // Bevy's ray cast skips entities without an Aabb; computed here, the
+        // panel takes pointers from its first frame, whatever the order of
+        // Bevy's own bounds system.
         if aabb.is_none()
             && let Some(b) = mesh.and_then(bevy::camera::primitives::MeshAabb::compute_aabb)
         {
