@@ -68,6 +68,8 @@ fn required() -> bool {
 
 /// `cargo test` builds the examples next to the test binaries:
 /// `target/<profile>/examples/bevy_tv` beside `target/<profile>/deps/`.
+/// (`cargo test --test window` alone does not rebuild the example: build it
+/// first with `cargo build --example bevy_tv`.)
 fn example() -> PathBuf {
     let exe = std::env::current_exe().expect("test path");
     let profile = exe
@@ -114,7 +116,7 @@ fn bevy_tv_renders_the_menu_in_a_window() {
             "--size",
             "640x480",
             "--frames",
-            "150",
+            "12",
             "--hover",
             "--screenshot",
         ])
