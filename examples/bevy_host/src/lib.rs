@@ -254,7 +254,10 @@ impl DiegeticPanel {
     }
 
     /// [`new`](Self::new) for a bare `ui` (its canvas over the mesh's whole
-    /// UV square). The surface is replaced by the mesh's when attached.
+    /// UV square). The surface is replaced by the mesh's when attached, so
+    /// this is for [`PanelSurface::FromMesh`] only: with
+    /// [`PanelSurface::Own`] it would hit nothing (use [`new`](Self::new)
+    /// with a panel built on its surface).
     pub fn from_ui(ui: Ui) -> Self {
         Self::new(Panel::new(ui, NoSurface))
     }
