@@ -5,7 +5,8 @@
 // A shader that includes this declares `var<uniform> u: CrtUniforms` and
 // calls `warp` (displayed UV -> canvas UV), samples the canvas at
 // `source` its own way, then `crt_shade`. `crt_fullscreen.wgsl` is the
-// shipped fullscreen pass; a mesh shader can be another includer.
+// shipped fullscreen pass; a mesh shader can be another includer, and
+// `crt_mesh_fragment` is what one does with an sRGB texture's sample.
 
 struct CrtUniforms {
     // canvas width, height (texels), 1/width, 1/height
@@ -137,4 +138,32 @@ fn crt_shade(w: Warped, d: vec2<f32>, px: vec2<u32>, col: vec3<f32>) -> vec4<f32
     v = v + (vec3<f32>(n) - v) * u.noise.x;
     v = v + vec3<f32>(glow);
     return vec4<f32>(clamp(v * fade, vec3<f32>(0.0), vec3<f32>(1.0)), 1.0);
+}
+
+// sRGB transfer functions (IEC 61966-2-1), per channel.
+fn crt_srgb_encode(c: vec3<f32>) -> vec3<f32> {
+    let lo = c * 12.92;
+    let hi = 1.055 * pow(max(c, vec3<f32>(0.0031308)), vec3<f32>(1.0 / 2.4)) - 0.055;
+    return select(hi, lo, c <= vec3<f32>(0.0031308));
+}
+
+fn crt_srgb_decode(c: vec3<f32>) -> vec3<f32> {
+    let lo = c / 12.92;
+    let hi = pow((max(c, vec3<f32>(0.04045)) + 0.055) / 1.055, vec3<f32>(2.4));
+    return select(hi, lo, c <= vec3<f32>(0.04045));
+}
+
+// The CRT of one fragment of a mesh whose UV is the displayed UV `d`: `w`
+// is `warp(d)`, `light` the canvas sampled at `w.source` from an sRGB
+// texture (linear light; sample before branching, where derivatives are
+// still uniform). Shaded in the canvas's encoded values like the CPU
+// reference, with the grain per canvas texel (it sits on the tube, not on
+// the window); linear light out, black outside the tube.
+fn crt_mesh_fragment(d: vec2<f32>, w: Warped, light: vec3<f32>) -> vec4<f32> {
+    if (!w.inside) {
+        return vec4<f32>(0.0, 0.0, 0.0, 1.0);
+    }
+    let cell = vec2<u32>(clamp(floor(d * u.canvas.xy), vec2<f32>(0.0), u.canvas.xy - vec2<f32>(1.0)));
+    let shaded = crt_shade(w, d, cell, crt_srgb_encode(light));
+    return vec4<f32>(crt_srgb_decode(shaded.rgb), 1.0);
 }

@@ -10,61 +10,12 @@
 
 use std::io::Read;
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Stdio};
+use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-/// An Xvfb server for the test's lifetime.
-struct Xvfb {
-    child: Child,
-    display: String,
-}
-
-impl Drop for Xvfb {
-    fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-    }
-}
-
-fn start_xvfb() -> Option<Xvfb> {
-    for n in 140..190 {
-        if Path::new(&format!("/tmp/.X11-unix/X{n}")).exists()
-            || Path::new(&format!("/tmp/.X{n}-lock")).exists()
-        {
-            continue;
-        }
-        let display = format!(":{n}");
-        let child = Command::new("Xvfb")
-            .args([
-                display.as_str(),
-                "-screen",
-                "0",
-                "1024x768x24",
-                "-nolisten",
-                "tcp",
-            ])
-            .stdout(Stdio::null())
-            .stderr(Stdio::null())
-            .spawn()
-            .ok()?;
-        let mut x = Xvfb { child, display };
-        let start = Instant::now();
-        while start.elapsed() < Duration::from_secs(15) {
-            if Path::new(&format!("/tmp/.X11-unix/X{n}")).exists() {
-                return Some(x);
-            }
-            if let Ok(Some(_)) = x.child.try_wait() {
-                break; // lost a race for this display: try the next
-            }
-            std::thread::sleep(Duration::from_millis(50));
-        }
-    }
-    None
-}
-
-fn required() -> bool {
-    std::env::var_os("DIEGETIC_REQUIRE_GPU").is_some_and(|v| v == "1")
-}
+#[path = "../../common/xvfb.rs"]
+mod xvfb;
+use xvfb::required;
 
 /// `cargo test` builds the examples next to the test binaries:
 /// `target/<profile>/examples/bevy_tv` beside `target/<profile>/deps/`.
@@ -93,7 +44,7 @@ fn decode(path: &Path) -> (u32, u32, Vec<u8>) {
 
 #[test]
 fn bevy_tv_renders_the_menu_in_a_window() {
-    let xvfb = start_xvfb();
+    let xvfb = xvfb::start(140..190);
     let display = match (&xvfb, std::env::var("DISPLAY")) {
         (Some(x), _) => x.display.clone(),
         (None, Ok(d)) if !d.is_empty() => d,

@@ -10,8 +10,8 @@
 //! fails instead.
 
 use std::io::Read;
-use std::path::{Path, PathBuf};
-use std::process::{Child, Command as Process, Stdio};
+use std::path::PathBuf;
+use std::process::{Command as Process, Stdio};
 use std::time::{Duration, Instant};
 
 use diegetic::Rect;
@@ -22,58 +22,9 @@ use diegetic_tv_window::script::{Command, run_headless, to_text, tour};
 
 const SIZE: (u32, u32) = (800, 600);
 
-/// An Xvfb server for the test's lifetime.
-struct Xvfb {
-    child: Child,
-    display: String,
-}
-
-impl Drop for Xvfb {
-    fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-    }
-}
-
-fn start_xvfb() -> Option<Xvfb> {
-    for n in 90..140 {
-        if Path::new(&format!("/tmp/.X11-unix/X{n}")).exists()
-            || Path::new(&format!("/tmp/.X{n}-lock")).exists()
-        {
-            continue;
-        }
-        let display = format!(":{n}");
-        let child = Process::new("Xvfb")
-            .args([
-                display.as_str(),
-                "-screen",
-                "0",
-                "1024x768x24",
-                "-nolisten",
-                "tcp",
-            ])
-            .stdout(Stdio::null())
-            .stderr(Stdio::null())
-            .spawn()
-            .ok()?;
-        let mut x = Xvfb { child, display };
-        let start = Instant::now();
-        while start.elapsed() < Duration::from_secs(15) {
-            if Path::new(&format!("/tmp/.X11-unix/X{n}")).exists() {
-                return Some(x);
-            }
-            if let Ok(Some(_)) = x.child.try_wait() {
-                break; // lost a race for this display: try the next
-            }
-            std::thread::sleep(Duration::from_millis(50));
-        }
-    }
-    None
-}
-
-fn required() -> bool {
-    std::env::var_os("DIEGETIC_REQUIRE_GPU").is_some_and(|v| v == "1")
-}
+#[path = "../../common/xvfb.rs"]
+mod xvfb;
+use xvfb::required;
 
 struct Run {
     stdout: String,
@@ -83,7 +34,7 @@ struct Run {
 }
 
 fn run_window(commands_for: impl Fn(PathBuf) -> Vec<Command>) -> Option<Run> {
-    let xvfb = start_xvfb();
+    let xvfb = xvfb::start(90..140);
     let display = match (&xvfb, std::env::var("DISPLAY")) {
         (Some(x), _) => x.display.clone(),
         (None, Ok(d)) if !d.is_empty() => d,
