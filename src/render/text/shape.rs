@@ -106,7 +106,7 @@ pub(crate) struct ChainFont<'a> {
     pub raster: &'a fontdue::Font,
     pub shaper: &'a harfrust::Font,
     /// No lookup of the font sees the space glyph (`space_context`): its
-    /// ASCII runs may be shaped word by word.
+    /// Latin runs may be shaped word by word.
     pub inert_space: bool,
 }
 
@@ -479,9 +479,10 @@ impl<'p> Shaper<'p> {
             }
         };
         let mut piece = std::mem::take(&mut self.piece);
-        let cached = self.words.filter(|_| {
-            cf.inert_space && !rtl && run_text.bytes().all(|b| (0x20..0x7f).contains(&b))
-        });
+        let latin = matches!(run.script, None | Some(harfrust::Script::LATIN));
+        let cached = self
+            .words
+            .filter(|_| cf.inert_space && !rtl && latin && word_cacheable(run_text));
         if let Some(words) = cached {
             let key = WordKey {
                 font: cf.id,
@@ -638,6 +639,26 @@ impl<'p> Shaper<'p> {
     }
 }
 
+/// Whether every character of `text` may be shaped in a word of its own:
+/// printable ASCII, Latin-1 and Latin Extended-A / B letters and signs
+/// (not the soft hyphen), general punctuation, currency, letterlike and
+/// number forms, arrows and mathematical operators. None of them is a mark,
+/// a joiner or another default-ignorable character, so none attaches to a
+/// space before it or changes its cluster (which would tie a word to the
+/// text around it).
+fn word_cacheable(text: &str) -> bool {
+    text.chars().all(|c| {
+        matches!(u32::from(c),
+            0x20..=0x7e
+                | 0xa0..=0xac
+                | 0xae..=0x24f
+                | 0x2010..=0x2027
+                | 0x2030..=0x205e
+                | 0x20a0..=0x20c0
+                | 0x2100..=0x22ff)
+    })
+}
+
 /// The words of `text` (maximal runs without a space) and each of its
 /// spaces on its own, with their byte offsets, in order.
 fn words_and_spaces(text: &str) -> impl Iterator<Item = (usize, &str)> {
@@ -691,12 +712,13 @@ fn mark_breaks(para: &str, para_start: usize, glyphs: &mut [ShapedGlyph]) {
 mod tests {
     use super::super::word_cache::WordCache;
     use super::super::{FontId, TextSystem};
-    use super::{PlanCache, Shaper, TextDirection, char_script, words_and_spaces};
+    use super::{PlanCache, Shaper, TextDirection, char_script, word_cacheable, words_and_spaces};
     use proptest::prelude::*;
 
     /// Words where DejaVu's GSUB / GPOS act (ligatures, kerning, digits and
-    /// punctuation of class Common) plus any printable ASCII.
-    fn ascii_text() -> impl Strategy<Value = String> {
+    /// punctuation of class Common), Latin beyond ASCII and symbols, a few
+    /// that may not be cached, plus any printable ASCII.
+    fn latin_text() -> impl Strategy<Value = String> {
         let word = prop_oneof![
             Just("office".to_owned()),
             Just("affinity".to_owned()),
@@ -706,7 +728,17 @@ mod tests {
             Just("1920".to_owned()),
             Just("--".to_owned()),
             Just("f".to_owned()),
+            Just("1920×1080".to_owned()),
+            Just("Café".to_owned()),
+            Just("€5,–".to_owned()),
+            // Not cacheable (a combining mark, Greek, a soft hyphen): the
+            // run is shaped whole.
+            Just("e\u{301}".to_owned()),
+            Just("\u{301}x".to_owned()),
+            Just("Ωmega".to_owned()),
+            Just("co\u{ad}op".to_owned()),
             "[ -~]{1,8}",
+            "[ -~\u{a0}-\u{24f}\u{2010}-\u{2027}\u{2190}-\u{21ff}]{1,6}",
         ];
         prop::collection::vec((word, 0usize..3), 1..10).prop_map(|parts| {
             let mut text = String::new();
@@ -725,7 +757,7 @@ mod tests {
         /// Shaped word by word through the cache (cold, then warm) is the
         /// same, glyph for glyph and bit for bit, as each run shaped whole.
         #[test]
-        fn word_cache_shapes_like_whole_runs(text in ascii_text(), px in 1.0f32..60.0) {
+        fn word_cache_shapes_like_whole_runs(text in latin_text(), px in 1.0f32..60.0) {
             let ts = TextSystem::new();
             let chain = ts.chain(FontId::DEFAULT);
             prop_assert!(chain[0].inert_space, "DejaVu Sans qualifies for the word cache");
@@ -738,7 +770,9 @@ mod tests {
                 .shape(&chain, &text, px, TextDirection::Auto, Some(&mut outlines.1));
             let warm = Shaper::new(&plans, Some(&words))
                 .shape(&chain, &text, px, TextDirection::Auto, Some(&mut outlines.2));
-            prop_assert!(words.lock().glyph_count() > 0, "the cache was used");
+            if word_cacheable(&text) {
+                prop_assert!(words.lock().glyph_count() > 0, "the cache was used");
+            }
             let whole = format!("{whole:?}");
             prop_assert_eq!(&whole, &format!("{cold:?}"));
             prop_assert_eq!(&whole, &format!("{warm:?}"));

@@ -1,8 +1,10 @@
 //! Shaped words, kept per (font, script, size) so relaying out English text
 //! costs a lookup per word instead of a harfrust call.
 //!
-//! Only runs the cache can reproduce exactly come here: left-to-right,
-//! printable ASCII, in a font whose layout tables never look at the space
+//! Only runs the cache can reproduce exactly come here: left-to-right, of
+//! script Latin or Common, made of characters that never attach to a space
+//! (`shape::word_cacheable`: ASCII, Latin letters, punctuation, symbols; no
+//! marks or joiners), in a font whose layout tables never look at the space
 //! glyph (`space_context`). There no lookup reaches across a space, so a run
 //! shapes as its words and spaces shaped one by one. A property test holds
 //! the cached and the direct shaping byte for byte equal.
