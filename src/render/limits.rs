@@ -19,6 +19,8 @@ pub struct CacheLimits {
     /// glyphs are evicted (clock) when a new one would exceed it; the glyph
     /// being drawn is always kept, so the cache holds at most this plus one
     /// glyph (a glyph at the 512-texel size limit is a few hundred KiB).
+    /// The cache of shaped words (Latin text shaped once per word) has a
+    /// budget of its own of the same size, and starts over when full.
     /// Default 4 MiB.
     pub glyph_bytes: usize,
     /// Glyph outlines (for text drawn along a path), bytes of path storage

@@ -377,6 +377,7 @@ impl TextSystem {
     pub fn set_cache_limits(&mut self, limits: &CacheLimits) {
         self.cache.set_budget(limits.glyph_bytes);
         self.outlines.set_budget(limits.outline_bytes);
+        self.words.lock().set_budget(limits.glyph_bytes);
     }
 
     /// Drops all cached glyph bitmaps and outlines (e.g. after a UI scale change).

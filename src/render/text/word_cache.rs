@@ -16,10 +16,9 @@ use std::sync::{Mutex, MutexGuard, PoisonError};
 use super::FontId;
 use super::shape::{OutlineBox, ShapedGlyph};
 
-/// Most glyphs kept over all words; past it the cache starts over (a UI
-/// meets a few thousand words; a stream of unique strings must not grow
-/// memory without bound).
-pub(crate) const MAX_GLYPHS: usize = 32_768;
+/// Bytes counted per kept word beyond its text and glyphs (map slot, box
+/// headers).
+const WORD_OVERHEAD: usize = 64;
 
 /// One glyph of a cached word: its byte offset inside the word, the glyph
 /// as a run pushes it (font, byte and level filled in there) and its
@@ -67,10 +66,32 @@ impl Hasher for Fnv {
 type WordMap = HashMap<Box<str>, Box<[CachedGlyph]>, BuildHasherDefault<Fnv>>;
 
 /// The words of one key.
-#[derive(Debug, Default)]
+#[derive(Debug)]
 pub(crate) struct Words {
     sets: Vec<(WordKey, WordMap)>,
     glyphs: usize,
+    /// Bytes the kept words take (text, glyphs, [`WORD_OVERHEAD`] each).
+    bytes: usize,
+    /// Most bytes kept: past it the cache starts over (a UI meets a few
+    /// thousand words; a stream of unique strings must not grow memory
+    /// without bound). [`CacheLimits::glyph_bytes`](crate::render::CacheLimits::glyph_bytes).
+    budget: usize,
+}
+
+impl Default for Words {
+    fn default() -> Self {
+        Self {
+            sets: Vec::new(),
+            glyphs: 0,
+            bytes: 0,
+            budget: crate::render::CacheLimits::DEFAULT.glyph_bytes,
+        }
+    }
+}
+
+/// What keeping `word` with `glyphs` costs, bytes.
+fn cost(word: &str, glyphs: usize) -> usize {
+    word.len() + glyphs * std::mem::size_of::<CachedGlyph>() + WORD_OVERHEAD
 }
 
 impl Words {
@@ -82,9 +103,12 @@ impl Words {
 
     /// Keeps `glyphs` as the shaping of `word` for `key`.
     pub(crate) fn insert(&mut self, key: WordKey, word: &str, glyphs: &[CachedGlyph]) {
-        if self.glyphs + glyphs.len() > MAX_GLYPHS {
-            self.sets.clear();
-            self.glyphs = 0;
+        let cost = cost(word, glyphs.len());
+        if cost > self.budget {
+            return;
+        }
+        if self.bytes + cost > self.budget {
+            self.clear();
         }
         let i = match self.sets.iter().position(|(k, _)| *k == key) {
             Some(i) => i,
@@ -94,9 +118,33 @@ impl Words {
             }
         };
         self.glyphs += glyphs.len();
+        self.bytes += cost;
         if let Some(old) = self.sets[i].1.insert(word.into(), glyphs.into()) {
             self.glyphs -= old.len();
+            self.bytes -= self::cost(word, old.len());
         }
+    }
+
+    /// Drops every kept word.
+    pub(crate) fn clear(&mut self) {
+        self.sets.clear();
+        self.glyphs = 0;
+        self.bytes = 0;
+    }
+
+    /// Sets the byte budget (dropping everything when it shrinks below what
+    /// is kept).
+    pub(crate) fn set_budget(&mut self, bytes: usize) {
+        self.budget = bytes;
+        if self.bytes > bytes {
+            self.clear();
+        }
+    }
+
+    /// Bytes the kept words take.
+    #[cfg(test)]
+    pub(crate) fn bytes(&self) -> usize {
+        self.bytes
     }
 
     /// Glyphs kept over all words.
@@ -117,5 +165,61 @@ impl WordCache {
     /// panicked mid-shaping: every entry in it was inserted whole.
     pub(crate) fn lock(&self) -> MutexGuard<'_, Words> {
         self.words.lock().unwrap_or_else(PoisonError::into_inner)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{CachedGlyph, WordKey, Words};
+    use crate::render::text::FontId;
+    use crate::render::text::shape::{GlyphKind, ShapedGlyph};
+
+    fn glyph() -> CachedGlyph {
+        CachedGlyph {
+            local: 0,
+            glyph: ShapedGlyph {
+                byte: 0,
+                glyph: 1,
+                font: FontId::DEFAULT,
+                advance: 5.0,
+                kind: GlyphKind::Ink,
+                level: 0,
+                break_before: false,
+                left: 0,
+                top: 0,
+                width: 1,
+                height: 1,
+            },
+            outline: (0.0, 0.0, 1.0, 1.0),
+        }
+    }
+
+    #[test]
+    fn a_stream_of_new_words_stays_inside_the_budget() {
+        let mut words = Words::default();
+        words.set_budget(4096);
+        let key = WordKey {
+            font: FontId::DEFAULT,
+            script: None,
+            px_bits: 16f32.to_bits(),
+        };
+        let glyphs = [glyph(); 5];
+        for n in 0..10_000 {
+            words.insert(key, &format!("word{n}"), &glyphs);
+            assert!(
+                words.bytes() <= 4096,
+                "{} bytes after {n} words",
+                words.bytes()
+            );
+        }
+        assert!(
+            words.get(key, "word9999").is_some(),
+            "the newest word is kept"
+        );
+        // A word alone over the budget is never kept.
+        words.set_budget(16);
+        words.insert(key, "big", &glyphs);
+        assert!(words.get(key, "big").is_none());
+        assert_eq!(words.bytes(), 0);
     }
 }
