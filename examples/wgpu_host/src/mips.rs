@@ -165,6 +165,8 @@ impl GpuMipTexture {
             return self.update(canvas, damage.rects());
         };
         let (w, h) = (self.width, self.height);
+        // Checked before the move is submitted (upload_rects checks too, but
+        // only after it): an error must not leave level 0 half updated.
         if canvas.len() != w as usize * 4 * h as usize {
             return Err(HostError::CanvasSize {
                 expected: w as usize * 4 * h as usize,

@@ -69,7 +69,6 @@ type WordMap = HashMap<Box<str>, Box<[CachedGlyph]>, BuildHasherDefault<Fnv>>;
 #[derive(Debug)]
 pub(crate) struct Words {
     sets: Vec<(WordKey, WordMap)>,
-    glyphs: usize,
     /// Bytes the kept words take (text, glyphs, [`WORD_OVERHEAD`] each).
     bytes: usize,
     /// Most bytes kept: past it the cache starts over (a UI meets a few
@@ -82,7 +81,6 @@ impl Default for Words {
     fn default() -> Self {
         Self {
             sets: Vec::new(),
-            glyphs: 0,
             bytes: 0,
             budget: crate::render::CacheLimits::DEFAULT.glyph_bytes,
         }
@@ -117,10 +115,8 @@ impl Words {
                 self.sets.len() - 1
             }
         };
-        self.glyphs += glyphs.len();
         self.bytes += cost;
         if let Some(old) = self.sets[i].1.insert(word.into(), glyphs.into()) {
-            self.glyphs -= old.len();
             self.bytes -= self::cost(word, old.len());
         }
     }
@@ -128,7 +124,6 @@ impl Words {
     /// Drops every kept word.
     pub(crate) fn clear(&mut self) {
         self.sets.clear();
-        self.glyphs = 0;
         self.bytes = 0;
     }
 
@@ -150,7 +145,11 @@ impl Words {
     /// Glyphs kept over all words.
     #[cfg(test)]
     pub(crate) fn glyph_count(&self) -> usize {
-        self.glyphs
+        self.sets
+            .iter()
+            .flat_map(|(_, map)| map.values())
+            .map(|g| g.len())
+            .sum()
     }
 }
 
