@@ -106,7 +106,8 @@ pub use geom::{Rect, Size};
 // its module.
 pub use render::{
     CacheLimits, CachedText, Canvas, Color, CornerRadii, Damage, FontId, ImageData, ImageQuality,
-    Painter, PixelRect, RenderError, TextAlign, TextDirection, TextLayout, TextStyle, TextSystem,
+    Painter, PixelRect, RenderError, ScrollCopy, TextAlign, TextDirection, TextLayout, TextStyle,
+    TextSystem,
 };
 pub use surface::{
     CanvasMapping, CylinderFacing, CylinderSurface, HitFaces, MeshError, MeshSurface, QuadSurface,

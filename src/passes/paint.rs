@@ -27,8 +27,8 @@ use super::UiCore;
 use super::compose::{PaintSlot, paint_bounds_of};
 use crate::input::state::UiState;
 use crate::render::{
-    Canvas, Color, DirtyRegion, MaskScratch, PaintScratch, Painter, PixelRect, TexelMove,
-    TextSystem, canvas_pixel_size,
+    Canvas, Color, DirtyRegion, MaskScratch, PaintScratch, Painter, PixelRect, ScrollCopy,
+    TexelMove, TextSystem, canvas_pixel_size,
 };
 use crate::tree::Tree;
 use crate::tree::WidgetId;
@@ -58,6 +58,10 @@ pub(crate) struct Gfx {
     /// What the last render moved (a scroll by copy); `repaint` then holds
     /// what it repainted.
     pub last_move: Option<TexelMove>,
+    /// Scratch of `make_disjoint` (reused).
+    pub repaint_work: Vec<PixelRect>,
+    /// Who makes a scroll's move (`Ui::set_scroll_copy`).
+    pub scroll_copy: ScrollCopy,
 }
 
 /// Most rects a render after a scroll by copy repaints one by one; past it
@@ -65,6 +69,17 @@ pub(crate) struct Gfx {
 const MAX_REPAINT_RECTS: usize = 24;
 
 impl Gfx {
+    /// What the last render reports for upload: the dirty rects, or under
+    /// `ScrollCopy::Host` after a move only what was repainted (the host
+    /// makes the move).
+    pub(crate) fn output_rects(&self) -> &[PixelRect] {
+        if self.last_move.is_some() && self.scroll_copy == ScrollCopy::Host {
+            &self.repaint
+        } else {
+            self.dirty.rects()
+        }
+    }
+
     pub(crate) fn new() -> Self {
         Self {
             // Allocated at the first render, so UIs used only for input or
@@ -78,6 +93,8 @@ impl Gfx {
             repaint: Vec::new(),
             repainted: 0,
             last_move: None,
+            repaint_work: Vec::new(),
+            scroll_copy: ScrollCopy::Canvas,
         }
     }
 }
@@ -159,14 +176,17 @@ impl UiCore {
         self.gfx.last_move = moved.filter(|m| !m.dst.is_empty());
         if let Some(moved) = moved {
             // The host uploads what moved as well as what was repainted
-            // (or makes the move itself: `Damage::moved`).
-            self.gfx.dirty.add_pixel_rect(moved.dst);
+            // (or makes the move itself: `Damage::moved`), unless it makes
+            // every move itself (then the canvas did not move).
+            if self.gfx.scroll_copy == ScrollCopy::Canvas {
+                self.gfx.dirty.add_pixel_rect(moved.dst);
+            }
             for i in 0..self.gfx.repaint.len() {
                 let r = self.gfx.repaint[i];
                 self.gfx.dirty.add_pixel_rect(r);
             }
         }
-        self.gfx.dirty.rects()
+        self.gfx.output_rects()
     }
 
     /// Carries out a scroll by copy (see `Widget::scrolls_by_copy`): moves
@@ -197,11 +217,17 @@ impl UiCore {
             gfx.repaint.push(part);
         }
         gfx.repaint.retain(|r| !r.is_empty());
+        // Disjoint, so no texel is painted twice and the list can be
+        // uploaded as it is (`ScrollCopy::Host` returns it from `render`).
+        make_disjoint(&mut gfx.repaint, &mut gfx.repaint_work);
         if gfx.repaint.len() > MAX_REPAINT_RECTS {
             gfx.dirty.add_pixel_rect(s.outer);
             return None;
         }
-        let dst = gfx.canvas.move_pixels(s.inner, dx, dy);
+        let dst = match gfx.scroll_copy {
+            ScrollCopy::Canvas => gfx.canvas.move_pixels(s.inner, dx, dy),
+            ScrollCopy::Host => gfx.canvas.move_dst(s.inner, dx, dy),
+        };
         Some(TexelMove {
             dst,
             src_x: dst.x.saturating_add_signed(dx),
@@ -282,6 +308,27 @@ fn shift_rect(r: PixelRect, dx: i32, dy: i32) -> PixelRect {
     let c = |v: i64| u32::try_from(v.max(0)).unwrap_or(u32::MAX);
     let (x0, y0, x1, y1) = (c(x0), c(y0), c(x1), c(y1));
     PixelRect::new(x0, y0, x1.saturating_sub(x0), y1.saturating_sub(y0))
+}
+
+/// Rewrites `rects` as disjoint rects covering the same texels: each keeps
+/// only the parts no earlier one covers (`work` is scratch).
+fn make_disjoint(rects: &mut Vec<PixelRect>, work: &mut Vec<PixelRect>) {
+    work.clear();
+    for &r in rects.iter() {
+        let mut pieces: smallvec::SmallVec<[PixelRect; 8]> = smallvec::smallvec![r];
+        for &e in work.iter() {
+            let mut rest = smallvec::SmallVec::<[PixelRect; 8]>::new();
+            for p in pieces {
+                rest.extend(subtract(p, e).into_iter().filter(|q| !q.is_empty()));
+            }
+            pieces = rest;
+            if pieces.is_empty() {
+                break;
+            }
+        }
+        work.extend(pieces);
+    }
+    std::mem::swap(rects, work);
 }
 
 /// `a` minus `b`, as up to four disjoint rects (empty ones included).

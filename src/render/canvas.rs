@@ -124,22 +124,11 @@ impl Canvas {
     /// move leaves nothing inside). A scroll by copy (see
     /// [`Widget::scrolls_by_copy`](crate::Widget::scrolls_by_copy)).
     pub(crate) fn move_pixels(&mut self, rect: PixelRect, dx: i32, dy: i32) -> PixelRect {
-        let rect = rect.intersect(&PixelRect::new(0, 0, self.width, self.height));
-        let shrink = |start: u32, len: u32, d: i32| -> (u32, u32) {
-            let len = len.saturating_sub(d.unsigned_abs());
-            let start = if d < 0 {
-                start + d.unsigned_abs()
-            } else {
-                start
-            };
-            (start, len)
-        };
-        let (x, w) = shrink(rect.x, rect.width, dx);
-        let (y, h) = shrink(rect.y, rect.height, dy);
-        let dst = PixelRect::new(x, y, w, h);
+        let dst = self.move_dst(rect, dx, dy);
         if dst.is_empty() {
-            return PixelRect::default();
+            return dst;
         }
+        let (x, y, w, h) = (dst.x, dst.y, dst.width, dst.height);
         let stride = self.stride();
         let row = w as usize * 4;
         let src_x = x.saturating_add_signed(dx) as usize * 4;
@@ -157,6 +146,28 @@ impl Canvas {
             (y..y + h).rev().for_each(&mut copy);
         }
         dst
+    }
+
+    /// The texels [`Canvas::move_pixels`] would write, without moving any.
+    pub(crate) fn move_dst(&self, rect: PixelRect, dx: i32, dy: i32) -> PixelRect {
+        let rect = rect.intersect(&PixelRect::new(0, 0, self.width, self.height));
+        let shrink = |start: u32, len: u32, d: i32| -> (u32, u32) {
+            let len = len.saturating_sub(d.unsigned_abs());
+            let start = if d < 0 {
+                start + d.unsigned_abs()
+            } else {
+                start
+            };
+            (start, len)
+        };
+        let (x, w) = shrink(rect.x, rect.width, dx);
+        let (y, h) = shrink(rect.y, rect.height, dy);
+        let dst = PixelRect::new(x, y, w, h);
+        if dst.is_empty() {
+            PixelRect::default()
+        } else {
+            dst
+        }
     }
 
     /// The underlying tiny-skia pixmap (`None` when zero-sized).

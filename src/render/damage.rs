@@ -279,6 +279,30 @@ pub struct TexelMove {
     pub src_y: u32,
 }
 
+/// Who makes the move of a scroll by copy ([`TexelMove`]), set with
+/// [`Ui::set_scroll_copy`](crate::Ui::set_scroll_copy).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ScrollCopy {
+    /// The canvas moves its own texels (the default): [`Ui::canvas`](crate::Ui::canvas)
+    /// is always the whole current picture and
+    /// [`Damage::rects`](crate::render::Damage::rects) cover the moved
+    /// texels, so a host that uploads those rects stays right.
+    #[default]
+    Canvas,
+    /// The host makes every [`Damage::moved`](crate::render::Damage::moved)
+    /// in its own texture (a GPU copy, as `GpuMipTexture::update_damage`
+    /// does in the wgpu host) and uploads the rects: the canvas skips the
+    /// move, which on a canvas-wide list is most of a scrolled frame (a
+    /// 1024² canvas is 4 MiB to move). [`Damage::rects`](crate::render::Damage::rects)
+    /// and [`Ui::render`](crate::Ui::render) then hold only what was
+    /// repainted, and after a scroll the canvas is a staging buffer: its
+    /// texels inside a move's `dst` but outside the rects repainted since
+    /// keep what was painted there before, until the next full repaint. Use
+    /// [`ScrollCopy::Canvas`] when something reads the whole canvas (the CPU
+    /// CRT reference, screenshots, CPU mips).
+    Host,
+}
+
 impl TexelMove {
     /// Where the moved texels were, texels (same size as `dst`).
     pub fn src(&self) -> PixelRect {

@@ -38,6 +38,9 @@ impl<'a> Damage<'a> {
     /// The texels this render moved inside the canvas (a scroll by copy),
     /// if any. [`Damage::rects`] covers them too; a host that makes the move
     /// in its texture first needs to upload only [`Damage::repainted`].
+    /// Under [`ScrollCopy::Host`](crate::render::ScrollCopy::Host) the canvas
+    /// itself did not move and the host must make the move: `rects` then
+    /// holds only what was repainted.
     pub fn moved(&self) -> Option<TexelMove> {
         self.moved
     }

@@ -35,7 +35,7 @@ pub mod upload;
 pub(crate) use canvas::canvas_pixel_size;
 pub use canvas::{Canvas, MAX_CANVAS_SIDE, PixelsMut};
 pub use color::{Color, ParseColorError};
-pub use damage::{DirtyRegion, PixelRect, TexelMove};
+pub use damage::{DirtyRegion, PixelRect, ScrollCopy, TexelMove};
 pub use damage_frame::Damage;
 pub use error::RenderError;
 pub use image::{ImageData, ImageQuality};

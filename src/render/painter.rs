@@ -283,8 +283,40 @@ impl<'a> Painter<'a> {
         }
         let src = color.premultiplied();
         let col = |v: f32| to_i32((v - 0.5).ceil()).clamp(b.x0, b.x1);
+        // The edge coverage of a straight row (`RoundedBox::straight_full_row`),
+        // per half: a tall shape (a scrollbar track, a panel) computes it
+        // once instead of once per row. Fills only.
+        let mut straight: [Option<EdgeCoverage>; 2] = [None, None];
+        let mut memo = RowMemo::new();
         for y in b.y0..b.y1 {
             let py = y as f32 + 0.5;
+            if inner.is_none()
+                && let Some(half) = outer.straight_full_row(py)
+            {
+                let slot = &mut straight[usize::from(half)];
+                let edges = match slot {
+                    Some(e) => e,
+                    None => {
+                        let Some(orow) = outer.row(py) else { continue };
+                        let l = col(orow.left_end);
+                        let r = col(orow.right_start).max(l);
+                        slot.insert(EdgeCoverage::new(b.x0, l, r, b.x1, |px| {
+                            coverage_u8(outer.coverage(px, py))
+                        }))
+                    }
+                };
+                if let Some(edges) = edges.as_ref() {
+                    let row = self.row_mut(y, b.x0, b.x1);
+                    // Over the same pixels as the row before (a track over a
+                    // plain background) the result is the same bytes.
+                    if !memo.replay(half, row) {
+                        memo.input(half, row);
+                        edges.paint(row, b.x0, src);
+                        memo.output(row);
+                    }
+                    continue;
+                }
+            }
             let Some(orow) = outer.row(py) else { continue };
             let irow = inner.and_then(|i| i.row(py));
             let (left_end, right_start, mid) = match &irow {
@@ -531,6 +563,119 @@ impl<'a> Painter<'a> {
                     }
                 },
             );
+        }
+    }
+}
+
+/// Most edge pixels of a straight row [`EdgeCoverage`] keeps (two or three
+/// on each side for any box; a wider ramp is painted row by row).
+const MAX_EDGE_PIXELS: usize = 8;
+
+/// The coverage of one straight row of a rounded fill (see
+/// `RoundedBox::straight_full_row`): columns `x0..l` and `r..x1` with their
+/// own coverage, `l..r` fully covered. `None` inside when the edges hold more
+/// than [`MAX_EDGE_PIXELS`] columns.
+struct EdgeCoverage(Option<Edges>);
+
+struct Edges {
+    l: i32,
+    r: i32,
+    x1: i32,
+    cov: [u32; MAX_EDGE_PIXELS],
+}
+
+impl EdgeCoverage {
+    fn new(x0: i32, l: i32, r: i32, x1: i32, cov: impl Fn(f32) -> u32) -> Self {
+        let n = offset(x0, l) + offset(r, x1);
+        if n > MAX_EDGE_PIXELS {
+            return Self(None);
+        }
+        let mut c = [0; MAX_EDGE_PIXELS];
+        for (slot, x) in c.iter_mut().zip((x0..l).chain(r..x1)) {
+            *slot = cov(x as f32 + 0.5);
+        }
+        Self(Some(Edges { l, r, x1, cov: c }))
+    }
+
+    fn as_ref(&self) -> Option<&Edges> {
+        self.0.as_ref()
+    }
+}
+
+impl Edges {
+    /// Paints the row whose first column is `x0` (`row` starts there).
+    fn paint(&self, row: &mut [u8], x0: i32, src: [u8; 4]) {
+        for (x, &c) in (x0..self.l).chain(self.r..self.x1).zip(&self.cov) {
+            let i = offset(x0, x) * 4;
+            if let Some(px) = row.get_mut(i..i + 4) {
+                blend_solid(px, src, c);
+            }
+        }
+        if self.r > self.l {
+            let (a, e) = (offset(x0, self.l) * 4, offset(x0, self.r) * 4);
+            if let Some(span) = row.get_mut(a..e) {
+                fill_span(span, src, 255);
+            }
+        }
+    }
+}
+
+/// Widest row, bytes, [`RowMemo`] keeps (a scrollbar, a thin rule, the
+/// straight part of a narrow control).
+const MEMO_BYTES: usize = 256;
+
+/// The last straight row a rounded fill painted: the pixels it found and
+/// the ones it left. Blending is a pure function of those pixels, the
+/// colour and the coverage, and every straight row of a half has the same
+/// coverage, so a row that finds the same pixels gets the same result.
+struct RowMemo {
+    /// The half of the box and the row length; `None` when nothing usable
+    /// is held.
+    key: Option<(bool, usize)>,
+    before: [u8; MEMO_BYTES],
+    after: [u8; MEMO_BYTES],
+}
+
+impl RowMemo {
+    fn new() -> Self {
+        Self {
+            key: None,
+            before: [0; MEMO_BYTES],
+            after: [0; MEMO_BYTES],
+        }
+    }
+
+    /// Writes the remembered result into `row` when it holds what the
+    /// remembered row held before painting; false otherwise.
+    fn replay(&self, half: bool, row: &mut [u8]) -> bool {
+        if self.key != Some((half, row.len())) {
+            return false;
+        }
+        let n = row.len();
+        if self.before[..n] != row[..] {
+            return false;
+        }
+        row.copy_from_slice(&self.after[..n]);
+        true
+    }
+
+    /// Remembers `row` before painting (forgets all when it is too wide).
+    fn input(&mut self, half: bool, row: &[u8]) {
+        let n = row.len();
+        if n > MEMO_BYTES {
+            self.key = None;
+            return;
+        }
+        self.before[..n].copy_from_slice(row);
+        self.key = Some((half, n));
+    }
+
+    /// Remembers `row` after painting.
+    fn output(&mut self, row: &[u8]) {
+        if let Some((_, n)) = self.key
+            && n == row.len()
+        {
+            self.after[..n].copy_from_slice(row);
         }
     }
 }

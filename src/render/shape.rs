@@ -113,6 +113,24 @@ impl RoundedBox {
         (0.5 - self.signed_distance(px, py)).clamp(0.0, 1.0)
     }
 
+    /// For a row of pixel centres at `py` between the corner bands and wholly
+    /// inside vertically (`row(py)` gives `mid == 1` and no corner columns):
+    /// `Some(py > cy)`, the half it is in. Every such row in the same half has
+    /// the same [`RoundedBox::coverage`] at each `px`, to the byte after
+    /// `coverage_u8`: with `qy <= 0` the distance is `qx - r` where `qx >= 0`
+    /// and `max(qx, qy) - r` otherwise, and where `qy` is the larger the
+    /// coverage is at least `1 - ulp`, which rounds to 255 whatever the row.
+    pub(super) fn straight_full_row(&self, py: f32) -> Option<bool> {
+        let dy = (py - self.cy).abs() - self.by;
+        let lower = py > self.cy;
+        let (rl, rr) = if lower {
+            (self.r[3], self.r[2])
+        } else {
+            (self.r[0], self.r[1])
+        };
+        (dy <= -0.5 && dy + rl <= 0.0 && dy + rr <= 0.0).then_some(lower)
+    }
+
     /// The row of pixel centres at `py`, or `None` when the row is outside.
     pub(super) fn row(&self, py: f32) -> Option<RowSpans> {
         let dy = (py - self.cy).abs() - self.by;
@@ -172,5 +190,66 @@ mod tests {
                 assert!((exact - fast).abs() < 1e-5, "({x},{y}) {exact} vs {fast}");
             }
         }
+    }
+
+    /// Every straight, fully covered row of a half has the same coverage
+    /// byte at every column as the first such row (what `paint_rounded`
+    /// reuses), over boxes with fractional edges, mixed radii (zero, small,
+    /// a pill's half width) and sizes from 1 texel.
+    #[test]
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "a random number in 0..4 picks the kind of radius"
+    )]
+    fn straight_rows_share_their_coverage_bytes() {
+        let byte = crate::render::blend::coverage_u8;
+        let mut checked = 0;
+        let mut seed = 0x9e37_79b9_u32;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            (seed >> 8) as f32 / 16_777_216.0
+        };
+        for _ in 0..400 {
+            let x0 = next() * 20.0 - 2.0;
+            let y0 = next() * 20.0 - 2.0;
+            let w = 0.3 + next() * 40.0;
+            let h = 0.3 + next() * 300.0;
+            let mut radius = || match (next() * 4.0) as u32 {
+                0 => 0.0,
+                1 => next() * 0.7,
+                2 => w.min(h) * 0.5,
+                _ => next() * 12.0,
+            };
+            let radii = CornerRadii {
+                top_left: radius(),
+                top_right: radius(),
+                bottom_right: radius(),
+                bottom_left: radius(),
+            };
+            let Some(b) = RoundedBox::new(x0, y0, x0 + w, y0 + h, radii) else {
+                continue;
+            };
+            let mut first: [Option<Vec<u32>>; 2] = [None, None];
+            for y in -3..320 {
+                let py = y as f32 + 0.5;
+                let Some(half) = b.straight_full_row(py) else {
+                    continue;
+                };
+                let row: Vec<u32> = (-4..50)
+                    .map(|x| byte(b.coverage(x as f32 + 0.5, py)))
+                    .collect();
+                match &first[usize::from(half)] {
+                    Some(f) => {
+                        assert_eq!(f, &row, "{b:?} row {y}");
+                        checked += 1;
+                    }
+                    None => first[usize::from(half)] = Some(row),
+                }
+            }
+        }
+        assert!(checked > 10_000, "only {checked} rows compared");
     }
 }

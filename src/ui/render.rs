@@ -3,7 +3,9 @@
 
 use super::Ui;
 use crate::passes::paint::DEFAULT_BACKGROUND;
-use crate::render::{CacheLimits, CacheUsage, Canvas, Color, Damage, PixelRect, TextSystem};
+use crate::render::{
+    CacheLimits, CacheUsage, Canvas, Color, Damage, PixelRect, ScrollCopy, TextSystem,
+};
 
 impl Ui {
     /// The background every repaint starts from, until
@@ -14,7 +16,10 @@ impl Ui {
 
     /// The UI's canvas: premultiplied sRGB RGBA8 texels as of the last
     /// [`Ui::render`] (empty before the first one). Its size is
-    /// [`Ui::canvas_size`] rounded up to whole texels.
+    /// [`Ui::canvas_size`] rounded up to whole texels. Under
+    /// [`ScrollCopy::Host`] only the rects repainted since a scroll's move
+    /// are current inside that move's texels (the host's texture holds the
+    /// rest).
     pub fn canvas(&self) -> &Canvas {
         &self.core.gfx.canvas
     }
@@ -79,6 +84,25 @@ impl Ui {
         }
     }
 
+    /// Who makes the move of a scroll by copy (default
+    /// [`ScrollCopy::Canvas`]).
+    pub fn scroll_copy(&self) -> ScrollCopy {
+        self.core.gfx.scroll_copy
+    }
+
+    /// Sets who makes the move of a scroll by copy: a host that copies
+    /// [`Damage::moved`] in its GPU texture itself sets [`ScrollCopy::Host`]
+    /// and the canvas skips moving its texels (see there for what the canvas
+    /// then holds). Switching back to [`ScrollCopy::Canvas`] repaints the
+    /// whole canvas at the next render, so it is whole again.
+    pub fn set_scroll_copy(&mut self, copy: ScrollCopy) {
+        let gfx = &mut self.core.gfx;
+        if gfx.scroll_copy == ScrollCopy::Host && copy == ScrollCopy::Canvas {
+            gfx.full = true;
+        }
+        gfx.scroll_copy = copy;
+    }
+
     /// Makes the next [`Ui::render`] repaint (and report) the whole canvas,
     /// e.g. after the host lost the texture.
     pub fn request_full_repaint(&mut self) {
@@ -104,7 +128,8 @@ impl Ui {
     /// [scrolls by copy](crate::Widget::scrolls_by_copy) the pixels already
     /// drawn are moved inside the canvas and only the strip that came into
     /// view (and what did not move with the content) is repainted; the rects
-    /// returned then also cover the moved texels, which the host must upload.
+    /// returned then also cover the moved texels, which the host must upload
+    /// (with [`ScrollCopy::Host`] they do not: the host makes the move).
     pub fn render(&mut self) -> &[PixelRect] {
         self.core.render()
     }
@@ -126,7 +151,7 @@ impl Ui {
         } else {
             gfx.dirty.rects()
         };
-        Damage::new(&gfx.canvas, gfx.dirty.rects(), gfx.last_move, repainted)
+        Damage::new(&gfx.canvas, gfx.output_rects(), gfx.last_move, repainted)
     }
 
     /// Paints the current state from scratch into `target` (resized to the

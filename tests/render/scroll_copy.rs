@@ -4,17 +4,27 @@
 //! upload, and ends up with exactly the pixels of a full repaint.
 
 use diegetic::glam::Vec2;
-use diegetic::{Canvas, Color, PixelRect, PointerId, PointerInput, Size, Ui};
+use diegetic::{Canvas, Color, PixelRect, PointerId, PointerInput, ScrollCopy, Size, Ui};
 use diegetic_widgets::{Column, Label, ScrollView};
 
 const W: u32 = 240;
 const H: u32 = 320;
 
 fn list_ui() -> Ui {
+    list_of(false)
+}
+
+/// 60 rows of labels, or of buttons (which hover repaints).
+fn list_of(buttons: bool) -> Ui {
     let mut ui = Ui::new(Size::new(W as f32, H as f32));
     let mut column = Column::new();
     for i in 0..60 {
-        column = column.with_child(Label::new(format!("Row number {i} of the list")));
+        let text = format!("Row number {i} of the list");
+        column = if buttons {
+            column.with_child(diegetic_widgets::Button::new(text))
+        } else {
+            column.with_child(Label::new(text))
+        };
     }
     ui.set_root(ScrollView::new(column).with_background(Color::rgb(18, 20, 28)));
     ui.render();
@@ -165,6 +175,12 @@ fn two_axis_and_nested_views_stay_exact() {
 /// `Damage::moved`, made on the previous frame's texels, then the
 /// `Damage::repainted` rects copied from the canvas.
 fn apply_move_then_repainted(texture: &mut [u8], ui: &mut Ui) -> (bool, u64) {
+    apply_move_then(texture, ui, false)
+}
+
+/// [`apply_move_then_repainted`], uploading `Damage::rects` instead when
+/// `rects` (what a host under `ScrollCopy::Host` uploads).
+fn apply_move_then(texture: &mut [u8], ui: &mut Ui, rects: bool) -> (bool, u64) {
     let damage = ui.render_damage();
     let canvas = damage.canvas();
     let stride = canvas.stride();
@@ -183,7 +199,12 @@ fn apply_move_then_repainted(texture: &mut [u8], ui: &mut Ui) -> (bool, u64) {
         }
     }
     let mut uploaded = 0;
-    for r in damage.repainted() {
+    let upload = if rects {
+        damage.rects()
+    } else {
+        damage.repainted()
+    };
+    for r in upload {
         uploaded += r.area();
         for y in r.y as usize..(r.y + r.height) as usize {
             let at = y * stride + r.x as usize * 4;
@@ -240,6 +261,81 @@ proptest::proptest! {
             );
             apply_move_then_repainted(&mut texture, &mut ui);
             proptest::prop_assert!(texture == ui.canvas().pixels(), "after step {} ({})", n, dy);
+        }
+    }
+}
+
+/// The full picture of `ui` now, painted from scratch.
+fn full_repaint(ui: &mut Ui) -> Vec<u8> {
+    let mut full = Canvas::default();
+    ui.render_full_into(&mut full);
+    full.pixels().to_vec()
+}
+
+#[test]
+fn under_host_scroll_copy_the_canvas_skips_the_move_and_the_rects_are_the_strip() {
+    let mut ui = list_ui();
+    ui.set_scroll_copy(ScrollCopy::Host);
+    assert_eq!(ui.scroll_copy(), ScrollCopy::Host);
+    let mut texture = ui.canvas().pixels().to_vec();
+    let before = texture.clone();
+    ui.pointer_event(
+        PointerId::MOUSE,
+        PointerInput::Scroll(Vec2::new(0.0, 10.0)),
+        Vec2::new(W as f32 / 2.0, H as f32 / 2.0),
+    );
+    let (moved, uploaded) = apply_move_then(&mut texture, &mut ui, true);
+    assert!(moved, "the move is reported for the host to make");
+    let canvas = u64::from(W * H);
+    assert!(
+        uploaded < canvas / 8,
+        "the rects are the strip and the scrollbar only ({uploaded} of {canvas})"
+    );
+    assert!(
+        texture == full_repaint(&mut ui),
+        "the host's texture is the new picture"
+    );
+    // The canvas did not move: away from the strip and the scrollbar it
+    // still holds the previous frame's texels.
+    let row = W as usize * 4;
+    let middle = (H as usize / 2) * row;
+    assert_eq!(
+        ui.canvas().pixels()[middle..middle + row / 2],
+        before[middle..middle + row / 2],
+        "the canvas's moved region was left alone"
+    );
+    // Back to the canvas making moves: the next render repaints it whole.
+    ui.set_scroll_copy(ScrollCopy::Canvas);
+    let rects = ui.render().to_vec();
+    assert_eq!(rects, vec![PixelRect::new(0, 0, W, H)]);
+    assert_matches_full_repaint(&mut ui, "after switching back to ScrollCopy::Canvas");
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig {
+        cases: 48,
+        failure_persistence: Some(Box::new(
+            proptest::test_runner::FileFailurePersistence::WithSource("proptest-regressions"),
+        )),
+        ..proptest::prelude::ProptestConfig::default()
+    })]
+    /// Under `ScrollCopy::Host`, any sequence of scrolls and hovers: the
+    /// host's texture, moved as `Damage::moved` says and given
+    /// `Damage::rects` from the canvas, is a full repaint of the UI.
+    #[test]
+    fn host_moves_then_rects_rebuild_the_picture(
+        steps in proptest::collection::vec((-400.0f32..400.0, 0.0f32..1.0), 1..8),
+    ) {
+        let mut ui = list_of(true);
+        ui.set_scroll_copy(ScrollCopy::Host);
+        let mut texture = ui.canvas().pixels().to_vec();
+        for (n, (dy, hover)) in steps.into_iter().enumerate() {
+            let dy = if n % 3 == 0 { dy.round() } else { dy };
+            let at = Vec2::new(W as f32 / 2.0, hover * H as f32);
+            ui.pointer_event(PointerId::MOUSE, PointerInput::Move, at);
+            ui.pointer_event(PointerId::MOUSE, PointerInput::Scroll(Vec2::new(0.0, dy)), at);
+            apply_move_then(&mut texture, &mut ui, true);
+            proptest::prop_assert!(texture == full_repaint(&mut ui), "after step {} ({})", n, dy);
         }
     }
 }

@@ -5,12 +5,14 @@
 //! scrollbar: the share of the canvas repainted, and the time of such a
 //! frame against a full redraw of the same UI, interleaved. The same over
 //! plain labels (`_labels`), which draw so fast that moving 4 MiB of pixels
-//! is most of the frame.
+//! is most of the frame. `scroll_frame_vs_full` is the frame of a host that
+//! makes the move on the GPU (`ScrollCopy::Host`); `_canvas_move_` the frame
+//! in which the CPU canvas moves its 4 MiB as well (the default).
 
 use std::cell::RefCell;
 
 use diegetic::glam::Vec2;
-use diegetic::{Color, PixelRect, PointerId, PointerInput, Size, Ui};
+use diegetic::{Color, PixelRect, PointerId, PointerInput, ScrollCopy, Size, Ui};
 use diegetic_widgets::{Button, Column, Label, ScrollView};
 
 use diegetic_benches::{interleaved, time};
@@ -89,20 +91,31 @@ fn measure(buttons: bool, suffix: &str) {
         if moved { "" } else { " (no move reported)" }
     );
 
+    // The same list with the host making the moves (`ScrollCopy::Host`, what
+    // a GPU host such as `GpuMipTexture::update_damage` does): the canvas
+    // skips moving its texels.
+    let mut host = list(buttons);
+    host.set_scroll_copy(ScrollCopy::Host);
+    for _ in 0..20 {
+        scroll(&mut host, STEP);
+    }
     let ui = RefCell::new(ui);
+    let host = RefCell::new(host);
+    let frames = |ui: &RefCell<Ui>, round: usize| {
+        let mut ui = ui.borrow_mut();
+        // Down on even rounds, back up on odd ones.
+        let dy = if round.is_multiple_of(2) { STEP } else { -STEP };
+        time(|| {
+            for _ in 0..FRAMES {
+                scroll(&mut ui, dy);
+            }
+        }) / FRAMES as f64
+    };
     let rounds = interleaved(
         ROUNDS,
         &mut [
-            &mut |round| {
-                let mut ui = ui.borrow_mut();
-                // Down on even rounds, back up on odd ones.
-                let dy = if round % 2 == 0 { STEP } else { -STEP };
-                time(|| {
-                    for _ in 0..FRAMES {
-                        scroll(&mut ui, dy);
-                    }
-                }) / FRAMES as f64
-            },
+            &mut |round| frames(&host, round),
+            &mut |round| frames(&ui, round),
             &mut |_| {
                 let mut ui = ui.borrow_mut();
                 time(|| {
@@ -116,10 +129,19 @@ fn measure(buttons: bool, suffix: &str) {
     );
     println!("scroll_frame_us{suffix}: {:.1}", rounds.median(0) * 1e6);
     println!(
-        "scroll_full_redraw_us{suffix}: {:.1}",
+        "scroll_frame_canvas_move_us{suffix}: {:.1}",
         rounds.median(1) * 1e6
     );
+    println!(
+        "scroll_full_redraw_us{suffix}: {:.1}",
+        rounds.median(2) * 1e6
+    );
+    // A frame of a host that makes the move on the GPU (`ScrollCopy::Host`).
     rounds
-        .ratio(0, 1)
+        .ratio(0, 2)
         .print(&format!("scroll_frame_vs_full{suffix}"), 3);
+    // A frame in which the CPU canvas moves its texels too (the default).
+    rounds
+        .ratio(1, 2)
+        .print(&format!("scroll_frame_canvas_move_vs_full{suffix}"), 3);
 }
