@@ -158,7 +158,10 @@ impl GpuMipTexture {
     /// moved texels (a scroll by copy), the texture makes the same move on
     /// the GPU and only [`Damage::repainted`] is uploaded (a scrolled list
     /// sends its new strip, not the whole view); the mips are regenerated
-    /// over everything that changed.
+    /// over everything that changed. Right under either
+    /// [`ScrollCopy`](diegetic::ScrollCopy): a host that updates its texture
+    /// only through this sets `ScrollCopy::Host` so the CPU canvas skips the
+    /// move as well.
     pub fn update_damage(&mut self, damage: &Damage<'_>) -> Result<MipUpdate, HostError> {
         let canvas = damage.canvas().pixels();
         let Some(moved) = damage.moved().filter(|m| self.fits(m)) else {
@@ -214,7 +217,19 @@ impl GpuMipTexture {
         self.queue.submit([encoder.finish()]);
         let uploaded_bytes =
             upload_rects(&self.queue, &self.texture, canvas, w, h, damage.repainted())?;
-        let regenerated_texels = self.regenerate(damage.rects());
+        // Everything that changed: under `ScrollCopy::Host` the rects hold
+        // only what was repainted, not the moved texels.
+        let covered = damage
+            .rects()
+            .iter()
+            .any(|r| r.intersect(&moved.dst) == moved.dst);
+        let regenerated_texels = if covered {
+            self.regenerate(damage.rects())
+        } else {
+            let mut changed = damage.rects().to_vec();
+            changed.push(moved.dst);
+            self.regenerate(&changed)
+        };
         Ok(MipUpdate {
             uploaded_bytes,
             regenerated_texels,

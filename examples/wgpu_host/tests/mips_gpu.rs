@@ -15,7 +15,7 @@ use diegetic::{Canvas, PixelRect};
 use diegetic_wgpu_host::{GpuMipTexture, MipUpdate};
 
 use diegetic::glam::Vec2;
-use diegetic::{Color, PointerId, PointerInput, Size, Ui};
+use diegetic::{Color, PointerId, PointerInput, ScrollCopy, Size, Ui};
 use diegetic_widgets::{Column, Label, ScrollView};
 
 /// Largest allowed difference per channel, in 1/255 steps (the sRGB
@@ -151,6 +151,17 @@ fn partial_mip_updates_match_a_full_cpu_regeneration() {
 /// downsample of the one above.
 #[test]
 fn a_scrolled_list_moves_on_the_gpu_and_uploads_only_its_strip() {
+    scroll_on_the_gpu(ScrollCopy::Canvas);
+}
+
+/// The same under `ScrollCopy::Host`, where the CPU canvas skips the move:
+/// the GPU texture alone is the picture, equal to a full repaint.
+#[test]
+fn under_host_scroll_copy_the_gpu_texture_alone_is_the_picture() {
+    scroll_on_the_gpu(ScrollCopy::Host);
+}
+
+fn scroll_on_the_gpu(copy: ScrollCopy) {
     let Some(mut gpu) =
         support::gpu_or_skip(GpuMipTexture::new(W, H), "scroll moves on the GPU", |g| {
             format!("{} levels", g.level_count())
@@ -164,6 +175,7 @@ fn a_scrolled_list_moves_on_the_gpu_and_uploads_only_its_strip() {
         column = column.with_child(Label::new(format!("Row {i} of a list that scrolls")));
     }
     ui.set_root(ScrollView::new(column).with_background(Color::rgb(20, 24, 32)));
+    ui.set_scroll_copy(copy);
     let first = gpu
         .update_damage(&ui.render_damage())
         .expect("first upload");
@@ -179,16 +191,26 @@ fn a_scrolled_list_moves_on_the_gpu_and_uploads_only_its_strip() {
             Vec2::new(W as f32 / 2.0, H as f32 / 2.0),
         );
         let damage = ui.render_damage();
-        let canvas = canvas_of(damage.canvas().pixels(), W, H);
         let done = gpu.update_damage(&damage).expect("update");
-        if let Some(m) = damage.moved() {
+        let moved = damage.moved();
+        let repainted: u64 = damage.repainted().iter().map(|r| r.area() * 4).sum();
+        // The picture: the canvas itself, or (when the canvas skipped the
+        // move) a full repaint.
+        let canvas = match copy {
+            ScrollCopy::Canvas => canvas_of(ui.canvas().pixels(), W, H),
+            _ => {
+                let mut full = Canvas::default();
+                ui.render_full_into(&mut full);
+                full
+            }
+        };
+        if let Some(m) = moved {
             moves += 1;
             assert_eq!(
                 done.moved_texels,
                 m.dst.area(),
                 "step {n}: the move is made on the GPU"
             );
-            let repainted: u64 = damage.repainted().iter().map(|r| r.area() * 4).sum();
             assert_eq!(
                 done.uploaded_bytes, repainted,
                 "step {n}: only the repainted rects go up"
