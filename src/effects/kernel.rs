@@ -295,6 +295,38 @@ impl<'a> Kernel<'a> {
         // The gather is scalar (no gather instructions on the baseline
         // target); the filter after it is not.
         let pixels = self.canvas.pixels();
+        let mut col = [[0.0f32; LANES]; 3];
+        if tx.iter().chain(&ty).all(|&t| t == 0.0) {
+            // Every lane samples a texel centre (block snapping with an odd
+            // block on a power-of-two canvas does): `lerp(a, b, 0)` is `a`
+            // exactly, so one texel gives the filtered colour.
+            for l in 0..LANES {
+                let i = (iy[0][l] as usize * w as usize + ix[0][l] as usize) * 4;
+                if let Some(p) = pixels.get(i..i + 3) {
+                    for c in 0..3 {
+                        col[c][l] = UNORM[usize::from(p[c])];
+                    }
+                }
+            }
+        } else {
+            self.filter(pixels, &ix, &iy, &tx, &ty, &mut col);
+        }
+        self.shade(line, x0, &cx, &cy, &dxs, &inside, &mut col, out);
+    }
+
+    /// The bilinear filter of `sample_canvas` from the corner texel indices
+    /// and the fractions, into `col` (channel × lane).
+    #[inline(always)]
+    fn filter(
+        &self,
+        pixels: &[u8],
+        ix: &[[u32; LANES]; 2],
+        iy: &[[u32; LANES]; 2],
+        tx: &Lanes,
+        ty: &Lanes,
+        col: &mut [[f32; LANES]; 3],
+    ) {
+        let w = self.canvas.width();
         // Corner texels (00, 10, 01, 11) × channel × lane.
         let mut texels = [[[0.0f32; LANES]; 3]; 4];
         for l in 0..LANES {
@@ -307,7 +339,6 @@ impl<'a> Kernel<'a> {
                 }
             }
         }
-        let mut col = [[0.0f32; LANES]; 3];
         for c in 0..3 {
             for l in 0..LANES {
                 let top = lerp(texels[0][c][l], texels[1][c][l], tx[l]);
@@ -315,12 +346,33 @@ impl<'a> Kernel<'a> {
                 col[c][l] = lerp(top, bottom, ty[l]);
             }
         }
+    }
+
+    /// Shading (`crt_shade`) of the filtered colours `col` of the `LANES`
+    /// pixels from column `x0`, stored into `out`.
+    #[expect(
+        clippy::too_many_arguments,
+        reason = "the per-lane arrays of one chunk, split out of `chunk` only to share it between its two fetch paths"
+    )]
+    #[inline(always)]
+    fn shade(
+        &self,
+        line: &Row,
+        x0: u32,
+        cx: &Lanes,
+        cy: &Lanes,
+        dxs: &Lanes,
+        inside: &[bool; LANES],
+        col: &mut [[f32; LANES]; 3],
+        out: &mut [u8; LANES * 4],
+    ) {
+        let u = &self.u;
 
         // Shading (`crt_shade`).
         let sharp = u.output[2];
         let vignette = u.output[3];
         let [count, intensity, phase, vertical] = u.stripes;
-        let along = if vertical > 0.5 { &cx } else { &cy };
+        let along = if vertical > 0.5 { cx } else { cy };
         let [amount, _, _, _] = u.noise;
         let mut fade = [0.0; LANES];
         let mut stripe = [0.0; LANES];
@@ -345,7 +397,7 @@ impl<'a> Kernel<'a> {
         for (l, n) in (0u32..).zip(n.iter_mut()) {
             *n = unit(pcg_lane(x0.wrapping_add(l) ^ line.grain_row));
         }
-        for c in &mut col {
+        for c in col.iter_mut() {
             for l in 0..LANES {
                 let glow = line.glow * (0.5 + 0.5 * n[l]);
                 let mut v = c[l] * stripe[l];
