@@ -698,4 +698,69 @@ proptest! {
             prop_assert!(world.ui.render().is_empty(), "step {}: second render not idle", step + 1);
         }
     }
+
+    /// Under `ScrollCopy::Host`, the same edits: a host texture that makes
+    /// each `Damage::moved` itself and copies `Damage::rects` from the canvas
+    /// (which skipped the moves) is a full repaint after every step.
+    #[test]
+    fn host_texture_equals_full_repaint_under_host_scroll_copy(
+        build in proptest::collection::vec(insert(), 2..10),
+        ops in proptest::collection::vec(op(), 1..24),
+    ) {
+        let mut ui = Ui::new(Size::new(100.0, 80.0));
+        ui.set_scroll_copy(diegetic::ScrollCopy::Host);
+        let root = ui.set_root(W::new(Kind::Panel { radius: 0.0, clip: false }, 30, Size::new(100.0, 80.0)));
+        let mut world = World { ui, ids: vec![root] };
+        let mut texture = Vec::new();
+        host_step(&mut world, &mut texture, 0)?;
+        for op in &build {
+            world.apply(op);
+        }
+        let seed = build.len() as u8;
+        world.apply(&Op::Nest(seed.wrapping_mul(37), 2 * seed + 1));
+        for (step, op) in ops.iter().enumerate() {
+            world.apply(op);
+            host_step(&mut world, &mut texture, step + 1)?;
+        }
+    }
+}
+
+/// One frame of a host under `ScrollCopy::Host`: render, make the move in
+/// `texture`, copy the rects, compare with a full repaint.
+fn host_step(world: &mut World, texture: &mut Vec<u8>, step: usize) -> Result<(), TestCaseError> {
+    let damage = world.ui.render_damage();
+    let canvas = damage.canvas();
+    let stride = canvas.stride();
+    if texture.len() != canvas.pixels().len() {
+        // A new size repaints everything.
+        *texture = vec![0; canvas.pixels().len()];
+    }
+    if let Some(m) = damage.moved() {
+        let row = m.dst.width as usize * 4;
+        let src: Vec<u8> = (0..m.dst.height as usize)
+            .flat_map(|y| {
+                let at = (m.src_y as usize + y) * stride + m.src_x as usize * 4;
+                texture[at..at + row].to_vec()
+            })
+            .collect();
+        for (y, r) in src.chunks_exact(row.max(1)).enumerate() {
+            let at = (m.dst.y as usize + y) * stride + m.dst.x as usize * 4;
+            texture[at..at + row].copy_from_slice(r);
+        }
+    }
+    for r in damage.rects() {
+        for y in r.y as usize..(r.y + r.height) as usize {
+            let at = y * stride + r.x as usize * 4;
+            let len = r.width as usize * 4;
+            texture[at..at + len].copy_from_slice(&canvas.pixels()[at..at + len]);
+        }
+    }
+    let rects = damage.rects().to_vec();
+    let mut reference = Canvas::default();
+    world.ui.render_full_into(&mut reference);
+    prop_assert!(
+        texture[..] == reference.pixels()[..],
+        "step {step}: host texture != full repaint; rects {rects:?}"
+    );
+    Ok(())
 }
