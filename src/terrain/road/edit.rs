@@ -3,8 +3,8 @@
 
 use glam::Vec2;
 
-use super::Road;
 use super::nearest_grid::Grid;
+use super::{Road, RoadMesh};
 use crate::terrain::HeightField;
 
 /// What the edit may do to the terrain under the road.
@@ -249,16 +249,28 @@ impl Road {
     /// nearer; where the ribbon overlaps itself, its highest part). Samples
     /// within the margin of the edges continue the ribbon outwards: the
     /// [`Road::height_at`] of their nearest centreline point on the same part
-    /// of the road as their neighbour under it. The falloff eases back from
-    /// there. A level or draped road meshed on the result conforms within its
+    /// of the road as their neighbour under it. The field is bilinear between
+    /// its samples and the level surface is not: on a grade round a bend its
+    /// cross-sections fan out, most on the inside and where the bend tightens
+    /// quickly, so the surface curves across a cell by the grade times the
+    /// bend of the stations. The samples of the cells under the road (those
+    /// with all four corners in the indent) are therefore fitted to the level
+    /// surface, least squares at 4 × 4 points per cell, instead of only
+    /// meeting it at the samples. The falloff eases back from there.
+    ///
+    /// A level or draped road meshed on the result conforms within its
     /// tolerance with no lift (the profile's vertical curvature is bounded for
-    /// that, see [`RoadStyle::height_smoothing`](super::RoadStyle::height_smoothing)),
-    /// except where two parts of the road come closer than
-    /// their bands (a bend tighter than half the width plus the margin and
-    /// a cell): the terrain between them cannot be at both heights; each
-    /// sample takes the higher or nearer part, and the road may not conform
-    /// there. NaN or negative margin and falloff count as 0.
-    /// Parts of the road off the field are skipped.
+    /// that, see [`RoadStyle::height_smoothing`](super::RoadStyle::height_smoothing))
+    /// where the field's cells can carry the level surface. They cannot on
+    /// the inside of a tight bend on a steep grade: no bilinear field of
+    /// spacing `h` comes closer to a surface of curvature `c` (1/m) along a
+    /// row or column of samples than `c·h²/16`, and the fit comes within
+    /// about twice that; there, use a finer field or some lift. Nor where two
+    /// parts of the road come closer than their bands (a bend tighter than
+    /// half the width plus the margin and a cell): the terrain between them
+    /// cannot be at both heights; each sample takes the higher or nearer
+    /// part, and the road may not conform there. NaN or negative margin and
+    /// falloff count as 0. Parts of the road off the field are skipped.
     pub fn terrain_edit(&self, field: &HeightField, edit: &TerrainEdit) -> HeightEdit {
         let margin = if edit.margin > 0.0 { edit.margin } else { 0.0 };
         let falloff = if edit.falloff > 0.0 {
@@ -298,8 +310,13 @@ impl Road {
             target[k] = self.profile.at_extended(s);
         }
         let mut along = near.along.clone();
-        let mut covered =
-            self.rasterise_level_surface(field, &grid, &mut target, &mut weight, &mut along);
+        let level = self.level_mesh(field);
+        let mut covered = match &level {
+            Some(mesh) => {
+                self.rasterise_level_surface(mesh, &grid, &mut target, &mut weight, &mut along)
+            }
+            None => vec![false; n],
+        };
         // The margin continues the ribbon's own heights outwards (the nearest
         // centreline point can belong to another part of a bend), so every
         // cell the road touches has its four corners on the road surface.
@@ -321,6 +338,13 @@ impl Road {
             closed: self.centreline().is_closed(),
         };
         grow.run(self, steps, &mut covered, &mut target, &weight, &mut along);
+        // Between the samples the terrain is bilinear, the road surface is
+        // not (on a grade round a bend its stations fan out across the
+        // road): fit the samples to the surface over the cells, rather than
+        // only meeting it at their corners.
+        if let Some(mesh) = &level {
+            fit_to_surface(mesh, self.style().lift, &grid, &mut target, &weight);
+        }
         // The block of samples the edit touches.
         let (mut i0, mut j0, mut i1, mut j1) = (u32::MAX, u32::MAX, 0, 0);
         for (k, w) in weight.iter().enumerate() {
@@ -367,81 +391,42 @@ impl Road {
         }
     }
 
+    /// This road's level surface ([`Banking::Level`](super::Banking::Level)
+    /// mesh) on `field`; `None` when it cannot be meshed.
+    fn level_mesh(&self, field: &HeightField) -> Option<RoadMesh> {
+        let mut level = self.clone();
+        level.style.banking = super::Banking::Level;
+        level.mesh(field).ok()
+    }
+
     /// Writes the level road surface's height (no lift) into every grid
     /// sample a triangle of the level mesh covers, at full weight.
-    #[expect(
-        clippy::cast_possible_truncation,
-        clippy::cast_sign_loss,
-        reason = "cell ranges: floored at 0 (NaN too) or capped at the last sample, with negative upper ends skipped; float → u32 saturates"
-    )]
     fn rasterise_level_surface(
         &self,
-        field: &HeightField,
+        mesh: &RoadMesh,
         grid: &Grid,
         target: &mut [f32],
         weight: &mut [f32],
         along: &mut [f32],
     ) -> Vec<bool> {
         let mut covered = vec![false; target.len()];
-        let mut level = self.clone();
-        level.style.banking = super::Banking::Level;
-        let Ok(mesh) = level.mesh(field) else {
-            return covered;
-        };
-        let lift = self.style().lift;
-        let sp = grid.step.x;
         // Where the ribbon overlaps itself (the legs of a hairpin wider than
         // its bend) the highest part is the one seen from above: the terrain
         // carries that one, the lower one passes under it.
-        for t_idx in mesh.indices.chunks_exact(3) {
-            let [a, b, c] = [0, 1, 2].map(|k| {
-                let p = mesh.positions[t_idx[k] as usize];
-                glam::Vec3::new(
-                    (p.x - grid.origin.x) / sp,
-                    p.y - lift,
-                    (p.z - grid.origin.y) / sp,
-                )
-            });
-            let lo = a.min(b).min(c);
-            let hi = a.max(b).max(c);
-            let (i0, j0) = (lo.x.ceil().max(0.0) as u32, lo.z.ceil().max(0.0) as u32);
-            let i1 = hi.x.floor().min(grid.columns as f32 - 1.0);
-            let j1 = hi.z.floor().min(grid.rows as f32 - 1.0);
-            if i1 < 0.0 || j1 < 0.0 {
-                continue;
-            }
-            let area = (b.x - a.x) * (c.z - a.z) - (c.x - a.x) * (b.z - a.z);
-            if area == 0.0 || !area.is_finite() {
-                continue;
-            }
-            for j in j0..=j1 as u32 {
-                for i in i0..=i1 as u32 {
-                    let (x, z) = (i as f32, j as f32);
-                    let wb = ((x - a.x) * (c.z - a.z) - (c.x - a.x) * (z - a.z)) / area;
-                    let wc = ((b.x - a.x) * (z - a.z) - (x - a.x) * (b.z - a.z)) / area;
-                    let wa = 1.0 - wb - wc;
-                    let eps = -1e-5;
-                    if wa < eps || wb < eps || wc < eps {
-                        continue;
-                    }
-                    let k = j as usize * grid.columns as usize + i as usize;
-                    if let (Some(t), Some(w), Some(seen)) =
-                        (target.get_mut(k), weight.get_mut(k), covered.get_mut(k))
-                    {
-                        let y = wa * a.y + wb * b.y + wc * c.y;
-                        if !*seen || y > *t {
-                            *t = y;
-                            if let Some(s) = along.get_mut(k) {
-                                let d = |q: u32| mesh.distances[q as usize];
-                                *s = wa * d(t_idx[0]) + wb * d(t_idx[1]) + wc * d(t_idx[2]);
-                            }
-                        }
-                        *w = 1.0;
-                        *seen = true;
+        rasterise(mesh, self.style().lift, grid, |k, y, s| {
+            if let (Some(t), Some(w), Some(seen)) =
+                (target.get_mut(k), weight.get_mut(k), covered.get_mut(k))
+            {
+                if !*seen || y > *t {
+                    *t = y;
+                    if let Some(a) = along.get_mut(k) {
+                        *a = s;
                     }
                 }
+                *w = 1.0;
+                *seen = true;
             }
-        }
+        });
         covered
     }
 
@@ -449,5 +434,212 @@ impl Road {
     /// input field is unchanged.
     pub fn flatten(&self, field: &HeightField, edit: &TerrainEdit) -> HeightField {
         self.terrain_edit(field, edit).apply(field)
+    }
+}
+
+/// Calls `visit(k, y, s)` for every point `k` of `grid` (row-major) that a
+/// triangle of `mesh` covers, with the mesh's height there less `lift` and
+/// its arc length along the road. A point on an edge shared by two triangles
+/// may be visited by both.
+#[expect(
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss,
+    reason = "cell ranges: floored at 0 (NaN too) or capped at the last sample, with negative upper ends skipped; float → u32 saturates"
+)]
+fn rasterise(mesh: &RoadMesh, lift: f32, grid: &Grid, mut visit: impl FnMut(usize, f32, f32)) {
+    let (sx, sz) = (grid.step.x, grid.step.y);
+    for t_idx in mesh.indices.chunks_exact(3) {
+        let corner = |k: usize| {
+            let i = t_idx[k] as usize;
+            let p = mesh.positions.get(i).copied().unwrap_or(glam::Vec3::NAN);
+            let s = mesh.distances.get(i).copied().unwrap_or(f32::NAN);
+            (
+                glam::Vec3::new(
+                    (p.x - grid.origin.x) / sx,
+                    p.y - lift,
+                    (p.z - grid.origin.y) / sz,
+                ),
+                s,
+            )
+        };
+        let ((a, sa), (b, sb), (c, sc)) = (corner(0), corner(1), corner(2));
+        let lo = a.min(b).min(c);
+        let hi = a.max(b).max(c);
+        let (i0, j0) = (lo.x.ceil().max(0.0) as u32, lo.z.ceil().max(0.0) as u32);
+        let i1 = hi.x.floor().min(grid.columns as f32 - 1.0);
+        let j1 = hi.z.floor().min(grid.rows as f32 - 1.0);
+        if i1 < 0.0 || j1 < 0.0 {
+            continue;
+        }
+        let area = (b.x - a.x) * (c.z - a.z) - (c.x - a.x) * (b.z - a.z);
+        if area == 0.0 || !area.is_finite() {
+            continue;
+        }
+        for j in j0..=j1 as u32 {
+            for i in i0..=i1 as u32 {
+                let (x, z) = (i as f32, j as f32);
+                let wb = ((x - a.x) * (c.z - a.z) - (c.x - a.x) * (z - a.z)) / area;
+                let wc = ((b.x - a.x) * (z - a.z) - (x - a.x) * (b.z - a.z)) / area;
+                let wa = 1.0 - wb - wc;
+                let eps = -1e-5;
+                if wa < eps || wb < eps || wc < eps {
+                    continue;
+                }
+                let k = j as usize * grid.columns as usize + i as usize;
+                let y = wa * a.y + wb * b.y + wc * c.y;
+                visit(k, y, wa * sa + wb * sb + wc * sc);
+            }
+        }
+    }
+}
+
+/// Points per cell side at which [`fit_to_surface`] compares the terrain
+/// with the road surface: at 0, 1/4, 1/2 and 3/4 of the cell, so corners
+/// and edges count too.
+const FIT_POINTS: usize = 4;
+
+/// Gauss–Seidel sweeps of [`fit_to_surface`]. The fit starts from samples
+/// on the surface, so only the miss within a cell or two is left to
+/// spread, which takes a few sweeps.
+const FIT_SWEEPS: usize = 16;
+
+/// How strongly a sample keeps its starting height in [`fit_to_surface`],
+/// against the pull of the road points in its cells (a sample with all four
+/// cells under the road has a pull of about 4 · 1.9 in the same units: the
+/// sum of its squared bilinear weights at them). Holds a sample that only a
+/// few points at the road's rim reach.
+const FIT_STIFFNESS: f64 = 0.25;
+
+/// A cell of the fit: the index of its first corner in the grid, and the
+/// normal equations of its points for its corners `[00, 10, 01, 11]`: the
+/// sums of the products of their bilinear weights, and of each weight and
+/// the road surface's height (world y).
+struct FitCell {
+    cell: usize,
+    gram: [[f64; 4]; 4],
+    rhs: [f64; 4],
+}
+
+/// The bilinear weights of the corners `[00, 10, 01, 11]` at point `p` of a
+/// cell of the fit.
+fn fit_weights(p: usize) -> [f64; 4] {
+    let at = |q: usize| q as f64 / FIT_POINTS as f64;
+    let (fx, fz) = (at(p % FIT_POINTS), at(p / FIT_POINTS));
+    [
+        (1.0 - fx) * (1.0 - fz),
+        fx * (1.0 - fz),
+        (1.0 - fx) * fz,
+        fx * fz,
+    ]
+}
+
+/// Moves the samples at the corners of cells under the road so that the
+/// bilinear terrain across those cells fits the level surface `mesh` (less
+/// `lift`), least squares at [`FIT_POINTS`]² points per cell, rather than
+/// only meeting it at the corners: on a grade round a bend the surface's
+/// cross-sections fan out (most on the inside, and where the bend tightens
+/// quickly), so it curves between samples. Only cells whose four corners
+/// are at full weight (in the indent) take part, so the falloff keeps its
+/// easing; where the ribbon overlaps itself its highest part counts.
+/// Heights (world y) in `target`, one per sample of `grid`.
+#[expect(
+    clippy::cast_possible_truncation,
+    reason = "f64 → f32: a fitted height near the f32 limit may round to ±inf, which is refused below"
+)]
+fn fit_to_surface(mesh: &RoadMesh, lift: f32, grid: &Grid, target: &mut [f32], weight: &[f32]) {
+    let (cols, rows) = (grid.columns as usize, grid.rows as usize);
+    let f = FIT_POINTS as u32;
+    // The points of all cells: a lattice FIT_POINTS times finer than the
+    // grid, on its samples too.
+    let (Some(fine_cols), Some(fine_rows)) = (
+        grid.columns
+            .checked_sub(1)
+            .and_then(|c| c.checked_mul(f)?.checked_add(1)),
+        grid.rows
+            .checked_sub(1)
+            .and_then(|r| r.checked_mul(f)?.checked_add(1)),
+    ) else {
+        return;
+    };
+    let fine = Grid {
+        origin: grid.origin,
+        step: grid.step / FIT_POINTS as f32,
+        columns: fine_cols,
+        rows: fine_rows,
+    };
+    let mut heights: std::collections::HashMap<usize, [f32; FIT_POINTS * FIT_POINTS]> =
+        std::collections::HashMap::new();
+    rasterise(mesh, lift, &fine, |k, y, _| {
+        let (fi, fj) = (k % fine_cols as usize, k / fine_cols as usize);
+        let cell = (fj / FIT_POINTS) * cols + fi / FIT_POINTS;
+        let point = (fj % FIT_POINTS) * FIT_POINTS + fi % FIT_POINTS;
+        let ys = heights
+            .entry(cell)
+            .or_insert([f32::NAN; FIT_POINTS * FIT_POINTS]);
+        // `max` ignores NaN: the first height lands, then the highest stays.
+        ys[point] = ys[point].max(y);
+    });
+    let full = |k: usize| {
+        weight.get(k).is_some_and(|&w| w >= 1.0) && target.get(k).is_some_and(|t| t.is_finite())
+    };
+    let corners = |cell: usize| [cell, cell + 1, cell + cols, cell + cols + 1];
+    // (The lattice's last row and column belong to no cell.)
+    let mut cells: Vec<FitCell> = heights
+        .into_iter()
+        .filter(|&(cell, _)| {
+            cell % cols + 1 < cols && cell / cols + 1 < rows && corners(cell).into_iter().all(full)
+        })
+        .map(|(cell, ys)| {
+            let (mut gram, mut rhs) = ([[0.0; 4]; 4], [0.0; 4]);
+            for (p, &y) in ys.iter().enumerate() {
+                if y.is_nan() {
+                    continue;
+                }
+                let w = fit_weights(p);
+                for a in 0..4 {
+                    rhs[a] += w[a] * f64::from(y);
+                    for b in 0..4 {
+                        gram[a][b] += w[a] * w[b];
+                    }
+                }
+            }
+            FitCell { cell, gram, rhs }
+        })
+        .collect();
+    cells.sort_unstable_by_key(|c| c.cell);
+    let mut samples: Vec<usize> = cells.iter().flat_map(|c| corners(c.cell)).collect();
+    samples.sort_unstable();
+    samples.dedup();
+    let height = |t: &[f32], k: usize| f64::from(t.get(k).copied().unwrap_or(0.0));
+    let start: Vec<f64> = samples.iter().map(|&k| height(target, k)).collect();
+    for _ in 0..FIT_SWEEPS {
+        for (&k, &rest) in samples.iter().zip(&start) {
+            let (i, j) = (k % cols, k / cols);
+            let (mut pull, mut stiffness) = (0.0f64, 0.0f64);
+            // `k` is corner (di, dj) of the cell whose first corner is
+            // (i − di, j − dj).
+            for (di, dj) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
+                let (Some(ci), Some(cj)) = (i.checked_sub(di), j.checked_sub(dj)) else {
+                    continue;
+                };
+                let Ok(c) = cells.binary_search_by_key(&(cj * cols + ci), |c| c.cell) else {
+                    continue;
+                };
+                let cell = &cells[c];
+                let h = corners(cell.cell).map(|q| height(target, q));
+                let me = dj * 2 + di;
+                let terrain: f64 = cell.gram[me].iter().zip(&h).map(|(g, h)| g * h).sum();
+                pull += cell.rhs[me] - terrain;
+                stiffness += cell.gram[me][me];
+            }
+            let now = height(target, k);
+            let new =
+                (now + (pull - FIT_STIFFNESS * (now - rest)) / (stiffness + FIT_STIFFNESS)) as f32;
+            if let Some(t) = target.get_mut(k)
+                && new.is_finite()
+            {
+                *t = new;
+            }
+        }
     }
 }
