@@ -65,3 +65,24 @@ pub fn start(displays: Range<u32>) -> Option<Xvfb> {
 pub fn required() -> bool {
     std::env::var_os("DIEGETIC_REQUIRE_GPU").is_some_and(|v| v == "1")
 }
+
+/// The display a window test runs on: a fresh Xvfb on the first free display
+/// in `displays` (kept alive by the returned guard), else `DISPLAY`. `None`
+/// means skip (after saying so), and fails the test instead when a display is
+/// [`required`].
+pub fn display_or_skip(displays: Range<u32>) -> Option<(Option<Xvfb>, String)> {
+    let xvfb = start(displays);
+    let display = match (&xvfb, std::env::var("DISPLAY")) {
+        (Some(x), _) => x.display.clone(),
+        (None, Ok(d)) if !d.is_empty() => d,
+        _ => {
+            assert!(
+                !required(),
+                "no Xvfb and no DISPLAY, but DIEGETIC_REQUIRE_GPU=1"
+            );
+            eprintln!("skipped: no Xvfb and no DISPLAY");
+            return None;
+        }
+    };
+    Some((xvfb, display))
+}

@@ -44,18 +44,8 @@ fn decode(path: &Path) -> (u32, u32, Vec<u8>) {
 
 #[test]
 fn bevy_tv_renders_the_menu_in_a_window() {
-    let xvfb = xvfb::start(140..190);
-    let display = match (&xvfb, std::env::var("DISPLAY")) {
-        (Some(x), _) => x.display.clone(),
-        (None, Ok(d)) if !d.is_empty() => d,
-        _ => {
-            assert!(
-                !required(),
-                "no Xvfb and no DISPLAY, but DIEGETIC_REQUIRE_GPU=1"
-            );
-            eprintln!("skipped: no Xvfb and no DISPLAY");
-            return;
-        }
+    let Some((_xvfb, display)) = xvfb::display_or_skip(140..190) else {
+        return;
     };
     let dir = std::env::temp_dir().join(format!("diegetic-bevy-tv-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");

@@ -34,19 +34,7 @@ struct Run {
 }
 
 fn run_window(commands_for: impl Fn(PathBuf) -> Vec<Command>) -> Option<Run> {
-    let xvfb = xvfb::start(90..140);
-    let display = match (&xvfb, std::env::var("DISPLAY")) {
-        (Some(x), _) => x.display.clone(),
-        (None, Ok(d)) if !d.is_empty() => d,
-        _ => {
-            assert!(
-                !required(),
-                "no Xvfb and no DISPLAY, but DIEGETIC_REQUIRE_GPU=1"
-            );
-            eprintln!("skipped: no Xvfb and no DISPLAY");
-            return None;
-        }
-    };
+    let (xvfb, display) = xvfb::display_or_skip(90..140)?;
     let dir = std::env::temp_dir().join(format!("diegetic-tv-window-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     let shot = dir.join("list.png");
