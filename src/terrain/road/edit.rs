@@ -497,6 +497,8 @@ fn rasterise(mesh: &RoadMesh, lift: f32, grid: &Grid, mut visit: impl FnMut(usiz
 /// with the road surface: at 0, 1/4, 1/2 and 3/4 of the cell, so corners
 /// and edges count too.
 const FIT_POINTS: usize = 4;
+/// [`FIT_POINTS`] as a lattice factor.
+const FIT_POINTS_U32: u32 = 4;
 
 /// Gauss–Seidel sweeps of [`fit_to_surface`]. The fit starts from samples
 /// on the surface, so only the miss within a cell or two is left to
@@ -533,6 +535,27 @@ fn fit_weights(p: usize) -> [f64; 4] {
     ]
 }
 
+/// A hasher for cell indices (the fit's map is keyed by them, nothing an
+/// attacker picks): one multiply, Fibonacci hashing.
+#[derive(Default)]
+struct CellHasher(u64);
+
+impl std::hash::Hasher for CellHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = (self.0 ^ u64::from(b)).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        }
+    }
+
+    fn write_usize(&mut self, n: usize) {
+        self.0 = (n as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+    }
+}
+
 /// Moves the samples at the corners of cells under the road so that the
 /// bilinear terrain across those cells fits the level surface `mesh` (less
 /// `lift`), least squares at [`FIT_POINTS`]² points per cell, rather than
@@ -548,7 +571,7 @@ fn fit_weights(p: usize) -> [f64; 4] {
 )]
 fn fit_to_surface(mesh: &RoadMesh, lift: f32, grid: &Grid, target: &mut [f32], weight: &[f32]) {
     let (cols, rows) = (grid.columns as usize, grid.rows as usize);
-    let f = FIT_POINTS as u32;
+    let f = FIT_POINTS_U32;
     // The points of all cells: a lattice FIT_POINTS times finer than the
     // grid, on its samples too.
     let (Some(fine_cols), Some(fine_rows)) = (
@@ -567,8 +590,11 @@ fn fit_to_surface(mesh: &RoadMesh, lift: f32, grid: &Grid, target: &mut [f32], w
         columns: fine_cols,
         rows: fine_rows,
     };
-    let mut heights: std::collections::HashMap<usize, [f32; FIT_POINTS * FIT_POINTS]> =
-        std::collections::HashMap::new();
+    let mut heights: std::collections::HashMap<
+        usize,
+        [f32; FIT_POINTS * FIT_POINTS],
+        std::hash::BuildHasherDefault<CellHasher>,
+    > = std::collections::HashMap::default();
     rasterise(mesh, lift, &fine, |k, y, _| {
         let (fi, fj) = (k % fine_cols as usize, k / fine_cols as usize);
         let cell = (fj / FIT_POINTS) * cols + fi / FIT_POINTS;
@@ -612,22 +638,27 @@ fn fit_to_surface(mesh: &RoadMesh, lift: f32, grid: &Grid, target: &mut [f32], w
     samples.dedup();
     let height = |t: &[f32], k: usize| f64::from(t.get(k).copied().unwrap_or(0.0));
     let start: Vec<f64> = samples.iter().map(|&k| height(target, k)).collect();
-    for _ in 0..FIT_SWEEPS {
-        for (&k, &rest) in samples.iter().zip(&start) {
+    // Each sample's cells and its corner in each, found once (not per sweep):
+    // `k` is corner (di, dj) of the cell whose first corner is (i − di, j − dj).
+    let around: Vec<[Option<(usize, usize)>; 4]> = samples
+        .iter()
+        .map(|&k| {
             let (i, j) = (k % cols, k / cols);
+            [(0, 0), (1, 0), (0, 1), (1, 1)].map(|(di, dj)| {
+                let (ci, cj) = (i.checked_sub(di)?, j.checked_sub(dj)?);
+                let c = cells
+                    .binary_search_by_key(&(cj * cols + ci), |c| c.cell)
+                    .ok()?;
+                Some((c, dj * 2 + di))
+            })
+        })
+        .collect();
+    for _ in 0..FIT_SWEEPS {
+        for ((&k, &rest), around) in samples.iter().zip(&start).zip(&around) {
             let (mut pull, mut stiffness) = (0.0f64, 0.0f64);
-            // `k` is corner (di, dj) of the cell whose first corner is
-            // (i − di, j − dj).
-            for (di, dj) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
-                let (Some(ci), Some(cj)) = (i.checked_sub(di), j.checked_sub(dj)) else {
-                    continue;
-                };
-                let Ok(c) = cells.binary_search_by_key(&(cj * cols + ci), |c| c.cell) else {
-                    continue;
-                };
+            for &(c, me) in around.iter().flatten() {
                 let cell = &cells[c];
                 let h = corners(cell.cell).map(|q| height(target, q));
-                let me = dj * 2 + di;
                 let terrain: f64 = cell.gram[me].iter().zip(&h).map(|(g, h)| g * h).sum();
                 pull += cell.rhs[me] - terrain;
                 stiffness += cell.gram[me][me];
