@@ -279,6 +279,8 @@ impl Panel {
 
     /// The canvas the host uploads: premultiplied, sRGB-encoded RGBA8,
     /// [`texture_size`](Self::texture_size) texels, stride `width * 4`.
+    /// Under [`ScrollCopy::Host`](crate::ScrollCopy::Host) (set through
+    /// [`Panel::ui_mut`]) only what the renders repainted is current in it.
     pub fn canvas(&self) -> &Canvas {
         self.ui.canvas()
     }
