@@ -5,6 +5,8 @@
 
 #[path = "../support/alloc_counter.rs"]
 mod alloc_counter;
+#[path = "../support/host_texture.rs"]
+mod host_texture;
 
 mod alloc;
 mod golden;

@@ -10,6 +10,7 @@
 //! repaint of the same state (`Ui::render_full_into`) byte for byte, and the
 //! returned damage must cover every texel that changed.
 
+use crate::host_texture::{HostTexture, Upload};
 use diegetic::glam::Vec2;
 use diegetic::render::{ArcPath, PathSide, PathTextOptions, StartOffset};
 use diegetic::render::{FillRule, ImageData, ImageQuality, PathBuilder};
@@ -319,6 +320,24 @@ struct World {
 }
 
 impl World {
+    /// A 100×80 UI whose root is a plain panel.
+    fn new(copy: diegetic::ScrollCopy) -> Self {
+        let mut ui = Ui::new(Size::new(100.0, 80.0));
+        ui.set_scroll_copy(copy);
+        let root = ui.set_root(W::new(
+            Kind::Panel {
+                radius: 0.0,
+                clip: false,
+            },
+            30,
+            Size::new(100.0, 80.0),
+        ));
+        Self {
+            ui,
+            ids: vec![root],
+        }
+    }
+
     fn live(&self, i: u8) -> Option<WidgetId> {
         let live: Vec<WidgetId> = self
             .ids
@@ -677,9 +696,7 @@ proptest! {
         build in proptest::collection::vec(insert(), 2..10),
         ops in proptest::collection::vec(op(), 1..24),
     ) {
-        let mut ui = Ui::new(Size::new(100.0, 80.0));
-        let root = ui.set_root(W::new(Kind::Panel { radius: 0.0, clip: false }, 30, Size::new(100.0, 80.0)));
-        let mut world = World { ui, ids: vec![root] };
+        let mut world = World::new(diegetic::ScrollCopy::Canvas);
         let mut previous = Vec::new();
         check(&mut world, &previous, 0)?;
         previous.extend_from_slice(world.ui.canvas().pixels());
@@ -707,11 +724,8 @@ proptest! {
         build in proptest::collection::vec(insert(), 2..10),
         ops in proptest::collection::vec(op(), 1..24),
     ) {
-        let mut ui = Ui::new(Size::new(100.0, 80.0));
-        ui.set_scroll_copy(diegetic::ScrollCopy::Host);
-        let root = ui.set_root(W::new(Kind::Panel { radius: 0.0, clip: false }, 30, Size::new(100.0, 80.0)));
-        let mut world = World { ui, ids: vec![root] };
-        let mut texture = Vec::new();
+        let mut world = World::new(diegetic::ScrollCopy::Host);
+        let mut texture = HostTexture::default();
         host_step(&mut world, &mut texture, 0)?;
         for op in &build {
             world.apply(op);
@@ -725,41 +739,20 @@ proptest! {
     }
 }
 
-/// One frame of a host under `ScrollCopy::Host`: render, make the move in
-/// `texture`, copy the rects, compare with a full repaint.
-fn host_step(world: &mut World, texture: &mut Vec<u8>, step: usize) -> Result<(), TestCaseError> {
+/// One frame of a host under `ScrollCopy::Host`: render, bring `texture`
+/// up to date, compare it with a full repaint.
+fn host_step(
+    world: &mut World,
+    texture: &mut HostTexture,
+    step: usize,
+) -> Result<(), TestCaseError> {
     let damage = world.ui.render_damage();
-    let canvas = damage.canvas();
-    let stride = canvas.stride();
-    if texture.len() != canvas.pixels().len() {
-        // A new size repaints everything.
-        *texture = vec![0; canvas.pixels().len()];
-    }
-    if let Some(m) = damage.moved() {
-        let row = m.dst.width as usize * 4;
-        let src: Vec<u8> = (0..m.dst.height as usize)
-            .flat_map(|y| {
-                let at = (m.src_y as usize + y) * stride + m.src_x as usize * 4;
-                texture[at..at + row].to_vec()
-            })
-            .collect();
-        for (y, r) in src.chunks_exact(row.max(1)).enumerate() {
-            let at = (m.dst.y as usize + y) * stride + m.dst.x as usize * 4;
-            texture[at..at + row].copy_from_slice(r);
-        }
-    }
-    for r in damage.rects() {
-        for y in r.y as usize..(r.y + r.height) as usize {
-            let at = y * stride + r.x as usize * 4;
-            let len = r.width as usize * 4;
-            texture[at..at + len].copy_from_slice(&canvas.pixels()[at..at + len]);
-        }
-    }
+    texture.apply(&damage, Upload::Rects);
     let rects = damage.rects().to_vec();
     let mut reference = Canvas::default();
     world.ui.render_full_into(&mut reference);
     prop_assert!(
-        texture[..] == reference.pixels()[..],
+        texture.pixels[..] == reference.pixels()[..],
         "step {step}: host texture != full repaint; rects {rects:?}"
     );
     Ok(())

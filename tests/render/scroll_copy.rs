@@ -7,6 +7,8 @@ use diegetic::glam::Vec2;
 use diegetic::{Canvas, Color, PixelRect, PointerId, PointerInput, ScrollCopy, Size, Ui};
 use diegetic_widgets::{Column, Label, ScrollView};
 
+use crate::host_texture::{HostTexture, Upload};
+
 const W: u32 = 240;
 const H: u32 = 320;
 
@@ -171,63 +173,32 @@ fn two_axis_and_nested_views_stay_exact() {
     assert_matches_full_repaint(&mut ui, "inner and outer in one frame");
 }
 
-/// A texture updated the way a GPU host does it: the move from
-/// `Damage::moved`, made on the previous frame's texels, then the
-/// `Damage::repainted` rects copied from the canvas.
-fn apply_move_then_repainted(texture: &mut [u8], ui: &mut Ui) -> (bool, u64) {
-    apply_move_then(texture, ui, false)
-}
-
-/// [`apply_move_then_repainted`], uploading `Damage::rects` instead when
-/// `rects` (what a host under `ScrollCopy::Host` uploads).
-fn apply_move_then(texture: &mut [u8], ui: &mut Ui, rects: bool) -> (bool, u64) {
-    let damage = ui.render_damage();
-    let canvas = damage.canvas();
-    let stride = canvas.stride();
-    let moved = damage.moved();
-    if let Some(m) = moved {
-        let row = m.dst.width as usize * 4;
-        let rows: Vec<Vec<u8>> = (0..m.dst.height as usize)
-            .map(|y| {
-                let at = (m.src_y as usize + y) * stride + m.src_x as usize * 4;
-                texture[at..at + row].to_vec()
-            })
-            .collect();
-        for (y, r) in rows.iter().enumerate() {
-            let at = (m.dst.y as usize + y) * stride + m.dst.x as usize * 4;
-            texture[at..at + row].copy_from_slice(r);
-        }
-    }
-    let mut uploaded = 0;
+/// A texture updated the way a GPU host does it (`HostTexture`): the move
+/// from `Damage::moved`, made on the previous frame's texels, then the
+/// `Damage::repainted` rects (or `Damage::rects` when `rects`) copied from
+/// the canvas.
+fn apply_move_then(texture: &mut HostTexture, ui: &mut Ui, rects: bool) -> (bool, u64) {
     let upload = if rects {
-        damage.rects()
+        Upload::Rects
     } else {
-        damage.repainted()
+        Upload::Repainted
     };
-    for r in upload {
-        uploaded += r.area();
-        for y in r.y as usize..(r.y + r.height) as usize {
-            let at = y * stride + r.x as usize * 4;
-            let len = r.width as usize * 4;
-            texture[at..at + len].copy_from_slice(&canvas.pixels()[at..at + len]);
-        }
-    }
-    (moved.is_some(), uploaded)
+    texture.apply(&ui.render_damage(), upload)
 }
 
 #[test]
 fn a_host_that_makes_the_move_uploads_only_the_strip() {
     let mut ui = list_ui();
-    let mut texture = ui.canvas().pixels().to_vec();
+    let mut texture = HostTexture::from_pixels(ui.canvas().pixels());
     ui.pointer_event(
         PointerId::MOUSE,
         PointerInput::Scroll(Vec2::new(0.0, 10.0)),
         Vec2::new(W as f32 / 2.0, H as f32 / 2.0),
     );
-    let (moved, uploaded) = apply_move_then_repainted(&mut texture, &mut ui);
+    let (moved, uploaded) = apply_move_then(&mut texture, &mut ui, false);
     assert!(moved, "a whole-texel scroll is reported as a move");
     assert!(
-        texture == ui.canvas().pixels(),
+        texture.pixels == ui.canvas().pixels(),
         "move + repainted = the canvas"
     );
     let canvas = u64::from(W * H);
@@ -251,7 +222,7 @@ proptest::proptest! {
     #[test]
     fn move_then_repainted_rebuilds_the_canvas(steps in proptest::collection::vec(-400.0f32..400.0, 1..8)) {
         let mut ui = list_ui();
-        let mut texture = ui.canvas().pixels().to_vec();
+        let mut texture = HostTexture::from_pixels(ui.canvas().pixels());
         for (n, dy) in steps.into_iter().enumerate() {
             let dy = if n % 3 == 0 { dy.round() } else { dy };
             ui.pointer_event(
@@ -259,8 +230,28 @@ proptest::proptest! {
                 PointerInput::Scroll(Vec2::new(0.0, dy)),
                 Vec2::new(W as f32 / 2.0, H as f32 / 2.0),
             );
-            apply_move_then_repainted(&mut texture, &mut ui);
-            proptest::prop_assert!(texture == ui.canvas().pixels(), "after step {} ({})", n, dy);
+            apply_move_then(&mut texture, &mut ui, false);
+            proptest::prop_assert!(texture.pixels == ui.canvas().pixels(), "after step {} ({})", n, dy);
+        }
+    }
+
+    /// Under `ScrollCopy::Host`, any sequence of scrolls and hovers: the
+    /// host's texture, moved as `Damage::moved` says and given
+    /// `Damage::rects` from the canvas, is a full repaint of the UI.
+    #[test]
+    fn host_moves_then_rects_rebuild_the_picture(
+        steps in proptest::collection::vec((-400.0f32..400.0, 0.0f32..1.0), 1..8),
+    ) {
+        let mut ui = list_of(true);
+        ui.set_scroll_copy(ScrollCopy::Host);
+        let mut texture = HostTexture::from_pixels(ui.canvas().pixels());
+        for (n, (dy, hover)) in steps.into_iter().enumerate() {
+            let dy = if n % 3 == 0 { dy.round() } else { dy };
+            let at = Vec2::new(W as f32 / 2.0, hover * H as f32);
+            ui.pointer_event(PointerId::MOUSE, PointerInput::Move, at);
+            ui.pointer_event(PointerId::MOUSE, PointerInput::Scroll(Vec2::new(0.0, dy)), at);
+            apply_move_then(&mut texture, &mut ui, true);
+            proptest::prop_assert!(texture.pixels == full_repaint(&mut ui), "after step {} ({})", n, dy);
         }
     }
 }
@@ -277,8 +268,8 @@ fn under_host_scroll_copy_the_canvas_skips_the_move_and_the_rects_are_the_strip(
     let mut ui = list_ui();
     ui.set_scroll_copy(ScrollCopy::Host);
     assert_eq!(ui.scroll_copy(), ScrollCopy::Host);
-    let mut texture = ui.canvas().pixels().to_vec();
-    let before = texture.clone();
+    let mut texture = HostTexture::from_pixels(ui.canvas().pixels());
+    let before = texture.pixels.clone();
     ui.pointer_event(
         PointerId::MOUSE,
         PointerInput::Scroll(Vec2::new(0.0, 10.0)),
@@ -292,7 +283,7 @@ fn under_host_scroll_copy_the_canvas_skips_the_move_and_the_rects_are_the_strip(
         "the rects are the strip and the scrollbar only ({uploaded} of {canvas})"
     );
     assert!(
-        texture == full_repaint(&mut ui),
+        texture.pixels == full_repaint(&mut ui),
         "the host's texture is the new picture"
     );
     // The canvas did not move: away from the strip and the scrollbar it
@@ -309,33 +300,4 @@ fn under_host_scroll_copy_the_canvas_skips_the_move_and_the_rects_are_the_strip(
     let rects = ui.render().to_vec();
     assert_eq!(rects, vec![PixelRect::new(0, 0, W, H)]);
     assert_matches_full_repaint(&mut ui, "after switching back to ScrollCopy::Canvas");
-}
-
-proptest::proptest! {
-    #![proptest_config(proptest::prelude::ProptestConfig {
-        cases: 48,
-        failure_persistence: Some(Box::new(
-            proptest::test_runner::FileFailurePersistence::WithSource("proptest-regressions"),
-        )),
-        ..proptest::prelude::ProptestConfig::default()
-    })]
-    /// Under `ScrollCopy::Host`, any sequence of scrolls and hovers: the
-    /// host's texture, moved as `Damage::moved` says and given
-    /// `Damage::rects` from the canvas, is a full repaint of the UI.
-    #[test]
-    fn host_moves_then_rects_rebuild_the_picture(
-        steps in proptest::collection::vec((-400.0f32..400.0, 0.0f32..1.0), 1..8),
-    ) {
-        let mut ui = list_of(true);
-        ui.set_scroll_copy(ScrollCopy::Host);
-        let mut texture = ui.canvas().pixels().to_vec();
-        for (n, (dy, hover)) in steps.into_iter().enumerate() {
-            let dy = if n % 3 == 0 { dy.round() } else { dy };
-            let at = Vec2::new(W as f32 / 2.0, hover * H as f32);
-            ui.pointer_event(PointerId::MOUSE, PointerInput::Move, at);
-            ui.pointer_event(PointerId::MOUSE, PointerInput::Scroll(Vec2::new(0.0, dy)), at);
-            apply_move_then(&mut texture, &mut ui, true);
-            proptest::prop_assert!(texture == full_repaint(&mut ui), "after step {} ({})", n, dy);
-        }
-    }
 }

@@ -9,6 +9,10 @@
 
 use diegetic::{Canvas, PixelRect, ScrollCopy, Ui};
 
+#[path = "../../support/host_texture.rs"]
+mod host_texture;
+use host_texture::{HostTexture, Upload};
+
 /// Decodes and runs `data` (see `events::drive`), comparing renders.
 pub fn check(data: &[u8]) {
     if !data.len().is_multiple_of(2) {
@@ -84,54 +88,18 @@ pub fn check(data: &[u8]) {
 /// [`check`] under `ScrollCopy::Host`: the texture a GPU host keeps.
 fn check_host_moves(data: &[u8]) {
     let mut full = Canvas::new(1, 1).expect("1x1 canvas");
-    let mut texture: Vec<u8> = Vec::new();
-    let mut size = (0, 0);
+    let mut texture = HostTexture::default();
     let mut step = 0;
     super::events::drive(data, 48, |ui: &mut Ui, _| {
         step += 1;
         ui.set_scroll_copy(ScrollCopy::Host);
         let damage = ui.render_damage();
-        let canvas = damage.canvas();
-        let (w, h) = (canvas.width(), canvas.height());
-        let stride = canvas.stride();
-        if (w, h) != size {
-            // A resize repaints everything, so the rects cover the texture.
-            size = (w, h);
-            texture = vec![0; canvas.pixels().len()];
-        }
-        if let Some(m) = damage.moved() {
-            let (src, dst) = (m.src(), m.dst);
-            assert!(
-                src.x + src.width <= w && src.y + src.height <= h,
-                "step {step}: move source {src:?} outside {w}x{h}"
-            );
-            let row = dst.width as usize * 4;
-            let rows: Vec<u8> = (0..src.height as usize)
-                .flat_map(|y| {
-                    let at = (src.y as usize + y) * stride + src.x as usize * 4;
-                    texture[at..at + row].to_vec()
-                })
-                .collect();
-            for (y, r) in rows.chunks_exact(row.max(1)).enumerate() {
-                let at = (dst.y as usize + y) * stride + dst.x as usize * 4;
-                texture[at..at + row].copy_from_slice(r);
-            }
-        }
-        for r in damage.rects() {
-            assert!(
-                r.x + r.width <= w && r.y + r.height <= h,
-                "step {step}: damage {r:?} outside {w}x{h}"
-            );
-            for y in r.y as usize..(r.y + r.height) as usize {
-                let at = y * stride + r.x as usize * 4;
-                let len = r.width as usize * 4;
-                texture[at..at + len].copy_from_slice(&canvas.pixels()[at..at + len]);
-            }
-        }
+        texture.apply(&damage, Upload::Rects);
         let rects: Vec<PixelRect> = damage.rects().to_vec();
+        let (w, h) = (damage.canvas().width(), damage.canvas().height());
         ui.render_full_into(&mut full);
         assert!(
-            texture == full.pixels(),
+            texture.pixels == full.pixels(),
             "step {step}: host texture (moves + rects {rects:?}) != full repaint, canvas {w}x{h}"
         );
     });
