@@ -9,7 +9,7 @@
 use std::cell::RefCell;
 use std::hint::black_box;
 
-use diegetic::{Size, Ui, WidgetId};
+use diegetic::{CacheLimits, Size, Ui, WidgetId};
 use diegetic_widgets::{Button, Column, Label, Row};
 
 use crate::alloc_counter::live_bytes;
@@ -25,7 +25,11 @@ const CHANGES: usize = 50;
 /// The scene: a column of rows, each alternating Label and Button. Returns
 /// the UI (not yet updated) and the labels' ids.
 fn build() -> (Ui, Vec<WidgetId>) {
-    let mut ui = Ui::new(Size::new(4096.0, 2048.0));
+    build_in(Ui::new(Size::new(4096.0, 2048.0)))
+}
+
+/// [`build`] into `ui`.
+fn build_in(mut ui: Ui) -> (Ui, Vec<WidgetId>) {
     let root = ui.set_root(Column::new().gap(2.0));
     let mut labels = Vec::with_capacity(ROWS * PER_ROW / 2);
     for r in 0..ROWS {
@@ -53,12 +57,24 @@ pub fn run() {
     // A first UI and tree, dropped, so that what is allocated once per
     // process (the default font's parsed tables) is not counted.
     drop(build());
+    // The text caches are left out like the glyph cache: with a glyph
+    // budget of 0 the shaped-word cache (which the same budget bounds, and
+    // which would hold all 10,000 distinct words here) keeps nothing.
+    let no_text_cache = |ui: &mut Ui| {
+        ui.set_cache_limits(CacheLimits {
+            glyph_bytes: 0,
+            ..CacheLimits::DEFAULT
+        });
+    };
     let empty_start = live_bytes();
-    let empty = Ui::new(Size::new(4096.0, 2048.0));
+    let mut empty = Ui::new(Size::new(4096.0, 2048.0));
+    no_text_cache(&mut empty);
     let empty_bytes = live_bytes() - empty_start;
     drop(empty);
     let start = live_bytes();
-    let (mut ui, labels) = build();
+    let mut fresh = Ui::new(Size::new(4096.0, 2048.0));
+    no_text_cache(&mut fresh);
+    let (mut ui, labels) = build_in(fresh);
     ui.update();
     let tree_bytes = live_bytes() - start - empty_bytes;
     let widgets = ui.len();
