@@ -79,6 +79,8 @@ pub fn run() {
     let tree_bytes = live_bytes() - start - empty_bytes;
     let widgets = ui.len();
     let bytes_per_widget = tree_bytes as f64 / widgets as f64;
+    // The timed updates run with the text caches a game has.
+    ui.set_cache_limits(CacheLimits::DEFAULT);
 
     let steady = RefCell::new(ui);
     let mut k = 0;
