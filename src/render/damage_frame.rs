@@ -46,9 +46,10 @@ impl<'a> Damage<'a> {
     }
 
     /// What changed other than by [`Damage::moved`], texels (inside the
-    /// canvas; rects may overlap). With no move it is [`Damage::rects`].
+    /// canvas, disjoint). With no move it is [`Damage::rects`].
     /// Texture = previous frame, then the move, then these rects from the
-    /// canvas = the canvas.
+    /// canvas = the picture (the canvas itself under
+    /// [`ScrollCopy::Canvas`](crate::render::ScrollCopy::Canvas)).
     pub fn repainted(&self) -> &'a [PixelRect] {
         self.repainted
     }
