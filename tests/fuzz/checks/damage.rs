@@ -3,15 +3,37 @@
 //! resizes) over painting widgets; after every step the incrementally
 //! rendered canvas must equal a full repaint byte for byte, and every texel
 //! that changed since the previous frame must lie inside the returned damage.
-//! Inputs of odd length run under `ScrollCopy::Host` instead: a host texture
+//! Every third step also scrolls the first opaque viewport in paint order by
+//! whole texels (a scroll by copy: random input rarely aims the wheel at
+//! one). Inputs of odd length run under `ScrollCopy::Host` instead: a host texture
 //! that makes each `Damage::moved` itself and copies `Damage::rects` from the
 //! canvas must equal a full repaint after every step.
 
+use diegetic::glam::Vec2;
 use diegetic::{Canvas, PixelRect, ScrollCopy, Ui};
 
 #[path = "../../support/host_texture.rs"]
 mod host_texture;
 use host_texture::{HostTexture, Upload};
+
+/// On every third step, scrolls the first viewport in paint order by a
+/// whole number of texels that depends on the step, both ways.
+fn scroll_a_viewport(ui: &mut Ui, step: usize) {
+    if !step.is_multiple_of(3) {
+        return;
+    }
+    let Some(id) = ui.paint_order().iter().map(|item| item.id()).find(|&id| {
+        ui.widget::<super::events::Scripted>(id)
+            .is_some_and(|w| w.is_viewport())
+    }) else {
+        return;
+    };
+    let by = [3.0, -2.0, 7.0, -9.0, 1.0][step / 3 % 5];
+    let offset = ui.scroll_offset(id).unwrap_or(Vec2::ZERO) + Vec2::new(0.0, by);
+    if let Ok(mut w) = ui.widget_mut(id) {
+        w.set_scroll_offset(offset);
+    }
+}
 
 /// Decodes and runs `data` (see `events::drive`), comparing renders.
 pub fn check(data: &[u8]) {
@@ -25,6 +47,7 @@ pub fn check(data: &[u8]) {
     // Two renders per step: fewer steps than `events` keeps inputs fast.
     super::events::drive(data, 48, |ui, _| {
         step += 1;
+        scroll_a_viewport(ui, step);
         let damage: Vec<PixelRect> = ui.render().to_vec();
         let (w, h) = (ui.canvas().width(), ui.canvas().height());
         let now = ui.canvas().pixels().to_vec();
@@ -93,6 +116,7 @@ fn check_host_moves(data: &[u8]) {
     super::events::drive(data, 48, |ui: &mut Ui, _| {
         step += 1;
         ui.set_scroll_copy(ScrollCopy::Host);
+        scroll_a_viewport(ui, step);
         let damage = ui.render_damage();
         texture.apply(&damage, Upload::Rects);
         let rects: Vec<PixelRect> = damage.rects().to_vec();

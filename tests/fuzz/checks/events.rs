@@ -106,7 +106,7 @@ fn full(shared: &SharedRef) -> bool {
     shared.borrow().created.len() >= MAX_WIDGETS
 }
 
-struct Scripted {
+pub struct Scripted {
     tag: usize,
     cols: u32,
     /// An opaque viewport that scrolls its children by the wheel and
@@ -119,6 +119,11 @@ struct Scripted {
 }
 
 impl Scripted {
+    /// Whether it is an opaque viewport that scrolls by copy.
+    pub fn is_viewport(&self) -> bool {
+        self.viewport
+    }
+
     fn new(shared: &SharedRef) -> Self {
         let mut s = shared.borrow_mut();
         let tag = s.next_tag;
