@@ -287,7 +287,9 @@ impl<'a> Painter<'a> {
         // per half: a tall shape (a scrollbar track, a panel) computes it
         // once instead of once per row. Fills only.
         let mut straight: [Option<EdgeCoverage>; 2] = [None, None];
-        let mut memo = RowMemo::new();
+        // Made at the first straight row: most fills (a button's few rows)
+        // never need its 512 bytes.
+        let mut memo: Option<RowMemo> = None;
         for y in b.y0..b.y1 {
             let py = y as f32 + 0.5;
             if inner.is_none()
@@ -309,6 +311,7 @@ impl<'a> Painter<'a> {
                     let row = self.row_mut(y, b.x0, b.x1);
                     // Over the same pixels as the row before (a track over a
                     // plain background) the result is the same bytes.
+                    let memo = memo.get_or_insert_with(RowMemo::new);
                     if !memo.replay(half, row) {
                         memo.input(half, row);
                         edges.paint(row, b.x0, src);

@@ -320,6 +320,16 @@ struct World {
 }
 
 impl World {
+    /// Applies the `build` inserts, then adds an opaque viewport over a
+    /// picture larger than it, to scroll.
+    fn populate(&mut self, build: &[Op]) {
+        for op in build {
+            self.apply(op);
+        }
+        let seed = build.len() as u8;
+        self.apply(&Op::Nest(seed.wrapping_mul(37), 2 * seed + 1));
+    }
+
     /// A 100×80 UI whose root is a plain panel.
     fn new(copy: diegetic::ScrollCopy) -> Self {
         let mut ui = Ui::new(Size::new(100.0, 80.0));
@@ -700,12 +710,7 @@ proptest! {
         let mut previous = Vec::new();
         check(&mut world, &previous, 0)?;
         previous.extend_from_slice(world.ui.canvas().pixels());
-        for op in &build {
-            world.apply(op);
-        }
-        // An opaque viewport over a picture larger than it, to scroll.
-        let seed = build.len() as u8;
-        world.apply(&Op::Nest(seed.wrapping_mul(37), 2 * seed + 1));
+        world.populate(&build);
         for (step, op) in ops.iter().enumerate() {
             world.apply(op);
             check(&mut world, &previous, step + 1)?;
@@ -727,11 +732,7 @@ proptest! {
         let mut world = World::new(diegetic::ScrollCopy::Host);
         let mut texture = HostTexture::default();
         host_step(&mut world, &mut texture, 0)?;
-        for op in &build {
-            world.apply(op);
-        }
-        let seed = build.len() as u8;
-        world.apply(&Op::Nest(seed.wrapping_mul(37), 2 * seed + 1));
+        world.populate(&build);
         for (step, op) in ops.iter().enumerate() {
             world.apply(op);
             host_step(&mut world, &mut texture, step + 1)?;

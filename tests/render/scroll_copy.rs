@@ -42,12 +42,17 @@ fn assert_matches_full_repaint(ui: &mut Ui, what: &str) {
     );
 }
 
-fn scroll(ui: &mut Ui, dy: f32) -> (Vec<PixelRect>, u64) {
+/// One wheel step of `dy` texels over the middle of the canvas (not rendered).
+fn wheel(ui: &mut Ui, dy: f32) {
     ui.pointer_event(
         PointerId::MOUSE,
         PointerInput::Scroll(Vec2::new(0.0, dy)),
         Vec2::new(W as f32 / 2.0, H as f32 / 2.0),
     );
+}
+
+fn scroll(ui: &mut Ui, dy: f32) -> (Vec<PixelRect>, u64) {
+    wheel(ui, dy);
     let damage = ui.render().to_vec();
     (damage, ui.repainted_texels())
 }
@@ -190,11 +195,7 @@ fn apply_move_then(texture: &mut HostTexture, ui: &mut Ui, rects: bool) -> (bool
 fn a_host_that_makes_the_move_uploads_only_the_strip() {
     let mut ui = list_ui();
     let mut texture = HostTexture::from_pixels(ui.canvas().pixels());
-    ui.pointer_event(
-        PointerId::MOUSE,
-        PointerInput::Scroll(Vec2::new(0.0, 10.0)),
-        Vec2::new(W as f32 / 2.0, H as f32 / 2.0),
-    );
+    wheel(&mut ui, 10.0);
     let (moved, uploaded) = apply_move_then(&mut texture, &mut ui, false);
     assert!(moved, "a whole-texel scroll is reported as a move");
     assert!(
@@ -225,11 +226,7 @@ proptest::proptest! {
         let mut texture = HostTexture::from_pixels(ui.canvas().pixels());
         for (n, dy) in steps.into_iter().enumerate() {
             let dy = if n % 3 == 0 { dy.round() } else { dy };
-            ui.pointer_event(
-                PointerId::MOUSE,
-                PointerInput::Scroll(Vec2::new(0.0, dy)),
-                Vec2::new(W as f32 / 2.0, H as f32 / 2.0),
-            );
+            wheel(&mut ui, dy);
             apply_move_then(&mut texture, &mut ui, false);
             proptest::prop_assert!(texture.pixels == ui.canvas().pixels(), "after step {} ({})", n, dy);
         }
@@ -270,11 +267,7 @@ fn under_host_scroll_copy_the_canvas_skips_the_move_and_the_rects_are_the_strip(
     assert_eq!(ui.scroll_copy(), ScrollCopy::Host);
     let mut texture = HostTexture::from_pixels(ui.canvas().pixels());
     let before = texture.pixels.clone();
-    ui.pointer_event(
-        PointerId::MOUSE,
-        PointerInput::Scroll(Vec2::new(0.0, 10.0)),
-        Vec2::new(W as f32 / 2.0, H as f32 / 2.0),
-    );
+    wheel(&mut ui, 10.0);
     let (moved, uploaded) = apply_move_then(&mut texture, &mut ui, true);
     assert!(moved, "the move is reported for the host to make");
     let canvas = u64::from(W * H);
