@@ -63,32 +63,15 @@ fn mul255_u16(a: u16, b: u16) -> u16 {
 /// 255 fall out of the formula), so the compiler vectorises it; blocks of
 /// four zero-coverage pixels are skipped.
 #[inline]
-#[expect(
-    clippy::cast_possible_truncation,
-    reason = "as in `blend_solid`: premultiplied source-over stays within 0..=255 per channel"
-)]
 pub(crate) fn blend_coverage_row(row: &mut [u8], src: [u8; 4], cov: &[u8]) {
     let n = (row.len() / 4).min(cov.len());
     let (row, cov) = (&mut row[..n * 4], &cov[..n]);
-    // Source channels repeated for four pixels, alpha lanes separately.
-    let sv: [u16; 16] = std::array::from_fn(|i| u16::from(src[i & 3]));
+    let b = CoverageBlend::new(src);
     let mut rows = row.chunks_exact_mut(16);
     let mut covs = cov.chunks_exact(4);
     for (px, c4) in (&mut rows).zip(&mut covs) {
-        let (Ok(px), Ok(c4)) = (<&mut [u8; 16]>::try_from(px), <[u8; 4]>::try_from(c4)) else {
-            continue;
-        };
-        if c4 == [0; 4] {
-            continue;
-        }
-        let c: [u16; 16] = std::array::from_fn(|i| u16::from(c4[i >> 2]));
-        let mut sk = [0u16; 16];
-        for i in 0..16 {
-            sk[i] = mul255_u16(sv[i], c[i]);
-        }
-        let inv: [u16; 16] = std::array::from_fn(|i| 255 - sk[(i & !3) | 3]);
-        for i in 0..16 {
-            px[i] = (sk[i] + mul255_u16(u16::from(px[i]), inv[i])) as u8;
+        if let (Ok(px), Ok(c4)) = (<&mut [u8; 16]>::try_from(px), <[u8; 4]>::try_from(c4)) {
+            b.block(px, c4);
         }
     }
     for (px, &c) in rows
@@ -97,6 +80,79 @@ pub(crate) fn blend_coverage_row(row: &mut [u8], src: [u8; 4], cov: &[u8]) {
         .zip(covs.remainder())
     {
         blend_solid(px, src, u32::from(c));
+    }
+}
+
+/// [`blend_coverage_row`] where `row` may run on past the coverage (the
+/// rest of a canvas row): the last partial block of four pixels is blended
+/// with its missing coverage taken as 0, which leaves those pixels' bytes
+/// exactly as they were (`mul255(d, 255) == d`), so a row of any width
+/// stays on the four-pixel path. Only where `row` has no room for the
+/// whole block are the last pixels blended one by one.
+#[inline]
+pub(crate) fn blend_coverage_run(row: &mut [u8], src: [u8; 4], cov: &[u8]) {
+    let n = (row.len() / 4).min(cov.len());
+    let cov = &cov[..n];
+    let b = CoverageBlend::new(src);
+    let mut covs = cov.chunks_exact(4);
+    let mut at = 0;
+    for c4 in &mut covs {
+        if let (Some(Ok(px)), Ok(c4)) = (
+            row.get_mut(at..at + 16).map(<&mut [u8; 16]>::try_from),
+            <[u8; 4]>::try_from(c4),
+        ) {
+            b.block(px, c4);
+        }
+        at += 16;
+    }
+    let tail = covs.remainder();
+    if tail.is_empty() {
+        return;
+    }
+    if let Some(Ok(px)) = row.get_mut(at..at + 16).map(<&mut [u8; 16]>::try_from) {
+        let mut c4 = [0u8; 4];
+        c4[..tail.len()].copy_from_slice(tail);
+        b.block(px, c4);
+    } else if let Some(px) = row.get_mut(at..) {
+        for (px, &c) in px.chunks_exact_mut(4).zip(tail) {
+            blend_solid(px, src, u32::from(c));
+        }
+    }
+}
+
+/// The four-pixel kernel of [`blend_coverage_row`], with the source's
+/// channels spread over four pixels once per run.
+struct CoverageBlend {
+    sv: [u16; 16],
+}
+
+impl CoverageBlend {
+    #[inline(always)]
+    fn new(src: [u8; 4]) -> Self {
+        Self {
+            sv: std::array::from_fn(|i| u16::from(src[i & 3])),
+        }
+    }
+
+    /// Blends four pixels; bit-identical to [`blend_solid`] on each.
+    #[inline(always)]
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "as in `blend_solid`: premultiplied source-over stays within 0..=255 per channel"
+    )]
+    fn block(&self, px: &mut [u8; 16], c4: [u8; 4]) {
+        if c4 == [0; 4] {
+            return;
+        }
+        let c: [u16; 16] = std::array::from_fn(|i| u16::from(c4[i >> 2]));
+        let mut sk = [0u16; 16];
+        for i in 0..16 {
+            sk[i] = mul255_u16(self.sv[i], c[i]);
+        }
+        let inv: [u16; 16] = std::array::from_fn(|i| 255 - sk[(i & !3) | 3]);
+        for i in 0..16 {
+            px[i] = (sk[i] + mul255_u16(u16::from(px[i]), inv[i])) as u8;
+        }
     }
 }
 
@@ -200,6 +256,21 @@ mod tests {
                 let mut got = dst.clone();
                 blend_coverage_row(&mut got, src, &cov);
                 assert_eq!(got, want, "src {src:?} len {len}");
+            }
+        }
+    }
+
+    /// The 16-bit form the four-pixel kernel uses is `mul255` for every
+    /// product of two bytes (no intermediate overflows).
+    #[test]
+    fn mul255_u16_is_mul255() {
+        for a in 0..=255u16 {
+            for b in 0..=255u16 {
+                assert_eq!(
+                    u32::from(mul255_u16(a, b)),
+                    mul255(u32::from(a), u32::from(b)),
+                    "{a}*{b}"
+                );
             }
         }
     }

@@ -21,7 +21,7 @@ use tiny_skia::{FillRule, Path, Stroke, Transform};
 
 use super::Color;
 use super::blend::{
-    blend_coverage_row, blend_premul, blend_solid, coverage_u8, fill_copy, fill_span, mul255,
+    blend_coverage_row, blend_coverage_run, blend_premul, blend_solid, coverage_u8, fill_copy, fill_span, mul255,
 };
 use super::canvas::PixelsMut;
 use super::image::{ImageData, ImageQuality};
@@ -451,6 +451,36 @@ impl<'a> Painter<'a> {
         let src = color.premultiplied();
         let px = layout.font_size();
         let stride = self.width as usize * 4;
+        if let Some(mask) = self.text.text_mask(layout, px) {
+            // Every texel is touched by at most one glyph (the mask's
+            // condition), so one blend of the merged rows is the same bytes.
+            let mx = ox.saturating_add(mask.x);
+            let my = oy.saturating_add(mask.y);
+            let w = i32::try_from(mask.width).unwrap_or(i32::MAX);
+            let h = i32::try_from(mask.height()).unwrap_or(i32::MAX);
+            let rect = IRect::new(mx, my, mx.saturating_add(w), my.saturating_add(h));
+            let vis = rect.intersect(&clip);
+            let (vx0, vx1) = (offset(mx, vis.x0), offset(mx, vis.x1));
+            for y in vis.y0..vis.y1 {
+                let r = offset(my, y);
+                let Some(&[s, e]) = mask.spans.get(r) else {
+                    continue;
+                };
+                let (s, e) = (vx0.max(s as usize), vx1.min(e as usize));
+                if s >= e {
+                    continue;
+                }
+                let mr = r * mask.width;
+                let cov = mask.coverage.get(mr + s..mr + e).unwrap_or(&[]);
+                let line = offset(self.origin.y, y) * stride;
+                let a = line + (offset(self.origin.x, mx) + s) * 4;
+                let e = (a + cov.len().next_multiple_of(4) * 4).min(line + stride);
+                if let Some(row) = self.data.get_mut(a..e.max(a + cov.len() * 4)) {
+                    blend_coverage_run(row, src, cov);
+                }
+            }
+            return;
+        }
         for line in layout.lines() {
             let (t, b) = (
                 oy.saturating_add(line.ink_y.0),
@@ -497,9 +527,14 @@ impl<'a> Painter<'a> {
                         .coverage
                         .get(gr + offset(rx, vis.x0)..gr + offset(rx, vis.x1))
                         .unwrap_or(&[]);
-                    let a = offset(self.origin.y, y) * stride + offset(self.origin.x, vis.x0) * 4;
-                    if let Some(row) = self.data.get_mut(a..a + cov.len() * 4) {
-                        blend_coverage_row(row, src, cov);
+                    let line = offset(self.origin.y, y) * stride;
+                    let a = line + offset(self.origin.x, vis.x0) * 4;
+                    // Up to three pixels past the glyph (within the canvas
+                    // row) let its last pixels take the four-pixel path;
+                    // they are left byte for byte as they were.
+                    let e = (a + cov.len().next_multiple_of(4) * 4).min(line + stride);
+                    if let Some(row) = self.data.get_mut(a..e.max(a + cov.len() * 4)) {
+                        blend_coverage_run(row, src, cov);
                     }
                 }
             }

@@ -16,6 +16,7 @@ mod arc_path;
 mod cached;
 mod clock;
 mod glyph_cache;
+mod mask_cache;
 pub mod layout;
 pub mod on_path;
 mod outline;
@@ -41,6 +42,7 @@ use crate::geom::Size;
 use crate::render::CacheLimits;
 pub(crate) use glyph_cache::RasterGlyph;
 use glyph_cache::{GlyphCache, GlyphKey};
+pub(crate) use mask_cache::TextMask;
 use outline::OutlineCache;
 use shape::{ChainFont, ShapedText};
 use smallvec::SmallVec;
@@ -98,6 +100,7 @@ pub struct TextSystem {
     plans: shape::PlanCache,
     words: word_cache::WordCache,
     cache: GlyphCache,
+    masks: mask_cache::MaskCache,
     outlines: OutlineCache,
     #[cfg(feature = "default-font")]
     bold: Option<FontId>,
@@ -151,6 +154,7 @@ impl TextSystem {
             plans: shape::PlanCache::default(),
             words: word_cache::WordCache::default(),
             cache: GlyphCache::default(),
+            masks: mask_cache::MaskCache::default(),
             outlines: OutlineCache::default(),
             #[cfg(feature = "default-font")]
             bold: None,
@@ -376,6 +380,7 @@ impl TextSystem {
     /// rasterized again, identically.
     pub fn set_cache_limits(&mut self, limits: &CacheLimits) {
         self.cache.set_budget(limits.glyph_bytes);
+        self.masks.set_budget(limits.glyph_bytes);
         self.outlines.set_budget(limits.outline_bytes);
         self.words.lock().set_budget(limits.glyph_bytes);
     }
@@ -383,6 +388,7 @@ impl TextSystem {
     /// Drops all cached glyph bitmaps and outlines (e.g. after a UI scale change).
     pub fn clear_glyph_cache(&mut self) {
         self.cache.clear();
+        self.masks.clear();
         self.outlines.clear();
     }
 
@@ -404,6 +410,25 @@ impl TextSystem {
         let f = self.fonts.get(font.0 as usize)?;
         let u = f.units_per_em();
         (u.is_finite() && u > 0.0).then_some(u)
+    }
+
+    /// The merged coverage of every glyph of `layout` at `px` texels per em
+    /// ([`mask_cache`]), made on first request; `None` when the text is to
+    /// be drawn glyph by glyph.
+    pub(crate) fn text_mask(&mut self, layout: &TextLayout, px: f32) -> Option<&TextMask> {
+        self.masks.get_or_build(layout, px, &mut self.cache, &self.fonts)
+    }
+
+    /// Whole-text coverage masks made since creation (one per distinct
+    /// text and size drawn; drawing it again makes none).
+    pub fn text_mask_builds(&self) -> u64 {
+        self.masks.builds()
+    }
+
+    /// Number of cached whole-text coverage masks, and the bytes accounted
+    /// to them (at most [`CacheLimits::glyph_bytes`] plus the last mask).
+    pub fn cached_text_masks(&self) -> (usize, usize) {
+        (self.masks.len(), self.masks.bytes())
     }
 
     /// The coverage bitmap of a glyph, rasterized on first request.

@@ -1,0 +1,273 @@
+//! Whole-text coverage masks: the glyph bitmaps of one laid-out text merged
+//! into a single coverage image, cached per distinct text, so a label is
+//! blended as a few long rows instead of one short row per glyph row (a
+//! 12-texel glyph row is mostly per-row overhead).
+//!
+//! A mask is only made when no two glyphs put coverage on the same texel.
+//! Then blending the mask is byte-identical to blending the glyphs one by
+//! one, because a glyph's zero coverage leaves a texel's bytes exactly as
+//! they were: every texel is changed by at most one glyph, with that
+//! glyph's coverage. Text whose glyphs touch (tight kerning, combining
+//! marks, script joins) keeps the glyph-by-glyph path.
+//!
+//! The key is the text's content (size, and font, glyph and whole-texel
+//! position of each drawn glyph), hashed and then compared in full, so
+//! identical texts in different widgets ("OK" on every dialog) share one
+//! mask, and a hash collision only costs the fast path.
+
+use super::clock::ClockCache;
+use super::glyph_cache::{GlyphCache, GlyphKey};
+use super::layout::{PositionedGlyph, TextLayout};
+use crate::render::CacheLimits;
+
+/// Masks larger than this (bytes = texels) are not made: a paragraph's
+/// mask would be mostly the empty space between its lines.
+const MAX_MASK_TEXELS: usize = 64 * 1024;
+
+/// What identifies one drawn glyph of a text.
+#[derive(Clone, Copy, PartialEq, Eq)]
+struct MaskGlyph {
+    font: u32,
+    glyph: u16,
+    x: i32,
+    baseline: i32,
+}
+
+impl MaskGlyph {
+    fn of(g: &PositionedGlyph) -> Self {
+        Self {
+            font: g.font.0,
+            glyph: g.glyph,
+            x: g.x,
+            baseline: g.baseline,
+        }
+    }
+}
+
+/// The merged coverage of one text, placed relative to the layout's
+/// top-left corner (whole texels, y down).
+pub(crate) struct TextMask {
+    px_bits: u32,
+    glyphs: Vec<MaskGlyph>,
+    /// Left edge of the mask relative to the layout origin, texels.
+    pub x: i32,
+    /// Top edge of the mask relative to the layout origin, texels.
+    pub y: i32,
+    /// Width, texels (0: no mask, draw the glyphs one by one).
+    pub width: usize,
+    /// Coverage, row-major, `width` bytes a row; empty when there is no mask.
+    pub coverage: Vec<u8>,
+    /// Per row, the columns from its first to past its last nonzero texel
+    /// (what a draw needs to blend).
+    pub spans: Vec<[u32; 2]>,
+}
+
+impl TextMask {
+    /// Rows, or 0 when the text has no mask.
+    pub(crate) fn height(&self) -> usize {
+        self.coverage.len().checked_div(self.width).unwrap_or(0)
+    }
+
+    fn matches(&self, px_bits: u32, layout: &TextLayout) -> bool {
+        self.px_bits == px_bits && self.glyphs.iter().copied().eq(drawn(layout).map(MaskGlyph::of))
+    }
+}
+
+/// The glyphs of `layout` that have a bitmap, in drawing order (what
+/// [`Painter::draw_text`](crate::render::Painter::draw_text) visits).
+pub(crate) fn drawn(layout: &TextLayout) -> impl Iterator<Item = &PositionedGlyph> {
+    layout.lines().iter().flat_map(|line| {
+        layout
+            .glyphs()
+            .get(line.glyphs.clone())
+            .unwrap_or(&[])
+            .iter()
+            .filter(|g| g.width != 0 && g.height != 0)
+    })
+}
+
+fn content_hash(px_bits: u32, layout: &TextLayout) -> u64 {
+    // FxHash's step, as in the caches' map hasher.
+    let step = |h: u64, v: u64| (h.rotate_left(5) ^ v).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    drawn(layout).fold(u64::from(px_bits), |h, g| {
+        let h = step(h, u64::from(g.font.0) << 16 | u64::from(g.glyph));
+        step(h, u64::from(g.x.cast_unsigned()) << 32 | u64::from(g.baseline.cast_unsigned()))
+    })
+}
+
+/// Text masks within a byte budget (the same figure as
+/// [`CacheLimits::glyph_bytes`], a budget of its own), evicted by clock.
+pub(crate) struct MaskCache {
+    cache: ClockCache<u64, TextMask>,
+    builds: u64,
+}
+
+impl Default for MaskCache {
+    fn default() -> Self {
+        Self {
+            cache: ClockCache::new(CacheLimits::default().glyph_bytes, usize::MAX),
+            builds: 0,
+        }
+    }
+}
+
+impl MaskCache {
+    /// The mask of `layout` at `px` texels per em, made on first request
+    /// from the glyph bitmaps in `glyphs` (rasterized there if missing); `None` when the text is drawn
+    /// glyph by glyph (touching glyphs, too large, a hash collision).
+    pub(super) fn get_or_build(
+        &mut self,
+        layout: &TextLayout,
+        px: f32,
+        glyphs: &mut GlyphCache,
+        fonts: &[std::sync::Arc<fontdue::Font>],
+    ) -> Option<&TextMask> {
+        let px_bits = px.to_bits();
+        let key = content_hash(px_bits, layout);
+        let builds = &mut self.builds;
+        let mask = self.cache.get_or_insert_with(key, || {
+            *builds += 1;
+            let mask = build(layout, px_bits, glyphs, fonts);
+            let payload = mask.coverage.capacity()
+                + mask.spans.capacity() * std::mem::size_of::<[u32; 2]>()
+                + mask.glyphs.capacity() * std::mem::size_of::<MaskGlyph>();
+            (mask, payload)
+        });
+        (mask.width != 0 && mask.matches(px_bits, layout)).then_some(mask)
+    }
+
+    /// Masks made since creation.
+    pub(super) fn builds(&self) -> u64 {
+        self.builds
+    }
+
+    pub(super) fn len(&self) -> usize {
+        self.cache.len()
+    }
+
+    pub(super) fn bytes(&self) -> usize {
+        self.cache.bytes()
+    }
+
+    pub(super) fn set_budget(&mut self, bytes: usize) {
+        self.cache.set_limits(bytes, usize::MAX);
+    }
+
+    pub(super) fn clear(&mut self) {
+        self.cache.clear();
+    }
+}
+
+/// Merges the glyph bitmaps of `layout`; a mask of width 0 when they touch
+/// or the result would be too large.
+fn build(
+    layout: &TextLayout,
+    px_bits: u32,
+    glyphs: &mut GlyphCache,
+    fonts: &[std::sync::Arc<fontdue::Font>],
+) -> TextMask {
+    let keys: Vec<MaskGlyph> = drawn(layout).map(MaskGlyph::of).collect();
+    let none = |keys: Vec<MaskGlyph>| TextMask {
+        px_bits,
+        glyphs: keys,
+        x: 0,
+        y: 0,
+        width: 0,
+        coverage: Vec::new(),
+        spans: Vec::new(),
+    };
+    // Each glyph's bitmap rect (i64: positions are user-influenced i32s).
+    let mut bbox: Option<[i64; 4]> = None;
+    let mut placed = Vec::with_capacity(keys.len());
+    for k in &keys {
+        let key = GlyphKey {
+            font: super::FontId(k.font),
+            glyph: k.glyph,
+            px_bits,
+        };
+        // As `TextSystem::raster`: an unknown font or glyph draws nothing.
+        let Some(font) = fonts.get(k.font as usize) else {
+            continue;
+        };
+        if k.glyph >= font.glyph_count() {
+            continue;
+        }
+        let r = glyphs.get_or_rasterize(key, font);
+        if r.width == 0 || r.height == 0 {
+            continue;
+        }
+        let x = i64::from(k.x) + i64::from(r.left);
+        let y = i64::from(k.baseline) + i64::from(r.top);
+        let rect = [x, y, x + i64::from(r.width), y + i64::from(r.height)];
+        bbox = Some(match bbox {
+            None => rect,
+            Some(b) => [
+                b[0].min(rect[0]),
+                b[1].min(rect[1]),
+                b[2].max(rect[2]),
+                b[3].max(rect[3]),
+            ],
+        });
+        placed.push((key, rect));
+    }
+    let Some(b) = bbox else {
+        return none(keys);
+    };
+    let (Ok(w), Ok(h), Ok(x0), Ok(y0)) = (
+        usize::try_from(b[2] - b[0]),
+        usize::try_from(b[3] - b[1]),
+        i32::try_from(b[0]),
+        i32::try_from(b[1]),
+    ) else {
+        return none(keys);
+    };
+    if w.checked_mul(h).is_none_or(|n| n > MAX_MASK_TEXELS) {
+        return none(keys);
+    }
+    let mut coverage = vec![0u8; w * h];
+    for (key, rect) in placed {
+        let Some(font) = fonts.get(key.font.0 as usize) else {
+            continue;
+        };
+        let r = glyphs.get_or_rasterize(key, font);
+        let gw = r.width as usize;
+        // Offsets inside the box, which contains `rect`.
+        let (Ok(dx), Ok(dy)) = (usize::try_from(rect[0] - b[0]), usize::try_from(rect[1] - b[1]))
+        else {
+            return none(keys);
+        };
+        for (row, src) in r.coverage.chunks_exact(gw).enumerate() {
+            let at = (dy + row) * w + dx;
+            let Some(dst) = coverage.get_mut(at..at + gw) else {
+                return none(keys);
+            };
+            for (d, &s) in dst.iter_mut().zip(src) {
+                if s != 0 {
+                    if *d != 0 {
+                        // Two glyphs on one texel: blending them in turn is
+                        // not blending their sum.
+                        return none(keys);
+                    }
+                    *d = s;
+                }
+            }
+        }
+    }
+    let spans = coverage
+        .chunks_exact(w)
+        .map(|row| {
+            let first = row.iter().position(|&c| c != 0).unwrap_or(0);
+            let end = row.iter().rposition(|&c| c != 0).map_or(first, |l| l + 1);
+            [first, end].map(|v| u32::try_from(v).unwrap_or(u32::MAX))
+        })
+        .collect();
+    TextMask {
+        px_bits,
+        glyphs: keys,
+        x: x0,
+        y: y0,
+        width: w,
+        coverage,
+        spans,
+    }
+}
