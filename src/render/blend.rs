@@ -275,6 +275,55 @@ mod tests {
         }
     }
 
+    /// The four-pixel kernel equals `blend_solid` for every source alpha
+    /// and coverage byte, over destinations of every byte value.
+    #[test]
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "patterns wrap to a byte on purpose"
+    )]
+    fn kernel_equals_per_pixel_blend_for_every_alpha_and_coverage() {
+        for a in 0..=255u32 {
+            let src = [(a * 7 / 9) as u8, (a / 3) as u8, a as u8, a as u8];
+            let kernel = CoverageBlend::new(src);
+            for c in (0..=255u32).step_by(4).chain([1, 254, 255]) {
+                let c4 = [c as u8, (255 - c) as u8, (c * 3) as u8, (c / 2) as u8];
+                let dst: [u8; 16] = std::array::from_fn(|i| (i as u32 * 37 + a * 11 + c) as u8);
+                let mut want = dst;
+                for (px, &c) in want.chunks_exact_mut(4).zip(&c4) {
+                    blend_solid(px, src, u32::from(c));
+                }
+                let mut got = dst;
+                kernel.block(&mut got, c4);
+                assert_eq!(got, want, "src {src:?} cov {c4:?}");
+            }
+        }
+    }
+
+    /// A run that may go past its coverage changes nothing past it, and
+    /// equals `blend_solid` on the covered pixels, at every length.
+    #[test]
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "patterns wrap to a byte on purpose"
+    )]
+    fn run_with_slack_leaves_the_slack_as_it_was() {
+        let src = [200, 120, 40, 220];
+        for len in 0..13usize {
+            for slack in 0..5usize {
+                let cov: Vec<u8> = (0..len).map(|i| (i * 71 + 13) as u8).collect();
+                let dst: Vec<u8> = (0..(len + slack) * 4).map(|i| (i * 29 + 5) as u8).collect();
+                let mut want = dst.clone();
+                for (px, &c) in want.chunks_exact_mut(4).zip(&cov) {
+                    blend_solid(px, src, u32::from(c));
+                }
+                let mut got = dst.clone();
+                blend_coverage_run(&mut got, src, &cov);
+                assert_eq!(got, want, "len {len} slack {slack}");
+            }
+        }
+    }
+
     #[test]
     fn half_coverage_white_over_black() {
         let mut px = [0, 0, 0, 255];

@@ -29,6 +29,7 @@ mod path_fill;
 mod png;
 mod repaint;
 mod shape;
+mod shape_cache;
 pub mod text;
 pub mod upload;
 

@@ -21,7 +21,8 @@ use tiny_skia::{FillRule, Path, Stroke, Transform};
 
 use super::Color;
 use super::blend::{
-    blend_coverage_row, blend_coverage_run, blend_premul, blend_solid, coverage_u8, fill_copy, fill_span, mul255,
+    blend_coverage_row, blend_coverage_run, blend_premul, blend_solid, coverage_u8, fill_copy,
+    fill_span, mul255,
 };
 use super::canvas::PixelsMut;
 use super::image::{ImageData, ImageQuality};
@@ -43,6 +44,18 @@ pub struct Painter<'a> {
     stack: SmallVec<[IRect; 8]>,
     text: &'a mut TextSystem,
     masks: &'a mut MaskScratch,
+}
+
+/// Canvas row `y`, columns `x0..x1`, of a target of `width` texels whose
+/// texel `(0, 0)` is canvas texel `origin`.
+#[inline]
+fn row_in(data: &mut [u8], width: u32, origin: IVec2, y: i32, x0: i32, x1: i32) -> &mut [u8] {
+    // Callers pass rows/columns inside the clip ⊆ the target.
+    let ty = offset(origin.y, y);
+    let stride = width as usize * 4;
+    let a = ty * stride + offset(origin.x, x0) * 4;
+    let b = ty * stride + offset(origin.x, x1) * 4;
+    data.get_mut(a..b).unwrap_or(&mut [])
 }
 
 /// Coverage of texel column/row `[i, i+1)` by the interval `[a, b)`.
@@ -159,12 +172,7 @@ impl<'a> Painter<'a> {
 
     #[inline]
     fn row_mut(&mut self, y: i32, x0: i32, x1: i32) -> &mut [u8] {
-        // Callers pass rows/columns inside `self.clip` ⊆ `self.target`.
-        let ty = offset(self.origin.y, y);
-        let stride = self.width as usize * 4;
-        let a = ty * stride + offset(self.origin.x, x0) * 4;
-        let b = ty * stride + offset(self.origin.x, x1) * 4;
-        self.data.get_mut(a..b).unwrap_or(&mut [])
+        row_in(self.data, self.width, self.origin, y, x0, x1)
     }
 
     /// Overwrites (no blending) the visible region with `color`: the background
@@ -290,6 +298,14 @@ impl<'a> Painter<'a> {
         // Made at the first straight row: most fills (a button's few rows)
         // never need its 512 bytes.
         let mut memo: Option<RowMemo> = None;
+        // `col` unclipped: which texels the whole box computes.
+        let full = |v: f32| to_i32((v - 0.5).ceil()).clamp(bounds.x0, bounds.x1);
+        let mut shape = self.masks.shapes.rows(
+            outer,
+            inner,
+            (bounds.x0, bounds.y0),
+            (offset(bounds.x0, bounds.x1), offset(bounds.y0, bounds.y1)),
+        );
         for y in b.y0..b.y1 {
             let py = y as f32 + 0.5;
             if inner.is_none()
@@ -308,7 +324,7 @@ impl<'a> Painter<'a> {
                     }
                 };
                 if let Some(edges) = edges.as_ref() {
-                    let row = self.row_mut(y, b.x0, b.x1);
+                    let row = row_in(self.data, self.width, self.origin, y, b.x0, b.x1);
                     // Over the same pixels as the row before (a track over a
                     // plain background) the result is the same bytes.
                     let memo = memo.get_or_insert_with(RowMemo::new);
@@ -339,9 +355,28 @@ impl<'a> Painter<'a> {
                     _ => o,
                 }
             };
-            let row = self.row_mut(y, b.x0, b.x1);
+            // The same row of the same shape painted before, anywhere.
+            let cached = shape.as_mut().and_then(|s| {
+                let (lu, ru) = (full(left_end), full(right_start));
+                s.row(
+                    offset(bounds.y0, y),
+                    offset(bounds.x0, lu),
+                    offset(bounds.x0, ru.max(lu)),
+                    |i| {
+                        coverage_u8(cov(bounds
+                            .x0
+                            .saturating_add(i32::try_from(i).unwrap_or(i32::MAX))
+                            as f32
+                            + 0.5))
+                    },
+                )
+            });
+            let row = row_in(self.data, self.width, self.origin, y, b.x0, b.x1);
             for x in (b.x0..l).chain(r..b.x1) {
-                let c = coverage_u8(cov(x as f32 + 0.5));
+                let c = cached
+                    .as_ref()
+                    .and_then(|c| c.get(offset(bounds.x0, x)))
+                    .unwrap_or_else(|| coverage_u8(cov(x as f32 + 0.5)));
                 let i = offset(b.x0, x) * 4;
                 if let Some(px) = row.get_mut(i..i + 4) {
                     blend_solid(px, src, c);
@@ -460,6 +495,9 @@ impl<'a> Painter<'a> {
             let h = i32::try_from(mask.height()).unwrap_or(i32::MAX);
             let rect = IRect::new(mx, my, mx.saturating_add(w), my.saturating_add(h));
             let vis = rect.intersect(&clip);
+            if vis.is_empty() {
+                return;
+            }
             let (vx0, vx1) = (offset(mx, vis.x0), offset(mx, vis.x1));
             for y in vis.y0..vis.y1 {
                 let r = offset(my, y);
@@ -473,7 +511,7 @@ impl<'a> Painter<'a> {
                 let mr = r * mask.width;
                 let cov = mask.coverage.get(mr + s..mr + e).unwrap_or(&[]);
                 let line = offset(self.origin.y, y) * stride;
-                let a = line + (offset(self.origin.x, mx) + s) * 4;
+                let a = line + (offset(self.origin.x, vis.x0) + (s - vx0)) * 4;
                 let e = (a + cov.len().next_multiple_of(4) * 4).min(line + stride);
                 if let Some(row) = self.data.get_mut(a..e.max(a + cov.len() * 4)) {
                     blend_coverage_run(row, src, cov);

@@ -32,7 +32,8 @@ pub(crate) const LOCAL_MASK_MAX_BYTES: usize = LOCAL_MAX_SIDE as usize * 64;
 
 /// Reusable coverage masks for path painting. Create one per UI and pass it to
 /// every [`Painter`](super::Painter); it grows to the largest path seen, at
-/// most 256 KiB for the local mask plus one 128 × 128 tile (16 KiB).
+/// most 256 KiB for the local mask plus one 128 × 128 tile (16 KiB), and
+/// keeps the antialiased edges of the last few rounded-box shapes.
 #[derive(Default)]
 pub struct MaskScratch {
     local: Option<Mask>,
@@ -46,6 +47,9 @@ pub struct MaskScratch {
     held: [Option<Held>; HELD_PATHS],
     /// The entry the next new path replaces.
     next_held: usize,
+    /// The edge coverage of the last few rounded-box shapes painted
+    /// (at most 8 × 64 KiB, a button's is about 100 bytes).
+    pub(crate) shapes: super::shape_cache::ShapeCache,
 }
 
 /// Small paths whose coverage [`MaskScratch`] keeps.
@@ -90,7 +94,7 @@ impl MaskScratch {
             .flatten()
             .map(|h| h.coverage.capacity())
             .sum();
-        size(&self.local) + size(&self.tile) + held
+        size(&self.local) + size(&self.tile) + held + self.shapes.bytes()
     }
 
     /// Fills `path` mapped by `transform` into `mask` (antialiased). The

@@ -91,6 +91,11 @@ impl RoundedBox {
         })
     }
 
+    /// The bits of the four radii (tl, tr, br, bl), as clamped.
+    pub(super) fn radii_bits(&self) -> [u32; 4] {
+        self.r.map(f32::to_bits)
+    }
+
     /// Signed distance from `(px, py)` to the outline (negative inside), texels.
     #[inline]
     pub(super) fn signed_distance(&self, px: f32, py: f32) -> f32 {

@@ -15,4 +15,5 @@ mod partial;
 mod props;
 mod scripts;
 mod scroll_copy;
+mod shape_cache;
 mod text;

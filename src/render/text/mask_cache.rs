@@ -69,7 +69,12 @@ impl TextMask {
     }
 
     fn matches(&self, px_bits: u32, layout: &TextLayout) -> bool {
-        self.px_bits == px_bits && self.glyphs.iter().copied().eq(drawn(layout).map(MaskGlyph::of))
+        self.px_bits == px_bits
+            && self
+                .glyphs
+                .iter()
+                .copied()
+                .eq(drawn(layout).map(MaskGlyph::of))
     }
 }
 
@@ -91,7 +96,10 @@ fn content_hash(px_bits: u32, layout: &TextLayout) -> u64 {
     let step = |h: u64, v: u64| (h.rotate_left(5) ^ v).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
     drawn(layout).fold(u64::from(px_bits), |h, g| {
         let h = step(h, u64::from(g.font.0) << 16 | u64::from(g.glyph));
-        step(h, u64::from(g.x.cast_unsigned()) << 32 | u64::from(g.baseline.cast_unsigned()))
+        step(
+            h,
+            u64::from(g.x.cast_unsigned()) << 32 | u64::from(g.baseline.cast_unsigned()),
+        )
     })
 }
 
@@ -232,8 +240,10 @@ fn build(
         let r = glyphs.get_or_rasterize(key, font);
         let gw = r.width as usize;
         // Offsets inside the box, which contains `rect`.
-        let (Ok(dx), Ok(dy)) = (usize::try_from(rect[0] - b[0]), usize::try_from(rect[1] - b[1]))
-        else {
+        let (Ok(dx), Ok(dy)) = (
+            usize::try_from(rect[0] - b[0]),
+            usize::try_from(rect[1] - b[1]),
+        ) else {
             return none(keys);
         };
         for (row, src) in r.coverage.chunks_exact(gw).enumerate() {
@@ -269,5 +279,138 @@ fn build(
         width: w,
         coverage,
         spans,
+    }
+}
+
+#[cfg(all(test, feature = "default-font"))]
+mod tests {
+    use glam::{IVec2, Vec2};
+
+    use crate::geom::Rect;
+    use crate::render::blend::blend_solid;
+    use crate::render::irect::{IRect, to_i32};
+    use crate::render::{Canvas, Color, MaskScratch, Painter, TextLayout, TextStyle, TextSystem};
+
+    const W: u32 = 150;
+    const H: u32 = 90;
+
+    /// A background every byte of which differs from its neighbours.
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "a pattern wrapping to a byte"
+    )]
+    fn canvas() -> Canvas {
+        let mut c = Canvas::new(W, H).expect("canvas");
+        for (i, b) in c.pixels_mut().iter_mut().enumerate() {
+            *b = (i * 37 + i / 600) as u8;
+        }
+        c
+    }
+
+    /// Glyph by glyph, each texel blended on its own: what `draw_text` did
+    /// before masks, written out plainly.
+    fn reference(
+        c: &mut Canvas,
+        ts: &mut TextSystem,
+        layout: &TextLayout,
+        origin: Vec2,
+        clip: IRect,
+        color: Color,
+    ) {
+        let (ox, oy) = (to_i32(origin.x.round()), to_i32(origin.y.round()));
+        let src = color.premultiplied();
+        let px = layout.font_size();
+        for g in super::drawn(layout) {
+            let Some(r) = ts.raster(g.font, g.glyph, px) else {
+                continue;
+            };
+            let (rx, ry) = (ox + g.x + r.left, oy + g.baseline + r.top);
+            let (w, h) = (r.width as i32, r.height as i32);
+            let coverage = r.coverage.clone();
+            for y in ry.max(clip.y0)..(ry + h).min(clip.y1) {
+                for x in rx.max(clip.x0)..(rx + w).min(clip.x1) {
+                    let cov = coverage[((y - ry) * w + (x - rx)) as usize];
+                    let i = ((y as u32 * W + x as u32) * 4) as usize;
+                    blend_solid(&mut c.pixels_mut()[i..i + 4], src, u32::from(cov));
+                }
+            }
+        }
+    }
+
+    /// Drawing through a mask gives the bytes of drawing glyph by glyph,
+    /// for texts with and without a mask, under clips that cut them on
+    /// every side, and drawn a second time from the cache.
+    #[test]
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_possible_wrap,
+        reason = "test coordinates are small"
+    )]
+    fn masked_text_equals_glyph_by_glyph() {
+        let mut ts = TextSystem::new();
+        let texts = [
+            ("Label 3.14 value", 12.0, f32::INFINITY),
+            ("Hello, AVATAR fi ffl", 14.0, f32::INFINITY),
+            // Decomposed accents: the mark's bitmap meets its base's.
+            ("Cafe\u{301} nai\u{308}ve", 16.0, f32::INFINITY),
+            ("नमस्ते दुनिया", 15.0, f32::INFINITY),
+            ("مرحبا بالعالم", 15.0, f32::INFINITY),
+            ("wrapped words in a narrow box of text", 10.5, 60.0),
+            ("Big", 70.0, f32::INFINITY),
+        ];
+        let clips = [
+            IRect::new(0, 0, W as i32, H as i32),
+            IRect::new(13, 7, 61, 40),
+            IRect::new(30, 0, 150, 22),
+            IRect::new(0, 15, 17, 90),
+        ];
+        let mut masks = MaskScratch::default();
+        let mut with_mask = 0;
+        for (text, size, width) in texts {
+            let layout = ts.layout(text, &TextStyle::sized(size), width);
+            if ts.text_mask(&layout, layout.font_size()).is_some() {
+                with_mask += 1;
+            }
+            for (k, clip) in clips.iter().enumerate() {
+                for pass in 0..2 {
+                    let origin = Vec2::new(-4.0 + 9.0 * k as f32, 3.0 + 5.0 * pass as f32);
+                    let color = [Color::rgb(240, 242, 248), Color::rgba(90, 200, 30, 140)][pass];
+                    let mut got = canvas();
+                    {
+                        let mut p =
+                            Painter::new(got.as_pixels_mut(), IVec2::ZERO, &mut ts, &mut masks);
+                        let r = Rect::from_min_max(
+                            Vec2::new(clip.x0 as f32, clip.y0 as f32),
+                            Vec2::new(clip.x1 as f32, clip.y1 as f32),
+                        );
+                        p.push_clip(r);
+                        p.draw_text(&layout, origin, color);
+                    }
+                    let mut want = canvas();
+                    reference(&mut want, &mut ts, &layout, origin, *clip, color);
+                    assert!(
+                        got.pixels() == want.pixels(),
+                        "{text:?} clip {clip:?} pass {pass}: first difference at byte {:?}",
+                        got.pixels()
+                            .iter()
+                            .zip(want.pixels())
+                            .position(|(a, b)| a != b)
+                    );
+                }
+            }
+        }
+        // Both paths were compared above: joined Arabic and the Latin
+        // lines' neighbours aside, most texts have a mask.
+        assert!(with_mask >= 4, "only {with_mask} of the texts had a mask");
+        for (text, masked) in [
+            ("Label 3.14 value", true),
+            ("AVATAR", true),
+            // Joined letters, and marks stacked on one base, meet.
+            ("مرحبا", false),
+            ("e\u{301}\u{301}\u{301}", false),
+        ] {
+            let l = ts.layout(text, &TextStyle::sized(16.0), f32::INFINITY);
+            assert_eq!(ts.text_mask(&l, 16.0).is_some(), masked, "{text:?}");
+        }
     }
 }

@@ -16,8 +16,8 @@ mod arc_path;
 mod cached;
 mod clock;
 mod glyph_cache;
-mod mask_cache;
 pub mod layout;
+mod mask_cache;
 pub mod on_path;
 mod outline;
 pub(crate) mod shape;
@@ -416,7 +416,8 @@ impl TextSystem {
     /// ([`mask_cache`]), made on first request; `None` when the text is to
     /// be drawn glyph by glyph.
     pub(crate) fn text_mask(&mut self, layout: &TextLayout, px: f32) -> Option<&TextMask> {
-        self.masks.get_or_build(layout, px, &mut self.cache, &self.fonts)
+        self.masks
+            .get_or_build(layout, px, &mut self.cache, &self.fonts)
     }
 
     /// Whole-text coverage masks made since creation (one per distinct
