@@ -116,6 +116,11 @@ proptest! {
             Err(RoadError::OutsideTerrain { .. }) => return Err(TestCaseError::reject("outside")),
             r => r.expect("road"),
         };
+        // Control points a few centimetres apart make a road too short for
+        // the conformity sampling below to see a hundred points of.
+        if road.centreline().length() < 4.0 {
+            return Err(TestCaseError::reject("too short to sample"));
+        }
         let mesh = road.mesh(&field).expect("mesh");
         let (bad, smallest) = bad_triangles(&mesh);
         prop_assert_eq!(bad, 0, "flipped or degenerate triangles (smallest {})", smallest);

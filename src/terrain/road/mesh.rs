@@ -401,14 +401,19 @@ impl Road {
         };
         let scale = self.style.texture_scale;
         let mut travelled = 0.0f64;
-        let mut last_centre: Option<Vec3> = None;
+        // The arc length and height of the section before: v grows by the
+        // 3D length of the centreline between the two, the arc length's
+        // step and the climb. (The chord between the two centres falls
+        // short in a bend by about θ²/24 of the step, half a percent where
+        // a tight bend's sections are 20° apart.)
+        let mut last: Option<(f64, f64)> = None;
         for (r, sec) in sections.iter().enumerate() {
             let row = &sec.row;
-            let centre = Vec3::new(row.centre.x, sec.centre_y, row.centre.y);
-            if let Some(c) = last_centre {
-                travelled += c.as_dvec3().distance(centre.as_dvec3());
+            let (s, y) = (f64::from(row.s), f64::from(sec.centre_y));
+            if let Some((ls, ly)) = last {
+                travelled += (s - ls).hypot(y - ly);
             }
-            last_centre = Some(centre);
+            last = Some((s, y));
             let v = (travelled / f64::from(scale)) as f32;
             if !v.is_finite() {
                 return Err(RoadError::TooLarge);
