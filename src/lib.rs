@@ -62,7 +62,10 @@
 //! | glyph bitmaps (per font, glyph, size) | `glyph_bytes`, default 4 MiB, plus the glyph being drawn | least recently used evicted (clock) |
 //! | glyph outlines (text along a path) | `outline_bytes`, default 1 MiB, and 4096 outlines | least recently used evicted (clock) |
 //! | partial-repaint scratch target | `paint_scratch_bytes`, default 4 MiB, or one canvas row if wider | the damage rect is repainted in bands of rows |
+//! | whole-text coverage masks (one per distinct text and size drawn) | `glyph_bytes` again, a budget of its own, plus the mask being drawn; none larger than 64 KiB | least recently used evicted (clock) |
 //! | path coverage masks | 256 KiB + one 16 KiB tile (fixed) | a path's mask is sized for that path |
+//! | rounded-box edges (the antialiased rims of the last 8 shapes painted) | 64 KiB per shape (fixed) | the oldest shape's storage is reused; rows past 64 KiB are computed |
+//! | text-over-flat-background tables (last 4 colour pairs) | 4 KiB (fixed) | the oldest pair's table is rebuilt |
 //! | pending geometric damage (until [`Ui::render`] / [`Ui::drain_damage`]) | `damage_rects`, default 256 | folded into their bounding rect |
 //! | pending partial repaints (`request_paint_rect`) | `paint_parts` widgets, default 64 | those widgets repaint whole |
 //! | the dirty region of one render | [`render::DirtyRegion::DEFAULT_MAX_RECTS`] rects | least-growth pairs merged |

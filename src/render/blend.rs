@@ -156,6 +156,83 @@ impl CoverageBlend {
     }
 }
 
+/// Tables of `src` blended over one flat colour at every coverage byte:
+/// text on a plain panel or button (most UI text) is then one lookup per
+/// texel instead of the blend's arithmetic. Kept between frames for the
+/// last few (colour, background) pairs, so a steady frame builds none.
+#[derive(Default)]
+pub(crate) struct FlatBlends {
+    tables: Vec<FlatBlend>,
+    next: usize,
+}
+
+struct FlatBlend {
+    src: [u8; 4],
+    bg: [u8; 4],
+    /// `blend_solid(bg, src, c)` at index `c`.
+    out: Box<[[u8; 4]; 256]>,
+}
+
+/// (colour, background) pairs kept.
+const FLAT_BLENDS: usize = 4;
+
+/// Texels a row should have for a table to be built for it: a table costs
+/// about as much as blending this many texels.
+pub(crate) const FLAT_BUILD_TEXELS: usize = 256;
+
+impl FlatBlends {
+    /// The table of `src` over `bg`, when held or when `build` allows
+    /// making it (in the storage of the pair used longest ago).
+    pub(crate) fn get(
+        &mut self,
+        src: [u8; 4],
+        bg: [u8; 4],
+        build: bool,
+    ) -> Option<&[[u8; 4]; 256]> {
+        if let Some(i) = self.tables.iter().position(|t| t.src == src && t.bg == bg) {
+            return self.tables.get(i).map(|t| &*t.out);
+        }
+        if !build {
+            return None;
+        }
+        let i = if self.tables.len() < FLAT_BLENDS {
+            self.tables.push(FlatBlend {
+                src,
+                bg,
+                out: Box::new([[0; 4]; 256]),
+            });
+            self.tables.len() - 1
+        } else {
+            let i = self.next % FLAT_BLENDS;
+            self.next = i + 1;
+            i
+        };
+        let t = self.tables.get_mut(i)?;
+        t.src = src;
+        t.bg = bg;
+        for (c, out) in (0u32..).zip(t.out.iter_mut()) {
+            *out = bg;
+            blend_solid(out, src, c);
+        }
+        Some(&*t.out)
+    }
+
+    /// Bytes held.
+    pub(crate) fn bytes(&self) -> usize {
+        self.tables.len() * std::mem::size_of::<[[u8; 4]; 256]>()
+    }
+}
+
+/// The colour every pixel of `row` has, if they are all the same.
+#[inline]
+pub(crate) fn flat_colour(row: &[u8]) -> Option<[u8; 4]> {
+    let first: [u8; 4] = row.get(..4)?.try_into().ok()?;
+    let word = u32::from_ne_bytes(first);
+    row.chunks_exact(4)
+        .all(|p| p.try_into().is_ok_and(|p| u32::from_ne_bytes(p) == word))
+        .then_some(first)
+}
+
 /// Blends the premultiplied pixel `src` (already scaled by its coverage) over `dst`.
 #[inline(always)]
 pub(crate) fn blend_premul(dst: &mut [u8], src: [u32; 4]) {

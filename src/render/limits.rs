@@ -20,7 +20,9 @@ pub struct CacheLimits {
     /// being drawn is always kept, so the cache holds at most this plus one
     /// glyph (a glyph at the 512-texel size limit is a few hundred KiB).
     /// The cache of shaped words (Latin text shaped once per word) has a
-    /// budget of its own of the same size, and starts over when full.
+    /// budget of its own of the same size, and starts over when full; so
+    /// has the cache of whole-text coverage masks (each text's glyphs
+    /// merged once, so it is blended as a few long rows), evicted by clock.
     /// Default 4 MiB.
     pub glyph_bytes: usize,
     /// Glyph outlines (for text drawn along a path), bytes of path storage
@@ -80,8 +82,14 @@ pub struct CacheUsage {
     pub outline_bytes: usize,
     /// Bytes reserved by the partial-repaint scratch target.
     pub paint_scratch_bytes: usize,
-    /// Bytes held by the path coverage masks (at most 272 KiB).
+    /// Bytes held by the painter's scratch: path coverage masks (at most
+    /// 272 KiB), the edges of the last rounded boxes (at most 512 KiB) and
+    /// text-over-flat-background tables (at most 4 KiB).
     pub mask_bytes: usize,
+    /// Whole-text coverage masks cached (one per distinct text and size).
+    pub text_masks: usize,
+    /// Bytes accounted to them (compare with [`CacheLimits::glyph_bytes`]).
+    pub text_mask_bytes: usize,
     /// Geometric damage rects waiting for the next render.
     pub damage_rects: usize,
     /// Widgets with a partial repaint waiting for the next render.

@@ -21,8 +21,8 @@ use tiny_skia::{FillRule, Path, Stroke, Transform};
 
 use super::Color;
 use super::blend::{
-    blend_coverage_row, blend_coverage_run, blend_premul, blend_solid, coverage_u8, fill_copy,
-    fill_span, mul255,
+    FLAT_BUILD_TEXELS, blend_coverage_row, blend_coverage_run, blend_premul, blend_solid,
+    coverage_u8, fill_copy, fill_span, flat_colour, mul255,
 };
 use super::canvas::PixelsMut;
 use super::image::{ImageData, ImageQuality};
@@ -499,6 +499,8 @@ impl<'a> Painter<'a> {
                 return;
             }
             let (vx0, vx1) = (offset(mx, vis.x0), offset(mx, vis.x1));
+            // Texels this draw blends at most: worth a flat table.
+            let area = offset(vis.x0, vis.x1) * offset(vis.y0, vis.y1);
             for y in vis.y0..vis.y1 {
                 let r = offset(my, y);
                 let Some(&[s, e]) = mask.spans.get(r) else {
@@ -512,6 +514,19 @@ impl<'a> Painter<'a> {
                 let cov = mask.coverage.get(mr + s..mr + e).unwrap_or(&[]);
                 let line = offset(self.origin.y, y) * stride;
                 let a = line + (offset(self.origin.x, vis.x0) + (s - vx0)) * 4;
+                // On a flat background (a panel, a button) every texel's
+                // result is a table entry.
+                let flat = self
+                    .data
+                    .get(a..a + cov.len() * 4)
+                    .and_then(flat_colour)
+                    .and_then(|bg| self.masks.flat.get(src, bg, area >= FLAT_BUILD_TEXELS));
+                if let (Some(table), Some(row)) = (flat, self.data.get_mut(a..a + cov.len() * 4)) {
+                    for (px, &c) in row.chunks_exact_mut(4).zip(cov) {
+                        px.copy_from_slice(&table[usize::from(c)]);
+                    }
+                    continue;
+                }
                 let e = (a + cov.len().next_multiple_of(4) * 4).min(line + stride);
                 if let Some(row) = self.data.get_mut(a..e.max(a + cov.len() * 4)) {
                     blend_coverage_run(row, src, cov);

@@ -50,6 +50,8 @@ pub struct MaskScratch {
     /// The edge coverage of the last few rounded-box shapes painted
     /// (at most 8 × 64 KiB, a button's is about 100 bytes).
     pub(crate) shapes: super::shape_cache::ShapeCache,
+    /// Text colours blended over flat backgrounds, 1 KiB each, at most 4.
+    pub(crate) flat: super::blend::FlatBlends,
 }
 
 /// Small paths whose coverage [`MaskScratch`] keeps.
@@ -94,7 +96,7 @@ impl MaskScratch {
             .flatten()
             .map(|h| h.coverage.capacity())
             .sum();
-        size(&self.local) + size(&self.tile) + held + self.shapes.bytes()
+        size(&self.local) + size(&self.tile) + held + self.shapes.bytes() + self.flat.bytes()
     }
 
     /// Fills `path` mapped by `transform` into `mask` (antialiased). The

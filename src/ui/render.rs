@@ -57,6 +57,7 @@ impl Ui {
         let core = &self.core;
         let text = &core.text;
         let (outlines, outline_bytes) = text.cached_outlines();
+        let (text_masks, text_mask_bytes) = text.cached_text_masks();
         CacheUsage {
             glyphs: text.cached_glyphs(),
             glyph_bytes: text.cached_glyph_bytes(),
@@ -65,6 +66,8 @@ impl Ui {
             outline_bytes,
             paint_scratch_bytes: core.gfx.scratch.target_capacity(),
             mask_bytes: core.gfx.scratch.masks.bytes(),
+            text_masks,
+            text_mask_bytes,
             damage_rects: core.tree.damage.len(),
             paint_parts: core.tree.paint_parts.len(),
         }

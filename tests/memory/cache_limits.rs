@@ -80,6 +80,9 @@ fn glyph_cache_stays_within_its_budget_and_draws_the_same() {
         // The budget, plus the one glyph kept while it is drawn (at most
         // ~70 texels square here).
         assert!(u.glyph_bytes <= limits.glyph_bytes + 8 * 1024, "{u:?}");
+        // The text masks: their own budget of the same size, plus the one
+        // being drawn (at most 64 KiB and its key).
+        assert!(u.text_mask_bytes <= limits.glyph_bytes + 66 * 1024, "{u:?}");
         if step % 10 == 0 {
             assert_partial_equals_full(&mut small);
         }
@@ -88,6 +91,11 @@ fn glyph_cache_stays_within_its_budget_and_draws_the_same() {
     assert!(u.glyph_evictions > 0, "the budget was exceeded: {u:?}");
     assert!(big.cache_usage().glyph_evictions == 0);
     assert!(big.cache_usage().glyph_bytes > 4 * limits.glyph_bytes);
+    assert!(
+        big.cache_usage().text_mask_bytes > 2 * limits.glyph_bytes,
+        "every size drawn kept its mask: {:?}",
+        big.cache_usage()
+    );
     // Lowering the budget later evicts down to it at once.
     let mut lower = big.cache_limits();
     lower.glyph_bytes = 4096;
@@ -230,8 +238,9 @@ fn paint_scratch_stays_within_its_limit_and_paints_the_same() {
         assert!(big.cache_usage().paint_scratch_bytes > 32 * 1024);
         assert_partial_equals_full(&mut small);
     }
-    // The masks are bounded by construction.
-    assert!(small.cache_usage().mask_bytes <= (256 + 16) * 1024);
+    // The painter's scratch is bounded by construction: path masks, the
+    // edges of 8 rounded shapes, 4 flat-background tables.
+    assert!(small.cache_usage().mask_bytes <= (256 + 16 + 8 * 64 + 4) * 1024);
 }
 
 #[test]

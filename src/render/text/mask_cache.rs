@@ -294,21 +294,40 @@ mod tests {
     const W: u32 = 150;
     const H: u32 = 90;
 
-    /// A background every byte of which differs from its neighbours.
+    /// Backgrounds: 0 one whose bytes all differ from their neighbours;
+    /// 1..=5 flat colours (a panel; five, so the flat tables are replaced);
+    /// 6 flat above a pattern below (rows of both kinds in one text).
     #[expect(
         clippy::cast_possible_truncation,
         reason = "a pattern wrapping to a byte"
     )]
-    fn canvas() -> Canvas {
+    fn canvas(bg: usize) -> Canvas {
         let mut c = Canvas::new(W, H).expect("canvas");
+        let flat = [
+            [31, 36, 48, 255],
+            [61, 99, 221, 255],
+            [0, 0, 0, 0],
+            [40, 20, 10, 128],
+            [255; 4],
+        ];
         for (i, b) in c.pixels_mut().iter_mut().enumerate() {
-            *b = (i * 37 + i / 600) as u8;
+            let pattern = (i * 37 + i / 600) as u8;
+            *b = match bg {
+                1..=5 => flat[bg - 1][i % 4],
+                6 if i < (W * 20 * 4) as usize => flat[0][i % 4],
+                _ => pattern,
+            };
         }
         c
     }
 
     /// Glyph by glyph, each texel blended on its own: what `draw_text` did
     /// before masks, written out plainly.
+    #[expect(
+        clippy::cast_possible_wrap,
+        clippy::cast_sign_loss,
+        reason = "test glyphs and canvases are small; indices are inside the clip"
+    )]
     fn reference(
         c: &mut Canvas,
         ts: &mut TextSystem,
@@ -341,11 +360,7 @@ mod tests {
     /// for texts with and without a mask, under clips that cut them on
     /// every side, and drawn a second time from the cache.
     #[test]
-    #[expect(
-        clippy::cast_possible_truncation,
-        clippy::cast_possible_wrap,
-        reason = "test coordinates are small"
-    )]
+    #[expect(clippy::cast_possible_wrap, reason = "test coordinates are small")]
     fn masked_text_equals_glyph_by_glyph() {
         let mut ts = TextSystem::new();
         let texts = [
@@ -372,10 +387,19 @@ mod tests {
                 with_mask += 1;
             }
             for (k, clip) in clips.iter().enumerate() {
-                for pass in 0..2 {
+                for (pass, bg) in [
+                    (0, 0),
+                    (1, 0),
+                    (0, 1),
+                    (1, 2),
+                    (0, 3),
+                    (1, 4),
+                    (0, 5),
+                    (1, 6),
+                ] {
                     let origin = Vec2::new(-4.0 + 9.0 * k as f32, 3.0 + 5.0 * pass as f32);
                     let color = [Color::rgb(240, 242, 248), Color::rgba(90, 200, 30, 140)][pass];
-                    let mut got = canvas();
+                    let mut got = canvas(bg);
                     {
                         let mut p =
                             Painter::new(got.as_pixels_mut(), IVec2::ZERO, &mut ts, &mut masks);
@@ -386,11 +410,11 @@ mod tests {
                         p.push_clip(r);
                         p.draw_text(&layout, origin, color);
                     }
-                    let mut want = canvas();
+                    let mut want = canvas(bg);
                     reference(&mut want, &mut ts, &layout, origin, *clip, color);
                     assert!(
                         got.pixels() == want.pixels(),
-                        "{text:?} clip {clip:?} pass {pass}: first difference at byte {:?}",
+                        "{text:?} clip {clip:?} pass {pass} background {bg}: first difference at byte {:?}",
                         got.pixels()
                             .iter()
                             .zip(want.pixels())
