@@ -223,14 +223,38 @@ impl FlatBlends {
     }
 }
 
-/// The colour every pixel of `row` has, if they are all the same.
+/// The colour every pixel of `row` has, if they are all the same (checked
+/// four pixels at a time).
 #[inline]
 pub(crate) fn flat_colour(row: &[u8]) -> Option<[u8; 4]> {
     let first: [u8; 4] = row.get(..4)?.try_into().ok()?;
-    let word = u32::from_ne_bytes(first);
-    row.chunks_exact(4)
-        .all(|p| p.try_into().is_ok_and(|p| u32::from_ne_bytes(p) == word))
-        .then_some(first)
+    let four: [u8; 16] = std::array::from_fn(|i| first[i & 3]);
+    let mut blocks = row.chunks_exact(16);
+    let flat = blocks
+        .by_ref()
+        .all(|b| <[u8; 16]>::try_from(b).is_ok_and(|b| b == four))
+        && blocks.remainder().chunks_exact(4).all(|p| p == first);
+    flat.then_some(first)
+}
+
+/// Writes `table[c]` (the blend over the row's flat colour at coverage
+/// `c`) to each pixel of `row`; blocks of four zero-coverage pixels are
+/// left as they are, which is what the table would write.
+#[inline]
+pub(crate) fn flat_blend_run(row: &mut [u8], table: &[[u8; 4]; 256], cov: &[u8]) {
+    let mut px = row.chunks_exact_mut(16);
+    let mut cs = cov.chunks_exact(4);
+    for (p, c) in (&mut px).zip(&mut cs) {
+        if c.iter().all(|&c| c == 0) {
+            continue;
+        }
+        for (p, &c) in p.chunks_exact_mut(4).zip(c) {
+            p.copy_from_slice(&table[usize::from(c)]);
+        }
+    }
+    for (p, &c) in px.into_remainder().chunks_exact_mut(4).zip(cs.remainder()) {
+        p.copy_from_slice(&table[usize::from(c)]);
+    }
 }
 
 /// Blends the premultiplied pixel `src` (already scaled by its coverage) over `dst`.

@@ -22,13 +22,14 @@ use tiny_skia::{FillRule, Path, Stroke, Transform};
 use super::Color;
 use super::blend::{
     FLAT_BUILD_TEXELS, blend_coverage_row, blend_coverage_run, blend_premul, blend_solid,
-    coverage_u8, fill_copy, fill_span, flat_colour, mul255,
+    coverage_u8, fill_copy, fill_span, flat_blend_run, flat_colour, mul255,
 };
 use super::canvas::PixelsMut;
 use super::image::{ImageData, ImageQuality};
 use super::irect::{IRect, offset, to_i32};
 use super::path_fill::{self, MaskScratch};
 use super::shape::{CornerRadii, RoundedBox};
+use super::shape_cache::RowPlan;
 use super::text::{PathTextLayout, TextLayout, TextSystem};
 use crate::geom::Rect;
 
@@ -290,6 +291,9 @@ impl<'a> Painter<'a> {
             return;
         }
         let src = color.premultiplied();
+        if self.paint_rounded_cached(outer, inner, bounds, b, src) {
+            return;
+        }
         let col = |v: f32| to_i32((v - 0.5).ceil()).clamp(b.x0, b.x1);
         // The edge coverage of a straight row (`RoundedBox::straight_full_row`),
         // per half: a tall shape (a scrollbar track, a panel) computes it
@@ -298,14 +302,6 @@ impl<'a> Painter<'a> {
         // Made at the first straight row: most fills (a button's few rows)
         // never need its 512 bytes.
         let mut memo: Option<RowMemo> = None;
-        // `col` unclipped: which texels the whole box computes.
-        let full = |v: f32| to_i32((v - 0.5).ceil()).clamp(bounds.x0, bounds.x1);
-        let mut shape = self.masks.shapes.rows(
-            outer,
-            inner,
-            (bounds.x0, bounds.y0),
-            (offset(bounds.x0, bounds.x1), offset(bounds.y0, bounds.y1)),
-        );
         for y in b.y0..b.y1 {
             let py = y as f32 + 0.5;
             if inner.is_none()
@@ -324,12 +320,12 @@ impl<'a> Painter<'a> {
                     }
                 };
                 if let Some(edges) = edges.as_ref() {
-                    let row = row_in(self.data, self.width, self.origin, y, b.x0, b.x1);
+                    let row = self.row_mut(y, b.x0, b.x1);
                     // Over the same pixels as the row before (a track over a
                     // plain background) the result is the same bytes.
                     let memo = memo.get_or_insert_with(RowMemo::new);
-                    if !memo.replay(half, row) {
-                        memo.input(half, row);
+                    if !memo.replay(u64::from(half), row) {
+                        memo.input(u64::from(half), row);
                         edges.paint(row, b.x0, src);
                         memo.output(row);
                     }
@@ -355,28 +351,9 @@ impl<'a> Painter<'a> {
                     _ => o,
                 }
             };
-            // The same row of the same shape painted before, anywhere.
-            let cached = shape.as_mut().and_then(|s| {
-                let (lu, ru) = (full(left_end), full(right_start));
-                s.row(
-                    offset(bounds.y0, y),
-                    offset(bounds.x0, lu),
-                    offset(bounds.x0, ru.max(lu)),
-                    |i| {
-                        coverage_u8(cov(bounds
-                            .x0
-                            .saturating_add(i32::try_from(i).unwrap_or(i32::MAX))
-                            as f32
-                            + 0.5))
-                    },
-                )
-            });
-            let row = row_in(self.data, self.width, self.origin, y, b.x0, b.x1);
+            let row = self.row_mut(y, b.x0, b.x1);
             for x in (b.x0..l).chain(r..b.x1) {
-                let c = cached
-                    .as_ref()
-                    .and_then(|c| c.get(offset(bounds.x0, x)))
-                    .unwrap_or_else(|| coverage_u8(cov(x as f32 + 0.5)));
+                let c = coverage_u8(cov(x as f32 + 0.5));
                 let i = offset(b.x0, x) * 4;
                 if let Some(px) = row.get_mut(i..i + 4) {
                     blend_solid(px, src, c);
@@ -389,6 +366,113 @@ impl<'a> Painter<'a> {
                 }
             }
         }
+    }
+
+    /// [`Painter::paint_rounded`] through the shape cache, for a box whose
+    /// edges are exact relative to its `bounds` (see `shape_cache`): every
+    /// row is worked out from those relative numbers once per shape, and
+    /// painted from them wherever the box lies. False (nothing painted)
+    /// for any other box.
+    fn paint_rounded_cached(
+        &mut self,
+        outer: &RoundedBox,
+        inner: Option<&RoundedBox>,
+        bounds: IRect,
+        b: IRect,
+        src: [u8; 4],
+    ) -> bool {
+        let (bw, bh) = (offset(bounds.x0, bounds.x1), offset(bounds.y0, bounds.y1));
+        // Texels a row works out one by one, at most: on each side the
+        // largest radius (a stroke's inset plus its inner radius) and three.
+        let inset = inner.map_or(0.0, |i| {
+            (i.x0 - outer.x0).max(outer.x1 - i.x1) + i.max_radius()
+        });
+        let side = outer.max_radius().max(inset).ceil() + 3.0;
+        let rim = 2 * usize::try_from(to_i32(side)).unwrap_or(usize::MAX / 4);
+        let Some(mut rows) =
+            self.masks
+                .shapes
+                .rows(outer, inner, (bounds.x0, bounds.y0), (bw, bh), rim)
+        else {
+            return false;
+        };
+        #[expect(
+            clippy::cast_precision_loss,
+            reason = "a whole texel under 2^14 in magnitude (the cache's condition) is exact"
+        )]
+        let base = bounds.x0 as f32;
+        let width = i32::try_from(bw).unwrap_or(0);
+        let rel = |v: f32| usize::try_from(to_i32((v - 0.5).ceil()).clamp(0, width)).unwrap_or(0);
+        let (cx0, cx1) = (offset(bounds.x0, b.x0), offset(bounds.x0, b.x1));
+        let mut memo: Option<RowMemo> = None;
+        for y in b.y0..b.y1 {
+            let py = y as f32 + 0.5;
+            let plan = || {
+                let orow = outer.row_from(py, base)?;
+                let (left_end, right_start, mid) = match inner.and_then(|i| i.row_from(py, base)) {
+                    Some(ir) => (
+                        orow.left_end.max(ir.left_end),
+                        orow.right_start.min(ir.right_start),
+                        (orow.mid - ir.mid).max(0.0),
+                    ),
+                    None => (orow.left_end, orow.right_start, orow.mid),
+                };
+                let l = rel(left_end);
+                Some(RowPlan {
+                    l,
+                    r: rel(right_start).max(l),
+                    mid: u8::try_from(coverage_u8(mid)).unwrap_or(u8::MAX),
+                })
+            };
+            let inner_here = inner.filter(|i| i.row_from(py, base).is_some());
+            let cov = |i: usize| {
+                let x = bounds
+                    .x0
+                    .saturating_add(i32::try_from(i).unwrap_or(i32::MAX));
+                let px = x as f32 + 0.5;
+                let o = outer.coverage(px, py);
+                let c = match inner_here {
+                    Some(i) => (o - i.coverage(px, py)).max(0.0),
+                    None => o,
+                };
+                u8::try_from(coverage_u8(c)).unwrap_or(u8::MAX)
+            };
+            let Some(sr) = rows.row(offset(bounds.y0, y), plan, cov) else {
+                continue;
+            };
+            let row = row_in(self.data, self.width, self.origin, y, b.x0, b.x1);
+            // A narrow box's rows over the same pixels as the row above,
+            // with the same coverage, come out the same.
+            let tag = u64::from(sr.id.0) << 40
+                | u64::from(sr.id.1) << 24
+                | u64::from(sr.id.2) << 8
+                | u64::from(sr.id.3);
+            let memo = memo.get_or_insert_with(RowMemo::new);
+            if memo.replay(tag, row) {
+                continue;
+            }
+            memo.input(tag, row);
+            let at = |i: usize| (i - cx0) * 4;
+            for i in cx0..cx1.min(sr.left.len()) {
+                if let (Some(p), Some(&c)) = (row.get_mut(at(i)..at(i) + 4), sr.left.get(i)) {
+                    blend_solid(p, src, u32::from(c));
+                }
+            }
+            let (m0, m1) = (cx0.max(sr.left.len()), cx1.min(sr.right_from));
+            if m1 > m0
+                && let Some(span) = row.get_mut(at(m0)..at(m1))
+            {
+                fill_span(span, src, u32::from(sr.mid));
+            }
+            for i in cx0.max(sr.right_from)..cx1 {
+                let c = sr.right.get(i - sr.right_from);
+                if let (Some(p), Some(&c)) = (row.get_mut(at(i)..at(i) + 4), c) {
+                    blend_solid(p, src, u32::from(c));
+                }
+            }
+            memo.output(row);
+        }
+        true
     }
 
     /// Fills a tiny-skia path given in canvas texels (antialiased).
@@ -522,9 +606,7 @@ impl<'a> Painter<'a> {
                     .and_then(flat_colour)
                     .and_then(|bg| self.masks.flat.get(src, bg, area >= FLAT_BUILD_TEXELS));
                 if let (Some(table), Some(row)) = (flat, self.data.get_mut(a..a + cov.len() * 4)) {
-                    for (px, &c) in row.chunks_exact_mut(4).zip(cov) {
-                        px.copy_from_slice(&table[usize::from(c)]);
-                    }
+                    flat_blend_run(row, table, cov);
                     continue;
                 }
                 let e = (a + cov.len().next_multiple_of(4) * 4).min(line + stride);
@@ -720,9 +802,9 @@ const MEMO_BYTES: usize = 256;
 /// colour and the coverage, and every straight row of a half has the same
 /// coverage, so a row that finds the same pixels gets the same result.
 struct RowMemo {
-    /// The half of the box and the row length; `None` when nothing usable
-    /// is held.
-    key: Option<(bool, usize)>,
+    /// What the row's coverage is (the half of the box, or a cached row's
+    /// identity) and the row length; `None` when nothing usable is held.
+    key: Option<(u64, usize)>,
     before: [u8; MEMO_BYTES],
     after: [u8; MEMO_BYTES],
 }
@@ -738,8 +820,8 @@ impl RowMemo {
 
     /// Writes the remembered result into `row` when it holds what the
     /// remembered row held before painting; false otherwise.
-    fn replay(&self, half: bool, row: &mut [u8]) -> bool {
-        if self.key != Some((half, row.len())) {
+    fn replay(&self, tag: u64, row: &mut [u8]) -> bool {
+        if self.key != Some((tag, row.len())) {
             return false;
         }
         let n = row.len();
@@ -751,14 +833,14 @@ impl RowMemo {
     }
 
     /// Remembers `row` before painting (forgets all when it is too wide).
-    fn input(&mut self, half: bool, row: &[u8]) {
+    fn input(&mut self, tag: u64, row: &[u8]) {
         let n = row.len();
         if n > MEMO_BYTES {
             self.key = None;
             return;
         }
         self.before[..n].copy_from_slice(row);
-        self.key = Some((half, n));
+        self.key = Some((tag, n));
     }
 
     /// Remembers `row` after painting.

@@ -91,6 +91,11 @@ impl RoundedBox {
         })
     }
 
+    /// The largest of the four radii (as clamped), texels.
+    pub(super) fn max_radius(&self) -> f32 {
+        self.r.iter().copied().fold(0.0, f32::max)
+    }
+
     /// The bits of the four radii (tl, tr, br, bl), as clamped.
     pub(super) fn radii_bits(&self) -> [u32; 4] {
         self.r.map(f32::to_bits)
@@ -136,8 +141,22 @@ impl RoundedBox {
         (dy <= -0.5 && dy + rl <= 0.0 && dy + rr <= 0.0).then_some(lower)
     }
 
+    /// [`RoundedBox::row`] with `left_end` and `right_start` measured from
+    /// `base` (a whole texel), computed from the edges' distances to it: for
+    /// a box whose edges are exact in those distances (see
+    /// `shape_cache`), the same numbers wherever the box lies.
+    pub(super) fn row_from(&self, py: f32, base: f32) -> Option<RowSpans> {
+        self.spans(py, self.x0 - base, self.x1 - base)
+    }
+
     /// The row of pixel centres at `py`, or `None` when the row is outside.
     pub(super) fn row(&self, py: f32) -> Option<RowSpans> {
+        self.spans(py, self.x0, self.x1)
+    }
+
+    /// [`RoundedBox::row`] with the left and right edges given (as
+    /// distances from some origin).
+    fn spans(&self, py: f32, x0: f32, x1: f32) -> Option<RowSpans> {
         let dy = (py - self.cy).abs() - self.by;
         if dy >= 0.5 {
             return None;
@@ -155,8 +174,8 @@ impl RoundedBox {
         // distance, and the vertical part dominates wherever coverage < 1
         // (see the module docs); one extra texel keeps the edge AA exact.
         Some(RowSpans {
-            left_end: self.x0 + rl + 1.0,
-            right_start: self.x1 - rr - 1.0,
+            left_end: x0 + rl + 1.0,
+            right_start: x1 - rr - 1.0,
             mid: (0.5 - dy).clamp(0.0, 1.0),
         })
     }

@@ -1,32 +1,34 @@
-//! The edge coverage of rounded boxes, kept between paints: a page of
-//! buttons of one size computes the antialiased rim of one button, and a
-//! repainted button (hover) computes nothing.
+//! Rounded boxes row by row, kept between paints: a page of buttons of one
+//! size works out the antialiased rim of one button, and a repainted
+//! button (hover) works out nothing.
 //!
-//! # Why a translated box has the same coverage bytes
+//! # Why a translated box has the same bytes
 //!
 //! [`RoundedBox`] coverage is a chain of `f32` operations on the differences
 //! `px - cx`, `py - cy` (pixel centre minus box centre), the half sizes and
-//! the radii. When every edge of the box is a multiple of 1/256 texel and
-//! under 2^14 in magnitude, the centre is a multiple of 1/512 and every
-//! such difference needs at most 24 significant bits: each is exact. So a
-//! box moved by whole texels feeds the same numbers into the rest of the
-//! chain and gets the same coverage at the same relative texel, to the
-//! bit. Boxes outside that condition (an animated, fractional position)
-//! are painted without the cache.
+//! the radii. When every edge of the box (and of a stroke's inner box) is a
+//! multiple of 1/256 texel under 2^14 in magnitude, the centre is a
+//! multiple of 1/512 and every such difference needs at most 24 significant
+//! bits: each is exact. So a box moved by whole texels feeds the same
+//! numbers into the rest of the chain and gets the same coverage at the
+//! same texel of its bounds, to the bit.
 //!
-//! Which texels of a row are computed and which are the row's plain `mid`
-//! is decided at paint time as before (`RoundedBox::row`, whose
-//! `x0 + radius` may round differently after a move): the cache holds one
-//! texel more on each side than the box it was built from needed, and a
-//! texel it does not hold is computed.
+//! Which texels of a row are worked out one by one and which take the
+//! row's plain middle coverage is decided, for such a box, from its edges
+//! relative to its bounds ([`RoundedBox::row_from`]), so that too is the
+//! same wherever the box lands. Such a box is always painted this way,
+//! cached or not, so a texel never depends on what the cache held. Boxes
+//! outside the condition (an animated, fractional position, or rims too
+//! large to keep) are painted as before, from canvas coordinates.
 
 use super::shape::RoundedBox;
 
-/// Boxes (shape and, for a stroke, its inner box) kept.
+/// Shapes (a box and, for a stroke, its inner box) kept.
 const SLOTS: usize = 8;
 /// Rows and columns of the largest box kept.
 const MAX_SIDE: usize = 4096;
-/// Coverage bytes kept per box at most; rows past it are computed.
+/// Rim bytes a shape may need at most to be kept: beyond it (a tall pill
+/// with huge radii) the shape is painted without the cache.
 const MAX_BYTES: usize = 64 * 1024;
 
 /// A box's edges relative to the whole texel its bounds start at, in
@@ -43,21 +45,32 @@ struct Key {
     inner: Option<Geometry>,
 }
 
-/// Where one row's coverage is kept in [`Entry::bytes`]: `left` texels
-/// from the bounds' left edge, then the texels from `right_from` to the
-/// bounds' right edge.
+/// One row of a shape: texels `0..l` of the bounds take the bytes from
+/// `start` in [`Entry::bytes`], `l..r` the coverage `mid`, `r..width` the
+/// bytes after the first `l`.
 #[derive(Clone, Copy)]
 struct Band {
     start: u32,
-    left: u16,
-    right_from: u16,
+    l: u16,
+    r: u16,
+    mid: u8,
+    state: RowState,
 }
 
-/// A row not computed yet.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum RowState {
+    NotYet,
+    /// The row of pixel centres misses the shape.
+    Empty,
+    Ready,
+}
+
 const NOT_YET: Band = Band {
-    start: u32::MAX,
-    left: 0,
-    right_from: 0,
+    start: 0,
+    l: 0,
+    r: 0,
+    mid: 0,
+    state: RowState::NotYet,
 };
 
 struct Entry {
@@ -67,13 +80,30 @@ struct Entry {
     bytes: Vec<u8>,
 }
 
-/// Rounded-box edge coverage by shape, a few shapes at a time (round
-/// robin). Its storage is reused when a shape replaces another, so a
-/// steady frame allocates nothing.
+/// Rounded-box rows by shape, a few shapes at a time (round robin). Its
+/// storage is reused when a shape replaces another, so a steady frame
+/// allocates nothing.
 #[derive(Default)]
 pub(crate) struct ShapeCache {
     entries: Vec<Entry>,
     next: usize,
+}
+
+impl Default for Entry {
+    fn default() -> Self {
+        Self {
+            key: Key {
+                outer: Geometry {
+                    edges: [0; 4],
+                    radii: [0; 4],
+                },
+                inner: None,
+            },
+            width: 0,
+            rows: Vec::new(),
+            bytes: Vec::new(),
+        }
+    }
 }
 
 /// `v` in 1/256 texel from `base` (a whole texel), when `v` is a multiple
@@ -99,23 +129,51 @@ fn geometry(b: &RoundedBox, x: f32, y: f32) -> Option<Geometry> {
     })
 }
 
-/// The cached rows of one box while it is painted.
+/// What a row is made of, worked out by the painter for a new row.
+pub(crate) struct RowPlan {
+    /// Texels from the bounds' left edge that are worked out one by one.
+    pub l: usize,
+    /// Where the right run of such texels starts (`>= l`).
+    pub r: usize,
+    /// The coverage byte of the texels in between.
+    pub mid: u8,
+}
+
+/// One row of a shape, ready to paint.
+pub(crate) struct ShapeRow<'a> {
+    /// Coverage of texels `0..left.len()` of the bounds.
+    pub left: &'a [u8],
+    /// Coverage of texels `left.len()..right_from`.
+    pub mid: u8,
+    pub right_from: usize,
+    /// Coverage of texels `right_from..width`.
+    pub right: &'a [u8],
+    /// Equal for two rows of the shape with the same coverage.
+    pub id: (u32, u16, u16, u8),
+}
+
+/// The rows of one shape while it is painted.
 pub(crate) struct ShapeRows<'a> {
     entry: &'a mut Entry,
 }
 
 impl ShapeCache {
-    /// The rows of the box with bounds starting at texel `(x, y)`,
+    /// The rows of the box whose bounds start at texel `(x, y)`,
     /// `width × height` texels: `None` when the box is outside the
-    /// condition of the module docs or too large.
+    /// condition of the module docs (paint it from canvas coordinates).
+    /// `rim` bounds the texels of a row that are worked out one by one.
     pub(crate) fn rows(
         &mut self,
         outer: &RoundedBox,
         inner: Option<&RoundedBox>,
         (x, y): (i32, i32),
         (width, height): (usize, usize),
+        rim: usize,
     ) -> Option<ShapeRows<'_>> {
-        if width > MAX_SIDE || height > MAX_SIDE {
+        if width > MAX_SIDE
+            || height > MAX_SIDE
+            || width.min(rim).saturating_mul(height) > MAX_BYTES
+        {
             return None;
         }
         #[expect(
@@ -130,30 +188,26 @@ impl ShapeCache {
                 None => None,
             },
         };
+        let reset = |e: &mut Entry| {
+            e.key = key;
+            e.width = width;
+            e.rows.clear();
+            e.rows.resize(height, NOT_YET);
+            e.bytes.clear();
+        };
         let i = match self.entries.iter().position(|e| e.key == key) {
             Some(i) => i,
+            None if self.entries.len() < SLOTS => {
+                let mut e = Entry::default();
+                reset(&mut e);
+                self.entries.push(e);
+                self.entries.len() - 1
+            }
             None => {
-                let fresh = |e: &mut Entry| {
-                    e.key = key;
-                    e.width = width;
-                    e.rows.clear();
-                    e.rows.resize(height, NOT_YET);
-                    e.bytes.clear();
-                };
-                if self.entries.len() < SLOTS {
-                    self.entries.push(Entry {
-                        key,
-                        width,
-                        rows: vec![NOT_YET; height],
-                        bytes: Vec::new(),
-                    });
-                    self.entries.len() - 1
-                } else {
-                    let i = self.next % SLOTS;
-                    self.next = i + 1;
-                    fresh(self.entries.get_mut(i)?);
-                    i
-                }
+                let i = self.next % SLOTS;
+                self.next = i + 1;
+                reset(self.entries.get_mut(i)?);
+                i
             }
         };
         Some(ShapeRows {
@@ -170,76 +224,73 @@ impl ShapeCache {
     }
 }
 
-/// One row's cached coverage.
-pub(crate) struct RowCoverage<'a> {
-    left: &'a [u8],
-    right_from: usize,
-    right: &'a [u8],
-}
-
-impl RowCoverage<'_> {
-    /// The coverage byte of the texel `i` texels from the bounds' left
-    /// edge, when held.
-    #[inline]
-    pub(crate) fn get(&self, i: usize) -> Option<u32> {
-        if i < self.left.len() {
-            return self.left.get(i).map(|&c| u32::from(c));
-        }
-        i.checked_sub(self.right_from)
-            .and_then(|k| self.right.get(k))
-            .map(|&c| u32::from(c))
-    }
-}
-
 impl ShapeRows<'_> {
-    /// Row `j` (from the bounds' top), computing it first with `cov` (the
-    /// coverage byte of texel `i` from the bounds' left edge) when it is
-    /// new. `l` and `r` are where the row's plain middle starts and ends
-    /// (texels from the left edge, unclipped); one texel more is kept on
-    /// each side. `None` when the box's byte budget is spent.
+    /// Row `j` (from the bounds' top): `plan` says what it is made of and
+    /// `cov` gives the coverage byte of texel `i` of the bounds, both
+    /// called only for a row not seen before. `None` when the row misses
+    /// the shape.
     pub(crate) fn row(
         &mut self,
         j: usize,
-        l: usize,
-        r: usize,
-        cov: impl Fn(usize) -> u32,
-    ) -> Option<RowCoverage<'_>> {
+        plan: impl FnOnce() -> Option<RowPlan>,
+        cov: impl Fn(usize) -> u8,
+    ) -> Option<ShapeRow<'_>> {
         let e = &mut *self.entry;
         let w = e.width;
         let band = *e.rows.get(j)?;
-        let band = if band.start == u32::MAX {
-            let left = (l + 1).min(w);
-            let right_from = r.saturating_sub(1).clamp(left, w);
-            let n = left + (w - right_from);
-            if e.bytes.len() + n > MAX_BYTES {
-                return None;
+        let band = match band.state {
+            RowState::Empty => return None,
+            RowState::Ready => band,
+            RowState::NotYet => {
+                let Some(p) = plan() else {
+                    *e.rows.get_mut(j)? = Band {
+                        state: RowState::Empty,
+                        ..NOT_YET
+                    };
+                    return None;
+                };
+                let l = p.l.min(w);
+                let r = p.r.clamp(l, w);
+                let (l16, r16) = (u16::try_from(l).ok()?, u16::try_from(r).ok()?);
+                let fresh = e.bytes.len();
+                let n = l + (w - r);
+                e.bytes.extend((0..l).chain(r..w).map(&cov));
+                // The straight rows of a tall box are all alike: they
+                // share the bytes of the row above (and so its identity).
+                let above = j.checked_sub(1).and_then(|k| e.rows.get(k)).copied();
+                let start = match above {
+                    Some(a)
+                        if a.state == RowState::Ready
+                            && (a.l, a.r, a.mid) == (l16, r16, p.mid)
+                            && e.bytes.get(a.start as usize..a.start as usize + n)
+                                == e.bytes.get(fresh..fresh + n) =>
+                    {
+                        e.bytes.truncate(fresh);
+                        a.start
+                    }
+                    _ => u32::try_from(fresh).ok()?,
+                };
+                let band = Band {
+                    start,
+                    l: l16,
+                    r: r16,
+                    mid: p.mid,
+                    state: RowState::Ready,
+                };
+                *e.rows.get_mut(j)? = band;
+                band
             }
-            let start = u32::try_from(e.bytes.len()).ok()?;
-            #[expect(
-                clippy::cast_possible_truncation,
-                reason = "coverage bytes are at most 255"
-            )]
-            e.bytes
-                .extend((0..left).chain(right_from..w).map(|i| cov(i) as u8));
-            let band = Band {
-                start,
-                left: u16::try_from(left).ok()?,
-                right_from: u16::try_from(right_from).ok()?,
-            };
-            *e.rows.get_mut(j)? = band;
-            band
-        } else {
-            band
         };
         let start = band.start as usize;
-        let left = usize::from(band.left);
-        let right_from = usize::from(band.right_from);
-        let bytes = e.bytes.get(start..start + left + (w - right_from))?;
-        let (left, right) = bytes.split_at(left);
-        Some(RowCoverage {
+        let (l, r) = (usize::from(band.l), usize::from(band.r));
+        let bytes = e.bytes.get(start..start + l + (w - r))?;
+        let (left, right) = bytes.split_at(l);
+        Some(ShapeRow {
             left,
-            right_from,
+            mid: band.mid,
+            right_from: r,
             right,
+            id: (band.start, band.l, band.r, band.mid),
         })
     }
 }
