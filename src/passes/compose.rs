@@ -270,6 +270,11 @@ pub(crate) struct PendingShift {
     pub inner: crate::render::PixelRect,
     /// Every texel the scrolled widget's subtree can paint.
     pub outer: crate::render::PixelRect,
+    /// Texels of `outer` left as they are, neither moved nor repainted: a
+    /// strip along an edge of the view, across the scroll, that only
+    /// widgets the copy does not carry paint into (a scrollbar's gutter);
+    /// empty when there is none.
+    pub kept: crate::render::PixelRect,
 }
 
 /// What a visited widget hands its children, and whether its own composed
@@ -471,7 +476,8 @@ impl Geometry {
             }
         }
         if let (Some((sid, _)), Some(shift)) = (scrolled, self.pending_shift) {
-            self.damage_uncarried(tree, sid, shift.outer.to_rect());
+            let canvas_px = crate::render::canvas_pixel_size(state.canvas);
+            self.damage_uncarried(tree, sid, shift.outer.to_rect(), canvas_px);
         }
         let mut patched = true;
         for &id in &self.changed {
@@ -536,6 +542,7 @@ impl Geometry {
             delta: d,
             inner,
             outer,
+            kept: crate::render::PixelRect::default(),
         });
         Some(Shift {
             delta,
@@ -548,22 +555,109 @@ impl Geometry {
     /// stay put, overlapping siblings, popups): the copy moves what lies
     /// under them, and the paint pass also damages those rects moved by
     /// the scroll.
-    fn damage_uncarried(&mut self, tree: &mut Tree, id: WidgetId, outer: Rect) {
+    fn damage_uncarried(&mut self, tree: &mut Tree, id: WidgetId, outer: Rect, (w, h): (u32, u32)) {
         self.shifted.sort_unstable();
         let Some(pos) = self.items.iter().position(|s| s.id == id) else {
             return;
         };
+        self.keep_fixed_strip(tree, pos, (w, h));
+        let kept = self.pending_shift.map(|s| s.kept).unwrap_or_default();
         for slot in &self.items[pos + 1..] {
             if self.shifted.binary_search(&slot.id).is_ok() {
                 continue;
             }
             if let Some(st) = tree.state(slot.id) {
                 let b = st.paint_bounds.intersect(&outer);
-                if !b.is_empty() {
+                let px = crate::render::PixelRect::from_rect_clamped(b, w, h);
+                // Its pixels in the kept strip did not move.
+                if !b.is_empty() && px.intersect(&kept) != px {
                     tree.damage.push(b);
                 }
             }
         }
+    }
+
+    /// Leaves out of the move (`PendingShift::kept`) the strip from a bar
+    /// that stays put (an uncarried widget after the scrolled one, across
+    /// at least half of the view along the scroll) to the view's nearer
+    /// edge, when nothing the copy carries paints there: those texels keep
+    /// their pixels, so the bar and its gutter are not repainted. Scrolls
+    /// along one axis only.
+    fn keep_fixed_strip(&mut self, tree: &Tree, pos: usize, (w, h): (u32, u32)) {
+        use crate::render::PixelRect;
+        let Some(s) = self.pending_shift else {
+            return;
+        };
+        let (dx, dy) = s.delta;
+        if (dx != 0) == (dy != 0) {
+            return;
+        }
+        let inner = s.inner;
+        let px = |r: Rect| PixelRect::from_rect_clamped(r, w, h);
+        let strip_of = |b: PixelRect| -> Option<PixelRect> {
+            let b = b.intersect(&inner);
+            if b.is_empty() {
+                return None;
+            }
+            // Along the scroll, across: (start, length) of `b` and `inner`.
+            let (along, span, lo, len, side) = if dy != 0 {
+                (b.height, inner.height, b.x, b.width, (inner.x, inner.width))
+            } else {
+                (b.width, inner.width, b.y, b.height, (inner.y, inner.height))
+            };
+            if along * 2 < span {
+                return None;
+            }
+            let (s0, s1) = (side.0, side.0 + side.1);
+            let (a, e) = if (lo - s0) + len / 2 >= side.1 / 2 {
+                (lo, s1)
+            } else {
+                (s0, lo + len)
+            };
+            // The rest of the view must still be a rect that moves.
+            if a <= s0 && e >= s1 {
+                return None;
+            }
+            Some(if dy != 0 {
+                PixelRect::new(a, inner.y, e - a, inner.height)
+            } else {
+                PixelRect::new(inner.x, a, inner.width, e - a)
+            })
+        };
+        let strip = self.items[pos + 1..]
+            .iter()
+            .filter(|slot| self.shifted.binary_search(&slot.id).is_err())
+            .filter_map(|slot| tree.state(slot.id))
+            .find_map(|st| strip_of(px(st.paint_bounds)));
+        let Some(strip) = strip else {
+            return;
+        };
+        let carried_there = self
+            .shifted
+            .iter()
+            .filter_map(|&id| tree.state(id))
+            .any(|st| px(st.paint_bounds).intersects(&strip));
+        if carried_there {
+            return;
+        }
+        let moved = if dy != 0 {
+            if strip.x > inner.x {
+                PixelRect::new(inner.x, inner.y, strip.x - inner.x, inner.height)
+            } else {
+                let x = strip.x + strip.width;
+                PixelRect::new(x, inner.y, inner.x + inner.width - x, inner.height)
+            }
+        } else if strip.y > inner.y {
+            PixelRect::new(inner.x, inner.y, inner.width, strip.y - inner.y)
+        } else {
+            let y = strip.y + strip.height;
+            PixelRect::new(inner.x, y, inner.width, inner.y + inner.height - y)
+        };
+        self.pending_shift = Some(PendingShift {
+            inner: moved,
+            kept: strip,
+            ..s
+        });
     }
 
     /// Rebuilds everything from the tree. Allocation-free once the buffers have

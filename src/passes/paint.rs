@@ -210,11 +210,10 @@ impl UiCore {
             gfx.repaint.extend(subtract(at, r));
         }
         let kept = shift_rect(s.inner, -dx, -dy).intersect(&s.inner);
-        for part in subtract(s.inner, kept)
-            .into_iter()
-            .chain(subtract(s.outer, s.inner))
-        {
-            gfx.repaint.push(part);
+        gfx.repaint.extend(subtract(s.inner, kept));
+        // The rest of the view, but for a strip that keeps its pixels.
+        for part in subtract(s.outer, s.inner) {
+            gfx.repaint.extend(subtract(part, s.kept));
         }
         gfx.repaint.retain(|r| !r.is_empty());
         // Disjoint, so no texel is painted twice and the list can be

@@ -273,6 +273,13 @@ pub(crate) fn blend_premul(dst: &mut [u8], src: [u32; 4]) {
 /// Overwrites a run of pixels with `px`, in 64-byte blocks (memcpy speed).
 #[inline]
 pub(crate) fn fill_copy(row: &mut [u8], px: [u8; 4]) {
+    // A scrollbar's or an edge's few texels: no pattern to build.
+    if row.len() < 64 {
+        for c in row.chunks_exact_mut(4) {
+            c.copy_from_slice(&px);
+        }
+        return;
+    }
     let mut pattern = [0u8; 64];
     for c in pattern.chunks_exact_mut(4) {
         c.copy_from_slice(&px);

@@ -207,12 +207,18 @@ impl<'a> Painter<'a> {
                 continue;
             }
             let cov_mid = coverage_u8(cy);
+            let row = self.row_mut(y, b.x0, b.x1);
+            let at = |x: i32| offset(b.x0, x) * 4;
             for x in (b.x0..ix0).chain(ix1..b.x1) {
                 let c = coverage_u8(span_cov(x, x0, x1) * cy);
-                blend_solid(self.row_mut(y, x, x + 1), src, c);
+                if let Some(px) = row.get_mut(at(x)..at(x) + 4) {
+                    blend_solid(px, src, c);
+                }
             }
-            if ix1 > ix0 {
-                fill_span(self.row_mut(y, ix0, ix1), src, cov_mid);
+            if ix1 > ix0
+                && let Some(span) = row.get_mut(at(ix0)..at(ix1))
+            {
+                fill_span(span, src, cov_mid);
             }
         }
     }

@@ -142,7 +142,10 @@ pub trait Widget: Any + Send {
     /// pixels already drawn inside it instead of repainting them: the canvas
     /// region is copied by the scroll delta and only the strip that came into
     /// view, and whatever did not move with the content (e.g. scrollbars),
-    /// is repainted. Only for whole-texel deltas; other scrolls repaint as
+    /// is repainted. A bar across the view (children painted after the
+    /// content, not scrolling with it) keeps its column out of the copy
+    /// when no scrolled child paints there: only what changed in it (the
+    /// thumb) is repainted. Only for whole-texel deltas; other scrolls repaint as
     /// usual. Default `false`.
     ///
     /// Return `true` only if all of these hold, or the canvas will show

@@ -1,6 +1,6 @@
 //! Scroll by copy: a `ScrollView` with an opaque background moves the pixels
 //! it already drew when it scrolls by whole texels, repaints only the strip
-//! that came into view and its scrollbar, reports the moved region for
+//! that came into view and its scrollbar's thumb, reports the moved region for
 //! upload, and ends up with exactly the pixels of a full repaint.
 
 use diegetic::glam::Vec2;
@@ -61,6 +61,11 @@ fn scroll(ui: &mut Ui, dy: f32) -> (Vec<PixelRect>, u64) {
 fn a_whole_texel_scroll_repaints_only_the_strip_that_came_into_view() {
     let mut ui = list_ui();
     let canvas = u64::from(W * H);
+    let thumb_height = |ui: &Ui| {
+        let view = ui.root().and_then(|r| ui.widget::<ScrollView>(r));
+        let thumb = view.and_then(ScrollView::vertical_thumb);
+        thumb.and_then(|t| ui.rect(t)).map_or(0.0, |r| r.height())
+    };
     let (damage, repainted) = scroll(&mut ui, 10.0);
     assert!(
         !damage.is_empty(),
@@ -71,9 +76,12 @@ fn a_whole_texel_scroll_repaints_only_the_strip_that_came_into_view() {
         uploaded > canvas / 2,
         "the moved region is reported ({uploaded} of {canvas} texels)"
     );
-    // The 10 rows that came into view and the scrollbar column (its 6-texel
-    // track and a little of the thumb's travel), nothing else.
-    let bar = u64::from(H) * 8;
+    // The 10 rows that came into view and, in the scrollbar's column, the
+    // thumb's old and new place (the track and its gutter keep their
+    // pixels: they are left out of the move), nothing else.
+    let thumb = thumb_height(&ui);
+    assert!(thumb > 20.0 && thumb < H as f32 / 2.0, "thumb {thumb}");
+    let bar = (thumb as u64 + 6) * 8;
     assert!(
         repainted <= 10 * u64::from(W) + bar,
         "repainted {repainted} of {canvas} texels"
