@@ -341,6 +341,16 @@ mod tests {
         }
     }
 
+    /// `dst` with `blend_solid` of `src` at each pixel's coverage (pixels
+    /// past the coverage left alone): the oracle of the run blends.
+    fn per_pixel(dst: &[u8], src: [u8; 4], cov: &[u8]) -> Vec<u8> {
+        let mut want = dst.to_vec();
+        for (px, &c) in want.chunks_exact_mut(4).zip(cov) {
+            blend_solid(px, src, u32::from(c));
+        }
+        want
+    }
+
     /// The four-pixel row blend equals `blend_solid` pixel by pixel, for
     /// every source alpha, coverage (0 and 255 included) and row length.
     #[test]
@@ -357,10 +367,7 @@ mod tests {
                     .map(|i| [0u8, 255, 1, 128, 254, 37, 0, 0][(i * 5 + a as usize) % 8])
                     .collect();
                 let dst: Vec<u8> = (0..len * 4).map(|i| (i * 53 + 7) as u8 | 3).collect();
-                let mut want = dst.clone();
-                for (px, &c) in want.chunks_exact_mut(4).zip(&cov) {
-                    blend_solid(px, src, u32::from(c));
-                }
+                let want = per_pixel(&dst, src, &cov);
                 let mut got = dst.clone();
                 blend_coverage_row(&mut got, src, &cov);
                 assert_eq!(got, want, "src {src:?} len {len}");
@@ -421,10 +428,7 @@ mod tests {
             for slack in 0..5usize {
                 let cov: Vec<u8> = (0..len).map(|i| (i * 71 + 13) as u8).collect();
                 let dst: Vec<u8> = (0..(len + slack) * 4).map(|i| (i * 29 + 5) as u8).collect();
-                let mut want = dst.clone();
-                for (px, &c) in want.chunks_exact_mut(4).zip(&cov) {
-                    blend_solid(px, src, u32::from(c));
-                }
+                let want = per_pixel(&dst, src, &cov);
                 let mut got = dst.clone();
                 blend_coverage_run(&mut got, src, &cov);
                 assert_eq!(got, want, "len {len} slack {slack}");
