@@ -29,6 +29,44 @@ fn overlaps_itself(road: &Road, field: &impl Terrain) -> bool {
     })
 }
 
+/// Whether two points of the centreline more than half a turn of radius
+/// `band` apart along it are closer than two bands.
+fn parts_meet(road: &Road, band: f32) -> bool {
+    let c = road.centreline();
+    let len = c.length();
+    let pts: Vec<(f32, Vec2)> = (0..=200)
+        .map(|k| {
+            let s = len * k as f32 / 200.0;
+            (s, c.position_at_distance(s))
+        })
+        .collect();
+    pts.iter().enumerate().any(|(i, &(s, p))| {
+        pts[i + 1..]
+            .iter()
+            .any(|&(t, q)| t - s > std::f32::consts::PI * band && p.distance(q) < 2.0 * band)
+    })
+}
+
+/// The documented closest fit of a field with 1-unit cells to the road's
+/// level surface, `2 · c · h² / 16`: `c` is the surface's curvature across
+/// a cell on the inside of a bend, the grade times the bend of the
+/// stations there (`g · κ / (1 − κ · w/2)²`), `h = 1`; the largest along
+/// the road, units.
+fn fit_limit(road: &Road, width: f32) -> f32 {
+    let c = road.centreline();
+    let len = c.length();
+    (0..=400)
+        .map(|k| {
+            let s = len * k as f32 / 400.0;
+            let kappa = c.curvature_at_distance(s).abs();
+            let (a, b) = ((s - 0.05).max(0.0), (s + 0.05).min(len));
+            let grade = ((road.height_at(b) - road.height_at(a)) / (b - a)).abs();
+            let inside = (1.0 - kappa * 0.5 * width).max(0.05);
+            2.0 * grade * kappa / (inside * inside) / 16.0
+        })
+        .fold(0.0, f32::max)
+}
+
 proptest! {
     #![proptest_config(ProptestConfig {
         cases: std::env::var("TERRAIN_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(16),
@@ -73,6 +111,14 @@ proptest! {
             .map(|k| c.curvature_at_distance(c.length() * k as f32 / 400.0).abs())
             .fold(0.0f32, f32::max);
         prop_assume!(sharpest * band < 1.0);
+        // Nor where two parts of the road far apart along it (its two ends,
+        // a U's legs) come closer than their bands: the same limit.
+        prop_assume!(!parts_meet(&road, band));
+        // Where no bilinear field of 1-unit cells can carry the level
+        // surface within the tolerance (steep grade round a tight bend,
+        // documented on `Road::terrain_edit`), the conformity below is not
+        // promised.
+        prop_assume!(fit_limit(&road, width) <= style.tolerance);
         let edit = TerrainEdit::flatten(&field, 6.0);
         let flat = road.flatten(&field, &edit);
         prop_assert_eq!(&field, &before, "the input field is unchanged");
@@ -247,4 +293,39 @@ fn road_hits_report_distance_along_and_offset_across() {
     );
     assert!(surface.cast_road(&Ray::new(Vec3::NAN, -Vec3::Y)).is_none());
     let _ = field.height(0.0, 0.0);
+}
+
+/// A case the generator once found: a steep grade round a tight bend, where
+/// the fit cannot come within 3 cm (3.3 cm, against a documented limit of
+/// 4.1 cm), and the property leaves it out by that limit.
+#[test]
+fn a_fit_past_the_documented_limit_is_left_out_by_it() {
+    let pts = [
+        (0.672_005_8, 0.859_122_46),
+        (0.474_114_54, 0.242_132_48),
+        (0.283_730_2, 0.086_833),
+    ];
+    let width = 8.522_442;
+    let field = terrain(99_474_421_901_374, 64, 1.0, 0.032_372_743);
+    let mut style = RoadStyle::new(width).expect("style");
+    style.lift = 0.0;
+    style.tolerance = 0.03;
+    style.cross_segments = 2;
+    style.max_segment = 20.0;
+    let road = Road::new(gentle(&pts), style.clone(), &field).expect("road");
+    let limit = fit_limit(&road, width);
+    assert!(limit > style.tolerance, "limit {limit}");
+    let flat = road.flatten(&field, &TerrainEdit::flatten(&field, 6.0));
+    let mut level = style;
+    level.banking = Banking::Level;
+    let mesh = Road::new(road.centreline().clone(), level, &field)
+        .expect("road")
+        .mesh(&flat)
+        .expect("mesh");
+    let (worst, _) = conformity(&mesh, &flat, 0.0, 0.125);
+    // Past the tolerance, but within the documented limit.
+    assert!(
+        worst > 0.03 && worst <= limit,
+        "worst {worst}, limit {limit}"
+    );
 }
