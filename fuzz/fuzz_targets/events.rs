@@ -3,6 +3,9 @@
 
 #[path = "../../tests/fuzz/checks/common.rs"]
 mod common;
+// Shared with the damage target, which uses a helper this one does not
+// (`Scripted::is_viewport`).
+#[allow(dead_code, reason = "helpers of the damage target, unused here")]
 #[path = "../../tests/fuzz/checks/events.rs"]
 mod events;
 
