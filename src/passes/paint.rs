@@ -25,6 +25,7 @@
 
 use super::UiCore;
 use super::compose::{PaintSlot, paint_bounds_of};
+use crate::geom::Rect;
 use crate::input::state::UiState;
 use crate::render::{
     Canvas, Color, DirtyRegion, MaskScratch, PaintScratch, Painter, PixelRect, ScrollCopy,
@@ -60,6 +61,8 @@ pub(crate) struct Gfx {
     pub last_move: Option<TexelMove>,
     /// Scratch of `make_disjoint` (reused).
     pub repaint_work: Vec<PixelRect>,
+    /// What the repaint of one rect need not clear (`opaque_under`, reused).
+    pub keep: Vec<PixelRect>,
     /// Who makes a scroll's move (`Ui::set_scroll_copy`).
     pub scroll_copy: ScrollCopy,
 }
@@ -94,6 +97,7 @@ impl Gfx {
             repainted: 0,
             last_move: None,
             repaint_work: Vec::new(),
+            keep: Vec::new(),
             scroll_copy: ScrollCopy::Canvas,
         }
     }
@@ -150,24 +154,27 @@ impl UiCore {
         };
         gfx.repainted = rects.iter().map(PixelRect::area).sum();
         for &rect in rects {
+            opaque_under(tree, &geo.items, rect, &mut gfx.keep);
             if rect == whole {
                 // In place instead of through a canvas-sized scratch buffer
                 // (same bytes, no copy).
-                let masks = &mut gfx.scratch.masks;
-                repaint_whole(
-                    &mut gfx.canvas,
+                gfx.canvas.repaint_rect_in_place_keeping(
+                    whole,
                     gfx.background,
-                    masks,
+                    &gfx.keep,
                     text,
-                    tree,
-                    st,
-                    &geo.items,
+                    &mut gfx.scratch.masks,
+                    |p| paint_items(tree, st, &geo.items, p),
                 );
             } else {
-                gfx.canvas
-                    .repaint_rect(rect, gfx.background, text, &mut gfx.scratch, |p| {
-                        paint_items(tree, st, &geo.items, p);
-                    });
+                gfx.canvas.repaint_rect_keeping(
+                    rect,
+                    gfx.background,
+                    &gfx.keep,
+                    text,
+                    &mut gfx.scratch,
+                    |p| paint_items(tree, st, &geo.items, p),
+                );
             }
         }
         if needs_paint {
@@ -365,6 +372,58 @@ fn repaint_whole(
     target.repaint_rect_in_place(whole, background, text, masks, |p| {
         paint_items(tree, st, items, p);
     });
+}
+
+/// Repaints smaller than this (texels) clear everything: looking for
+/// opaque widgets would cost more than the clear it saves.
+const OPAQUE_MIN_REPAINT: u64 = 128 * 128;
+/// Opaque rects smaller than this (texels) are cleared anyway.
+const OPAQUE_MIN_AREA: u64 = 32 * 32;
+/// Most opaque rects one repaint leaves uncleared.
+const MAX_OPAQUE: usize = 64;
+
+/// Lists in `keep` (sorted by left edge) the whole texels of `rect` that a
+/// widget painted there covers opaquely ([`Widget::opaque_rect`], within
+/// what it may paint): the repaint of `rect` need not clear them first,
+/// since that widget overwrites whatever was there, and what is painted
+/// before it there is overwritten too.
+fn opaque_under(tree: &Tree, items: &[PaintSlot], rect: PixelRect, keep: &mut Vec<PixelRect>) {
+    keep.clear();
+    if rect.area() < OPAQUE_MIN_REPAINT {
+        return;
+    }
+    let r = rect.to_rect();
+    for item in items {
+        let Some(node) = tree.get(item.id) else {
+            continue;
+        };
+        let st = &node.st;
+        if !st.paint_bounds.intersects(&r) {
+            continue;
+        }
+        let Some(w) = node.widget.as_deref() else {
+            continue;
+        };
+        let Some(o) = w.opaque_rect(st.abs_rect) else {
+            continue;
+        };
+        // What the widget may paint: its painter is clipped to this.
+        let may = paint_bounds_of(Some(w), st.abs_rect, st.clip_rect);
+        let o = o.intersect(&may).intersect(&r);
+        // Whole texels only (a texel partly outside keeps its clear).
+        let inward = Rect::from_min_max(o.min.ceil(), o.max.floor());
+        if o.is_empty() || inward.is_empty() || !inward.min.is_finite() || !inward.max.is_finite() {
+            continue;
+        }
+        let px = PixelRect::from_rect_clamped(inward, rect.right(), rect.bottom()).intersect(&rect);
+        if px.area() >= OPAQUE_MIN_AREA {
+            keep.push(px);
+            if keep.len() == MAX_OPAQUE {
+                break;
+            }
+        }
+    }
+    keep.sort_unstable_by_key(|k| k.x);
 }
 
 fn paint_items(tree: &mut Tree, st: &UiState, items: &[PaintSlot], p: &mut Painter<'_>) {

@@ -186,6 +186,41 @@ impl<'a> Painter<'a> {
         }
     }
 
+    /// [`Painter::clear`] but for the texels of `keep` (canvas texels,
+    /// sorted by their left edge): what an opaque widget is about to cover
+    /// (`Widget::opaque_rect`) needs no clearing first.
+    pub(crate) fn clear_keeping(&mut self, color: Color, keep: &[super::PixelRect]) {
+        if keep.is_empty() {
+            self.clear(color);
+            return;
+        }
+        let px = color.premultiplied();
+        let c = self.clip;
+        let edges = |k: &super::PixelRect| {
+            let v = |u: u32| i32::try_from(u).unwrap_or(i32::MAX);
+            (v(k.x), v(k.y), v(k.right()), v(k.bottom()))
+        };
+        for y in c.y0..c.y1 {
+            let mut x = c.x0;
+            for (kx0, ky0, kx1, ky1) in keep.iter().map(edges) {
+                if y < ky0 || y >= ky1 || kx1 <= x {
+                    continue;
+                }
+                if kx0 > x {
+                    let end = kx0.min(c.x1);
+                    fill_copy(self.row_mut(y, x, end), px);
+                }
+                x = kx1;
+                if x >= c.x1 {
+                    break;
+                }
+            }
+            if x < c.x1 {
+                fill_copy(self.row_mut(y, x, c.x1), px);
+            }
+        }
+    }
+
     /// Fills `rect` (canvas texels); fractional edges are antialiased by exact
     /// area coverage. Snap rects to whole texels in layout for crisp edges.
     pub fn fill_rect(&mut self, rect: Rect, color: Color) {

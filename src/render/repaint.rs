@@ -93,6 +93,20 @@ impl Canvas {
         background: Color,
         text: &mut TextSystem,
         scratch: &mut PaintScratch,
+        paint: impl FnMut(&mut Painter<'_>),
+    ) -> PixelRect {
+        self.repaint_rect_keeping(rect, background, &[], text, scratch, paint)
+    }
+
+    /// [`Canvas::repaint_rect`] without clearing the texels of `keep`
+    /// (sorted by left edge), which `paint` covers opaquely.
+    pub(crate) fn repaint_rect_keeping(
+        &mut self,
+        rect: PixelRect,
+        background: Color,
+        keep: &[PixelRect],
+        text: &mut TextSystem,
+        scratch: &mut PaintScratch,
         mut paint: impl FnMut(&mut Painter<'_>),
     ) -> PixelRect {
         let r = rect.intersect(&PixelRect::new(0, 0, self.width(), self.height()));
@@ -106,7 +120,7 @@ impl Canvas {
         while y < r.bottom() {
             let rows = band_rows.min(r.bottom() - y);
             let band = PixelRect::new(r.x, y, r.width, rows);
-            self.repaint_band(band, background, text, scratch, &mut paint);
+            self.repaint_band(band, background, keep, text, scratch, &mut paint);
             y += rows;
         }
         r
@@ -118,6 +132,7 @@ impl Canvas {
         &mut self,
         band: PixelRect,
         background: Color,
+        keep: &[PixelRect],
         text: &mut TextSystem,
         scratch: &mut PaintScratch,
         paint: &mut impl FnMut(&mut Painter<'_>),
@@ -137,7 +152,7 @@ impl Canvas {
                 i32::try_from(band.y).unwrap_or(i32::MAX),
             );
             let mut p = Painter::new(target, origin, text, &mut scratch.masks);
-            p.clear(background);
+            p.clear_keeping(background, keep);
             paint(&mut p);
         }
         let stride = self.stride();
@@ -161,6 +176,20 @@ impl Canvas {
         masks: &mut MaskScratch,
         paint: impl FnOnce(&mut Painter<'_>),
     ) -> PixelRect {
+        self.repaint_rect_in_place_keeping(rect, background, &[], text, masks, paint)
+    }
+
+    /// [`Canvas::repaint_rect_in_place`] without clearing the texels of
+    /// `keep` (sorted by left edge), which `paint` covers opaquely.
+    pub(crate) fn repaint_rect_in_place_keeping(
+        &mut self,
+        rect: PixelRect,
+        background: Color,
+        keep: &[PixelRect],
+        text: &mut TextSystem,
+        masks: &mut MaskScratch,
+        paint: impl FnOnce(&mut Painter<'_>),
+    ) -> PixelRect {
         let r = rect.intersect(&PixelRect::new(0, 0, self.width(), self.height()));
         if r.is_empty() {
             return PixelRect::default();
@@ -169,7 +198,7 @@ impl Canvas {
         // A base clip, not a pushed one: an unbalanced `pop_clip` in `paint`
         // must not let it draw outside the damage rect.
         p.restrict_base(r.to_rect());
-        p.clear(background);
+        p.clear_keeping(background, keep);
         paint(&mut p);
         r
     }

@@ -138,6 +138,22 @@ pub trait Widget: Any + Send {
         rect
     }
 
+    /// A rect (canvas texels) that [`paint`](Self::paint) covers with opaque
+    /// pixels whatever lies beneath, given the widget's layout `rect`
+    /// (canvas texels): every texel inside it gets alpha 255 from this
+    /// widget's own painting (not its children's). A repaint then skips
+    /// clearing the background there, since the widget overwrites it.
+    /// Default `None`.
+    ///
+    /// Return a rect inside what you fill with an opaque colour: `rect`
+    /// for an opaque `fill_rect` of it, `rect` inset by the radius for a
+    /// rounded one. A rect that is not covered shows stale pixels from an
+    /// earlier frame where the background would have been.
+    fn opaque_rect(&self, rect: Rect) -> Option<Rect> {
+        let _ = rect;
+        None
+    }
+
     /// Whether scrolling this widget (`set_scroll_offset`) may move the
     /// pixels already drawn inside it instead of repainting them: the canvas
     /// region is copied by the scroll delta and only the strip that came into

@@ -117,3 +117,50 @@ fn canvas_follows_the_ui_size() {
     assert!(ui.render().is_empty());
     assert!(ui.canvas().is_empty());
 }
+
+/// A full-canvas fill that says it is opaque (`Widget::opaque_rect`);
+/// `draw` off, it paints nothing while still saying so.
+struct Shutter {
+    draw: bool,
+    opaque: bool,
+}
+
+impl Widget for Shutter {
+    fn layout(&mut self, _cx: &mut LayoutCtx<'_>, bc: BoxConstraints) -> Size {
+        bc.max
+    }
+    fn paint(&mut self, cx: &mut PaintCtx<'_>) {
+        if self.draw {
+            let r = cx.rect();
+            cx.painter().fill_rect(r, Color::rgb(200, 30, 40));
+        }
+    }
+    fn opaque_rect(&self, rect: Rect) -> Option<Rect> {
+        self.opaque.then_some(rect)
+    }
+}
+
+/// The repaint does not clear under a widget that says it covers its rect
+/// opaquely: one that then paints nothing leaves the old texels (what the
+/// contract warns of), and one that does not say so gets the background.
+#[test]
+fn no_background_clear_under_an_opaque_widget() {
+    let red = [200, 30, 40, 255];
+    for opaque in [true, false] {
+        let mut ui = Ui::new(Size::new(300.0, 300.0));
+        ui.set_background(Color::rgb(0, 0, 255));
+        let root = ui.set_root(Shutter { draw: true, opaque });
+        ui.render();
+        let at = |ui: &Ui| ui.canvas().pixels()[(150 * 300 + 150) * 4..][..4].to_vec();
+        assert_eq!(at(&ui), red);
+        {
+            let mut w = ui.widget_mut(root).expect("root");
+            w.downcast_mut::<Shutter>().expect("shutter").draw = false;
+            w.request_paint();
+        }
+        let repainted = ui.render().to_vec();
+        assert!(!repainted.is_empty(), "the widget was repainted");
+        let want = if opaque { red } else { [0, 0, 255, 255] };
+        assert_eq!(at(&ui), want, "opaque {opaque}");
+    }
+}

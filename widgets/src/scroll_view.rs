@@ -385,6 +385,10 @@ impl Widget for ScrollView {
         self.background.is_some_and(|c| c.a == 255)
     }
 
+    fn opaque_rect(&self, rect: Rect) -> Option<Rect> {
+        self.scrolls_by_copy().then_some(rect)
+    }
+
     fn on_insert(&mut self, cx: &mut InsertCtx<'_>) {
         if let Some(w) = self.pending.take() {
             self.content = Some(cx.add_child_boxed(w));

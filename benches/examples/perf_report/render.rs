@@ -1,6 +1,7 @@
 //! `render` section: a real `Ui` on a 1024×1024 canvas with ~500 widgets
 //! (16 panels of 15 buttons with labels and 16 text labels): full redraw vs
-//! one `Pixmap::fill`, the frame after one button's hover change, an idle
+//! one `Pixmap::fill` (the panels say where they are opaque, so the
+//! repaint does not clear under them), the frame after one button's hover change, an idle
 //! frame, and glyph rasterizations when unchanged text is drawn again.
 
 use std::cell::RefCell;
@@ -46,6 +47,11 @@ impl Widget for Panel {
             p.fill_rounded_rect(r, 8.0, Color::from_rgb_u32(0x1f2430));
             p.stroke_rounded_rect(r, 8.0, 1.0, Color::from_rgb_u32(0x3a4256));
         }
+    }
+
+    /// The opaque fill inside its 8-texel corners: no clear needed there.
+    fn opaque_rect(&self, rect: Rect) -> Option<Rect> {
+        self.visible.then(|| rect.inflate(-8.0))
     }
 
     fn accepts_pointer(&self) -> bool {

@@ -317,6 +317,11 @@ impl Widget for Scripted {
     fn scrolls_by_copy(&self) -> bool {
         self.viewport
     }
+
+    fn opaque_rect(&self, rect: Rect) -> Option<Rect> {
+        // Its one fill is opaque: the repaint may skip clearing under it.
+        self.viewport.then_some(rect)
+    }
 }
 
 #[derive(Clone, Copy, Debug, Arbitrary)]
