@@ -640,18 +640,13 @@ impl Geometry {
         if carried_there {
             return;
         }
-        let moved = if dy != 0 {
-            if strip.x > inner.x {
-                PixelRect::new(inner.x, inner.y, strip.x - inner.x, inner.height)
-            } else {
-                let x = strip.x + strip.width;
-                PixelRect::new(x, inner.y, inner.x + inner.width - x, inner.height)
-            }
-        } else if strip.y > inner.y {
-            PixelRect::new(inner.x, inner.y, inner.width, strip.y - inner.y)
-        } else {
-            let y = strip.y + strip.height;
-            PixelRect::new(inner.x, y, inner.width, inner.y + inner.height - y)
+        // The strip spans the view along the scroll at one edge: what is
+        // left of the view is one rect.
+        let Some(moved) = super::paint::subtract(inner, strip)
+            .into_iter()
+            .find(|r| !r.is_empty())
+        else {
+            return;
         };
         self.pending_shift = Some(PendingShift {
             inner: moved,

@@ -338,7 +338,7 @@ fn make_disjoint(rects: &mut Vec<PixelRect>, work: &mut Vec<PixelRect>) {
 }
 
 /// `a` minus `b`, as up to four disjoint rects (empty ones included).
-fn subtract(a: PixelRect, b: PixelRect) -> [PixelRect; 4] {
+pub(super) fn subtract(a: PixelRect, b: PixelRect) -> [PixelRect; 4] {
     let b = b.intersect(&a);
     if b.is_empty() {
         return [

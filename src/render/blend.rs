@@ -57,38 +57,15 @@ fn mul255_u16(a: u16, b: u16) -> u16 {
 }
 
 /// Blends `src` (premultiplied) over a run of pixels with per-pixel coverage
-/// `cov` (one byte per pixel, e.g. a glyph row), bit-identical to
-/// [`blend_solid`] per pixel; pixels past the shorter of the two are left
-/// alone. Works on four pixels at a time without branches (coverage 0 and
-/// 255 fall out of the formula), so the compiler vectorises it; blocks of
-/// four zero-coverage pixels are skipped.
-#[inline]
-pub(crate) fn blend_coverage_row(row: &mut [u8], src: [u8; 4], cov: &[u8]) {
-    let n = (row.len() / 4).min(cov.len());
-    let (row, cov) = (&mut row[..n * 4], &cov[..n]);
-    let b = CoverageBlend::new(src);
-    let mut rows = row.chunks_exact_mut(16);
-    let mut covs = cov.chunks_exact(4);
-    for (px, c4) in (&mut rows).zip(&mut covs) {
-        if let (Ok(px), Ok(c4)) = (<&mut [u8; 16]>::try_from(px), <[u8; 4]>::try_from(c4)) {
-            b.block(px, c4);
-        }
-    }
-    for (px, &c) in rows
-        .into_remainder()
-        .chunks_exact_mut(4)
-        .zip(covs.remainder())
-    {
-        blend_solid(px, src, u32::from(c));
-    }
-}
-
-/// [`blend_coverage_row`] where `row` may run on past the coverage (the
-/// rest of a canvas row): the last partial block of four pixels is blended
-/// with its missing coverage taken as 0, which leaves those pixels' bytes
-/// exactly as they were (`mul255(d, 255) == d`), so a row of any width
-/// stays on the four-pixel path. Only where `row` has no room for the
-/// whole block are the last pixels blended one by one.
+/// `cov` (one byte per pixel, e.g. a glyph or mask row), bit-identical to
+/// [`blend_solid`] per pixel, four pixels at a time without branches
+/// (blocks of four zero-coverage pixels are skipped). `row` may run on
+/// past the coverage (the rest of a canvas row): the last partial block is
+/// then blended with its missing coverage taken as 0, which leaves those
+/// pixels' bytes exactly as they were (`mul255(d, 255) == d`), so a row of
+/// any width stays on the four-pixel path. Where `row` has no room for the
+/// whole block the last pixels are blended one by one; pixels past the
+/// shorter of the two are left alone.
 #[inline]
 pub(crate) fn blend_coverage_run(row: &mut [u8], src: [u8; 4], cov: &[u8]) {
     let n = (row.len() / 4).min(cov.len());
@@ -120,7 +97,7 @@ pub(crate) fn blend_coverage_run(row: &mut [u8], src: [u8; 4], cov: &[u8]) {
     }
 }
 
-/// The four-pixel kernel of [`blend_coverage_row`], with the source's
+/// The four-pixel kernel of [`blend_coverage_run`], with the source's
 /// channels spread over four pixels once per run.
 struct CoverageBlend {
     sv: [u16; 16],
@@ -176,8 +153,8 @@ struct FlatBlend {
 /// (colour, background) pairs kept.
 const FLAT_BLENDS: usize = 4;
 
-/// Texels a row should have for a table to be built for it: a table costs
-/// about as much as blending this many texels.
+/// Texels a text draw should blend for a table to be built for it: a table
+/// costs about as much as blending this many texels.
 pub(crate) const FLAT_BUILD_TEXELS: usize = 256;
 
 impl FlatBlends {
@@ -369,7 +346,7 @@ mod tests {
                 let dst: Vec<u8> = (0..len * 4).map(|i| (i * 53 + 7) as u8 | 3).collect();
                 let want = per_pixel(&dst, src, &cov);
                 let mut got = dst.clone();
-                blend_coverage_row(&mut got, src, &cov);
+                blend_coverage_run(&mut got, src, &cov);
                 assert_eq!(got, want, "src {src:?} len {len}");
             }
         }
@@ -404,13 +381,10 @@ mod tests {
             for c in (0..=255u32).step_by(4).chain([1, 254, 255]) {
                 let c4 = [c as u8, (255 - c) as u8, (c * 3) as u8, (c / 2) as u8];
                 let dst: [u8; 16] = std::array::from_fn(|i| (i as u32 * 37 + a * 11 + c) as u8);
-                let mut want = dst;
-                for (px, &c) in want.chunks_exact_mut(4).zip(&c4) {
-                    blend_solid(px, src, u32::from(c));
-                }
+                let want = per_pixel(&dst, src, &c4);
                 let mut got = dst;
                 kernel.block(&mut got, c4);
-                assert_eq!(got, want, "src {src:?} cov {c4:?}");
+                assert_eq!(got[..], want[..], "src {src:?} cov {c4:?}");
             }
         }
     }

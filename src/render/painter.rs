@@ -21,14 +21,14 @@ use tiny_skia::{FillRule, Path, Stroke, Transform};
 
 use super::Color;
 use super::blend::{
-    FLAT_BUILD_TEXELS, blend_coverage_row, blend_coverage_run, blend_premul, blend_solid,
-    coverage_u8, fill_copy, fill_span, flat_blend_run, flat_colour, mul255,
+    FLAT_BUILD_TEXELS, blend_coverage_run, blend_premul, blend_solid, coverage_u8, fill_copy,
+    fill_span, flat_blend_run, flat_colour, mul255,
 };
 use super::canvas::PixelsMut;
 use super::image::{ImageData, ImageQuality};
 use super::irect::{IRect, offset, to_i32};
 use super::path_fill::{self, MaskScratch};
-use super::shape::{CornerRadii, RoundedBox};
+use super::shape::{CornerRadii, RoundedBox, RowSpans};
 use super::shape_cache::RowPlan;
 use super::text::{PathTextLayout, TextLayout, TextSystem};
 use crate::geom::Rect;
@@ -57,6 +57,15 @@ fn row_in(data: &mut [u8], width: u32, origin: IVec2, y: i32, x0: i32, x1: i32) 
     let a = ty * stride + offset(origin.x, x0) * 4;
     let b = ty * stride + offset(origin.x, x1) * 4;
     data.get_mut(a..b).unwrap_or(&mut [])
+}
+
+/// The bytes of `n` pixels from byte `a` of `data`, plus up to three more
+/// before `row_end` (the end of that canvas row): a text run's last pixels
+/// then take the four-pixel blend, which leaves the extra ones byte for
+/// byte as they were ([`blend_coverage_run`]).
+fn run_with_slack(data: &mut [u8], a: usize, n: usize, row_end: usize) -> Option<&mut [u8]> {
+    let e = (a + n.next_multiple_of(4) * 4).min(row_end);
+    data.get_mut(a..e.max(a + n * 4))
 }
 
 /// Coverage of texel column/row `[i, i+1)` by the interval `[a, b)`.
@@ -342,7 +351,7 @@ impl<'a> Painter<'a> {
         let mut straight: [Option<EdgeCoverage>; 2] = [None, None];
         // Made at the first straight row: most fills (a button's few rows)
         // never need its 512 bytes.
-        let mut memo: Option<RowMemo> = None;
+        let mut memo: Option<RowMemo<bool>> = None;
         for y in b.y0..b.y1 {
             let py = y as f32 + 0.5;
             if inner.is_none()
@@ -365,8 +374,8 @@ impl<'a> Painter<'a> {
                     // Over the same pixels as the row before (a track over a
                     // plain background) the result is the same bytes.
                     let memo = memo.get_or_insert_with(RowMemo::new);
-                    if !memo.replay(u64::from(half), row) {
-                        memo.input(u64::from(half), row);
+                    if !memo.replay(half, row) {
+                        memo.input(half, row);
                         edges.paint(row, b.x0, src);
                         memo.output(row);
                     }
@@ -375,14 +384,11 @@ impl<'a> Painter<'a> {
             }
             let Some(orow) = outer.row(py) else { continue };
             let irow = inner.and_then(|i| i.row(py));
-            let (left_end, right_start, mid) = match &irow {
-                Some(ir) => (
-                    orow.left_end.max(ir.left_end),
-                    orow.right_start.min(ir.right_start),
-                    (orow.mid - ir.mid).max(0.0),
-                ),
-                None => (orow.left_end, orow.right_start, orow.mid),
-            };
+            let RowSpans {
+                left_end,
+                right_start,
+                mid,
+            } = orow.minus(irow.as_ref());
             let l = col(left_end);
             let r = col(right_start).max(l);
             let cov = |px: f32| {
@@ -445,19 +451,16 @@ impl<'a> Painter<'a> {
         let width = i32::try_from(bw).unwrap_or(0);
         let rel = |v: f32| usize::try_from(to_i32((v - 0.5).ceil()).clamp(0, width)).unwrap_or(0);
         let (cx0, cx1) = (offset(bounds.x0, b.x0), offset(bounds.x0, b.x1));
-        let mut memo: Option<RowMemo> = None;
+        let mut memo: Option<RowMemo<_>> = None;
         for y in b.y0..b.y1 {
             let py = y as f32 + 0.5;
             let plan = || {
-                let orow = outer.row_from(py, base)?;
-                let (left_end, right_start, mid) = match inner.and_then(|i| i.row_from(py, base)) {
-                    Some(ir) => (
-                        orow.left_end.max(ir.left_end),
-                        orow.right_start.min(ir.right_start),
-                        (orow.mid - ir.mid).max(0.0),
-                    ),
-                    None => (orow.left_end, orow.right_start, orow.mid),
-                };
+                let irow = inner.and_then(|i| i.row_from(py, base));
+                let RowSpans {
+                    left_end,
+                    right_start,
+                    mid,
+                } = outer.row_from(py, base)?.minus(irow.as_ref());
                 let l = rel(left_end);
                 Some(RowPlan {
                     l,
@@ -483,16 +486,16 @@ impl<'a> Painter<'a> {
             };
             let row = row_in(self.data, self.width, self.origin, y, b.x0, b.x1);
             // A narrow box's rows over the same pixels as the row above,
-            // with the same coverage, come out the same.
-            let tag = u64::from(sr.id.0) << 40
-                | u64::from(sr.id.1) << 24
-                | u64::from(sr.id.2) << 8
-                | u64::from(sr.id.3);
-            let memo = memo.get_or_insert_with(RowMemo::new);
-            if memo.replay(tag, row) {
-                continue;
+            // with the same coverage, come out the same. (No memo is made
+            // for wider rows: it would not keep them.)
+            let mut remember =
+                (row.len() <= MEMO_BYTES).then(|| memo.get_or_insert_with(RowMemo::new));
+            if let Some(m) = remember.as_deref_mut() {
+                if m.replay(sr.id, row) {
+                    continue;
+                }
+                m.input(sr.id, row);
             }
-            memo.input(tag, row);
             let at = |i: usize| (i - cx0) * 4;
             for i in cx0..cx1.min(sr.left.len()) {
                 if let (Some(p), Some(&c)) = (row.get_mut(at(i)..at(i) + 4), sr.left.get(i)) {
@@ -511,7 +514,9 @@ impl<'a> Painter<'a> {
                     blend_solid(p, src, u32::from(c));
                 }
             }
-            memo.output(row);
+            if let Some(m) = remember {
+                m.output(row);
+            }
         }
         true
     }
@@ -529,7 +534,7 @@ impl<'a> Painter<'a> {
         path_fill::fill_path(self.masks, path, fill_rule, clip, &mut |x, y, cov| {
             let a = offset(origin.y, y) * stride + offset(origin.x, x) * 4;
             if let Some(row) = data.get_mut(a..a + cov.len() * 4) {
-                blend_coverage_row(row, src, cov);
+                blend_coverage_run(row, src, cov);
             }
         });
     }
@@ -650,8 +655,7 @@ impl<'a> Painter<'a> {
                     flat_blend_run(row, table, cov);
                     continue;
                 }
-                let e = (a + cov.len().next_multiple_of(4) * 4).min(line + stride);
-                if let Some(row) = self.data.get_mut(a..e.max(a + cov.len() * 4)) {
+                if let Some(row) = run_with_slack(self.data, a, cov.len(), line + stride) {
                     blend_coverage_run(row, src, cov);
                 }
             }
@@ -705,11 +709,7 @@ impl<'a> Painter<'a> {
                         .unwrap_or(&[]);
                     let line = offset(self.origin.y, y) * stride;
                     let a = line + offset(self.origin.x, vis.x0) * 4;
-                    // Up to three pixels past the glyph (within the canvas
-                    // row) let its last pixels take the four-pixel path;
-                    // they are left byte for byte as they were.
-                    let e = (a + cov.len().next_multiple_of(4) * 4).min(line + stride);
-                    if let Some(row) = self.data.get_mut(a..e.max(a + cov.len() * 4)) {
+                    if let Some(row) = run_with_slack(self.data, a, cov.len(), line + stride) {
                         blend_coverage_run(row, src, cov);
                     }
                 }
@@ -773,7 +773,7 @@ impl<'a> Painter<'a> {
                 &mut |x, y, cov| {
                     let a = offset(target.y, y) * stride + offset(target.x, x) * 4;
                     if let Some(row) = data.get_mut(a..a + cov.len() * 4) {
-                        blend_coverage_row(row, src, cov);
+                        blend_coverage_run(row, src, cov);
                     }
                 },
             );
@@ -842,15 +842,15 @@ const MEMO_BYTES: usize = 256;
 /// the ones it left. Blending is a pure function of those pixels, the
 /// colour and the coverage, and every straight row of a half has the same
 /// coverage, so a row that finds the same pixels gets the same result.
-struct RowMemo {
+struct RowMemo<K> {
     /// What the row's coverage is (the half of the box, or a cached row's
     /// identity) and the row length; `None` when nothing usable is held.
-    key: Option<(u64, usize)>,
+    key: Option<(K, usize)>,
     before: [u8; MEMO_BYTES],
     after: [u8; MEMO_BYTES],
 }
 
-impl RowMemo {
+impl<K: Copy + PartialEq> RowMemo<K> {
     fn new() -> Self {
         Self {
             key: None,
@@ -861,7 +861,7 @@ impl RowMemo {
 
     /// Writes the remembered result into `row` when it holds what the
     /// remembered row held before painting; false otherwise.
-    fn replay(&self, tag: u64, row: &mut [u8]) -> bool {
+    fn replay(&self, tag: K, row: &mut [u8]) -> bool {
         if self.key != Some((tag, row.len())) {
             return false;
         }
@@ -874,7 +874,7 @@ impl RowMemo {
     }
 
     /// Remembers `row` before painting (forgets all when it is too wide).
-    fn input(&mut self, tag: u64, row: &[u8]) {
+    fn input(&mut self, tag: K, row: &[u8]) {
         let n = row.len();
         if n > MEMO_BYTES {
             self.key = None;

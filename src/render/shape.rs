@@ -57,6 +57,21 @@ pub(crate) struct RowSpans {
     pub mid: f32,
 }
 
+impl RowSpans {
+    /// The row of a ring: this row of the outer box less `inner`, the inner
+    /// box's row (`None` where the inner box misses the row).
+    pub(super) fn minus(self, inner: Option<&Self>) -> Self {
+        match inner {
+            Some(ir) => Self {
+                left_end: self.left_end.max(ir.left_end),
+                right_start: self.right_start.min(ir.right_start),
+                mid: (self.mid - ir.mid).max(0.0),
+            },
+            None => self,
+        }
+    }
+}
+
 fn sane_radius(r: f32, max: f32) -> f32 {
     if r.is_nan() { 0.0 } else { r.clamp(0.0, max) }
 }

@@ -48,35 +48,26 @@ struct Key {
 /// One row of a shape: texels `0..l` of the bounds take the bytes from
 /// `start` in [`Entry::bytes`], `l..r` the coverage `mid`, `r..width` the
 /// bytes after the first `l`.
-#[derive(Clone, Copy)]
-struct Band {
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(crate) struct Band {
     start: u32,
     l: u16,
     r: u16,
     mid: u8,
-    state: RowState,
 }
 
-#[derive(Clone, Copy, PartialEq, Eq)]
-enum RowState {
+#[derive(Clone, Copy)]
+enum Row {
     NotYet,
     /// The row of pixel centres misses the shape.
     Empty,
-    Ready,
+    Ready(Band),
 }
-
-const NOT_YET: Band = Band {
-    start: 0,
-    l: 0,
-    r: 0,
-    mid: 0,
-    state: RowState::NotYet,
-};
 
 struct Entry {
     key: Key,
     width: usize,
-    rows: Vec<Band>,
+    rows: Vec<Row>,
     bytes: Vec<u8>,
 }
 
@@ -87,23 +78,6 @@ struct Entry {
 pub(crate) struct ShapeCache {
     entries: Vec<Entry>,
     next: usize,
-}
-
-impl Default for Entry {
-    fn default() -> Self {
-        Self {
-            key: Key {
-                outer: Geometry {
-                    edges: [0; 4],
-                    radii: [0; 4],
-                },
-                inner: None,
-            },
-            width: 0,
-            rows: Vec::new(),
-            bytes: Vec::new(),
-        }
-    }
 }
 
 /// `v` in 1/256 texel from `base` (a whole texel), when `v` is a multiple
@@ -148,8 +122,9 @@ pub(crate) struct ShapeRow<'a> {
     pub right_from: usize,
     /// Coverage of texels `right_from..width`.
     pub right: &'a [u8],
-    /// Equal for two rows of the shape with the same coverage.
-    pub id: (u32, u16, u16, u8),
+    /// Equal for two rows of the shape with the same coverage (where its
+    /// bytes start, and its plan).
+    pub id: Band,
 }
 
 /// The rows of one shape while it is painted.
@@ -188,25 +163,27 @@ impl ShapeCache {
                 None => None,
             },
         };
-        let reset = |e: &mut Entry| {
-            e.key = key;
-            e.width = width;
-            e.rows.clear();
-            e.rows.resize(height, NOT_YET);
-            e.bytes.clear();
-        };
         let i = match self.entries.iter().position(|e| e.key == key) {
             Some(i) => i,
             None if self.entries.len() < SLOTS => {
-                let mut e = Entry::default();
-                reset(&mut e);
-                self.entries.push(e);
+                self.entries.push(Entry {
+                    key,
+                    width,
+                    rows: vec![Row::NotYet; height],
+                    bytes: Vec::new(),
+                });
                 self.entries.len() - 1
             }
             None => {
+                // The oldest shape's storage, reused.
                 let i = self.next % SLOTS;
                 self.next = i + 1;
-                reset(self.entries.get_mut(i)?);
+                let e = self.entries.get_mut(i)?;
+                e.key = key;
+                e.width = width;
+                e.rows.clear();
+                e.rows.resize(height, Row::NotYet);
+                e.bytes.clear();
                 i
             }
         };
@@ -219,7 +196,7 @@ impl ShapeCache {
     pub(crate) fn bytes(&self) -> usize {
         self.entries
             .iter()
-            .map(|e| e.bytes.capacity() + e.rows.capacity() * std::mem::size_of::<Band>())
+            .map(|e| e.bytes.capacity() + e.rows.capacity() * std::mem::size_of::<Row>())
             .sum()
     }
 }
@@ -229,6 +206,7 @@ impl ShapeRows<'_> {
     /// `cov` gives the coverage byte of texel `i` of the bounds, both
     /// called only for a row not seen before. `None` when the row misses
     /// the shape.
+    #[inline]
     pub(crate) fn row(
         &mut self,
         j: usize,
@@ -237,16 +215,12 @@ impl ShapeRows<'_> {
     ) -> Option<ShapeRow<'_>> {
         let e = &mut *self.entry;
         let w = e.width;
-        let band = *e.rows.get(j)?;
-        let band = match band.state {
-            RowState::Empty => return None,
-            RowState::Ready => band,
-            RowState::NotYet => {
+        let band = match *e.rows.get(j)? {
+            Row::Empty => return None,
+            Row::Ready(band) => band,
+            Row::NotYet => {
                 let Some(p) = plan() else {
-                    *e.rows.get_mut(j)? = Band {
-                        state: RowState::Empty,
-                        ..NOT_YET
-                    };
+                    *e.rows.get_mut(j)? = Row::Empty;
                     return None;
                 };
                 let l = p.l.min(w);
@@ -257,11 +231,13 @@ impl ShapeRows<'_> {
                 e.bytes.extend((0..l).chain(r..w).map(&cov));
                 // The straight rows of a tall box are all alike: they
                 // share the bytes of the row above (and so its identity).
-                let above = j.checked_sub(1).and_then(|k| e.rows.get(k)).copied();
+                let above = match j.checked_sub(1).and_then(|k| e.rows.get(k)) {
+                    Some(&Row::Ready(a)) => Some(a),
+                    _ => None,
+                };
                 let start = match above {
                     Some(a)
-                        if a.state == RowState::Ready
-                            && (a.l, a.r, a.mid) == (l16, r16, p.mid)
+                        if (a.l, a.r, a.mid) == (l16, r16, p.mid)
                             && e.bytes.get(a.start as usize..a.start as usize + n)
                                 == e.bytes.get(fresh..fresh + n) =>
                     {
@@ -275,9 +251,8 @@ impl ShapeRows<'_> {
                     l: l16,
                     r: r16,
                     mid: p.mid,
-                    state: RowState::Ready,
                 };
-                *e.rows.get_mut(j)? = band;
+                *e.rows.get_mut(j)? = Row::Ready(band);
                 band
             }
         };
@@ -290,7 +265,7 @@ impl ShapeRows<'_> {
             mid: band.mid,
             right_from: r,
             right,
-            id: (band.start, band.l, band.r, band.mid),
+            id: band,
         })
     }
 }

@@ -15,7 +15,9 @@
 //! identical texts in different widgets ("OK" on every dialog) share one
 //! mask, and a hash collision only costs the fast path.
 
-use super::clock::ClockCache;
+use std::hash::Hasher;
+
+use super::clock::{ClockCache, FxHasher};
 use super::glyph_cache::{GlyphCache, GlyphKey};
 use super::layout::{PositionedGlyph, TextLayout};
 use crate::render::CacheLimits;
@@ -92,15 +94,13 @@ pub(crate) fn drawn(layout: &TextLayout) -> impl Iterator<Item = &PositionedGlyp
 }
 
 fn content_hash(px_bits: u32, layout: &TextLayout) -> u64 {
-    // FxHash's step, as in the caches' map hasher.
-    let step = |h: u64, v: u64| (h.rotate_left(5) ^ v).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
-    drawn(layout).fold(u64::from(px_bits), |h, g| {
-        let h = step(h, u64::from(g.font.0) << 16 | u64::from(g.glyph));
-        step(
-            h,
-            u64::from(g.x.cast_unsigned()) << 32 | u64::from(g.baseline.cast_unsigned()),
-        )
-    })
+    let mut h = FxHasher::default();
+    h.write_u32(px_bits);
+    for g in drawn(layout) {
+        h.write_u64(u64::from(g.font.0) << 16 | u64::from(g.glyph));
+        h.write_u64(u64::from(g.x.cast_unsigned()) << 32 | u64::from(g.baseline.cast_unsigned()));
+    }
+    h.finish()
 }
 
 /// Text masks within a byte budget (the same figure as
@@ -121,8 +121,9 @@ impl Default for MaskCache {
 
 impl MaskCache {
     /// The mask of `layout` at `px` texels per em, made on first request
-    /// from the glyph bitmaps in `glyphs` (rasterized there if missing); `None` when the text is drawn
-    /// glyph by glyph (touching glyphs, too large, a hash collision).
+    /// from the glyph bitmaps in `glyphs` (rasterized there if missing);
+    /// `None` when the text is drawn glyph by glyph (touching glyphs, too
+    /// large, a hash collision).
     pub(super) fn get_or_build(
         &mut self,
         layout: &TextLayout,
