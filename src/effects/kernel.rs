@@ -27,19 +27,6 @@ pub(super) const LANES: usize = 8;
 const LANES_U32: u32 = 8;
 type Lanes = [f32; LANES];
 
-/// `b / 255` for every byte `b`: the same correctly rounded quotients as
-/// dividing each time (no multiplication by a constant gives all 256 of
-/// them), looked up instead.
-const UNORM: [f32; 256] = {
-    let mut t = [0.0; 256];
-    let mut i = 0;
-    while i < 256 {
-        t[i] = i as f32 / 255.0;
-        i += 1;
-    }
-    t
-};
-
 /// 2²³: from here on every `f32` is an integer.
 const TWO23: f32 = 8_388_608.0;
 
@@ -55,6 +42,29 @@ fn floor(x: f32) -> f32 {
     let r = (x + m) - m;
     let r = if r > x { r - 1.0 } else { r };
     if x.abs() < TWO23 { r.copysign(x) } else { x }
+}
+
+/// 1.5 · 2²³: adding it to an `f32` within ±2²² rounds that to an integer
+/// (the sum lies in 2²³..2²⁴, where the spacing of `f32` is 1).
+const ROUND_MAGIC: f32 = 12_582_912.0;
+
+/// `x.floor()` for `|x| < 2²²` (where it equals it up to the sign of a zero
+/// result, which nothing downstream can see), in four operations instead of
+/// [`floor`]'s seven: for the values that reach the output, which all lie in
+/// that range; other lanes get an arbitrary value (NaN stays NaN) and are
+/// dropped.
+#[inline(always)]
+fn floor_near(x: f32) -> f32 {
+    let r = (x + ROUND_MAGIC) - ROUND_MAGIC;
+    if r > x { r - 1.0 } else { r }
+}
+
+/// [`floor_near`] on a canvas whose sides are at most 2²¹ texels (`SMALL`),
+/// where every texel coordinate of a pixel on the picture (in `-1..=side+1`)
+/// is within its range; [`floor`] on any other.
+#[inline(always)]
+fn floor_in<const SMALL: bool>(x: f32) -> f32 {
+    if SMALL { floor_near(x) } else { floor(x) }
 }
 
 /// An integer-valued `f` in `0..2²³` as that integer, from its bits: adding
@@ -91,7 +101,7 @@ fn quantise(c: f32) -> u8 {
     // `!(c >= 0)` also catches NaN.
     let c = if c >= 0.0 { c } else { 0.0 };
     let c = if c > 1.0 { 1.0 } else { c };
-    small_int(floor(c * 255.0 + 0.5)) as u8
+    small_int(floor_near(c * 255.0 + 0.5)) as u8
 }
 
 /// Everything of the frame the pixels read, once a render.
@@ -106,8 +116,8 @@ pub(super) struct Kernel<'a> {
     /// pixel centre's displayed U, and `qx * qx`.
     qx: Vec<Lanes>,
     qx2: Vec<Lanes>,
-    /// Both canvas sides are at most 2²³ texels, so texel indices convert
-    /// with [`small_int`].
+    /// Both canvas sides are at most 2²¹ texels, so texel coordinates are
+    /// floored with [`floor_near`] and indices convert with [`small_int`].
     small_canvas: bool,
 }
 
@@ -140,7 +150,7 @@ impl<'a> Kernel<'a> {
             grain_frame: pcg(frame.noise_frame ^ grain_key),
             qx,
             qx2,
-            small_canvas: canvas.width() <= 1 << 23 && canvas.height() <= 1 << 23,
+            small_canvas: canvas.width() <= 1 << 21 && canvas.height() <= 1 << 21,
         }
     }
 
@@ -261,9 +271,9 @@ impl<'a> Kernel<'a> {
         if block > 0.0 {
             let inv_block = u.warp[2];
             for l in 0..LANES {
-                let t = (floor(dxs[l] * cw * inv_block) + 0.5) * block;
+                let t = (floor_in::<SMALL>(dxs[l] * cw * inv_block) + 0.5) * block;
                 sx[l] = clamp(t, 0.5, cw - 0.5) * icw;
-                let t = (floor(cy[l] * ch * inv_block) + 0.5) * block;
+                let t = (floor_in::<SMALL>(cy[l] * ch * inv_block) + 0.5) * block;
                 sy[l] = clamp(t, 0.5, ch - 0.5) * ich;
             }
         }
@@ -279,8 +289,8 @@ impl<'a> Kernel<'a> {
         for l in 0..LANES {
             let px = sx[l] * wf - 0.5;
             let py = sy[l] * hf - 0.5;
-            let fx = floor(px);
-            let fy = floor(py);
+            let fx = floor_in::<SMALL>(px);
+            let fy = floor_in::<SMALL>(py);
             tx[l] = px - fx;
             ty[l] = py - fy;
             // Clamp to edge in float: the same texels as clamping `fx as
@@ -300,14 +310,11 @@ impl<'a> Kernel<'a> {
             // Every lane samples a texel centre (block snapping with an odd
             // block on a power-of-two canvas does): `lerp(a, b, 0)` is `a`
             // exactly, so one texel gives the filtered colour.
-            for l in 0..LANES {
-                let i = (iy[0][l] as usize * w as usize + ix[0][l] as usize) * 4;
-                if let Some(p) = pixels.get(i..i + 3) {
-                    for c in 0..3 {
-                        col[c][l] = UNORM[usize::from(p[c])];
-                    }
-                }
+            let mut words = [0u32; LANES];
+            for (l, word) in words.iter_mut().enumerate() {
+                *word = texel(pixels, iy[0][l] as usize * w as usize + ix[0][l] as usize);
             }
+            unorm_channels(&words, &mut col);
         } else {
             self.filter(pixels, &ix, &iy, &tx, &ty, &mut col);
         }
@@ -329,15 +336,12 @@ impl<'a> Kernel<'a> {
         let w = self.canvas.width();
         // Corner texels (00, 10, 01, 11) × channel × lane.
         let mut texels = [[[0.0f32; LANES]; 3]; 4];
-        for l in 0..LANES {
-            for (corner, (cx, cy)) in [(0, 0), (1, 0), (0, 1), (1, 1)].into_iter().enumerate() {
-                let i = (iy[cy][l] as usize * w as usize + ix[cx][l] as usize) * 4;
-                if let Some(p) = pixels.get(i..i + 3) {
-                    for c in 0..3 {
-                        texels[corner][c][l] = UNORM[usize::from(p[c])];
-                    }
-                }
+        for (corner, (cx, cy)) in [(0, 0), (1, 0), (0, 1), (1, 1)].into_iter().enumerate() {
+            let mut words = [0u32; LANES];
+            for (l, word) in words.iter_mut().enumerate() {
+                *word = texel(pixels, iy[cy][l] as usize * w as usize + ix[cx][l] as usize);
             }
+            unorm_channels(&words, &mut texels[corner]);
         }
         for c in 0..3 {
             for l in 0..LANES {
@@ -382,7 +386,9 @@ impl<'a> Kernel<'a> {
                 * clamp(edge_distance(dxs[l], cy[l]) * sharp, 0.0, 1.0);
             // Stripes: a parabolic profile, dark at stripe boundaries.
             let mut f = along[l] * count + phase;
-            f -= floor(f);
+            // Within ±2²² wherever the pixel is on the picture (`along` is
+            // in 0..1 there, `count` at most 100,000).
+            f -= floor_near(f);
             stripe[l] = 1.0 - intensity * (1.0 - 4.0 * f * (1.0 - f));
             let e = 16.0 * cx[l] * (1.0 - cx[l]) * cy[l] * (1.0 - cy[l]);
             let vig = 1.0 - vignette * (1.0 - e);
@@ -421,6 +427,32 @@ impl<'a> Kernel<'a> {
     }
 }
 
+/// Texel `i` of `pixels` as a little-endian word (RGBA from the low byte);
+/// 0 past the end, which clamped indices never reach.
+#[inline(always)]
+fn texel(pixels: &[u8], i: usize) -> u32 {
+    pixels
+        .get(i * 4..i * 4 + 4)
+        .and_then(|p| <[u8; 4]>::try_from(p).ok())
+        .map_or(0, u32::from_le_bytes)
+}
+
+/// The red, green and blue bytes of each lane's texel word as `b / 255`,
+/// divided in a vector: the correctly rounded quotient, as in the shader's
+/// unorm read (no multiplication by a constant gives all 256 of them).
+#[expect(
+    clippy::cast_possible_wrap,
+    reason = "a byte, 0..=255, as i32 is the same value"
+)]
+#[inline(always)]
+fn unorm_channels(words: &[u32; LANES], col: &mut [[f32; LANES]; 3]) {
+    for (c, col) in (0u32..).zip(col.iter_mut()) {
+        for (v, w) in col.iter_mut().zip(words) {
+            *v = ((w >> (8 * c)) & 0xff) as i32 as f32 / 255.0;
+        }
+    }
+}
+
 /// What the pixels of one output row share.
 struct Row {
     /// `qy = dy * 2 - 1` of the row's displayed V, and `qy * qy`.
@@ -436,13 +468,21 @@ struct Row {
 
 /// `noise::unit_f32`.
 #[inline(always)]
+#[expect(
+    clippy::cast_possible_wrap,
+    reason = "`h >> 8` is below 2²⁴, the same value as i32"
+)]
 fn unit(h: u32) -> f32 {
-    (h >> 8) as f32 * (1.0 / 16_777_216.0)
+    // Through i32: SSE2 converts signed integers in one instruction.
+    ((h >> 8) as i32) as f32 * (1.0 / 16_777_216.0)
 }
 
-/// `noise::pcg`, the same value, written so a loop of it vectorises: the
+/// `noise::pcg`, the same value, written so a loop of it can vectorise: the
 /// shift by a data-dependent 4..=19 bits (which SSE2 has no instruction for)
-/// is a shift by 4 and four conditional shifts by 1, 2, 4 and 8 bits.
+/// is a shift by 4 and four conditional shifts by 1, 2, 4 and 8 bits. On the
+/// SSE2 baseline LLVM still keeps the loop scalar, for its two 32-bit lane
+/// multiplications (SSE2 has none; spelling them from 16-bit halves is folded
+/// back into the scalar multiply); from SSE4.1 on it vectorises.
 #[inline(always)]
 fn pcg_lane(v: u32) -> u32 {
     let state = v.wrapping_mul(747_796_405).wrapping_add(2_891_336_453);
@@ -454,4 +494,86 @@ fn pcg_lane(v: u32) -> u32 {
     x = if top & 8 != 0 { x >> 8 } else { x };
     let word = (x ^ state).wrapping_mul(277_803_737);
     (word >> 22) ^ word
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `f32`s around `x`: `x` and up to `n` neighbours on each side.
+    fn around(x: f32, n: u32) -> impl Iterator<Item = f32> {
+        let mut down = x;
+        let mut up = x;
+        std::iter::once(x).chain((0..n).flat_map(move |_| {
+            down = down.next_down();
+            up = up.next_up();
+            [down, up]
+        }))
+    }
+
+    #[test]
+    fn floor_near_is_floor_within_its_range() {
+        let limit = 4_194_304.0; // 2²²
+        let strided = (0..u32::MAX).step_by(9973).map(f32::from_bits);
+        let quarters = (-8000..8000).map(|i| i as f32 * 0.25);
+        let integers = (-70_000..70_000)
+            .step_by(7)
+            .flat_map(|i| around(i as f32, 3));
+        let edges = [limit, -limit, 0.0, -0.0, 0.5, -0.5]
+            .into_iter()
+            .flat_map(|x| around(x, 64));
+        let mut checked = 0;
+        for x in strided.chain(quarters).chain(integers).chain(edges) {
+            if x.abs() < limit {
+                // `==`: a zero's sign may differ, nothing downstream sees it.
+                assert!(
+                    floor_near(x) == x.floor(),
+                    "floor_near({x:e}) = {:e}",
+                    floor_near(x)
+                );
+                checked += 1;
+            }
+        }
+        assert!(checked > 300_000, "{checked}");
+    }
+
+    #[test]
+    fn quantise_rounds_as_the_texture_store_does() {
+        let reference = |c: f32| (c.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
+        // Where `c * 255 + 0.5` crosses an integer, densely.
+        let steps = (0..=256).flat_map(|k| around((k as f32 - 0.5) / 255.0, 4000));
+        let strided = (0..u32::MAX).step_by(9973).map(f32::from_bits);
+        let specials = [
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::MAX,
+            f32::MIN,
+        ]
+        .into_iter()
+        .chain(around(0.0, 64))
+        .chain(around(1.0, 64));
+        for c in steps.chain(strided).chain(specials) {
+            let expected = if c.is_nan() { 0 } else { reference(c) };
+            assert_eq!(quantise(c), expected, "quantise({c:e})");
+        }
+    }
+
+    #[test]
+    fn pcg_lane_is_pcg() {
+        for v in (0..u32::MAX).step_by(65_521).chain([u32::MAX]) {
+            assert_eq!(pcg_lane(v), pcg(v), "{v}");
+        }
+    }
+
+    #[test]
+    fn unit_is_noise_unit() {
+        for h in (0..u32::MAX).step_by(65_521).chain([u32::MAX]) {
+            assert_eq!(
+                unit(h).to_bits(),
+                super::super::noise::unit_f32(h).to_bits(),
+                "{h}"
+            );
+        }
+    }
 }
