@@ -538,6 +538,11 @@ mod tests {
     }
 
     #[test]
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "the reference is the saturating `as` the store rounds like"
+    )]
     fn quantise_rounds_as_the_texture_store_does() {
         let reference = |c: f32| (c.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
         // Where `c * 255 + 0.5` crosses an integer, densely.

@@ -234,6 +234,14 @@ pub(crate) fn flat_blend_run(row: &mut [u8], table: &[[u8; 4]; 256], cov: &[u8])
     }
 }
 
+/// Writes `table[c]` for every coverage byte `c` of `cov` to the pixels of
+/// `out` (a whole text over one flat colour).
+pub(crate) fn flat_blend_all(out: &mut [u8], table: &[[u8; 4]; 256], cov: &[u8]) {
+    for (p, &c) in out.chunks_exact_mut(4).zip(cov) {
+        p.copy_from_slice(&table[usize::from(c)]);
+    }
+}
+
 /// Blends the premultiplied pixel `src` (already scaled by its coverage) over `dst`.
 #[inline(always)]
 pub(crate) fn blend_premul(dst: &mut [u8], src: [u32; 4]) {

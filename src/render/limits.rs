@@ -84,7 +84,9 @@ pub struct CacheUsage {
     pub paint_scratch_bytes: usize,
     /// Bytes held by the painter's scratch: path coverage masks (at most
     /// 272 KiB), the edges of the last rounded boxes (at most 512 KiB) and
-    /// text-over-flat-background tables (at most 4 KiB).
+    /// text-over-flat-background tables (at most 4 KiB), and the arena of
+    /// texts blended over a flat background with its index (2 MiB + at
+    /// most 128 KiB, made the first time text is drawn over a flat colour).
     pub mask_bytes: usize,
     /// Whole-text coverage masks cached (one per distinct text and size).
     pub text_masks: usize,

@@ -20,6 +20,7 @@ mod color;
 mod damage;
 mod damage_frame;
 mod error;
+mod flat_text;
 mod image;
 mod irect;
 mod limits;

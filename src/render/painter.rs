@@ -22,9 +22,10 @@ use tiny_skia::{FillRule, Path, Stroke, Transform};
 use super::Color;
 use super::blend::{
     FLAT_BUILD_TEXELS, blend_coverage_run, blend_premul, blend_solid, coverage_u8, fill_copy,
-    fill_span, flat_blend_run, flat_colour, mul255,
+    fill_span, flat_blend_all, flat_blend_run, flat_colour, mul255,
 };
 use super::canvas::PixelsMut;
+use super::flat_text;
 use super::image::{ImageData, ImageQuality};
 use super::irect::{IRect, offset, to_i32};
 use super::path_fill::{self, MaskScratch};
@@ -631,6 +632,9 @@ impl<'a> Painter<'a> {
             let (vx0, vx1) = (offset(mx, vis.x0), offset(mx, vis.x1));
             // Texels this draw blends at most: worth a flat table.
             let area = offset(vis.x0, vis.x1) * offset(vis.y0, vis.y1);
+            // The whole text blended over the last flat colour met, as kept
+            // between frames (see `flat_text`).
+            let mut whole: Option<([u8; 4], FlatRows<'_>)> = None;
             for y in vis.y0..vis.y1 {
                 let r = offset(my, y);
                 let Some(&[s, e]) = mask.spans.get(r) else {
@@ -645,15 +649,42 @@ impl<'a> Painter<'a> {
                 let line = offset(self.origin.y, y) * stride;
                 let a = line + (offset(self.origin.x, vis.x0) + (s - vx0)) * 4;
                 // On a flat background (a panel, a button) every texel's
-                // result is a table entry.
-                let flat = self
-                    .data
-                    .get(a..a + cov.len() * 4)
-                    .and_then(flat_colour)
-                    .and_then(|bg| self.masks.flat.get(src, bg, area >= FLAT_BUILD_TEXELS));
-                if let (Some(table), Some(row)) = (flat, self.data.get_mut(a..a + cov.len() * 4)) {
-                    flat_blend_run(row, table, cov);
-                    continue;
+                // result is a table entry, and the whole text's entries are
+                // kept: the row is a copy.
+                let bg = self.data.get(a..a + cov.len() * 4).and_then(flat_colour);
+                if let Some(bg) = bg {
+                    if whole.is_none_or(|(b, _)| b != bg) {
+                        let MaskScratch {
+                            flat, flat_texts, ..
+                        } = &mut *self.masks;
+                        let len = mask.coverage.len() * 4;
+                        whole = flat.get(src, bg, area >= FLAT_BUILD_TEXELS).map(|table| {
+                            let kept = flat_texts.get_or_make(
+                                flat_text::key(mask.id, src, bg),
+                                len,
+                                |out| {
+                                    flat_blend_all(out, table, &mask.coverage);
+                                },
+                            );
+                            (bg, kept.map_or(FlatRows::Table(table), FlatRows::Kept))
+                        });
+                    }
+                    if let (Some((_, way)), Some(row)) =
+                        (whole, self.data.get_mut(a..a + cov.len() * 4))
+                    {
+                        match way {
+                            FlatRows::Kept(kept) => {
+                                if let Some(kept) = kept.get((mr + s) * 4..(mr + e) * 4) {
+                                    row.copy_from_slice(kept);
+                                    continue;
+                                }
+                            }
+                            FlatRows::Table(table) => {
+                                flat_blend_run(row, table, cov);
+                                continue;
+                            }
+                        }
+                    }
                 }
                 if let Some(row) = run_with_slack(self.data, a, cov.len(), line + stride) {
                     blend_coverage_run(row, src, cov);
@@ -779,6 +810,16 @@ impl<'a> Painter<'a> {
             );
         }
     }
+}
+
+/// How the rows of a text over one flat colour are drawn.
+#[derive(Clone, Copy)]
+enum FlatRows<'a> {
+    /// Copied from the whole text kept blended over it (`flat_text`).
+    Kept(&'a [u8]),
+    /// Looked up per texel in the colour pair's table (the text is too
+    /// large to keep).
+    Table(&'a [[u8; 4]; 256]),
 }
 
 /// Most edge pixels of a straight row [`EdgeCoverage`] keeps (two or three

@@ -33,7 +33,9 @@ pub(crate) const LOCAL_MASK_MAX_BYTES: usize = LOCAL_MAX_SIDE as usize * 64;
 /// Reusable coverage masks for path painting. Create one per UI and pass it to
 /// every [`Painter`](super::Painter); it grows to the largest path seen, at
 /// most 256 KiB for the local mask plus one 128 × 128 tile (16 KiB), and
-/// keeps the antialiased edges of the last few rounded-box shapes.
+/// keeps the antialiased edges of the last few rounded-box shapes, and texts
+/// already blended over a flat background (a 2 MiB arena, made the first
+/// time text is drawn over one).
 #[derive(Default)]
 pub struct MaskScratch {
     local: Option<Mask>,
@@ -52,6 +54,9 @@ pub struct MaskScratch {
     pub(crate) shapes: super::shape_cache::ShapeCache,
     /// Text colours blended over flat backgrounds, 1 KiB each, at most 4.
     pub(crate) flat: super::blend::FlatBlends,
+    /// Whole texts blended over a flat background (one 2 MiB arena, made
+    /// on first use).
+    pub(crate) flat_texts: super::flat_text::FlatTexts,
 }
 
 /// Small paths whose coverage [`MaskScratch`] keeps.
@@ -87,7 +92,8 @@ impl MaskScratch {
         Self::default()
     }
 
-    /// Bytes held by the masks (at most 256 KiB + 16 KiB).
+    /// Bytes held: the masks (at most 256 KiB + 16 KiB) and the caches of
+    /// shapes, flat tables and flat texts (see the crate docs' memory table).
     pub fn bytes(&self) -> usize {
         let size = |m: &Option<Mask>| m.as_ref().map_or(0, |m| m.data().len());
         let held: usize = self
@@ -96,7 +102,12 @@ impl MaskScratch {
             .flatten()
             .map(|h| h.coverage.capacity())
             .sum();
-        size(&self.local) + size(&self.tile) + held + self.shapes.bytes() + self.flat.bytes()
+        size(&self.local)
+            + size(&self.tile)
+            + held
+            + self.shapes.bytes()
+            + self.flat.bytes()
+            + self.flat_texts.bytes()
     }
 
     /// Fills `path` mapped by `transform` into `mask` (antialiased). The

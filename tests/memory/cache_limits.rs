@@ -239,8 +239,9 @@ fn paint_scratch_stays_within_its_limit_and_paints_the_same() {
         assert_partial_equals_full(&mut small);
     }
     // The painter's scratch is bounded by construction: path masks, the
-    // edges of 8 rounded shapes, 4 flat-background tables.
-    assert!(small.cache_usage().mask_bytes <= (256 + 16 + 8 * 64 + 4) * 1024);
+    // edges of 8 rounded shapes, 4 flat-background tables, the 2 MiB arena
+    // of texts blended over a flat background and its index.
+    assert!(small.cache_usage().mask_bytes <= (256 + 16 + 8 * 64 + 4 + 2048 + 128) * 1024);
 }
 
 #[test]

@@ -25,8 +25,9 @@ pub struct CachedText {
     /// the shaped glyphs from both first (no re-shaping).
     folded: Box<[GlyphRest]>,
     layout: Option<(u32, TextLayout)>,
-    shapes: u64,
-    layouts: u64,
+    /// Counts (saturating; 32 bits keep a label within its memory goal).
+    shapes: u32,
+    layouts: u32,
 }
 
 /// What a shaped glyph has that its laid-out twin does not.
@@ -101,13 +102,13 @@ impl CachedText {
             self.unfold();
             if self.shaped.is_none() {
                 self.shaped = text_system.shape(&self.text, &self.style);
-                self.shapes += 1;
+                self.shapes = self.shapes.saturating_add(1);
             }
             let laid = match &self.shaped {
                 Some(s) => text_system.layout_shaped(s, &self.style, max_width),
                 None => TextLayout::empty(),
             };
-            self.layouts += 1;
+            self.layouts = self.layouts.saturating_add(1);
             self.layout = Some((width_bits, laid));
             self.fold();
         }
@@ -198,13 +199,15 @@ impl CachedText {
         self.layout.as_ref().map(|(_, l)| l)
     }
 
-    /// How many times the text was shaped (for tests and profiling).
+    /// How many times the text was shaped (for tests and profiling; stops
+    /// at `u32::MAX`).
     pub fn shape_count(&self) -> u64 {
-        self.shapes
+        u64::from(self.shapes)
     }
 
-    /// How many times a layout was built (for tests and profiling).
+    /// How many times a layout was built (for tests and profiling; stops at
+    /// `u32::MAX`).
     pub fn layout_count(&self) -> u64 {
-        self.layouts
+        u64::from(self.layouts)
     }
 }

@@ -31,7 +31,7 @@ pub(crate) struct ClockCache<K, V> {
 /// A tiny multiplicative hasher (FxHash): the keys are small integers we
 /// create ourselves, so DoS-resistant SipHash buys nothing here.
 #[derive(Default)]
-pub(super) struct FxHasher(u64);
+pub(crate) struct FxHasher(u64);
 
 impl Hasher for FxHasher {
     fn finish(&self) -> u64 {

@@ -2,6 +2,7 @@
 //! [`TextLayout`]: glyphs at whole-texel origins, ready to draw.
 
 use std::ops::Range;
+use std::sync::atomic::{AtomicU32, Ordering};
 
 use smallvec::SmallVec;
 
@@ -77,7 +78,7 @@ pub struct LineLayout {
 /// Built by [`TextSystem::layout`](super::TextSystem::layout) (or kept up to
 /// date by [`CachedText`](super::CachedText)); drawn with
 /// [`Painter::draw_text`](crate::render::Painter::draw_text).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct TextLayout {
     pub(crate) font: FontId,
     pub(crate) px: f32,
@@ -86,7 +87,36 @@ pub struct TextLayout {
     pub(crate) lines: smallvec::SmallVec<[LineLayout; 1]>,
     pub(crate) size: Size,
     pub(crate) truncated: bool,
-    pub(crate) ink: Option<[i32; 4]>,
+    /// The ink rect `[x0, y0, x1, y1]` (all 0 when nothing is inked; no
+    /// `Option`, whose tag would not fit beside [`Self::id`]).
+    pub(crate) ink: [i32; 4],
+    /// The whole-text mask key at this layout's own size (see
+    /// `mask_cache::content_hash`), taken once here: the glyphs do not
+    /// change after layout, and a draw then hashes nothing.
+    pub(crate) mask_key: u64,
+    /// Names the layout this one was made as (clones share it: their glyphs
+    /// are the same, and no layout changes after it is made), so a mask that
+    /// matched it once need not compare its glyphs again. 32 bits: it fits
+    /// in the struct's padding (a wrapped id can only be taken for another
+    /// layout's by a mask whose content hash that layout also has).
+    pub(crate) id: u32,
+}
+
+/// The next [`TextLayout::id`].
+static NEXT_LAYOUT_ID: AtomicU32 = AtomicU32::new(1);
+
+/// Equal when they lay out the same glyphs the same way (the id, which only
+/// says where a layout came from, is left out).
+impl PartialEq for TextLayout {
+    fn eq(&self, other: &Self) -> bool {
+        self.font == other.font
+            && self.px == other.px
+            && self.glyphs == other.glyphs
+            && self.lines == other.lines
+            && self.size == other.size
+            && self.truncated == other.truncated
+            && self.ink == other.ink
+    }
 }
 
 impl TextLayout {
@@ -99,8 +129,19 @@ impl TextLayout {
             lines: smallvec::SmallVec::new(),
             size: Size::ZERO,
             truncated: false,
-            ink: None,
+            ink: [0; 4],
+            mask_key: 0,
+            id: 0,
         }
+        .with_id()
+    }
+
+    /// `self` with its [`Self::mask_key`] and a new [`Self::id`] (never 0,
+    /// which masks take as none).
+    fn with_id(mut self) -> Self {
+        self.mask_key = super::mask_cache::content_hash(self.px.to_bits(), &self);
+        self.id = NEXT_LAYOUT_ID.fetch_add(1, Ordering::Relaxed).max(1);
+        self
     }
 
     /// Measured size in texels: widest line (without trailing spaces) × total
@@ -138,13 +179,11 @@ impl TextLayout {
     /// (may extend past [`TextLayout::size`], e.g. centred lines or accents).
     /// Use it, translated to the draw origin, as the text's paint bounds.
     pub fn ink_bounds(&self) -> Rect {
-        match self.ink {
-            Some([x0, y0, x1, y1]) => Rect::from_min_max(
-                glam::Vec2::new(x0 as f32, y0 as f32),
-                glam::Vec2::new(x1 as f32, y1 as f32),
-            ),
-            None => Rect::ZERO,
-        }
+        let [x0, y0, x1, y1] = self.ink;
+        Rect::from_min_max(
+            glam::Vec2::new(x0 as f32, y0 as f32),
+            glam::Vec2::new(x1 as f32, y1 as f32),
+        )
     }
 }
 
@@ -478,8 +517,11 @@ pub(crate) fn layout(
             if height.is_finite() { height } else { 0.0 },
         ),
         truncated,
-        ink,
+        ink: ink.unwrap_or([0; 4]),
+        mask_key: 0,
+        id: 0,
     }
+    .with_id()
 }
 
 #[cfg(test)]

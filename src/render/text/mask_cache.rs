@@ -16,6 +16,7 @@
 //! mask, and a hash collision only costs the fast path.
 
 use std::hash::Hasher;
+use std::sync::atomic::{AtomicU32, AtomicU64, Ordering};
 
 use super::clock::{ClockCache, FxHasher};
 use super::glyph_cache::{GlyphCache, GlyphKey};
@@ -25,6 +26,9 @@ use crate::render::CacheLimits;
 /// Masks larger than this (bytes = texels) are not made: a paragraph's
 /// mask would be mostly the empty space between its lines.
 const MAX_MASK_TEXELS: usize = 64 * 1024;
+
+/// The next [`TextMask::id`] (from 1).
+static NEXT_MASK_ID: AtomicU64 = AtomicU64::new(1);
 
 /// What identifies one drawn glyph of a text.
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -49,6 +53,11 @@ impl MaskGlyph {
 /// The merged coverage of one text, placed relative to the layout's
 /// top-left corner (whole texels, y down).
 pub(crate) struct TextMask {
+    /// The [`TextLayout::id`] this mask last matched (0: none yet).
+    verified: AtomicU32,
+    /// Unique to this build of the mask in the process (a mask evicted and
+    /// made again gets a new one), so what is derived from it can be keyed by it.
+    pub id: u64,
     px_bits: u32,
     glyphs: Vec<MaskGlyph>,
     /// Left edge of the mask relative to the layout origin, texels.
@@ -71,12 +80,22 @@ impl TextMask {
     }
 
     fn matches(&self, px_bits: u32, layout: &TextLayout) -> bool {
-        self.px_bits == px_bits
+        // A layout never changes once made, so one that matched at its own
+        // size matches again.
+        let own = px_bits == layout.px.to_bits();
+        if own && self.verified.load(Ordering::Relaxed) == layout.id {
+            return true;
+        }
+        let same = self.px_bits == px_bits
             && self
                 .glyphs
                 .iter()
                 .copied()
-                .eq(drawn(layout).map(MaskGlyph::of))
+                .eq(drawn(layout).map(MaskGlyph::of));
+        if same && own {
+            self.verified.store(layout.id, Ordering::Relaxed);
+        }
+        same
     }
 }
 
@@ -93,7 +112,8 @@ pub(crate) fn drawn(layout: &TextLayout) -> impl Iterator<Item = &PositionedGlyp
     })
 }
 
-fn content_hash(px_bits: u32, layout: &TextLayout) -> u64 {
+/// The cache key of `layout` drawn at `px_bits` (an `f32`'s bits).
+pub(super) fn content_hash(px_bits: u32, layout: &TextLayout) -> u64 {
     let mut h = FxHasher::default();
     h.write_u32(px_bits);
     for g in drawn(layout) {
@@ -132,11 +152,18 @@ impl MaskCache {
         fonts: &[std::sync::Arc<fontdue::Font>],
     ) -> Option<&TextMask> {
         let px_bits = px.to_bits();
-        let key = content_hash(px_bits, layout);
+        let key = if px_bits == layout.px.to_bits() {
+            layout.mask_key
+        } else {
+            content_hash(px_bits, layout)
+        };
         let builds = &mut self.builds;
         let mask = self.cache.get_or_insert_with(key, || {
             *builds += 1;
-            let mask = build(layout, px_bits, glyphs, fonts);
+            let mut mask = build(layout, px_bits, glyphs, fonts);
+            // Unique across text systems: a `MaskScratch` may be shared by
+            // painters of several, and keys what it keeps by this id.
+            mask.id = NEXT_MASK_ID.fetch_add(1, Ordering::Relaxed);
             let payload = mask.coverage.capacity()
                 + mask.spans.capacity() * std::mem::size_of::<[u32; 2]>()
                 + mask.glyphs.capacity() * std::mem::size_of::<MaskGlyph>();
@@ -177,6 +204,8 @@ fn build(
 ) -> TextMask {
     let keys: Vec<MaskGlyph> = drawn(layout).map(MaskGlyph::of).collect();
     let none = |keys: Vec<MaskGlyph>| TextMask {
+        verified: AtomicU32::new(0),
+        id: 0,
         px_bits,
         glyphs: keys,
         x: 0,
@@ -273,6 +302,8 @@ fn build(
         })
         .collect();
     TextMask {
+        verified: AtomicU32::new(0),
+        id: 0,
         px_bits,
         glyphs: keys,
         x: x0,
@@ -360,6 +391,27 @@ mod tests {
     /// Drawing through a mask gives the bytes of drawing glyph by glyph,
     /// for texts with and without a mask, under clips that cut them on
     /// every side, and drawn a second time from the cache.
+    #[test]
+    fn one_scratch_shared_by_two_text_systems_keeps_their_texts_apart() {
+        // Each system's first mask: the same build count in both, so only
+        // an id unique across systems keeps the flat texts apart.
+        let mut masks = MaskScratch::default();
+        for text in ["Left label", "Other words"] {
+            let mut ts = TextSystem::new();
+            let layout = ts.layout(text, &TextStyle::sized(16.0), f32::INFINITY);
+            assert!(ts.text_mask(&layout, 16.0).is_some());
+            let origin = Vec2::new(5.0, 20.0);
+            let color = Color::rgb(240, 242, 248);
+            let mut got = canvas(1);
+            Painter::new(got.as_pixels_mut(), IVec2::ZERO, &mut ts, &mut masks)
+                .draw_text(&layout, origin, color);
+            let mut want = canvas(1);
+            let all = IRect::new(0, 0, W.cast_signed(), H.cast_signed());
+            reference(&mut want, &mut ts, &layout, origin, all, color);
+            assert!(got.pixels() == want.pixels(), "{text:?}");
+        }
+    }
+
     #[test]
     #[expect(clippy::cast_possible_wrap, reason = "test coordinates are small")]
     fn masked_text_equals_glyph_by_glyph() {

@@ -15,6 +15,7 @@
 mod arc_path;
 mod cached;
 mod clock;
+pub(crate) use clock::FxHasher;
 mod glyph_cache;
 pub mod layout;
 mod mask_cache;
