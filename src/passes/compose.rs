@@ -297,8 +297,12 @@ pub(crate) struct Geometry {
     /// Scratch of the incremental walk: widgets whose rect or clip changed.
     changed: Vec<WidgetId>,
     /// Scratch of the incremental walk: widgets whose pixels a scroll copy
-    /// carries (see [`Shift`]), sorted before use.
+    /// carries (see [`Shift`]).
     shifted: Vec<WidgetId>,
+    /// `shifted` as a set of slot indices (a bit each), while the damage of
+    /// a scroll is worked out: every widget painted after the scrolled one
+    /// is looked up in it (all zero otherwise).
+    shifted_bits: Vec<u64>,
     /// The scroll for the paint pass to carry out by moving pixels (see
     /// [`PendingShift`]): set by one compose, taken by the next render (or,
     /// as plain damage, by the next compose).
@@ -306,6 +310,12 @@ pub(crate) struct Geometry {
     /// The scroll being carried by this walk (visits under it are marked
     /// `shifted`): kept here rather than in every visit, which stay small.
     shift: Option<Shift>,
+}
+
+/// Whether `id`'s slot has its bit in `bits` (see `Geometry::shifted_bits`).
+fn is_set(bits: &[u64], id: WidgetId) -> bool {
+    bits.get((id.index() / 64) as usize)
+        .is_some_and(|w| w & (1 << (id.index() % 64)) != 0)
 }
 
 /// The texels lying wholly inside `rect`, clamped to a `width × height` canvas.
@@ -556,14 +566,14 @@ impl Geometry {
     /// under them, and the paint pass also damages those rects moved by
     /// the scroll.
     fn damage_uncarried(&mut self, tree: &mut Tree, id: WidgetId, outer: Rect, (w, h): (u32, u32)) {
-        self.shifted.sort_unstable();
         let Some(pos) = self.items.iter().position(|s| s.id == id) else {
             return;
         };
+        self.set_shifted_bits(true);
         self.keep_fixed_strip(tree, pos, (w, h));
         let kept = self.pending_shift.map(|s| s.kept).unwrap_or_default();
         for slot in &self.items[pos + 1..] {
-            if self.shifted.binary_search(&slot.id).is_ok() {
+            if is_set(&self.shifted_bits, slot.id) {
                 continue;
             }
             if let Some(st) = tree.state(slot.id) {
@@ -572,6 +582,27 @@ impl Geometry {
                 // Its pixels in the kept strip did not move.
                 if !b.is_empty() && px.intersect(&kept) != px {
                     tree.damage.push(b);
+                }
+            }
+        }
+        self.set_shifted_bits(false);
+    }
+
+    /// Sets (or clears again) the bits of `shifted` in `shifted_bits`.
+    fn set_shifted_bits(&mut self, on: bool) {
+        for id in &self.shifted {
+            let (word, bit) = ((id.index() / 64) as usize, id.index() % 64);
+            if word >= self.shifted_bits.len() {
+                if !on {
+                    continue;
+                }
+                self.shifted_bits.resize(word + 1, 0);
+            }
+            if let Some(w) = self.shifted_bits.get_mut(word) {
+                if on {
+                    *w |= 1 << bit;
+                } else {
+                    *w &= !(1 << bit);
                 }
             }
         }
@@ -626,7 +657,7 @@ impl Geometry {
         };
         let strip = self.items[pos + 1..]
             .iter()
-            .filter(|slot| self.shifted.binary_search(&slot.id).is_err())
+            .filter(|slot| !is_set(&self.shifted_bits, slot.id))
             .filter_map(|slot| tree.state(slot.id))
             .find_map(|st| strip_of(px(st.paint_bounds)));
         let Some(strip) = strip else {

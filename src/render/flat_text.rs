@@ -57,19 +57,21 @@ pub(crate) struct FlatTexts {
 
 impl FlatTexts {
     /// The pixels (`len` bytes, row-major at the mask's width) of the text
-    /// keyed `key`, made by `fill` into fresh storage when not held. `None`
-    /// when `len` is too large to keep.
+    /// keyed `key`, made by `fill` into fresh storage when not held and
+    /// `make` allows it. `None` when not held and not made (or `len` is too
+    /// large to keep).
     pub(crate) fn get_or_make(
         &mut self,
         key: Key,
         len: usize,
+        make: bool,
         fill: impl FnOnce(&mut [u8]),
     ) -> Option<&[u8]> {
         if let Some(&seq) = self.index.get(&key) {
             let e = self.order.get(usize::try_from(seq - self.first).ok()?)?;
             return self.arena.get(e.start..e.start + e.len);
         }
-        if len == 0 || len > MAX_ENTRY_BYTES {
+        if !make || len == 0 || len > MAX_ENTRY_BYTES {
             return None;
         }
         if self.arena.is_empty() {
@@ -155,7 +157,7 @@ mod tests {
                 // An id's length is fixed by its first request, as a mask's is.
                 let len = *made.entry(id).or_insert(len);
                 let want = pattern(key(id), len);
-                let got = cache.get_or_make(key(id), len, |out| out.copy_from_slice(&want));
+                let got = cache.get_or_make(key(id), len, true, |out| out.copy_from_slice(&want));
                 if len > MAX_ENTRY_BYTES {
                     prop_assert!(got.is_none());
                 } else {
@@ -177,12 +179,16 @@ mod tests {
         let mut cache = FlatTexts::default();
         let mut fills = 0;
         for _ in 0..3 {
-            cache.get_or_make(key(1), 64, |out| {
+            cache.get_or_make(key(1), 64, true, |out| {
                 fills += 1;
                 out.fill(9);
             });
         }
         assert_eq!(fills, 1);
-        assert_eq!(cache.get_or_make(key(1), 64, |_| {}), Some(&[9u8; 64][..]));
+        assert_eq!(
+            cache.get_or_make(key(1), 64, false, |_| {}),
+            Some(&[9u8; 64][..])
+        );
+        assert_eq!(cache.get_or_make(key(2), 64, false, |_| {}), None);
     }
 }

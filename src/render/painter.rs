@@ -635,6 +635,10 @@ impl<'a> Painter<'a> {
             // The whole text blended over the last flat colour met, as kept
             // between frames (see `flat_text`).
             let mut whole: Option<([u8; 4], FlatRows<'_>)> = None;
+            // At most one whole text is made a draw: over a background
+            // whose rows are each another flat colour (a gradient), the
+            // others use the table.
+            let mut made = false;
             for y in vis.y0..vis.y1 {
                 let r = offset(my, y);
                 let Some(&[s, e]) = mask.spans.get(r) else {
@@ -659,13 +663,11 @@ impl<'a> Painter<'a> {
                         } = &mut *self.masks;
                         let len = mask.coverage.len() * 4;
                         whole = flat.get(src, bg, area >= FLAT_BUILD_TEXELS).map(|table| {
-                            let kept = flat_texts.get_or_make(
-                                flat_text::key(mask.id, src, bg),
-                                len,
-                                |out| {
-                                    flat_blend_all(out, table, &mask.coverage);
-                                },
-                            );
+                            let key = flat_text::key(mask.id, src, bg);
+                            let kept = flat_texts.get_or_make(key, len, !made, |out| {
+                                made = true;
+                                flat_blend_all(out, table, &mask.coverage);
+                            });
                             (bg, kept.map_or(FlatRows::Table(table), FlatRows::Kept))
                         });
                     }

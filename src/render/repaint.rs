@@ -138,11 +138,21 @@ impl Canvas {
         paint: &mut impl FnMut(&mut Painter<'_>),
     ) {
         let len = band.width as usize * band.height as usize * 4;
-        scratch.target.clear();
-        // Exact: amortized growth could double past the limit.
-        scratch.target.reserve_exact(len);
-        scratch.target.resize(len, 0);
-        let Some(target) = PixelsMut::new(&mut scratch.target, band.width, band.height) else {
+        // Grown only (zeroing it each band cost as much as the clear that
+        // follows); what a smaller band leaves there is overwritten: the
+        // clear writes every texel but those under opaque widgets, which
+        // their paint covers.
+        if scratch.target.len() < len {
+            scratch.target.clear();
+            // Exact: amortized growth could double past the limit.
+            scratch.target.reserve_exact(len);
+            scratch.target.resize(len, 0);
+        }
+        let Some(target) = scratch
+            .target
+            .get_mut(..len)
+            .and_then(|t| PixelsMut::new(t, band.width, band.height))
+        else {
             return;
         };
         {
@@ -158,7 +168,8 @@ impl Canvas {
         let stride = self.stride();
         let row_bytes = band.width as usize * 4;
         let dst = self.pixels_mut();
-        for (i, src) in scratch.target.chunks_exact(row_bytes).enumerate() {
+        let painted = scratch.target.get(..len).unwrap_or(&[]);
+        for (i, src) in painted.chunks_exact(row_bytes).enumerate() {
             let a = (band.y as usize + i) * stride + band.x as usize * 4;
             if let Some(d) = dst.get_mut(a..a + row_bytes) {
                 d.copy_from_slice(src);

@@ -328,7 +328,8 @@ mod tests {
 
     /// Backgrounds: 0 one whose bytes all differ from their neighbours;
     /// 1..=5 flat colours (a panel; five, so the flat tables are replaced);
-    /// 6 flat above a pattern below (rows of both kinds in one text).
+    /// 6 flat above a pattern below (rows of both kinds in one text);
+    /// 7 a vertical gradient (each row flat, in a colour of its own).
     #[expect(
         clippy::cast_possible_truncation,
         reason = "a pattern wrapping to a byte"
@@ -347,6 +348,10 @@ mod tests {
             *b = match bg {
                 1..=5 => flat[bg - 1][i % 4],
                 6 if i < (W * 20 * 4) as usize => flat[0][i % 4],
+                7 => {
+                    let row = i / (W as usize * 4);
+                    [(row * 3) as u8, 40, (200 - row) as u8, 255][i % 4]
+                }
                 _ => pattern,
             };
         }
@@ -449,6 +454,7 @@ mod tests {
                     (1, 4),
                     (0, 5),
                     (1, 6),
+                    (0, 7),
                 ] {
                     let origin = Vec2::new(-4.0 + 9.0 * k as f32, 3.0 + 5.0 * pass as f32);
                     let color = [Color::rgb(240, 242, 248), Color::rgba(90, 200, 30, 140)][pass];
