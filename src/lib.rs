@@ -66,7 +66,7 @@
 //! | path coverage masks | 256 KiB + one 16 KiB tile (fixed) | a path's mask is sized for that path |
 //! | rounded-box edges (the antialiased rims of the last 8 shapes painted) | 64 KiB per shape (fixed) | the oldest shape's storage is reused; rows past 64 KiB are computed |
 //! | text-over-flat-background tables (last 4 colour pairs) | 4 KiB (fixed) | the oldest pair's table is rebuilt |
-//! | whole texts blended over a flat background (per text, colour and background) | one 2 MiB arena and an index of 2048 entries (fixed, made on first use); none larger than 256 KiB | the oldest texts' storage is reused (a ring) |
+//! | whole texts blended over a flat background (per text, colour and background) | one arena of 64 KiB doubling to half of `glyph_bytes`, at most 2 MiB, and an index of at most 2048 entries; none larger than an eighth of the arena's bound | the oldest texts' storage is reused (a ring) |
 //! | pending geometric damage (until [`Ui::render`] / [`Ui::drain_damage`]) | `damage_rects`, default 256 | folded into their bounding rect |
 //! | pending partial repaints (`request_paint_rect`) | `paint_parts` widgets, default 64 | those widgets repaint whole |
 //! | the dirty region of one render | [`render::DirtyRegion::DEFAULT_MAX_RECTS`] rects | least-growth pairs merged |

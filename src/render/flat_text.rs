@@ -8,21 +8,28 @@
 //! (after the same check that the row's background is that flat colour).
 //! The bytes are the table's, so they are the blend's: byte-identical.
 //!
-//! Storage is one ring arena allocated once: a new entry takes the next
-//! bytes and evicts the oldest entries it overlaps, so a steady frame (or a
-//! pointer moving across widgets) allocates nothing once it is full.
+//! Storage is one ring arena: a new entry takes the next bytes and evicts
+//! the oldest entries it overlaps. The arena starts at 64 KiB and doubles
+//! (keeping what it holds) whenever it would wrap, up to 2 MiB, so a small
+//! panel keeps a small one; once a UI's texts fit, a steady frame (or a
+//! pointer moving across widgets) allocates nothing.
 
 use std::collections::{HashMap, VecDeque};
 use std::hash::BuildHasherDefault;
 
 use super::text::FxHasher;
 
-/// Bytes of the arena: the pixels of about 500 button labels.
+/// Most bytes of the arena: the pixels of about 500 button labels.
 pub(crate) const FLAT_TEXT_BYTES: usize = 2 << 20;
-/// Entries kept at most (their index is reserved up front).
+/// Bytes of the arena when first made.
+const FIRST_ARENA_BYTES: usize = 64 << 10;
+/// Entries kept at most (their index is reserved as the arena grows).
 const MAX_ENTRIES: usize = 2048;
-/// Largest entry: one mask's pixels (a longer text takes the table path).
-const MAX_ENTRY_BYTES: usize = FLAT_TEXT_BYTES / 8;
+
+/// Entries kept at most with an arena of `bytes` (one per KiB).
+fn entry_cap(bytes: usize) -> usize {
+    (bytes / 1024).clamp(64, MAX_ENTRIES)
+}
 
 /// Which text over which colours: the mask's build id, and the premultiplied
 /// text colour's bytes (high word) with the background pixel's (low word).
@@ -43,8 +50,9 @@ struct Entry {
 }
 
 /// The cache (see the module docs). Lives in [`MaskScratch`](super::MaskScratch).
-#[derive(Default)]
 pub(crate) struct FlatTexts {
+    /// Most bytes the arena grows to (see [`FlatTexts::set_limit`]).
+    cap: usize,
     arena: Vec<u8>,
     /// Where the next entry's bytes go.
     head: usize,
@@ -55,7 +63,41 @@ pub(crate) struct FlatTexts {
     index: HashMap<Key, u64, BuildHasherDefault<FxHasher>>,
 }
 
+impl Default for FlatTexts {
+    fn default() -> Self {
+        Self {
+            cap: FLAT_TEXT_BYTES,
+            arena: Vec::new(),
+            head: 0,
+            order: VecDeque::new(),
+            first: 0,
+            index: HashMap::default(),
+        }
+    }
+}
+
 impl FlatTexts {
+    /// Bounds the arena by `glyph_bytes` (a [`CacheLimits`] figure): half
+    /// of it, at most [`FLAT_TEXT_BYTES`]. A smaller bound than what is held
+    /// drops every entry (they are made again as texts are drawn).
+    ///
+    /// [`CacheLimits`]: crate::render::CacheLimits
+    pub(crate) fn set_limit(&mut self, glyph_bytes: usize) {
+        self.cap = (glyph_bytes / 2).min(FLAT_TEXT_BYTES);
+        if self.arena.len() > self.cap {
+            *self = Self {
+                cap: self.cap,
+                ..Self::default()
+            };
+        }
+    }
+
+    /// Largest entry: an eighth of the arena's bound (a longer text takes
+    /// the table path).
+    fn max_entry(&self) -> usize {
+        self.cap / 8
+    }
+
     /// The pixels (`len` bytes, row-major at the mask's width) of the text
     /// keyed `key`, made by `fill` into fresh storage when not held and
     /// `make` allows it. `None` when not held and not made (or `len` is too
@@ -71,13 +113,19 @@ impl FlatTexts {
             let e = self.order.get(usize::try_from(seq - self.first).ok()?)?;
             return self.arena.get(e.start..e.start + e.len);
         }
-        if !make || len == 0 || len > MAX_ENTRY_BYTES {
+        if !make || len == 0 || len > self.max_entry() {
             return None;
         }
-        if self.arena.is_empty() {
-            self.arena = vec![0; FLAT_TEXT_BYTES];
-            self.order.reserve(MAX_ENTRIES);
-            self.index.reserve(MAX_ENTRIES);
+        if self.head + len > self.arena.len() && self.arena.len() < self.cap {
+            // Grown in place: entries keep their offsets.
+            let n = (self.arena.len() * 2)
+                .max(FIRST_ARENA_BYTES)
+                .max(self.head + len)
+                .min(self.cap);
+            self.arena.resize(n, 0);
+            let cap = entry_cap(n);
+            self.order.reserve(cap.saturating_sub(self.order.len()));
+            self.index.reserve(cap.saturating_sub(self.index.len()));
         }
         if self.head + len > self.arena.len() {
             // The entries past the head are the oldest (the last lap's):
@@ -92,7 +140,7 @@ impl FlatTexts {
         // new one overlaps (and one more when the index is full).
         while let Some(old) = self.order.front() {
             let overlaps = old.start < end && start < old.start + old.len;
-            if !overlaps && self.order.len() < MAX_ENTRIES {
+            if !overlaps && self.order.len() < entry_cap(self.arena.len()) {
                 break;
             }
             self.evict_oldest();
@@ -149,7 +197,7 @@ mod tests {
         /// grows past its one allocation.
         #[test]
         fn held_entries_keep_their_bytes(
-            requests in prop::collection::vec((0u64..300, 1usize..MAX_ENTRY_BYTES + 1000), 1..400),
+            requests in prop::collection::vec((0u64..300, 1usize..FLAT_TEXT_BYTES / 8 + 1000), 1..400),
         ) {
             let mut cache = FlatTexts::default();
             let mut made = HashMap::new();
@@ -157,14 +205,15 @@ mod tests {
                 // An id's length is fixed by its first request, as a mask's is.
                 let len = *made.entry(id).or_insert(len);
                 let want = pattern(key(id), len);
+                let max = cache.max_entry();
                 let got = cache.get_or_make(key(id), len, true, |out| out.copy_from_slice(&want));
-                if len > MAX_ENTRY_BYTES {
+                if len > max {
                     prop_assert!(got.is_none());
                 } else {
                     prop_assert_eq!(got, Some(&want[..]));
                 }
                 prop_assert!(cache.arena.len() <= FLAT_TEXT_BYTES);
-                prop_assert!(cache.order.len() <= MAX_ENTRIES);
+                prop_assert!(cache.order.len() <= entry_cap(cache.arena.len()));
             }
             // Every entry still indexed holds its own bytes.
             for e in &cache.order {
@@ -172,6 +221,45 @@ mod tests {
                 prop_assert_eq!(held, Some(&pattern(e.key, e.len)[..]));
             }
         }
+    }
+
+    #[test]
+    fn a_few_small_texts_keep_a_small_arena_and_many_grow_it() {
+        let mut cache = FlatTexts::default();
+        for id in 0..20 {
+            cache.get_or_make(key(id), 1000, true, |out| out.fill(1));
+        }
+        assert_eq!(cache.arena.len(), FIRST_ARENA_BYTES);
+        assert!(cache.bytes() < 128 << 10, "{}", cache.bytes());
+        for id in 20..3000 {
+            cache.get_or_make(key(id), 3000, true, |out| out.fill(2));
+        }
+        assert_eq!(cache.arena.len(), FLAT_TEXT_BYTES);
+        // Past 2 MiB the ring wraps: the oldest texts are gone, the newest held.
+        assert_eq!(cache.get_or_make(key(25), 3000, false, |_| {}), None);
+        assert_eq!(
+            cache.get_or_make(key(2999), 3000, false, |_| {}),
+            Some(&[2u8; 3000][..])
+        );
+    }
+
+    #[test]
+    fn the_glyph_budget_bounds_the_arena() {
+        let mut cache = FlatTexts::default();
+        for id in 0..100 {
+            cache.get_or_make(key(id), 2000, true, |out| out.fill(3));
+        }
+        assert!(cache.arena.len() > 100_000);
+        // Lowered below what it holds: everything goes.
+        cache.set_limit(48 << 10);
+        assert_eq!(cache.bytes(), 0);
+        for id in 100..300 {
+            let got = cache.get_or_make(key(id), 2000, true, |out| out.fill(4));
+            assert_eq!(got, Some(&[4u8; 2000][..]));
+        }
+        assert_eq!(cache.arena.len(), 24 << 10);
+        // Texts past an eighth of the bound are not kept.
+        assert_eq!(cache.get_or_make(key(1), 4000, true, |_| {}), None);
     }
 
     #[test]

@@ -23,7 +23,8 @@ pub struct CacheLimits {
     /// budget of its own of the same size, and starts over when full; so
     /// has the cache of whole-text coverage masks (each text's glyphs
     /// merged once, so it is blended as a few long rows), evicted by clock.
-    /// Default 4 MiB.
+    /// Texts kept blended over a flat background take at most half of it
+    /// (and at most 2 MiB). Default 4 MiB.
     pub glyph_bytes: usize,
     /// Glyph outlines (for text drawn along a path), bytes of path storage
     /// plus a fixed per-entry overhead, and never more than 4096 outlines;
@@ -85,8 +86,8 @@ pub struct CacheUsage {
     /// Bytes held by the painter's scratch: path coverage masks (at most
     /// 272 KiB), the edges of the last rounded boxes (at most 512 KiB) and
     /// text-over-flat-background tables (at most 4 KiB), and the arena of
-    /// texts blended over a flat background with its index (2 MiB + at
-    /// most 128 KiB, made the first time text is drawn over a flat colour).
+    /// texts blended over a flat background with its index (64 KiB growing
+    /// to at most 2 MiB, plus at most 128 KiB).
     pub mask_bytes: usize,
     /// Whole-text coverage masks cached (one per distinct text and size).
     pub text_masks: usize,

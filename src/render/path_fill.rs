@@ -34,8 +34,8 @@ pub(crate) const LOCAL_MASK_MAX_BYTES: usize = LOCAL_MAX_SIDE as usize * 64;
 /// every [`Painter`](super::Painter); it grows to the largest path seen, at
 /// most 256 KiB for the local mask plus one 128 × 128 tile (16 KiB), and
 /// keeps the antialiased edges of the last few rounded-box shapes, and texts
-/// already blended over a flat background (a 2 MiB arena, made the first
-/// time text is drawn over one).
+/// already blended over a flat background (an arena growing from 64 KiB to
+/// at most 2 MiB as the UI's texts need).
 #[derive(Default)]
 pub struct MaskScratch {
     local: Option<Mask>,
@@ -54,8 +54,8 @@ pub struct MaskScratch {
     pub(crate) shapes: super::shape_cache::ShapeCache,
     /// Text colours blended over flat backgrounds, 1 KiB each, at most 4.
     pub(crate) flat: super::blend::FlatBlends,
-    /// Whole texts blended over a flat background (one 2 MiB arena, made
-    /// on first use).
+    /// Whole texts blended over a flat background (one arena, 64 KiB to
+    /// 2 MiB).
     pub(crate) flat_texts: super::flat_text::FlatTexts,
 }
 

@@ -47,6 +47,11 @@ impl Ui {
         core.gfx.limits = limits;
         core.text.set_cache_limits(&limits);
         core.gfx.scratch.set_limit(limits.paint_scratch_bytes);
+        core.gfx
+            .scratch
+            .masks
+            .flat_texts
+            .set_limit(limits.glyph_bytes);
         core.tree.damage.set_limit(limits.damage_rects);
         core.tree.paint_parts_limit = limits.paint_parts.max(1);
     }
