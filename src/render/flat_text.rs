@@ -110,7 +110,8 @@ impl FlatTexts {
         fill: impl FnOnce(&mut [u8]),
     ) -> Option<&[u8]> {
         if let Some(&seq) = self.index.get(&key) {
-            let e = self.order.get(usize::try_from(seq - self.first).ok()?)?;
+            let at = usize::try_from(seq.checked_sub(self.first)?).ok()?;
+            let e = self.order.get(at)?;
             return self.arena.get(e.start..e.start + e.len);
         }
         if !make || len == 0 || len > self.max_entry() {
@@ -122,6 +123,8 @@ impl FlatTexts {
                 .max(FIRST_ARENA_BYTES)
                 .max(self.head + len)
                 .min(self.cap);
+            // Exact: amortized growth could pass the bound.
+            self.arena.reserve_exact(n - self.arena.len());
             self.arena.resize(n, 0);
             let cap = entry_cap(n);
             self.order.reserve(cap.saturating_sub(self.order.len()));
@@ -212,7 +215,7 @@ mod tests {
                 } else {
                     prop_assert_eq!(got, Some(&want[..]));
                 }
-                prop_assert!(cache.arena.len() <= FLAT_TEXT_BYTES);
+                prop_assert!(cache.arena.capacity() <= FLAT_TEXT_BYTES);
                 prop_assert!(cache.order.len() <= entry_cap(cache.arena.len()));
             }
             // Every entry still indexed holds its own bytes.

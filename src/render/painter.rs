@@ -820,7 +820,7 @@ enum FlatRows<'a> {
     /// Copied from the whole text kept blended over it (`flat_text`).
     Kept(&'a [u8]),
     /// Looked up per texel in the colour pair's table (the text is too
-    /// large to keep).
+    /// large to keep, or this draw already made one whole text).
     Table(&'a [[u8; 4]; 256]),
 }
 
