@@ -122,8 +122,23 @@ impl<'a> Painter<'a> {
     }
 
     /// True when `bounds` (canvas texels) meets [`Painter::visible_rect`].
+    #[expect(
+        clippy::cast_precision_loss,
+        reason = "clip edges are canvas texels, whole numbers far below 2^24: exact"
+    )]
     pub fn is_visible(&self, bounds: Rect) -> bool {
-        !IRect::round_out(&bounds).intersect(&self.clip).is_empty()
+        // The answer of intersecting `bounds` rounded out to whole texels
+        // with the clip, without the rounding: for a whole `c`,
+        // `floor(a) < c` exactly when `a < c`, and `ceil(b) > c` exactly when
+        // `b > c`. (On the SSE2 baseline floor and ceil are calls, and the
+        // paint pass asks this of every widget on every frame.)
+        let c = &self.clip;
+        !bounds.is_empty()
+            && !c.is_empty()
+            && bounds.min.x < c.x1 as f32
+            && bounds.max.x > c.x0 as f32
+            && bounds.min.y < c.y1 as f32
+            && bounds.max.y > c.y0 as f32
     }
 
     /// Restricts drawing to `rect` (canvas texels, snapped to the nearest
@@ -933,6 +948,65 @@ impl<K: Copy + PartialEq> RowMemo<K> {
             && n == row.len()
         {
             self.after[..n].copy_from_slice(row);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `is_visible` answers as rounding `bounds` out to whole texels and
+    /// intersecting that with the clip, for every rect whose edges lie on,
+    /// just off or far from the clip's (whole and fractional, huge,
+    /// infinite, NaN), against three clips.
+    #[test]
+    fn visible_is_the_rounded_out_intersection() {
+        let edges = [
+            f32::NEG_INFINITY,
+            -3.0e9,
+            -1.0,
+            0.0,
+            1.5,
+            2.0,
+            2.25,
+            3.0,
+            6.75,
+            7.0,
+            7.5,
+            8.0,
+            8.5,
+            3.0e9,
+            f32::INFINITY,
+            f32::NAN,
+        ];
+        let mut pixels = vec![0u8; 16 * 16 * 4];
+        let mut text = TextSystem::new();
+        let mut masks = MaskScratch::default();
+        for clip in [
+            Rect::from_min_max(Vec2::new(2.0, 3.0), Vec2::new(7.0, 8.0)),
+            Rect::from_min_max(Vec2::new(-5.0, 0.0), Vec2::new(3.0, 7.0)),
+            Rect::from_min_max(Vec2::new(3.0, 3.0), Vec2::new(3.0, 9.0)),
+        ] {
+            let Some(target) = PixelsMut::new(&mut pixels, 16, 16) else {
+                panic!("target");
+            };
+            let mut p = Painter::new(target, IVec2::new(-1, 0), &mut text, &mut masks);
+            p.push_clip(clip);
+            for &x0 in &edges {
+                for &y0 in &edges {
+                    for &x1 in &edges {
+                        for &y1 in &edges {
+                            let b = Rect {
+                                min: Vec2::new(x0, y0),
+                                max: Vec2::new(x1, y1),
+                            };
+                            let want = !IRect::round_out(&b).intersect(&p.clip).is_empty();
+                            assert_eq!(p.is_visible(b), want, "{b:?} clip {:?}", p.clip);
+                        }
+                    }
+                }
+            }
         }
     }
 }
