@@ -235,50 +235,44 @@ impl HitIndex {
             return true;
         }
         // Cell ranges, `None` for entries in no cell (nothing to hit, or wide).
-        let cells = |r: Option<(usize, usize, usize, usize)>| r.filter(|&r| !is_wide(r));
+        let cells = |r: CellRange| r.filter(|&r| !is_wide(r));
         let (from_r, to_r) = (self.cell_range(old), self.cell_range(bounds));
         let (from, to) = (cells(from_r), cells(to_r));
         let cols = self.cols;
-        let cells_of = |r: Option<(usize, usize, usize, usize)>| {
-            r.into_iter().flat_map(move |(x0, y0, x1, y1)| {
-                (y0..=y1).flat_map(move |y| (x0..=x1).map(move |x| y * cols + x))
-            })
-        };
-        let inside = |r: Option<(usize, usize, usize, usize)>, c: usize| {
-            r.is_some_and(|(x0, y0, x1, y1)| {
-                (x0..=x1).contains(&(c % cols)) && (y0..=y1).contains(&(c / cols))
-            })
+        // The range tests take a cell's column and row (no division).
+        let inside = |r: CellRange, x: usize, y: usize| {
+            r.is_some_and(|(x0, y0, x1, y1)| (x0..=x1).contains(&x) && (y0..=y1).contains(&y))
         };
         // Room first, so a full cell leaves the index untouched.
-        let full = cells_of(to).any(|c| {
-            !inside(from, c) && self.cells[c].start + self.cells[c].len >= self.cells[c + 1].start
+        let room = each_cell(to, cols, |x, y, c| {
+            inside(from, x, y) || self.cells[c].start + self.cells[c].len < self.cells[c + 1].start
         });
-        if full {
+        if !room {
             return false;
         }
         let key = i as u32;
-        for c in cells_of(from) {
-            if inside(to, c) {
-                continue;
+        each_cell(from, cols, |x, y, c| {
+            if !inside(to, x, y) {
+                let (a, len) = (self.cells[c].start as usize, self.cells[c].len as usize);
+                let list = &mut self.cell_items[a..a + len];
+                if let Ok(k) = list.binary_search(&key) {
+                    list[k..].rotate_left(1);
+                    self.cells[c].len -= 1;
+                }
             }
-            let (a, len) = (self.cells[c].start as usize, self.cells[c].len as usize);
-            let list = &mut self.cell_items[a..a + len];
-            if let Ok(k) = list.binary_search(&key) {
-                list[k..].rotate_left(1);
-                self.cells[c].len -= 1;
+            true
+        });
+        each_cell(to, cols, |x, y, c| {
+            if !inside(from, x, y) {
+                let (a, len) = (self.cells[c].start as usize, self.cells[c].len as usize);
+                let list = &mut self.cell_items[a..=a + len];
+                let k = list[..len].binary_search(&key).unwrap_or_else(|k| k);
+                list[len] = key;
+                list[k..].rotate_right(1);
+                self.cells[c].len += 1;
             }
-        }
-        for c in cells_of(to) {
-            if inside(from, c) {
-                continue;
-            }
-            let (a, len) = (self.cells[c].start as usize, self.cells[c].len as usize);
-            let list = &mut self.cell_items[a..=a + len];
-            let k = list[..len].binary_search(&key).unwrap_or_else(|k| k);
-            list[len] = key;
-            list[k..].rotate_right(1);
-            self.cells[c].len += 1;
-        }
+            true
+        });
         let (was_wide, is_wide_now) = (from_r.is_some_and(is_wide), to_r.is_some_and(is_wide));
         if was_wide != is_wide_now {
             match self.wide.binary_search(&key) {
@@ -321,7 +315,7 @@ impl HitIndex {
 
     /// The inclusive cell range overlapping `r` (clamped to the grid); `None`
     /// when `r` is empty or outside the grid.
-    fn cell_range(&self, r: Rect) -> Option<(usize, usize, usize, usize)> {
+    fn cell_range(&self, r: Rect) -> CellRange {
         let r = r.intersect(&self.area);
         if r.is_empty() {
             return None;
@@ -340,8 +334,11 @@ impl HitIndex {
     )]
     fn cell_of(&self, p: Vec2) -> (usize, usize) {
         let q = (p - self.origin) / self.cell;
-        let cx = (q.x.floor().max(0.0) as usize).min(self.cols - 1);
-        let cy = (q.y.floor().max(0.0) as usize).min(self.rows - 1);
+        // Truncation is the floor of a non-negative value, and float → usize
+        // already takes negatives and NaN to 0: no `floor` (a library call
+        // on the SSE2 baseline) in every hit test and patch.
+        let cx = (q.x as usize).min(self.cols - 1);
+        let cy = (q.y as usize).min(self.rows - 1);
         (cx, cy)
     }
 
@@ -462,4 +459,24 @@ impl HitIndex {
     fn accepts_near(tree: &Tree, e: &HitEntry) -> bool {
         tree.widget(e.id).is_some_and(|w| w.accepts_pointer())
     }
+}
+
+/// Columns and rows `(x0, y0, x1, y1)` of the index's cells a rect covers,
+/// inclusive; `None` for none.
+type CellRange = Option<(usize, usize, usize, usize)>;
+
+/// Calls `f(column, row, cell index)` for every cell of `r` (row-major, `cols`
+/// a row), stopping at the first false; whether it went through.
+fn each_cell(r: CellRange, cols: usize, mut f: impl FnMut(usize, usize, usize) -> bool) -> bool {
+    let Some((x0, y0, x1, y1)) = r else {
+        return true;
+    };
+    for y in y0..=y1 {
+        for x in x0..=x1 {
+            if !f(x, y, y * cols + x) {
+                return false;
+            }
+        }
+    }
+    true
 }
