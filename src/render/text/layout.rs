@@ -2,7 +2,7 @@
 //! [`TextLayout`]: glyphs at whole-texel origins, ready to draw.
 
 use std::ops::Range;
-use std::sync::atomic::{AtomicU32, Ordering};
+use std::sync::atomic::{AtomicU32, AtomicU64, Ordering};
 
 use smallvec::SmallVec;
 
@@ -78,7 +78,7 @@ pub struct LineLayout {
 /// Built by [`TextSystem::layout`](super::TextSystem::layout) (or kept up to
 /// date by [`CachedText`](super::CachedText)); drawn with
 /// [`Painter::draw_text`](crate::render::Painter::draw_text).
-#[derive(Clone, Debug)]
+#[derive(Debug)]
 pub struct TextLayout {
     pub(crate) font: FontId,
     pub(crate) px: f32,
@@ -91,15 +91,32 @@ pub struct TextLayout {
     /// `Option`, whose tag would not fit beside [`Self::id`]).
     pub(crate) ink: [i32; 4],
     /// The whole-text mask key at this layout's own size (see
-    /// `mask_cache::content_hash`), taken once here: the glyphs do not
-    /// change after layout, and a draw then hashes nothing.
-    pub(crate) mask_key: u64,
+    /// `mask_cache::content_hash`), taken at the first draw and kept (0:
+    /// not yet): the glyphs do not change after layout, so later draws hash
+    /// nothing, and a layout that is never drawn never pays for it.
+    pub(crate) mask_key: AtomicU64,
     /// Names the layout this one was made as (clones share it: their glyphs
     /// are the same, and no layout changes after it is made), so a mask that
     /// matched it once need not compare its glyphs again. 32 bits: it fits
     /// in the struct's padding (a wrapped id can only be taken for another
     /// layout's by a mask whose content hash that layout also has).
     pub(crate) id: u32,
+}
+
+impl Clone for TextLayout {
+    fn clone(&self) -> Self {
+        Self {
+            font: self.font,
+            px: self.px,
+            glyphs: self.glyphs.clone(),
+            lines: self.lines.clone(),
+            size: self.size,
+            truncated: self.truncated,
+            ink: self.ink,
+            mask_key: AtomicU64::new(self.mask_key.load(Ordering::Relaxed)),
+            id: self.id,
+        }
+    }
 }
 
 /// The next [`TextLayout::id`].
@@ -130,18 +147,27 @@ impl TextLayout {
             size: Size::ZERO,
             truncated: false,
             ink: [0; 4],
-            mask_key: 0,
+            mask_key: AtomicU64::new(0),
             id: 0,
         }
         .with_id()
     }
 
-    /// `self` with its [`Self::mask_key`] and a new [`Self::id`] (never 0,
-    /// which masks take as none).
+    /// `self` with a new [`Self::id`] (never 0, which masks take as none).
     fn with_id(mut self) -> Self {
-        self.mask_key = super::mask_cache::content_hash(self.px.to_bits(), &self);
         self.id = NEXT_LAYOUT_ID.fetch_add(1, Ordering::Relaxed).max(1);
         self
+    }
+
+    /// [`Self::mask_key`], worked out on first use.
+    pub(crate) fn mask_key(&self) -> u64 {
+        let kept = self.mask_key.load(Ordering::Relaxed);
+        if kept != 0 {
+            return kept;
+        }
+        let key = super::mask_cache::content_hash(self.px.to_bits(), self);
+        self.mask_key.store(key, Ordering::Relaxed);
+        key
     }
 
     /// Measured size in texels: widest line (without trailing spaces) × total
@@ -518,7 +544,7 @@ pub(crate) fn layout(
         ),
         truncated,
         ink: ink.unwrap_or([0; 4]),
-        mask_key: 0,
+        mask_key: AtomicU64::new(0),
         id: 0,
     }
     .with_id()

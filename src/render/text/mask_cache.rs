@@ -153,7 +153,7 @@ impl MaskCache {
     ) -> Option<&TextMask> {
         let px_bits = px.to_bits();
         let key = if px_bits == layout.px.to_bits() {
-            layout.mask_key
+            layout.mask_key()
         } else {
             content_hash(px_bits, layout)
         };
