@@ -319,7 +319,7 @@ fn is_set(bits: &[u64], id: WidgetId) -> bool {
 }
 
 /// The texels lying wholly inside `rect`, clamped to a `width × height` canvas.
-fn inner_pixels(rect: Rect, width: u32, height: u32) -> crate::render::PixelRect {
+pub(super) fn inner_pixels(rect: Rect, width: u32, height: u32) -> crate::render::PixelRect {
     let inner = Rect::from_min_max(rect.min.ceil(), rect.max.floor());
     if inner.is_empty() {
         return crate::render::PixelRect::default();

@@ -24,12 +24,11 @@
 //! `tests/render/partial.rs`, fuzzed by the `damage` target).
 
 use super::UiCore;
-use super::compose::{PaintSlot, paint_bounds_of};
-use crate::geom::Rect;
+use super::compose::{PaintSlot, inner_pixels, paint_bounds_of};
 use crate::input::state::UiState;
 use crate::render::{
-    Canvas, Color, DirtyRegion, MaskScratch, PaintScratch, Painter, PixelRect, ScrollCopy,
-    TexelMove, TextSystem, canvas_pixel_size,
+    Canvas, Color, DirtyRegion, PaintScratch, Painter, PixelRect, ScrollCopy, TexelMove,
+    canvas_pixel_size,
 };
 use crate::tree::Tree;
 use crate::tree::WidgetId;
@@ -254,8 +253,12 @@ impl UiCore {
             text,
             ..
         } = self;
-        let masks = &mut gfx.scratch.masks;
-        repaint_whole(target, gfx.background, masks, text, tree, st, &geo.items);
+        // In place, from the background up, with nothing kept uncleared:
+        // the host's canvas holds nothing of ours yet.
+        let whole = PixelRect::new(0, 0, target.width(), target.height());
+        target.repaint_rect_in_place(whole, gfx.background, text, &mut gfx.scratch.masks, |p| {
+            paint_items(tree, st, &geo.items, p);
+        });
     }
 
     /// Whether anything needs repainting.
@@ -355,25 +358,6 @@ pub(super) fn subtract(a: PixelRect, b: PixelRect) -> [PixelRect; 4] {
     [top, bottom, left, right]
 }
 
-/// Paints every item whose paint bounds meet the painter's clip, in order,
-/// each through a painter clipped to its bounds.
-/// Repaints all of `target` in place from `background` up: a full repaint,
-/// into the UI's own canvas or a host's.
-fn repaint_whole(
-    target: &mut Canvas,
-    background: Color,
-    masks: &mut MaskScratch,
-    text: &mut TextSystem,
-    tree: &mut Tree,
-    st: &UiState,
-    items: &[PaintSlot],
-) {
-    let whole = PixelRect::new(0, 0, target.width(), target.height());
-    target.repaint_rect_in_place(whole, background, text, masks, |p| {
-        paint_items(tree, st, items, p);
-    });
-}
-
 /// Repaints smaller than this (texels) clear everything: looking for
 /// opaque widgets would cost more than the clear it saves.
 const OPAQUE_MIN_REPAINT: u64 = 128 * 128;
@@ -411,11 +395,7 @@ fn opaque_under(tree: &Tree, items: &[PaintSlot], rect: PixelRect, keep: &mut Ve
         let may = paint_bounds_of(Some(w), st.abs_rect, st.clip_rect);
         let o = o.intersect(&may).intersect(&r);
         // Whole texels only (a texel partly outside keeps its clear).
-        let inward = Rect::from_min_max(o.min.ceil(), o.max.floor());
-        if o.is_empty() || inward.is_empty() || !inward.min.is_finite() || !inward.max.is_finite() {
-            continue;
-        }
-        let px = PixelRect::from_rect_clamped(inward, rect.right(), rect.bottom()).intersect(&rect);
+        let px = inner_pixels(o, rect.right(), rect.bottom()).intersect(&rect);
         if px.area() >= OPAQUE_MIN_AREA {
             keep.push(px);
             if keep.len() == MAX_OPAQUE {
@@ -426,6 +406,8 @@ fn opaque_under(tree: &Tree, items: &[PaintSlot], rect: PixelRect, keep: &mut Ve
     keep.sort_unstable_by_key(|k| k.x);
 }
 
+/// Paints every item whose paint bounds meet the painter's clip, in order,
+/// each through a painter clipped to its bounds.
 fn paint_items(tree: &mut Tree, st: &UiState, items: &[PaintSlot], p: &mut Painter<'_>) {
     for item in items {
         let id = item.id;
