@@ -739,9 +739,11 @@ impl<'a> Painter<'a> {
                 let Some(raster) = self.text.raster(g.font, g.glyph, px) else {
                     continue;
                 };
-                // The raster's own placement is authoritative for its buffer.
-                let rx = ox.saturating_add(g.x).saturating_add(raster.left);
-                let ry = oy.saturating_add(g.baseline).saturating_add(raster.top);
+                // Placed where the layout put it (`left` and `top` carry the
+                // shaper's offset of a mark, which the raster does not know);
+                // the raster's size is authoritative for its buffer.
+                let rx = gx;
+                let ry = gy;
                 let rrect = IRect::new(
                     rx,
                     ry,
@@ -802,7 +804,8 @@ impl<'a> Painter<'a> {
             // Font units (y up) -> baseline frame (x along the tangent,
             // y toward the glyph's up), origin at the pen.
             let (t, k) = (g.tangent, g.scale_x);
-            let pen = origin + g.position - t * (g.advance * 0.5);
+            // The pen, moved by the shaper's offset (a mark over its base).
+            let pen = origin + g.map(g.offset);
             let ts = Transform::from_row(
                 k * scale * t.x,
                 k * scale * t.y,

@@ -257,3 +257,93 @@ fn bad_font_bytes_are_an_error() {
     let id = t.add_font(good).expect("valid font");
     assert!(t.font_name(id).is_some());
 }
+
+/// Opaque-ish texels of `canvas` inside `[x0, x1) × [y0, y1)`.
+fn inked(canvas: &Canvas, (x0, y0, x1, y1): (i32, i32, i32, i32)) -> usize {
+    (y0.max(0)..y1)
+        .flat_map(|y| (x0.max(0)..x1).map(move |x| (x, y)))
+        .filter(|&(x, y)| {
+            canvas
+                .pixel(x.unsigned_abs(), y.unsigned_abs())
+                .is_some_and(|p| p[3] > 100)
+        })
+        .count()
+}
+
+#[test]
+fn marks_are_drawn_where_the_shaper_puts_them() {
+    // Beh with a fatha, and a q with a combining acute (no precomposed
+    // form exists, so the mark stays a glyph of its own): the font places
+    // each mark over its base with an offset (GPOS); the layout's boxes
+    // carry it, and so must the pixels.
+    let mut t = ts();
+    let mut scratch = PaintScratch::new();
+    for text in ["بَ", "بَتَ", "q\u{301}"] {
+        let layout = t.layout(text, &TextStyle::sized(48.0), f32::INFINITY);
+        let origin = (40, 30);
+        let boxes: Vec<_> = layout
+            .glyphs()
+            .iter()
+            .filter(|g| g.width > 0 && g.height > 0)
+            .map(|g| {
+                let x0 = origin.0 + g.x + g.left;
+                let y0 = origin.1 + g.baseline + g.top;
+                let (w, h) = (g.width.cast_signed(), g.height.cast_signed());
+                (g.advance == 0.0, (x0, y0, x0 + w, y0 + h))
+            })
+            .collect();
+        assert!(boxes.iter().any(|&(mark, _)| mark), "{text}: a mark");
+        let mut canvas = Canvas::new(200, 120).expect("canvas");
+        canvas.painter(&mut t, &mut scratch.masks).draw_text(
+            &layout,
+            Vec2::new(origin.0 as f32, origin.1 as f32),
+            Color::WHITE,
+        );
+        for &(mark, b) in &boxes {
+            let n = inked(&canvas, b);
+            assert!(
+                n > 5,
+                "{text}: glyph box {b:?} (mark: {mark}) has {n} inked texels"
+            );
+        }
+        // And no ink outside the boxes: each glyph lands where its box is.
+        let all = inked(&canvas, (0, 0, 200, 120));
+        let inside = (0..120)
+            .flat_map(|y| (0..200).map(move |x| (x, y)))
+            .filter(|&(x, y)| {
+                boxes
+                    .iter()
+                    .any(|&(_, (x0, y0, x1, y1))| (x0..x1).contains(&x) && (y0..y1).contains(&y))
+                    && inked(&canvas, (x, y, x + 1, y + 1)) == 1
+            })
+            .count();
+        assert_eq!(inside, all, "{text}: ink outside the glyph boxes");
+    }
+}
+
+#[test]
+fn marks_on_a_path_are_drawn_where_the_shaper_puts_them() {
+    use diegetic::render::{PathSpacing, PathTextOptions};
+    use diegetic::spline::Spline;
+    let mut t = ts();
+    let mut scratch = PaintScratch::new();
+    let path = Spline::natural(&[Vec2::new(20.0, 100.0), Vec2::new(380.0, 100.0)]).expect("path");
+    let options = PathTextOptions::default().with_spacing(PathSpacing::Exact);
+    let layout = t.layout_on_path("بَ", &TextStyle::sized(48.0), &path, &options);
+    let mark = *layout
+        .glyphs()
+        .iter()
+        .find(|g| g.advance == 0.0)
+        .expect("the fatha");
+    assert_ne!(mark.offset, Vec2::ZERO, "DejaVu places the fatha by offset");
+    let mut canvas = Canvas::new(400, 160).expect("canvas");
+    canvas
+        .painter(&mut t, &mut scratch.masks)
+        .draw_text_on_path(&layout, Vec2::ZERO, Color::WHITE);
+    let q = mark.corners();
+    let (lo, hi) = (q[0].min(q[2]).floor(), q[0].max(q[2]).ceil());
+    #[expect(clippy::cast_possible_truncation, reason = "small test coordinates")]
+    let b = (lo.x as i32, lo.y as i32, hi.x as i32, hi.y as i32);
+    let n = inked(&canvas, b);
+    assert!(n > 5, "the fatha's ink box {b:?} has {n} inked texels");
+}

@@ -14,12 +14,10 @@ pub(crate) struct GlyphKey {
 }
 
 /// Coverage bitmap of one glyph (0 = empty, 255 = covered), row-major.
+/// Where it goes is the layout's ([`PositionedGlyph`](super::PositionedGlyph)
+/// `left` and `top`, which carry the shaper's offset of a mark).
 #[derive(Clone, Debug)]
 pub(crate) struct RasterGlyph {
-    /// Bitmap left edge relative to the pen origin, texels.
-    pub left: i32,
-    /// Bitmap top edge relative to the baseline (negative above), texels.
-    pub top: i32,
     pub width: u32,
     pub height: u32,
     pub coverage: Vec<u8>,
@@ -62,8 +60,6 @@ impl GlyphCache {
             // NaN too.
             if px.is_nan() || px < MIN_RASTER_PX {
                 let empty = RasterGlyph {
-                    left: 0,
-                    top: 0,
                     width: 0,
                     height: 0,
                     coverage: Vec::new(),
@@ -78,10 +74,6 @@ impl GlyphCache {
             );
             let ok = coverage.len() == width as usize * height as usize;
             let glyph = RasterGlyph {
-                left: m.xmin,
-                top: -(m
-                    .ymin
-                    .saturating_add(i32::try_from(height).unwrap_or(i32::MAX))),
                 width: if ok { width } else { 0 },
                 height: if ok { height } else { 0 },
                 coverage: if ok { coverage } else { Vec::new() },

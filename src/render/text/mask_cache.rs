@@ -37,6 +37,10 @@ struct MaskGlyph {
     glyph: u16,
     x: i32,
     baseline: i32,
+    /// The bitmap's corner relative to `x` and `baseline`: the raster's,
+    /// moved by the shaper's offset (marks).
+    left: i32,
+    top: i32,
 }
 
 impl MaskGlyph {
@@ -46,6 +50,8 @@ impl MaskGlyph {
             glyph: g.glyph,
             x: g.x,
             baseline: g.baseline,
+            left: g.left,
+            top: g.top,
         }
     }
 }
@@ -119,6 +125,7 @@ pub(super) fn content_hash(px_bits: u32, layout: &TextLayout) -> u64 {
     for g in drawn(layout) {
         h.write_u64(u64::from(g.font.0) << 16 | u64::from(g.glyph));
         h.write_u64(u64::from(g.x.cast_unsigned()) << 32 | u64::from(g.baseline.cast_unsigned()));
+        h.write_u64(u64::from(g.left.cast_unsigned()) << 32 | u64::from(g.top.cast_unsigned()));
     }
     h.finish()
 }
@@ -234,8 +241,8 @@ fn build(
         if r.width == 0 || r.height == 0 {
             continue;
         }
-        let x = i64::from(k.x) + i64::from(r.left);
-        let y = i64::from(k.baseline) + i64::from(r.top);
+        let x = i64::from(k.x) + i64::from(k.left);
+        let y = i64::from(k.baseline) + i64::from(k.top);
         let rect = [x, y, x + i64::from(r.width), y + i64::from(r.height)];
         bbox = Some(match bbox {
             None => rect,
@@ -380,7 +387,7 @@ mod tests {
             let Some(r) = ts.raster(g.font, g.glyph, px) else {
                 continue;
             };
-            let (rx, ry) = (ox + g.x + r.left, oy + g.baseline + r.top);
+            let (rx, ry) = (ox + g.x + g.left, oy + g.baseline + g.top);
             let (w, h) = (r.width as i32, r.height as i32);
             let coverage = r.coverage.clone();
             for y in ry.max(clip.y0)..(ry + h).min(clip.y1) {
@@ -428,6 +435,8 @@ mod tests {
             ("Cafe\u{301} nai\u{308}ve", 16.0, f32::INFINITY),
             ("नमस्ते दुनिया", 15.0, f32::INFINITY),
             ("مرحبا بالعالم", 15.0, f32::INFINITY),
+            // Marks the font places by offset (GPOS), clear of their bases.
+            ("بَتَ كَتَبَ", 30.0, f32::INFINITY),
             ("wrapped words in a narrow box of text", 10.5, 60.0),
             ("Big", 70.0, f32::INFINITY),
         ];

@@ -203,8 +203,14 @@ pub struct PathGlyph {
     pub scale_x: f32,
     /// Upright ink box (the exact outline bounds) relative to the pen origin
     /// on the baseline (y down), texels before `scale_x`: `(left, top, width,
-    /// height)`. Zero-sized for glyphs without ink.
+    /// height)`, [`offset`](Self::offset) included. Zero-sized for glyphs
+    /// without ink.
     pub ink: (f32, f32, f32, f32),
+    /// Where the shaper put the glyph's outline relative to the pen origin
+    /// (y down, texels before `scale_x`; map it with [`map`](Self::map)):
+    /// zero except for glyphs the font positions, such as a mark placed over
+    /// its base.
+    pub offset: Vec2,
 }
 
 impl PathGlyph {
@@ -689,17 +695,19 @@ fn place(
                 distance: if closed { s.rem_euclid(len) } else { s },
                 advance,
                 scale_x: scale,
-                ink: outline,
+                ink: outline.ink,
+                offset: Vec2::new(outline.offset.0, outline.offset.1),
             })
         };
         let mut placed = make(s);
-        let has_ink = outline.2 > 0.0 && outline.3 > 0.0;
+        let (ink_left, _, ink_width, ink_height) = outline.ink;
+        let has_ink = ink_width > 0.0 && ink_height > 0.0;
         // Pairs whose boxes overlap in straight text too (kerned "AV") are
         // as the font wants them.
         if separate
             && has_ink
             && let (Some((prev, prev_end)), Some(_)) = (prev_ink, placed)
-            && prev_end <= x + outline.0
+            && prev_end <= x + ink_left
         {
             let clear = |push: f32| match make(s + push) {
                 Some(c) => !quads_overlap(&prev, &c.corners()),
@@ -734,7 +742,7 @@ fn place(
             continue;
         };
         if has_ink {
-            prev_ink = Some((glyph.corners(), x + outline.0 + outline.2));
+            prev_ink = Some((glyph.corners(), x + ink_left + ink_width));
         }
         glyphs.push(glyph);
     }

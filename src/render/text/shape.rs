@@ -54,11 +54,19 @@ pub(crate) struct ShapedGlyph {
     pub height: u32,
 }
 
-/// A glyph's exact outline box `(left, top, width, height)` relative to the
-/// pen origin, y down, texels (the bitmap box of its [`ShapedGlyph`] is this
-/// rounded out). Only text along a path needs it, so it is collected beside
-/// the shaping on request rather than kept in every [`ShapedGlyph`].
-pub(crate) type OutlineBox = (f32, f32, f32, f32);
+/// A glyph's exact outline box and where its outline sits. Only text along a
+/// path needs it, so it is collected beside the shaping on request rather
+/// than kept in every [`ShapedGlyph`].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct OutlineBox {
+    /// `(left, top, width, height)` relative to the pen origin, y down,
+    /// texels, the shaper's offset included (the bitmap box of its
+    /// [`ShapedGlyph`] is this rounded out).
+    pub ink: (f32, f32, f32, f32),
+    /// The shaper's offset of the outline from the pen (a mark placed over
+    /// its base), texels, y down.
+    pub offset: (f32, f32),
+}
 
 /// One paragraph of shaped text: its glyphs and its direction.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -172,10 +180,14 @@ fn glyph_for(font: &fontdue::Font, index: u16, px: f32) -> (ShapedGlyph, Outline
     };
     let b = m.bounds;
     let v = (b.xmin, -(b.ymin + b.height), b.width, b.height);
-    let outline = if v.0.is_finite() && v.1.is_finite() && v.2.is_finite() && v.3.is_finite() {
+    let ink = if v.0.is_finite() && v.1.is_finite() && v.2.is_finite() && v.3.is_finite() {
         v
     } else {
         (0.0, 0.0, 0.0, 0.0)
+    };
+    let outline = OutlineBox {
+        ink,
+        offset: (0.0, 0.0),
     };
     (glyph, outline)
 }
@@ -616,7 +628,11 @@ impl<'p> Shaper<'p> {
                     g.top = g
                         .top
                         .saturating_add(crate::render::irect::to_i32(dy.round()));
-                    let outline = (outline.0 + dx, outline.1 + dy, outline.2, outline.3);
+                    let (l, t, w, h) = outline.ink;
+                    let outline = OutlineBox {
+                        ink: (l + dx, t + dy, w, h),
+                        offset: (dx, dy),
+                    };
                     push(g, outline, local, kind);
                 }
             }

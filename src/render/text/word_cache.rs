@@ -171,7 +171,7 @@ impl WordCache {
 mod tests {
     use super::{CachedGlyph, WordKey, Words};
     use crate::render::text::FontId;
-    use crate::render::text::shape::{GlyphKind, ShapedGlyph};
+    use crate::render::text::shape::{GlyphKind, OutlineBox, ShapedGlyph};
 
     fn glyph() -> CachedGlyph {
         CachedGlyph {
@@ -189,7 +189,10 @@ mod tests {
                 width: 1,
                 height: 1,
             },
-            outline: (0.0, 0.0, 1.0, 1.0),
+            outline: OutlineBox {
+                ink: (0.0, 0.0, 1.0, 1.0),
+                offset: (0.0, 0.0),
+            },
         }
     }
 
