@@ -83,12 +83,13 @@ fn warp(d: vec2<f32>) -> Warped {
     let cx = qx * s * 0.5 + 0.5;
     let cy = qy * s * 0.5 + 0.5;
     w.curved = vec2<f32>(cx, cy);
-    if (edge_distance(cx, cy) <= 0.0) {
+    // The edge itself is on the picture (its rim mask is 0); NaN is not.
+    if (!(edge_distance(cx, cy) >= 0.0)) {
         return w;
     }
     let px = cx + band_shift(d.y);
     w.displaced = vec2<f32>(px, cy);
-    if (edge_distance(px, cy) <= 0.0) {
+    if (!(edge_distance(px, cy) >= 0.0)) {
         return w;
     }
     w.source = w.displaced;

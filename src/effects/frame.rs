@@ -91,7 +91,10 @@ fn phase(t: f64, speed: f32) -> f32 {
 
 impl CrtFrame {
     /// Resolves `crt` at `time` (seconds of effect time; NaN / infinite count
-    /// as `0`) for a canvas of `canvas` texels (clamped to at least 1×1).
+    /// as `0`) for a canvas of `canvas` texels, rounded up to whole texels
+    /// as a [`Ui`](crate::Ui)'s canvas is (so a Ui's fractional
+    /// [`canvas_size`](crate::Ui::canvas_size) resolves for the canvas it
+    /// renders), and clamped to at least 1×1.
     ///
     /// During a freeze ([`is_frozen`](Self::is_frozen)) every time-dependent
     /// value — displacement, grain, stripes, interference — is taken at the
@@ -107,16 +110,15 @@ impl CrtFrame {
             0.0
         };
         let (t_eff, frozen) = freeze_time(crt, t);
-        let cw = if canvas.width.is_finite() {
-            canvas.width.max(1.0)
-        } else {
-            1.0
+        // Whole texels: the frame samples and snaps on the texture's grid.
+        let whole = |side: f32| {
+            if side.is_finite() {
+                side.ceil().max(1.0)
+            } else {
+                1.0
+            }
         };
-        let ch = if canvas.height.is_finite() {
-            canvas.height.max(1.0)
-        } else {
-            1.0
-        };
+        let (cw, ch) = (whole(canvas.width), whole(canvas.height));
 
         let block = sane(crt.pixel_size, 0.0, 4096.0);
         let d = &crt.displacement;

@@ -253,7 +253,8 @@ impl<'a> Kernel<'a> {
             cx[l] = qx[l] * s * 0.5 + 0.5;
             cy[l] = line.qy * s * 0.5 + 0.5;
             dxs[l] = cx[l] + line.shift;
-            inside[l] = (edge_distance(cx[l], cy[l]) > 0.0) & (edge_distance(dxs[l], cy[l]) > 0.0);
+            inside[l] =
+                (edge_distance(cx[l], cy[l]) >= 0.0) & (edge_distance(dxs[l], cy[l]) >= 0.0);
         }
         if !inside.iter().any(|&i| i) {
             // All on the tube's black border.

@@ -25,7 +25,9 @@ pub(crate) struct Warped {
 impl CrtFrame {
     /// The canvas UV shown at `displayed_uv` (tube face, `0..1`), or `None`
     /// where the tube shows its black border (outside the curved picture, or
-    /// where a band was shifted past the picture's side).
+    /// where a band was shifted past the picture's side). The picture's edge
+    /// counts as on it: with [`Crt::off`](crate::effects::Crt::off) this is
+    /// the identity on the whole `0..=1` square.
     ///
     /// Applies, in order: barrel curvature, the sideways shift of the
     /// displacement band containing `displayed_uv.y`, and snapping to the
@@ -81,12 +83,14 @@ impl CrtFrame {
         let cy = qy * s * 0.5 + 0.5;
         // Written as "inside" tests so a NaN (a huge `d` overflows `s`, and
         // `0 * inf` is NaN when the curvature is 0) counts as the border.
-        let on_picture = edge_distance(cx, cy) > 0.0;
+        // The picture's edge itself is on it (with no curvature the warp is
+        // the identity up to the edge texels); its rim mask shades it black.
+        let on_picture = edge_distance(cx, cy) >= 0.0;
         if !on_picture {
             return None;
         }
         let px = cx + shift;
-        let on_picture = edge_distance(px, cy) > 0.0;
+        let on_picture = edge_distance(px, cy) >= 0.0;
         if !on_picture {
             return None;
         }

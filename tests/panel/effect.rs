@@ -269,3 +269,48 @@ fn removing_the_effect_removes_the_warp_from_input() {
     assert!(plain.distance(Vec2::new(0.2, 0.3) * CANVAS.to_vec2()) < 0.05);
     assert!(plain.distance(warped) > 10.0);
 }
+
+#[test]
+fn a_fractional_canvas_renders_through_its_effect_frame() {
+    use diegetic::effects::{CanvasRef, render_cpu};
+    // `Ui::new` rounds a fractional size up to whole texels; the effect
+    // frame is for that canvas, so the CPU reference renders it.
+    let (ui, _, _) = boxes_at(
+        Size::new(400.5, 299.5),
+        &[Rect::new(40.0, 40.0, 80.0, 40.0)],
+        None,
+    );
+    let mut panel = Panel::new(ui, tube()).with_effect(Crt::subtle());
+    panel.update();
+    let _ = panel.render();
+    let frame = panel.effect_frame().expect("an effect");
+    assert_eq!(frame.canvas_size(), Size::new(401.0, 300.0));
+    let canvas = panel.canvas();
+    let source = CanvasRef::new(canvas.pixels(), canvas.width(), canvas.height()).expect("canvas");
+    let mut out = vec![0u8; 200 * 150 * 4];
+    render_cpu(&frame, source, &mut out, 200, 150).expect("the frame fits the canvas");
+    // The same frame as a host building it from the Ui's own size.
+    let by_hand = Crt::subtle().frame(panel.effect_time(), panel.ui().canvas_size());
+    assert_eq!(by_hand, frame);
+}
+
+#[test]
+fn crt_off_is_the_identity_up_to_the_picture_edges() {
+    let frame = Crt::off().frame(0.0, CANVAS);
+    for uv in [
+        Vec2::ZERO,
+        Vec2::new(0.0, 0.5),
+        Vec2::new(1.0, 0.25),
+        Vec2::ONE,
+    ] {
+        assert_eq!(frame.warp(uv), Some(uv), "{uv}");
+    }
+    // A pointer at the left edge lands on the first column, as without an effect.
+    let (ui, _, _) = boxes_at(CANVAS, &button_rects(), None);
+    let mut plain = Panel::new(ui, tube());
+    let (mut off, _, _) = crt_panel(Crt::off());
+    let edge = Vec2::new(0.0, 0.5);
+    let want = plain.pointer_uv(P, edge, PointerInput::Move).texel;
+    assert_eq!(want, Some(Vec2::new(0.0, 240.0)));
+    assert_eq!(off.pointer_uv(P, edge, PointerInput::Move).texel, want);
+}
