@@ -261,13 +261,19 @@ impl UiCore {
         });
     }
 
-    /// Whether anything needs repainting.
+    /// Whether anything needs repainting: also a whole-canvas repaint that
+    /// is pending (first frame, resize, background, a host's request), so a
+    /// host that renders only when asked recovers a lost texture.
     pub(crate) fn needs_paint(&self) -> bool {
-        self.st
-            .root
-            .into_iter()
-            .chain(self.st.popups.iter().map(|p| p.root))
-            .any(|r| self.tree.state(r).is_some_and(|s| s.flags.needs_paint()))
+        self.gfx.full
+            || canvas_pixel_size(self.st.canvas)
+                != (self.gfx.canvas.width(), self.gfx.canvas.height())
+            || self
+                .st
+                .root
+                .into_iter()
+                .chain(self.st.popups.iter().map(|p| p.root))
+                .any(|r| self.tree.state(r).is_some_and(|s| s.flags.needs_paint()))
             || !self.tree.damage.is_empty()
             || !self.tree.scrolled.is_empty()
             || self.geo.pending_shift.is_some()

@@ -126,6 +126,31 @@ fn idle_frame_is_free() {
 }
 
 #[test]
+fn needs_paint_says_when_the_next_render_repaints() {
+    // A host that renders only when asked must hear of every repaint that
+    // is pending, whole-canvas ones included.
+    let paints = Counter::new(0);
+    let mut ui = ui(&paints);
+    assert!(ui.needs_paint(), "first frame");
+    ui.render();
+    assert!(!ui.needs_paint(), "idle");
+    ui.request_full_repaint();
+    assert!(
+        ui.needs_paint(),
+        "after a full-repaint request (a lost texture)"
+    );
+    assert!(!ui.render().is_empty());
+    assert!(!ui.needs_paint());
+    ui.set_background(Color::rgb(30, 0, 0));
+    assert!(ui.needs_paint(), "after a background change");
+    assert!(!ui.render().is_empty());
+    ui.set_canvas_size(Size::new(170.0, 100.0));
+    assert!(ui.needs_paint(), "after a resize");
+    assert!(!ui.render().is_empty());
+    assert!(!ui.needs_paint());
+}
+
+#[test]
 fn steady_hover_repaint_allocates_nothing() {
     let paints = Counter::new(0);
     let mut ui = ui(&paints);
