@@ -83,12 +83,23 @@ fn sane_range(range: &RangeInclusive<f32>) -> (f32, f32) {
     if !a.is_finite() || !b.is_finite() {
         return (0.0, 1.0);
     }
-    (a.min(b), a.max(b))
+    let (lo, hi) = (a.min(b), a.max(b));
+    // A span past f32::MAX would make every position along the track
+    // `min + t * inf` (NaN at t = 0): keep within half the range each way.
+    if (hi - lo).is_finite() {
+        (lo, hi)
+    } else {
+        (lo.max(-HALF_MAX), hi.min(HALF_MAX))
+    }
 }
+
+/// The widest half-range whose span still fits an `f32`.
+const HALF_MAX: f32 = f32::MAX / 2.0;
 
 impl Slider {
     /// A horizontal slider over `range` (a reversed range is swapped; a
-    /// non-finite one becomes `0.0..=1.0`) with the value at its minimum.
+    /// non-finite one becomes `0.0..=1.0`; one whose length overflows `f32`
+    /// is narrowed to `±f32::MAX / 2`) with the value at its minimum.
     pub fn new(range: RangeInclusive<f32>) -> Self {
         let (min, max) = sane_range(&range);
         Self {

@@ -168,6 +168,25 @@ fn two_pointers_drag_two_sliders_at_once() {
 }
 
 #[test]
+fn a_range_wider_than_f32_spans_gives_finite_values() {
+    // -3e38..=3e38 is 6e38 long, past f32::MAX: every value a user can
+    // reach stays a number, and the ends are the narrowed range's.
+    let (mut h, s) = one(Slider::new(-3e38..=3e38).with_step(1e36));
+    let r = h.ui().rect(s).unwrap();
+    for x in [r.min.x + 1.0, r.center().x, r.max.x - 1.0, at(&h, s, 0.3).x] {
+        h.click_at(Vec2::new(x, r.center().y));
+        assert!(value(&h, s).is_finite(), "at x {x}: {}", value(&h, s));
+    }
+    h.click_at(Vec2::new(r.min.x + 1.0, r.center().y));
+    assert_eq!(value(&h, s), -f32::MAX / 2.0);
+    for (_, v) in values(&mut h) {
+        assert!(v.is_finite(), "emitted {v}");
+    }
+    let (a, b) = h.ui().widget::<Slider>(s).unwrap().thumb_travel(r);
+    assert!(a.is_finite() && b.is_finite());
+}
+
+#[test]
 fn steps_snap_and_the_range_clamps() {
     let (mut h, s) = one(Slider::new(0.0..=1.0).with_step(0.25));
     h.click_at(at(&h, s, 0.3));
