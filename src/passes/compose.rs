@@ -751,8 +751,10 @@ impl Geometry {
         let visible = v.visible && st.visible;
         let enabled = v.enabled && st.enabled;
         // Accessibility nodes carry the layout rect and the effective enabled
-        // state, so a change of either must resend the node.
-        let access_changed = st.placed && (st.abs_rect != rect || st.eff_enabled != enabled);
+        // and visible states (a hidden widget loses its `Focus` action), so
+        // a change of any must resend the node.
+        let access_changed = st.placed
+            && (st.abs_rect != rect || st.eff_enabled != enabled || st.eff_visible != visible);
         let old_bounds = st.paint_bounds;
         let old_rect = st.abs_rect;
         let changed = old_rect != rect || st.clip_rect != v.clip;

@@ -342,6 +342,22 @@ fn structure_edits_keep_the_consumer_in_step() {
     s.ui.widget_mut(s.col).expect("live").set_enabled(true);
     screen.sync(&mut s.ui);
     assert!(!screen.node(s.num).expect("num").is_disabled());
+    // Hide a container: its focusable descendants lose the Focus action
+    // (`sync` checks every node against a fresh build), and get it back.
+    let focusable = |screen: &Screen| {
+        screen
+            .node(s.num)
+            .expect("num")
+            .data()
+            .supports_action(AkAction::Focus)
+    };
+    assert!(focusable(&screen));
+    s.ui.widget_mut(s.col).expect("live").set_visible(false);
+    screen.sync(&mut s.ui);
+    assert!(!focusable(&screen));
+    s.ui.widget_mut(s.col).expect("live").set_visible(true);
+    screen.sync(&mut s.ui);
+    assert!(focusable(&screen));
     // Replace the root: the whole old tree goes away.
     let fresh = s.ui.set_root(Btn("alone"));
     screen.sync(&mut s.ui);
