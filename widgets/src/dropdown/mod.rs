@@ -4,8 +4,8 @@
 //! or shifted to stay inside the canvas, and scrolling when long.
 //!
 //! Keyboard focus stays on the dropdown while the list is open; the
-//! highlighted item is its state (what a screen reader would see as the
-//! active descendant).
+//! highlighted item is its state, and its accessibility node is the
+//! field's active descendant (what a screen reader announces).
 
 use std::sync::Arc;
 
@@ -247,10 +247,12 @@ impl Dropdown {
             return;
         };
         let old = std::mem::replace(&mut o.highlight, to);
-        if old != to
-            && let Some(id) = o.item(old)
-        {
-            cx.send_message(id, ToItem::Highlighted(false));
+        if old != to {
+            // The field's node names the highlighted item (active descendant).
+            cx.request_accessibility();
+            if let Some(id) = o.item(old) {
+                cx.send_message(id, ToItem::Highlighted(false));
+            }
         }
         if let Some(id) = o.item(to) {
             cx.send_message(id, ToItem::Highlighted(true));
@@ -282,6 +284,9 @@ impl Dropdown {
                 }
                 if let Some(slot) = o.items.get_mut(index) {
                     *slot = id;
+                }
+                if index == o.highlight {
+                    cx.request_accessibility();
                 }
             }
             ToDropdown::Hovered { index, .. } => self.set_highlight(cx, index),
@@ -526,6 +531,11 @@ impl Widget for Dropdown {
             node.set_value(s);
         }
         node.set_expanded(self.open.is_some());
+        // Focus stays on the field while the list is open: the highlighted
+        // item is what a screen reader announces as the user arrows.
+        if let Some(item) = self.open.as_ref().and_then(|o| o.item(o.highlight)) {
+            node.set_active_descendant(diegetic::a11y::node_id(item));
+        }
         node.add_action(accesskit::Action::Click);
         node.add_action(if self.open.is_some() {
             accesskit::Action::Collapse

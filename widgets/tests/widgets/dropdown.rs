@@ -428,6 +428,40 @@ fn accessibility_roles() {
 }
 
 #[test]
+fn the_highlighted_item_is_the_fields_active_descendant() {
+    use diegetic::a11y::node_id;
+    let (mut h, id) = setup(
+        Size::new(300.0, 300.0),
+        Rect::new(20.0, 20.0, 160.0, 36.0),
+        Dropdown::new(RES).with_label("Resolution").with_selected(1),
+    );
+    // What the field's node says in an update, if the update has it.
+    let field = |update: &accesskit::TreeUpdate| {
+        update
+            .nodes
+            .iter()
+            .find(|(n, _)| *n == node_id(id))
+            .map(|(_, node)| node.active_descendant())
+    };
+    h.ui_mut().set_focus(Some(id)).unwrap();
+    let _ = h.ui_mut().accessibility_full_update();
+    h.key(Key::Enter);
+    let items = dd(&h, id).list_items();
+    let update = h.ui_mut().accessibility_update().unwrap();
+    assert_eq!(field(&update), Some(Some(node_id(items[1]))), "opens on the selected item");
+    // Arrowing: focus stays on the field, each update names the new item.
+    for (key, want) in [(Key::ArrowDown, 2), (Key::ArrowDown, 3), (Key::Home, 0)] {
+        h.key(key);
+        let update = h.ui_mut().accessibility_update().unwrap();
+        assert_eq!(update.focus, node_id(id));
+        assert_eq!(field(&update), Some(Some(node_id(items[want]))), "{key:?}");
+    }
+    h.key(Key::Escape);
+    let update = h.ui_mut().accessibility_update().unwrap();
+    assert_eq!(field(&update), Some(None), "closed: no active descendant");
+}
+
+#[test]
 fn golden_dropdown_closed_and_open_with_hover() {
     let mut h = Harness::new(
         Size::new(380.0, 300.0),
