@@ -66,7 +66,12 @@ pub enum PointerEventKind {
     Click(PointerButton),
     /// Scroll delta in texels; bubbles until a scrollable widget handles it.
     Scroll(Vec2),
-    /// The press ended without a release (device lost, capture taken away).
+    /// The press ended without a release: the host cancelled the pointer
+    /// (device lost, gesture aborted), or the capture was taken away because
+    /// the widget holding it became hidden or disabled. Sent to the widget
+    /// that held the capture (even when hidden or disabled, unlike every
+    /// other pointer event) and bubbling, so it can drop a press or drag of
+    /// its own; no `Up` or `Click` follows for that press.
     Cancel,
 }
 

@@ -208,15 +208,46 @@ impl UiCore {
         let ps = self.st.pointer_mut(pointer);
         let capture = ps.capture.take();
         let press = ps.press.take();
-        let pos = ps.position.unwrap_or(Vec2::ZERO);
         let mut handled = false;
         if let Some(c) = capture {
-            handled = self.dispatch_pointer(c, pointer, PointerEventKind::Cancel, pos);
+            handled = self.send_cancel(c, pointer, None);
         }
         if let Some(pr) = press {
             self.tree.mark(pr.widget, WidgetFlags::REQUEST_PAINT);
         }
         self.set_hover(pointer, None);
+        handled
+    }
+
+    /// Tells the widget that held `pointer`'s capture (already taken from it
+    /// in the input state) that its press ended without a release: `Cancel`
+    /// goes to `holder` and bubbles up, stopping before `until` (a widget
+    /// that took the capture over must not hear its own gain as a loss).
+    ///
+    /// Unlike other pointer events it also reaches hidden and disabled
+    /// widgets: losing the capture because it was hidden or disabled is
+    /// exactly when a widget must hear it, or it keeps a press or a drag the
+    /// core has already forgotten (a later `Up` or `Move` would then click or
+    /// drag). A capture or release asked for from a `Cancel` handler is
+    /// ignored: the press it would belong to is over.
+    pub(crate) fn send_cancel(
+        &mut self,
+        holder: WidgetId,
+        pointer: PointerId,
+        until: Option<WidgetId>,
+    ) -> bool {
+        let pos = self
+            .st
+            .pointer(pointer)
+            .and_then(|p| p.position)
+            .unwrap_or(Vec2::ZERO);
+        let route = Route {
+            until,
+            unusable_too: true,
+        };
+        let handled =
+            self.dispatch_pointer_on(holder, pointer, PointerEventKind::Cancel, pos, route);
+        self.st.pending.capture = None;
         handled
     }
 
@@ -228,8 +259,20 @@ impl UiCore {
         kind: PointerEventKind,
         position: Vec2,
     ) -> bool {
+        self.dispatch_pointer_on(target, pointer, kind, position, Route::USABLE)
+    }
+
+    /// [`dispatch_pointer`](Self::dispatch_pointer) along a chosen route.
+    fn dispatch_pointer_on(
+        &mut self,
+        target: WidgetId,
+        pointer: PointerId,
+        kind: PointerEventKind,
+        position: Vec2,
+        route: Route,
+    ) -> bool {
         let clicks = self.st.pointer(pointer).map_or(1, |p| p.clicks.max(1));
-        self.bubble(target, Some(pointer), |w, cx| {
+        self.bubble_on(target, Some(pointer), route, |w, cx| {
             let event = PointerEvent {
                 pointer,
                 kind,
@@ -248,11 +291,25 @@ impl UiCore {
         &mut self,
         start: WidgetId,
         pointer: Option<PointerId>,
+        f: impl FnMut(&mut dyn Widget, &mut EventCtx<'_>),
+    ) -> bool {
+        self.bubble_on(start, pointer, Route::USABLE, f)
+    }
+
+    /// [`bubble`](Self::bubble) along a chosen route.
+    fn bubble_on(
+        &mut self,
+        start: WidgetId,
+        pointer: Option<PointerId>,
+        route: Route,
         mut f: impl FnMut(&mut dyn Widget, &mut EventCtx<'_>),
     ) -> bool {
         let mut cur = Some(start);
         while let Some(id) = cur {
-            if self.chain_usable(id) {
+            if route.until == Some(id) {
+                return false;
+            }
+            if route.unusable_too || self.chain_usable(id) {
                 match self.with_event_ctx(id, pointer, &mut f) {
                     Some(true) => return true,
                     Some(false) => {}
@@ -541,6 +598,24 @@ impl UiCore {
         }
         handled
     }
+}
+
+/// Which widgets a bubbling event visits, from its target up.
+#[derive(Clone, Copy, Debug)]
+struct Route {
+    /// Stop before this ancestor.
+    until: Option<WidgetId>,
+    /// Visit hidden and disabled widgets too (only `Cancel` does).
+    unusable_too: bool,
+}
+
+impl Route {
+    /// Every event but `Cancel`: up to the root, skipping hidden and
+    /// disabled widgets.
+    const USABLE: Self = Self {
+        until: None,
+        unusable_too: false,
+    };
 }
 
 /// Under a capture, only the capturer can be hovered (and only while the

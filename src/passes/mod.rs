@@ -9,7 +9,7 @@
 //! | mutate | `mutate` | after every handler batch | deferred requests, messages, pruning of removed ids |
 //! | layout | `layout` | update | `Widget::layout` of what asked; popup placement |
 //! | compose | `compose` (+ `hit`) | update, when geometry changed | absolute rects, clips, effective flags, layers, paint order, hit index, geometric damage |
-//! | update-status | `status` | update, after compose | focus / hover / capture off hidden or disabled widgets |
+//! | update-status | `status` | update, after compose | focus / hover / capture off hidden or disabled widgets (`Cancel` to a capture's holder) |
 //! | animation | `anim` | `Ui::advance` | `Widget::on_anim_frame` of what asked |
 //! | paint | `paint` | `Ui::render` | damage collection, partial repaint |
 //! | accessibility | `accessibility` | `Ui::accessibility_update` | incremental AccessKit updates |

@@ -1,15 +1,17 @@
 //! The update-status pass: after compose, interaction may not stay on
-//! widgets that became hidden or disabled. Focus leaves them, hover and
-//! capture are dropped, and popups whose owner became unusable close. The
+//! widgets that became hidden or disabled. Focus leaves them, hover is
+//! dropped, a capture is dropped and its holder hears `Cancel`, and popups
+//! whose owner became unusable close. The
 //! handlers this runs (`on_status`) queue requests like any other, applied
 //! by the mutate pass before it returns.
 
 use super::UiCore;
 use crate::input::PointerId;
-use crate::tree::WidgetId;
+use crate::tree::{WidgetFlags, WidgetId};
 
 impl UiCore {
-    /// Focus, hover and capture may not stay on hidden or disabled widgets.
+    /// Focus, hover and capture may not stay on hidden or disabled widgets;
+    /// a widget that loses a capture here is sent `Cancel`.
     pub(crate) fn update_status(&mut self) {
         if let Some(f) = self.st.focus
             && !self.can_focus(f)
@@ -22,18 +24,27 @@ impl UiCore {
                 .is_some_and(|s| s.eff_visible && s.eff_enabled)
         };
         let mut lost_hover = smallvec::SmallVec::<[(PointerId, WidgetId); 2]>::new();
+        let mut lost_capture = smallvec::SmallVec::<[(PointerId, WidgetId); 2]>::new();
         for p in &mut self.st.pointers {
             if let Some(h) = p.hovered
                 && !usable(h)
             {
                 lost_hover.push((p.id, h));
             }
-            if p.capture.is_some_and(|c| !usable(c)) {
+            if let Some(c) = p.capture.filter(|c| !usable(*c)) {
                 p.capture = None;
                 p.press = None;
+                lost_capture.push((p.id, c));
             }
         }
         let orphaned = self.popups_of_unusable_owners();
+        // The press is over for the core; the widget must hear it too, or
+        // it keeps its own press or drag and a later Up clicks, or a Move
+        // drags, once it is usable again.
+        for (p, c) in lost_capture {
+            self.tree.mark(c, WidgetFlags::REQUEST_PAINT);
+            self.send_cancel(c, p, None);
+        }
         for (p, _) in lost_hover {
             self.set_hover(p, None);
         }

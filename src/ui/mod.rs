@@ -294,7 +294,8 @@ impl Ui {
     /// 3. **Update** (this method): prune removed ids, layout of what asked
     ///    (popups placed), compose (absolute rects, clips, paint order, hit
     ///    index, geometric damage), then update-status (focus, hover and
-    ///    capture leave hidden or disabled widgets). Status handlers may
+    ///    capture leave hidden or disabled widgets; a widget that loses a
+    ///    capture so hears `PointerEventKind::Cancel`). Status handlers may
     ///    change the tree again, so these rounds repeat while it keeps
     ///    changing, at most four times (see [`Ui::limit_hits`]); a last
     ///    layout and compose without handlers follows if it still changed.

@@ -462,6 +462,46 @@ fn disabled_and_hidden_widgets_get_no_pointer_input() {
     assert_eq!(clicks_of(&lg, "a"), 0);
 }
 
+/// A capture taken away because its holder was hidden or disabled is
+/// announced with `Cancel`, to the hidden or disabled widget itself (it
+/// gets no other pointer input), and bubbles like a host's cancel.
+#[test]
+fn hiding_or_disabling_the_captured_widget_sends_it_cancel() {
+    let cancels = |lg: &common::Log, name: &str| {
+        events_of(lg, name)
+            .iter()
+            .filter(|e| matches!(e, Ev::Pointer(p) if p.kind == PointerEventKind::Cancel))
+            .count()
+    };
+    for hide in [true, false] {
+        let lg = log();
+        let (mut h, a, _) = two_buttons(&lg);
+        h.pointer_down(L, v(20.0, 20.0));
+        assert_eq!(h.ui().captured(L), Some(a));
+        if hide {
+            h.ui_mut().widget_mut(a).unwrap().set_visible(false);
+        } else {
+            h.ui_mut().widget_mut(a).unwrap().set_enabled(false);
+        }
+        h.update();
+        assert_eq!(h.ui().captured(L), None);
+        assert_eq!(h.ui().pressed(L), None);
+        assert_eq!(cancels(&lg, "a"), 1, "hide: {hide}");
+        assert_eq!(cancels(&lg, "root"), 1, "bubbled to the root");
+        // Usable again: nothing of the old press is left to end.
+        if hide {
+            h.ui_mut().widget_mut(a).unwrap().set_visible(true);
+        } else {
+            h.ui_mut().widget_mut(a).unwrap().set_enabled(true);
+        }
+        h.update();
+        h.pointer_up(L, v(20.0, 20.0));
+        h.update();
+        assert_eq!(cancels(&lg, "a"), 1);
+        assert_eq!(clicks_of(&lg, "a"), 0);
+    }
+}
+
 /// A third-party widget that implements `layout` and `on_pointer` and
 /// declares nothing else.
 struct Tally {

@@ -171,6 +171,27 @@ fn disabling_from_the_app_stops_a_press_and_activation() {
     assert_eq!(clicks(&mut h), vec![]);
 }
 
+/// Disabled and enabled again through the tree between press and
+/// release: the press ended with the disabling, so the release is not a
+/// click.
+#[test]
+fn a_press_interrupted_by_disabling_does_not_click() {
+    let (mut h, ids) = buttons(vec![Button::new("Fire")]);
+    let b = ids[0];
+    let c = h.center_of(b).unwrap();
+    h.mouse_down(c);
+    h.ui_mut().widget_mut(b).unwrap().set_enabled(false);
+    h.update();
+    h.ui_mut().widget_mut(b).unwrap().set_enabled(true);
+    h.update();
+    assert_eq!(h.ui().pressed(PointerId::MOUSE), None);
+    h.mouse_up(c);
+    assert_eq!(clicks(&mut h), vec![]);
+    // A fresh press clicks as usual.
+    h.click_widget(b).unwrap();
+    assert_eq!(clicks(&mut h), vec![(b, Action::Clicked)]);
+}
+
 #[test]
 fn set_text_relayouts() {
     let (mut h, ids) = buttons(vec![Button::new("Go")]);

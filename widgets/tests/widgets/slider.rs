@@ -360,6 +360,43 @@ fn disabled_slider_gets_no_input_at_all() {
     assert_eq!(values(&mut h), vec![]);
 }
 
+/// Hidden mid-drag (a menu closed by the game), released while hidden,
+/// shown again: the drag is over. A hovering pointer must not move it.
+#[test]
+fn hiding_mid_drag_ends_the_drag() {
+    let (mut h, s) = one(Slider::new(0.0..=1.0));
+    let (start, end) = (at(&h, s, 0.0), at(&h, s, 0.9));
+    h.mouse_down(start);
+    assert_eq!(h.ui().captured(PointerId::MOUSE), Some(s));
+    h.ui_mut().widget_mut(s).unwrap().set_visible(false);
+    h.update();
+    assert!(!h.ui().widget::<Slider>(s).unwrap().is_dragging());
+    h.mouse_up(start);
+    h.ui_mut().widget_mut(s).unwrap().set_visible(true);
+    h.update();
+    assert_eq!(h.ui().captured(PointerId::MOUSE), None);
+    h.mouse_move(end);
+    assert_eq!(value(&h, s), 0.0);
+    assert_eq!(values(&mut h), vec![]);
+}
+
+/// Disabled through the tree mid-drag, moved, released, enabled again: no
+/// value change at any point, and no drag left behind.
+#[test]
+fn disabling_through_the_tree_mid_drag_ends_the_drag() {
+    let (mut h, s) = one(Slider::new(0.0..=1.0));
+    h.mouse_down(at(&h, s, 0.0));
+    h.ui_mut().widget_mut(s).unwrap().set_enabled(false);
+    h.mouse_move(at(&h, s, 0.9));
+    h.mouse_up(at(&h, s, 0.9));
+    h.ui_mut().widget_mut(s).unwrap().set_enabled(true);
+    h.update();
+    assert!(!h.ui().widget::<Slider>(s).unwrap().is_dragging());
+    h.mouse_move(at(&h, s, 0.5));
+    assert_eq!(value(&h, s), 0.0);
+    assert_eq!(values(&mut h), vec![]);
+}
+
 #[test]
 fn set_value_from_the_app_repaints_and_emits_nothing() {
     let (mut h, s) = one(Slider::new(0.0..=1.0).with_step(0.1));

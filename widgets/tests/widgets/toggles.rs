@@ -66,6 +66,24 @@ fn clicking_the_label_part_counts() {
     assert_eq!(actions(&mut h), vec![(cb, Action::Toggled(true))]);
 }
 
+/// Hidden and shown again while pressed: the press ended with the hiding,
+/// so the release flips nothing.
+#[test]
+fn a_press_interrupted_by_hiding_does_not_flip() {
+    let (mut h, cb, tg) = pair();
+    for id in [cb, tg] {
+        let c = h.center_of(id).unwrap();
+        h.mouse_down(c);
+        h.ui_mut().widget_mut(id).unwrap().set_visible(false);
+        h.update();
+        h.ui_mut().widget_mut(id).unwrap().set_visible(true);
+        h.update();
+        h.mouse_up(c);
+        assert!(!checked(&h, id));
+    }
+    assert_eq!(actions(&mut h), vec![]);
+}
+
 #[test]
 fn release_outside_does_not_flip() {
     let (mut h, cb, tg) = pair();
