@@ -19,7 +19,18 @@ use crate::tree::WidgetId;
 #[derive(Default)]
 pub(crate) struct Pending {
     /// The last capture / release asked for during a pointer event.
-    pub capture: Option<(PointerId, Option<WidgetId>)>,
+    pub capture: Option<CaptureRequest>,
+}
+
+/// One `EventCtx::capture_pointer` / `release_pointer` call.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct CaptureRequest {
+    pub pointer: PointerId,
+    /// The new holder; `None` releases the capture.
+    pub to: Option<WidgetId>,
+    /// The widget whose handler asked: a holder that loses the capture
+    /// hears `Cancel` unless it asked itself.
+    pub by: WidgetId,
 }
 
 pub(crate) struct UiState {

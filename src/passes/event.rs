@@ -70,10 +70,13 @@ impl UiCore {
         }
         let capture = ps.capture;
         self.set_hover(pointer, hover_for(capture, raw));
-        match capture.or(raw) {
+        self.st.pending.capture = None;
+        let handled = match capture.or(raw) {
             Some(r) => self.dispatch_pointer(r, pointer, PointerEventKind::Move, pos),
             None => false,
-        }
+        };
+        self.settle_capture(pointer, raw, true);
+        handled
     }
 
     fn on_down(&mut self, pointer: PointerId, button: PointerButton, pos: Vec2) -> bool {
@@ -140,22 +143,44 @@ impl UiCore {
         self.tree.mark(target, WidgetFlags::REQUEST_PAINT);
         self.st.pending.capture = None;
         let handled = self.dispatch_pointer(target, pointer, PointerEventKind::Down(button), pos);
-        if let Some((p, cap)) = self.st.pending.capture.take()
-            && p == pointer
-        {
-            let ps = self.st.pointer_mut(pointer);
-            ps.capture = cap;
-            match cap {
-                Some(c) => {
-                    if let Some(pr) = &mut ps.press {
-                        pr.widget = c;
-                    }
-                }
-                None => ps.press = None,
-            }
-            self.tree.mark(target, WidgetFlags::REQUEST_PAINT);
-        }
+        self.settle_capture(pointer, raw, false);
         handled
+    }
+
+    /// Applies the capture or release a handler asked for during this
+    /// pointer's `Down` (`mid_gesture` false) or a `Move` of its press
+    /// (`true`): the press follows the capture (a press taken over mid
+    /// gesture has become a drag for its new holder, so it clicks nothing),
+    /// hover follows the rule of a capture, and a holder that lost the
+    /// capture without asking hears `Cancel`, so it drops a press of its own
+    /// (a button under a finger that started scrolling its list).
+    fn settle_capture(&mut self, pointer: PointerId, raw: Option<WidgetId>, mid_gesture: bool) {
+        let Some(req) = self.st.pending.capture.take() else {
+            return;
+        };
+        let ps = self.st.pointer_mut(pointer);
+        // Only a held press can change hands: a capture of a pointer that is
+        // not pressed would never see the `Up` that ends it.
+        if req.pointer != pointer || ps.capture == req.to || ps.press.is_none() {
+            return;
+        }
+        let old = ps.capture;
+        ps.capture = req.to;
+        match (req.to, &mut ps.press) {
+            (Some(c), Some(pr)) => {
+                pr.widget = c;
+                pr.dragged |= mid_gesture;
+            }
+            _ => ps.press = None,
+        }
+        for id in old.into_iter().chain(req.to) {
+            self.tree.mark(id, WidgetFlags::REQUEST_PAINT);
+        }
+        self.set_hover(pointer, hover_for(req.to, raw));
+        if let Some(o) = old.filter(|o| *o != req.by) {
+            self.send_cancel(o, pointer, Some(req.by));
+        }
+        self.st.pending.capture = None;
     }
 
     fn on_up(&mut self, pointer: PointerId, button: PointerButton, pos: Vec2) -> bool {

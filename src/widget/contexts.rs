@@ -197,19 +197,35 @@ impl EventCtx<'_> {
 
     /// Routes the current pointer to this widget until it is released or
     /// cancelled, wherever it goes (also outside the canvas). A press captures
-    /// the pressed widget implicitly; call this from an ancestor during the
-    /// `Down` bubble to take the capture over (e.g. a scroll view).
+    /// the pressed widget implicitly; call this from an ancestor to take the
+    /// capture and the press over, while the button is held: during the
+    /// `Down` bubble (the press is then the ancestor's from the start, its
+    /// `Click` included), or during a `Move` (e.g. a scroll view once a drag
+    /// passes its threshold; that press then clicks nothing). Either way the
+    /// widget that held the capture hears `Cancel` (bubbling up to, not
+    /// including, this widget), so a button under a scrolling finger drops
+    /// its press. Applied when the handler returns; the last request of an
+    /// event wins. Ignored from other events, and during a `Move` of a
+    /// pointer that is not pressed.
     pub fn capture_pointer(&mut self) {
-        if let Some(p) = self.pointer {
-            self.state.pending.capture = Some((p, Some(self.id)));
-        }
+        self.request_capture(Some(self.id));
     }
 
-    /// Gives up the capture of the current pointer (hover follows the pointer
-    /// again; the press then produces no click on this widget).
+    /// Gives up the capture of the current pointer, during its `Down` or a
+    /// `Move` while pressed (hover follows the pointer again; the press ends
+    /// and produces no click). When another widget held the capture, it
+    /// hears `Cancel`.
     pub fn release_pointer(&mut self) {
-        if let Some(p) = self.pointer {
-            self.state.pending.capture = Some((p, None));
+        self.request_capture(None);
+    }
+
+    fn request_capture(&mut self, to: Option<WidgetId>) {
+        if let Some(pointer) = self.pointer {
+            self.state.pending.capture = Some(crate::input::state::CaptureRequest {
+                pointer,
+                to,
+                by: self.id,
+            });
         }
     }
 

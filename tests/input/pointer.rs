@@ -502,6 +502,81 @@ fn hiding_or_disabling_the_captured_widget_sends_it_cancel() {
     }
 }
 
+/// An ancestor that takes the capture during a `Move` (a scroll container
+/// once a drag passes its threshold) takes the press with it: the child
+/// that held the capture hears `Cancel` (the ancestor does not: the Cancel
+/// stops below it), loses its hover, and the release clicks nothing, not
+/// even when it comes back to where it started.
+#[test]
+fn an_ancestor_taking_the_capture_mid_press_cancels_the_child() {
+    let lg = log();
+    let mut root = Probe::new("root", 200.0, 100.0)
+        .children(&[r(10.0, 10.0, 40.0, 20.0)])
+        .logged(&lg)
+        .hook(|cx, ev| {
+            let far = |p: &diegetic::PointerEvent| {
+                cx.press_origin()
+                    .is_some_and(|o| o.distance(p.position) > 10.0)
+            };
+            if let Ev::Pointer(p) = ev
+                && p.kind == PointerEventKind::Move
+                && !cx.has_capture()
+                && far(p)
+            {
+                cx.capture_pointer();
+                cx.set_handled();
+            }
+        });
+    // Make the root a pointer target so it can be the capture's holder.
+    root.pointer = true;
+    let mut h = Harness::new(Size::new(200.0, 100.0), root);
+    let root = h.root().unwrap();
+    let a = h
+        .ui_mut()
+        .add_child(root, Probe::button("a", 40.0, 20.0).logged(&lg))
+        .unwrap();
+    h.update();
+    // The drag threshold is larger than the ancestor's: without the takeover
+    // the core would still click on a release near the start.
+    h.ui_mut().set_pointer_options(
+        L,
+        PointerOptions {
+            drag_threshold: 30.0,
+            ..PointerOptions::default()
+        },
+    );
+    h.pointer_down(L, v(20.0, 20.0));
+    h.pointer_move(L, v(25.0, 20.0));
+    assert_eq!(
+        h.ui().captured(L),
+        Some(a),
+        "below the ancestor's threshold"
+    );
+    h.pointer_move(L, v(35.0, 20.0));
+    assert_eq!(h.ui().captured(L), Some(root));
+    assert_eq!(h.ui().pressed(L), Some(root));
+    assert_eq!(h.ui().hovered(L), None, "only the holder may be hovered");
+    let is_cancel = |e: &Ev| matches!(e, Ev::Pointer(p) if p.kind == PointerEventKind::Cancel);
+    assert_eq!(
+        events_of(&lg, "a").iter().filter(|e| is_cancel(e)).count(),
+        1
+    );
+    assert!(!events_of(&lg, "root").iter().any(is_cancel));
+    // Later moves go to the new holder only.
+    let pointer_events = |lg: &common::Log| {
+        events_of(lg, "a")
+            .iter()
+            .filter(|e| matches!(e, Ev::Pointer(_)))
+            .count()
+    };
+    let seen = pointer_events(&lg);
+    h.pointer_move(L, v(22.0, 20.0));
+    h.pointer_up(L, v(20.0, 20.0));
+    assert_eq!(pointer_events(&lg), seen, "the child heard no more");
+    assert_eq!(clicks_of(&lg, "a") + clicks_of(&lg, "root"), 0);
+    assert!(h.pop_action().is_none());
+}
+
 /// A third-party widget that implements `layout` and `on_pointer` and
 /// declares nothing else.
 struct Tally {

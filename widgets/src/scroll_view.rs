@@ -30,7 +30,8 @@ pub const SCROLLBAR_GUTTER: f32 = SCROLLBAR_WIDTH + 2.0 * BAR_MARGIN;
 const MIN_THUMB: f32 = 18.0;
 /// How far (texels) a press must travel before it becomes a content drag.
 /// At least the core's default click threshold, so a click on a child still
-/// clicks.
+/// clicks. Past it the view takes the pointer's capture: the child that was
+/// pressed hears `Cancel` and activates nothing on release.
 pub const DRAG_SCROLL_THRESHOLD: f32 = 6.0;
 /// How long [`ScrollView::scroll_to`] glides with
 /// [`Motion::Animated`](diegetic::Motion::Animated), seconds.
@@ -562,6 +563,11 @@ impl Widget for ScrollView {
                             start_pos: event.position,
                             start_offset: offset,
                         };
+                        // The gesture is a scroll now, not a press on the
+                        // child under the finger: taking the capture sends
+                        // that child `Cancel`, so a button or checkbox that
+                        // activates on release inside drops its press.
+                        cx.capture_pointer();
                         cx.set_handled();
                     }
                 }

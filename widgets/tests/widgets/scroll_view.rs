@@ -10,7 +10,7 @@ use common::{ClickTarget, Place, Row, check_golden, inside};
 use diegetic::glam::Vec2;
 use diegetic::testing::Harness;
 use diegetic::{Action, PointerId, Rect, Size, WidgetId, accesskit};
-use diegetic_widgets::{Column, CrossAxisAlignment, ScrollView};
+use diegetic_widgets::{Button, Checkbox, Column, CrossAxisAlignment, ScrollView};
 
 const VIEW: Rect = Rect {
     min: Vec2::new(20.0, 20.0),
@@ -106,6 +106,53 @@ fn content_drag_works_even_when_the_child_handles_down() {
     assert!(h.take_actions().is_empty(), "the drag clicked nothing");
     h.click_widget(rows[6]).unwrap();
     assert_eq!(h.pop_action().map(|a| a.action), Some(Action::Selected(6)));
+}
+
+/// Buttons and checkboxes activate on a release inside them, however far
+/// the pointer travelled (for jittery XR lasers). In a list, a drag that
+/// scrolls the list must still activate nothing: once it passes the
+/// threshold the view takes the press over and the child hears `Cancel`.
+#[test]
+fn content_drag_over_buttons_and_checkboxes_activates_none_of_them() {
+    let mut col = Column::new().cross_alignment(CrossAxisAlignment::Stretch);
+    for i in 0..12 {
+        col = col
+            .with_child(Button::new(format!("Button {i}")))
+            .with_child(Checkbox::new(format!("Option {i}")));
+    }
+    let mut h = Harness::new(
+        Size::new(300.0, 240.0),
+        Place::new().at(VIEW, ScrollView::new(col)),
+    );
+    let sv = h.ui().children(h.root().unwrap())[0];
+    let items = h.ui().children(h.ui().children(sv)[0]).to_vec();
+    let hand = PointerId::RIGHT_HAND;
+    for item in [items[2], items[3]] {
+        h.scroll_at(VIEW.center(), Vec2::new(0.0, -10_000.0));
+        let c = h.center_of(item).unwrap();
+        h.pointer_down(hand, c);
+        assert_eq!(h.ui().pressed(hand), Some(item));
+        for k in 1..=10 {
+            h.pointer_move(hand, c - Vec2::new(0.0, 8.0 * k as f32));
+        }
+        assert!(offset(&h, sv).y > 50.0, "scrolled");
+        // The finger moved with the content: it is still over the item.
+        let now = h.ui().hit_test(c - Vec2::new(0.0, 80.0));
+        assert_eq!(now, Some(item), "released over the item it pressed");
+        let ui = h.ui();
+        let held = (ui.captured(hand), ui.pressed(hand), ui.hovered(hand));
+        h.pointer_up(hand, c - Vec2::new(0.0, 80.0));
+        assert!(h.take_actions().is_empty(), "the drag activated {item:?}");
+        // The view took the press over; the item shows neither press nor hover.
+        assert_eq!(held, (Some(sv), Some(sv), None));
+        assert_eq!(h.ui().captured(hand), None);
+    }
+    assert!(!h.ui().widget::<Checkbox>(items[3]).unwrap().is_checked());
+    // A tap without travel still activates, on the scrolled list.
+    let tapped = h.ui().hit_test(VIEW.center()).unwrap();
+    h.drag(hand, VIEW.center(), VIEW.center() + Vec2::new(0.0, -3.0), 2);
+    let acts: Vec<_> = h.take_actions().into_iter().map(|a| a.widget).collect();
+    assert_eq!(acts, vec![tapped]);
 }
 
 #[test]
