@@ -241,8 +241,15 @@ impl EventCtx<'_> {
 
     /// Whether the current pointer is captured by this widget.
     pub fn has_capture(&self) -> bool {
-        self.pointer
-            .and_then(|p| self.state.pointer(p))
+        self.pointer.is_some_and(|p| self.has_capture_of(p))
+    }
+
+    /// Whether `pointer` (any pointer, not only the current event's) is
+    /// captured by this widget: e.g. a slider dragged by one hand checks
+    /// that this drag is still live before it ignores another hand's press.
+    pub fn has_capture_of(&self, pointer: PointerId) -> bool {
+        self.state
+            .pointer(pointer)
             .is_some_and(|p| p.capture == Some(self.id))
     }
 

@@ -38,6 +38,8 @@ const HALO: f32 = 4.0;
 ///   pointer capture, so it keeps following the pointer outside the slider
 ///   and outside the canvas (clamped to the range) until release. Each
 ///   pointer drags independently: two hands can move two sliders at once.
+///   One slider follows one pointer: while a hand drags it, another hand's
+///   press on it is ignored and not captured; the first hand keeps the drag.
 /// - **Keys** (a gamepad d-pad mapped to arrow keys works the same): the
 ///   arrows along the track move one step (Right/Up increase), Page Up/Down
 ///   ten steps, Home/End go to min/max. Arrows across the track are left
@@ -410,6 +412,19 @@ impl Widget for Slider {
         }
         let size = cx.size();
         match event.kind {
+            // One drag at a time: while a hand drags the thumb, another
+            // hand's press on the slider is ignored, and its implicit
+            // capture given back, so the capture state says what the
+            // slider does (the first hand keeps the drag; the second hand's
+            // moves and release pass it by).
+            PointerEventKind::Down(PointerButton::Primary)
+                if self.drag.is_some_and(|d| {
+                    d.pointer != event.pointer && cx.has_capture_of(d.pointer)
+                }) =>
+            {
+                cx.release_pointer();
+                cx.set_handled();
+            }
             PointerEventKind::Down(PointerButton::Primary) => {
                 let along = self.along(event.local);
                 let thumb = self.thumb_along(size);
@@ -430,6 +445,13 @@ impl Widget for Slider {
                 cx.set_handled();
             }
             PointerEventKind::Move => {
+                // A drag whose capture is gone without an Up or Cancel
+                // reaching the slider (its press ended by another button's
+                // release) must not follow a merely hovering pointer.
+                if self.drag.is_some_and(|d| d.pointer == event.pointer) && !cx.has_capture() {
+                    self.drag = None;
+                    cx.request_paint();
+                }
                 if let Some(d) = self.drag.filter(|d| d.pointer == event.pointer) {
                     let v = self.value_at(self.along(event.local) - d.grab, size);
                     self.change(cx, v);

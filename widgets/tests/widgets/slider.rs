@@ -6,7 +6,9 @@
 
 use diegetic::glam::Vec2;
 use diegetic::testing::Harness;
-use diegetic::{Action, Insets, Key, NavDirection, PointerId, Size, WidgetId};
+use diegetic::{
+    Action, Insets, Key, NavDirection, PointerButton, PointerId, PointerInput, Size, WidgetId,
+};
 use diegetic_widgets::{Button, Column, Row, Slider};
 
 const EPS: f32 = 1e-4;
@@ -165,6 +167,58 @@ fn two_pointers_drag_two_sliders_at_once() {
     let acts = values(&mut h);
     assert!(acts.iter().all(|(w, _)| *w == a || *w == b));
     assert_eq!(acts.last().map(|x| x.0), Some(b));
+}
+
+/// Two hands on one slider: the left grabs the thumb and drags, the right
+/// presses elsewhere on it and lets go, then the left moves on. The left
+/// keeps the drag (the value follows it), the right's press moved nothing
+/// and holds no capture, and once the left lets go the right can drag.
+#[test]
+fn a_second_hand_on_a_dragged_slider_is_ignored() {
+    let (mut h, s) = one(Slider::new(0.0..=1.0));
+    let (l, r) = (PointerId::LEFT_HAND, PointerId::RIGHT_HAND);
+    h.pointer_down(l, at(&h, s, 0.0));
+    h.pointer_move(l, at(&h, s, 0.2));
+    assert!(approx(value(&h, s), 0.2));
+    h.pointer_down(r, at(&h, s, 0.8));
+    assert!(approx(value(&h, s), 0.2), "the press did not jump it");
+    assert_eq!(h.ui().captured(r), None);
+    assert_eq!(h.ui().pressed(r), None);
+    h.pointer_move(r, at(&h, s, 0.9));
+    h.pointer_up(r, at(&h, s, 0.9));
+    assert!(approx(value(&h, s), 0.2), "{}", value(&h, s));
+    h.pointer_move(l, at(&h, s, 0.3));
+    assert_eq!(h.ui().captured(l), Some(s));
+    assert!(approx(value(&h, s), 0.3), "{}", value(&h, s));
+    h.pointer_up(l, at(&h, s, 0.3));
+    assert!(!h.ui().widget::<Slider>(s).unwrap().is_dragging());
+    let moved: Vec<f32> = values(&mut h).into_iter().map(|(_, v)| v).collect();
+    assert_eq!(moved.len(), 2);
+    assert!(approx(moved[0], 0.2) && approx(moved[1], 0.3), "{moved:?}");
+    // Not locked out: the right hand drags it alone now.
+    h.pointer_down(r, at(&h, s, 0.3));
+    assert_eq!(h.ui().captured(r), Some(s));
+    h.pointer_move(r, at(&h, s, 0.7));
+    h.pointer_up(r, at(&h, s, 0.7));
+    assert!(approx(value(&h, s), 0.7), "{}", value(&h, s));
+}
+
+/// A drag whose press the core ended without telling the slider (the
+/// secondary button that began the press was released while the primary
+/// still dragged) does not follow a hovering pointer afterwards.
+#[test]
+fn a_drag_without_its_capture_does_not_follow_a_hover() {
+    let (mut h, s) = one(Slider::new(0.0..=1.0));
+    let m = PointerId::MOUSE;
+    let start = at(&h, s, 0.0);
+    let ui = h.ui_mut();
+    ui.pointer_event(m, PointerInput::Down(PointerButton::Secondary), start);
+    ui.pointer_event(m, PointerInput::Down(PointerButton::Primary), start);
+    ui.pointer_event(m, PointerInput::Up(PointerButton::Secondary), start);
+    assert_eq!(h.ui().captured(m), None);
+    h.mouse_move(at(&h, s, 0.6));
+    assert_eq!(value(&h, s), 0.0);
+    assert!(!h.ui().widget::<Slider>(s).unwrap().is_dragging());
 }
 
 #[test]
