@@ -81,6 +81,10 @@ pub(crate) struct Popup {
     pub rect: Rect,
     /// Must be laid out / placed again (new, or canvas changed).
     pub dirty: bool,
+    /// The owner's rect (canvas texels) as of the last compose that saw
+    /// it: when the owner moves (its list scrolls, its parent relays it
+    /// out), the anchor moves by as much, so the popup stays at its field.
+    pub owner_rect: Option<Rect>,
 }
 
 /// The layer of the popup at `index` in the open list (bottom to top): the
@@ -104,6 +108,7 @@ pub(crate) fn open_popup(
         options,
         rect: Rect::ZERO,
         dirty: true,
+        owner_rect: None,
     });
     root
 }

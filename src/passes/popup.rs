@@ -2,7 +2,8 @@
 //! `input::popup`), placement by the layout pass, what a press outside the
 //! topmost popup does, modal layers, closing (by request, by an outside
 //! press, by Escape, with the owner told), pruning when the root or
-//! owner goes, closing when the owner becomes unusable, the layers compose
+//! owner goes, following the owner when it moves and closing when it becomes
+//! unusable or leaves sight, the layers compose
 //! gives them, and where the accessibility pass puts them in the tree.
 //!
 //! Layers: popup `i` of the open list (bottom to top) is on layer `i + 1`
@@ -156,14 +157,21 @@ impl UiCore {
         }
     }
 
-    /// Popups whose owner is hidden or disabled (as of the last compose): a
-    /// popup belongs to its owner's interaction, so a dropdown disabled or
-    /// hidden while its list is open must not keep accepting choices.
+    /// Popups whose owner is hidden, disabled or scrolled out of sight (as
+    /// of the last compose): a popup belongs to its owner's interaction, so
+    /// a dropdown disabled or hidden while its list is open must not keep
+    /// accepting choices, nor float over a list its field has left.
     pub(crate) fn popups_of_unusable_owners(&self) -> SmallVec<[WidgetId; 2]> {
         let tree = &self.tree;
+        // Usable, and in sight: a field scrolled out of its list takes its
+        // popup with it (an owner of no size, which is never in sight, only
+        // anchors).
         let usable = |id: WidgetId| {
-            tree.state(id)
-                .is_some_and(|s| s.eff_visible && s.eff_enabled)
+            tree.state(id).is_some_and(|s| {
+                let out_of_sight =
+                    !s.abs_rect.is_empty() && s.abs_rect.intersect(&s.clip_rect).is_empty();
+                s.eff_visible && s.eff_enabled && !out_of_sight
+            })
         };
         self.st
             .popups
@@ -171,6 +179,38 @@ impl UiCore {
             .filter(|p| p.owner.is_some_and(|o| !usable(o)))
             .map(|p| p.root)
             .collect()
+    }
+
+    /// Moves each owned popup's anchor with its owner, as compose placed
+    /// the owner (a dropdown in a list that scrolled keeps its list at the
+    /// field); a popup whose anchor moved is placed again by the next
+    /// layout pass (the settle loop of `update` runs it).
+    pub(crate) fn follow_owners(&mut self) {
+        let tree = &self.tree;
+        let mut moved = false;
+        for p in &mut self.st.popups {
+            let Some(now) = p
+                .owner
+                .and_then(|o| tree.state(o))
+                .filter(|s| s.placed)
+                .map(|s| s.abs_rect)
+            else {
+                continue;
+            };
+            if let Some(was) = p.owner_rect.replace(now)
+                && was.min != now.min
+            {
+                let delta = now.min - was.min;
+                if delta.is_finite() {
+                    p.options.anchor = p.options.anchor.translate(delta);
+                    p.dirty = true;
+                    moved = true;
+                }
+            }
+        }
+        if moved {
+            self.tree.geometry_dirty = true;
+        }
     }
 
     /// The work of [`Ui::popups`](crate::Ui::popups).

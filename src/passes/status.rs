@@ -1,7 +1,8 @@
 //! The update-status pass: after compose, interaction may not stay on
 //! widgets that became hidden or disabled. Focus leaves them, hover is
-//! dropped, a capture is dropped and its holder hears `Cancel`, and popups
-//! whose owner became unusable close. The
+//! dropped, a capture is dropped and its holder hears `Cancel`, popups
+//! follow an owner that moved, and popups whose owner became unusable (or
+//! scrolled out of sight) close. The
 //! handlers this runs (`on_status`) queue requests like any other, applied
 //! by the mutate pass before it returns.
 
@@ -37,6 +38,7 @@ impl UiCore {
                 lost_capture.push((p.id, c));
             }
         }
+        self.follow_owners();
         let orphaned = self.popups_of_unusable_owners();
         // The press is over for the core; the widget must hear it too, or
         // it keeps its own press or drag and a later Up clicks, or a Move

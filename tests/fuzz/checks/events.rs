@@ -910,8 +910,8 @@ pub fn check(data: &[u8]) {
     });
 }
 
-/// Runs the decoded steps; after each one checks the actions and calls
-/// `after_step(ui, update)` (`update`: the input asks for an update now).
+/// Runs the decoded steps; after each one calls `after_step(ui, update)`
+/// (`update`: the input asks for an update now), then checks the actions.
 /// At most `max_steps` steps.
 /// Shared with the `damage` checker.
 pub fn drive(data: &[u8], max_steps: usize, mut after_step: impl FnMut(&mut Ui, bool)) {
@@ -956,6 +956,12 @@ pub fn drive(data: &[u8], max_steps: usize, mut after_step: impl FnMut(&mut Ui, 
         if run.apply_text_step(op, &mut u).is_err() {
             break;
         }
+        let update =
+            matches!(op, TextStep::Step(Step::Op(Op::Update))) || u.ratio(1, 4).unwrap_or(false);
+        // The update the checker may run belongs to the step: its handlers
+        // (a popup closed because its owner moved out of sight, hover under
+        // a re-placed popup) may emit and then remove their widget.
+        after_step(&mut run.ui, update);
         let allowed: HashSet<WidgetId> = before
             .into_iter()
             .chain(shared.borrow().created[created_before..].iter().copied())
@@ -967,8 +973,5 @@ pub fn drive(data: &[u8], max_steps: usize, mut after_step: impl FnMut(&mut Ui, 
                 a.widget
             );
         }
-        let update =
-            matches!(op, TextStep::Step(Step::Op(Op::Update))) || u.ratio(1, 4).unwrap_or(false);
-        after_step(&mut run.ui, update);
     }
 }

@@ -448,7 +448,11 @@ fn the_highlighted_item_is_the_fields_active_descendant() {
     h.key(Key::Enter);
     let items = dd(&h, id).list_items();
     let update = h.ui_mut().accessibility_update().unwrap();
-    assert_eq!(field(&update), Some(Some(node_id(items[1]))), "opens on the selected item");
+    assert_eq!(
+        field(&update),
+        Some(Some(node_id(items[1]))),
+        "opens on the selected item"
+    );
     // Arrowing: focus stays on the field, each update names the new item.
     for (key, want) in [(Key::ArrowDown, 2), (Key::ArrowDown, 3), (Key::Home, 0)] {
         h.key(key);
@@ -459,6 +463,47 @@ fn the_highlighted_item_is_the_fields_active_descendant() {
     h.key(Key::Escape);
     let update = h.ui_mut().accessibility_update().unwrap();
     assert_eq!(field(&update), Some(None), "closed: no active descendant");
+}
+
+#[test]
+fn an_open_list_follows_its_field_when_the_enclosing_list_scrolls() {
+    use diegetic_widgets::{Column, CrossAxisAlignment, Label, ScrollView};
+    let mut col = Column::new()
+        .gap(4.0)
+        .cross_alignment(CrossAxisAlignment::Stretch)
+        .with_child(Label::new("Video"))
+        .with_child(Dropdown::new(RES));
+    for i in 0..20 {
+        col = col.with_child(Label::new(format!("Setting {i}")));
+    }
+    let mut h = Harness::new(Size::new(300.0, 300.0), ScrollView::new(col));
+    h.render();
+    let sv = h.root().unwrap();
+    let content = h.ui().children(sv)[0];
+    let id = h.ui().children(content)[1];
+    h.click_widget(id).unwrap();
+    assert!(dd(&h, id).is_open());
+    let (field0, list0) = (h.ui().rect(id).unwrap(), popup(&h).unwrap().rect);
+    // A wheel over the list, away from the popup: the view scrolls, the
+    // popup goes with the field.
+    assert!(h.scroll_at(Vec2::new(290.0, 290.0), Vec2::new(0.0, 30.0)));
+    h.render();
+    let (field1, list1) = (h.ui().rect(id).unwrap(), popup(&h).unwrap().rect);
+    let moved = field1.min.y - field0.min.y;
+    assert!(moved.abs() > 10.0, "the view scrolled ({moved})");
+    assert_eq!(
+        list1.min.y - list0.min.y,
+        moved,
+        "the list keeps to its field"
+    );
+    // The list is where it is drawn and hit: its first item is there.
+    let first = dd(&h, id).list_items()[0];
+    assert!(list1.contains(h.ui().rect(first).unwrap().center()));
+    // Scrolled out of sight, the field takes its list with it.
+    h.scroll_at(Vec2::new(290.0, 290.0), Vec2::new(0.0, 400.0));
+    h.render();
+    assert!(!dd(&h, id).is_open(), "closed with its field out of view");
+    assert!(h.take_actions().is_empty(), "nothing chosen");
 }
 
 #[test]
