@@ -42,7 +42,7 @@ pub use error::TerrainError;
 pub use height_field::HeightField;
 pub use road::{
     Banking, EditMode, HeightEdit, MAX_ROAD_VERTICES, Road, RoadError, RoadHit, RoadMesh,
-    RoadStyle, RoadSurface, SplatMask, TerrainEdit, Width,
+    RoadStyle, RoadSurface, STEP_RAMP, STEP_RAMP_MIN, SplatMask, TerrainEdit, Width,
 };
 
 use glam::Vec3;

@@ -231,3 +231,63 @@ fn the_road_is_hit_from_above_and_from_below() {
     assert!((above.along - below.along).abs() < 1e-3);
     assert!((above.along - road.length() * 0.5).abs() < 0.05);
 }
+
+#[test]
+fn a_width_step_is_sharp_and_still_follows_the_terrain() {
+    use diegetic::terrain::{HeightField, STEP_RAMP_MIN};
+    let field = HeightField::from_fn(101, 101, 1.0, Vec2::ZERO, |x, z| {
+        3.0 * (x * 0.1).sin() * (z * 0.13).cos()
+    })
+    .expect("field");
+    let centre = Spline::natural(&[Vec2::new(10.0, 50.0), Vec2::new(90.0, 50.0)]).expect("line");
+    let mut style = RoadStyle::new(4.0).expect("style");
+    // 10 m wide up to 40 m, 3 m after: the documented step.
+    style.width = Width::keyed(&[(0.0, 10.0), (40.0, 10.0), (40.0, 3.0)]).expect("w");
+    let road = Road::new(centre, style.clone(), &field).expect("road");
+    let mesh = road.mesh(&field).expect("mesh");
+    let (bad, smallest) = bad_triangles(&mesh);
+    assert_eq!(
+        bad, 0,
+        "flipped or degenerate triangles (smallest {smallest})"
+    );
+    // Inside every triangle (the strips across the step too), as close to
+    // the terrain as the tolerance asks.
+    let mut worst = (0.0f32, 0.0f32);
+    for t in mesh.indices.chunks_exact(3) {
+        let [a, b, c] = [t[0], t[1], t[2]].map(|i| mesh.positions[i as usize]);
+        for (wb, wc) in [(1.0 / 3.0, 1.0 / 3.0), (0.5, 0.0), (0.0, 0.5), (0.5, 0.5)] {
+            let p = a * (1.0 - wb - wc) + b * wb + c * wc;
+            let e = (p.y - field.height(p.x, p.z) - style.lift).abs();
+            if e > worst.0 {
+                worst = (e, mesh.distances[t[0] as usize]);
+            }
+        }
+    }
+    assert!(
+        worst.0 <= style.tolerance,
+        "{} off the terrain at s = {}",
+        worst.0,
+        worst.1
+    );
+    // And it reads as a step: full width up to 40 m, the new one from the
+    // end of the ramp on.
+    // `distances` is per vertex: a row's vertices share one.
+    let per_row = mesh
+        .distances
+        .iter()
+        .take_while(|&&d| d == mesh.distances[0])
+        .count();
+    for (row, d) in mesh
+        .positions
+        .chunks_exact(per_row)
+        .zip(mesh.distances.iter().step_by(per_row))
+    {
+        let (first, last) = (row[0], row[per_row - 1]);
+        let width = Vec2::new(first.x - last.x, first.z - last.z).length();
+        if *d <= 40.0 {
+            assert!((width - 10.0).abs() < 1e-3, "{width} at {d}");
+        } else if *d >= 40.0 + STEP_RAMP_MIN {
+            assert!((width - 3.0).abs() < 1e-3, "{width} at {d}");
+        }
+    }
+}

@@ -12,6 +12,16 @@ use crate::terrain::{Terrain, edge_alpha};
 /// [`Road::mesh`] fails with [`RoadError::TooLarge`].
 pub const MAX_ROAD_VERTICES: usize = 1 << 24;
 
+/// A width step ([`Width::keyed`](super::Width::keyed) with equal distances)
+/// is meshed as a ramp over this fraction of the road's length (at least
+/// [`STEP_RAMP_MIN`] world units): short enough to read as a step, long
+/// enough for f32 arc lengths to resolve and for the mesh to follow the
+/// terrain across it.
+pub const STEP_RAMP: f32 = 1e-5;
+
+/// The shortest ramp a width step is meshed over, world units (2 cm).
+pub const STEP_RAMP_MIN: f32 = 0.02;
+
 /// The most quads across a road, however fine the terrain.
 const MAX_COLUMNS: u32 = 256;
 
@@ -117,6 +127,11 @@ impl Road {
     /// doubles (up to 256, and to columns a sixteenth of a terrain cell
     /// wide) and the mesh is rebuilt.
     ///
+    /// A width step (equal key distances in [`Width::keyed`](super::Width::keyed))
+    /// is built as a ramp over [`STEP_RAMP`] of the road's length (at least
+    /// [`STEP_RAMP_MIN`]), halved like any other strip: across a jump of
+    /// the edge in no length no strip could follow the terrain.
+    ///
     /// Tight bends: on the inside of a bend of radius `r` below the half
     /// width, the inner half of the section narrows to `0.8 r`, so the inner
     /// edge keeps moving forward and never folds. At a cusp of the
@@ -163,7 +178,8 @@ impl Road {
 
     fn row(&self, s: f32) -> Row {
         let c = &self.centreline;
-        let half = 0.5 * self.width_at(s);
+        let ramp = (self.length() * STEP_RAMP).max(STEP_RAMP_MIN);
+        let half = 0.5 * self.style.width.at_ramped(s, ramp);
         let kappa = c.curvature_at_distance(s);
         // Curvature > 0 turns toward the normal: the positive side is inside.
         let limit = |k: f32| {

@@ -12,7 +12,7 @@ mod surface;
 
 pub use edit::{EditMode, HeightEdit, TerrainEdit};
 pub use error::RoadError;
-pub use mesh::{MAX_ROAD_VERTICES, RoadMesh};
+pub use mesh::{MAX_ROAD_VERTICES, RoadMesh, STEP_RAMP, STEP_RAMP_MIN};
 pub use splat::SplatMask;
 pub use style::{Banking, RoadStyle, Width};
 pub use surface::{RoadHit, RoadSurface};

@@ -20,7 +20,9 @@ impl Width {
     }
 
     /// Keys `(distance along the road, width)`, world units, distances in
-    /// ascending order (equal distances make a step).
+    /// ascending order (equal distances make a step; [`Road::mesh`](super::Road::mesh)
+    /// builds it as a ramp over [`STEP_RAMP`](super::STEP_RAMP) of the road's
+    /// length, at least 2 cm, so the surface still follows the terrain).
     ///
     /// Errors: [`RoadError::BadWidth`] for no keys, zero, negative or
     /// non-finite widths, non-finite or descending distances.
@@ -57,6 +59,32 @@ impl Width {
             }
         }
         self.keys.last().map_or(w0, |k| k.1)
+    }
+
+    /// [`at`](Self::at), with each step (equal distances) turned into a
+    /// ramp over the `ramp` world units after it (or up to the next key):
+    /// a mesh cannot follow the terrain across a sideways jump of its edge
+    /// in no length, but it can over a short ramp, however steep.
+    pub(crate) fn at_ramped(&self, s: f32, ramp: f32) -> f32 {
+        let s = if s.is_nan() { 0.0 } else { s };
+        for pair in self.keys.windows(2) {
+            let at = pair[0].0;
+            if pair[1].0 != at || s <= at {
+                continue;
+            }
+            let next = self
+                .keys
+                .iter()
+                .map(|k| k.0)
+                .find(|&d| d > at)
+                .unwrap_or(f32::INFINITY);
+            let end = (at + ramp).min(next);
+            if s < end {
+                let (from, to) = (self.at(at), self.at(end));
+                return from + (to - from) * ((s - at) / (end - at));
+            }
+        }
+        self.at(s)
     }
 
     /// The narrowest point, world units.
