@@ -92,8 +92,10 @@ pub struct PointerEvent {
     /// and kept for the events until the next press. Presses count as one
     /// series when each comes within [`MULTI_CLICK_SECONDS`] of UI time
     /// ([`Ui::advance`](crate::Ui::advance)) and the pointer's drag
-    /// threshold of the last, with the same button; a host that never
-    /// advances time gets 1 for every press.
+    /// threshold of the last, with the same button; a press before the
+    /// first advance counts as at time 0 (so the first double-click of a
+    /// session counts), and a host that never advances time gets 1 for
+    /// every press.
     pub clicks: u32,
 }
 

@@ -51,7 +51,8 @@ pub(crate) struct UiState {
     /// drain it again).
     pub injecting: bool,
     /// UI time: the sum of `Ui::advance` steps, seconds; `None` until the
-    /// host first advances (multi-click counting needs a clock).
+    /// host first advances (multi-click counting needs a clock; a press
+    /// before the first advance counts as at 0).
     pub clock: Option<f64>,
 }
 

@@ -96,7 +96,10 @@ impl UiCore {
             }
             _ => 1,
         };
-        ps.last_down = now.map(|t| (t, pos, button));
+        // Before the host's first `advance` the clock reads its origin: a
+        // press then still starts a series the next (clocked) press can
+        // continue. Without any clock no series is counted.
+        ps.last_down = Some((now.unwrap_or(0.0), pos, button));
         if let Some(c) = ps.capture {
             // Another button while one is held: only the capturer hears about it.
             return self.dispatch_pointer(c, pointer, PointerEventKind::Down(button), pos);

@@ -1,7 +1,8 @@
 //! Click counting: presses of one pointer at one spot within
 //! `MULTI_CLICK_SECONDS` of UI time form a series (`PointerEvent::clicks`
 //! 1, 2, 3, …); a pause, a move beyond the drag threshold, another button or
-//! a host that never advances time start over.
+//! a host that never advances time start over (presses before its first
+//! advance count from the clock's origin).
 
 use std::sync::{Arc, Mutex};
 
@@ -65,4 +66,19 @@ fn without_ui_time_every_press_is_single() {
         press(&mut ui, Vec2::new(10.0, 10.0), PointerButton::Primary);
     }
     assert_eq!(*seen.lock().expect("lock"), vec![1, 1, 1]);
+}
+
+#[test]
+fn the_first_double_click_counts_before_the_first_advance() {
+    // A host that starts advancing time on its first frame, after the
+    // press that began the series: the second press still doubles it.
+    let (mut ui, seen) = setup();
+    let p = Vec2::new(50.0, 50.0);
+    press(&mut ui, p, PointerButton::Primary);
+    ui.advance((MULTI_CLICK_SECONDS * 0.3) as f32);
+    press(&mut ui, p, PointerButton::Primary);
+    // Long after: a new series.
+    ui.advance(2.0 * MULTI_CLICK_SECONDS as f32);
+    press(&mut ui, p, PointerButton::Primary);
+    assert_eq!(*seen.lock().expect("lock"), vec![1, 2, 1]);
 }
