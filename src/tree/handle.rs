@@ -110,6 +110,12 @@ impl<'a> WidgetMut<'a> {
 
     /// Translates the widget's children by `-offset` texels (scrolling) without
     /// a relayout. Non-finite offsets are ignored.
+    ///
+    /// This is the raw offset the compose pass reads: no widget sees it
+    /// first, so nothing keeps it within the content. To scroll a
+    /// `ScrollView` (which clamps, and reports its range to screen readers),
+    /// use its own `jump_to` / `scroll_to` through
+    /// [`downcast_mut`](Self::downcast_mut).
     pub fn set_scroll_offset(&mut self, offset: Vec2) {
         if !offset.is_finite() {
             return;

@@ -276,6 +276,17 @@ fn closed_paths_wrap_and_open_paths_hide_the_overflow() {
     // It started 20 texels before the seam and carried on past it.
     assert!(l.glyphs()[0].distance > len - 20.0);
     assert!(l.glyphs()[4].distance < 40.0);
+    // Longer than the loop: its end is drawn over its start, and it says so.
+    assert!(l.wraps_over_itself());
+    assert!(
+        !ts.layout_on_path("short", &style(), &c, &opts)
+            .wraps_over_itself()
+    );
+    let fit = opts.with_method(PathMethod::Stretch);
+    assert!(
+        !ts.layout_on_path(long, &style(), &c, &fit)
+            .wraps_over_itself()
+    );
 
     // The same on an open arc of that circle: what passes the end is hidden.
     let arc = Arc {
@@ -288,6 +299,7 @@ fn closed_paths_wrap_and_open_paths_hide_the_overflow() {
     };
     let l = ts.layout_on_path(long, &style(), &arc, &PathTextOptions::default());
     assert!(l.hidden_glyphs() > 0);
+    assert!(!l.wraps_over_itself(), "an open path hides, never wraps");
     assert_eq!(l.glyphs().len() + l.hidden_glyphs(), long.chars().count());
     for g in l.glyphs() {
         assert!((0.0..=arc.length()).contains(&g.distance));

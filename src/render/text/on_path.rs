@@ -253,6 +253,8 @@ pub struct PathTextLayout {
     pub(crate) ascent: f32,
     pub(crate) descent: f32,
     pub(crate) path_length: f32,
+    /// Laid along a closed path.
+    pub(crate) closed: bool,
 }
 
 impl PathTextLayout {
@@ -267,6 +269,7 @@ impl PathTextLayout {
             ascent: 0.0,
             descent: 0.0,
             path_length: 0.0,
+            closed: false,
         }
     }
 
@@ -276,7 +279,9 @@ impl PathTextLayout {
     }
 
     /// Glyphs not shown because their mid-baseline point fell before the
-    /// start or past the end of an open path.
+    /// start or past the end of an open path. A closed path hides none:
+    /// text longer than one loop goes round again over itself (see
+    /// [`wraps_over_itself`](Self::wraps_over_itself)).
     pub fn hidden_glyphs(&self) -> usize {
         self.hidden
     }
@@ -286,6 +291,16 @@ impl PathTextLayout {
     /// outside `0..=length` when glyphs are hidden).
     pub fn span(&self) -> (f32, f32) {
         self.span
+    }
+
+    /// Whether the text is longer than one loop of its closed path, so its
+    /// end is drawn over its start (shorten it, use a smaller size, or
+    /// [`PathMethod::Stretch`], which fits it to the loop); always false on
+    /// an open path.
+    pub fn wraps_over_itself(&self) -> bool {
+        // Half a texel of slack: text stretched to fill the loop exactly
+        // ends where it starts, up to rounding.
+        self.closed && (self.span.1 - self.span.0).abs() > self.path_length + 0.5
     }
 
     /// The font the glyphs belong to.
@@ -550,6 +565,7 @@ pub(crate) fn layout(
         ascent: shaped.ascent,
         descent: shaped.descent,
         path_length: if len.is_finite() { len.max(0.0) } else { 0.0 },
+        closed: path.is_closed(),
         ..PathTextLayout::empty()
     };
     if !(len.is_finite() && len > 0.0) || src_glyphs.is_empty() {
