@@ -1,12 +1,14 @@
 //! One key of the [`VirtualKeyboard`](super::VirtualKeyboard): a button that
-//! types (or sends a key) on press, repeats while held, and tells the
+//! types (or sends a key) on press, repeats while held (and the pointer
+//! holding it stays on it), and tells the
 //! keyboard so it can release a one-shot Shift or switch pages.
 
 use std::sync::Arc;
 
 use diegetic::{
     AccessCtx, AnimCtx, BoxConstraints, CachedText, EventCtx, Key, KeyEvent, LayoutCtx, PaintCtx,
-    PointerButton, PointerEvent, PointerEventKind, PointerId, Size, TextStyle, Widget, WidgetId,
+    PointerButton, PointerEvent, PointerEventKind, PointerId, Size, StatusChange, TextStyle,
+    Widget, WidgetId,
 };
 
 use super::layout::KeyKind;
@@ -150,6 +152,20 @@ impl Widget for KeyCap {
     fn on_activate(&mut self, cx: &mut EventCtx<'_>) {
         self.press(cx);
         cx.set_handled();
+    }
+
+    // A ray that drifts off a held key (or leaves the panel) lets it go:
+    // the key repeats only while the pointer holding it is on it.
+    fn on_status(&mut self, cx: &mut EventCtx<'_>, status: &StatusChange) {
+        if let StatusChange::Hovered {
+            pointer,
+            hovered: false,
+        } = *status
+            && self.held.is_some_and(|(p, _, _)| p == pointer)
+        {
+            self.held = None;
+            cx.request_paint();
+        }
     }
 
     fn on_anim_frame(&mut self, cx: &mut AnimCtx<'_>, dt: f32) {

@@ -37,7 +37,8 @@ const DEFAULT_WIDTH: f32 = 240.0;
 ///
 /// Keys: Left / Right (Ctrl: by word; Shift: extend the selection), Home /
 /// End, Backspace / Delete (Ctrl: by word), Ctrl+A select all, Ctrl+C / X / V
-/// through the [`Clipboard`] hook, Enter submits. Typed text arrives through
+/// through the [`Clipboard`] hook (without one, Ctrl+X cuts nothing; Ctrl+Alt,
+/// which is AltGr on Windows, types instead), Enter submits. Typed text arrives through
 /// text events. A pointer press places the caret; dragging selects; a
 /// double-click selects a word, a triple-click the whole line.
 ///
@@ -47,8 +48,9 @@ const DEFAULT_WIDTH: f32 = 240.0;
 /// Input methods ([`ImeEvent`], fed with `Ui::ime_event`): the composition
 /// is shown underlined at the caret, with its own cursor, replacing the
 /// selection on screen; a commit inserts it (one `TextChanged`), an empty
-/// composition or `Disabled` cancels it and leaves the text as it was. The
-/// caret rect for the candidate window is `Ui::ime_cursor_area`.
+/// composition or `Disabled` cancels it and leaves the text as it was, and
+/// so does losing focus (the IME goes on with the next field). The caret
+/// rect for the candidate window is `Ui::ime_cursor_area`.
 pub struct TextInput {
     editor: TextEditor,
     theme: Arc<Theme>,
@@ -318,13 +320,16 @@ impl TextInput {
         cx.request_layout();
     }
 
-    fn copy(&mut self) {
+    /// Copies the selection; `false` when there is no clipboard to hold it.
+    fn copy(&mut self) -> bool {
         let sel = self.editor.selected_text();
-        if let Some(c) = &mut self.clipboard
-            && !sel.is_empty()
-        {
+        let Some(c) = &mut self.clipboard else {
+            return false;
+        };
+        if !sel.is_empty() {
             c.set(sel);
         }
+        true
     }
 
     fn paste(&mut self) -> bool {
@@ -526,7 +531,9 @@ impl Widget for TextInput {
             // The character arrives as a text event; keep the key from
             // activating anything.
             Key::Space => false,
-            Key::Character(c) if m.ctrl => match c.to_ascii_lowercase() {
+            // Ctrl+Alt is AltGr on Windows layouts: a character to type
+            // (Polish ą, German @), which arrives as a text event.
+            Key::Character(c) if m.ctrl && !m.alt => match c.to_ascii_lowercase() {
                 'a' => {
                     e.select_all();
                     false
@@ -535,10 +542,8 @@ impl Widget for TextInput {
                     self.copy();
                     false
                 }
-                'x' => {
-                    self.copy();
-                    self.editor.delete_selection()
-                }
+                // Without a clipboard a cut would only delete.
+                'x' => self.copy() && self.editor.delete_selection(),
                 'v' => self.paste(),
                 _ => return,
             },
@@ -598,6 +603,9 @@ impl Widget for TextInput {
                 self.restart_blink(cx);
             } else {
                 self.stop_blink(cx);
+                // A composition belongs to the focused field: the IME goes
+                // on with the next one, so this one drops what it showed.
+                self.cancel_composition();
             }
             cx.request_paint();
         }

@@ -90,6 +90,38 @@ fn cancelling_a_composition_restores_text_and_pixels() {
 }
 
 #[test]
+fn a_composition_ends_when_the_field_loses_focus() {
+    use diegetic::{Key, KeyEvent};
+    let mut h = Harness::new(
+        Size::new(300.0, 120.0),
+        diegetic_widgets::Column::new()
+            .with_child(TextInput::with_text("abc"))
+            .with_child(TextInput::new()),
+    );
+    let kids = h.ui().children(h.root().unwrap()).to_vec();
+    let (a, b) = (kids[0], kids[1]);
+    h.click_widget(a).unwrap();
+    h.ui_mut().ime_event(&pre("にほん"));
+    assert!(field(&h, a).is_composing());
+    // Tab away: the IME goes on with the next field, this one drops what it
+    // showed (nothing inserted).
+    h.ui_mut().key_event(KeyEvent::press(Key::Tab));
+    h.update();
+    assert_eq!(h.focused(), Some(b));
+    assert!(!field(&h, a).is_composing());
+    assert_eq!(field(&h, a).text(), "abc");
+    h.ui_mut().ime_event(&ImeEvent::Commit("日本".to_owned()));
+    assert_eq!(field(&h, b).text(), "日本");
+    assert_eq!(field(&h, a).text(), "abc");
+    // Back in `a`, a Backspace edits its own text: nothing composed is left.
+    h.click_widget(a).unwrap();
+    h.key(Key::End);
+    h.key(Key::Backspace);
+    assert_eq!(field(&h, a).text(), "ab");
+    assert_eq!(field(&h, a).composition(), None);
+}
+
+#[test]
 fn a_commit_replaces_the_selection() {
     let (mut h, id) = setup("hello");
     h.ui_mut()

@@ -127,6 +127,33 @@ fn a_held_key_repeats_until_released() {
 }
 
 #[test]
+fn a_held_key_stops_when_the_pointer_slides_off_or_leaves() {
+    let (mut h, input, kb) = setup();
+    let k = key(&h, kb, "x");
+    let at = h.center_of(k).unwrap();
+    for off in [true, false] {
+        h.pointer_down(PointerId::MOUSE, at);
+        for _ in 0..40 {
+            h.advance(0.02);
+        }
+        // A ray drifting off the held key, or off the panel.
+        if off {
+            h.pointer_move(PointerId::MOUSE, h.center_of(input).unwrap());
+        } else {
+            h.pointer_leave(PointerId::MOUSE);
+        }
+        let typed = text(&h, input);
+        assert!(typed.len() > 1, "repeated while held: {typed:?}");
+        for _ in 0..50 {
+            h.advance(0.02);
+        }
+        assert_eq!(text(&h, input), typed, "no more once off the key");
+        h.pointer_up(PointerId::MOUSE, at);
+        assert_eq!(text(&h, input), typed, "the release types nothing");
+    }
+}
+
+#[test]
 fn every_key_is_a_named_button() {
     let (mut h, _input, kb) = setup();
     let keys = h

@@ -133,6 +133,40 @@ fn clipboard_copy_cut_paste_through_the_hook() {
 }
 
 #[test]
+fn cut_without_a_clipboard_keeps_the_text() {
+    // The default field has no clipboard: a cut would only delete.
+    let (mut h, id) = setup(TextInput::with_text("secret password"));
+    h.key_with(Key::Character('a'), CTRL);
+    h.key_with(Key::Character('x'), CTRL);
+    assert_eq!(ti(&h, id).text(), "secret password");
+    assert!(changes(&mut h).is_empty());
+    // Typing still replaces the selection, as always.
+    h.type_text("new");
+    assert_eq!(ti(&h, id).text(), "new");
+}
+
+#[test]
+fn altgr_letters_type_instead_of_running_shortcuts() {
+    // Windows reports AltGr as Ctrl+Alt: AltGr+A is Polish ą, AltGr+V, C and
+    // X type too. The character arrives as text; the key must not select,
+    // paste or cut.
+    let clip = MemoryClipboard::new();
+    diegetic_widgets::Clipboard::set(&mut clip.clone(), "pasted");
+    let (mut h, id) = setup(TextInput::with_text("Zażółć gęślą").with_clipboard(clip.clone()));
+    let altgr = Modifiers {
+        shift: false,
+        ctrl: true,
+        alt: true,
+    };
+    for (c, typed) in [('a', "ą"), ('v', "@"), ('x', "»")] {
+        h.key_with(Key::Character(c), altgr);
+        h.type_text(typed);
+    }
+    assert_eq!(ti(&h, id).text(), "Zażółć gęśląą@»");
+    assert_eq!(clip.contents(), "pasted");
+}
+
+#[test]
 fn max_length_counts_chars() {
     let (mut h, id) = setup(TextInput::new().with_max_chars(5));
     h.type_text("日本語テキスト");
