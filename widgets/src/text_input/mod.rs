@@ -334,7 +334,12 @@ impl TextInput {
 
     fn paste(&mut self) -> bool {
         match self.clipboard.as_mut().and_then(|c| c.get()) {
-            Some(t) => self.editor.insert(&t),
+            // Pasted lines run on as words (a name copied over two lines);
+            // typed control characters (a host's "\r" for Enter) are dropped
+            // by the editor as before.
+            Some(t) => self
+                .editor
+                .insert(&t.replace("\r\n", " ").replace(['\n', '\r'], " ")),
             None => false,
         }
     }

@@ -130,6 +130,11 @@ fn clipboard_copy_cut_paste_through_the_hook() {
     h.key_with(Key::Character('v'), CTRL);
     assert_eq!(ti(&h, id).text(), "copy mecopy me");
     assert_eq!(changes(&mut h), vec!["", "copy me", "copy mecopy me"]);
+    // Lines pasted into the one-line field run on as words.
+    diegetic_widgets::Clipboard::set(&mut clip.clone(), "John\nSmith\r\nJr");
+    h.key_with(Key::Character('a'), CTRL);
+    h.key_with(Key::Character('v'), CTRL);
+    assert_eq!(ti(&h, id).text(), "John Smith Jr");
 }
 
 #[test]
