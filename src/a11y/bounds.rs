@@ -159,7 +159,12 @@ pub(crate) fn fit_affine(pairs: &[(Vec2, Vec2)]) -> Option<Affine2> {
         px[2] as f32,
         py[2] as f32,
     ]);
-    t.is_finite().then_some(t)
+    // A panel seen edge-on fits a map that collapses it to a line: no
+    // inverse for a screen reader's hit test, so no transform.
+    let [a, b, c, d] = t.matrix2.to_cols_array();
+    let scale = a * a + b * b + c * c + d * d;
+    let degenerate = (a * d - b * c).abs() <= 1e-6 * scale;
+    (t.is_finite() && !degenerate).then_some(t)
 }
 
 fn invert3(m: [[f64; 3]; 3]) -> Option<[[f64; 3]; 3]> {
@@ -211,6 +216,22 @@ mod tests {
     fn fit_rejects_collinear_points() {
         let pairs: Vec<_> = (0..5)
             .map(|i| (Vec2::splat(i as f32), Vec2::splat(i as f32)))
+            .collect();
+        assert!(fit_affine(&pairs).is_none());
+    }
+
+    #[test]
+    fn fit_rejects_a_panel_seen_edge_on() {
+        // Spread texels that all land on one window column (a panel seen
+        // edge-on): the fit has no inverse.
+        let pairs: Vec<_> = [(0.0, 0.0), (100.0, 0.0), (0.0, 50.0), (100.0, 50.0)]
+            .into_iter()
+            .map(|(x, y)| {
+                (
+                    Vec2::new(x, y),
+                    Vec2::new(250.0 + 1e-7 * x, 100.0 + 0.8 * y),
+                )
+            })
             .collect();
         assert!(fit_affine(&pairs).is_none());
     }

@@ -41,8 +41,9 @@ impl Panel {
     /// an affine (orthographic or distant) view; an approximation for curved
     /// surfaces and strong perspective, where
     /// [`Panel::accessibility_window_bounds`] gives the exact box of a single
-    /// widget. `None` when fewer than 3 grid points are visible or they are
-    /// collinear.
+    /// widget. `None` when fewer than 3 grid points are visible, they are
+    /// collinear, or the panel is seen edge-on (the fit would map it onto a
+    /// line, which has no inverse).
     pub fn fit_accessibility_transform(&self, view_proj: Mat4, viewport: Vec2) -> Option<Affine2> {
         let size = self.ui().canvas_size().to_vec2();
         let mut pairs = [(Vec2::ZERO, Vec2::ZERO); 25];

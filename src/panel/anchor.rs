@@ -15,19 +15,39 @@ impl Panel {
     /// mapping, then [`SurfaceRaycaster::locate`](crate::SurfaceRaycaster::locate)
     /// and the panel's [transform](Panel::set_transform).
     ///
-    /// `None` for non-finite input, a zero-sized canvas, a point the effect
-    /// shows nowhere, or a UV the surface does not carry.
+    /// `None` for non-finite input, a texel off the canvas (its UV would lie
+    /// outside the panel's UV rect, on whatever else of an atlas carries
+    /// it), a zero-sized canvas, a point the effect shows nowhere, or a UV
+    /// the surface does not carry.
     pub fn texel_to_world(&self, texel: Vec2) -> Option<SurfacePoint> {
+        let (w, h) = self.texture_size();
+        let on_canvas = (0.0..=w as f32).contains(&texel.x) && (0.0..=h as f32).contains(&texel.y);
+        if !on_canvas {
+            return None;
+        }
         let displayed = self.displayed_texel_of(texel)?;
         let uv = self.mapping().texel_to_uv(displayed)?;
         self.surface_locate(uv)
     }
 
-    /// [`texel_to_world`](Self::texel_to_world) at the centre of a widget's
-    /// rect (as of the last update); `None` for stale ids and for widgets no
-    /// update has placed yet (never the canvas corner as if it were real).
+    /// [`texel_to_world`](Self::texel_to_world) at the centre of the part of
+    /// a widget that is shown (its rect within its clip, as of the last
+    /// update: a ray aimed there hits the widget, also when a list has
+    /// scrolled it half out of view); `None` for stale ids, for widgets no
+    /// update has placed yet (never the canvas corner as if it were real)
+    /// and for widgets clipped out of sight.
     pub fn widget_to_world(&self, widget: WidgetId) -> Option<SurfacePoint> {
-        self.texel_to_world(self.ui.rect(widget)?.center())
+        let rect = self.ui.rect(widget)?;
+        let shown = rect.intersect(&self.ui.clip_rect(widget)?);
+        // A widget of no size is still somewhere: its own point.
+        let at = if rect.is_empty() {
+            rect.center()
+        } else if shown.is_empty() {
+            return None;
+        } else {
+            shown.center()
+        };
+        self.texel_to_world(at)
     }
 
     /// Where the focused widget's text cursor is seen in the world (the

@@ -30,6 +30,9 @@ pub struct SphereCapSurface {
 
 super::shape::placement_builders!(SphereCapSurface, "the screen");
 
+/// Relative slack of the radius / bulge limits for f32 rounding (8 ulps).
+const ROUNDING: f32 = 8.0 * f32::EPSILON;
+
 impl SphereCapSurface {
     /// A cap of `width × height` (world units, measured on the projection
     /// plane) on a sphere of `radius`, which must be at least half the diagonal.
@@ -44,7 +47,9 @@ impl SphereCapSurface {
             return Err(ShapeError::Degenerate);
         }
         let half_diag2 = 0.25 * (width * width + height * height);
-        if radius * radius < half_diag2 {
+        // A few ulps of slack: the half diagonal itself (a hemisphere),
+        // squared in f32, may come out just below its own square.
+        if radius * radius < half_diag2 * (1.0 - ROUNDING) {
             return Err(ShapeError::RadiusTooSmall);
         }
         Ok(Self {
@@ -69,7 +74,7 @@ impl SphereCapSurface {
             return Err(ShapeError::Degenerate);
         }
         let half_diag2 = 0.25 * (width * width + height * height);
-        if bulge * bulge > half_diag2 {
+        if bulge * bulge > half_diag2 * (1.0 + ROUNDING) {
             return Err(ShapeError::RadiusTooSmall);
         }
         let radius = (half_diag2 + bulge * bulge) / (2.0 * bulge);

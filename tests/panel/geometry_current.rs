@@ -134,3 +134,52 @@ fn a_widget_not_placed_yet_has_no_rect_and_no_world_point() {
     panel.update();
     assert!(panel.ui().rect(popup).is_some_and(|r| !r.is_empty()));
 }
+
+#[test]
+fn a_ray_at_a_half_scrolled_widget_clicks_it_and_one_out_of_view_is_nowhere() {
+    use diegetic::Action;
+    use diegetic_widgets::{ScrollAxes, ScrollView};
+    let mut ui = Ui::new(Size::new(200.0, 200.0));
+    let mut col = Column::new().gap(4.0);
+    for i in 0..12 {
+        col = col.with_child(Button::new(format!("Item {i}")));
+    }
+    let sv = ui.set_root(ScrollView::new(col).with_axes(ScrollAxes::Vertical));
+    let quad = QuadSurface::from_center(Vec3::ZERO, Vec3::X, Vec3::Y, 1.0, 1.0).unwrap();
+    let mut panel = Panel::new(ui, quad);
+    panel.update();
+    let content = panel.ui().children(sv)[0];
+    let items = panel.ui().children(content).to_vec();
+    // Scroll so the first item is half above the view.
+    let h = panel.ui().rect(items[0]).unwrap().height();
+    panel
+        .ui_mut()
+        .widget_mut(sv)
+        .unwrap()
+        .downcast_mut::<ScrollView>()
+        .unwrap()
+        .jump_to(Vec2::new(0.0, h * 0.6));
+    panel.update();
+    let r = panel.ui().rect(items[0]).unwrap();
+    assert!(r.min.y < 0.0 && r.max.y > 0.0, "half out of view: {r:?}");
+    let ray = ray_at(&panel, items[0]);
+    panel.pointer_ray(PointerId::MOUSE, &ray, DOWN);
+    panel.pointer_ray(PointerId::MOUSE, &ray, UP);
+    let clicked: Vec<_> = panel.ui_mut().drain_actions().collect();
+    assert!(
+        clicked
+            .iter()
+            .any(|a| a.widget == items[0] && a.action == Action::Clicked),
+        "{clicked:?}"
+    );
+    // Scrolled further, it is out of sight: no point to aim at.
+    panel
+        .ui_mut()
+        .widget_mut(sv)
+        .unwrap()
+        .downcast_mut::<ScrollView>()
+        .unwrap()
+        .jump_to(Vec2::new(0.0, 3.0 * h));
+    panel.update();
+    assert!(panel.widget_to_world(items[0]).is_none());
+}

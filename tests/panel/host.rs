@@ -131,6 +131,19 @@ fn atlas_rect_and_flipped_v_place_the_canvas() {
         .texel_to_world(Vec2::new(150.0, 75.0))
         .expect("on surface");
     assert!(p.position.distance(Vec3::new(0.75, 0.25, 0.0)) < 1e-5);
+    // A texel off the canvas is nowhere, not on the rest of the atlas (its UV
+    // would be in the quad's left half, which shows something else).
+    for off in [
+        Vec2::new(-10.0, 50.0),
+        Vec2::new(210.0, 50.0),
+        Vec2::new(50.0, -1.0),
+    ] {
+        assert!(panel.texel_to_world(off).is_none(), "{off}");
+    }
+    assert!(
+        panel.texel_to_world(Vec2::new(200.0, 100.0)).is_some(),
+        "the far corner is on it"
+    );
     // The mapping follows the Ui's canvas size.
     panel.ui_mut().set_canvas_size(Size::new(400.0, 200.0));
     assert_eq!(panel.texture_size(), (400, 200));

@@ -198,6 +198,14 @@ fn every_shape_error_variant() {
         SphereCapSurface::from_bulge(2.0, 2.0, 5.0).err(),
         Some(ShapeError::RadiusTooSmall)
     );
+    // The documented limit itself, a hemisphere (√2 squared is below 2 in f32).
+    let hemi = SphereCapSurface::from_bulge(2.0, 2.0, 2f32.sqrt()).expect("bulge = half diagonal");
+    assert!((hemi.radius() - 2f32.sqrt()).abs() < 1e-6);
+    assert!(SphereCapSurface::new(2.0, 2.0, 2f32.sqrt()).is_ok());
+    assert_eq!(
+        SphereCapSurface::new(2.0, 2.0, 1.41).err(),
+        Some(ShapeError::RadiusTooSmall)
+    );
     assert_eq!(
         SphereCapSurface::new(1.0, 1.0, 1.0)
             .and_then(|s| s.with_transform(Mat4::ZERO))
@@ -254,6 +262,9 @@ fn physics_hit_path_matches_cast() {
     );
     assert!(m.point_from_triangle(0, Vec3::NAN).is_none());
     assert!(m.point_from_triangle(0, Vec3::ZERO).is_none());
+    // The same triangle behind the ray's origin is no hit along it.
+    let away = Ray::new(ray.origin(), -ray.direction());
+    assert!(m.hit_from_triangle(tri, hit.barycentric, &away).is_none());
 }
 
 #[test]

@@ -27,8 +27,8 @@ impl MeshSurface {
     /// from the ray origin to the point along the ray, `front_face` follows the
     /// triangle's winding.
     ///
-    /// `None` as for [`point_from_triangle`](Self::point_from_triangle), or
-    /// for an invalid ray.
+    /// `None` as for [`point_from_triangle`](Self::point_from_triangle), for
+    /// an invalid ray, or for a point behind the ray's origin.
     pub fn hit_from_triangle(
         &self,
         triangle: u32,
@@ -40,7 +40,14 @@ impl MeshSurface {
         }
         let point = self.point_from_triangle(triangle, barycentric)?;
         let distance = (point.position - ray.origin()).dot(ray.direction());
-        let mut hit = SurfaceHit::from_point(point, ray, distance);
+        // Behind the ray's origin is no hit along it (the engine's answer
+        // and the ray disagree); rounding at the origin itself is 0.
+        let slack =
+            1e-5 * (1.0 + point.position.abs().max_element() + ray.origin().abs().max_element());
+        if distance.is_nan() || distance < -slack {
+            return None;
+        }
+        let mut hit = SurfaceHit::from_point(point, ray, distance.max(0.0));
         hit.front_face = self.faces_front(triangle, ray.direction())?;
         Some(hit)
     }
