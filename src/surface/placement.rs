@@ -104,19 +104,25 @@ impl Placement {
         self.linear
     }
 
+    /// Whether the placement is a rotation with uniform scale (orthogonal
+    /// columns of equal length, to 1e-5): it keeps nearest points nearest.
+    pub(crate) fn is_similarity(&self) -> bool {
+        let c = [self.linear.x_axis, self.linear.y_axis, self.linear.z_axis];
+        let l = c.map(|v| v.length());
+        let scale = l[0];
+        l.iter().all(|&x| (x - scale).abs() <= 1e-5 * scale)
+            && [(0, 1), (0, 2), (1, 2)]
+                .iter()
+                .all(|&(i, j)| c[i].dot(c[j]).abs() <= 1e-5 * scale * scale)
+    }
+
     /// A lower bound on how much the placement stretches any vector
     /// (`|linear · v| >= min_stretch · |v|`): the common scale of a rotation
     /// with uniform scale (orthogonal columns of equal length, to 1e-5),
     /// else `1 / |linear⁻¹|_F` (the Frobenius norm bounds the spectral one).
     pub(crate) fn min_stretch(&self) -> f32 {
-        let c = [self.linear.x_axis, self.linear.y_axis, self.linear.z_axis];
-        let l = c.map(|v| v.length());
-        let scale = l[0];
-        let similar = l.iter().all(|&x| (x - scale).abs() <= 1e-5 * scale)
-            && [(0, 1), (0, 2), (1, 2)]
-                .iter()
-                .all(|&(i, j)| c[i].dot(c[j]).abs() <= 1e-5 * scale * scale);
-        if similar {
+        let scale = self.linear.x_axis.length();
+        if self.is_similarity() {
             // Rounding in the columns: shave the bound so it stays below.
             return scale * (1.0 - 1e-5);
         }
@@ -221,9 +227,12 @@ pub(crate) fn locate_placed(
 /// [`SurfaceRaycaster::project`] on a placed surface, in world space: the
 /// query goes into the surface's space (with its limit widened by the
 /// placement's least stretch), the answer comes back with its world
-/// distance. Exact for rigid and uniformly scaled placements; under a
-/// non-uniform scale the surface's own nearest point (in its space) is
-/// returned, which may not be the world's nearest.
+/// distance. Exact for rigid and uniformly scaled placements. Under a
+/// non-uniform scale the surface's own nearest point (in its space) is not
+/// the world's: it is refined by casting from the query along the world
+/// normal there (exact for a flat surface after one step, a few steps on a
+/// curved one), so a fingertip pushing straight in stays on its texel and
+/// its depth is the world distance.
 pub(crate) fn project_placed(
     surface: &dyn SurfaceRaycaster,
     placement: Option<&Placement>,
@@ -239,6 +248,30 @@ pub(crate) fn project_placed(
     }
     let local = surface.project(p.point_to_local(point), max_distance / sigma)?;
     let world = p.surface_point_to_world(local.point());
-    let hit = SurfaceHit::projected(world, point);
+    let mut hit = SurfaceHit::projected(world, point);
+    if !p.is_similarity() {
+        for _ in 0..REFINE_STEPS {
+            let side = (point - hit.position).dot(hit.normal);
+            if !(side.abs() > 0.0) {
+                break;
+            }
+            let toward = if side > 0.0 { -hit.normal } else { hit.normal };
+            let Some(h) = cast_placed(surface, Some(p), &Ray::new(point, toward)) else {
+                break;
+            };
+            let better = SurfaceHit::projected(h.point(), point);
+            // Only ever nearer: a cast that finds another sheet further
+            // away ends the refinement.
+            if better.distance < hit.distance {
+                hit = better;
+            } else {
+                break;
+            }
+        }
+    }
     hit.answers_within(max_distance).then_some(hit)
 }
+
+/// Casts along the normal that refine a projection under a non-uniform
+/// placement.
+const REFINE_STEPS: usize = 4;

@@ -195,3 +195,37 @@ fn bad_fingertips_and_options_are_harmless() {
     assert!(o.touch_distance <= o.release_distance && o.release_distance <= o.hover_distance);
     panel.pointer_poke(p, Vec3::splat(f32::INFINITY));
 }
+
+#[test]
+fn a_finger_on_a_stretched_panel_measures_world_depth_and_keeps_its_texel() {
+    use diegetic::glam::Mat4;
+    // A panel placed with a non-uniform scale (3 × wider) and a turn: the
+    // fingertip's depth is in world units and pushing straight in stays on
+    // the texel it approached.
+    let (ui, _, _) = button_grid(CANVAS, 4, 1, None);
+    let mut panel = Panel::new(ui, quad());
+    panel
+        .set_transform(Mat4::from_scale(Vec3::new(3.0, 1.0, 1.0)) * Mat4::from_rotation_y(0.8))
+        .expect("invertible");
+    let target = panel
+        .texel_to_world(Vec2::new(83.0, 19.5))
+        .expect("on the panel");
+    let n = target.normal.normalize();
+    let p = PointerId::RIGHT_HAND;
+    for d in [0.04f32, 0.02, 0.003, 0.0] {
+        let out = panel.pointer_poke(p, target.position + n * d);
+        let depth = out.distance.expect("within reach");
+        assert!(
+            (depth - d).abs() < 1e-4,
+            "depth {depth} for a finger {d} away"
+        );
+        let texel = out.pointer.texel.expect("on the canvas");
+        assert!(
+            texel.distance(Vec2::new(83.0, 19.5)) < 0.05,
+            "{texel} at {d}"
+        );
+        if d == 0.04 {
+            assert_eq!(out.phase, PokePhase::Hover);
+        }
+    }
+}
