@@ -9,7 +9,8 @@ use crate::input::{PointerButton, PointerInput};
 /// fingertip more than 10 cm behind the surface counts as gone.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PokeOptions {
-    /// In front of the surface within this distance, the fingertip hovers.
+    /// In front of the surface within this distance, the fingertip hovers
+    /// (`f32::INFINITY`: at any distance the surface is found).
     pub hover_distance: f32,
     /// Within this distance of the surface (in front), or through it, the
     /// fingertip presses — the finger's radius.
@@ -34,15 +35,21 @@ impl Default for PokeOptions {
 }
 
 impl PokeOptions {
-    /// The options with every distance finite and non-negative and
+    /// The options with every distance non-negative, finite except an
+    /// infinite hover distance (a fingertip that hovers at any distance), and
     /// `touch ≤ release ≤ hover` (NaN counts as 0; a release nearer than
     /// the touch is raised to it, a hover nearer than the release too).
     pub(super) fn sanitized(self) -> Self {
         let clean = |x: f32| if x >= 0.0 && x.is_finite() { x } else { 0.0 };
         let touch = clean(self.touch_distance);
         let release = clean(self.release_distance).max(touch);
+        let hover = if self.hover_distance == f32::INFINITY {
+            f32::INFINITY
+        } else {
+            clean(self.hover_distance)
+        };
         Self {
-            hover_distance: clean(self.hover_distance).max(release),
+            hover_distance: hover.max(release),
             touch_distance: touch,
             release_distance: release,
             max_depth: clean(self.max_depth),

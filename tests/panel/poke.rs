@@ -194,6 +194,18 @@ fn bad_fingertips_and_options_are_harmless() {
     let o = panel.poke_options(p);
     assert!(o.touch_distance <= o.release_distance && o.release_distance <= o.hover_distance);
     panel.pointer_poke(p, Vec3::splat(f32::INFINITY));
+    // An infinite hover distance means "hover at any distance", not 0.
+    panel.set_poke_options(
+        p,
+        PokeOptions {
+            hover_distance: f32::INFINITY,
+            ..PokeOptions::default()
+        },
+    );
+    assert_eq!(panel.poke_options(p).hover_distance, f32::INFINITY);
+    let out = panel.pointer_poke(p, finger(&panel, t, 3.0));
+    assert_eq!(out.phase, PokePhase::Hover, "3 m away, still hovering");
+    assert_eq!(panel.ui().hovered(p), Some(ids[0]));
 }
 
 #[test]

@@ -682,13 +682,16 @@ impl Widget for TextInput {
         cx.set_handled();
     }
 
-    fn accessibility(&mut self, _cx: &mut AccessCtx<'_>, node: &mut accesskit::Node) {
+    fn accessibility(&mut self, cx: &mut AccessCtx<'_>, node: &mut accesskit::Node) {
         if let Some(l) = &self.label {
             node.set_label(l.as_str());
         }
         node.set_value(self.editor.text());
-        node.add_action(accesskit::Action::SetValue);
-        node.add_action(accesskit::Action::ReplaceSelectedText);
+        // A disabled field refuses edits: it does not offer them either.
+        if !cx.is_disabled() {
+            node.add_action(accesskit::Action::SetValue);
+            node.add_action(accesskit::Action::ReplaceSelectedText);
+        }
         if !self.placeholder.is_empty() {
             node.set_placeholder(self.placeholder.as_str());
         }

@@ -319,6 +319,19 @@ fn disabled_input_ignores_pointer_keyboard_and_gamepad() {
     assert_eq!(ti(&h, id).text(), "locked");
     assert!(!ti(&h, id).editor().has_selection());
     assert!(h.take_actions().is_empty());
+    // A screen reader is not offered edits the field would refuse.
+    let node = |h: &mut Harness| {
+        let snap = h.ui_mut().accessibility_snapshot();
+        let n = diegetic::a11y::node_id(id);
+        snap.nodes.into_iter().find(|(k, _)| *k == n).unwrap().1
+    };
+    let n = node(&mut h);
+    assert!(n.is_disabled());
+    assert!(!n.supports_action(accesskit::Action::SetValue));
+    assert!(!n.supports_action(accesskit::Action::ReplaceSelectedText));
+    h.ui_mut().widget_mut(id).unwrap().set_enabled(true);
+    h.update();
+    assert!(node(&mut h).supports_action(accesskit::Action::SetValue));
 }
 
 #[test]
