@@ -1,7 +1,8 @@
 //! The press-and-release gesture of click-like controls (Button, Checkbox,
 //! Toggle): the primary button goes down on the control and comes up inside
 //! it, from the same pointer. A release elsewhere, another pointer's release
-//! or a cancel ends the press without activating.
+//! or a cancel ends the press without activating. While one pointer holds
+//! the control, another's press is ignored (the first hand keeps it).
 //!
 //! Deliberately not the core's `Click` (which also requires the pointer not
 //! to travel past its drag threshold): jittery XR lasers drift while the
@@ -30,6 +31,18 @@ impl Press {
         inside: bool,
     ) -> bool {
         match event.kind {
+            // One pointer at a time, as on a Slider: while a hand holds the
+            // control (its press still captured here), another hand's press
+            // is consumed and its capture given back.
+            PointerEventKind::Down(PointerButton::Primary)
+                if self
+                    .0
+                    .is_some_and(|p| p != event.pointer && cx.has_capture_of(p)) =>
+            {
+                cx.release_pointer();
+                cx.set_handled();
+                false
+            }
             PointerEventKind::Down(PointerButton::Primary) => {
                 self.0 = Some(event.pointer);
                 cx.set_handled();

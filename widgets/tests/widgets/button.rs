@@ -37,6 +37,26 @@ fn click_emits_clicked_once() {
 }
 
 #[test]
+fn two_hands_on_one_button_the_first_keeps_it() {
+    let (mut h, ids) = buttons(vec![Button::new("Fire")]);
+    let at = h.center_of(ids[0]).unwrap();
+    let (left, right) = (PointerId::LEFT_HAND, PointerId::RIGHT_HAND);
+    h.pointer_down(left, at);
+    // The right hand's press is ignored and not captured.
+    h.pointer_down(right, at);
+    assert_eq!(h.ui().captured(right), None);
+    h.pointer_up(right, at);
+    assert!(clicks(&mut h).is_empty(), "the second hand clicks nothing");
+    // The first hand's release clicks, once.
+    h.pointer_up(left, at);
+    assert_eq!(clicks(&mut h), vec![(ids[0], Action::Clicked)]);
+    // With the first hand gone, the other presses it as usual.
+    h.pointer_down(right, at);
+    h.pointer_up(right, at);
+    assert_eq!(clicks(&mut h), vec![(ids[0], Action::Clicked)]);
+}
+
+#[test]
 fn button_is_sized_to_its_text_and_theme() {
     let (h, ids) = buttons(vec![Button::new("OK"), Button::new("A much longer label")]);
     let short = h.ui().rect(ids[0]).unwrap();
