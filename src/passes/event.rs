@@ -183,7 +183,6 @@ impl UiCore {
         if let Some(o) = old.filter(|o| *o != req.by) {
             self.send_cancel(o, pointer, Some(req.by));
         }
-        self.st.pending.capture = None;
     }
 
     fn on_up(&mut self, pointer: PointerId, button: PointerButton, pos: Vec2) -> bool {

@@ -742,20 +742,18 @@ impl<'a> Painter<'a> {
                 // Placed where the layout put it (`left` and `top` carry the
                 // shaper's offset of a mark, which the raster does not know);
                 // the raster's size is authoritative for its buffer.
-                let rx = gx;
-                let ry = gy;
                 let rrect = IRect::new(
-                    rx,
-                    ry,
-                    rx.saturating_add(i32::try_from(raster.width).unwrap_or(i32::MAX)),
-                    ry.saturating_add(i32::try_from(raster.height).unwrap_or(i32::MAX)),
+                    gx,
+                    gy,
+                    gx.saturating_add(i32::try_from(raster.width).unwrap_or(i32::MAX)),
+                    gy.saturating_add(i32::try_from(raster.height).unwrap_or(i32::MAX)),
                 );
                 let vis = rrect.intersect(&clip);
                 for y in vis.y0..vis.y1 {
-                    let gr = offset(ry, y) * raster.width as usize;
+                    let gr = offset(gy, y) * raster.width as usize;
                     let cov = raster
                         .coverage
-                        .get(gr + offset(rx, vis.x0)..gr + offset(rx, vis.x1))
+                        .get(gr + offset(gx, vis.x0)..gr + offset(gx, vis.x1))
                         .unwrap_or(&[]);
                     let line = offset(self.origin.y, y) * stride;
                     let a = line + offset(self.origin.x, vis.x0) * 4;

@@ -150,16 +150,19 @@ fn a_ray_at_a_half_scrolled_widget_clicks_it_and_one_out_of_view_is_nowhere() {
     panel.update();
     let content = panel.ui().children(sv)[0];
     let items = panel.ui().children(content).to_vec();
+    let scroll_to = |panel: &mut Panel, y: f32| {
+        panel
+            .ui_mut()
+            .widget_mut(sv)
+            .unwrap()
+            .downcast_mut::<ScrollView>()
+            .unwrap()
+            .jump_to(Vec2::new(0.0, y));
+        panel.update();
+    };
     // Scroll so the first item is half above the view.
     let h = panel.ui().rect(items[0]).unwrap().height();
-    panel
-        .ui_mut()
-        .widget_mut(sv)
-        .unwrap()
-        .downcast_mut::<ScrollView>()
-        .unwrap()
-        .jump_to(Vec2::new(0.0, h * 0.6));
-    panel.update();
+    scroll_to(&mut panel, h * 0.6);
     let r = panel.ui().rect(items[0]).unwrap();
     assert!(r.min.y < 0.0 && r.max.y > 0.0, "half out of view: {r:?}");
     let ray = ray_at(&panel, items[0]);
@@ -173,13 +176,6 @@ fn a_ray_at_a_half_scrolled_widget_clicks_it_and_one_out_of_view_is_nowhere() {
         "{clicked:?}"
     );
     // Scrolled further, it is out of sight: no point to aim at.
-    panel
-        .ui_mut()
-        .widget_mut(sv)
-        .unwrap()
-        .downcast_mut::<ScrollView>()
-        .unwrap()
-        .jump_to(Vec2::new(0.0, 3.0 * h));
-    panel.update();
+    scroll_to(&mut panel, 3.0 * h);
     assert!(panel.widget_to_world(items[0]).is_none());
 }
